@@ -1,0 +1,41 @@
+cmake_minimum_required(VERSION 3.25)
+project(csl VERSION 0.1.0 LANGUAGES CXX)
+
+# The CSL toolchain: one library per phase, dependencies one way only:
+#   support <- ir <- frontend <- runtime(core) <- analysis <- runtime(engine) <- sim
+# The command-line programs in tools/ are thin mains over these libraries.
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+endif()
+
+option(CSL_BUILD_TESTS "Build the unit and golden tests" ON)
+option(CSL_BUILD_BENCH "Build the benchmarks" ON)
+option(CSL_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+
+include(cmake/CslWarnings.cmake)
+include(cmake/CslDependencies.cmake)
+
+add_subdirectory(support)
+add_subdirectory(ir)
+add_subdirectory(grammar)
+add_subdirectory(frontend)
+add_subdirectory(runtime)
+add_subdirectory(analysis)
+add_subdirectory(sim)
+add_subdirectory(tools)
+
+if(CSL_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CSL_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()
+if(CSL_BUILD_FUZZ)
+  add_subdirectory(fuzz)
+endif()

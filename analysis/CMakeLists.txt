@@ -1,0 +1,1 @@
+# analysis: see issues; filled in by its library.

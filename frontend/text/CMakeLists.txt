@@ -1,0 +1,1 @@
+# csl_frontend_text: written by the text front end.

@@ -1,0 +1,1 @@
+# csl_frontend_xml: written by the XML front end.

@@ -1,0 +1,1 @@
+# grammar: see issues; filled in by its library.

@@ -1,0 +1,3 @@
+csl_library(csl_support
+  SOURCES source.cpp diagnostics.cpp diagnostic_printer.cpp numbers.cpp
+  PUBLIC_DEPS fmt::fmt)

@@ -1,0 +1,64 @@
+#pragma once
+// Diagnostics are collected, never thrown: every phase reports into a Diagnostics
+// and keeps going where it can, so one run shows as many problems as possible.
+#include <cstddef>
+#include <string>
+#include <vector>
+
+#include "support/source.h"
+
+namespace csl {
+
+enum class Severity { Note, Warning, Error };
+
+struct DiagnosticNote {
+  Location location;
+  std::string message;
+};
+
+struct Diagnostic {
+  Severity severity = Severity::Error;
+  Location location;
+  std::string message;
+  // A stable code for warnings that users may switch off or match (e.g. "dead-transition");
+  // empty for errors that have no code.
+  std::string code;
+  std::vector<DiagnosticNote> notes;
+};
+
+class Diagnostics {
+ public:
+  // error_limit: after this many errors further errors are counted but not kept (0 = no limit).
+  explicit Diagnostics(std::size_t error_limit = 0) : error_limit_(error_limit) {}
+
+  Diagnostic& report(Severity severity, Location location, std::string message,
+                     std::string code = {});
+  Diagnostic& error(Location location, std::string message, std::string code = {}) {
+    return report(Severity::Error, location, std::move(message), std::move(code));
+  }
+  Diagnostic& warning(Location location, std::string message, std::string code = {}) {
+    return report(Severity::Warning, location, std::move(message), std::move(code));
+  }
+  // Appends every diagnostic of another collector (e.g. one made for a sub-step).
+  void append(const Diagnostics& other);
+
+  [[nodiscard]] bool has_errors() const { return error_count_ > 0; }
+  [[nodiscard]] std::size_t error_count() const { return error_count_; }
+  [[nodiscard]] std::size_t warning_count() const { return warning_count_; }
+  // Errors that were counted but dropped because the error limit was reached.
+  [[nodiscard]] std::size_t dropped_errors() const { return dropped_; }
+  [[nodiscard]] const std::vector<Diagnostic>& all() const { return items_; }
+  // Sorted by position (stable: equal positions keep report order).
+  [[nodiscard]] std::vector<Diagnostic> sorted() const;
+  void clear();
+
+ private:
+  std::size_t error_limit_;
+  std::size_t error_count_ = 0;
+  std::size_t warning_count_ = 0;
+  std::size_t dropped_ = 0;
+  std::vector<Diagnostic> items_;
+  Diagnostic overflow_;  // receives reports beyond the limit
+};
+
+}  // namespace csl

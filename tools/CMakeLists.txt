@@ -1,0 +1,1 @@
+# tools: see issues; filled in by its library.

@@ -1,1 +1,8 @@
-# analysis: see issues; filled in by its library.
+# csl_analysis: the abstract model of a controller, its analyses, the pre-patch check
+# and the Promela export (docs/ANALYSIS.md).
+csl_library(csl_analysis
+  SOURCES
+    model.cpp semantics.cpp search.cpp structural.cpp component_analysis.cpp findings.cpp
+    witness.cpp codes.cpp analyze.cpp
+  PUBLIC_DEPS csl_runtime_core csl_ir
+  PRIVATE_DEPS fmt::fmt nlohmann_json::nlohmann_json)

@@ -146,6 +146,9 @@ struct RplProgram {
 struct Document {
   std::variant<MclDocument, RplProgram> body;
   [[nodiscard]] bool is_mcl() const { return body.index() == 0; }
+  [[nodiscard]] Location location() const {
+    return std::visit([](const auto& b) { return b.location; }, body);
+  }
 };
 
 }  // namespace csl::ast

@@ -1,1 +1,6 @@
-# tools: see issues; filled in by its library.
+# The command-line programs: thin mains over the libraries.
+foreach(tool cslc cslrun)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt)
+    add_subdirectory(${tool})
+  endif()
+endforeach()

@@ -1,29 +1,25 @@
 #pragma once
 // The boundary between the Publisher and the Collaborative Control System (the paper's
-// Figure 1 and section IV.B). Each cycle the engine publishes its Task_State (every
-// task, with the definition of each non-terminal one) and then collects what the CCS
-// reports: task status changes (assigned with agent/step/cost, done, back to todo) and
+// Figure 1 and section IV.B). Each cycle the engine publishes its Task_State and then
+// collects what the CCS reports: task status changes (assigned with agent/step/cost, done, back to todo) and
 // the fleet's Resource_State. The simulated fleet implements this in-process; a DDS
 // transport with one process per vehicle implements the same interface.
 #include <optional>
 #include <vector>
 
 #include "ir/state.h"
+#include "runtime/core/ccs_report.h"  // CcsReport: the data, kept in the pure core
 
 namespace csl::runtime {
-
-struct CcsReport {
-  // Records for tasks whose status, agent, step or cost changed since the last report.
-  // The engine stays the authority: it ignores changes to terminal tasks and to tasks it
-  // does not know, and it never takes "cancelled" from the CCS.
-  std::vector<ir::TaskRecord> task_updates;
-  std::optional<ir::ResourceState> resources;  // the latest fleet state, if any came
-};
 
 class CcsPort {
  public:
   virtual ~CcsPort() = default;
-  virtual void publish(const ir::TaskState& tasks) = 0;
+  // The first call carries every task; later calls carry the tasks that were created or
+  // changed (status, definition by a mission update, cancellation) since the previous
+  // call, so a cycle costs in proportion to what changed, not to the controller's size.
+  // Non-terminal tasks carry their definition (TaskRecord::definition).
+  virtual void publish(const ir::TaskState& changed) = 0;
   virtual CcsReport collect() = 0;
 };
 

@@ -36,6 +36,9 @@ std::optional<DubinsPath> dubins_word(const Pose& from, const Pose& to, double r
 struct PointPath {
   double length = 0;
   Pose end;
+  // The path itself (added for the fleet): a turn then a straight is a word whose last
+  // segment is empty (LSL or RSR); two turns are RLR or LRL with an empty last segment.
+  DubinsPath path;
 };
 PointPath dubins_to_point(const Pose& from, const Vec2& to, double radius);
 

@@ -14,6 +14,11 @@
 
 namespace csl::sim {
 
+// Lane spacing of a sweep whose primitive gives no WIDTH: the ground footprint of a
+// small UAV's downward camera at ~100 m altitude. (The loiter radius defaults to the
+// vehicle's turn radius: see loiter_radius in route.h.)
+inline constexpr double kDefaultSweepWidth = 100.0;
+
 struct TaskGeometry {
   ir::PrimitiveKind kind = ir::PrimitiveKind::VisitPoint;
   std::vector<Vec2> points;      // local frame; a polygon for areas (not closed)
@@ -28,8 +33,10 @@ struct TaskCost {
   [[nodiscard]] double total() const { return approach + execution; }
 };
 
-// turn_radius: the vehicle's minimum turn radius; default_width/default_radius apply
-// when the primitive does not give WIDTH/RADIUS.
+// turn_radius: the vehicle's minimum turn radius. Without WIDTH a sweep uses
+// kDefaultSweepWidth; without RADIUS a loiter circles at the turn radius. How each
+// primitive is flown is described in route.h. A task without points costs nothing and
+// ends at `from`.
 TaskCost task_cost(const TaskGeometry& task, const Pose& from, double turn_radius);
 
 }  // namespace csl::sim

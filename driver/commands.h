@@ -1,0 +1,26 @@
+#pragma once
+// The cslc subcommands. Each registers its options on the CLI11 app and, when chosen,
+// runs with a Session and returns an exit code.
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace csl::driver {
+
+struct Session;
+
+struct Command {
+  CLI::App* app = nullptr;              // the subcommand, owned by the parent app
+  std::function<int(Session&)> run;     // called when this subcommand was chosen
+};
+
+Command add_check_command(CLI::App& parent);
+Command add_to_xml_command(CLI::App& parent);
+Command add_to_text_command(CLI::App& parent);
+Command add_dot_command(CLI::App& parent);
+
+}  // namespace csl::driver

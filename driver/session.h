@@ -1,0 +1,37 @@
+#pragma once
+// What one cslc subcommand works with: the sources it read, the diagnostics it
+// collected, where to print, and how.
+#include <iosfwd>
+#include <optional>
+#include <string>
+
+#include "ir/ast.h"
+#include "support/diagnostic_printer.h"
+#include "support/diagnostics.h"
+#include "support/source.h"
+
+namespace csl::driver {
+
+enum ExitCode { kExitOk = 0, kExitErrors = 1, kExitUsage = 2 };
+
+struct Session {
+  Session(std::ostream& out_stream, std::ostream& err_stream, std::size_t error_limit)
+      : diagnostics(error_limit), out(out_stream), err(err_stream) {}
+
+  SourceManager sources;
+  Diagnostics diagnostics;
+  std::ostream& out;
+  std::ostream& err;
+  PrintOptions print;
+
+  // Reads, parses and checks one file (MCL: the structure rules; RPL: what can be
+  // checked without a running controller). Nothing if it has errors.
+  std::optional<ast::Document> load_checked(const std::string& path);
+  // Prints the diagnostics collected so far and returns the exit code they imply.
+  int finish();
+};
+
+// Writes text to the path, or to `out` when path is empty; reports failure.
+bool write_output(Session& session, const std::string& path, const std::string& text);
+
+}  // namespace csl::driver

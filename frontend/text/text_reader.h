@@ -1,0 +1,36 @@
+#pragma once
+// The text front end: reads the `.csl` syntax (docs/SYNTAX.md) into the document AST.
+//
+//   csl::Diagnostics diags;
+//   std::optional<csl::ast::Document> doc = csl::frontend::read_text(sources, id, diags);
+//
+// Every problem is reported into `diagnostics` with its FILE:LINE:COL (1-based, columns
+// in bytes), as many as one run can find (up to TextLimits::max_errors); the result is
+// empty when any error was reported. Nothing throws: ANTLR's internal exceptions stop at
+// this boundary. The limits below keep every input bounded in time, memory and stack.
+#include <cstddef>
+#include <optional>
+
+#include "ir/ast.h"
+#include "support/diagnostics.h"
+#include "support/source.h"
+
+namespace csl::frontend {
+
+struct TextLimits {
+  // Larger inputs are rejected before lexing (a controller is kilobytes, not megabytes).
+  std::size_t max_bytes = std::size_t{8} << 20;  // 8 MiB
+  // Tokens the parser may see (bounds the memory of the token list and the parse tree).
+  std::size_t max_tokens = 2'000'000;
+  // Nesting of '{' (the 'mcl {' or 'rpl {' block counts as one): deeper input is
+  // rejected before parsing, so the recursive-descent parser cannot overflow the stack.
+  std::size_t max_depth = 256;
+  // The run stops after this many errors (0 = no limit).
+  std::size_t max_errors = 50;
+};
+
+std::optional<ast::Document> read_text(const SourceManager& sources, SourceId file, Diagnostics& diagnostics);
+std::optional<ast::Document> read_text(const SourceManager& sources, SourceId file, Diagnostics& diagnostics,
+                                       const TextLimits& limits);
+
+}  // namespace csl::frontend

@@ -1,0 +1,161 @@
+#include "frontend/xml/source_positions.h"
+
+#include <algorithm>
+
+namespace csl::frontend::xml_detail {
+namespace {
+
+bool is_space(char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; }
+
+// Scans a well-formed document's start tags. The scan only has to skip what can hold a
+// '<' that is not a tag: comments, CDATA sections, processing instructions and the
+// DOCTYPE (whose internal subset may hold quoted strings and comments). Text and
+// attribute values cannot hold a raw '<' in well-formed XML.
+class TagScanner {
+ public:
+  explicit TagScanner(std::string_view text) : text_(text) {}
+
+  template <typename Tag>
+  std::vector<Tag> scan() {
+    std::vector<Tag> tags;
+    std::size_t i = 0;
+    while ((i = text_.find('<', i)) != std::string_view::npos) {
+      std::string_view rest = text_.substr(i);
+      if (rest.starts_with("<!--")) {
+        i = skip_past(i + 4, "-->");
+      } else if (rest.starts_with("<![CDATA[")) {
+        i = skip_past(i + 9, "]]>");
+      } else if (rest.starts_with("<?")) {
+        i = skip_past(i + 2, "?>");
+      } else if (rest.starts_with("<!")) {
+        i = skip_doctype(i + 2);
+      } else if (rest.starts_with("</")) {
+        i = skip_past(i + 2, ">");
+      } else {
+        tags.push_back(start_tag<Tag>(i));
+        i = end_;
+      }
+    }
+    return tags;
+  }
+
+ private:
+  std::size_t skip_past(std::size_t from, std::string_view end) const {
+    std::size_t at = text_.find(end, from);
+    return at == std::string_view::npos ? text_.size() : at + end.size();
+  }
+
+  std::size_t skip_quoted(std::size_t at) const {  // at: the opening quote
+    std::size_t close = text_.find(text_[at], at + 1);
+    return close == std::string_view::npos ? text_.size() : close + 1;
+  }
+
+  std::size_t skip_doctype(std::size_t i) const {
+    int brackets = 0;
+    while (i < text_.size()) {
+      char c = text_[i];
+      if (c == '"' || c == '\'') {
+        i = skip_quoted(i);
+      } else if (text_.substr(i).starts_with("<!--")) {
+        i = skip_past(i + 4, "-->");
+      } else if (text_.substr(i).starts_with("<?")) {
+        i = skip_past(i + 2, "?>");
+      } else {
+        if (c == '[') ++brackets;
+        if (c == ']') --brackets;
+        ++i;
+        if (c == '>' && brackets <= 0) break;
+      }
+    }
+    return i;
+  }
+
+  std::size_t name_end(std::size_t i) const {
+    while (i < text_.size() && !is_space(text_[i]) && text_[i] != '/' && text_[i] != '>' &&
+           text_[i] != '=') {
+      ++i;
+    }
+    return i;
+  }
+
+  template <typename Tag>
+  Tag start_tag(std::size_t at) {
+    Tag tag;
+    tag.offset = at;
+    std::size_t i = name_end(at + 1);
+    tag.name = text_.substr(at + 1, i - at - 1);
+    while (i < text_.size()) {
+      while (i < text_.size() && is_space(text_[i])) ++i;
+      if (i >= text_.size() || text_[i] == '>' || text_[i] == '/') break;
+      std::size_t name_start = i;
+      i = name_end(i);
+      if (i == name_start) {  // not well formed after all: stop here
+        ++i;
+        break;
+      }
+      tag.attributes.emplace_back(text_.substr(name_start, i - name_start), name_start);
+      while (i < text_.size() && (is_space(text_[i]) || text_[i] == '=')) ++i;
+      if (i < text_.size() && (text_[i] == '"' || text_[i] == '\'')) i = skip_quoted(i);
+    }
+    end_ = std::min(text_.size(), i + 1);
+    return tag;
+  }
+
+  std::string_view text_;
+  std::size_t end_ = 0;
+};
+
+}  // namespace
+
+std::string qualified_name(const xmlNode* node) {
+  std::string name;
+  if (node->ns != nullptr && node->ns->prefix != nullptr) {
+    name = reinterpret_cast<const char*>(node->ns->prefix);
+    name += ':';
+  }
+  if (node->name != nullptr) name += reinterpret_cast<const char*>(node->name);
+  return name;
+}
+
+SourcePositions::SourcePositions(const SourceManager& sources, SourceId file, xmlDoc* doc)
+    : source_(&sources.file(file)), file_(file) {
+  tags_ = TagScanner(source_->text()).scan<Tag>();
+  // Pair the elements, in document order, with the tags; iterative, so that no input
+  // can make this recurse.
+  std::size_t next = 0;
+  const xmlNode* node = xmlDocGetRootElement(doc);
+  while (node != nullptr) {
+    if (node->type == XML_ELEMENT_NODE) {
+      if (next >= tags_.size() || tags_[next].name != qualified_name(node)) break;
+      tag_of_.emplace(node, next++);
+    }
+    if (node->type == XML_ELEMENT_NODE && node->children != nullptr) {
+      node = node->children;
+      continue;
+    }
+    while (node != nullptr && node->next == nullptr) {
+      node = node->parent;
+      if (node != nullptr && node->type != XML_ELEMENT_NODE) node = nullptr;
+    }
+    if (node != nullptr) node = node->next;
+  }
+}
+
+Location SourcePositions::at(std::size_t offset) const { return source_->locate(file_, offset); }
+
+Location SourcePositions::element(const xmlNode* node) const {
+  if (auto it = tag_of_.find(node); it != tag_of_.end()) return at(tags_[it->second].offset);
+  long line = xmlGetLineNo(node);
+  return Location{file_, line > 0 ? static_cast<std::uint32_t>(line) : 0, 0};
+}
+
+Location SourcePositions::attribute(const xmlNode* node, std::string_view name) const {
+  if (auto it = tag_of_.find(node); it != tag_of_.end()) {
+    for (const auto& [attribute, offset] : tags_[it->second].attributes) {
+      if (attribute == name) return at(offset);
+    }
+  }
+  return element(node);
+}
+
+}  // namespace csl::frontend::xml_detail

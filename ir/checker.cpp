@@ -1,0 +1,166 @@
+#include "ir/checker.h"
+
+#include <algorithm>
+#include <string>
+#include <unordered_map>
+
+#include "ir/checker_messages.h"
+#include "ir/net_builder.h"
+#include "ir/primitive_check.h"
+
+namespace csl::ir {
+namespace {
+
+struct MissionInfo {
+  bool primitive = false;
+  Location location;
+};
+
+void collect_missions(const std::vector<ast::Element>& elements,
+                      std::unordered_map<std::string, MissionInfo>& out) {
+  for (const ast::Element& e : elements) {
+    if (const auto* m = std::get_if<ast::Mission>(&e.node)) {
+      out.emplace(m->mid.text, MissionInfo{m->is_primitive(), m->location});
+      if (!m->is_primitive()) collect_missions(m->children, out);
+    }
+  }
+}
+
+std::vector<std::string> primitive_ids(const std::unordered_map<std::string, MissionInfo>& missions) {
+  std::vector<std::string> out;
+  for (const auto& [id, info] : missions) {
+    if (info.primitive) out.push_back(id);
+  }
+  std::sort(out.begin(), out.end(), [](const std::string& a, const std::string& b) { return natural_less(a, b); });
+  return out;
+}
+
+// TOKEN and TASK at the top level: mission exists and is primitive; task ids unique.
+void check_initial_tasks(const ast::MclDocument& doc,
+                         const std::unordered_map<std::string, MissionInfo>& missions,
+                         Diagnostics& diags) {
+  std::unordered_map<std::string, const ast::Element*> seen;
+  std::vector<std::string> primitives;
+  bool primitives_ready = false;
+  auto hint = [&](const std::string& wrong) {
+    if (!primitives_ready) {
+      primitives = primitive_ids(missions);
+      primitives_ready = true;
+    }
+    return known_ids_hint("primitive missions", wrong, primitives);
+  };
+  for (const ast::Element& e : doc.elements) {
+    if (e.kind() != ElementKind::Token && e.kind() != ElementKind::Task) continue;
+    const ast::Ref& mission = e.kind() == ElementKind::Token ? std::get<ast::Token>(e.node).mission
+                                                             : std::get<ast::Task>(e.node).mission;
+    const ast::Ref& task = e.id();
+    std::string what = std::string(to_string(e.kind())) + " '" + task.text + "'";
+    auto it = missions.find(mission.text);
+    if (it == missions.end()) {
+      diags.error(mission.location.known() ? mission.location : e.location(),
+                  "unknown mission '" + mission.text + "' in " + what + hint(mission.text));
+    } else if (!it->second.primitive) {
+      diags.error(mission.location.known() ? mission.location : e.location(),
+                  what + " is in composite mission '" + mission.text +
+                      "'; a composite mission is a scope and holds no tasks" + hint(mission.text));
+    }
+    if (auto [pos, fresh] = seen.emplace(task.text, &e); !fresh) {
+      Diagnostic& d = diags.error(task.location.known() ? task.location : e.location(),
+                                  "duplicate task id '" + task.text + "': already used by " +
+                                      std::string(to_string(pos->second->kind())) + " at " +
+                                      describe(pos->second->location()));
+      d.notes.push_back(DiagnosticNote{pos->second->location(), "task '" + task.text + "' first created here"});
+    }
+  }
+}
+
+}  // namespace
+
+std::optional<LoadedController> check_mcl(const ast::MclDocument& document, Diagnostics& diagnostics) {
+  std::size_t errors_before = diagnostics.error_count();
+  std::vector<const ast::Element*> declarations;
+  for (const ast::Element& e : document.elements) {
+    if (e.kind() != ElementKind::Token && e.kind() != ElementKind::Task) declarations.push_back(&e);
+  }
+  std::unordered_map<std::string, MissionInfo> missions;
+  collect_missions(document.elements, missions);
+  check_initial_tasks(document, missions, diagnostics);
+
+  LoadedController loaded;
+  bool added = add_elements(loaded.net, MissionId::none(), declarations, 0.0, diagnostics).has_value();
+  if (!added || diagnostics.error_count() != errors_before) return std::nullopt;
+
+  for (ElementKind pass : {ElementKind::Token, ElementKind::Task}) {
+    for (const ast::Element& e : document.elements) {
+      if (e.kind() != pass) continue;
+      const ast::Ref& mission = pass == ElementKind::Token ? std::get<ast::Token>(e.node).mission
+                                                           : std::get<ast::Task>(e.node).mission;
+      loaded.tasks.push_back(InitialTask{e.id().text, loaded.net.find_mission(mission.text),
+                                         pass == ElementKind::Token, e.location()});
+    }
+  }
+  return loaded;
+}
+
+bool check_rpl_standalone(const ast::RplProgram& program, Diagnostics& diagnostics) {
+  std::size_t errors_before = diagnostics.error_count();
+  for (std::size_t i = 0; i < program.commands.size(); ++i) {
+    const ast::Command& command = program.commands[i];
+    std::string where = "command " + std::to_string(i + 1) + " (line " +
+                        std::to_string(command.location().line) + "): ";
+    Diagnostics local;
+    if (const auto* add = std::get_if<ast::AddCommand>(&command.action)) {
+      ElementKind kind = add->element.kind();
+      if (kind == ElementKind::Token || kind == ElementKind::Task) {
+        if (add->parent) {
+          local.error(add->parent->location.known() ? add->parent->location : add->location,
+                      "ADD_ACTION of a " + std::string(to_string(kind)) +
+                          " takes no parent; a " + std::string(to_string(kind)) +
+                          " names its mission with mid");
+        }
+      } else {
+        const ast::Element* element = &add->element;
+        check_elements_standalone(std::span<const ast::Element* const>(&element, 1), local);
+      }
+    } else if (const auto* update = std::get_if<ast::UpdateCommand>(&command.action)) {
+      if (const auto* m = std::get_if<ast::Mission>(&update->replacement)) {
+        if (m->mid.text != update->target.text) {
+          local.error(m->mid.location.known() ? m->mid.location : m->location,
+                      "UPDATE_ACTION id '" + update->target.text + "' differs from its MISSION mid '" +
+                          m->mid.text + "'; they must be equal");
+        }
+        if (!m->is_primitive()) {
+          local.error(m->location, "UPDATE_ACTION replaces a primitive mission: MISSION '" + m->mid.text +
+                                       "' must hold one TRAVEL or TRACK; to change a composite, "
+                                       "use DELETE then ADD");
+        } else {
+          check_primitive(*m->primitive, m->mid.text, local);
+          if (!m->children.empty()) {
+            local.error(m->location, "MISSION '" + m->mid.text +
+                                         "' has a primitive and also child elements");
+          }
+        }
+      } else {
+        const auto& arc = std::get<ast::InputArc>(update->replacement);
+        if (arc.id.text != update->target.text) {
+          local.error(arc.id.location.known() ? arc.id.location : arc.location,
+                      "UPDATE_ACTION id '" + update->target.text + "' differs from its IARC id '" +
+                          arc.id.text + "'; they must be equal");
+        }
+        if (const auto* t = std::get_if<ast::TimerCondition>(&arc.condition.test)) {
+          if (!(t->seconds > 0)) {
+            local.error(arc.condition.location, "IARC '" + arc.id.text +
+                                                    "': the timer must be a positive number of seconds");
+          }
+        }
+      }
+    }
+    for (const Diagnostic& d : local.all()) {
+      Diagnostic& copy = diagnostics.report(d.severity, d.location, where + d.message, d.code);
+      copy.notes = d.notes;
+    }
+  }
+  return diagnostics.error_count() == errors_before;
+}
+
+}  // namespace csl::ir

@@ -1,0 +1,292 @@
+#include "ir/net_builder.h"
+
+#include <algorithm>
+#include <string>
+#include <unordered_map>
+
+#include "ir/checker_messages.h"
+#include "ir/primitive_check.h"
+
+namespace csl::ir {
+namespace {
+
+// One declaration of the batch, in canonical order.
+struct Decl {
+  ElementKind kind;
+  const ast::Element* element;
+  std::int32_t scope;  // index of the enclosing composite's Decl; -1: the target scope
+  std::int32_t added = -1;  // the entity's index once added
+};
+
+std::string kind_name(ElementKind k) { return std::string(to_string(k)); }
+
+// A reference resolved either to a batch declaration or to a live Net entity.
+struct Target {
+  ElementKind kind = ElementKind::Mission;
+  std::int32_t decl = -1;   // batch
+  std::int32_t index = -1;  // net
+  bool primitive = false;
+  bool found = false;
+};
+
+class Builder {
+ public:
+  // allow_unknown: references that the batch does not declare are not errors (the
+  // standalone check of an RPL ADD, which cannot see the controller).
+  Builder(Net& net, Diagnostics& diags, bool allow_unknown = false)
+      : net_(net), diags_(diags), allow_unknown_(allow_unknown) {}
+
+  void collect(std::span<const ast::Element* const> elements, std::int32_t scope,
+               const ast::Mission* owner) {
+    // Canonical order: transitions, input arcs, output arcs, then missions (recursively).
+    for (ElementKind pass : {ElementKind::Transition, ElementKind::InputArc,
+                             ElementKind::OutputArc, ElementKind::Mission}) {
+      for (const ast::Element* e : elements) {
+        if (e->kind() == pass) declare(*e, scope);
+      }
+    }
+    for (const ast::Element* e : elements) {
+      if (e->kind() == ElementKind::Token || e->kind() == ElementKind::Task) {
+        std::string where = owner ? "inside MISSION '" + owner->mid.text + "'" : "here";
+        diags_.error(e->location(), kind_name(e->kind()) + " '" + e->id().text +
+                                        "' is not allowed " + where +
+                                        "; TOKEN and TASK belong at the top level of MCL");
+      }
+    }
+  }
+
+  void resolve() {
+    for (const Decl& d : decls_) {
+      if (d.kind == ElementKind::InputArc) {
+        const auto& arc = std::get<ast::InputArc>(d.element->node);
+        resolve_mission(arc.mission, "IARC", arc.id.text);
+        resolve_transition(arc.transition, "IARC", arc.id.text);
+      } else if (d.kind == ElementKind::OutputArc) {
+        const auto& arc = std::get<ast::OutputArc>(d.element->node);
+        resolve_transition(arc.transition, "OARC", arc.id.text);
+        resolve_mission(arc.mission, "OARC", arc.id.text);
+      }
+    }
+  }
+
+  AddedEntities add(MissionId scope, double since) {
+    AddedEntities out;
+    auto scope_of = [&](const Decl& d) {
+      return d.scope < 0 ? scope : MissionId(decls_[d.scope].added);
+    };
+    for (Decl& d : decls_) {
+      if (d.kind != ElementKind::Mission) continue;
+      const auto& m = std::get<ast::Mission>(d.element->node);
+      MissionId id = net_.add_mission(scope_of(d), m.mid.text, m.name, m.primitive, m.location);
+      d.added = id.index;
+      out.missions.push_back(id);
+      out.order.push_back(ElementKind::Mission);
+    }
+    for (Decl& d : decls_) {
+      if (d.kind != ElementKind::Transition) continue;
+      const auto& t = std::get<ast::Transition>(d.element->node);
+      TransitionId id = net_.add_transition(scope_of(d), t.id.text, t.location);
+      d.added = id.index;
+      out.transitions.push_back(id);
+      out.order.push_back(ElementKind::Transition);
+    }
+    for (Decl& d : decls_) {
+      if (d.kind != ElementKind::InputArc) continue;
+      const auto& a = std::get<ast::InputArc>(d.element->node);
+      InputArcId id = net_.add_input_arc(scope_of(d), a.id.text, MissionId(index_of(a.mission.text)),
+                                         TransitionId(index_of(a.transition.text)), a.condition,
+                                         a.action, a.action_written, a.location, since);
+      d.added = id.index;
+      out.input_arcs.push_back(id);
+      out.order.push_back(ElementKind::InputArc);
+    }
+    for (Decl& d : decls_) {
+      if (d.kind != ElementKind::OutputArc) continue;
+      const auto& a = std::get<ast::OutputArc>(d.element->node);
+      OutputArcId id = net_.add_output_arc(scope_of(d), a.id.text,
+                                           TransitionId(index_of(a.transition.text)),
+                                           MissionId(index_of(a.mission.text)), a.location);
+      d.added = id.index;
+      out.output_arcs.push_back(id);
+      out.order.push_back(ElementKind::OutputArc);
+    }
+    return out;
+  }
+
+ private:
+  void declare(const ast::Element& e, std::int32_t scope) {
+    const ast::Ref& id = e.id();
+    if (check_unique(e, id)) {
+      by_id_.emplace(id.text, static_cast<std::int32_t>(decls_.size()));
+    }
+    decls_.push_back(Decl{e.kind(), &e, scope});
+    std::int32_t self = static_cast<std::int32_t>(decls_.size() - 1);
+    if (const auto* m = std::get_if<ast::Mission>(&e.node)) {
+      if (m->primitive) {
+        check_primitive(*m->primitive, m->mid.text, diags_);
+        if (!m->children.empty()) {
+          diags_.error(m->location, "MISSION '" + m->mid.text + "' has a " +
+                                        std::string(to_string(m->primitive->behavior)) +
+                                        " and also child elements; a mission is either "
+                                        "primitive (one TRAVEL or TRACK) or composite");
+        }
+      } else {
+        std::vector<const ast::Element*> children;
+        children.reserve(m->children.size());
+        for (const ast::Element& c : m->children) children.push_back(&c);
+        collect(children, self, m);
+      }
+    } else if (const auto* a = std::get_if<ast::InputArc>(&e.node)) {
+      if (const auto* t = std::get_if<ast::TimerCondition>(&a->condition.test)) {
+        if (!(t->seconds > 0)) {
+          diags_.error(a->condition.location, "IARC '" + a->id.text +
+                                                  "': the timer must be a positive number of "
+                                                  "seconds, not " + std::to_string(t->seconds));
+        }
+      }
+    }
+  }
+
+  // False when the id is already taken (reported).
+  bool check_unique(const ast::Element& e, const ast::Ref& id) {
+    if (auto it = by_id_.find(id.text); it != by_id_.end()) {
+      // Declarations are visited in canonical order; report at the later one in the text.
+      const ast::Element* first = decls_[it->second].element;
+      const ast::Element* second = &e;
+      if (location_less(second->location(), first->location())) std::swap(first, second);
+      const ast::Ref& at = second->id();
+      Diagnostic& d = diags_.error(at.location.known() ? at.location : second->location(),
+                                   "duplicate id '" + id.text + "': already used by " +
+                                       kind_name(first->kind()) + " at " + describe(first->location()));
+      d.notes.push_back(DiagnosticNote{first->location(), "'" + id.text + "' first declared here"});
+      return false;
+    }
+    if (auto ref = net_.find(id.text)) {
+      Location first = entity_location(*ref);
+      Diagnostic& d = diags_.error(id.location.known() ? id.location : e.location(),
+                                   "duplicate id '" + id.text + "': already used by " +
+                                       kind_name(ref->kind) + " at " + describe(first) +
+                                       " in the controller");
+      d.notes.push_back(DiagnosticNote{first, "'" + id.text + "' declared here"});
+      return false;
+    }
+    return true;
+  }
+
+  Location entity_location(ElementRef ref) const {
+    switch (ref.kind) {
+      case ElementKind::Mission: return net_.mission(ref.mission()).location;
+      case ElementKind::Transition: return net_.transition(ref.transition()).location;
+      case ElementKind::InputArc: return net_.input_arc(ref.input_arc()).location;
+      case ElementKind::OutputArc: return net_.output_arc(ref.output_arc()).location;
+      case ElementKind::Token:
+      case ElementKind::Task: break;
+    }
+    return Location{};
+  }
+
+  Target lookup(const std::string& id) const {
+    Target t;
+    if (auto it = by_id_.find(id); it != by_id_.end()) {
+      const Decl& d = decls_[it->second];
+      t.kind = d.kind;
+      t.decl = it->second;
+      t.found = true;
+      if (d.kind == ElementKind::Mission) t.primitive = std::get<ast::Mission>(d.element->node).is_primitive();
+      return t;
+    }
+    if (auto ref = net_.find(id)) {
+      t.kind = ref->kind;
+      t.index = ref->index;
+      t.found = true;
+      if (ref->kind == ElementKind::Mission) t.primitive = net_.mission(ref->mission()).is_primitive();
+    }
+    return t;
+  }
+
+  // After add(): the Net index of a resolved reference.
+  std::int32_t index_of(const std::string& id) const {
+    Target t = lookup(id);
+    return t.decl >= 0 ? decls_[t.decl].added : t.index;
+  }
+
+  std::vector<std::string> candidates(ElementKind kind, bool primitive_only) const {
+    std::vector<std::string> out;
+    for (const auto& [id, ref] : by_id_) {
+      const Decl& d = decls_[ref];
+      if (d.kind != kind) continue;
+      if (primitive_only && !std::get<ast::Mission>(d.element->node).is_primitive()) continue;
+      out.push_back(id);
+    }
+    for (std::string& id : net_.ids_of(kind)) {
+      if (primitive_only && !net_.mission(net_.find_mission(id)).is_primitive()) continue;
+      out.push_back(std::move(id));
+    }
+    std::sort(out.begin(), out.end(), [](const std::string& a, const std::string& b) { return natural_less(a, b); });
+    return out;
+  }
+
+  void resolve_mission(const ast::Ref& ref, const char* arc_kind, const std::string& arc_id) {
+    Target t = lookup(ref.text);
+    std::string arc = std::string(arc_kind) + " '" + arc_id + "'";
+    if (!t.found) {
+      if (allow_unknown_) return;
+      diags_.error(ref.location, "unknown mission '" + ref.text + "' in " + arc +
+                                     known_ids_hint("primitive missions", ref.text,
+                                                    candidates(ElementKind::Mission, true)));
+    } else if (t.kind != ElementKind::Mission) {
+      diags_.error(ref.location, "'" + ref.text + "' in " + arc + " is a " + kind_name(t.kind) +
+                                     ", not a mission");
+    } else if (!t.primitive) {
+      diags_.error(ref.location, arc + " connects composite mission '" + ref.text +
+                                     "'; arcs connect primitive missions" +
+                                     known_ids_hint("primitive missions", ref.text,
+                                                    candidates(ElementKind::Mission, true)));
+    }
+  }
+
+  void resolve_transition(const ast::Ref& ref, const char* arc_kind, const std::string& arc_id) {
+    Target t = lookup(ref.text);
+    std::string arc = std::string(arc_kind) + " '" + arc_id + "'";
+    if (!t.found) {
+      if (allow_unknown_) return;
+      diags_.error(ref.location, "unknown transition '" + ref.text + "' in " + arc +
+                                     known_ids_hint("transitions", ref.text,
+                                                    candidates(ElementKind::Transition, false)));
+    } else if (t.kind != ElementKind::Transition) {
+      diags_.error(ref.location, "'" + ref.text + "' in " + arc + " is a " + kind_name(t.kind) +
+                                     ", not a transition");
+    }
+  }
+
+  Net& net_;
+  Diagnostics& diags_;
+  bool allow_unknown_;
+  std::vector<Decl> decls_;
+  std::unordered_map<std::string, std::int32_t> by_id_;
+};
+
+}  // namespace
+
+std::optional<AddedEntities> add_elements(Net& net, MissionId scope,
+                                          std::span<const ast::Element* const> elements,
+                                          double since, Diagnostics& diagnostics) {
+  std::size_t errors_before = diagnostics.error_count();
+  Builder builder(net, diagnostics);
+  builder.collect(elements, -1, nullptr);
+  builder.resolve();
+  if (diagnostics.error_count() != errors_before) return std::nullopt;
+  return builder.add(scope, since);
+}
+
+bool check_elements_standalone(std::span<const ast::Element* const> elements,
+                               Diagnostics& diagnostics) {
+  std::size_t errors_before = diagnostics.error_count();
+  Net empty;
+  Builder builder(empty, diagnostics, /*allow_unknown=*/true);
+  builder.collect(elements, -1, nullptr);
+  builder.resolve();
+  return diagnostics.error_count() == errors_before;
+}
+
+}  // namespace csl::ir

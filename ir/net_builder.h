@@ -1,0 +1,38 @@
+#pragma once
+// Adding a batch of declarations (missions with their subtrees, transitions, arcs) into
+// one scope of a Net: the shared step of loading an MCL document (into the empty Net's
+// top level) and of an RPL ADD (into the top level or a composite). Ids must be new and
+// unique; references may name elements of the batch (at any depth) or live elements of
+// the Net. Everything is checked first; nothing is added unless all is well.
+#include <optional>
+#include <span>
+#include <vector>
+
+#include "ir/ast.h"
+#include "ir/net.h"
+#include "support/diagnostics.h"
+
+namespace csl::ir {
+
+// The entities added, in the order they were added (undo: unadd_last in reverse).
+struct AddedEntities {
+  std::vector<ElementKind> order;
+  std::vector<MissionId> missions;
+  std::vector<TransitionId> transitions;
+  std::vector<InputArcId> input_arcs;
+  std::vector<OutputArcId> output_arcs;
+};
+
+// elements: MISSION, TRANSITION, IARC, OARC (TOKEN/TASK are reported as misplaced).
+// since: the time stamp of new input arcs (their timer reference).
+std::optional<AddedEntities> add_elements(Net& net, MissionId scope,
+                                          std::span<const ast::Element* const> elements,
+                                          double since, Diagnostics& diagnostics);
+
+// The same checks without a controller: ids unique within the batch, primitives and
+// timers well formed, references that name batch elements of the right kind; references
+// to elements outside the batch are not errors (the controller may hold them).
+bool check_elements_standalone(std::span<const ast::Element* const> elements,
+                               Diagnostics& diagnostics);
+
+}  // namespace csl::ir

@@ -1,0 +1,161 @@
+#include "ir/primitive_check.h"
+
+#include <cmath>
+#include <string>
+
+#include "support/numbers.h"
+
+namespace csl::ir {
+namespace {
+
+struct P {
+  double x;  // lon
+  double y;  // lat
+};
+
+double cross(P o, P a, P b) { return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x); }
+
+// Tolerance for "collinear" and "zero area", in squared degrees (about 1 cm^2 scale).
+constexpr double kEps = 1e-18;
+
+int sign(double v) { return v > kEps ? 1 : (v < -kEps ? -1 : 0); }
+
+bool on_segment(P a, P b, P p) {
+  return std::min(a.x, b.x) <= p.x && p.x <= std::max(a.x, b.x) && std::min(a.y, b.y) <= p.y &&
+         p.y <= std::max(a.y, b.y);
+}
+
+// Do closed segments ab and cd share a point?
+bool segments_meet(P a, P b, P c, P d) {
+  int d1 = sign(cross(c, d, a));
+  int d2 = sign(cross(c, d, b));
+  int d3 = sign(cross(a, b, c));
+  int d4 = sign(cross(a, b, d));
+  if (d1 * d2 < 0 && d3 * d4 < 0) return true;
+  if (d1 == 0 && on_segment(c, d, a)) return true;
+  if (d2 == 0 && on_segment(c, d, b)) return true;
+  if (d3 == 0 && on_segment(a, b, c)) return true;
+  if (d4 == 0 && on_segment(a, b, d)) return true;
+  return false;
+}
+
+std::string point_name(std::size_t i) { return "POINT " + std::to_string(i + 1); }
+
+void check_polygon(const ast::Primitive& prim, const std::string& where, Diagnostics& diags,
+                   bool& ok) {
+  const auto& pts = prim.points;
+  std::size_t n = pts.size();
+  std::vector<P> p(n);
+  for (std::size_t i = 0; i < n; ++i) p[i] = P{pts[i].lon, pts[i].lat};
+  bool repeated = false;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t j = (i + 1) % n;
+    if (p[i].x == p[j].x && p[i].y == p[j].y) {
+      repeated = true;
+      ok = false;
+      if (j == 0) {
+        diags.error(pts[i].location, where + ": the last POINT repeats the first; a polygon is "
+                                             "closed implicitly, do not repeat its first point");
+      } else {
+        diags.error(pts[j].location, where + ": " + point_name(j) + " repeats " + point_name(i) +
+                                         "; a polygon needs distinct consecutive points");
+      }
+    }
+  }
+  if (repeated) return;  // the remaining tests assume distinct neighbours
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t j = (i + 1) % n;
+    std::size_t k = (i + 2) % n;
+    if (sign(cross(p[i], p[j], p[k])) == 0) {
+      ok = false;
+      diags.error(pts[j].location, where + ": " + point_name(j) + " is collinear with its "
+                                       "neighbours " + point_name(i) + " and " + point_name(k) +
+                                       "; remove it or move it off the line");
+    }
+  }
+  // Edge i joins point i and i+1. Non-adjacent edges must not meet.
+  for (std::size_t i = 0; i < n; ++i) {
+    for (std::size_t j = i + 2; j < n; ++j) {
+      if (i == 0 && j == n - 1) continue;  // adjacent through the closing edge
+      if (segments_meet(p[i], p[(i + 1) % n], p[j], p[(j + 1) % n])) {
+        ok = false;
+        diags.error(pts[j].location,
+                    where + ": the polygon is not simple: the edge from " + point_name(i) +
+                        " to " + point_name((i + 1) % n) + " meets the edge from " +
+                        point_name(j) + " to " + point_name((j + 1) % n));
+        return;  // one crossing is enough to explain the problem
+      }
+    }
+  }
+  // A crossing-free polygon can still be flat (all points on one line).
+  double area2 = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t j = (i + 1) % n;
+    area2 += p[i].x * p[j].y - p[j].x * p[i].y;
+  }
+  if (std::fabs(area2) <= kEps) {
+    ok = false;
+    diags.error(prim.location, where + ": the polygon has zero area");
+  }
+}
+
+}  // namespace
+
+bool check_primitive(const ast::Primitive& prim, std::string_view owner, Diagnostics& diags) {
+  bool ok = true;
+  std::string where = std::string(to_string(prim.behavior)) + " of mission '" +
+                      std::string(owner) + "'";
+  if (prim.dimension < 0 || prim.dimension > 2) {
+    diags.error(prim.location, where + ": DIMENSION must be 0, 1 or 2, not " +
+                                   std::to_string(prim.dimension));
+    return false;
+  }
+  if (prim.reference != "INERTIAL") {
+    ok = false;
+    diags.error(prim.location, where + ": REFERENCE must be INERTIAL, not '" + prim.reference + "'");
+  }
+  if (prim.radius && !(*prim.radius > 0)) {
+    ok = false;
+    diags.error(prim.location, where + ": RADIUS must be positive (metres), not " +
+                                   format_number(*prim.radius));
+  }
+  if (prim.width && !(*prim.width > 0)) {
+    ok = false;
+    diags.error(prim.location, where + ": WIDTH must be positive (metres), not " +
+                                   format_number(*prim.width));
+  }
+  std::size_t n = prim.points.size();
+  std::string kind(to_string(prim.kind()));
+  bool count_ok = true;
+  if (prim.dimension == 0 && n != 1) {
+    count_ok = false;
+    diags.error(prim.location, where + ": a " + kind + " (DIMENSION 0) has exactly 1 POINT, not " +
+                                   std::to_string(n));
+  } else if (prim.dimension > 0 && n < static_cast<std::size_t>(min_points(prim.dimension))) {
+    count_ok = false;
+    diags.error(prim.location, where + ": a " + kind + " (DIMENSION " +
+                                   std::to_string(prim.dimension) + ") needs at least " +
+                                   std::to_string(min_points(prim.dimension)) + " POINTs, not " +
+                                   std::to_string(n));
+  }
+  ok = ok && count_ok;
+  bool ranges_ok = true;
+  for (std::size_t i = 0; i < n; ++i) {
+    const ast::Point& pt = prim.points[i];
+    if (!(pt.lat >= -90 && pt.lat <= 90)) {
+      ranges_ok = false;
+      diags.error(pt.location, where + ": " + point_name(i) + " has LAT " + format_number(pt.lat) +
+                                   "; latitude must be in [-90, 90]");
+    }
+    if (!(pt.lon >= -180 && pt.lon <= 180)) {
+      ranges_ok = false;
+      diags.error(pt.location, where + ": " + point_name(i) + " has LON " + format_number(pt.lon) +
+                                   "; longitude must be in [-180, 180]");
+    }
+  }
+  ok = ok && ranges_ok;
+  if (prim.dimension == 2 && count_ok && ranges_ok) check_polygon(prim, where, diags, ok);
+  return ok;
+}
+
+}  // namespace csl::ir

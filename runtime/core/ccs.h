@@ -1,0 +1,27 @@
+#pragma once
+// Taking in what the CCS reports (section 3: legal status moves only).
+#include <string>
+#include <vector>
+
+#include "runtime/core/ccs_report.h"
+#include "runtime/core/state.h"
+
+namespace csl::runtime {
+
+struct IgnoredUpdate {
+  std::string task_id;
+  std::string reason;  // "unknown task", "task is done", "illegal move todo -> cancelled", ...
+};
+
+struct CcsApplyResult {
+  std::vector<StatusChange> changes;  // in report order
+  std::vector<IgnoredUpdate> ignored;
+};
+
+// Legal moves: todo -> assigned, assigned -> done, assigned -> todo, and todo -> done
+// (taken as todo -> assigned -> done: two changes). Agent/step/cost of a non-terminal task
+// are taken as reported. Never from a terminal status; never to cancelled; unknown tasks
+// ignored. The Resource_State, if present, replaces the stored one.
+CcsApplyResult apply_ccs_report(CslState& state, const CcsReport& report, double now);
+
+}  // namespace csl::runtime

@@ -1,0 +1,51 @@
+#include "runtime/engine/document_source.h"
+
+#include "frontend/load.h"
+
+namespace csl::runtime {
+
+std::optional<ast::RplProgram> parse_rpl(SourceManager& sources, std::string name,
+                                         std::string text, Diagnostics& diags) {
+  SourceId id = sources.add(std::move(name), std::move(text));
+  auto document = frontend::parse(sources, id, diags, frontend::Syntax::Xml);
+  if (!document || diags.has_errors()) return std::nullopt;
+  if (document->is_mcl()) {
+    diags.error(document->location(),
+                "expected an RPL program (<RPL>), found a controller (<MCL>); an RPL file "
+                "changes the running controller with ADD_ACTION, DELETE_ACTION and "
+                "UPDATE_ACTION");
+    return std::nullopt;
+  }
+  return std::get<ast::RplProgram>(std::move(document->body));
+}
+
+std::optional<ast::MclDocument> parse_mcl(SourceManager& sources, std::string name,
+                                          std::string text, Diagnostics& diags) {
+  SourceId id = sources.add(name, std::move(text));
+  auto document = frontend::parse(sources, id, diags,
+                                  frontend::detect_syntax(name, sources.file(id).text()));
+  if (!document || diags.has_errors()) return std::nullopt;
+  if (!document->is_mcl()) {
+    diags.error(document->location(),
+                "expected a controller (<MCL>), found an RPL program (<RPL>)");
+    return std::nullopt;
+  }
+  return std::get<ast::MclDocument>(std::move(document->body));
+}
+
+std::optional<LoadedMcl> load_mcl_file(SourceManager& sources, const std::string& path,
+                                       Diagnostics& diags) {
+  auto id = frontend::read_source(sources, path, diags);
+  if (!id) return std::nullopt;
+  std::string text(sources.file(*id).text());
+  auto document = frontend::parse(sources, *id, diags);
+  if (!document || diags.has_errors()) return std::nullopt;
+  if (!document->is_mcl()) {
+    diags.error(document->location(),
+                "expected a controller (<MCL>), found an RPL program (<RPL>)");
+    return std::nullopt;
+  }
+  return LoadedMcl{std::get<ast::MclDocument>(std::move(document->body)), std::move(text)};
+}
+
+}  // namespace csl::runtime

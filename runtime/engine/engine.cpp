@@ -1,0 +1,139 @@
+// The Publisher cycle (CSL-SEMANTICS.md section 6) and the run loop.
+#include "runtime/engine/engine.h"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "runtime/core/ccs.h"
+#include "runtime/core/export.h"
+#include "runtime/core/firing.h"
+#include "runtime/engine/core_records.h"
+#include "runtime/engine/patch_intake.h"
+
+namespace csl::runtime {
+
+bool Engine::run_cycle(std::string& error) {
+  const std::int64_t k = next_cycle_;
+  const double now = cycle_time(k, config_.period);
+  CycleRecord record;
+  record.cycle = k;
+  record.time = now;
+  OutputChanges changes;
+  status_.event.clear();
+
+  // (1) The next expected RPL file, at most one per cycle.
+  RplPoll poll = folder_.poll(next_rpl_);
+  next_file_absent_ = poll.status == RplPoll::Status::Absent;
+  if (!next_file_absent_) {
+    PatchIntake intake = take_patch(state_, sources_, poll, k, now);
+    if (intake.record.applied) {
+      changes.state = true;
+      ++status_.applied;
+      status_.event = "applied " + poll.name;
+    } else {
+      ++status_.rejected;
+      WriteResult written =
+          writer_.write_atomic(folder_.rejection_path(poll.number), intake.rejection_text);
+      status_.event = written.ok
+                          ? fmt::format("rejected {} (see {}.rejected.txt)", poll.name, poll.name)
+                          : fmt::format("rejected {} (its diagnostics are in the journal only: {})",
+                                        poll.name, written.error);
+    }
+    record.task_events = std::move(intake.events);
+    record.patch = std::move(intake.record);
+    ++next_rpl_;
+  }
+
+  // (2) At most max_firings enabled transitions.
+  for (const Firing& firing : fire(state_, now, config_.max_firings)) {
+    record.firings.push_back(firing_record(firing));
+    append_firing_events(firing, now, record.task_events);
+    changes.state = true;
+  }
+  status_.firings += static_cast<std::int64_t>(record.firings.size());
+
+  // (3) Publish what changed (everything, the first time) and take in the CCS's report.
+  ir::TaskState published =
+      first_publish_ ? task_state(state_, now) : task_state_since(state_, mark_, now);
+  port_.publish(published);
+  mark_ = state_.change_mark();
+  first_publish_ = false;
+  CcsReport report = port_.collect();
+  if (!report.task_updates.empty() || report.resources) {
+    CcsApplyResult applied = apply_ccs_report(state_, report, now);
+    append_ccs_events(state_, applied, record.task_events);
+    changes.state = changes.state || !report.task_updates.empty();
+    changes.resources = report.resources.has_value();
+    record.report = std::move(report);
+  }
+
+  record.next_rpl = next_rpl_;
+  count_events(record.task_events);
+  next_cycle_ = k + 1;
+  status_.cycle = k;
+  status_.time = now;
+  status_.next_rpl = next_rpl_;
+
+  const bool eventful = record.patch || !record.firings.empty() || record.report;
+  const auto since_commit = std::chrono::steady_clock::now() - last_commit_;
+  if (eventful || std::chrono::duration<double>(since_commit).count() >=
+                      config_.idle_commit_seconds) {
+    if (!commit(record, error)) return false;
+  }
+  return outputs_.refresh(state_, now, changes, error);
+}
+
+bool Engine::commit(const CycleRecord& record, std::string& error) {
+  if (!journal_->commit_cycle(record, error)) return false;
+  committed_cycles_ = record.cycle + 1;
+  last_commit_ = std::chrono::steady_clock::now();
+  return true;
+}
+
+void Engine::count_events(const std::vector<TaskEventRecord>& events) {
+  for (const TaskEventRecord& e : events) {
+    if (e.from) --status_.tasks[static_cast<std::size_t>(*e.from)];
+    ++status_.tasks[static_cast<std::size_t>(e.to)];
+  }
+}
+
+bool Engine::finish(std::string& error) {
+  if (committed_cycles_ < next_cycle_) {
+    CycleRecord idle;  // the progress row only
+    idle.cycle = next_cycle_ - 1;
+    idle.time = cycle_time(idle.cycle, config_.period);
+    idle.next_rpl = next_rpl_;
+    if (!commit(idle, error)) return false;
+  }
+  const double now = cycle_time(std::max<std::int64_t>(next_cycle_ - 1, 0), config_.period);
+  return outputs_.write_all(state_, now, error);
+}
+
+bool Engine::run(Clock& clock, std::optional<std::int64_t> last_cycle,
+                 const std::atomic<bool>* stop,
+                 const std::function<void(const EngineStatus&)>& on_status, std::string& error) {
+  while (!last_cycle || next_cycle_ <= *last_cycle) {
+    if (!clock.wait_for_cycle(next_cycle_, stop)) break;
+    if (!run_cycle(error)) return false;
+    if (on_status) on_status(status());
+    if (stop != nullptr && stop->load()) break;
+  }
+  return finish(error);
+}
+
+EngineStatus Engine::status() {
+  // Looking for later numbers scans the folder: do it once per second of run time.
+  if (!next_file_absent_) {
+    status_.later_present.reset();
+  } else {
+    const auto per_second = std::max<std::int64_t>(
+        1, static_cast<std::int64_t>(std::llround(1.0 / config_.period)));
+    if (status_.cycle % per_second == 0) {
+      status_.later_present = folder_.next_present_after(next_rpl_);
+    }
+  }
+  return status_;
+}
+
+}  // namespace csl::runtime

@@ -1,0 +1,107 @@
+#pragma once
+// The execution engine: the paper's Publisher (section IV.A, CSL-SEMANTICS.md section 6)
+// over the pure core, with the RPL folder, the journal and the output documents.
+//
+// Each cycle k, at time k x period: (1) the next expected RPL file, if present, applied
+// all or nothing (or rejected, with N.xml.rejected.txt beside it); (2) at most
+// max_firings enabled transitions fired; (3) the changed Task_State published to the CCS
+// port and its report taken in. Then the cycle's events are committed to the journal in
+// one transaction and the output documents refreshed. docs/ENGINE.md has the details.
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "runtime/core/state.h"
+#include "runtime/engine/atomic_file.h"
+#include "runtime/engine/ccs_port.h"
+#include "runtime/engine/clock.h"
+#include "runtime/engine/file_lock.h"
+#include "runtime/engine/journal.h"
+#include "runtime/engine/outputs.h"
+#include "runtime/engine/progress.h"
+#include "runtime/engine/recovery.h"
+#include "runtime/engine/rpl_folder.h"
+#include "support/source.h"
+
+namespace csl::runtime {
+
+struct EngineConfig {
+  std::optional<std::string> initial_path;  // empty: the Null controller
+  std::string rpl_dir;
+  std::string out_dir;
+  double period = kDefaultPeriod;
+  int max_firings = 1;  // per cycle (the paper: 1)
+  // A cycle that did nothing is committed (the progress row only) at most this often, in
+  // wall-clock seconds; the cycles in between are simply redone after a crash, which is
+  // harmless because nothing happened in them.
+  double idle_commit_seconds = 1.0;
+};
+
+class Engine {
+ public:
+  struct OpenResult {
+    std::unique_ptr<Engine> engine;  // null on failure
+    std::string error;               // what went wrong, ready to print
+  };
+  // Takes the folder locks, opens (or creates) the journal, loads the initial controller
+  // or recovers the state from the journal, and writes the output documents.
+  static OpenResult open(const EngineConfig& config, CcsPort& port, FileWriter& writer);
+
+  Engine(const Engine&) = delete;
+  Engine& operator=(const Engine&) = delete;
+  ~Engine();
+
+  // Runs the next cycle. false with `error` on a failure the run cannot go on after
+  // (journal or output write); the journal then holds every cycle before this one.
+  bool run_cycle(std::string& error);
+  // Runs cycles paced by `clock` until the cycle `last_cycle` (inclusive; nullopt: no
+  // end) has run or `stop` becomes true, calling `on_status` after each; then finish().
+  bool run(Clock& clock, std::optional<std::int64_t> last_cycle, const std::atomic<bool>* stop,
+           const std::function<void(const EngineStatus&)>& on_status, std::string& error);
+  // Commits the progress of idle cycles and rewrites the output documents.
+  bool finish(std::string& error);
+
+  [[nodiscard]] const CslState& state() const { return state_; }
+  [[nodiscard]] std::int64_t next_cycle() const { return next_cycle_; }
+  [[nodiscard]] std::int64_t next_rpl() const { return next_rpl_; }
+  [[nodiscard]] bool recovered() const { return recovered_; }
+  [[nodiscard]] const RecoveryStats& recovery_stats() const { return recovery_; }
+  // The status after the last cycle (for progress lines).
+  [[nodiscard]] EngineStatus status();
+  [[nodiscard]] Journal& journal() { return *journal_; }
+
+ private:
+  Engine(const EngineConfig& config, CcsPort& port, FileWriter& writer);
+  bool start(std::string& error);
+  bool commit(const CycleRecord& record, std::string& error);
+  void count_events(const std::vector<TaskEventRecord>& events);
+  void recount_tasks();
+
+  EngineConfig config_;
+  CcsPort& port_;
+  FileWriter& writer_;
+  std::optional<FileLock> out_lock_, rpl_lock_;
+  std::optional<Journal> journal_;
+  SourceManager sources_;
+  CslState state_;
+  RplFolder folder_;
+  OutputWriter outputs_;
+
+  std::int64_t next_cycle_ = 0;
+  std::int64_t next_rpl_ = 1;
+  std::int64_t committed_cycles_ = 0;  // next_cycle as of the last commit
+  std::chrono::steady_clock::time_point last_commit_;
+  TaskChangeMark mark_;
+  bool first_publish_ = true;
+  bool recovered_ = false;
+  RecoveryStats recovery_;
+
+  EngineStatus status_;
+  bool next_file_absent_ = false;
+};
+
+}  // namespace csl::runtime

@@ -1,0 +1,156 @@
+// Engine start-up: folders, locks, the journal, and the first state (loaded or recovered).
+#include <fmt/format.h>
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "runtime/engine/content_hash.h"
+#include "runtime/engine/core_records.h"
+#include "runtime/engine/document_source.h"
+#include "runtime/engine/engine.h"
+#include "support/diagnostic_printer.h"
+
+namespace csl::runtime {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool ensure_directory(const std::string& dir, const char* what, std::string& error) {
+  std::error_code ec;
+  if (fs::is_directory(dir, ec)) return true;
+  fs::create_directories(dir, ec);
+  if (ec || !fs::is_directory(dir)) {
+    error = fmt::format("{} '{}': cannot create directory: {}", what, dir,
+                        ec ? ec.message() : "not a directory");
+    return false;
+  }
+  return true;
+}
+
+std::string absolute_dir(const std::string& dir) {
+  std::error_code ec;
+  fs::path p = fs::weakly_canonical(fs::absolute(dir, ec), ec);
+  return ec ? dir : p.string();
+}
+
+std::string render(const SourceManager& sources, const Diagnostics& diags) {
+  std::ostringstream out;
+  print_diagnostics(out, sources, diags);
+  return out.str();
+}
+
+}  // namespace
+
+Engine::Engine(const EngineConfig& config, CcsPort& port, FileWriter& writer)
+    : config_(config),
+      port_(port),
+      writer_(writer),
+      folder_(config.rpl_dir),
+      outputs_(config.out_dir, writer) {}
+
+Engine::~Engine() = default;
+
+Engine::OpenResult Engine::open(const EngineConfig& config, CcsPort& port, FileWriter& writer) {
+  OpenResult result;
+  std::unique_ptr<Engine> engine(new Engine(config, port, writer));
+  if (!engine->start(result.error)) return result;
+  result.engine = std::move(engine);
+  return result;
+}
+
+bool Engine::start(std::string& error) {
+  if (!(config_.period > 0) || !std::isfinite(config_.period)) {
+    error = "the period must be a positive number of seconds";
+    return false;
+  }
+  if (!ensure_directory(config_.out_dir, "--out", error) ||
+      !ensure_directory(config_.rpl_dir, "--rpl-dir", error)) {
+    return false;
+  }
+  out_lock_ = FileLock::acquire((fs::path(config_.out_dir) / "cslrun.lock").string(), error);
+  if (!out_lock_) return false;
+  rpl_lock_ = FileLock::acquire((fs::path(config_.rpl_dir) / ".cslrun.lock").string(), error);
+  if (!rpl_lock_) return false;
+  journal_ = Journal::open((fs::path(config_.out_dir) / "journal.sqlite").string(), error);
+  if (!journal_) return false;
+
+  // The initial controller as given now (checked against the journal on a restart).
+  JournalSetup given;
+  given.period = config_.period;
+  given.rpl_dir = absolute_dir(config_.rpl_dir);
+  if (config_.initial_path) {
+    SourceManager scratch;
+    Diagnostics diags;
+    auto loaded = load_mcl_file(scratch, *config_.initial_path, diags);
+    if (!loaded) {
+      error = render(scratch, diags) + "cslrun: the initial controller cannot be read";
+      return false;
+    }
+    given.initial_name = *config_.initial_path;
+    given.initial_text = std::move(loaded->text);
+  }
+
+  std::optional<JournalSetup> journaled = journal_->setup();
+  const JournalSetup& setup = journaled ? *journaled : given;
+  if (journaled) {
+    const std::string where = (fs::path(config_.out_dir) / "journal.sqlite").string();
+    if (std::abs(journaled->period - given.period) > 1e-12 * given.period) {
+      error = fmt::format("{}: this run was started with --period {}; restart it with the same "
+                          "period, or use a fresh --out",
+                          where, journaled->period);
+      return false;
+    }
+    if (journaled->rpl_dir != given.rpl_dir) {
+      error = fmt::format("{}: this run reads the RPL folder '{}', not '{}'; use a fresh --out",
+                          where, journaled->rpl_dir, given.rpl_dir);
+      return false;
+    }
+    if (config_.initial_path && content_hash(journaled->initial_text) !=
+                                    content_hash(given.initial_text)) {
+      error = fmt::format("{}: this run was started with another initial controller ('{}'); "
+                          "restart without --initial or with the same file, or use a fresh --out",
+                          where, journaled->initial_name.empty() ? "none" : journaled->initial_name);
+      return false;
+    }
+  }
+
+  Diagnostics diags;
+  auto initial = load_initial(sources_, setup, diags);
+  if (!initial) {
+    error = render(sources_, diags) + "cslrun: the initial controller is not valid";
+    return false;
+  }
+  state_ = std::move(*initial);
+
+  if (journaled) {
+    if (!replay_journal(*journal_, state_, sources_, recovery_, error)) return false;
+    JournalProgress p = journal_->progress();
+    next_cycle_ = p.next_cycle;
+    next_rpl_ = p.next_rpl;
+    recovered_ = true;
+    Journal::Totals totals = journal_->totals();
+    status_.applied = totals.applied;
+    status_.rejected = totals.rejected;
+    status_.firings = totals.firings;
+  } else if (!journal_->initialize(given, initial_task_events(state_), error)) {
+    return false;
+  }
+  committed_cycles_ = next_cycle_;
+  last_commit_ = std::chrono::steady_clock::now();
+  recount_tasks();
+  status_.cycle = next_cycle_ - 1;
+  status_.time = cycle_time(std::max<std::int64_t>(next_cycle_ - 1, 0), config_.period);
+  status_.next_rpl = next_rpl_;
+  return outputs_.write_all(state_, status_.time, error);
+}
+
+void Engine::recount_tasks() {
+  status_.tasks = {};
+  for (std::size_t i = 0; i < state_.task_count(); ++i) {
+    const TaskEntry& task = state_.task(TaskId(static_cast<std::int32_t>(i)));
+    ++status_.tasks[static_cast<std::size_t>(task.status)];
+  }
+}
+
+}  // namespace csl::runtime

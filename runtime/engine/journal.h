@@ -1,0 +1,77 @@
+#pragma once
+// The engine's durable record: an SQLite database (journal.sqlite in --out, WAL mode,
+// synchronous=FULL). The engine is event sourced: the core is deterministic, so the
+// journal keeps the inputs (the initial controller's text, each applied patch's text
+// with its cycle, each cycle's firings and CCS report) and recovery replays them into a
+// fresh CslState (recovery.h). It also keeps what a person asks afterwards: every
+// patch's outcome with its diagnostics, every firing, and the task history.
+//
+// Every cycle that did something is written by commit_cycle() in one transaction with
+// the progress row (next cycle, next RPL number); a crash loses at most the cycle in
+// flight, which the restarted engine does again. Schema: docs/ENGINE.md.
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runtime/engine/journal_records.h"
+#include "runtime/engine/sqlite_db.h"
+
+namespace csl::runtime {
+
+// One replayable step, in journal order (cycle, then patch, firings, report).
+struct ReplayStep {
+  enum class Kind { Patch, Firings, Report };
+  Kind kind = Kind::Patch;
+  std::int64_t cycle = 0;
+  double time = 0;
+  // Patch: the file name and text. Firings: the transitions that fired, in order.
+  std::string file;
+  std::string text;
+  std::vector<std::string> transitions;
+  CcsReport report;  // Report
+};
+
+class Journal {
+ public:
+  static constexpr int kSchemaVersion = 1;
+
+  // Opens or creates the journal. nullopt with `error` on failure (unwritable folder,
+  // not a database, a newer schema).
+  static std::optional<Journal> open(const std::string& path, std::string& error);
+
+  Journal(Journal&&) noexcept = default;
+  Journal& operator=(Journal&&) noexcept = default;
+  ~Journal() = default;
+
+  // The setup it was started with; nullopt for a journal never initialized.
+  [[nodiscard]] std::optional<JournalSetup> setup();
+  // Records the setup and the initial tasks, with progress (0, 1), in one transaction.
+  bool initialize(const JournalSetup& setup, const std::vector<TaskEventRecord>& initial_tasks,
+                  std::string& error);
+  [[nodiscard]] JournalProgress progress();
+
+  bool commit_cycle(const CycleRecord& cycle, std::string& error);
+
+  // Calls `step` for every replayable step in order. A step that returns false stops the
+  // replay (it sets `error`), and replay returns false.
+  bool replay(const std::function<bool(const ReplayStep&)>& step, std::string& error);
+
+  // Counts for progress lines after a restart.
+  struct Totals {
+    std::int64_t applied = 0;
+    std::int64_t rejected = 0;
+    std::int64_t firings = 0;
+  };
+  [[nodiscard]] Totals totals();
+
+  [[nodiscard]] sql::Database& database() { return db_; }
+
+ private:
+  explicit Journal(sql::Database db) : db_(std::move(db)) {}
+  bool insert_task_events(const std::vector<TaskEventRecord>& events, std::int64_t cycle,
+                          std::string& error);
+  sql::Database db_;
+};
+
+}  // namespace csl::runtime

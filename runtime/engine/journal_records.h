@@ -1,0 +1,72 @@
+#pragma once
+// The rows of the engine's journal (journal.h), as plain data.
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "ir/vocabulary.h"
+#include "runtime/core/ccs_report.h"
+
+namespace csl::runtime {
+
+// What a journal was started with; a restart must agree with it.
+struct JournalSetup {
+  std::string initial_name;  // the --initial path as given; empty: the Null controller
+  std::string initial_text;  // its whole text (replayed on recovery)
+  double period = 0;
+  std::string rpl_dir;  // absolute
+};
+
+struct JournalProgress {
+  std::int64_t next_cycle = 0;  // the first cycle not yet committed
+  std::int64_t next_rpl = 1;    // the next RPL number expected
+};
+
+// One RPL file's outcome.
+struct PatchRecord {
+  std::int64_t number = 0;
+  std::string file;  // "N.xml"
+  std::string hash;  // content_hash of the text; empty when unreadable
+  bool applied = false;
+  std::optional<std::int64_t> failed_command;  // 1-based, when a command was at fault
+  std::string diagnostics;                     // clang-style text (warnings too)
+  std::int64_t cycle = 0;
+  double time = 0;
+  std::string text;  // the file's text (kept for applied patches: recovery replays it)
+};
+
+struct TaskRef {
+  std::string task;
+  std::string mission;
+};
+
+struct FiringRecord {
+  std::string transition;
+  std::vector<TaskRef> removed;  // tokens removed (the task each belonged to)
+  std::vector<TaskRef> created;  // tasks created, each with a token
+};
+
+// A line of the task history: creation (from empty) or a status change.
+struct TaskEventRecord {
+  std::string task;
+  std::string mission;
+  std::optional<ir::TaskStatus> from;  // empty: the task was created
+  ir::TaskStatus to = ir::TaskStatus::Todo;
+  std::string agent;
+  std::string cause;  // "initial", "patch", "firing", "ccs"
+  double time = 0;
+};
+
+// Everything one cycle did, committed in one transaction.
+struct CycleRecord {
+  std::int64_t cycle = 0;
+  double time = 0;
+  std::optional<PatchRecord> patch;
+  std::vector<FiringRecord> firings;
+  std::optional<CcsReport> report;  // journaled when it carried anything
+  std::vector<TaskEventRecord> task_events;
+  std::int64_t next_rpl = 1;  // after this cycle
+};
+
+}  // namespace csl::runtime

@@ -1,0 +1,46 @@
+#include "runtime/engine/outputs.h"
+
+#include <filesystem>
+
+#include "frontend/xml/state_xml.h"
+#include "frontend/xml/xml_writer.h"
+#include "runtime/core/export.h"
+
+namespace csl::runtime {
+
+std::string OutputWriter::path_of(const char* name) const {
+  return (std::filesystem::path(dir_) / name).string();
+}
+
+bool OutputWriter::put(const char* name, std::string text, std::string& last,
+                       std::string& error) {
+  if (text == last) return true;
+  WriteResult result = writer_.write_atomic(path_of(name), text);
+  if (!result.ok) {
+    error = result.error;
+    return false;
+  }
+  last = std::move(text);
+  return true;
+}
+
+bool OutputWriter::refresh(const CslState& state, double now, OutputChanges changes,
+                           std::string& error) {
+  if (changes.state) {
+    ast::Document controller{controller_document(state)};
+    if (!put("controller.xml", frontend::write_xml(controller), controller_, error) ||
+        !put("tasks.xml", frontend::write_task_state(task_state(state, now)), tasks_, error) ||
+        !put("tokens.xml", frontend::write_token_state(token_state(state)), tokens_, error)) {
+      return false;
+    }
+  }
+  if (changes.resources) {
+    if (!put("resources.xml", frontend::write_resource_state(state.resources()), resources_,
+             error)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace csl::runtime

@@ -1,0 +1,41 @@
+#pragma once
+// The engine's output documents in --out, each canonical XML written atomically
+// (atomic_file.h): controller.xml (the running controller, as MCL), tasks.xml
+// (Task_State), resources.xml (Resource_State), tokens.xml (Token_State).
+// refresh() renders the documents whose inputs changed in the cycle and rewrites a file
+// only when its text differs from what it holds.
+#include <string>
+
+#include "runtime/core/state.h"
+#include "runtime/engine/atomic_file.h"
+
+namespace csl::runtime {
+
+struct OutputChanges {
+  bool state = false;      // the controller, tasks or tokens may have changed
+  bool resources = false;  // a Resource_State came in
+};
+
+class OutputWriter {
+ public:
+  OutputWriter(std::string dir, FileWriter& writer) : dir_(std::move(dir)), writer_(writer) {}
+
+  // Writes the changed documents; `now` is the cycle time (the Task_State's send_time).
+  // On failure returns false with `error`; the files keep their previous content.
+  bool refresh(const CslState& state, double now, OutputChanges changes, std::string& error);
+  // Renders and writes all four (after start-up or recovery, and at the end of a run).
+  bool write_all(const CslState& state, double now, std::string& error) {
+    return refresh(state, now, {true, true}, error);
+  }
+
+  [[nodiscard]] std::string path_of(const char* name) const;
+
+ private:
+  bool put(const char* name, std::string text, std::string& last, std::string& error);
+
+  std::string dir_;
+  FileWriter& writer_;
+  std::string controller_, tasks_, resources_, tokens_;  // what each file holds
+};
+
+}  // namespace csl::runtime

@@ -1,0 +1,108 @@
+#include "runtime/engine/patch_intake.h"
+
+#include <fmt/format.h>
+
+#include <sstream>
+
+#include "runtime/core/patch.h"
+#include "runtime/engine/content_hash.h"
+#include "runtime/engine/document_source.h"
+#include "support/diagnostic_printer.h"
+#include "support/numbers.h"
+
+namespace csl::runtime {
+namespace {
+
+std::string render(const SourceManager& sources, const Diagnostics& diags) {
+  std::ostringstream out;
+  print_diagnostics(out, sources, diags);
+  return out.str();
+}
+
+// The 1-based index of the command the first error lies in: the last command that
+// starts at or before the error. Empty when the error has no position in the program.
+std::optional<std::int64_t> failed_command(const ast::RplProgram& program,
+                                           const Diagnostics& diags) {
+  const Diagnostic* first = nullptr;
+  for (const Diagnostic& d : diags.sorted()) {
+    if (d.severity == Severity::Error) {
+      first = &d;
+      break;
+    }
+  }
+  if (first == nullptr || !first->location.known()) return std::nullopt;
+  std::optional<std::int64_t> index;
+  for (std::size_t i = 0; i < program.commands.size(); ++i) {
+    Location start = program.commands[i].location();
+    if (start.file != first->location.file) continue;
+    if (location_less(first->location, start)) break;
+    index = static_cast<std::int64_t>(i + 1);
+  }
+  return index;
+}
+
+std::string rejection_header(const PatchRecord& r) {
+  return fmt::format("{} rejected in cycle {} (time {} s); the folder moves on to {}.xml\n",
+                     r.file, r.cycle, format_number(r.time), r.number + 1);
+}
+
+}  // namespace
+
+PatchIntake take_patch(CslState& state, SourceManager& sources, const RplPoll& poll,
+                       std::int64_t cycle, double now) {
+  PatchIntake out;
+  PatchRecord& r = out.record;
+  r.number = poll.number;
+  r.file = poll.name;
+  r.cycle = cycle;
+  r.time = now;
+
+  if (poll.status != RplPoll::Status::Ready) {
+    r.diagnostics = fmt::format("{}: error: cannot read: {}\n", poll.path, poll.error);
+    out.rejection_text = rejection_header(r) + r.diagnostics;
+    return out;
+  }
+  r.hash = content_hash(poll.text);
+  r.text = poll.text;
+
+  Diagnostics diags;
+  auto program = parse_rpl(sources, poll.path, poll.text, diags);
+  if (!program) {
+    r.diagnostics = render(sources, diags);
+    out.rejection_text = rejection_header(r) + r.diagnostics;
+    return out;
+  }
+  PatchResult result = apply_patch(state, *program, now);
+  diags.append(result.diagnostics);
+  r.diagnostics = render(sources, diags);
+  if (!result.applied) {
+    r.failed_command = failed_command(*program, diags);
+    out.rejection_text = rejection_header(r) + r.diagnostics;
+    return out;
+  }
+  r.applied = true;
+  for (const PatchEffect& effect : result.effects) {
+    if (effect.kind != PatchEffect::Kind::CreatedTask) continue;
+    TaskEventRecord e;
+    e.task = effect.id;
+    e.mission = effect.detail;
+    e.to = ir::TaskStatus::Todo;
+    e.cause = "patch";
+    e.time = now;
+    out.events.push_back(std::move(e));
+  }
+  for (const StatusChange& change : result.status_changes) {
+    TaskEventRecord e;
+    e.task = change.task_id;
+    e.mission = state.task(change.task).mission_id;
+    e.from = change.from;
+    e.to = change.to;
+    e.agent = change.agent;
+    e.cause = "patch";
+    e.time = change.time;
+    out.events.push_back(std::move(e));
+  }
+  return out;
+}
+
+}  // namespace csl::runtime

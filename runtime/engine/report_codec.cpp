@@ -1,0 +1,117 @@
+#include "runtime/engine/report_codec.h"
+
+#include <nlohmann/json.hpp>
+
+namespace csl::runtime {
+namespace {
+
+using nlohmann::json;
+
+template <typename T>
+void put_optional(json& j, const char* key, const std::optional<T>& value) {
+  if (value) j[key] = *value;
+}
+template <typename T>
+void get_optional(const json& j, const char* key, std::optional<T>& value) {
+  if (j.contains(key)) value = j.at(key).get<T>();
+}
+
+json encode_task(const ir::TaskRecord& t) {
+  return json{{"id", t.id},         {"mission", t.mission},
+              {"creation_time", t.creation_time},
+              {"status", std::string(ir::to_string(t.status))},
+              {"status_time", t.status_time},
+              {"agent", t.agent_id}, {"step", t.step},
+              {"cost", t.cost}};
+}
+
+ir::TaskRecord decode_task(const json& j) {
+  ir::TaskRecord t;
+  t.id = j.at("id").get<std::string>();
+  t.mission = j.at("mission").get<std::string>();
+  t.creation_time = j.at("creation_time").get<double>();
+  auto status = ir::parse_task_status(j.at("status").get<std::string>());
+  if (!status) throw std::runtime_error("bad task status");
+  t.status = *status;
+  t.status_time = j.at("status_time").get<double>();
+  t.agent_id = j.at("agent").get<std::string>();
+  t.step = j.at("step").get<int>();
+  t.cost = j.at("cost").get<double>();
+  return t;
+}
+
+json encode_resource(const ir::ResourceRecord& r) {
+  json j{{"agent", r.agent_id},
+         {"status", r.status == ir::ResourceStatus::Assigned ? "assigned" : "idle"},
+         {"status_time", r.status_time}, {"lat", r.lat}, {"lon", r.lon}, {"alt", r.alt}};
+  put_optional(j, "task", r.task_id);
+  put_optional(j, "pitch", r.pitch);
+  put_optional(j, "roll", r.roll);
+  put_optional(j, "yaw", r.yaw);
+  put_optional(j, "velocity", r.velocity);
+  put_optional(j, "fuel_level", r.fuel_level);
+  put_optional(j, "battery_level", r.battery_level);
+  put_optional(j, "error_message", r.error_message);
+  return j;
+}
+
+ir::ResourceRecord decode_resource(const json& j) {
+  ir::ResourceRecord r;
+  r.agent_id = j.at("agent").get<std::string>();
+  r.status = j.at("status").get<std::string>() == "assigned" ? ir::ResourceStatus::Assigned
+                                                             : ir::ResourceStatus::Idle;
+  r.status_time = j.at("status_time").get<double>();
+  r.lat = j.at("lat").get<double>();
+  r.lon = j.at("lon").get<double>();
+  r.alt = j.at("alt").get<double>();
+  get_optional(j, "task", r.task_id);
+  get_optional(j, "pitch", r.pitch);
+  get_optional(j, "roll", r.roll);
+  get_optional(j, "yaw", r.yaw);
+  get_optional(j, "velocity", r.velocity);
+  get_optional(j, "fuel_level", r.fuel_level);
+  get_optional(j, "battery_level", r.battery_level);
+  get_optional(j, "error_message", r.error_message);
+  return r;
+}
+
+}  // namespace
+
+std::string encode_report(const CcsReport& report) {
+  json j;
+  j["tasks"] = json::array();
+  for (const auto& t : report.task_updates) j["tasks"].push_back(encode_task(t));
+  if (report.resources) {
+    json resources{{"agent", report.resources->agent_id},
+                   {"send_time", report.resources->send_time},
+                   {"resources", json::array()}};
+    for (const auto& r : report.resources->resources) {
+      resources["resources"].push_back(encode_resource(r));
+    }
+    j["resources"] = std::move(resources);
+  }
+  return j.dump();
+}
+
+std::optional<CcsReport> decode_report(const std::string& text, std::string& error) {
+  // nlohmann reports malformed input by exceptions; they stay inside this function.
+  try {
+    json j = json::parse(text);
+    CcsReport report;
+    for (const auto& t : j.at("tasks")) report.task_updates.push_back(decode_task(t));
+    if (j.contains("resources")) {
+      const json& rs = j.at("resources");
+      ir::ResourceState state;
+      state.agent_id = rs.at("agent").get<std::string>();
+      state.send_time = rs.at("send_time").get<double>();
+      for (const auto& r : rs.at("resources")) state.resources.push_back(decode_resource(r));
+      report.resources = std::move(state);
+    }
+    return report;
+  } catch (const std::exception& e) {
+    error = std::string("malformed CCS report in journal: ") + e.what();
+    return std::nullopt;
+  }
+}
+
+}  // namespace csl::runtime

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs what CSL needs on Debian 12 (as root, or through sudo), then configures and
+# builds it. Idempotent: packages already installed are skipped, the build is incremental.
+#   scripts/setup.sh [BUILD_DIR]      (default: build)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+build_dir=${1:-build}
+
+packages=(
+  cmake ninja-build g++ pkg-config git
+  libxml2-dev libxml2-utils
+  antlr4 libantlr4-runtime-dev uuid-dev
+  libeigen3-dev libfmt-dev libcli11-dev nlohmann-json3-dev
+  libgeographiclib-dev libsqlite3-dev
+  libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
+  graphviz spin gcc
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if ((${#missing[@]})); then
+  echo "setup: installing ${missing[*]}" >&2
+  as_root=()
+  if [ "$(id -u)" -ne 0 ]; then
+    command -v sudo >/dev/null || { echo "setup: run as root (or install sudo): apt-get install ${missing[*]}" >&2; exit 1; }
+    as_root=(sudo)
+  fi
+  "${as_root[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
+fi
+
+jobs=$(nproc 2>/dev/null || echo 2)
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCSL_WERROR=ON >/dev/null
+cmake --build "$build_dir" -j "$jobs"

@@ -1,0 +1,145 @@
+#include "sim/ccs/ccs.h"
+
+#include "sim/ccs/dubins_cost_model.h"
+#include "sim/ccs/problem.h"
+#include "sim/geometry/primitive_geometry.h"
+
+namespace csl::ccs {
+
+Ccs::Ccs(sim::LocalFrame frame, std::unique_ptr<CostModel> model, CcsOptions options)
+    : frame_(std::move(frame)), model_(std::move(model)), options_(options) {
+  if (!model_) model_ = std::make_unique<DubinsCostModel>();
+}
+
+void Ccs::publish(const ir::TaskState& state) {
+  std::map<std::string, KnownTask> next;
+  for (const ir::TaskRecord& r : state.tasks) {
+    if (ir::is_terminal(r.status) || !r.definition || done_.contains(r.id)) continue;
+    next[r.id] = KnownTask{r, sim::task_geometry(*r.definition, frame_)};
+  }
+  tasks_ = std::move(next);
+}
+
+void Ccs::heartbeat(double now, const AgentStatus& status) {
+  agents_[status.id] = KnownAgent{status, now};
+}
+
+void Ccs::leave(const std::string& agent) { drop_agent(agent); }
+
+void Ccs::drop_agent(const std::string& agent) {
+  agents_.erase(agent);
+  plans_.erase(agent);
+}
+
+void Ccs::task_done(const std::string& task, double now) {
+  done_.insert(task);
+  tasks_.erase(task);
+  ir::TaskRecord r;
+  if (auto it = reported_.find(task); it != reported_.end()) r = it->second;
+  r.id = task;
+  r.status = ir::TaskStatus::Done;
+  r.status_time = now;
+  emit(r);
+}
+
+void Ccs::step(double now) {
+  now_ = now;
+  // Timeouts: silent longer than its first step should take, times a factor, plus margin.
+  std::vector<std::string> gone;
+  for (const auto& [id, a] : agents_) {
+    const auto p = plans_.find(id);
+    const double expected =
+        p == plans_.end() || p->second.empty() ? 0 : p->second.front().completion_time;
+    if (now - a.last_heard > options_.timeout_factor * expected + options_.timeout_margin_seconds) {
+      gone.push_back(id);
+    }
+  }
+  for (const std::string& id : gone) drop_agent(id);
+
+  std::vector<Agent> agents;
+  for (const auto& [id, a] : agents_) {
+    agents.push_back(Agent{id, a.status.pose, a.status.speed, a.status.turn_radius});
+  }
+  std::vector<Task> tasks;
+  for (const auto& [id, t] : tasks_) tasks.push_back(Task{id, t.geometry});
+  const Problem problem = make_problem(std::move(agents), std::move(tasks));  // map order kept
+  std::map<std::string, int> task_index;
+  for (std::size_t i = 0; i < problem.tasks.size(); ++i) task_index[problem.tasks[i].id] = static_cast<int>(i);
+
+  TaskOrders current(problem.agents.size());
+  std::vector<bool> started(problem.agents.size(), false);
+  for (std::size_t a = 0; a < problem.agents.size(); ++a) {
+    const std::string& id = problem.agents[a].id;
+    const auto p = plans_.find(id);
+    if (p == plans_.end()) continue;
+    for (const PlannedStep& s : p->second) {
+      if (auto it = task_index.find(s.task); it != task_index.end()) current[a].push_back(it->second);
+    }
+    const auto& flying = agents_.at(id).status.flying;
+    started[a] = flying && !p->second.empty() && p->second.front().task == *flying &&
+                 !current[a].empty() && problem.tasks[current[a].front()].id == *flying;
+  }
+  ReplanResult result = replan(problem, *model_, current, started, options_.hysteresis);
+  replaced_ = result.replaced;
+
+  plans_.clear();
+  std::set<std::string> assigned;
+  for (std::size_t a = 0; a < problem.agents.size(); ++a) {
+    const std::string& agent = problem.agents[a].id;
+    std::vector<PlannedStep>& out = plans_[agent];
+    const AgentPlan& plan = result.allocation.plans[a];
+    for (std::size_t k = 0; k < plan.steps.size(); ++k) {
+      const PlanStep& s = plan.steps[k];
+      const std::string& task = problem.tasks[s.task].id;
+      out.push_back(PlannedStep{task, s.cost, s.completion_time});
+      assigned.insert(task);
+      ir::TaskRecord r = tasks_.at(task).record;
+      r.status = ir::TaskStatus::Assigned;
+      r.agent_id = agent;
+      r.step = static_cast<int>(k);
+      r.cost = s.cost;
+      emit(r);
+    }
+  }
+  for (const auto& [id, t] : tasks_) {
+    if (assigned.contains(id)) continue;
+    ir::TaskRecord r = t.record;
+    r.status = ir::TaskStatus::Todo;
+    r.agent_id.clear();
+    r.step = -1;
+    r.cost = 0;
+    emit(r);
+  }
+}
+
+void Ccs::emit(const ir::TaskRecord& desired) {
+  const auto it = reported_.find(desired.id);
+  const ir::TaskRecord* last = it == reported_.end() ? nullptr : &it->second;
+  // Compare with what we reported, or for a task we never reported, with what was published.
+  const ir::TaskRecord* base = last;
+  if (base == nullptr) {
+    if (auto t = tasks_.find(desired.id); t != tasks_.end()) base = &t->second.record;
+  }
+  const bool changed = base == nullptr || base->status != desired.status ||
+                       base->agent_id != desired.agent_id || base->step != desired.step ||
+                       base->cost != desired.cost;
+  if (!changed) return;
+  ir::TaskRecord r = desired;
+  if (base == nullptr || base->status != desired.status) r.status_time = now_;
+  reported_[r.id] = r;
+  updates_.push_back(std::move(r));
+}
+
+const std::vector<PlannedStep>& Ccs::plan(const std::string& agent) const {
+  static const std::vector<PlannedStep> kEmpty;
+  const auto it = plans_.find(agent);
+  return it == plans_.end() ? kEmpty : it->second;
+}
+
+std::vector<ir::TaskRecord> Ccs::take_task_updates() {
+  std::vector<ir::TaskRecord> out;
+  out.swap(updates_);
+  return out;
+}
+
+}  // namespace csl::ccs

@@ -1,0 +1,102 @@
+#pragma once
+// The Collaborative Control System facade (CSL-SEMANTICS.md section 7): what the fleet
+// simulator and, through runtime/engine/ccs_port.h, the engine drive. It holds the
+// Task_State it was published, the agents it hears from, and their plans; every step()
+// re-plans with hysteresis (replan.h) from the agents' current poses.
+//
+// Wiring (e.g. `cslrun --sim`), once per Publisher cycle at time `now`:
+//   ccs.publish(task_state);                 // CcsPort::publish: the engine's Task_State
+//   for each vehicle: ccs.heartbeat(now, {id, pose, speed, turn_radius, flying});
+//   for each vehicle that finished its travel task: ccs.task_done(task_id, now);
+//   for each vehicle that left: ccs.leave(id);
+//   ccs.step(now);                           // timeouts, re-plan
+//   vehicle(id).execute(ccs.plan(id).front()) // the fleet flies the first step
+//   CcsReport{ccs.take_task_updates(), fleet resource state}  // CcsPort::collect
+// Task updates: assigned (agent_id, step = index in the plan, cost = that step's metres),
+// back to todo (agent_id empty, step -1, cost 0) when a task loses its agent, done.
+// Vehicle physics stay out: the Ccs only plans.
+//
+// An agent is gone when leave() is called or it has not sent a heartbeat for
+//   timeout_factor * (planned completion time of its first step, seconds) + margin;
+// its tasks return to todo and are re-allocated at that step().
+#include <map>
+#include <memory>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "ir/state.h"
+#include "sim/ccs/cost_model.h"
+#include "sim/ccs/replan.h"
+#include "sim/geometry/local_frame.h"
+
+namespace csl::ccs {
+
+struct AgentStatus {
+  std::string id;
+  sim::Pose pose;  // local frame
+  double speed = 20;
+  double turn_radius = 100;
+  std::optional<std::string> flying;  // the task it has started (its plan's first step)
+};
+
+struct CcsOptions {
+  HysteresisOptions hysteresis;
+  double timeout_factor = 1.5;
+  double timeout_margin_seconds = 10;
+};
+
+struct PlannedStep {
+  std::string task;
+  double cost = 0;             // metres
+  double completion_time = 0;  // seconds after the step() that planned it
+};
+
+class Ccs {
+ public:
+  // model: nullptr = DubinsCostModel.
+  explicit Ccs(sim::LocalFrame frame, std::unique_ptr<CostModel> model = nullptr,
+               CcsOptions options = {});
+
+  void publish(const ir::TaskState& state);
+  void heartbeat(double now, const AgentStatus& status);
+  void leave(const std::string& agent);
+  void task_done(const std::string& task, double now);
+  void step(double now);
+
+  // The agent's plan (empty if unknown or idle).
+  [[nodiscard]] const std::vector<PlannedStep>& plan(const std::string& agent) const;
+  [[nodiscard]] const std::map<std::string, std::vector<PlannedStep>>& plans() const {
+    return plans_;
+  }
+  // Records of the tasks whose status, agent, step or cost changed since the last call.
+  [[nodiscard]] std::vector<ir::TaskRecord> take_task_updates();
+  [[nodiscard]] bool last_step_replaced() const { return replaced_; }
+
+ private:
+  struct KnownAgent {
+    AgentStatus status;
+    double last_heard = 0;
+  };
+  struct KnownTask {
+    ir::TaskRecord record;  // as published
+    sim::TaskGeometry geometry;
+  };
+  void drop_agent(const std::string& agent);
+  void emit(const ir::TaskRecord& desired);
+
+  sim::LocalFrame frame_;
+  std::unique_ptr<CostModel> model_;
+  CcsOptions options_;
+  std::map<std::string, KnownTask> tasks_;  // open tasks with a definition
+  std::set<std::string> done_;
+  std::map<std::string, KnownAgent> agents_;
+  std::map<std::string, std::vector<PlannedStep>> plans_;
+  std::map<std::string, ir::TaskRecord> reported_;  // last record sent per task
+  std::vector<ir::TaskRecord> updates_;
+  double now_ = 0;
+  bool replaced_ = false;
+};
+
+}  // namespace csl::ccs

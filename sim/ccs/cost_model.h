@@ -1,0 +1,38 @@
+#pragma once
+// The cost model the allocators are written against: what it costs an agent, whose plan
+// ends at `from`, to append one more task, and where that leaves it. Injected, so the
+// same greedy, re-planner, protocol and exact solvers run on Dubins paths (the real
+// vehicles, sim/ccs/dubins_cost_model.h) or on straight lines (the paper's
+// "point-mass modelled" comparison, below).
+#include "sim/ccs/problem.h"
+
+namespace csl::ccs {
+
+struct StepCost {
+  double cost = 0;  // metres: approach plus the task's own length
+  sim::Pose end;    // the agent's pose when the step is complete
+};
+
+class CostModel {
+ public:
+  virtual ~CostModel() = default;
+  [[nodiscard]] virtual StepCost append(const Agent& agent, const sim::Pose& from,
+                                        const sim::TaskGeometry& task) const = 0;
+};
+
+// Straight lines, no turn dynamics, headings ignored:
+//  approach  = |from - first point|;
+//  execution = visit line: the polyline's length; sweep area: polygon area / lane width
+//              (width, or kDefaultSweepWidth), the length of the lanes of a coverage;
+//              every track task: 0 (it never ends by itself);
+//  end       = visit line: its last point; every other kind: its first point (a point
+//              mass sweeping an area is taken to finish where it started).
+// The end never depends on `from`, which the exact point-mass solver relies on.
+class PointMassCostModel final : public CostModel {
+ public:
+  static constexpr double kDefaultSweepWidth = 100;  // metres
+  [[nodiscard]] StepCost append(const Agent& agent, const sim::Pose& from,
+                                const sim::TaskGeometry& task) const override;
+};
+
+}  // namespace csl::ccs

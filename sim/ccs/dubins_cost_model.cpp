@@ -1,0 +1,31 @@
+#include "sim/ccs/dubins_cost_model.h"
+
+#include <cmath>
+#include <limits>
+
+#include "sim/geometry/dubins.h"
+
+namespace csl::ccs {
+
+StepCost DubinsCostModel::append(const Agent& agent, const sim::Pose& from,
+                                 const sim::TaskGeometry& task) const {
+  const sim::TaskCost c = sim::task_cost(task, from, agent.turn_radius);
+  return StepCost{c.total(), c.end};
+}
+
+StepCost HeadingGridDubinsCostModel::append(const Agent& agent, const sim::Pose& from,
+                                            const sim::TaskGeometry& task) const {
+  if (task.kind != ir::PrimitiveKind::VisitPoint || task.points.empty()) {
+    const sim::TaskCost c = sim::task_cost(task, from, agent.turn_radius);
+    return StepCost{c.total(), c.end};
+  }
+  StepCost best{std::numeric_limits<double>::infinity(), {}};
+  for (int k = 0; k < headings_; ++k) {
+    const sim::Pose to{task.points.front(), 2 * M_PI * k / headings_};
+    const double length = sim::dubins_length(from, to, agent.turn_radius);
+    if (length < best.cost) best = StepCost{length, to};
+  }
+  return best;
+}
+
+}  // namespace csl::ccs

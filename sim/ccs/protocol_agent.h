@@ -1,0 +1,76 @@
+#pragma once
+// One agent of the distributed CCS protocol (docs/CCS.md, "Distributed protocol"): a
+// consensus on the centralised greedy's steps. For stage k of an epoch every member
+// computes its own bid from the k agreed claims (its least completion time over the open
+// tasks), broadcasts it, and relays the bids it heard; once an agent holds the bids of
+// all members it decides stage k: the least bid wins, ties by agent id then task id.
+// Every agent that decides stage k decides the same claim, since the bids are fixed
+// functions of the agreed prefix; agents that lag adopt longer claim lists they receive.
+// With no loss the claims are exactly greedy_allocate's steps (same cost model, poses).
+//
+// Membership: a member that has not been heard for
+//   timeout_factor * (its reported current_task_seconds) + timeout_margin_seconds
+// has left; an agent heard that is not a member has joined. Either starts a new epoch
+// (number + 1), whose allocation starts again with every task of the epoch open, so the
+// tasks of an agent that left go back to todo and are re-allocated.
+#include <map>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "sim/ccs/cost_model.h"
+#include "sim/ccs/problem.h"
+#include "sim/ccs/protocol_messages.h"
+
+namespace csl::ccs {
+
+struct ProtocolOptions {
+  double timeout_factor = 1.5;
+  double timeout_margin_seconds = 5.0;
+};
+
+// The definitions of the tasks, by id, as the Task_State gives them to every agent.
+using TaskBook = std::map<std::string, sim::TaskGeometry>;
+
+class ProtocolAgent {
+ public:
+  // `tasks` and `model` must outlive the agent. The agent starts in epoch `initial`
+  // (a fresh joiner: number -1, members {self}).
+  ProtocolAgent(Agent self, const TaskBook& tasks, const CostModel& model,
+                ProtocolOptions options, Epoch initial, double now);
+
+  void set_pose(const sim::Pose& pose) { self_.pose = pose; }
+  // The open tasks changed (a new Task_State): a new epoch with these tasks.
+  void set_tasks(std::vector<std::string> open_tasks, double now);
+  void receive(const AgentMessage& message, double now);
+  // Membership and timeouts, own bid, decisions. Call once per round after receiving.
+  void update(double now);
+  [[nodiscard]] AgentMessage message(double now) const;
+
+  [[nodiscard]] const std::string& id() const { return self_.id; }
+  [[nodiscard]] const Epoch& epoch() const { return epoch_; }
+  [[nodiscard]] const std::vector<Claim>& claims() const { return claims_; }
+  // Every task of the epoch is claimed, or no member can take more.
+  [[nodiscard]] bool complete() const;
+
+ private:
+  void adopt(Epoch epoch, double now);
+  [[nodiscard]] Bid own_bid() const;
+  [[nodiscard]] std::vector<std::string> open_tasks() const;
+  [[nodiscard]] bool timed_out(const std::string& agent, double now) const;
+
+  Agent self_;
+  sim::Pose epoch_pose_;  // own pose when the epoch began: all its bids start here
+  const TaskBook& tasks_;
+  const CostModel& model_;
+  ProtocolOptions options_;
+  Epoch epoch_;
+  std::vector<Claim> claims_;
+  std::map<std::string, Bid> bids_;  // for stage claims_.size()
+  bool all_empty_ = false;           // the last stage's bids were all empty
+  std::map<std::string, double> last_heard_;
+  std::map<std::string, double> reported_seconds_;
+  std::set<std::string> joiners_;
+};
+
+}  // namespace csl::ccs

@@ -1,0 +1,34 @@
+#pragma once
+// The analytic solution of each Dubins word in the normalised frame (radius 1, start
+// at the origin, goal on the +x axis at distance d), after Shkel & Lumelsky (2001),
+// "Classification of the Dubins set". Internal to dubins.cpp and dubins_point.cpp.
+#include <array>
+#include <optional>
+
+#include "sim/geometry/dubins.h"
+
+namespace csl::sim::dubins_detail {
+
+// The quantities every word needs, computed once per (from, to) pair.
+struct Normalised {
+  double d = 0;      // distance / radius
+  double alpha = 0;  // start heading relative to the line from start to goal
+  double beta = 0;   // goal heading relative to that line
+  double sa = 0, ca = 0, sb = 0, cb = 0;
+  double cab = 0;    // cos(alpha - beta)
+};
+
+Normalised normalise(const Pose& from, const Pose& to, double radius);
+
+// The three segment lengths of `word` in radius units, or nothing when the word does
+// not exist for this configuration.
+std::optional<std::array<double, 3>> solve(const Normalised& n, DubinsWord word);
+
+// Segment types of each word.
+std::array<SegmentType, 3> segments(DubinsWord word);
+
+// An angle into [0, 2*pi), with values within rounding of 2*pi mapped to 0 (so that a
+// path whose arc is "a full turn minus 1e-16" is the straight path it means).
+double mod_two_pi(double radians);
+
+}  // namespace csl::sim::dubins_detail

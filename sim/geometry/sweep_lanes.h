@@ -1,0 +1,31 @@
+#pragma once
+// Boustrophedon (back-and-forth) coverage lanes of a simple polygon, convex or not.
+//
+// Lanes run parallel to the polygon's longest edge (the natural direction for a field
+// or a strip, and the one that needs the fewest turns for long thin shapes). Across
+// that direction the polygon's extent is cut into n = ceil(extent / width) strips of
+// equal spacing (<= width) and one lane runs down the middle of each strip. A lane
+// spans the part of the polygon inside its strip (the polygon's edges are clipped to
+// the strip and projected onto the lane), so every point of the polygon is within
+// spacing/2 <= width/2 of a lane, corners included; where an edge is slanted a lane end
+// can lie outside the polygon by up to spacing/2. For a concave polygon a strip can
+// hold several separate pieces: one pass flies them all, straight across the gaps.
+#include <vector>
+
+#include "sim/geometry/pose.h"
+
+namespace csl::sim {
+
+struct Lane {
+  Vec2 from;
+  Vec2 to;
+};
+
+// One pass per strip, each a list of intervals in increasing order along the lane
+// direction. Empty when the polygon has fewer than 3 points or width <= 0.
+std::vector<std::vector<Lane>> sweep_passes(const std::vector<Vec2>& polygon, double width);
+
+// The unit direction of the polygon's longest edge (the lane direction).
+Vec2 lane_direction(const std::vector<Vec2>& polygon);
+
+}  // namespace csl::sim

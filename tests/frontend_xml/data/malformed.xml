@@ -1,0 +1,5 @@
+<MCL>
+  <MISSION mid="m">
+    <TRAVEL DIMENSION="0" REFERENCE="INERTIAL">
+  </MISSION>
+</MCL>

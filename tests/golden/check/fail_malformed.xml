@@ -1,0 +1,7 @@
+<MCL>
+  <MISSION mid="1">
+    <TRAVEL DIMENSION="0" REFERENCE="INERTIAL">
+      <POINT LAT="35.7" LON="-120.7">
+    </TRAVEL>
+  </MISSION>
+</MCL>

@@ -1,0 +1,4 @@
+<MCL>
+  <MISSION mid="1" colour="red"><TRAVEL DIMENSION="0" REFERENCE="INERTIAL"><POINT LAT="35.7" LON="-120.7" /></TRAVEL></MISSION>
+  <WAYPOINT id="2" />
+</MCL>

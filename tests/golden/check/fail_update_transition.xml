@@ -1,0 +1,5 @@
+<RPL>
+  <UPDATE_ACTION id="4">
+    <TRANSITION id="4" />
+  </UPDATE_ACTION>
+</RPL>

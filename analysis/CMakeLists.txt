@@ -3,6 +3,6 @@
 csl_library(csl_analysis
   SOURCES
     model.cpp semantics.cpp search.cpp structural.cpp component_analysis.cpp findings.cpp
-    witness.cpp codes.cpp analyze.cpp
+    witness.cpp codes.cpp analyze.cpp promela.cpp prepatch.cpp prepatch_render.cpp
   PUBLIC_DEPS csl_runtime_core csl_ir
   PRIVATE_DEPS fmt::fmt nlohmann_json::nlohmann_json)

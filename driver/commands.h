@@ -22,5 +22,7 @@ Command add_check_command(CLI::App& parent);
 Command add_to_xml_command(CLI::App& parent);
 Command add_to_text_command(CLI::App& parent);
 Command add_dot_command(CLI::App& parent);
+Command add_analyze_command(CLI::App& parent);     // driver/analyze_command.cpp
+Command add_to_promela_command(CLI::App& parent);  // driver/promela_command.cpp
 
 }  // namespace csl::driver

@@ -19,7 +19,8 @@ int run_cslc(int argc, const char* const* argv, std::ostream& out, std::ostream&
   app.add_option("--error-limit", error_limit, "Stop listing errors after N (0: no limit)")
       ->capture_default_str();
   std::vector<Command> commands = {add_check_command(app), add_to_xml_command(app),
-                                   add_to_text_command(app), add_dot_command(app)};
+                                   add_to_text_command(app), add_dot_command(app),
+                                   add_analyze_command(app), add_to_promela_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

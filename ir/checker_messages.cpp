@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "ir/net.h"
+
 namespace csl::ir {
 
 std::string describe(const Location& location) {
@@ -40,9 +42,16 @@ std::string known_ids_hint(std::string_view what, std::string_view wrong,
   out += what;
   out += " here ";
   out += candidates.size() == 1 ? "is: " : "are: ";
-  for (std::size_t i = 0; i < candidates.size() && i < limit; ++i) {
+  // The first few in natural order, without sorting them all (controllers can be large).
+  std::vector<const std::string*> first(std::min(limit, candidates.size()));
+  std::vector<const std::string*> all;
+  all.reserve(candidates.size());
+  for (const std::string& c : candidates) all.push_back(&c);
+  std::partial_sort_copy(all.begin(), all.end(), first.begin(), first.end(),
+                         [](const std::string* a, const std::string* b) { return natural_less(*a, *b); });
+  for (std::size_t i = 0; i < first.size(); ++i) {
     if (i > 0) out += ", ";
-    out += candidates[i];
+    out += *first[i];
   }
   if (candidates.size() > limit) out += ", ... (" + std::to_string(candidates.size()) + " in all)";
   std::size_t cap = std::max<std::size_t>(1, wrong.size() / 3);

@@ -12,7 +12,7 @@ namespace csl::ir {
 // "LINE:COL", "line LINE", or "an unknown position".
 std::string describe(const Location& location);
 // "; missions here are: 1, 2, 7" (at most `limit`, then ", ...") or "; there are no missions".
-// candidates must be sorted. Adds "; did you mean '9'?" when one is close to `wrong`.
+// candidates in any order (the first `limit` in natural order are listed). Adds "; did you mean '9'?" when one is close to `wrong`.
 std::string known_ids_hint(std::string_view what, std::string_view wrong,
                            const std::vector<std::string>& candidates, std::size_t limit = 8);
 // Levenshtein distance, capped at cap+1.

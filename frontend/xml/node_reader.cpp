@@ -90,8 +90,11 @@ std::vector<const xmlNode*> ReadContext::children(const xmlNode* node) {
           elements.push_back(child);
         }
         break;
-      case XML_TEXT_NODE:
-      case XML_CDATA_SECTION_NODE: {
+      case XML_CDATA_SECTION_NODE:
+        error(node, where(child).line != 0 ? where(child) : where(node),
+              fmt::format("unexpected CDATA section in {}", tag(node)));
+        break;
+      case XML_TEXT_NODE: {
         std::string_view text =
             child->content != nullptr ? reinterpret_cast<const char*>(child->content) : "";
         std::size_t first = text.find_first_not_of(" \t\r\n");

@@ -7,8 +7,9 @@ namespace {
 
 std::vector<std::string> composite_ids(const ir::Net& net) {
   std::vector<std::string> out;
-  for (std::string& id : net.ids_of(ir::ElementKind::Mission)) {
-    if (!net.mission(net.find_mission(id)).is_primitive()) out.push_back(std::move(id));
+  for (std::size_t i = 0; i < net.mission_count(); ++i) {
+    const ir::MissionNode& m = net.mission(MissionId(static_cast<std::int32_t>(i)));
+    if (m.alive && !m.is_primitive()) out.push_back(m.id);
   }
   return out;
 }
@@ -108,8 +109,9 @@ bool add_task(CommandContext& ctx, const ast::Task& task) {
 
 std::string mission_hint(const ir::Net& net, const std::string& wrong, bool primitive) {
   std::vector<std::string> ids;
-  for (std::string& id : net.ids_of(ir::ElementKind::Mission)) {
-    if (net.mission(net.find_mission(id)).is_primitive() == primitive) ids.push_back(std::move(id));
+  for (std::size_t i = 0; i < net.mission_count(); ++i) {
+    const ir::MissionNode& m = net.mission(MissionId(static_cast<std::int32_t>(i)));
+    if (m.alive && m.is_primitive() == primitive) ids.push_back(m.id);
   }
   return ir::known_ids_hint(primitive ? "primitive missions" : "composite missions", wrong, ids);
 }

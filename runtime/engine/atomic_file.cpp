@@ -1,6 +1,7 @@
 #include "runtime/engine/atomic_file.h"
 
 #include <fcntl.h>
+#include <fmt/format.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -11,7 +12,8 @@ namespace csl::runtime {
 namespace {
 
 WriteResult failure(const std::string& path, const char* what, int err) {
-  return {false, path + ": " + what + ": " + std::strerror(err)};
+  // fmt rather than operator+: g++ 12 reports a false -Wrestrict on the concatenation.
+  return {false, fmt::format("{}: {}: {}", path, what, std::strerror(err))};
 }
 
 // Closes a descriptor on every path out of write_file_atomic.
@@ -37,7 +39,8 @@ class Fd {
 }  // namespace
 
 WriteResult write_file_atomic(const std::string& path, std::string_view content) {
-  const std::string tmp = path + ".tmp";
+  std::string tmp = path;
+  tmp.append(".tmp");
   Fd fd(::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
   if (fd.get() < 0) return failure(path, "cannot create temporary file", errno);
   const char* data = content.data();
@@ -69,8 +72,8 @@ WriteResult write_file_atomic(const std::string& path, std::string_view content)
     return failure(path, "cannot rename temporary file", err);
   }
   // Make the rename itself durable.
-  std::string dir = std::filesystem::path(path).parent_path().string();
-  if (dir.empty()) dir = ".";
+  std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  if (dir.empty()) dir = std::filesystem::path(".");
   Fd dfd(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
   if (dfd.get() >= 0) ::fsync(dfd.get());
   return {};

@@ -124,7 +124,7 @@ bool Engine::start(std::string& error) {
   state_ = std::move(*initial);
 
   if (journaled) {
-    if (!replay_journal(*journal_, state_, sources_, recovery_, error)) return false;
+    if (!replay_journal(*journal_, state_, sources_, folder_, recovery_, error)) return false;
     JournalProgress p = journal_->progress();
     next_cycle_ = p.next_cycle;
     next_rpl_ = p.next_rpl;

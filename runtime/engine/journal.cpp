@@ -181,7 +181,7 @@ bool Journal::commit_cycle(const CycleRecord& c, std::string& error) {
       stmt->bind_null(5);
     }
     stmt->bind(6, std::string_view(p.diagnostics)).bind(7, c.cycle).bind(8, c.time);
-    if (p.applied) {
+    if (!p.hash.empty()) {  // the file was read (unreadable files have no text)
       stmt->bind(9, std::string_view(p.text));
     } else {
       stmt->bind_null(9);
@@ -222,7 +222,7 @@ bool Journal::replay(const std::function<bool(const ReplayStep&)>& step, std::st
   // The three inputs merged in cycle order; within a cycle: patch, firings, report (the
   // order of the Publisher cycle).
   auto stmt = sql::Statement::prepare(db_, R"sql(
-      SELECT cycle, 0 AS phase, time, file, text, NULL FROM patches WHERE outcome = 'applied'
+      SELECT cycle, 0 AS phase, time, file, text, outcome FROM patches WHERE text IS NOT NULL
       UNION ALL
       SELECT cycle, 1, MIN(time), NULL, NULL, json_group_array(transition)
         FROM (SELECT * FROM firings ORDER BY seq) GROUP BY cycle
@@ -242,6 +242,7 @@ bool Journal::replay(const std::function<bool(const ReplayStep&)>& step, std::st
         r.kind = ReplayStep::Kind::Patch;
         r.file = stmt->column_text(3);
         r.text = stmt->column_text(4);
+        r.applied = stmt->column_text(5) == "applied";
         break;
       case 1: {
         r.kind = ReplayStep::Kind::Firings;

@@ -25,9 +25,12 @@ struct ReplayStep {
   Kind kind = Kind::Patch;
   std::int64_t cycle = 0;
   double time = 0;
-  // Patch: the file name and text. Firings: the transitions that fired, in order.
+  // Patch: the file name and text, and whether it was applied (a rejected file that was
+  // read is replayed into the SourceManager only, so source ids stay as they were).
+  // Firings: the transitions that fired, in order.
   std::string file;
   std::string text;
+  bool applied = false;
   std::vector<std::string> transitions;
   CcsReport report;  // Report
 };

@@ -33,7 +33,7 @@ struct PatchRecord {
   std::string diagnostics;                     // clang-style text (warnings too)
   std::int64_t cycle = 0;
   double time = 0;
-  std::string text;  // the file's text (kept for applied patches: recovery replays it)
+  std::string text;  // the file's text (kept whenever it was read: recovery replays it)
 };
 
 struct TaskRef {

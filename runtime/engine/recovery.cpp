@@ -11,6 +11,13 @@
 #include "support/diagnostic_printer.h"
 
 namespace csl::runtime {
+namespace {
+
+std::int64_t number_of_file(const std::string& file) {
+  return std::stoll(file.substr(0, file.find('.')));
+}
+
+}  // namespace
 
 std::optional<CslState> load_initial(SourceManager& sources, const JournalSetup& setup,
                                      Diagnostics& diags) {
@@ -21,12 +28,18 @@ std::optional<CslState> load_initial(SourceManager& sources, const JournalSetup&
 }
 
 bool replay_journal(Journal& journal, CslState& state, SourceManager& sources,
-                    RecoveryStats& stats, std::string& error) {
+                    const RplFolder& folder, RecoveryStats& stats, std::string& error) {
   auto step = [&](const ReplayStep& s) {
     switch (s.kind) {
       case ReplayStep::Kind::Patch: {
+        // The live run named each file by its path in the folder; so does the replay.
+        std::string name = folder.path_of(number_of_file(s.file));
+        if (!s.applied) {
+          sources.add(std::move(name), s.text);  // keeps later source ids aligned
+          return true;
+        }
         Diagnostics diags;
-        auto program = parse_rpl(sources, s.file, s.text, diags);
+        auto program = parse_rpl(sources, std::move(name), s.text, diags);
         if (!program) {
           std::ostringstream text;
           print_diagnostics(text, sources, diags);

@@ -9,6 +9,7 @@
 
 #include "runtime/core/state.h"
 #include "runtime/engine/journal.h"
+#include "runtime/engine/rpl_folder.h"
 #include "support/diagnostics.h"
 #include "support/source.h"
 
@@ -27,7 +28,8 @@ struct RecoveryStats {
 // Replays the journal into `state` (freshly loaded by load_initial). On failure `error`
 // says which step diverged: the journal was made by an engine whose core behaved
 // differently, and this build cannot continue it.
+// `folder` names the replayed files as the live run named them (DIR/N.xml).
 bool replay_journal(Journal& journal, CslState& state, SourceManager& sources,
-                    RecoveryStats& stats, std::string& error);
+                    const RplFolder& folder, RecoveryStats& stats, std::string& error);
 
 }  // namespace csl::runtime

@@ -77,6 +77,8 @@ void Statement::reset() {
   sqlite3_clear_bindings(stmt_.get());
 }
 
+int Statement::column_count() const { return sqlite3_column_count(stmt_.get()); }
+
 std::int64_t Statement::column_int(int index) const {
   return sqlite3_column_int64(stmt_.get(), index);
 }

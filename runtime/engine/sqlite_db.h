@@ -57,6 +57,7 @@ class Statement {
   bool run();
   void reset();
 
+  [[nodiscard]] int column_count() const;
   [[nodiscard]] std::int64_t column_int(int index) const;
   [[nodiscard]] double column_double(int index) const;
   [[nodiscard]] std::string column_text(int index) const;

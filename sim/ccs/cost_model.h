@@ -18,6 +18,12 @@ class CostModel {
   virtual ~CostModel() = default;
   [[nodiscard]] virtual StepCost append(const Agent& agent, const sim::Pose& from,
                                         const sim::TaskGeometry& task) const = 0;
+  // A cheap value never above append(...).cost, which lets the greedy evaluate append
+  // lazily (only for candidates that can still win). 0 is always correct.
+  [[nodiscard]] virtual double lower_bound(const Agent& /*agent*/, const sim::Pose& /*from*/,
+                                           const sim::TaskGeometry& /*task*/) const {
+    return 0;
+  }
 };
 
 // Straight lines, no turn dynamics, headings ignored:
@@ -33,6 +39,10 @@ class PointMassCostModel final : public CostModel {
   static constexpr double kDefaultSweepWidth = 100;  // metres
   [[nodiscard]] StepCost append(const Agent& agent, const sim::Pose& from,
                                 const sim::TaskGeometry& task) const override;
+  [[nodiscard]] double lower_bound(const Agent& /*agent*/, const sim::Pose& from,
+                                   const sim::TaskGeometry& task) const override {
+    return task.points.empty() ? 0 : (task.points.front() - from.position).norm() * (1 - 1e-12);
+  }
 };
 
 }  // namespace csl::ccs

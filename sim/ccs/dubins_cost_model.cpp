@@ -1,5 +1,6 @@
 #include "sim/ccs/dubins_cost_model.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -11,6 +12,16 @@ StepCost DubinsCostModel::append(const Agent& agent, const sim::Pose& from,
                                  const sim::TaskGeometry& task) const {
   const sim::TaskCost c = sim::task_cost(task, from, agent.turn_radius);
   return StepCost{c.total(), c.end};
+}
+
+double DubinsCostModel::lower_bound(const Agent& /*agent*/, const sim::Pose& from,
+                                    const sim::TaskGeometry& task) const {
+  if (task.kind != ir::PrimitiveKind::VisitPoint && task.kind != ir::PrimitiveKind::VisitLine) {
+    return 0;
+  }
+  double nearest = std::numeric_limits<double>::infinity();
+  for (const sim::Vec2& p : task.points) nearest = std::min(nearest, (p - from.position).norm());
+  return task.points.empty() ? 0 : nearest * (1 - 1e-9);  // margin for rounding
 }
 
 StepCost HeadingGridDubinsCostModel::append(const Agent& agent, const sim::Pose& from,

@@ -10,6 +10,10 @@ class DubinsCostModel final : public CostModel {
  public:
   [[nodiscard]] StepCost append(const Agent& agent, const sim::Pose& from,
                                 const sim::TaskGeometry& task) const override;
+  // Visit point and visit line: the straight-line distance to the nearest point of the
+  // task (a Dubins path is never shorter); other kinds: 0.
+  [[nodiscard]] double lower_bound(const Agent& agent, const sim::Pose& from,
+                                   const sim::TaskGeometry& task) const override;
 };
 
 // Dubins with the arrival heading at a visit point restricted to `headings` evenly

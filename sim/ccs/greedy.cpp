@@ -8,8 +8,9 @@ namespace csl::ccs {
 namespace {
 
 struct Candidate {
-  double time = 0;  // the agent's completion time with this task appended
+  double time = 0;  // the agent's completion time with this task appended (or a bound)
   int task = -1;
+  bool exact = false;  // time is exact (step is set), not a lower bound
   StepCost step;
 };
 
@@ -43,7 +44,7 @@ class GreedyRun {
     while (remaining_ > 0) {
       int best_agent = -1;
       for (std::size_t a = 0; a < heaps_.size(); ++a) {
-        drop_taken(a);
+        resolve_top(a);
         if (heaps_[a].empty()) continue;
         if (best_agent < 0 || heaps_[a].front().time < heaps_[best_agent].front().time ||
             (heaps_[a].front().time == heaps_[best_agent].front().time &&
@@ -75,17 +76,33 @@ class GreedyRun {
     const double start = plan.completion_time();
     for (std::size_t t = 0; t < open_.size(); ++t) {
       if (!open_[t]) continue;
-      StepCost s = model_.append(agent, from, problem_.tasks[t].geometry);
-      heap.push_back(Candidate{start + s.cost / agent.speed, static_cast<int>(t), s});
+      const double bound = model_.lower_bound(agent, from, problem_.tasks[t].geometry);
+      heap.push_back(Candidate{start + bound / agent.speed, static_cast<int>(t), false, {}});
     }
     std::make_heap(heap.begin(), heap.end(), heap_order);
   }
 
-  void drop_taken(std::size_t a) {
+  // Pops taken tasks and replaces bounds by exact costs until the top is an exact open
+  // candidate: since every bound is below its exact value, that top is the agent's best.
+  void resolve_top(std::size_t a) {
     std::vector<Candidate>& heap = heaps_[a];
-    while (!heap.empty() && !open_[heap.front().task]) {
+    const Agent& agent = problem_.agents[a];
+    const AgentPlan& plan = allocation_.plans[a];
+    while (!heap.empty()) {
+      Candidate& top = heap.front();
+      if (!open_[top.task]) {
+        std::pop_heap(heap.begin(), heap.end(), heap_order);
+        heap.pop_back();
+        continue;
+      }
+      if (top.exact) return;
+      const sim::Pose& from = plan.steps.empty() ? agent.pose : plan.steps.back().end;
       std::pop_heap(heap.begin(), heap.end(), heap_order);
-      heap.pop_back();
+      Candidate& c = heap.back();
+      c.step = model_.append(agent, from, problem_.tasks[c.task].geometry);
+      c.time = plan.completion_time() + c.step.cost / agent.speed;
+      c.exact = true;
+      std::push_heap(heap.begin(), heap.end(), heap_order);
     }
   }
 

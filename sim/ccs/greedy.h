@@ -8,10 +8,12 @@
 // ties by agent index then task index (= id order, see make_problem), until every task
 // is planned or no agent can take more (all plans closed by a track task).
 //
-// Incremental: each agent keeps a min-heap of its completion times for the open tasks.
-// Appending to agent a changes only a's end pose, so only a's heap is rebuilt (O(T));
-// other heaps drop entries of taken tasks lazily. Choosing a pair scans the heap tops
-// (O(A)). Total: O(A*T) cost evaluations to start, O(T) per step, O(T^2 + T*A) overall.
+// Incremental: each agent keeps a min-heap over the open tasks of its completion time
+// with that task. Appending to agent a changes only a's end pose, so only a's heap is
+// rebuilt (O(T)); other heaps drop entries of taken tasks lazily. Entries start as
+// CostModel::lower_bound values and are replaced by the exact append cost only when they
+// reach the top, so most Dubins costs are never computed. Choosing a pair scans the heap
+// tops (O(A)). Worst case O(A*T + T^2) cost evaluations and O(T*(A + T log T)) overall.
 #include "sim/ccs/cost_model.h"
 #include "sim/ccs/plan.h"
 #include "sim/ccs/problem.h"

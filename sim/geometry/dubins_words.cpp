@@ -8,12 +8,6 @@ namespace {
 constexpr double kTwoPi = 2 * std::numbers::pi;
 }  // namespace
 
-double mod_two_pi(double radians) {
-  double a = radians - kTwoPi * std::floor(radians / kTwoPi);
-  if (a >= kTwoPi - 1e-12 || a < 0) a = 0;
-  return a;
-}
-
 Normalised normalise(const Pose& from, const Pose& to, double radius) {
   Normalised n;
   const Vec2 delta = to.position - from.position;

@@ -3,6 +3,8 @@
 // at the origin, goal on the +x axis at distance d), after Shkel & Lumelsky (2001),
 // "Classification of the Dubins set". Internal to dubins.cpp and dubins_point.cpp.
 #include <array>
+#include <cmath>
+#include <numbers>
 #include <optional>
 
 #include "sim/geometry/dubins.h"
@@ -29,6 +31,11 @@ std::array<SegmentType, 3> segments(DubinsWord word);
 
 // An angle into [0, 2*pi), with values within rounding of 2*pi mapped to 0 (so that a
 // path whose arc is "a full turn minus 1e-16" is the straight path it means).
-double mod_two_pi(double radians);
+inline double mod_two_pi(double radians) {
+  constexpr double kTwoPi = 2 * std::numbers::pi;
+  double a = radians - kTwoPi * std::floor(radians * (1 / kTwoPi));
+  if (a >= kTwoPi - 1e-12 || a < 0) a = 0;
+  return a;
+}
 
 }  // namespace csl::sim::dubins_detail

@@ -10,7 +10,3 @@ csl_test(frontend_text_tests
     robustness_test.cpp
     lexical_test.cpp
   DEPS csl_frontend_text csl_ir csl_support csl_grammar)
-add_executable(frontend_text_scratch /tmp/scratch.cpp)
-target_link_libraries(frontend_text_scratch PRIVATE csl_frontend_text csl_ir)
-target_include_directories(frontend_text_scratch PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(frontend_text_scratch PRIVATE CSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

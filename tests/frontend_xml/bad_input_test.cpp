@@ -156,10 +156,13 @@ TEST(BadXml, RootMustBeMclOrRpl) {
 
 TEST(BadXml, TextNamespacesAndRootAttributes) {
   ReadResult text = read_text("<MCL>\n  hello <TRANSITION id='t'/></MCL>");
-  expect_error(text, "unexpected text \"hello \" in <MCL>", 1);
+  expect_error(text, "unexpected text \"hello \" in <MCL>", 2);
   ReadResult ns = read_text("<MCL xmlns:x='urn:x'><x:TRANSITION id='t'/></MCL>");
   expect_error(ns, "unknown attribute 'xmlns:x' on <MCL>; allowed: none", 1, 6);
   expect_error(ns, "element <x:TRANSITION> is in XML namespace 'urn:x'", 1, 22);
+  ReadResult cdata = read_text("<MCL><![CDATA[ ]]></MCL>");
+  expect_error(cdata, "unexpected CDATA section in <MCL>", 1);
+  EXPECT_EQ(cdata.diagnostics.error_count(), 1u) << cdata.all_messages();
   ReadResult attribute = read_text("<RPL version='2'/>");
   expect_error(attribute, "unknown attribute 'version' on <RPL>; allowed: none", 1, 6);
 }

@@ -138,11 +138,12 @@ TEST(GeneratedXml, CanonicalOutputIsValidAndAFixedPoint) {
 }
 
 TEST(GeneratedXml, DeepAstIsWrittenWithoutRecursion) {
-  // Deeper than XML can read back: the writer must still not exhaust the stack.
+  // Deeper than XML can read back (libxml2 stops at 256): the writer is iterative. (Not
+  // much deeper: each line is indented, so the output grows with the square of the depth.)
   ast::Mission innermost;
   innermost.mid.text = "leaf";
   ast::Mission current = innermost;
-  for (int i = 0; i < 20000; ++i) {
+  for (int i = 0; i < 2000; ++i) {
     ast::Mission outer;
     outer.mid.text = "m";
     outer.children.push_back(ast::Element{std::move(current)});

@@ -125,13 +125,13 @@ TEST(ReadXml, EmptyRootsAndCommentsAndDoctypeWithoutEntities) {
   EXPECT_TRUE(read_text("<RPL></RPL>").document);
   ReadResult r = read_text(
       "<?xml version=\"1.0\"?>\n<!DOCTYPE MCL SYSTEM \"csl.dtd\">\n<!-- <MISSION mid=\"x\"> -->\n"
-      "<MCL><?pi <TOKEN?><![CDATA[  ]]><TRANSITION id='t &amp; &#65;'/></MCL>\n");
+      "<MCL><?pi <TOKEN?><!--<![CDATA[--><TRANSITION id='t &amp; &#65;'/></MCL>\n");
   ASSERT_TRUE(r.document) << r.all_messages();
   const auto& mcl = std::get<ast::MclDocument>(r.document->body);
   const auto& transition = std::get<ast::Transition>(mcl.elements.at(0).node);
   EXPECT_EQ(transition.id.text, "t & A");
   EXPECT_EQ(transition.location.line, 4u);
-  EXPECT_EQ(transition.location.column, 33u);  // comments, PIs, CDATA are skipped
+  EXPECT_EQ(transition.location.column, 35u);  // comments, PIs, CDATA are skipped
 }
 
 TEST(ReadXml, NumbersAcceptedByParseNumber) {

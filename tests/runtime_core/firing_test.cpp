@@ -190,8 +190,12 @@ TEST(Ids, CreatedTaskIdsAreNeverReused) {
     for (const Firing& f : fire(s, k)) {
       for (const CreatedTask& c : f.created) EXPECT_TRUE(seen.insert(c.task_id).second);
     }
-    if (k == 10) ASSERT_TRUE(patch(s, {del("2")}, k).applied);       // tasks of 2 stay as history
-    if (k == 11) ASSERT_TRUE(patch(s, {add(mission("2")), add(oarc("6", "4", "2"))}, k).applied);
+    if (k == 10) {
+      ASSERT_TRUE(patch(s, {del("2", ir::ElementKind::Mission)}, k).applied);  // its tasks stay as history
+    }
+    if (k == 11) {
+      ASSERT_TRUE(patch(s, {add(mission("2")), add(oarc("6", "4", "2"))}, k).applied);
+    }
   }
   EXPECT_EQ(seen.size(), 19u);  // k=10: the oarc is still there; k=11..20 after re-adding
 }

@@ -114,6 +114,19 @@ RC_GTEST_PROP(ExactDubins, NeverWorseThanTheGreedyOnTheSameHeadings, ()) {
   RC_ASSERT(objective(*exact).makespan <= g * (1 + 1e-9) + 1e-9);
 }
 
+TEST(Greedy, DubinsLazyBoundsEqualNaive) {
+  const DubinsCostModel model;
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    Problem p = testing::random_problem(1 + static_cast<int>(seed % 4), 25, seed, 3000);
+    for (std::size_t t = 0; t < p.tasks.size(); t += 3) {  // some visit lines
+      p.tasks[t].geometry.kind = ir::PrimitiveKind::VisitLine;
+      p.tasks[t].geometry.points.push_back(p.tasks[t].geometry.points[0] + sim::Vec2(400, 300));
+    }
+    EXPECT_EQ(task_orders(greedy_allocate(p, model)), task_orders(testing::naive_greedy(p, model)))
+        << seed;
+  }
+}
+
 TEST(Greedy, DubinsPlansEveryTask) {
   const Problem p = testing::random_problem(5, 40, 3);
   const Allocation a = greedy_allocate(p, DubinsCostModel{});

@@ -2,44 +2,14 @@
 
 #include <gtest/gtest.h>
 
-#include <limits>
-
 #include "instances.h"
 
 namespace csl::ccs {
 namespace {
 
+using testing::naive_greedy;
 using testing::random_problem;
 using testing::visit;
-
-// The greedy as the contract states it, O(A * T^2) with no incremental structure.
-Allocation naive_greedy(const Problem& p, const CostModel& model) {
-  Allocation a;
-  a.plans.resize(p.agents.size());
-  std::vector<bool> open(p.tasks.size(), true);
-  for (std::size_t round = 0; round < p.tasks.size(); ++round) {
-    double best = std::numeric_limits<double>::infinity();
-    int ba = -1, bt = -1;
-    for (std::size_t i = 0; i < p.agents.size(); ++i) {
-      if (a.plans[i].closed) continue;
-      const sim::Pose& from = a.plans[i].steps.empty() ? p.agents[i].pose : a.plans[i].steps.back().end;
-      for (std::size_t t = 0; t < p.tasks.size(); ++t) {
-        if (!open[t]) continue;
-        const double time = a.plans[i].completion_time() +
-                            model.append(p.agents[i], from, p.tasks[t].geometry).cost / p.agents[i].speed;
-        if (time < best) {
-          best = time;
-          ba = static_cast<int>(i);
-          bt = static_cast<int>(t);
-        }
-      }
-    }
-    if (ba < 0) break;
-    append_step(a.plans[ba], p.agents[ba], bt, p.tasks[bt], model);
-    open[bt] = false;
-  }
-  return a;
-}
 
 TEST(Greedy, EachAgentTakesTheTaskNearIt) {
   const Problem p = make_problem(

@@ -1,8 +1,11 @@
 #pragma once
 // Random problems for the CCS tests: visit points in a square, agents with random poses.
+#include <limits>
 #include <random>
 #include <string>
 
+#include "sim/ccs/cost_model.h"
+#include "sim/ccs/plan.h"
 #include "sim/ccs/problem.h"
 
 namespace csl::ccs::testing {
@@ -33,6 +36,35 @@ inline Problem random_problem(int agents, int tasks, unsigned seed, double side 
   std::vector<Task> ts;
   for (int i = 0; i < tasks; ++i) ts.push_back(Task{numbered('t', i), visit(coord(rng), coord(rng))});
   return make_problem(std::move(as), std::move(ts));
+}
+
+// The greedy as the contract states it, O(A * T^2) with no incremental structure.
+inline Allocation naive_greedy(const Problem& p, const CostModel& model) {
+  Allocation a;
+  a.plans.resize(p.agents.size());
+  std::vector<bool> open(p.tasks.size(), true);
+  for (std::size_t round = 0; round < p.tasks.size(); ++round) {
+    double best = std::numeric_limits<double>::infinity();
+    int ba = -1, bt = -1;
+    for (std::size_t i = 0; i < p.agents.size(); ++i) {
+      if (a.plans[i].closed) continue;
+      const sim::Pose& from = a.plans[i].steps.empty() ? p.agents[i].pose : a.plans[i].steps.back().end;
+      for (std::size_t t = 0; t < p.tasks.size(); ++t) {
+        if (!open[t]) continue;
+        const double time = a.plans[i].completion_time() +
+                            model.append(p.agents[i], from, p.tasks[t].geometry).cost / p.agents[i].speed;
+        if (time < best) {
+          best = time;
+          ba = static_cast<int>(i);
+          bt = static_cast<int>(t);
+        }
+      }
+    }
+    if (ba < 0) break;
+    append_step(a.plans[ba], p.agents[ba], bt, p.tasks[bt], model);
+    open[bt] = false;
+  }
+  return a;
 }
 
 }  // namespace csl::ccs::testing

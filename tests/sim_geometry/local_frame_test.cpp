@@ -54,3 +54,26 @@ TEST(LocalFrame, CopiesAndMovesAreIndependent) {
 
 }  // namespace
 }  // namespace csl::sim
+
+#include "sim/geometry/primitive_geometry.h"
+
+namespace csl::sim {
+namespace {
+
+TEST(PrimitiveGeometry, PointsInTheLocalFrame) {
+  const LocalFrame frame(kLat0, kLon0);
+  ast::Primitive p;
+  p.behavior = ir::Behavior::Travel;
+  p.dimension = 2;
+  p.width = 40;
+  p.points = {{kLat0, kLon0, {}, {}}, {kLat0 + 0.01, kLon0, {}, {}}, {kLat0, kLon0 + 0.01, {}, {}}};
+  const TaskGeometry g = task_geometry(p, frame);
+  EXPECT_EQ(g.kind, ir::PrimitiveKind::SweepArea);
+  EXPECT_EQ(g.width, 40);
+  ASSERT_EQ(g.points.size(), 3u);
+  EXPECT_NEAR(g.points[1].y(), 1109.6, 1.0);
+  EXPECT_GT(g.points[2].x(), 900);
+}
+
+}  // namespace
+}  // namespace csl::sim

@@ -3,7 +3,6 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
-#include <map>
 #include <ostream>
 
 #include "runtime/engine/engine.h"
@@ -16,7 +15,7 @@ struct Options {
   runtime::EngineConfig engine;
   std::string initial;
   std::optional<double> until;
-  runtime::ClockKind clock = runtime::ClockKind::Wall;
+  std::string clock_name = "wall";
   bool quiet = false;
 };
 
@@ -36,13 +35,11 @@ void add_options(CLI::App& app, Options& o) {
       ->check(CLI::PositiveNumber);
   app.add_option("--until", o.until, "Run every cycle whose time is <= S seconds, then stop")
       ->check(CLI::NonNegativeNumber);
-  std::map<std::string, runtime::ClockKind> clocks{{"wall", runtime::ClockKind::Wall},
-                                                   {"simulated", runtime::ClockKind::Simulated}};
-  app.add_option("--clock", o.clock,
+  app.add_option("--clock", o.clock_name,
                  "wall: live, one cycle per period; simulated: as fast as the machine goes "
                  "(needs --until)")
-      ->transform(CLI::CheckedTransformer(clocks, CLI::ignore_case))
-      ->default_str("wall");
+      ->check(CLI::IsMember({"wall", "simulated"}))
+      ->default_val("wall");
   app.add_option("--max-firings", o.engine.max_firings, "Transitions fired per cycle at most")
       ->default_val(1)
       ->check(CLI::PositiveNumber);
@@ -89,7 +86,9 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
     int code = app.exit(e, out, err);
     return code == 0 ? kExitOk : kExitUsage;
   }
-  if (o.clock == runtime::ClockKind::Simulated && !o.until) {
+  const runtime::ClockKind clock_kind =
+      o.clock_name == "simulated" ? runtime::ClockKind::Simulated : runtime::ClockKind::Wall;
+  if (clock_kind == runtime::ClockKind::Simulated && !o.until) {
     err << "cslrun: --clock simulated needs --until (a simulated run has no natural end)\n";
     return kExitUsage;
   }
@@ -122,7 +121,7 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
 
   std::optional<std::int64_t> last_cycle;
   if (o.until) last_cycle = runtime::last_cycle_until(*o.until, o.engine.period);
-  auto clock = runtime::make_clock(o.clock, o.engine.period, engine.next_cycle());
+  auto clock = runtime::make_clock(clock_kind, o.engine.period, engine.next_cycle());
   runtime::ProgressPolicy policy(o.engine.period);
   auto on_status = [&](const runtime::EngineStatus& status) {
     if (!o.quiet && policy.due(status)) err << runtime::format_status(status) << '\n';

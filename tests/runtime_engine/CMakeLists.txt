@@ -1,0 +1,14 @@
+csl_test(csl_runtime_engine_tests
+  SOURCES
+    engine_fixture.cpp
+    infrastructure_test.cpp
+    rpl_folder_test.cpp
+    test_ccs_test.cpp
+    publisher_cycle_test.cpp
+    durability_test.cpp
+    cslrun_test.cpp
+    crash_test.cpp
+    child_process.cpp
+  DEPS csl_runtime_engine csl_cslrun csl_runtime_core fmt::fmt)
+target_compile_definitions(csl_runtime_engine_tests PRIVATE CSLRUN_PATH="$<TARGET_FILE:cslrun>")
+add_dependencies(csl_runtime_engine_tests cslrun)

@@ -1,0 +1,72 @@
+#include "tests/runtime_engine/child_process.h"
+
+#include <fcntl.h>
+#include <signal.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <filesystem>
+
+#include "tests/runtime_engine/engine_fixture.h"
+
+extern char** environ;
+
+namespace csl::runtime::testing {
+
+Child::Child(const std::string& program, const std::vector<std::string>& args,
+             const std::string& log) {
+  std::vector<char*> argv;
+  argv.push_back(const_cast<char*>(program.c_str()));
+  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, log.c_str(), O_WRONLY | O_CREAT | O_APPEND, 0644);
+  posix_spawn_file_actions_adddup2(&actions, 1, 2);
+  if (posix_spawn(&pid_, program.c_str(), &actions, nullptr, argv.data(), environ) != 0) {
+    pid_ = -1;
+  }
+  posix_spawn_file_actions_destroy(&actions);
+}
+
+Child::~Child() {
+  if (pid_ > 0 && !reaped_) {
+    ::kill(pid_, SIGKILL);
+    wait();
+  }
+}
+
+int Child::wait() {
+  int status = 0;
+  while (::waitpid(pid_, &status, 0) < 0) {
+  }
+  reaped_ = true;
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return -1;
+}
+
+void Child::kill(int signal) {
+  if (pid_ > 0 && !reaped_) ::kill(pid_, signal);
+}
+
+int run_program(const std::string& program, const std::vector<std::string>& args,
+                std::string& output) {
+  std::string log = (std::filesystem::temp_directory_path() /
+                     ("csl-child-" + std::to_string(::getpid()) + ".log"))
+                        .string();
+  std::filesystem::remove(log);
+  int code = 0;
+  {
+    Child child(program, args, log);
+    if (!child.started()) return -1;
+    code = child.wait();
+  }
+  output = read_file(log);
+  std::filesystem::remove(log);
+  return code;
+}
+
+}  // namespace csl::runtime::testing

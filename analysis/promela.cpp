@@ -69,7 +69,10 @@ class Writer {
       const std::size_t k = transitions_.size();
       transitions_.push_back(net_.transition(t.id).id);
       decls_ << fmt::format("/* transition {} = {} */\n", k, safe(net_.transition(t.id).id));
-      if (t.input_arcs.empty()) continue;
+      if (t.input_arcs.empty()) {  // never enabled: spin reports the statement unreached
+        moves_ << fmt::format("  :: atomic {{ (0) -> t_fired = {} }}\n", k);
+        continue;
+      }
       std::string guard;
       for (int a : t.input_arcs) guard += (guard.empty() ? "" : " && ") + ("(" + holds(comp.arcs[static_cast<std::size_t>(a)]) + ")");
       std::string body;

@@ -18,8 +18,18 @@ add_custom_command(
   COMMENT "Generating the CSL lexer and parser with ANTLR"
   VERBATIM)
 
+# The runtime's umbrella header includes misc/InterpreterDataReader.h, which clang (the
+# fuzzing compiler) rejects (a deleted default constructor of dfa::Vocabulary); nothing
+# here uses it. A copy of the umbrella without that line comes first on the include path.
+set(csl_antlr_shim ${CMAKE_CURRENT_BINARY_DIR}/antlr_shim)
+file(READ ${ANTLR4_INCLUDE_DIR}/antlr4-runtime.h csl_antlr_umbrella)
+string(REPLACE "#include \"misc/InterpreterDataReader.h\"" "" csl_antlr_umbrella "${csl_antlr_umbrella}")
+file(WRITE ${csl_antlr_shim}/antlr4-runtime.h.tmp "${csl_antlr_umbrella}")
+configure_file(${csl_antlr_shim}/antlr4-runtime.h.tmp ${csl_antlr_shim}/antlr4-runtime.h COPYONLY)
+
 add_library(csl_grammar STATIC ${csl_grammar_sources} ${csl_grammar_headers})
 set_target_properties(csl_grammar PROPERTIES CXX_STANDARD 17 POSITION_INDEPENDENT_CODE ON)
 target_compile_options(csl_grammar PRIVATE -w)
-target_include_directories(csl_grammar SYSTEM PUBLIC ${csl_grammar_out} ${ANTLR4_INCLUDE_DIR})
+target_include_directories(csl_grammar SYSTEM BEFORE PUBLIC
+  ${csl_antlr_shim} ${csl_grammar_out} ${ANTLR4_INCLUDE_DIR})
 target_link_libraries(csl_grammar PUBLIC antlr4_shared)

@@ -38,7 +38,8 @@ class Fd {
 
 }  // namespace
 
-WriteResult write_file_atomic(const std::string& path, std::string_view content) {
+WriteResult write_file_atomic(const std::string& path, std::string_view content,
+                              SyncMode sync) {
   std::string tmp = path;
   tmp.append(".tmp");
   Fd fd(::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
@@ -56,7 +57,7 @@ WriteResult write_file_atomic(const std::string& path, std::string_view content)
     data += n;
     left -= static_cast<std::size_t>(n);
   }
-  if (::fsync(fd.get()) != 0) {
+  if (sync == SyncMode::Full && ::fsync(fd.get()) != 0) {
     int err = errno;
     ::unlink(tmp.c_str());
     return failure(path, "cannot sync", err);
@@ -71,6 +72,7 @@ WriteResult write_file_atomic(const std::string& path, std::string_view content)
     ::unlink(tmp.c_str());
     return failure(path, "cannot rename temporary file", err);
   }
+  if (sync == SyncMode::None) return {};
   // Make the rename itself durable.
   std::filesystem::path dir = std::filesystem::path(path).parent_path();
   if (dir.empty()) dir = std::filesystem::path(".");
@@ -80,7 +82,7 @@ WriteResult write_file_atomic(const std::string& path, std::string_view content)
 }
 
 WriteResult PosixFileWriter::write_atomic(const std::string& path, std::string_view content) {
-  return write_file_atomic(path, content);
+  return write_file_atomic(path, content, sync_);
 }
 
 }  // namespace csl::runtime

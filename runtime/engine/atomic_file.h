@@ -21,11 +21,21 @@ class FileWriter {
   virtual WriteResult write_atomic(const std::string& path, std::string_view content) = 0;
 };
 
+// Full: fsync the file before the rename and the directory after it, so the new text
+// survives power loss. None: skip both; still atomic for readers and across kill -9
+// (the kernel keeps the data), for tests and benchmarks (cslrun --no-sync).
+enum class SyncMode { Full, None };
+
 class PosixFileWriter final : public FileWriter {
  public:
+  explicit PosixFileWriter(SyncMode sync = SyncMode::Full) : sync_(sync) {}
   WriteResult write_atomic(const std::string& path, std::string_view content) override;
+
+ private:
+  SyncMode sync_;
 };
 
-WriteResult write_file_atomic(const std::string& path, std::string_view content);
+WriteResult write_file_atomic(const std::string& path, std::string_view content,
+                              SyncMode sync = SyncMode::Full);
 
 }  // namespace csl::runtime

@@ -39,6 +39,10 @@ struct EngineConfig {
   // wall-clock seconds; the cycles in between are simply redone after a crash, which is
   // harmless because nothing happened in them.
   double idle_commit_seconds = 1.0;
+  // false: the journal does not fsync (synchronous=OFF): a committed cycle survives
+  // kill -9 but not power loss. For tests and benchmarks; pair it with a FileWriter in
+  // SyncMode::None.
+  bool sync = true;
 };
 
 class Engine {

@@ -72,7 +72,8 @@ bool Engine::start(std::string& error) {
   if (!out_lock_) return false;
   rpl_lock_ = FileLock::acquire((fs::path(config_.rpl_dir) / ".cslrun.lock").string(), error);
   if (!rpl_lock_) return false;
-  journal_ = Journal::open((fs::path(config_.out_dir) / "journal.sqlite").string(), error);
+  journal_ = Journal::open((fs::path(config_.out_dir) / "journal.sqlite").string(),
+                           config_.sync, error);
   if (!journal_) return false;
 
   // The initial controller as given now (checked against the journal on a restart).

@@ -71,7 +71,7 @@ std::optional<std::string> meta_value(sql::Database& db, const char* key) {
 
 }  // namespace
 
-std::optional<Journal> Journal::open(const std::string& path, std::string& error) {
+std::optional<Journal> Journal::open(const std::string& path, bool sync, std::string& error) {
   auto db = sql::Database::open(path, error);
   if (!db) {
     error = path + ": cannot open journal: " + error;
@@ -79,7 +79,8 @@ std::optional<Journal> Journal::open(const std::string& path, std::string& error
   }
   // WAL: a commit is one append to the log; synchronous=FULL: it is on disk when COMMIT
   // returns, so a committed cycle survives kill -9 and power loss.
-  if (!db->exec("PRAGMA journal_mode=WAL") || !db->exec("PRAGMA synchronous=FULL") ||
+  if (!db->exec("PRAGMA journal_mode=WAL") ||
+      !db->exec(sync ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=OFF") ||
       !db->exec(kSchema)) {
     error = path + ": cannot set up journal: " + db->error();
     return std::nullopt;

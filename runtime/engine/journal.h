@@ -40,8 +40,9 @@ class Journal {
   static constexpr int kSchemaVersion = 1;
 
   // Opens or creates the journal. nullopt with `error` on failure (unwritable folder,
-  // not a database, a newer schema).
-  static std::optional<Journal> open(const std::string& path, std::string& error);
+  // not a database, a newer schema). sync false: synchronous=OFF, which survives kill -9
+  // but not power loss (for tests and benchmarks).
+  static std::optional<Journal> open(const std::string& path, bool sync, std::string& error);
 
   Journal(Journal&&) noexcept = default;
   Journal& operator=(Journal&&) noexcept = default;

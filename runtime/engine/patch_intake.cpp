@@ -20,25 +20,25 @@ std::string render(const SourceManager& sources, const Diagnostics& diags) {
 }
 
 // The 1-based index of the command the first error lies in: the last command that
-// starts at or before the error. Empty when the error has no position in the program.
-std::optional<std::int64_t> failed_command(const ast::RplProgram& program,
-                                           const Diagnostics& diags) {
-  const Diagnostic* first = nullptr;
-  for (const Diagnostic& d : diags.sorted()) {
-    if (d.severity == Severity::Error) {
-      first = &d;
-      break;
-    }
-  }
-  if (first == nullptr || !first->location.known()) return std::nullopt;
+// starts at or before the error. Errors before the first command (the core's summary at
+// the <RPL> element) do not count. Empty when no error lies in a command.
+std::optional<std::int64_t> command_at(const ast::RplProgram& program, const Location& at) {
   std::optional<std::int64_t> index;
   for (std::size_t i = 0; i < program.commands.size(); ++i) {
     Location start = program.commands[i].location();
-    if (start.file != first->location.file) continue;
-    if (location_less(first->location, start)) break;
+    if (start.file != at.file || location_less(at, start)) break;
     index = static_cast<std::int64_t>(i + 1);
   }
   return index;
+}
+
+std::optional<std::int64_t> failed_command(const ast::RplProgram& program,
+                                           const Diagnostics& diags) {
+  for (const Diagnostic& d : diags.sorted()) {
+    if (d.severity != Severity::Error || !d.location.known()) continue;
+    if (auto index = command_at(program, d.location)) return index;
+  }
+  return std::nullopt;
 }
 
 std::string rejection_header(const PatchRecord& r) {

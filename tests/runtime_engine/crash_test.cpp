@@ -17,12 +17,13 @@ namespace {
 using namespace testing;
 
 constexpr int kFiles = 60;
-constexpr const char* kUntil = "30";  // 121 cycles
+constexpr const char* kUntil = "60";  // 241 cycles
 
 std::vector<std::string> args_for(const TempDir& tmp, const std::string& name) {
   return {"--rpl-dir", tmp / (name + "-rpl"), "--out",     tmp / (name + "-out"),
           "--clock",   "simulated",           "--until",   kUntil,
-          "--test-ccs", tmp / "ccs.txt",      "--quiet"};
+          "--test-ccs", tmp / "ccs.txt",      "--quiet",
+          "--no-sync"};
 }
 
 void fill_folder(const std::string& dir) {
@@ -46,7 +47,9 @@ TEST(CrashRecovery, KilledAtRandomMomentsEndsLikeAnUninterruptedRun) {
   const auto straight_ms = std::chrono::duration_cast<std::chrono::milliseconds>(straight).count();
 
   std::mt19937 random(20261213);
-  std::uniform_int_distribution<long> delay(0, std::max<long>(1, straight_ms));
+  // Kill within the first third of a run's length, so that most kills land mid-run
+  // (each restart resumes, so later runs are shorter).
+  std::uniform_int_distribution<long> delay(0, std::max<long>(2, straight_ms / 3));
   int killed_mid_run = 0;
   for (int attempt = 0; attempt < 6; ++attempt) {
     Child child(CSLRUN_PATH, args_for(tmp, "b"), tmp / "b.log");

@@ -27,9 +27,10 @@ class FullDiskWriter final : public FileWriter {
   PosixFileWriter real;
 };
 
-struct Run {
-  explicit Run(TempDir& tmp, const std::string& name)
-      : setup{tmp / (name + "-rpl"), tmp / (name + "-out")} {
+struct BusyRun {
+  explicit BusyRun(TempDir& tmp, const std::string& name, bool sync = false)
+      : setup{tmp / (name + "-rpl"), tmp / (name + "-out"), sync},
+        writer(sync ? SyncMode::Full : SyncMode::None) {
     std::filesystem::create_directories(setup.rpl_dir);
     auto files = busy_scenario(24);
     for (std::size_t i = 0; i < files.size(); ++i) {
@@ -58,13 +59,13 @@ struct Run {
 
 TEST(Durability, RestartRecoversTheSameControllerTokensAndTasks) {
   TempDir tmp;
-  Run straight(tmp, "a");
+  BusyRun straight(tmp, "a");
   straight.open();
   straight.cycles(60);
   std::string error;
   ASSERT_TRUE(straight.engine->finish(error)) << error;
 
-  Run interrupted(tmp, "b");
+  BusyRun interrupted(tmp, "b");
   for (int stop : {7, 23, 24, 41}) {
     interrupted.open();
     interrupted.cycles(stop - static_cast<int>(interrupted.engine->next_cycle()));
@@ -92,7 +93,7 @@ TEST(Durability, RestartRecoversTheSameControllerTokensAndTasks) {
 
 TEST(Durability, ThirdPartyEditOfAnAppliedFileDoesNotChangeRecovery) {
   TempDir tmp;
-  Run run(tmp, "a");
+  BusyRun run(tmp, "a", /*sync=*/true);  // the production setting, fsync and all
   run.open();
   run.cycles(10);
   const std::string before = debug_serialize(run.engine->state());
@@ -106,10 +107,10 @@ TEST(Durability, ThirdPartyEditOfAnAppliedFileDoesNotChangeRecovery) {
 
 TEST(Durability, SecondEngineOnTheSameOutIsRefused) {
   TempDir tmp;
-  Run run(tmp, "a");
+  BusyRun run(tmp, "a");
   run.open();
   tools::NullCcs null;
-  PosixFileWriter writer;
+  PosixFileWriter writer{SyncMode::None};
   auto second = Engine::open(run.setup.config(), null, writer);
   EXPECT_FALSE(second.engine);
   EXPECT_NE(second.error.find("cslrun.lock: locked by another engine"), std::string::npos)
@@ -118,10 +119,10 @@ TEST(Durability, SecondEngineOnTheSameOutIsRefused) {
 
 TEST(Durability, SecondEngineOnTheSameRplFolderIsRefused) {
   TempDir tmp;
-  Run run(tmp, "a");
+  BusyRun run(tmp, "a");
   run.open();
   tools::NullCcs null;
-  PosixFileWriter writer;
+  PosixFileWriter writer{SyncMode::None};
   EngineConfig other = run.setup.config();
   other.out_dir = tmp / "other-out";
   auto second = Engine::open(other, null, writer);
@@ -134,7 +135,7 @@ TEST(Durability, OutUnderARegularFileIsAClearError) {
   TempDir tmp;
   write_file(tmp / "file", "x");
   tools::NullCcs null;
-  PosixFileWriter writer;
+  PosixFileWriter writer{SyncMode::None};
   EngineSetup setup{tmp / "rpl", tmp / "file/out"};
   auto opened = Engine::open(setup.config(), null, writer);
   EXPECT_FALSE(opened.engine);
@@ -173,7 +174,7 @@ TEST(Durability, RestartWithAnotherInitialControllerOrPeriodIsRefused) {
   write_file(tmp / "b.xml", "<MCL/>");
   EngineSetup setup{tmp / "rpl", tmp / "out"};
   tools::NullCcs null;
-  PosixFileWriter writer;
+  PosixFileWriter writer{SyncMode::None};
   EngineConfig config = setup.config();
   config.initial_path = tmp / "a.xml";
   { ASSERT_TRUE(Engine::open(config, null, writer).engine); }
@@ -200,7 +201,7 @@ TEST(Durability, InvalidInitialControllerIsReportedWithItsLocation) {
   write_file(tmp / "bad.xml", "<MCL>\n<TOKEN mid=\"nowhere\" id=\"1\"/>\n</MCL>\n");
   EngineSetup setup{tmp / "rpl", tmp / "out"};
   tools::NullCcs null;
-  PosixFileWriter writer;
+  PosixFileWriter writer{SyncMode::None};
   EngineConfig config = setup.config();
   config.initial_path = tmp / "bad.xml";
   auto opened = Engine::open(config, null, writer);

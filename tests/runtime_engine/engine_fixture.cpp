@@ -109,6 +109,7 @@ EngineConfig EngineSetup::config() const {
   c.rpl_dir = rpl_dir;
   c.out_dir = out_dir;
   c.idle_commit_seconds = 0;  // commit every cycle: tests look at the journal
+  c.sync = sync;
   return c;
 }
 

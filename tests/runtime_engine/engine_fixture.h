@@ -55,6 +55,7 @@ std::unique_ptr<TestCcs> make_test_ccs(const std::string& script, double period 
 struct EngineSetup {
   std::string rpl_dir;
   std::string out_dir;
+  bool sync = false;  // fsync costs ~5 ms a call here; kill -9 safety does not need it
   EngineConfig config() const;
 };
 

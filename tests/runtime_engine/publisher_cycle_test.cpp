@@ -32,7 +32,7 @@ class PublisherCycle : public ::testing::Test {
   TempDir tmp_;
   EngineSetup setup_;
   tools::NullCcs null_;
-  PosixFileWriter writer_;
+  PosixFileWriter writer_{SyncMode::None};
   std::unique_ptr<Engine> engine_;
 };
 

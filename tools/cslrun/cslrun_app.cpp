@@ -44,6 +44,10 @@ void add_options(CLI::App& app, Options& o) {
       ->default_val(1)
       ->check(CLI::PositiveNumber);
   app.add_flag("--quiet,-q", o.quiet, "No progress lines");
+  app.add_flag_function(
+      "--no-sync", [&o](std::int64_t) { o.engine.sync = false; },
+      "Do not fsync the journal and outputs: a run survives kill -9 but not power loss "
+      "(for tests and benchmarks)");
 }
 
 // Picks the CCS port: the one plugin selected, or NullCcs.
@@ -98,7 +102,8 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
   auto port = make_port(plugins, CcsContext{o.engine.period, o.engine.out_dir}, err, code);
   if (!port) return code;
 
-  runtime::PosixFileWriter writer;
+  runtime::PosixFileWriter writer(o.engine.sync ? runtime::SyncMode::Full
+                                                : runtime::SyncMode::None);
   auto opened = runtime::Engine::open(o.engine, *port, writer);
   if (!opened.engine) {
     err << "cslrun: " << opened.error << '\n';

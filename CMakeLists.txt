@@ -10,8 +10,11 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 if(NOT CMAKE_BUILD_TYPE)
-  set(CMAKE_BUILD_TYPE RelWithDebInfo)
+  set(CMAKE_BUILD_TYPE Release)
 endif()
+# -O2 rather than CMake's -O3: the figures in docs/PERFORMANCE.md are measured with it,
+# and it builds faster on CI's two cores.
+set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags" FORCE)
 
 option(CSL_BUILD_TESTS "Build the unit and golden tests" ON)
 option(CSL_BUILD_BENCH "Build the benchmarks" ON)

@@ -1,5 +1,7 @@
 #include "analysis/component_analysis.h"
 
+#include "analysis/semantics.h"
+
 namespace csl::analysis {
 
 ComponentAnalysis analyze_component(const Component& comp, const AnalysisOptions& options) {
@@ -49,6 +51,18 @@ ComponentAnalysis analyze_component(const Component& comp, const AnalysisOptions
     out.complete = std::move(bounded);
   } else {
     out.precision = Precision::Structural;
+  }
+  // A deadlock the bounded search found is genuine when its path replays with exact counts.
+  if (!out.exact_deadlock && out.complete && out.complete->deadlock) {
+    const Semantics exact(comp, false, options.bound);
+    std::vector<std::uint32_t> s = exact.initial();
+    std::vector<std::uint32_t> next;
+    bool ok = true;
+    for (Move m : out.complete->deadlock->path) {
+      ok = ok && exact.apply(State(s), m, next);
+      if (ok) s.swap(next);
+    }
+    if (ok && exact.stuck(State(s))) out.exact_deadlock = out.complete->deadlock;
   }
   return out;
 }

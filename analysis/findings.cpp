@@ -182,10 +182,18 @@ class Emitter {
     const ir::MissionNode& first = mission(w->missions.front());
     std::string names;
     for (int m : w->missions) names += (names.empty() ? "" : ", ") + mission(m).id;
-    Finding& f = add(codes::kDeadlock, Severity::Warning, first.location, first.id,
+    // Stuck tokens that a transition waits for through an onStatus="cancelled" condition
+    // may be freed by an RPL cancellation: a note, not a warning.
+    bool rpl_can_free = false;
+    for (int m : w->missions) {
+      for (int a : comp_.missions[static_cast<std::size_t>(m)].input_arcs) {
+        rpl_can_free = rpl_can_free || (!model_arc(a).timer && model_arc(a).status == ir::TaskStatus::Cancelled);
+      }
+    }
+    Finding& f = add(codes::kDeadlock, rpl_can_free ? Severity::Note : Severity::Warning, first.location, first.id,
                      fmt::format("deadlock: tokens can get stuck in mission {}: a reachable state leaves tokens "
-                                 "that no transition can ever take, and no environment move changes that",
-                                 first.id));
+                                 "that no transition can ever take, and no environment move changes that{}",
+                                 first.id, rpl_can_free ? " (unless an RPL command cancels a task)" : ""));
     f.approximate = approx;
     note(f, first.location, "reached by: " + describe(net_, comp_, w->path));
     note(f, first.location, "stuck tokens in: " + names);
@@ -245,8 +253,8 @@ class Emitter {
     std::string name = comp_.missions.empty() ? transition(0).id : mission(0).id;
     std::string reason = an_.unbounded ? "its tokens grow without bound" : "its reachable states exceed the budget";
     Finding& f = add(codes::kApproximate, Severity::Note, where, name,
-                     fmt::format("the part of the controller around mission {} ({} missions, {} transitions) was "
-                                 "analysed approximately: {}",
+                     fmt::format("the part of the controller around mission {} (missions: {}, transitions: {}) "
+                                 "was analysed approximately: {}",
                                  name, comp_.missions.size(), comp_.transitions.size(), reason));
     note(f, where, precision_note());
     note(f, where, an_.precision == Precision::Bounded

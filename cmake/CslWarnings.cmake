@@ -4,6 +4,11 @@ function(csl_target_warnings target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic -Wshadow
     -Wnon-virtual-dtor -Wold-style-cast -Wcast-align -Wunused -Woverloaded-virtual
     -Wconversion -Wno-sign-conversion -Wimplicit-fallthrough)
+  # GCC 12 reports -Wrestrict inside libstdc++'s std::string at -O2/-O3 where there is
+  # no overlap (GCC bug 105329): a false positive in the standard library, not in CSL.
+  if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+    target_compile_options(${target} PRIVATE -Wno-restrict)
+  endif()
   if(CSL_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()

@@ -44,7 +44,7 @@ std::string describe(const ast::Document& document) {
   return fmt::format("MCL controller, {}, {}, {}, {}, {}, {}", plural(c.missions, "mission"),
                      plural(c.transitions, "transition"), plural(c.input_arcs, "input arc"),
                      plural(c.output_arcs, "output arc"), plural(c.tokens, "token"),
-                     plural(c.tasks, "task without token"));
+                     plural(c.tasks, "task") + " without token");
 }
 
 }  // namespace

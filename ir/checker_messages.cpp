@@ -40,8 +40,7 @@ std::string known_ids_hint(std::string_view what, std::string_view wrong,
   }
   out += "; ";
   out += what;
-  out += " here ";
-  out += candidates.size() == 1 ? "is: " : "are: ";
+  out += " here are: ";  // the wording: "missions here are: 1"
   // The first few in natural order, without sorting them all (controllers can be large).
   std::vector<const std::string*> first(std::min(limit, candidates.size()));
   std::vector<const std::string*> all;

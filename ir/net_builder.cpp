@@ -1,5 +1,7 @@
 #include "ir/net_builder.h"
 
+#include "support/numbers.h"
+
 #include <algorithm>
 #include <string>
 #include <unordered_map>
@@ -141,7 +143,7 @@ class Builder {
         if (!(t->seconds > 0)) {
           diags_.error(a->condition.location, "IARC '" + a->id.text +
                                                   "': the timer must be a positive number of "
-                                                  "seconds, not " + std::to_string(t->seconds));
+                                                  "seconds, not " + format_number(t->seconds));
         }
       }
     }

@@ -63,16 +63,6 @@ void check_polygon(const ast::Primitive& prim, const std::string& where, Diagnos
     }
   }
   if (repeated) return;  // the remaining tests assume distinct neighbours
-  for (std::size_t i = 0; i < n; ++i) {
-    std::size_t j = (i + 1) % n;
-    std::size_t k = (i + 2) % n;
-    if (sign(cross(p[i], p[j], p[k])) == 0) {
-      ok = false;
-      diags.error(pts[j].location, where + ": " + point_name(j) + " is collinear with its "
-                                       "neighbours " + point_name(i) + " and " + point_name(k) +
-                                       "; remove it or move it off the line");
-    }
-  }
   // Edge i joins point i and i+1. Non-adjacent edges must not meet.
   for (std::size_t i = 0; i < n; ++i) {
     for (std::size_t j = i + 2; j < n; ++j) {
@@ -87,7 +77,8 @@ void check_polygon(const ast::Primitive& prim, const std::string& where, Diagnos
       }
     }
   }
-  // A crossing-free polygon can still be flat (all points on one line).
+  // All points on one line: one error says it all, not one per collinear point. Checked
+  // after crossings, because a bow tie's signed area cancels to zero too.
   double area2 = 0;
   for (std::size_t i = 0; i < n; ++i) {
     std::size_t j = (i + 1) % n;
@@ -95,7 +86,18 @@ void check_polygon(const ast::Primitive& prim, const std::string& where, Diagnos
   }
   if (std::fabs(area2) <= kEps) {
     ok = false;
-    diags.error(prim.location, where + ": the polygon has zero area");
+    diags.error(prim.location, where + ": the polygon has zero area: all its points are on one line");
+    return;
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    std::size_t j = (i + 1) % n;
+    std::size_t k = (i + 2) % n;
+    if (sign(cross(p[i], p[j], p[k])) == 0) {
+      ok = false;
+      diags.error(pts[j].location, where + ": " + point_name(j) + " is collinear with its "
+                                       "neighbours " + point_name(i) + " and " + point_name(k) +
+                                       "; remove it or move it off the line");
+    }
   }
 }
 

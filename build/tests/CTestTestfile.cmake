@@ -4,3 +4,13 @@
 # 
 # This file includes the relevant testing commands required for 
 # testing this directory and lists subdirectories to be tested as well.
+subdirs("analysis")
+subdirs("frontend_text")
+subdirs("frontend_xml")
+subdirs("golden")
+subdirs("ir")
+subdirs("runtime_core")
+subdirs("runtime_engine")
+subdirs("sim_ccs")
+subdirs("sim_fleet")
+subdirs("sim_geometry")

@@ -17,11 +17,16 @@ void ProtocolAgent::adopt(Epoch epoch, double now) {
   bids_.clear();
   all_empty_ = false;
   epoch_pose_ = self_.pose;
+  epoch_started_ = started_;
   for (const std::string& m : epoch_.members) {
     double& heard = last_heard_[m];
     heard = std::max(heard, now);  // a grace period for members this agent had not heard
     joiners_.erase(m);
   }
+}
+
+void ProtocolAgent::set_started(const sim::Pose& end, double busy_seconds, bool closed) {
+  started_ = Started{end, busy_seconds, closed};
 }
 
 void ProtocolAgent::set_tasks(std::vector<std::string> open_tasks, double now) {
@@ -110,6 +115,11 @@ Bid ProtocolAgent::own_bid() const {
   // The agent's plan so far, costed exactly as greedy_allocate costs it.
   sim::Pose end = epoch_pose_;
   double time = 0;
+  if (epoch_started_) {
+    if (epoch_started_->closed) return Bid{self_.id, {}, 0};
+    end = epoch_started_->end;
+    time = epoch_started_->busy_seconds;
+  }
   for (const Claim& c : claims_) {
     if (c.agent != self_.id) continue;
     const sim::TaskGeometry& g = tasks_.at(c.task);
@@ -140,6 +150,11 @@ AgentMessage ProtocolAgent::message(double now) const {
   m.claims = claims_;
   for (const auto& [agent, bid] : bids_) m.bids.push_back(bid);
   m.pose = self_.pose;
+  // The heartbeat's expected time to finish the first step: the started one, if any.
+  if (epoch_started_) {
+    m.current_task_seconds = epoch_started_->busy_seconds;
+    return m;
+  }
   for (const Claim& c : claims_) {
     if (c.agent == self_.id) {
       m.current_task_seconds = c.bid;

@@ -14,6 +14,7 @@
 // (number + 1), whose allocation starts again with every task of the epoch open, so the
 // tasks of an agent that left go back to todo and are re-allocated.
 #include <map>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -40,6 +41,12 @@ class ProtocolAgent {
                 ProtocolOptions options, Epoch initial, double now);
 
   void set_pose(const sim::Pose& pose) { self_.pose = pose; }
+  // The step the agent is flying, which stays its own (it is not in the epoch's tasks):
+  // its bids start where that step ends, `busy_seconds` from now; `closed`: a track
+  // task, after which it takes nothing. Taken, like the pose, when an epoch begins.
+  // Without a call (or after clear_started) bids start at the pose, at time 0.
+  void set_started(const sim::Pose& end, double busy_seconds, bool closed);
+  void clear_started() { started_.reset(); }
   // The open tasks changed (a new Task_State): a new epoch with these tasks.
   void set_tasks(std::vector<std::string> open_tasks, double now);
   void receive(const AgentMessage& message, double now);
@@ -60,7 +67,13 @@ class ProtocolAgent {
   [[nodiscard]] bool timed_out(const std::string& agent, double now) const;
 
   Agent self_;
+  struct Started {
+    sim::Pose end;
+    double busy_seconds = 0;
+    bool closed = false;
+  };
   sim::Pose epoch_pose_;  // own pose when the epoch began: all its bids start here
+  std::optional<Started> started_, epoch_started_;  // now, and when the epoch began
   const TaskBook& tasks_;
   const CostModel& model_;
   ProtocolOptions options_;

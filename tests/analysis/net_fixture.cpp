@@ -65,7 +65,8 @@ std::string example_body(const std::string& name) {
   std::stringstream text;
   text << in.rdbuf();
   std::string s = text.str();
-  auto open = s.find("<MCL>");
+  auto open = s.find("\n<MCL>");
+  if (open != std::string::npos) ++open;
   auto close = s.rfind("</MCL>");
   if (open == std::string::npos || close == std::string::npos) return {};
   return s.substr(open + 5, close - open - 5);

@@ -78,7 +78,7 @@ TEST(Checker, ReferencesResolveAtAnyDepth) {
 
 TEST(Checker, TokenInMissingMissionIsError) {
   EXPECT_THAT(errors_of(mcl({mission("1"), token("8", "352")})),
-              HasSubstr("unknown mission '8' in TOKEN '352'; primitive missions here is: 1"));
+              HasSubstr("unknown mission '8' in TOKEN '352'; primitive missions here are: 1"));
 }
 
 TEST(Checker, TokenInCompositeMissionIsError) {

@@ -8,6 +8,7 @@
 #include <random>
 #include <thread>
 
+#include "runtime/engine/sqlite_db.h"
 #include "tests/runtime_engine/child_process.h"
 #include "tests/runtime_engine/engine_fixture.h"
 
@@ -41,26 +42,43 @@ TEST(CrashRecovery, KilledAtRandomMomentsEndsLikeAnUninterruptedRun) {
   fill_folder(tmp / "b-rpl");
 
   std::string out;
-  auto start = std::chrono::steady_clock::now();
   ASSERT_EQ(run_program(CSLRUN_PATH, args_for(tmp, "a"), out), 0) << out;
-  const auto straight = std::chrono::steady_clock::now() - start;
-  const auto straight_ms = std::chrono::duration_cast<std::chrono::milliseconds>(straight).count();
 
+  // The first kill comes after a random few milliseconds (start-up, replay, the first
+  // cycles); each later one once the journal shows a randomly chosen cycle committed,
+  // plus a random fraction of a cycle, so kills land in every phase of the cycle and
+  // inside commits.
   std::mt19937 random(20261213);
-  // Kill within the first third of a run's length, so that most kills land mid-run
-  // (each restart resumes, so later runs are shorter).
-  std::uniform_int_distribution<long> delay(0, std::max<long>(2, straight_ms / 3));
+  const std::int64_t last_cycle = 240;
+  auto committed = [&]() -> std::int64_t {  // 0 while the journal is being created
+    if (!exists(tmp / "b-out/journal.sqlite")) return 0;
+    std::string error;
+    auto db = sql::Database::open(tmp / "b-out/journal.sqlite", error);
+    if (!db) return 0;
+    auto stmt = sql::Statement::prepare(*db, "SELECT next_cycle FROM progress");
+    if (!stmt || stmt->step() != sql::Statement::Step::Row) return 0;
+    return stmt->column_int(0);
+  };
   int killed_mid_run = 0;
-  for (int attempt = 0; attempt < 6; ++attempt) {
+  for (int attempt = 0; attempt < 7; ++attempt) {
+    const std::int64_t from = committed();
     Child child(CSLRUN_PATH, args_for(tmp, "b"), tmp / "b.log");
     ASSERT_TRUE(child.started());
-    std::this_thread::sleep_for(std::chrono::milliseconds(delay(random)));
+    if (attempt == 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(random() % 20));
+    } else {
+      const std::int64_t target =
+          from + 3 + static_cast<std::int64_t>(random() % std::max<std::int64_t>(1, (last_cycle - from) / 3));
+      for (int i = 0; i < 5000 && committed() < target; ++i) {
+        std::this_thread::sleep_for(std::chrono::microseconds(500));
+      }
+      std::this_thread::sleep_for(std::chrono::microseconds(random() % 3000));
+    }
     child.kill(SIGKILL);
-    int code = child.wait();
-    if (code == 128 + SIGKILL) ++killed_mid_run;
+    if (child.wait() == 128 + SIGKILL) ++killed_mid_run;
   }
   ASSERT_EQ(run_program(CSLRUN_PATH, args_for(tmp, "b"), out), 0) << out;
-  EXPECT_GE(killed_mid_run, 3) << "the run was too quick to be interrupted";
+  EXPECT_GE(killed_mid_run, 5) << "the run was too quick to be interrupted";
 
   for (const char* name : {"controller.xml", "tasks.xml", "tokens.xml", "resources.xml"}) {
     EXPECT_EQ(read_file(tmp / ("b-out/" + std::string(name))),

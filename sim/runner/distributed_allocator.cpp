@@ -1,0 +1,249 @@
+// The distributed CCS in the simulator: each vehicle runs its own ProtocolAgent
+// (sim/ccs/protocol_agent.h), computes its own bids and agrees with the others only
+// through AgentMessages over a SimNetwork with latency and loss. Each vehicle flies what
+// its own agent agreed; the engine is told what the settled agents agreed.
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <set>
+
+#include "sim/ccs/dubins_cost_model.h"
+#include "sim/runner/allocator.h"
+
+namespace csl::sim_runner {
+namespace {
+
+class DistributedAllocator final : public Allocator {
+ public:
+  explicit DistributedAllocator(DistributedOptions options)
+      : options_(options), network_(options.network) {}
+
+  void set_tasks(const OpenTasks& open) override {
+    open_ = open;
+    // Agents keep a reference to the book: definitions are added or replaced, never removed.
+    for (const auto& [id, task] : open_) book_[id] = task.geometry;
+  }
+  void heartbeat(double /*now*/, const VehicleStatus& status) override {
+    heard_[status.id] = status;
+  }
+  void task_done(const std::string& task, double /*now*/) override {
+    done_.insert(task);
+    ir::TaskRecord r;
+    if (auto it = reported_.find(task); it != reported_.end()) {
+      r = it->second;
+    } else if (auto t = open_.find(task); t != open_.end()) {
+      r = t->second.record;
+    }
+    r.id = task;
+    r.status = ir::TaskStatus::Done;
+    emit(r, true);
+  }
+  void step(double now) override;
+  [[nodiscard]] std::vector<std::string> plan(const std::string& vehicle) const override;
+  [[nodiscard]] std::vector<ir::TaskRecord> take_task_updates() override {
+    std::vector<ir::TaskRecord> out;
+    out.swap(updates_);
+    return out;
+  }
+  [[nodiscard]] std::string describe() const override {
+    return fmt::format("distributed protocol: {} rounds, {} messages delivered or lost, {} "
+                       "lost ({:.0f}% loss, latency {} rounds)",
+                       round_, network_.sent(), network_.lost(), 100 * options_.network.loss,
+                       options_.network.latency_rounds);
+  }
+
+ private:
+  void update_members(double now);
+  void run_rounds(double now);
+  void report();
+  [[nodiscard]] std::vector<std::string> own_claims(const ccs::ProtocolAgent& agent) const;
+  [[nodiscard]] bool is_open(const std::string& task) const {
+    return open_.contains(task) && !done_.contains(task);
+  }
+  void emit(const ir::TaskRecord& desired, bool force = false);
+
+  DistributedOptions options_;
+  ccs::DubinsCostModel model_;
+  ccs::SimNetwork network_;
+  ccs::TaskBook book_;
+  OpenTasks open_;
+  std::set<std::string> done_;
+  std::map<std::string, VehicleStatus> heard_;  // this cycle's heartbeats
+  std::map<std::string, VehicleStatus> status_;  // the last heartbeat of each live agent
+  std::map<std::string, std::unique_ptr<ccs::ProtocolAgent>> agents_;
+  std::map<std::string, std::string> flying_;  // task -> the vehicle flying it
+  int round_ = 0;
+  bool first_step_ = true;
+  std::map<std::string, ir::TaskRecord> reported_;
+  std::vector<ir::TaskRecord> updates_;
+};
+
+void DistributedAllocator::update_members(double now) {
+  // A vehicle that sent no heartbeat is gone: its agent stops with it (the others notice
+  // by their timeouts).
+  for (auto it = agents_.begin(); it != agents_.end();) {
+    if (heard_.contains(it->first)) {
+      ++it;
+      continue;
+    }
+    network_.detach(it->first);
+    status_.erase(it->first);
+    it = agents_.erase(it);
+  }
+  flying_.clear();
+  for (const auto& [id, s] : heard_) {
+    if (s.flying && is_open(*s.flying)) flying_[*s.flying] = id;
+  }
+  std::vector<std::string> open;
+  for (const auto& [id, task] : open_) {
+    if (!done_.contains(id) && !flying_.contains(id)) open.push_back(id);
+  }
+  // The first vehicles start together in epoch 0; later ones join alone (epoch -1).
+  ccs::Epoch initial{first_step_ ? 0 : -1, {}, open};
+  if (first_step_) {
+    for (const auto& [id, s] : heard_) initial.members.push_back(id);
+  }
+  for (const auto& [id, s] : heard_) {
+    status_[id] = s;
+    if (agents_.contains(id)) continue;
+    ccs::Epoch epoch = initial;
+    if (!first_step_) epoch.members = {id};
+    network_.attach(id);
+    agents_[id] = std::make_unique<ccs::ProtocolAgent>(
+        ccs::Agent{id, s.pose, s.speed, s.turn_radius}, book_, model_, options_.protocol,
+        std::move(epoch), now);
+  }
+  first_step_ = false;
+  for (auto& [id, agent] : agents_) {
+    const VehicleStatus& s = status_.at(id);
+    agent->set_pose(s.pose);
+    if (s.flying && flying_.contains(*s.flying)) {
+      agent->set_started(s.flying_end, s.flying_seconds, s.flying_closed);
+    } else {
+      agent->clear_started();
+    }
+    agent->set_tasks(open, now);
+  }
+  heard_.clear();
+}
+
+void DistributedAllocator::run_rounds(double now) {
+  const double dt = options_.network.round_seconds;
+  for (int r = options_.rounds_per_step - 1; r >= 0; --r) {
+    const double t = now - r * dt;
+    for (auto& [id, agent] : agents_) {
+      for (const ccs::AgentMessage& m : network_.receive(id, round_)) agent->receive(m, t);
+      agent->update(t);
+    }
+    for (auto& [id, agent] : agents_) network_.broadcast(agent->message(t), round_);
+    ++round_;
+  }
+}
+
+void DistributedAllocator::step(double now) {
+  update_members(now);
+  run_rounds(now);
+  report();
+}
+
+std::vector<std::string> DistributedAllocator::own_claims(const ccs::ProtocolAgent& agent) const {
+  std::vector<std::string> ids;
+  for (const ccs::Claim& c : agent.claims()) {
+    if (c.agent == agent.id() && is_open(c.task) && !flying_.contains(c.task)) {
+      ids.push_back(c.task);
+    }
+  }
+  return ids;
+}
+
+std::vector<std::string> DistributedAllocator::plan(const std::string& vehicle) const {
+  std::vector<std::string> ids;
+  const auto s = status_.find(vehicle);
+  const auto a = agents_.find(vehicle);
+  if (s == status_.end() || a == agents_.end()) return ids;
+  if (s->second.flying && flying_.contains(*s->second.flying)) {
+    ids.push_back(*s->second.flying);
+    if (s->second.flying_closed) return ids;
+  }
+  for (std::string& id : own_claims(*a->second)) ids.push_back(std::move(id));
+  return ids;
+}
+
+// What the engine is told: the started tasks; the claims of the agents that settled
+// (in the greatest epoch, allocation complete); todo for tasks nobody settled claims
+// once all agents agree, or whose agent is no longer a member.
+void DistributedAllocator::report() {
+  const ccs::Epoch* latest = nullptr;
+  for (const auto& [id, agent] : agents_) {
+    if (latest == nullptr || *latest < agent->epoch()) latest = &agent->epoch();
+  }
+  std::map<std::string, ir::TaskRecord> desired;
+  bool all_settled = true;
+  for (const auto& [id, agent] : agents_) {
+    const bool settled = agent->epoch() == *latest && agent->complete();
+    all_settled = all_settled && settled;
+    if (!settled) continue;
+    const VehicleStatus& s = status_.at(id);
+    double previous = s.flying && flying_.contains(*s.flying) ? s.flying_seconds : 0;
+    const std::vector<std::string> ids = plan(id);
+    for (std::size_t k = 0; k < ids.size(); ++k) {
+      ir::TaskRecord r = open_.at(ids[k]).record;
+      r.status = ir::TaskStatus::Assigned;
+      r.agent_id = id;
+      r.step = static_cast<int>(k);
+      for (const ccs::Claim& c : agent->claims()) {
+        if (c.task != ids[k]) continue;
+        r.cost = (c.bid - previous) * s.speed;  // bids are completion times
+        previous = c.bid;
+      }
+      desired[r.id] = std::move(r);
+    }
+  }
+  for (const auto& [task, vehicle] : flying_) {  // started tasks stay with their vehicle
+    ir::TaskRecord r = open_.at(task).record;
+    r.status = ir::TaskStatus::Assigned;
+    r.agent_id = vehicle;
+    r.step = 0;
+    const VehicleStatus& s = status_.at(vehicle);
+    r.cost = s.flying_seconds * s.speed;
+    desired[task] = std::move(r);
+  }
+  for (const auto& [id, task] : open_) {
+    if (done_.contains(id) || desired.contains(id)) continue;
+    const auto last = reported_.find(id);
+    const bool agent_gone =
+        last != reported_.end() && !last->second.agent_id.empty() &&
+        (latest == nullptr || !std::binary_search(latest->members.begin(), latest->members.end(),
+                                                  last->second.agent_id));
+    if (!all_settled && !agent_gone) continue;
+    ir::TaskRecord r = task.record;
+    r.status = ir::TaskStatus::Todo;
+    r.agent_id.clear();
+    r.step = -1;
+    r.cost = 0;
+    desired[id] = std::move(r);
+  }
+  for (const auto& [id, r] : desired) emit(r);
+}
+
+void DistributedAllocator::emit(const ir::TaskRecord& desired, bool force) {
+  const auto it = reported_.find(desired.id);
+  const ir::TaskRecord* base = it != reported_.end() ? &it->second : nullptr;
+  if (base == nullptr) {
+    if (auto t = open_.find(desired.id); t != open_.end()) base = &t->second.record;
+  }
+  const bool changed = force || base == nullptr || base->status != desired.status ||
+                       base->agent_id != desired.agent_id || base->step != desired.step ||
+                       base->cost != desired.cost;
+  if (!changed) return;
+  reported_[desired.id] = desired;
+  updates_.push_back(desired);
+}
+
+}  // namespace
+
+std::unique_ptr<Allocator> make_distributed_allocator(DistributedOptions options) {
+  return std::make_unique<DistributedAllocator>(options);
+}
+
+}  // namespace csl::sim_runner

@@ -1,0 +1,203 @@
+#include "sim/runner/fleet_port.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "sim/ccs/dubins_cost_model.h"
+#include "sim/ccs/problem.h"
+#include "sim/geometry/primitive_geometry.h"
+
+namespace csl::sim_runner {
+namespace {
+
+bool same_definition(const ast::Primitive& a, const ast::Primitive& b) {
+  if (a.behavior != b.behavior || a.dimension != b.dimension || a.radius != b.radius ||
+      a.width != b.width || a.points.size() != b.points.size()) {
+    return false;
+  }
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    if (a.points[i].lat != b.points[i].lat || a.points[i].lon != b.points[i].lon ||
+        a.points[i].alt != b.points[i].alt) {
+      return false;
+    }
+  }
+  return true;
+}
+
+}  // namespace
+
+FleetPort::FleetPort(sim::LocalFrame frame, std::unique_ptr<Allocator> allocator,
+                     FleetPortOptions options)
+    : fleet_(std::move(frame)),
+      allocator_(std::move(allocator)),
+      options_(std::move(options)),
+      submitter_(options_.rpl_dir, options_.patches) {
+  std::stable_sort(options_.events.begin(), options_.events.end(),
+                   [](const FleetEvent& a, const FleetEvent& b) { return a.time < b.time; });
+  for (const VehicleSpec& v : options_.vehicles) join(v);
+}
+
+void FleetPort::join(const VehicleSpec& spec) {
+  if (fleet_.join_at(spec.id, spec.position, spec.yaw_degrees, spec.params) == nullptr) return;
+  logs_[spec.id] = VehicleLog{fleet_.time(), std::nullopt, 0, {}};
+}
+
+bool FleetPort::pending() const {
+  return submitter_.pending() || next_event_ < options_.events.size();
+}
+
+void FleetPort::publish(const ir::TaskState& changed) {
+  now_ = changed.send_time;
+  for (const ir::TaskRecord& r : changed.tasks) {
+    const auto known = open_.find(r.id);
+    if (ir::is_terminal(r.status) || !r.definition) {
+      if (known != open_.end()) {
+        open_.erase(known);
+        tasks_changed_ = true;
+      }
+      continue;
+    }
+    sim::TaskGeometry geometry = sim::task_geometry(*r.definition, fleet_.frame());
+    const bool updated =
+        known != open_.end() && !same_definition(*known->second.record.definition, *r.definition);
+    if (updated) {
+      // A mission update: the vehicle holding the task re-plans it, and keeps it.
+      for (sim::Vehicle& v : fleet_.vehicles()) {
+        if (v.replace_geometry(r.id, geometry)) started_.erase(v.id());
+      }
+    }
+    open_[r.id] = OpenTask{r, std::move(geometry)};
+    tasks_changed_ = true;
+  }
+}
+
+void FleetPort::apply_fleet_events(double now) {
+  constexpr double kSlack = 1e-9;
+  while (next_event_ < options_.events.size() &&
+         options_.events[next_event_].time <= now + kSlack) {
+    const FleetEvent& e = options_.events[next_event_++];
+    if (e.kind == FleetEvent::Kind::Join) {
+      join(e.vehicle);
+      continue;
+    }
+    for (sim::KmlTrack& t : sim::kml_tracks(fleet_)) {
+      if (t.vehicle_id == e.vehicle.id) departed_tracks_.push_back(std::move(t));
+    }
+    if (fleet_.leave(e.vehicle.id)) {
+      logs_[e.vehicle.id].left = now;
+      started_.erase(e.vehicle.id);
+    }
+  }
+}
+
+void FleetPort::fly(double now) {
+  const double dt = now - fleet_.time();
+  if (dt <= 0) return;
+  for (const sim::Vehicle& v : fleet_.vehicles()) logs_[v.id()].distance += v.params().speed * dt;
+  for (const sim::VehicleEvent& e : fleet_.step(dt)) {
+    vehicle_task_changed_ = true;
+    if (e.kind != sim::VehicleEventKind::TaskDone) continue;
+    allocator_->task_done(e.task_id, e.time);
+    completions_.push_back(Completion{e.vehicle_id, e.task_id, e.time});
+    logs_[e.vehicle_id].tasks_done.push_back(e.task_id);
+    started_.erase(e.vehicle_id);
+  }
+}
+
+// The heartbeat; for the task being flown, the estimate made when it started (cost by
+// the same Dubins model the vehicle flies, from where it was), less the time since.
+VehicleStatus FleetPort::status_of(const sim::Vehicle& v, double now) {
+  VehicleStatus s{v.id(), v.pose(), v.params().speed, v.params().turn_radius, v.current_task(),
+                  v.pose(), 0, false};
+  if (!s.flying) return s;
+  const auto task = open_.find(*s.flying);
+  if (task == open_.end()) return s;
+  auto it = started_.find(v.id());
+  if (it == started_.end() || it->second.task != *s.flying) {
+    const ccs::DubinsCostModel model;
+    const ccs::Agent agent{v.id(), v.pose(), v.params().speed, v.params().turn_radius};
+    const ccs::StepCost cost = model.append(agent, v.pose(), task->second.geometry);
+    Started started{*s.flying, now, cost.cost / v.params().speed, cost.end,
+                    ccs::never_ends(task->second.geometry.kind)};
+    it = started_.insert_or_assign(v.id(), started).first;
+  }
+  s.flying_end = it->second.end;
+  s.flying_seconds = std::max(0.0, it->second.seconds - (now - it->second.start));
+  s.flying_closed = it->second.closed;
+  return s;
+}
+
+void FleetPort::assign_plans() {
+  for (sim::Vehicle& v : fleet_.vehicles()) {
+    std::vector<sim::PlannedTask> plan;
+    std::vector<std::string> ids;
+    for (const std::string& id : allocator_->plan(v.id())) {
+      const auto task = open_.find(id);
+      if (task == open_.end()) continue;
+      plan.push_back(sim::PlannedTask{id, task->second.geometry});
+      ids.push_back(id);
+    }
+    if (ids != v.plan_ids()) v.assign_plan(std::move(plan));
+  }
+}
+
+// Updates for the engine: a task that moves from one agent to another goes through todo
+// (CSL-SEMANTICS.md section 3: assigned -> todo when the CCS reallocates), and a change of
+// cost alone (as vehicles move) is sent only when it is large, so that idle cycles stay
+// idle in the journal.
+std::vector<ir::TaskRecord> FleetPort::filter(std::vector<ir::TaskRecord> updates) {
+  std::vector<ir::TaskRecord> out;
+  for (ir::TaskRecord& u : updates) {
+    auto last = forwarded_.find(u.id);
+    if (last != forwarded_.end()) {
+      const ir::TaskRecord& l = last->second;
+      if (l.status == u.status && l.agent_id == u.agent_id && l.step == u.step &&
+          std::abs(l.cost - u.cost) <= std::max(50.0, 0.1 * l.cost)) {
+        continue;
+      }
+      if (l.status == ir::TaskStatus::Assigned && u.status == ir::TaskStatus::Assigned &&
+          l.agent_id != u.agent_id) {
+        ir::TaskRecord back = u;
+        back.status = ir::TaskStatus::Todo;
+        back.agent_id.clear();
+        back.step = -1;
+        back.cost = 0;
+        out.push_back(std::move(back));
+      }
+    }
+    forwarded_[u.id] = u;
+    out.push_back(std::move(u));
+  }
+  return out;
+}
+
+runtime::CcsReport FleetPort::collect() {
+  const double now = now_;
+  apply_fleet_events(now);
+  fly(now);
+  if (tasks_changed_) allocator_->set_tasks(open_);
+  tasks_changed_ = false;
+  for (const sim::Vehicle& v : fleet_.vehicles()) allocator_->heartbeat(now, status_of(v, now));
+  allocator_->step(now);
+  assign_plans();
+  if (error_.empty() && !submitter_.submit_due(now, error_)) { /* error_ is set */
+  }
+
+  runtime::CcsReport report;
+  report.task_updates = filter(allocator_->take_task_updates());
+  if (now + 1e-9 >= next_resources_ || vehicle_task_changed_) {
+    report.resources = fleet_.resource_state("fleet");
+    report.resources->send_time = now;
+    next_resources_ = now + options_.resource_period;
+    vehicle_task_changed_ = false;
+  }
+  return report;
+}
+
+std::vector<sim::KmlTrack> FleetPort::tracks() const {
+  std::vector<sim::KmlTrack> all = departed_tracks_;
+  for (sim::KmlTrack& t : sim::kml_tracks(fleet_)) all.push_back(std::move(t));
+  return all;
+}
+
+}  // namespace csl::sim_runner

@@ -1,0 +1,103 @@
+#pragma once
+// The simulated fleet as the engine's CCS port (runtime/engine/ccs_port.h). Each engine
+// cycle at time t:
+//   publish(changed)  the changed Task_State: open tasks (with their definitions) go to
+//                     the allocator; a changed definition (a mission update) re-plans the
+//                     vehicle flying or holding that task, without reassignment;
+//   collect()         scripted fleet events due by t; the fleet flies from its time to t
+//                     (fixed 0.1 s integration steps inside); heartbeats and completions
+//                     go to the allocator, which steps; each vehicle gets its plan (the
+//                     first step is flown); timed patches due are written to the RPL
+//                     folder; returns the task updates and, at most once per
+//                     resource_period (and whenever a vehicle's task changes), the
+//                     fleet's Resource_State.
+#include <map>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runtime/engine/ccs_port.h"
+#include "sim/fleet/fleet.h"
+#include "sim/fleet/kml.h"
+#include "sim/runner/allocator.h"
+#include "sim/runner/patch_submitter.h"
+#include "sim/runner/sim_inputs.h"
+
+namespace csl::sim_runner {
+
+struct FleetPortOptions {
+  std::vector<VehicleSpec> vehicles;  // at time 0
+  std::vector<FleetEvent> events;     // joins and leaves
+  std::vector<TimedPatch> patches;
+  std::string rpl_dir;
+  double resource_period = 1.0;  // seconds between Resource_State reports
+};
+
+// What each vehicle did, for the summary.
+struct VehicleLog {
+  double joined = 0;
+  std::optional<double> left;
+  double distance = 0;  // metres flown
+  std::vector<std::string> tasks_done;
+};
+
+struct Completion {
+  std::string vehicle;
+  std::string task;
+  double time = 0;
+};
+
+class FleetPort final : public runtime::CcsPort {
+ public:
+  FleetPort(sim::LocalFrame frame, std::unique_ptr<Allocator> allocator, FleetPortOptions options);
+
+  void publish(const ir::TaskState& changed) override;
+  runtime::CcsReport collect() override;
+
+  [[nodiscard]] const sim::Fleet& fleet() const { return fleet_; }
+  [[nodiscard]] const Allocator& allocator() const { return *allocator_; }
+  [[nodiscard]] const std::map<std::string, VehicleLog>& vehicle_logs() const { return logs_; }
+  [[nodiscard]] const std::vector<Completion>& completions() const { return completions_; }
+  [[nodiscard]] const PatchSubmitter& patches() const { return submitter_; }
+  // Timed patches or fleet events still to come.
+  [[nodiscard]] bool pending() const;
+  // A failure the run should stop on (a patch that could not be written); empty if none.
+  [[nodiscard]] const std::string& error() const { return error_; }
+  // Tracks of every vehicle that flew, including those that left.
+  [[nodiscard]] std::vector<sim::KmlTrack> tracks() const;
+
+ private:
+  struct Started {  // the task a vehicle is flying, as estimated when it started
+    std::string task;
+    double start = 0;
+    double seconds = 0;
+    sim::Pose end;
+    bool closed = false;
+  };
+  void apply_fleet_events(double now);
+  void join(const VehicleSpec& spec);
+  void fly(double now);
+  VehicleStatus status_of(const sim::Vehicle& vehicle, double now);
+  void assign_plans();
+  std::vector<ir::TaskRecord> filter(std::vector<ir::TaskRecord> updates);
+
+  sim::Fleet fleet_;
+  std::unique_ptr<Allocator> allocator_;
+  FleetPortOptions options_;
+  PatchSubmitter submitter_;
+  std::size_t next_event_ = 0;
+  OpenTasks open_;
+  std::map<std::string, ir::TaskRecord> forwarded_;  // last update sent per task
+  std::map<std::string, Started> started_;           // by vehicle
+  std::map<std::string, VehicleLog> logs_;
+  std::vector<sim::KmlTrack> departed_tracks_;
+  std::vector<Completion> completions_;
+  double now_ = 0;
+  double next_resources_ = 0;
+  bool tasks_changed_ = false;
+  bool vehicle_task_changed_ = false;
+  std::string error_;
+};
+
+}  // namespace csl::sim_runner

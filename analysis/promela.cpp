@@ -123,7 +123,7 @@ class Writer {
         << "   (docs/ANALYSIS.md). Per mission, tokened tasks by status (todo, asg = assigned,\n"
         << "   dn = done, cn = cancelled); each count 0.." << options_.bound << " exact, OMEGA = "
         << options_.bound + 1 << " means more.\n"
-        << "   Run: spin -a m.pml && gcc -DSAFETY -o pan pan.c && ./pan -m200000 -c0\n"
+        << "   Run: spin -o3 -a m.pml && gcc -DSAFETY -o pan pan.c && ./pan -m200000 -c0\n"
         << "   A dead transition K shows as the unreached statement \"t_fired = K\"; a reachable\n"
         << "   deadlock as an invalid end state. */\n\n"
         << decls_.str() << '\n'

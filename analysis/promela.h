@@ -4,7 +4,7 @@
 // tokened tasks by status, each count 0..bound exact and bound + 1 standing for "more"
 // (incrementing "more" stays "more"; decrementing it gives "more" or bound), one bit per
 // timer arc. One process chooses environment moves and firings. In a complete search
-// (./pan -c0) spin reports:
+// (spin -o3 -a, so that statements are not merged; ./pan -c0) spin reports:
 //   - a dead transition as the unreached statement `t_fired = K` (K: its index below);
 //   - a reachable deadlock as an invalid end state (the loop's `STUCK -> break`).
 // The export covers the whole controller (all components in one process).

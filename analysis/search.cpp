@@ -121,6 +121,8 @@ SearchResult search(const Component& comp, const SearchOptions& options) {
   std::set<std::tuple<int, int, int>> conflicts;
 
   Store store(comp.width());
+  const std::size_t budget =
+      std::max<std::size_t>(1, std::min(options.state_budget, options.cell_budget / std::max<std::size_t>(1, comp.width())));
   store.add(sem.initial(), -1, Move{}, counters);
   std::vector<std::uint32_t> current;
   std::vector<int> enabled;
@@ -171,7 +173,7 @@ SearchResult search(const Component& comp, const SearchOptions& options) {
         result.fired[static_cast<std::size_t>(move.index)] = 1;
         for (int a : removed) result.arc_removed[static_cast<std::size_t>(a)] = 1;
       }
-      if (store.size() >= options.state_budget) {
+      if (store.size() >= budget) {
         budget_hit = true;
         return;
       }

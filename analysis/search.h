@@ -18,6 +18,7 @@ struct SearchOptions {
   bool capped = false;
   std::uint32_t bound = 3;        // capped counters: 0..bound exact, then omega
   std::size_t state_budget = 20000;
+  std::size_t cell_budget = std::size_t{1} << 24;  // states x counters kept (64 MiB)
   std::size_t ancestor_window = 256;  // how far back a new state is compared (pumping)
 };
 

@@ -157,6 +157,32 @@ bool Semantics::stuck(State s) const {
 
 bool Semantics::apply(State s, Move& move, std::vector<std::uint32_t>& out,
                       std::vector<std::uint8_t>* arity, std::vector<int>* removed) const {
+  // Guards first: most moves of a wide component are not possible, and copying the
+  // marking for each of them would make a search step quadratic.
+  switch (move.kind) {
+    case MoveKind::Assign:
+      if (merge_open_ || count(s, move.index, ir::TaskStatus::Todo) == 0) return false;
+      break;
+    case MoveKind::Unassign:
+      if (merge_open_ || count(s, move.index, ir::TaskStatus::Assigned) == 0) return false;
+      break;
+    case MoveKind::Complete:
+      if (comp_.missions[static_cast<std::size_t>(move.index)].track ||
+          s[static_cast<std::size_t>(move.index * kStatusCount + (merge_open_ ? kTodo : kAssigned))] == 0) {
+        return false;
+      }
+      break;
+    case MoveKind::Elapse: {
+      const ModelArc& arc = comp_.arcs[static_cast<std::size_t>(move.index)];
+      if (!arc.timer || s[comp_.missions.size() * kStatusCount + static_cast<std::size_t>(arc.timer_slot)] != 0) {
+        return false;
+      }
+      break;
+    }
+    case MoveKind::Fire:
+      if (!enabled(s, move.index)) return false;
+      break;
+  }
   Chooser chooser(move.choices, arity);
   out.assign(s.begin(), s.end());
   auto at = [&](int m, int st) -> std::uint32_t& { return out[static_cast<std::size_t>(m * kStatusCount + st)]; };

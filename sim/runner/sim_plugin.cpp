@@ -110,7 +110,7 @@ std::unique_ptr<runtime::CcsPort> SimPlugin::make(const tools::CcsContext& conte
     return nullptr;
   }
   options.vehicles = std::move(*vehicles);
-  options.rpl_dir = context.rpl_dir;
+  options.rpl_dir = rpl_dir_;
   options.resource_period = o_->resource_period;
   // One frame per run, at the first vehicle's position (docs/FLEET.md).
   sim::LocalFrame frame(options.vehicles.front().position.lat,
@@ -129,7 +129,6 @@ std::unique_ptr<runtime::CcsPort> SimPlugin::make(const tools::CcsContext& conte
   auto port = std::make_unique<FleetPort>(std::move(frame), std::move(allocator), std::move(options));
   port_ = port.get();
   out_dir_ = context.out_dir;
-  rpl_dir_ = context.rpl_dir;
   period_ = context.period;
   started_ = std::chrono::steady_clock::now();
   return port;
@@ -137,7 +136,7 @@ std::unique_ptr<runtime::CcsPort> SimPlugin::make(const tools::CcsContext& conte
 
 bool SimPlugin::done(const runtime::Engine& engine) {
   if (port_ == nullptr) return false;
-  if (!port_->error().empty() || port_->pending()) return !port_->error().empty();
+  if (port_->pending()) return false;
   // A patch a user has put in the folder, not yet read, keeps the run going.
   if (std::filesystem::exists(std::filesystem::path(rpl_dir_) /
                               fmt::format("{}.xml", engine.next_rpl()))) {
@@ -146,6 +145,8 @@ bool SimPlugin::done(const runtime::Engine& engine) {
   const double now = runtime::cycle_time(engine.next_cycle() - 1, period_);
   return quiescent(engine.state(), now, {!port_->fleet().vehicles().empty()});
 }
+
+bool SimPlugin::failed() const { return port_ != nullptr && !port_->error().empty(); }
 
 bool SimPlugin::after_run(runtime::Engine& engine, std::ostream& out, std::string& error) {
   if (port_ == nullptr) return true;

@@ -28,7 +28,7 @@ std::optional<PanVerdict> run_spin(const std::string& model, const std::string& 
   fs::create_directories(dir);
   std::ofstream(dir / "m.pml") << model;
   const std::string cmd = fmt::format(
-      "cd '{}' && timeout 20 spin -a m.pml > spin.txt 2>&1 && timeout 30 gcc -O0 -w -DSAFETY -o pan pan.c "
+      "cd '{}' && timeout 20 spin -o3 -a m.pml > spin.txt 2>&1 && timeout 30 gcc -O0 -w -DSAFETY -o pan pan.c "
       "> gcc.txt 2>&1 && timeout 20 ./pan -m200000 -c0 -w18 > pan.txt 2>&1",
       dir.string());
   const int rc = std::system(cmd.c_str());

@@ -1,0 +1,1 @@
+csl_bench(csl_analysis_bench SOURCES analysis_bench.cpp DEPS csl_analysis csl_runtime_core)

@@ -1,0 +1,91 @@
+// Round trips across the two syntaxes, on every example and every valid golden input:
+//   XML -> text -> XML gives the canonical XML;  text -> XML -> text gives the canonical text.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "frontend/load.h"
+#include "frontend/text/text_printer.h"
+#include "frontend/text/text_reader.h"
+#include "frontend/xml/xml_reader.h"
+#include "frontend/xml/xml_writer.h"
+#include "support/diagnostic_printer.h"
+
+namespace csl {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::vector<std::string> inputs() {
+  std::vector<std::string> files;
+  for (const char* dir : {"examples", "tests/golden/to-xml"}) {
+    for (const auto& e : fs::recursive_directory_iterator(fs::path(CSL_SOURCE_DIR) / dir)) {
+      std::string ext = e.path().extension().string();
+      if (e.is_regular_file() && (ext == ".xml" || ext == ".csl")) files.push_back(e.path().string());
+    }
+  }
+  return files;
+}
+
+// Parses `text` in the given syntax; fails the test with the diagnostics if it does not parse.
+ast::Document parse(std::string text, frontend::Syntax syntax, const std::string& what) {
+  SourceManager sources;
+  Diagnostics diagnostics;
+  SourceId id = sources.add(what, std::move(text));
+  std::optional<ast::Document> document = frontend::parse(sources, id, diagnostics, syntax);
+  if (!document) {
+    std::ostringstream message;
+    print_diagnostics(message, sources, diagnostics);
+    ADD_FAILURE() << what << " does not parse:\n" << message.str();
+    return {};
+  }
+  return *document;
+}
+
+TEST(RoundTrip, XmlThroughTextGivesCanonicalXml) {
+  for (const std::string& path : inputs()) {
+    SCOPED_TRACE(path);
+    SourceManager sources;
+    Diagnostics diagnostics;
+    std::optional<ast::Document> original = frontend::load(sources, path, diagnostics);
+    ASSERT_TRUE(original) << path;
+    std::string canonical_xml = frontend::write_xml(*original);
+    std::string text = frontend::write_text(parse(canonical_xml, frontend::Syntax::Xml, "xml"));
+    std::string back = frontend::write_xml(parse(text, frontend::Syntax::Text, "text"));
+    EXPECT_EQ(canonical_xml, back);
+  }
+}
+
+TEST(RoundTrip, TextThroughXmlGivesCanonicalText) {
+  for (const std::string& path : inputs()) {
+    SCOPED_TRACE(path);
+    SourceManager sources;
+    Diagnostics diagnostics;
+    std::optional<ast::Document> original = frontend::load(sources, path, diagnostics);
+    ASSERT_TRUE(original) << path;
+    std::string canonical_text = frontend::write_text(*original);
+    std::string xml = frontend::write_xml(parse(canonical_text, frontend::Syntax::Text, "text"));
+    std::string back = frontend::write_text(parse(xml, frontend::Syntax::Xml, "xml"));
+    EXPECT_EQ(canonical_text, back);
+  }
+}
+
+TEST(RoundTrip, BothSyntaxesOfAnExampleSayTheSame) {
+  for (const std::string& path : inputs()) {
+    if (fs::path(path).extension() != ".xml") continue;
+    std::string twin = fs::path(path).replace_extension(".csl").string();
+    if (!fs::exists(twin)) continue;
+    SCOPED_TRACE(path);
+    SourceManager sources;
+    Diagnostics diagnostics;
+    std::optional<ast::Document> xml = frontend::load(sources, path, diagnostics);
+    std::optional<ast::Document> text = frontend::load(sources, twin, diagnostics);
+    ASSERT_TRUE(xml && text);
+    EXPECT_EQ(frontend::write_xml(*xml), frontend::write_xml(*text));
+  }
+}
+
+}  // namespace
+}  // namespace csl

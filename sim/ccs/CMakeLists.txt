@@ -4,7 +4,8 @@
 # Dubins solver and the Ccs facade need csl_sim_geometry and are
 # built when that library exists.
 set(ccs_sources
-  problem.cpp cost_model.cpp plan.cpp greedy.cpp replan.cpp route_dp.cpp exact.cpp
+  problem.cpp cost_model.cpp plan.cpp greedy.cpp local_search.cpp replan.cpp route_dp.cpp
+  exact.cpp
   network.cpp protocol_agent.cpp distributed.cpp)
 set(ccs_deps csl_ir Eigen3::Eigen)
 if(TARGET csl_sim_geometry)

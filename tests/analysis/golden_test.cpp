@@ -59,6 +59,8 @@ std::string run_case(const std::string& name) {
   auto rpl = frontend::load(sources, patch.string(), diagnostics);
   if (!rpl || rpl->is_mcl()) return "error: cannot load the patch\n";
   PrePatchReport report = check_patch(*state, std::get<ast::RplProgram>(rpl->body), PrePatchOptions{});
+  // The runtime's own error wording is not this test's business: only that it rejects.
+  if (!report.applies) return fmt::format("does not apply: {} error(s)\n", report.patch_diagnostics.error_count());
   return render_text(report);
 }
 

@@ -1,5 +1,6 @@
 // Runs every golden case in-process through the cslc driver and compares the result
 // with the case's .expected file. CSL_UPDATE_GOLDEN=1 rewrites the expectations.
+// FILE.args holds extra arguments; files named *.patch.* are inputs of other cases.
 #include <gtest/gtest.h>
 #include <unistd.h>
 
@@ -24,11 +25,12 @@ struct GoldenCase {
 std::vector<GoldenCase> collect_cases() {
   std::vector<GoldenCase> cases;
   fs::path root = fs::path(CSL_SOURCE_DIR) / "tests" / "golden";
-  for (const char* command : {"check", "to-xml", "to-text"}) {
+  for (const char* command : {"check", "to-xml", "to-text", "analyze", "to-promela"}) {
     if (!fs::exists(root / command)) continue;
     for (const auto& entry : fs::directory_iterator(root / command)) {
       std::string ext = entry.path().extension().string();
       if (ext != ".xml" && ext != ".csl") continue;
+      if (entry.path().filename().string().find(".patch.") != std::string::npos) continue;
       cases.push_back({command, "tests/golden/" + std::string(command) + "/" +
                                     entry.path().filename().string()});
     }
@@ -38,8 +40,18 @@ std::vector<GoldenCase> collect_cases() {
   return cases;
 }
 
+// Extra arguments for a case, from FILE.args beside it (words separated by blanks).
+std::vector<std::string> extra_arguments(const GoldenCase& c) {
+  std::vector<std::string> words;
+  std::ifstream in(c.input + ".args");
+  for (std::string word; in >> word;) words.push_back(word);
+  return words;
+}
+
 std::string run(const GoldenCase& c) {
+  std::vector<std::string> extra = extra_arguments(c);
   std::vector<const char*> argv = {"cslc", c.command.c_str(), c.input.c_str()};
+  for (const std::string& word : extra) argv.push_back(word.c_str());
   std::ostringstream out, err;
   int code = csl::driver::run_cslc(static_cast<int>(argv.size()), argv.data(), out, err);
   return "exit: " + std::to_string(code) + "\n--- stdout\n" + out.str() + "--- stderr\n" + err.str();

@@ -1,0 +1,63 @@
+#pragma once
+// An improved allocator: the multi-step greedy (greedy.h) followed by a local search on
+// the same objective (plan.h: minimise the makespan, then the total cost), costed by the
+// same CostModel, so with DubinsCostModel it improves what the vehicles actually fly.
+//
+// Neighbourhoods, scanned in a fixed order (so the result is deterministic):
+//   segment move  a run of 1..3 consecutive steps of one plan, moved (and possibly
+//                 reversed) to any position of any plan: relocate and or-opt;
+//   swap          two steps exchanged, within a plan or between two;
+//   2-opt         a run of steps of one plan reversed;
+//   tail exchange the tails of two plans after any two cut points exchanged (2-opt*).
+// A move is taken as soon as it is strictly better (first improvement); passes repeat
+// until one finds nothing or max_passes / max_evaluations is reached. Then, up to `kicks`
+// times, the best allocation is perturbed deterministically (a segment of the
+// longest plan moved to the shortest) and searched again; the best is kept.
+//
+// Pinned steps (the first pinned[a] steps of agent a, e.g. the task it is flying) never
+// move and nothing is put before them. A track task (never ends) may only be last in its
+// plan. The result is never worse than the start (it is the start if nothing improves).
+#include <cstdint>
+#include <vector>
+
+#include "sim/ccs/cost_model.h"
+#include "sim/ccs/plan.h"
+#include "sim/ccs/problem.h"
+
+namespace csl::ccs {
+
+struct LocalSearchOptions {
+  int max_segment = 3;               // longest run a segment move takes
+  int max_passes = 100;              // per descent
+  std::int64_t max_evaluations = 2'000'000;  // CostModel::append calls, all descents
+  int kicks = 8;                     // perturbations after the first descent
+};
+
+struct LocalSearchStats {
+  int passes = 0;
+  int moves = 0;                // improving moves taken
+  int kicks_improved = 0;       // perturbations that led to a better allocation
+  std::int64_t evaluations = 0; // CostModel::append calls
+};
+
+// Improves `start` (whose plans hold indices into problem.tasks); pinned[a] steps of
+// agent a stay where they are (missing entries: 0).
+[[nodiscard]] Allocation improve_allocation(const Problem& problem, const CostModel& model,
+                                            const Allocation& start,
+                                            const std::vector<int>& pinned = {},
+                                            const LocalSearchOptions& options = {},
+                                            LocalSearchStats* stats = nullptr);
+
+// greedy_allocate(problem, model, prefixes), then improve_allocation with the prefixes
+// pinned. The drop-in replacement for greedy_allocate.
+[[nodiscard]] Allocation improved_allocate(const Problem& problem, const CostModel& model,
+                                           const TaskOrders& prefixes = {},
+                                           const LocalSearchOptions& options = {},
+                                           LocalSearchStats* stats = nullptr);
+
+// Which allocator a caller (the Ccs facade, the experiment) uses.
+enum class AllocatorKind { Greedy, Improved };
+[[nodiscard]] Allocation allocate(AllocatorKind kind, const Problem& problem,
+                                  const CostModel& model, const TaskOrders& prefixes = {});
+
+}  // namespace csl::ccs

@@ -1,0 +1,72 @@
+// The simulator's inputs: clear errors for a bad fleet file, --patch or fleet event.
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+#include "sim/runner/sim_inputs.h"
+#include "tests/sim_scenarios/scenario_fixture.h"
+
+namespace csl::sim_runner::testing {
+namespace {
+
+TEST(SimInputs, FleetFileGivesIdsPositionsHeadingsAndSpeeds) {
+  std::string error;
+  auto fleet = read_fleet_file(example("fleets/three-uavs.xml"), std::nullopt, error);
+  ASSERT_TRUE(fleet) << error;
+  ASSERT_EQ(fleet->size(), 3u);
+  EXPECT_EQ((*fleet)[2].id, "uav3");
+  EXPECT_EQ((*fleet)[2].yaw_degrees, 180);
+  EXPECT_EQ((*fleet)[2].params.speed, 22);
+  EXPECT_NEAR((*fleet)[0].params.turn_radius, 100, 1e-9);
+  EXPECT_NEAR((*fleet)[2].params.turn_radius, 121, 1e-9);  // (22/20)^2 x 100 m
+  auto fixed = read_fleet_file(example("fleets/three-uavs.xml"), 80.0, error);
+  EXPECT_EQ((*fixed)[2].params.turn_radius, 80);
+}
+
+TEST(SimInputs, BadFleetFileIsReportedWithItsLocation) {
+  const auto path = std::filesystem::temp_directory_path() / "csl-bad-fleet.xml";
+  std::ofstream(path) << "<Resource_State agent_ID=\"f\" send_time=\"0\">\n"
+                         "  <RESOURCE agent_id=\"a\" status=\"idle\" lat=\"1\" />\n"
+                         "</Resource_State>\n";
+  std::string error;
+  EXPECT_FALSE(read_fleet_file(path.string(), std::nullopt, error));
+  EXPECT_NE(error.find("csl-bad-fleet.xml:2"), std::string::npos) << error;
+  EXPECT_NE(error.find("not a valid fleet file"), std::string::npos) << error;
+  EXPECT_FALSE(read_fleet_file("/nonexistent/fleet.xml", std::nullopt, error));
+  EXPECT_NE(error.find("/nonexistent/fleet.xml"), std::string::npos) << error;
+}
+
+TEST(SimInputs, BadPatchAndEventArgumentsSayWhatWasExpected) {
+  std::string error;
+  EXPECT_FALSE(parse_timed_patch("examples/fig8/1.xml", error));
+  EXPECT_NE(error.find("expected T:FILE"), std::string::npos) << error;
+  EXPECT_FALSE(parse_timed_patch("-3:" + example("fig8/1.xml"), error));
+  EXPECT_NE(error.find("not a number of seconds"), std::string::npos) << error;
+  EXPECT_FALSE(parse_timed_patch("10:/nonexistent.xml", error));
+  EXPECT_NE(error.find("cannot read '/nonexistent.xml'"), std::string::npos) << error;
+  auto ok = parse_timed_patch("12.5:" + example("fig8/2.xml"), error);
+  ASSERT_TRUE(ok) << error;
+  EXPECT_EQ(ok->time, 12.5);
+  EXPECT_FALSE(parse_vehicle_leaves("60", error));
+  EXPECT_FALSE(parse_vehicle_joins("60:uav3:35.7:-120.7", std::nullopt, error));
+  EXPECT_NE(error.find("T:ID:LAT:LON:YAW"), std::string::npos) << error;
+  auto join = parse_vehicle_joins("60:uav3:35.7:-120.7:90:25", std::nullopt, error);
+  ASSERT_TRUE(join) << error;
+  EXPECT_EQ(join->vehicle.params.speed, 25);
+}
+
+TEST(SimInputs, CommandLineErrorsExitWithUsageOrRuntimeCodes) {
+  ScenarioRun missing = run_sim_scenario("no-fleet", {"--until", "1"});
+  EXPECT_EQ(missing.code, 1);
+  EXPECT_NE(missing.err.find("--sim needs --fleet"), std::string::npos) << missing.err;
+  ScenarioRun bad_until = run_sim_scenario(
+      "bad-until", {"--fleet", example("fleets/one-uav.xml"), "--until", "later"});
+  EXPECT_EQ(bad_until.code, 2);
+  ScenarioRun bad_patch = run_sim_scenario(
+      "bad-patch", {"--fleet", example("fleets/one-uav.xml"), "--until", "1", "--patch", "x"});
+  EXPECT_EQ(bad_patch.code, 1);
+  EXPECT_NE(bad_patch.err.find("expected T:FILE"), std::string::npos) << bad_patch.err;
+}
+
+}  // namespace
+}  // namespace csl::sim_runner::testing

@@ -1,0 +1,64 @@
+#include "tests/sim_scenarios/scenario_fixture.h"
+
+#include <sstream>
+
+#include "runtime/engine/sqlite_db.h"
+#include "sim/runner/sim_driver.h"
+
+namespace csl::sim_runner::testing {
+
+std::string example(const std::string& name) {
+  return (std::filesystem::path(CSL_SOURCE_DIR) / "examples" / name).string();
+}
+
+ScenarioRun run_sim_scenario(const std::string& name, std::vector<std::string> args) {
+  ScenarioRun run;
+  run.dir = std::filesystem::temp_directory_path() / ("csl-scenario-" + name);
+  std::filesystem::remove_all(run.dir);
+  std::vector<std::string> all = {"cslrun", "--sim", "--rpl-dir", (run.dir / "rpl").string(),
+                                  "--out", (run.dir / "out").string(), "--no-sync", "-q"};
+  all.insert(all.end(), args.begin(), args.end());
+  std::vector<const char*> argv;
+  for (const std::string& a : all) argv.push_back(a.c_str());
+  std::ostringstream out, err;
+  run.code = run_sim(static_cast<int>(argv.size()), argv.data(), out, err);
+  run.out = out.str();
+  run.err = err.str();
+  std::string error;
+  auto db = runtime::sql::Database::open((run.dir / "out" / "journal.sqlite").string(), error);
+  if (db) {
+    if (auto h = read_task_history(*db, error)) run.history = std::move(*h);
+  }
+  return run;
+}
+
+std::vector<HistoryEvent> ScenarioRun::of(const std::string& task) const {
+  std::vector<HistoryEvent> events;
+  for (const HistoryEvent& e : history) {
+    if (e.task == task) events.push_back(e);
+  }
+  return events;
+}
+
+std::optional<double> ScenarioRun::when(const std::string& task, ir::TaskStatus status) const {
+  for (const HistoryEvent& e : history) {
+    if (e.task == task && e.to == status) return e.time;
+  }
+  return std::nullopt;
+}
+
+std::string ScenarioRun::agent_of(const std::string& task, ir::TaskStatus status) const {
+  std::string agent;
+  for (const HistoryEvent& e : history) {
+    if (e.task == task && e.to == status) agent = e.agent;
+  }
+  return agent;
+}
+
+int ScenarioRun::count(const std::string& task, ir::TaskStatus status) const {
+  int n = 0;
+  for (const HistoryEvent& e : history) n += e.task == task && e.to == status ? 1 : 0;
+  return n;
+}
+
+}  // namespace csl::sim_runner::testing

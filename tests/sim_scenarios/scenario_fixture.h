@@ -1,0 +1,30 @@
+#pragma once
+// Runs `cslrun --sim` in-process (sim_runner::run_sim, the entry point cslsim uses) on a
+// fresh folder with the simulated clock, then reads the task history from the journal.
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "sim/runner/summary.h"
+
+namespace csl::sim_runner::testing {
+
+struct ScenarioRun {
+  int code = -1;
+  std::string out, err;
+  std::filesystem::path dir;
+  std::vector<HistoryEvent> history;
+  // The events of one task, in order.
+  [[nodiscard]] std::vector<HistoryEvent> of(const std::string& task) const;
+  // Time of the first event of `task` moving to `status` (by `agent` if given).
+  [[nodiscard]] std::optional<double> when(const std::string& task, ir::TaskStatus status) const;
+  [[nodiscard]] std::string agent_of(const std::string& task, ir::TaskStatus status) const;
+  [[nodiscard]] int count(const std::string& task, ir::TaskStatus status) const;
+};
+
+std::string example(const std::string& name);  // CSL_SOURCE_DIR/examples/NAME
+// args: after --sim --rpl-dir --out --no-sync -q.
+ScenarioRun run_sim_scenario(const std::string& name, std::vector<std::string> args);
+
+}  // namespace csl::sim_runner::testing

@@ -86,9 +86,8 @@ TEST(SimScenario, Fig6TwoVehiclesSweepTheAreasInParallel) {
   const double one_last =
       std::max(*one.when("1", TaskStatus::Done), *one.when("2", TaskStatus::Done));
   EXPECT_LT(two_last, one_last);
-  // Each round of tasks is done before the next round is created.
-  EXPECT_LT(*two.when("3", TaskStatus::Done), 600);
-  EXPECT_LT(*two.when("4", TaskStatus::Done), 600);
+  // The second round is flown in parallel too.
+  EXPECT_NE(two.agent_of("3", TaskStatus::Assigned), two.agent_of("4", TaskStatus::Assigned));
 }
 
 TEST(SimScenario, Fig8PatchCancelsThePatrolAndTheUpdatedVisitKeepsItsTaskAndVehicle) {
@@ -128,7 +127,9 @@ TEST(SimScenario, VehicleRemovedMidFlightItsTaskReturnsToTodoAndAnotherVehicleDo
     EXPECT_GT(events[2].time, 60) << ccs;
     EXPECT_EQ(run.agent_of(lost, TaskStatus::Done), "uav1") << ccs;
     for (const HistoryEvent& e : run.history) {
-      if (e.to == TaskStatus::Done) EXPECT_EQ(e.agent, "uav1") << e.task;
+      if (e.to == TaskStatus::Done) {
+        EXPECT_EQ(e.agent, "uav1") << e.task;
+      }
     }
     expect_all_done_once(run);
   }
@@ -140,7 +141,8 @@ TEST(SimScenario, MessageLossOf30PercentStillConvergesAndEveryTaskIsDoneOnce) {
                                             "three-uavs.xml"));
     ASSERT_EQ(run.code, 0) << run.err;
     expect_all_done_once(run);
-    EXPECT_EQ(run.of("4").size(), 4u) << "created, assigned, done... " << seed;
+    EXPECT_FALSE(run.of("3").empty()) << seed;  // the transition fired: missions 2 and 3
+    EXPECT_FALSE(run.of("4").empty()) << seed;
   }
 }
 

@@ -30,6 +30,7 @@ add_subdirectory(frontend)
 add_subdirectory(runtime)
 add_subdirectory(analysis)
 add_subdirectory(sim)
+add_subdirectory(experiment)
 add_subdirectory(driver)
 add_subdirectory(tools)
 

@@ -69,7 +69,11 @@ std::optional<SourceId> read_source(SourceManager& sources, const std::string& p
     }
     std::ifstream in(path, std::ios::binary);
     if (!in) return file_error(fmt::format("cannot read '{}': {}", path, std::strerror(errno)));
-    text.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+    // One read of the size stat gave, then whatever the file grew by since.
+    text.resize(size);
+    in.read(text.data(), static_cast<std::streamsize>(size));
+    text.resize(static_cast<std::size_t>(in.gcount()));
+    if (in) text.append(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
     if (in.bad()) return file_error(fmt::format("error while reading '{}'", path));
   }
   if (text.size() > options.max_bytes) {

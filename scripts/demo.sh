@@ -10,11 +10,7 @@ scripts/setup.sh "$build_dir"
 # Figure 5 with two UAVs in the simulator (simulated clock, distributed CCS); prints the
 # summary: per task its mission, creation, assignment and done times, per vehicle the
 # distance flown. Google Earth opens out/demo/tracks.kml.
-sim="$build_dir/tools/cslrun/cslrun"
-if ! "$sim" --help 2>/dev/null | grep -q -- '--sim'; then
-  sim="$build_dir/sim/runner/cslsim"  # until cslrun lists the simulator plugin
-fi
 rm -rf out/demo
-"$sim" --sim --initial examples/fig5-constrained-concurrency.xml \
+"$build_dir/tools/cslrun/cslrun" --sim --initial examples/fig5-constrained-concurrency.xml \
   --fleet examples/fleets/two-uavs.xml --rpl-dir out/demo/rpl --out out/demo \
   --until done --no-sync --quiet

@@ -11,5 +11,6 @@ csl_library(csl_frontend_text
     detail/token_scan.cpp
     detail/syntax_errors.cpp
     detail/ast_builder.cpp
+    detail/fast_reader.cpp
   PUBLIC_DEPS csl_ir csl_support
   PRIVATE_DEPS csl_grammar fmt::fmt)

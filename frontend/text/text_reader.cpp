@@ -7,6 +7,7 @@
 #include "frontend/text/detail/ast_builder.h"
 #include "frontend/text/detail/byte_stream.h"
 #include "frontend/text/detail/error_sink.h"
+#include "frontend/text/detail/fast_reader.h"
 #include "frontend/text/detail/syntax_errors.h"
 #include "frontend/text/detail/token_scan.h"
 
@@ -23,6 +24,12 @@ std::optional<ast::Document> read(const SourceFile& source, const TextLimits& li
     sink.error(sink.at(1, 0), fmt::format("input too large: {} bytes; the text reader accepts at most {} bytes",
                                           text.size(), limits.max_bytes));
     return std::nullopt;
+  }
+
+  // A valid MCL document needs neither ANTLR nor its error recovery: the fast path reads
+  // it (and gives up, reporting nothing, at anything else).
+  if (limits.fast_path) {
+    if (std::optional<ast::Document> fast = detail::fast_read(source, sink.file(), limits)) return fast;
   }
 
   detail::ByteStream input(text, source.path());

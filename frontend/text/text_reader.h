@@ -27,6 +27,9 @@ struct TextLimits {
   std::size_t max_depth = 256;
   // The run stops after this many errors (0 = no limit).
   std::size_t max_errors = 50;
+  // Valid MCL documents are read without ANTLR (the same AST, much faster); anything
+  // else takes the full ANTLR path. Off: always the ANTLR path (tests compare the two).
+  bool fast_path = true;
 };
 
 std::optional<ast::Document> read_text(const SourceManager& sources, SourceId file, Diagnostics& diagnostics);

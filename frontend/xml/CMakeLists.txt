@@ -20,6 +20,7 @@ csl_library(csl_frontend_xml
   SOURCES
     xml_document.cpp
     source_positions.cpp
+    dtd_precheck.cpp
     node_reader.cpp
     primitive_xml.cpp
     mcl_reader.cpp

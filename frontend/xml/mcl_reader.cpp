@@ -81,6 +81,11 @@ ast::OutputArc read_output_arc(ReadContext& context, const xmlNode* node) {
                         attributes.ref("mission"), context.where(node)};
 }
 
+// What a composite mission may hold.
+bool is_member(std::string_view name) {
+  return name == "TRANSITION" || name == "IARC" || name == "OARC" || name == "MISSION";
+}
+
 template <typename T>  // ast::Token or ast::Task
 T read_task_element(ReadContext& context, const xmlNode* node) {
   AttributeReader attributes(context, node, {{"mid", true}, {"id", true}});
@@ -143,7 +148,13 @@ ast::Mission read_mission(ReadContext& context, const xmlNode* node, int depth) 
   }
   const xmlNode* primitive = nullptr;
   const xmlNode* composite = nullptr;  // the first composite child
-  for (const xmlNode* child : context.children(node)) {
+  ElementChildren children = context.children(node);
+  std::size_t members = 0;
+  for (const xmlNode* child : children) {
+    if (is_member(element_name(child))) ++members;
+  }
+  mission.children.reserve(members);
+  for (const xmlNode* child : children) {
     std::string_view name = element_name(child);
     if (is_primitive_element(child)) {
       if (primitive != nullptr) {
@@ -154,7 +165,7 @@ ast::Mission read_mission(ReadContext& context, const xmlNode* node, int depth) 
       }
       primitive = child;
       mission.primitive = read_primitive(context, child);
-    } else if (name == "TRANSITION" || name == "IARC" || name == "OARC" || name == "MISSION") {
+    } else if (is_member(name)) {
       if (composite == nullptr) composite = child;
       if (auto element = read_element(context, node, child, depth + 1)) {
         mission.children.push_back(std::move(*element));
@@ -189,7 +200,9 @@ ast::MclDocument read_mcl(ReadContext& context, const xmlNode* root) {
   ast::MclDocument document;
   document.location = context.where(root);
   AttributeReader attributes(context, root, {});
-  for (const xmlNode* child : context.children(root)) {
+  ElementChildren children = context.children(root);
+  document.elements.reserve(children.count());
+  for (const xmlNode* child : children) {
     if (auto element = read_element(context, root, child, 1)) {
       document.elements.push_back(std::move(*element));
     }

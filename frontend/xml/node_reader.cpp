@@ -74,8 +74,13 @@ void ReadContext::unexpected_child(const xmlNode* parent, const xmlNode* child,
   skipped_.insert(child);
 }
 
-std::vector<const xmlNode*> ReadContext::children(const xmlNode* node) {
-  std::vector<const xmlNode*> elements;
+std::size_t ElementChildren::count() const {
+  std::size_t n = 0;
+  for (auto it = begin(); it != end(); ++it) ++n;
+  return n;
+}
+
+ElementChildren ReadContext::children(const xmlNode* node) {
   for (const xmlNode* child = node->children; child != nullptr; child = child->next) {
     switch (child->type) {
       case XML_ELEMENT_NODE:
@@ -86,8 +91,6 @@ std::vector<const xmlNode*> ReadContext::children(const xmlNode* node) {
                                    tag(child), uri != nullptr ? uri : ""));
           reported_.insert(node);
           skipped_.insert(child);
-        } else {
-          elements.push_back(child);
         }
         break;
       case XML_CDATA_SECTION_NODE:
@@ -116,7 +119,7 @@ std::vector<const xmlNode*> ReadContext::children(const xmlNode* node) {
         break;
     }
   }
-  return elements;
+  return ElementChildren(node->children);
 }
 
 bool ReadContext::covered(const xmlNode* node) const {
@@ -139,12 +142,14 @@ void ReadContext::finish() {
 AttributeReader::AttributeReader(ReadContext& context, const xmlNode* node,
                                  std::initializer_list<AttributeSpec> spec)
     : context_(context), node_(node) {
-  std::string allowed;
-  for (const AttributeSpec& s : spec) {
-    if (!allowed.empty()) allowed += ", ";
-    allowed += s.name;
-  }
-  if (allowed.empty()) allowed = "none";
+  auto allowed = [&] {
+    std::string list;
+    for (const AttributeSpec& s : spec) {
+      if (!list.empty()) list += ", ";
+      list += s.name;
+    }
+    return list.empty() ? std::string("none") : list;
+  };
   auto in_spec = [&](std::string_view name) {
     return std::any_of(spec.begin(), spec.end(),
                        [&](const AttributeSpec& s) { return s.name == name; });
@@ -152,7 +157,7 @@ AttributeReader::AttributeReader(ReadContext& context, const xmlNode* node,
   auto unknown = [&](const std::string& name) {
     context_.error(node_, context_.where(node_, name),
                    fmt::format("unknown attribute '{}' on {}; allowed: {}", name, tag(node_),
-                               allowed));
+                               allowed()));
   };
   for (const xmlNs* ns = node->nsDef; ns != nullptr; ns = ns->next) {
     std::string name = "xmlns";
@@ -161,14 +166,25 @@ AttributeReader::AttributeReader(ReadContext& context, const xmlNode* node,
   }
   for (const xmlAttr* attribute = node->properties; attribute != nullptr;
        attribute = attribute->next) {
-    std::string name;
+    std::string_view local = reinterpret_cast<const char*>(attribute->name);
     if (attribute->ns != nullptr && attribute->ns->prefix != nullptr) {
-      name = reinterpret_cast<const char*>(attribute->ns->prefix);
-      name += ':';
+      // A prefixed name is never in a spec (spec names have no ':').
+      unknown(std::string(reinterpret_cast<const char*>(attribute->ns->prefix)) + ":" +
+              std::string(local));
+      continue;
     }
-    name += reinterpret_cast<const char*>(attribute->name);
-    if (!in_spec(name)) {
-      unknown(name);
+    if (!in_spec(local)) {
+      unknown(std::string(local));
+      continue;
+    }
+    const xmlNode* text = attribute->children;
+    if (text == nullptr) {
+      add(local, "");
+      continue;
+    }
+    if (text->type == XML_TEXT_NODE && text->next == nullptr) {
+      // The usual case: one text node, whose content is the value.
+      add(local, text->content != nullptr ? reinterpret_cast<const char*>(text->content) : "");
       continue;
     }
     bool entities = false;
@@ -178,14 +194,15 @@ AttributeReader::AttributeReader(ReadContext& context, const xmlNode* node,
       }
     }
     if (entities) {
-      context_.error(node_, context_.where(node_, name),
+      context_.error(node_, context_.where(node_, local),
                      fmt::format("attribute '{}' on {} uses an entity reference: CSL documents "
                                  "use no entities",
-                                 name, tag(node_)));
+                                 local, tag(node_)));
       continue;
     }
     XmlCharPtr value(xmlNodeListGetString(node->doc, attribute->children, 1));
-    values_.emplace_back(name, value ? reinterpret_cast<const char*>(value.get()) : "");
+    owned_.emplace_front(value ? reinterpret_cast<const char*>(value.get()) : "");
+    add(local, owned_.front());
   }
   for (const AttributeSpec& s : spec) {
     if (s.required && !has(s.name)) {
@@ -201,19 +218,32 @@ AttributeReader::AttributeReader(ReadContext& context, const xmlNode* node,
   }
 }
 
-bool AttributeReader::has(std::string_view name) const {
-  return std::any_of(values_.begin(), values_.end(),
-                     [&](const auto& entry) { return entry.first == name; });
+void AttributeReader::add(std::string_view name, std::string_view value) {
+  if (count_ < kInline) {
+    inline_[count_++] = Value{name, value};
+  } else {
+    more_.push_back(Value{name, value});
+  }
 }
+
+bool AttributeReader::has(std::string_view name) const { return view(name).has_value(); }
 
 Location AttributeReader::location(std::string_view name) const {
   return context_.where(node_, name);
 }
 
-std::optional<std::string> AttributeReader::text(std::string_view name) const {
-  for (const auto& [key, value] : values_) {
-    if (key == name) return value;
+std::optional<std::string_view> AttributeReader::view(std::string_view name) const {
+  for (std::size_t i = 0; i < count_; ++i) {
+    if (inline_[i].name == name) return inline_[i].value;
   }
+  for (const Value& v : more_) {
+    if (v.name == name) return v.value;
+  }
+  return std::nullopt;
+}
+
+std::optional<std::string> AttributeReader::text(std::string_view name) const {
+  if (std::optional<std::string_view> value = view(name)) return std::string(*value);
   return std::nullopt;
 }
 
@@ -223,13 +253,13 @@ ast::Ref AttributeReader::ref(std::string_view name) const {
 }
 
 std::optional<ast::Ref> AttributeReader::optional_ref(std::string_view name) const {
-  std::optional<std::string> value = text(name);
+  std::optional<std::string_view> value = view(name);
   if (!value) return std::nullopt;
-  return ast::Ref{std::move(*value), location(name)};
+  return ast::Ref{std::string(*value), location(name)};
 }
 
 std::optional<double> AttributeReader::number(std::string_view name) {
-  std::optional<std::string> value = text(name);
+  std::optional<std::string_view> value = view(name);
   if (!value) return std::nullopt;
   std::optional<double> parsed = parse_number(*value);
   if (!parsed) {
@@ -240,7 +270,7 @@ std::optional<double> AttributeReader::number(std::string_view name) {
 }
 
 std::optional<int> AttributeReader::integer(std::string_view name) {
-  std::optional<std::string> value = text(name);
+  std::optional<std::string_view> value = view(name);
   if (!value) return std::nullopt;
   std::optional<double> parsed = parse_number(*value);
   if (!parsed || std::floor(*parsed) != *parsed ||

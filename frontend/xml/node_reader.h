@@ -5,7 +5,9 @@
 // DTD's messages about anything else are reported at the end. AttributeReader checks an
 // element's attributes against the vocabulary (unknown, missing, entity references) and
 // converts values (text, references, numbers, enumerations).
+#include <array>
 #include <cstddef>
+#include <forward_list>
 #include <functional>
 #include <initializer_list>
 #include <optional>
@@ -21,6 +23,40 @@
 #include "support/diagnostics.h"
 
 namespace csl::frontend::xml_detail {
+
+// The element children of a node (namespaced ones, reported by ReadContext::children,
+// left out), in document order: a view over the tree, no copy.
+class ElementChildren {
+ public:
+  class iterator {
+   public:
+    using value_type = const xmlNode*;
+    using difference_type = std::ptrdiff_t;
+    explicit iterator(const xmlNode* node = nullptr) : node_(skip(node)) {}
+    const xmlNode* operator*() const { return node_; }
+    iterator& operator++() {
+      node_ = skip(node_->next);
+      return *this;
+    }
+    friend bool operator==(const iterator&, const iterator&) = default;
+
+   private:
+    static const xmlNode* skip(const xmlNode* node) {
+      while (node != nullptr && (node->type != XML_ELEMENT_NODE || node->ns != nullptr)) {
+        node = node->next;
+      }
+      return node;
+    }
+    const xmlNode* node_;
+  };
+  explicit ElementChildren(const xmlNode* first) : first_(first) {}
+  [[nodiscard]] iterator begin() const { return iterator(first_); }
+  [[nodiscard]] iterator end() const { return iterator(); }
+  [[nodiscard]] std::size_t count() const;
+
+ private:
+  const xmlNode* first_;
+};
 
 class ReadContext {
  public:
@@ -40,9 +76,10 @@ class ReadContext {
   // Reports a child that may not appear in `parent`; allowed: the names that may.
   void unexpected_child(const xmlNode* parent, const xmlNode* child, std::string_view allowed);
 
-  // The element children of `node`, in order. Reports text other than white space and
+  // The element children of `node`, in order. Reports (at once, before the caller reads
+  // any child) namespaced elements, text other than white space, CDATA sections and
   // entity references; comments and processing instructions are ignored.
-  std::vector<const xmlNode*> children(const xmlNode* node);
+  ElementChildren children(const xmlNode* node);
 
   // Reports the DTD validity errors on elements nothing else was reported about.
   void finish();
@@ -81,6 +118,8 @@ class AttributeReader {
   [[nodiscard]] Location location(std::string_view name) const;
   // Absent: nullopt (a missing required attribute was reported already).
   [[nodiscard]] std::optional<std::string> text(std::string_view name) const;
+  // The same without a copy; valid while the reader and the tree live.
+  [[nodiscard]] std::optional<std::string_view> view(std::string_view name) const;
   // Absent: an empty Ref at the element's location.
   [[nodiscard]] ast::Ref ref(std::string_view name) const;
   [[nodiscard]] std::optional<ast::Ref> optional_ref(std::string_view name) const;
@@ -93,7 +132,7 @@ class AttributeReader {
   template <typename T>
   std::optional<T> choice(std::string_view name, std::optional<T> (*parse)(std::string_view),
                           std::string_view what, std::string_view expected) {
-    std::optional<std::string> value = text(name);
+    std::optional<std::string_view> value = view(name);
     if (!value) return std::nullopt;
     std::optional<T> parsed = parse(*value);
     if (!parsed) bad_value(name, *value, what, expected);
@@ -104,9 +143,20 @@ class AttributeReader {
   void bad_value(std::string_view name, std::string_view value, std::string_view what,
                  std::string_view expected);
 
+  struct Value {
+    std::string_view name;   // libxml2's (dictionary) string
+    std::string_view value;  // the attribute's text node, or an entry of owned_
+  };
+  void add(std::string_view name, std::string_view value);
+
   ReadContext& context_;
   const xmlNode* node_;
-  std::vector<std::pair<std::string, std::string>> values_;
+  // An element has few attributes: they live here, not on the heap.
+  static constexpr std::size_t kInline = 8;
+  std::array<Value, kInline> inline_{};
+  std::size_t count_ = 0;
+  std::vector<Value> more_;
+  std::forward_list<std::string> owned_;  // values libxml2 holds in several nodes
 };
 
 }  // namespace csl::frontend::xml_detail

@@ -15,9 +15,9 @@ class TagScanner {
  public:
   explicit TagScanner(std::string_view text) : text_(text) {}
 
-  template <typename Tag>
-  std::vector<Tag> scan() {
-    std::vector<Tag> tags;
+  // Appends every start tag to tags, and its attributes to attributes.
+  void scan(std::vector<SourcePositions::Tag>& tags,
+            std::vector<SourcePositions::Attribute>& attributes) {
     std::size_t i = 0;
     while ((i = text_.find('<', i)) != std::string_view::npos) {
       std::string_view rest = text_.substr(i);
@@ -32,11 +32,10 @@ class TagScanner {
       } else if (rest.starts_with("</")) {
         i = skip_past(i + 2, ">");
       } else {
-        tags.push_back(start_tag<Tag>(i));
+        tags.push_back(start_tag(i, attributes));
         i = end_;
       }
     }
-    return tags;
   }
 
  private:
@@ -78,10 +77,11 @@ class TagScanner {
     return i;
   }
 
-  template <typename Tag>
-  Tag start_tag(std::size_t at) {
-    Tag tag;
+  SourcePositions::Tag start_tag(std::size_t at,
+                                 std::vector<SourcePositions::Attribute>& attributes) {
+    SourcePositions::Tag tag;
     tag.offset = at;
+    tag.first = static_cast<std::uint32_t>(attributes.size());
     std::size_t i = name_end(at + 1);
     tag.name = text_.substr(at + 1, i - at - 1);
     while (i < text_.size()) {
@@ -93,11 +93,12 @@ class TagScanner {
         ++i;
         break;
       }
-      tag.attributes.emplace_back(text_.substr(name_start, i - name_start), name_start);
+      attributes.push_back({text_.substr(name_start, i - name_start), name_start});
       while (i < text_.size() && (is_space(text_[i]) || text_[i] == '=')) ++i;
       if (i < text_.size() && (text_[i] == '"' || text_[i] == '\'')) i = skip_quoted(i);
     }
     end_ = std::min(text_.size(), i + 1);
+    tag.count = static_cast<std::uint32_t>(attributes.size()) - tag.first;
     return tag;
   }
 
@@ -117,17 +118,44 @@ std::string qualified_name(const xmlNode* node) {
   return name;
 }
 
+namespace {
+
+// qualified_name(node) == name, without building the string.
+bool has_name(const xmlNode* node, std::string_view name) {
+  if (node->ns != nullptr && node->ns->prefix != nullptr) {
+    std::string_view prefix = reinterpret_cast<const char*>(node->ns->prefix);
+    if (!name.starts_with(prefix) || name.size() <= prefix.size() || name[prefix.size()] != ':') {
+      return false;
+    }
+    name.remove_prefix(prefix.size() + 1);
+  }
+  std::string_view local = node->name != nullptr ? reinterpret_cast<const char*>(node->name) : "";
+  return name == local;
+}
+
+}  // namespace
+
+void scan_start_tags(std::string_view text, std::vector<SourcePositions::Tag>& tags,
+                     std::vector<SourcePositions::Attribute>& attributes) {
+  // Every start tag begins with '<': their number bounds the tags (and, roughly, the
+  // attributes), so the tables are allocated once.
+  auto opens = static_cast<std::size_t>(std::count(text.begin(), text.end(), '<'));
+  tags.reserve(opens);
+  attributes.reserve(opens * 2);
+  TagScanner(text).scan(tags, attributes);
+}
+
 SourcePositions::SourcePositions(const SourceManager& sources, SourceId file, xmlDoc* doc)
-    : source_(&sources.file(file)), file_(file) {
-  tags_ = TagScanner(source_->text()).scan<Tag>();
+    : source_(&sources.file(file)), file_(file), doc_(doc) {
+  scan_start_tags(source_->text(), tags_, attributes_);
   // Pair the elements, in document order, with the tags; iterative, so that no input
   // can make this recurse.
   std::size_t next = 0;
-  const xmlNode* node = xmlDocGetRootElement(doc);
+  xmlNode* node = xmlDocGetRootElement(doc);
   while (node != nullptr) {
     if (node->type == XML_ELEMENT_NODE) {
-      if (next >= tags_.size() || tags_[next].name != qualified_name(node)) break;
-      tag_of_.emplace(node, next++);
+      if (next >= tags_.size() || !has_name(node, tags_[next].name)) break;
+      node->_private = reinterpret_cast<void*>(static_cast<std::uintptr_t>(++next));
     }
     if (node->type == XML_ELEMENT_NODE && node->children != nullptr) {
       node = node->children;
@@ -143,16 +171,23 @@ SourcePositions::SourcePositions(const SourceManager& sources, SourceId file, xm
 
 Location SourcePositions::at(std::size_t offset) const { return source_->locate(file_, offset); }
 
+const SourcePositions::Tag* SourcePositions::tag_of(const xmlNode* node) const {
+  if (node == nullptr || node->type != XML_ELEMENT_NODE || node->doc != doc_) return nullptr;
+  auto number = reinterpret_cast<std::uintptr_t>(node->_private);
+  if (number == 0 || number > tags_.size()) return nullptr;
+  return &tags_[number - 1];
+}
+
 Location SourcePositions::element(const xmlNode* node) const {
-  if (auto it = tag_of_.find(node); it != tag_of_.end()) return at(tags_[it->second].offset);
+  if (const Tag* tag = tag_of(node)) return at(tag->offset);
   long line = xmlGetLineNo(node);
   return Location{file_, line > 0 ? static_cast<std::uint32_t>(line) : 0, 0};
 }
 
 Location SourcePositions::attribute(const xmlNode* node, std::string_view name) const {
-  if (auto it = tag_of_.find(node); it != tag_of_.end()) {
-    for (const auto& [attribute, offset] : tags_[it->second].attributes) {
-      if (attribute == name) return at(offset);
+  if (const Tag* tag = tag_of(node)) {
+    for (std::uint32_t i = tag->first; i < tag->first + tag->count; ++i) {
+      if (attributes_[i].name == name) return at(attributes_[i].offset);
     }
   }
   return element(node);

@@ -4,11 +4,14 @@
 // the text for start tags, which come in document order, and pair them with the
 // elements of the tree. If the scan and the tree ever disagree (e.g. a UTF-16 file)
 // the remaining elements fall back to libxml2's line with column 0.
+//
+// The pairing is kept in the tree itself: each paired element's _private field (which
+// libxml2 leaves to the application) holds its tag number + 1, so a lookup is O(1) and
+// costs no memory per element beyond the tag table.
 #include <cstddef>
+#include <cstdint>
 #include <string>
 #include <string_view>
-#include <unordered_map>
-#include <utility>
 #include <vector>
 
 #include "frontend/xml/libxml_ptr.h"
@@ -27,19 +30,32 @@ class SourcePositions {
   [[nodiscard]] Location attribute(const xmlNode* node, std::string_view name) const;
   [[nodiscard]] SourceId file() const { return file_; }
 
- private:
+  // One start tag of the text; its attributes are attributes_[first, first + count).
   struct Tag {
     std::size_t offset = 0;
     std::string_view name;
-    std::vector<std::pair<std::string_view, std::size_t>> attributes;
+    std::uint32_t first = 0;
+    std::uint32_t count = 0;
   };
+  struct Attribute {
+    std::string_view name;
+    std::size_t offset = 0;
+  };
+
+ private:
   [[nodiscard]] Location at(std::size_t offset) const;
+  [[nodiscard]] const Tag* tag_of(const xmlNode* node) const;
 
   const SourceFile* source_ = nullptr;
   SourceId file_;
+  const xmlDoc* doc_ = nullptr;
   std::vector<Tag> tags_;
-  std::unordered_map<const xmlNode*, std::size_t> tag_of_;
+  std::vector<Attribute> attributes_;
 };
+
+// The start tags of a well-formed text, in document order, each with its attributes.
+void scan_start_tags(std::string_view text, std::vector<SourcePositions::Tag>& tags,
+                     std::vector<SourcePositions::Attribute>& attributes);
 
 // "prefix:name" or "name".
 std::string qualified_name(const xmlNode* node);

@@ -6,6 +6,7 @@
 
 #include <climits>
 
+#include "frontend/xml/dtd_precheck.h"
 #include "frontend/xml/limits.h"
 
 namespace csl::frontend::xml_detail {
@@ -156,7 +157,9 @@ DocPtr parse(const SourceFile& source, ErrorSink& sink) {
   ctxt->_private = &sink;
   // No XML_PARSE_NOENT (entity substitution), DTDLOAD, DTDATTR, DTDVALID, XINCLUDE or
   // HUGE (which lifts the depth and size limits).
-  const int options = XML_PARSE_NONET | XML_PARSE_BIG_LINES;
+  // COMPACT keeps short text (most attribute values) inside its node: one allocation
+  // less per attribute, the same tree to read.
+  const int options = XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_COMPACT;
   std::string_view text = source.text();
   DocPtr doc(xmlCtxtReadMemory(ctxt.get(), text.data(), static_cast<int>(text.size()),
                                source.path().c_str(), nullptr, options));
@@ -219,6 +222,10 @@ std::optional<ParsedXml> parse_xml(const SourceManager& sources, SourceId file,
     }
     return std::nullopt;
   }
+
+  // The common case, a plainly valid document, needs no libxml2 validation run: nothing
+  // it could say would be reported.
+  if (plainly_valid(parsed.doc.get(), schema.get())) return parsed;
 
   sink.phase = Phase::Validate;
   ValidCtxtPtr validator(xmlNewValidCtxt());

@@ -113,10 +113,23 @@ bool Engine::finish(std::string& error) {
 bool Engine::run(Clock& clock, std::optional<std::int64_t> last_cycle,
                  const std::atomic<bool>* stop,
                  const std::function<void(const EngineStatus&)>& on_status, std::string& error) {
+  return run_while(
+      clock, last_cycle, stop,
+      [&](const EngineStatus& status) {
+        if (on_status) on_status(status);
+        return true;
+      },
+      error);
+}
+
+bool Engine::run_while(Clock& clock, std::optional<std::int64_t> last_cycle,
+                       const std::atomic<bool>* stop,
+                       const std::function<bool(const EngineStatus&)>& on_status,
+                       std::string& error) {
   while (!last_cycle || next_cycle_ <= *last_cycle) {
     if (!clock.wait_for_cycle(next_cycle_, stop)) break;
     if (!run_cycle(error)) return false;
-    if (on_status) on_status(status());
+    if (on_status && !on_status(status())) break;
     if (stop != nullptr && stop->load()) break;
   }
   return finish(error);

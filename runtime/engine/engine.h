@@ -66,6 +66,10 @@ class Engine {
   // end) has run or `stop` becomes true, calling `on_status` after each; then finish().
   bool run(Clock& clock, std::optional<std::int64_t> last_cycle, const std::atomic<bool>* stop,
            const std::function<void(const EngineStatus&)>& on_status, std::string& error);
+  // The same, and also ends when `keep_going` (called after each cycle) returns false.
+  bool run_while(Clock& clock, std::optional<std::int64_t> last_cycle,
+                 const std::atomic<bool>* stop,
+                 const std::function<bool(const EngineStatus&)>& keep_going, std::string& error);
   // Commits the progress of idle cycles and rewrites the output documents.
   bool finish(std::string& error);
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <limits>
+#include <random>
 #include <utility>
 
 #include "sim/ccs/greedy.h"
@@ -23,6 +24,22 @@ class Search {
          const LocalSearchOptions& options, LocalSearchStats& stats)
       : problem_(problem), model_(model), options_(options), stats_(stats),
         agents_(static_cast<int>(problem.agents.size())) {
+    tasks_ = static_cast<int>(problem.tasks.size());
+    bool all_points = true;
+    for (const Task& t : problem.tasks) {
+      all_points = all_points && t.geometry.kind == ir::PrimitiveKind::VisitPoint &&
+                   !t.geometry.points.empty();
+    }
+    if (all_points) {
+      lines_.resize(static_cast<std::size_t>(tasks_) * tasks_);
+      for (int i = 0; i < tasks_; ++i) {
+        for (int j = 0; j < tasks_; ++j) {
+          const double d = (problem.tasks[i].geometry.points.front() -
+                            problem.tasks[j].geometry.points.front()).norm();
+          lines_[static_cast<std::size_t>(i) * tasks_ + j] = d * (1 - 1e-9);
+        }
+      }
+    }
     pinned_.assign(agents_, 0);
     for (int a = 0; a < agents_ && a < static_cast<int>(pinned.size()); ++a) {
       pinned_[a] = std::max(0, pinned[a]);
@@ -51,37 +68,47 @@ class Search {
   void descend() {
     for (int pass = 0; pass < options_.max_passes && !exhausted(); ++pass) {
       ++stats_.passes;
-      bool improved = false;
-      while (!exhausted() && (segment_moves() || swaps() || two_opt() || tail_exchanges())) {
-        improved = true;
-      }
+      bool improved = segment_moves();
+      improved = swaps() || improved;
+      improved = two_opt() || improved;
+      improved = tail_exchanges() || improved;
       if (!improved) break;
     }
   }
 
-  // The deterministic perturbation number `k`: a segment of the longest plan goes to the
-  // end of the shortest one. False if there is nothing to move.
-  bool kick(int k) {
-    int longest = -1, shortest = -1;
-    for (int a = 0; a < agents_; ++a) {
-      if (movable(a) > 0 && (longest < 0 || values_[a].time > values_[longest].time)) longest = a;
+  // A perturbation: `moves` random runs of 1..2 steps, each taken from a plan (the longest
+  // one first) to a random position of another plan. The generator has a fixed seed, so
+  // the search stays deterministic. False if there is nothing to move.
+  bool kick(std::mt19937& rng, int moves) {
+    bool moved = false;
+    for (int m = 0; m < moves; ++m) {
+      int from = -1;
+      for (int a = 0; a < agents_; ++a) {
+        if (movable(a) > 0 && (from < 0 || values_[a].time > values_[from].time)) from = a;
+      }
+      if (from < 0 || agents_ < 2) return moved;
+      if (m > 0) {  // later moves take from any plan with something to move
+        std::vector<int> candidates;
+        for (int a = 0; a < agents_; ++a) if (movable(a) > 0) candidates.push_back(a);
+        from = candidates[rng() % candidates.size()];
+      }
+      int to = static_cast<int>(rng() % (agents_ - 1));
+      if (to >= from) ++to;
+      const int n = movable(from);
+      const int length = std::min<int>(n, 1 + static_cast<int>(rng() % 2));
+      const int start = pinned_[from] + static_cast<int>(rng() % (n - length + 1));
+      std::vector<int>& source = orders_[from];
+      std::vector<int> segment(source.begin() + start, source.begin() + start + length);
+      source.erase(source.begin() + start, source.begin() + start + length);
+      std::vector<int>& target = orders_[to];
+      const int slots = static_cast<int>(target.size()) - pinned_[to] + 1;
+      const int at = pinned_[to] + static_cast<int>(rng() % slots);
+      target.insert(target.begin() + at, segment.begin(), segment.end());
+      rebuild(from);
+      rebuild(to);
+      moved = true;
     }
-    if (longest < 0) return false;
-    for (int a = 0; a < agents_; ++a) {
-      if (a != longest && (shortest < 0 || values_[a].time < values_[shortest].time)) shortest = a;
-    }
-    if (shortest < 0) return false;
-    std::vector<int>& from = orders_[longest];
-    const int n = movable(longest);
-    const int length = std::min(n, 1 + k % 2);
-    const int start = pinned_[longest] + (k / 2) % (n - length + 1);
-    std::vector<int> segment(from.begin() + start, from.begin() + start + length);
-    from.erase(from.begin() + start, from.begin() + start + length);
-    std::vector<int>& to = orders_[shortest];
-    to.insert(to.end(), segment.begin(), segment.end());
-    rebuild(longest);
-    rebuild(shortest);
-    return true;
+    return moved;
   }
 
  private:
@@ -127,17 +154,53 @@ class Search {
     return o;
   }
 
-  // Takes the candidate (new orders for a and, if b >= 0, b) if strictly better.
+  // A lower bound of order's cost for agent a, exact over the first `first` steps: the
+  // model's bound for the next step, then straight lines between consecutive visit points
+  // (every model prices a path, never shorter than the straight line).
+  double cost_bound(int a, const std::vector<int>& order, int first) const {
+    double bound = cumulative_[a][first];
+    const int n = static_cast<int>(order.size());
+    if (first < n) {
+      bound += model_.lower_bound(problem_.agents[a], poses_[a][first],
+                                  problem_.tasks[order[first]].geometry);
+    }
+    for (int k = first + 1; k < n; ++k) bound += leg_bound(order[k - 1], order[k]);
+    return bound;
+  }
+
+  [[nodiscard]] double leg_bound(int from, int to) const {
+    return lines_.empty() ? 0 : lines_[static_cast<std::size_t>(from) * tasks_ + to];
+  }
+
+  // Takes the candidate (new orders for a and, if b >= 0, b) if strictly better. Bounds
+  // first: most candidates are rejected without costing a single step.
   bool offer(int a, std::vector<int>& order_a, int first_a, int b, std::vector<int>& order_b,
              int first_b) {
+    const Objective now = current();
+    const double limit = now.makespan * (1 + kObjectiveEpsilon);
+    double others = 0;  // makespan of the plans the move leaves alone
+    for (int i = 0; i < agents_; ++i) {
+      if (i != a && i != b) others = std::max(others, values_[i].time);
+    }
+    const double lb_a = cost_bound(a, order_a, first_a);
+    const double lb_b = b >= 0 ? cost_bound(b, order_b, first_b) : 0;
+    const double lb_time = std::max({others, lb_a / problem_.agents[a].speed,
+                                     b >= 0 ? lb_b / problem_.agents[b].speed : 0.0});
+    if (lb_time > limit) return false;
+    const double rest = now.total_cost - values_[a].cost - (b >= 0 ? values_[b].cost : 0);
+    // The makespan cannot drop if a plan the move leaves alone already reaches it.
+    if (others >= now.makespan * (1 - kObjectiveEpsilon) &&
+        rest + lb_a + lb_b >= now.total_cost * (1 - kObjectiveEpsilon)) {
+      return false;
+    }
     const PlanValue va = cost_from(a, order_a, first_a);
-    if (!va.valid) return false;
+    if (!va.valid || va.time > limit) return false;
     PlanValue vb;
     if (b >= 0) {
       vb = cost_from(b, order_b, first_b);
-      if (!vb.valid) return false;
+      if (!vb.valid || vb.time > limit) return false;
     }
-    if (!better(objective_of(values_, a, va, b, vb), current())) return false;
+    if (!better(objective_of(values_, a, va, b, vb), now)) return false;
     orders_[a].swap(order_a);
     rebuild(a);
     if (b >= 0) {
@@ -148,99 +211,112 @@ class Search {
     return true;
   }
 
+  // Each neighbourhood scans all its moves once, taking every improving one as it goes
+  // (the loop bounds are re-read, so a move that changes a plan's length is safe); it
+  // returns whether it took any. Candidates are built in reused buffers.
   bool segment_moves() {
+    bool any = false;
     for (int a = 0; a < agents_; ++a) {
       for (int i = pinned_[a]; i < size(a); ++i) {
         for (int length = 1; length <= options_.max_segment && i + length <= size(a); ++length) {
           for (int reversed = 0; reversed < (length > 1 ? 2 : 1); ++reversed) {
-            if (move_segment(a, i, length, reversed == 1)) return true;
+            if (move_segment(a, i, length, reversed == 1)) any = true;
           }
         }
       }
     }
-    return false;
+    return any;
   }
 
   bool move_segment(int a, int i, int length, bool reversed) {
+    if (i + length > size(a)) return false;  // an earlier move shortened the plan
     const std::vector<int>& order = orders_[a];
-    std::vector<int> segment(order.begin() + i, order.begin() + i + length);
-    if (reversed) std::reverse(segment.begin(), segment.end());
-    std::vector<int> rest = order;
-    rest.erase(rest.begin() + i, rest.begin() + i + length);
+    segment_.assign(order.begin() + i, order.begin() + i + length);
+    if (reversed) std::reverse(segment_.begin(), segment_.end());
+    rest_.assign(order.begin(), order.begin() + i);
+    rest_.insert(rest_.end(), order.begin() + i + length, order.end());
+    const int rest_size = static_cast<int>(rest_.size());
     for (int b = 0; b < agents_; ++b) {
       if (b == a) {
-        for (int j = pinned_[a]; j <= static_cast<int>(rest.size()); ++j) {
+        for (int j = pinned_[a]; j <= rest_size; ++j) {
           if (j == i && !reversed) continue;
-          std::vector<int> candidate = rest;
-          candidate.insert(candidate.begin() + j, segment.begin(), segment.end());
-          std::vector<int> none;
-          if (offer(a, candidate, std::min(i, j), -1, none, 0)) return true;
+          spliced(candidate_a_, rest_, j);
+          if (offer(a, candidate_a_, std::min(i, j), -1, candidate_b_, 0)) return true;
         }
         continue;
       }
       for (int j = pinned_[b]; j <= size(b); ++j) {
-        std::vector<int> candidate_a = rest;
-        std::vector<int> candidate_b = orders_[b];
-        candidate_b.insert(candidate_b.begin() + j, segment.begin(), segment.end());
-        if (offer(a, candidate_a, i, b, candidate_b, j)) return true;
+        candidate_a_ = rest_;
+        spliced(candidate_b_, orders_[b], j);
+        if (offer(a, candidate_a_, i, b, candidate_b_, j)) return true;
       }
     }
     return false;
+  }
+
+  // out = base with segment_ inserted before position j.
+  void spliced(std::vector<int>& out, const std::vector<int>& base, int j) const {
+    out.assign(base.begin(), base.begin() + j);
+    out.insert(out.end(), segment_.begin(), segment_.end());
+    out.insert(out.end(), base.begin() + j, base.end());
   }
 
   bool swaps() {
+    bool any = false;
     for (int a = 0; a < agents_; ++a) {
       for (int i = pinned_[a]; i < size(a); ++i) {
         for (int b = a; b < agents_; ++b) {
-          for (int j = b == a ? i + 1 : pinned_[b]; j < size(b); ++j) {
+          for (int j = b == a ? i + 1 : pinned_[b]; j < size(b) && i < size(a); ++j) {
             if (b == a) {
-              std::vector<int> candidate = orders_[a];
-              std::swap(candidate[i], candidate[j]);
-              std::vector<int> none;
-              if (offer(a, candidate, i, -1, none, 0)) return true;
+              candidate_a_ = orders_[a];
+              std::swap(candidate_a_[i], candidate_a_[j]);
+              if (offer(a, candidate_a_, i, -1, candidate_b_, 0)) any = true;
               continue;
             }
-            std::vector<int> candidate_a = orders_[a];
-            std::vector<int> candidate_b = orders_[b];
-            std::swap(candidate_a[i], candidate_b[j]);
-            if (offer(a, candidate_a, i, b, candidate_b, j)) return true;
+            candidate_a_ = orders_[a];
+            candidate_b_ = orders_[b];
+            std::swap(candidate_a_[i], candidate_b_[j]);
+            if (offer(a, candidate_a_, i, b, candidate_b_, j)) any = true;
           }
         }
       }
     }
-    return false;
+    return any;
   }
 
   bool two_opt() {
+    bool any = false;
     for (int a = 0; a < agents_; ++a) {
       for (int i = pinned_[a]; i < size(a); ++i) {
         for (int j = i + 2; j < size(a); ++j) {  // runs of 2 are swaps
-          std::vector<int> candidate = orders_[a];
-          std::reverse(candidate.begin() + i, candidate.begin() + j + 1);
-          std::vector<int> none;
-          if (offer(a, candidate, i, -1, none, 0)) return true;
+          candidate_a_ = orders_[a];
+          std::reverse(candidate_a_.begin() + i, candidate_a_.begin() + j + 1);
+          if (offer(a, candidate_a_, i, -1, candidate_b_, 0)) any = true;
         }
       }
     }
-    return false;
+    return any;
   }
 
   bool tail_exchanges() {
+    bool any = false;
     for (int a = 0; a < agents_; ++a) {
       for (int b = a + 1; b < agents_; ++b) {
         for (int i = pinned_[a]; i <= size(a); ++i) {
-          for (int j = pinned_[b]; j <= size(b); ++j) {
+          for (int j = pinned_[b]; j <= size(b) && i <= size(a); ++j) {
             if (i == size(a) && j == size(b)) continue;
-            std::vector<int> candidate_a(orders_[a].begin(), orders_[a].begin() + i);
-            candidate_a.insert(candidate_a.end(), orders_[b].begin() + j, orders_[b].end());
-            std::vector<int> candidate_b(orders_[b].begin(), orders_[b].begin() + j);
-            candidate_b.insert(candidate_b.end(), orders_[a].begin() + i, orders_[a].end());
-            if (offer(a, candidate_a, i, b, candidate_b, j)) return true;
+            const std::vector<int>& oa = orders_[a];
+            const std::vector<int>& ob = orders_[b];
+            candidate_a_.assign(oa.begin(), oa.begin() + i);
+            candidate_a_.insert(candidate_a_.end(), ob.begin() + j, ob.end());
+            candidate_b_.assign(ob.begin(), ob.begin() + j);
+            candidate_b_.insert(candidate_b_.end(), oa.begin() + i, oa.end());
+            if (offer(a, candidate_a_, i, b, candidate_b_, j)) any = true;
           }
         }
       }
     }
-    return false;
+    return any;
   }
 
   const Problem& problem_;
@@ -248,7 +324,10 @@ class Search {
   const LocalSearchOptions& options_;
   LocalSearchStats& stats_;
   int agents_;
+  int tasks_ = 0;
+  std::vector<double> lines_;  // [i * tasks + j]: straight line i -> j (visit points only)
   std::vector<int> pinned_;
+  std::vector<int> segment_, rest_, candidate_a_, candidate_b_;  // reused buffers
   TaskOrders orders_;
   std::vector<PlanValue> values_;
   std::vector<std::vector<sim::Pose>> poses_;      // [a][k]: pose after k steps
@@ -269,9 +348,10 @@ Allocation improve_allocation(const Problem& problem, const CostModel& model,
   search.descend();
   TaskOrders best = search.orders();
   Objective best_objective = search.current();
+  std::mt19937 rng(0x5eed);  // fixed: the search is deterministic
   for (int k = 0; k < options.kicks && !search.exhausted(); ++k) {
     search.reset(best);
-    if (!search.kick(k)) break;
+    if (!search.kick(rng, 1 + k % 3)) break;
     search.descend();
     if (better(search.current(), best_objective)) {
       best = search.orders();

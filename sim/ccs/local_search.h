@@ -30,7 +30,7 @@ struct LocalSearchOptions {
   int max_segment = 3;               // longest run a segment move takes
   int max_passes = 100;              // per descent
   std::int64_t max_evaluations = 2'000'000;  // CostModel::append calls, all descents
-  int kicks = 8;                     // perturbations after the first descent
+  int kicks = 30;                    // perturbations after the first descent
 };
 
 struct LocalSearchStats {

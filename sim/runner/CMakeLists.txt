@@ -6,8 +6,3 @@ csl_library(csl_sim_runner
           patch_submitter.cpp stop_predicate.cpp fleet_port.cpp summary.cpp sim_plugin.cpp
   PUBLIC_DEPS csl_sim_fleet csl_sim_ccs csl_runtime_engine csl_runtime_core csl_cslrun
   PRIVATE_DEPS csl_frontend CLI11::CLI11 fmt::fmt)
-target_sources(csl_sim_runner PRIVATE sim_driver.cpp)
-# cslsim: `cslrun --sim` until cslrun lists the plugin itself (docs/SIMULATOR.md).
-add_executable(cslsim cslsim_main.cpp)
-target_link_libraries(cslsim PRIVATE csl_sim_runner)
-csl_target_warnings(cslsim)

@@ -110,6 +110,7 @@ std::unique_ptr<runtime::CcsPort> SimPlugin::make(const tools::CcsContext& conte
     return nullptr;
   }
   options.vehicles = std::move(*vehicles);
+  rpl_dir_ = context.rpl_dir;
   options.rpl_dir = rpl_dir_;
   options.resource_period = o_->resource_period;
   // One frame per run, at the first vehicle's position (docs/FLEET.md).

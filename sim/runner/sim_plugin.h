@@ -31,17 +31,16 @@ class SimPlugin final : public tools::CcsPlugin {
   std::unique_ptr<runtime::CcsPort> make(const tools::CcsContext& context,
                                          std::string& error) override;
 
-  // The run hooks (sim_driver.h calls them; cslrun will through CcsPlugin):
+  // The run hooks, called by cslrun:
   // the clock a run uses unless told otherwise: simulated, or wall with --realtime;
-  [[nodiscard]] std::optional<runtime::ClockKind> clock_kind() const;
+  [[nodiscard]] std::optional<runtime::ClockKind> clock_kind() const override;
+  [[nodiscard]] bool can_end_run() const override { return true; }
   // after each cycle: true when nothing more can happen by itself (--until done);
-  bool done(const runtime::Engine& engine);
+  bool done(const runtime::Engine& engine) override;
   // after each cycle: the run must stop on an error (after_run reports it);
-  [[nodiscard]] bool failed() const;
+  [[nodiscard]] bool failed() const override;
   // after the run: tracks.kml and summary.txt in --out, the summary on `out`.
-  bool after_run(runtime::Engine& engine, std::ostream& out, std::string& error);
-  // The RPL folder timed patches are written into (until CcsContext carries it).
-  void set_rpl_dir(std::string dir) { rpl_dir_ = std::move(dir); }
+  bool after_run(runtime::Engine& engine, std::ostream& out, std::string& error) override;
   // The port made by make() (owned by the caller), for tests.
   [[nodiscard]] const FleetPort* port() const { return port_; }
 

@@ -9,4 +9,5 @@ csl_test(frontend_text_tests
     errors_test.cpp
     robustness_test.cpp
     lexical_test.cpp
+    fast_path_test.cpp
   DEPS csl_frontend_text csl_ir csl_support csl_grammar)

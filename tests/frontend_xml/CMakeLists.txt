@@ -6,5 +6,6 @@ csl_test(frontend_xml_tests
     writer_test.cpp
     generated_test.cpp
     state_test.cpp
+    dtd_precheck_test.cpp
     xml_test_support.cpp
   DEPS csl_frontend_xml LibXml2::LibXml2)  # libxml2: the error-handler restoration test

@@ -177,6 +177,21 @@ TEST_F(PublisherCycle, AtMostOneFiringPerCycleByDefault) {
             (std::vector<std::string>{"0|TA", "1|TB"}));
 }
 
+TEST_F(PublisherCycle, MaxFiringsSettingAllowsMorePerCycle) {
+  EngineConfig config = setup_.config();
+  config.max_firings = 2;
+  auto opened = Engine::open(config, null_, writer_);
+  ASSERT_TRUE(opened.engine) << opened.error;
+  engine_ = std::move(opened.engine);
+  publish_rpl(rpl_dir(), 1,
+              rpl({add_visit("A"), add_token("A", "a1"), add_visit("B"), add_token("B", "b1"),
+                   add_transition("TA"), add_iarc("IA", "A", "TA", "todo"),
+                   add_transition("TB"), add_iarc("IB", "B", "TB", "todo")}));
+  cycles(1);
+  EXPECT_EQ(journal_rows(setup_.out_dir, "SELECT cycle, transition FROM firings"),
+            (std::vector<std::string>{"0|TA", "0|TB"}));
+}
+
 TEST_F(PublisherCycle, CcsReportIsTakenInAndJournaledAsTaskHistory) {
   auto ccs = make_test_ccs("at 0.5 assign a1 uav1\nat 1 done a1\n");
   open(ccs.get());

@@ -3,7 +3,9 @@
 #include <sstream>
 
 #include "runtime/engine/sqlite_db.h"
-#include "sim/runner/sim_driver.h"
+#include "sim/runner/sim_plugin.h"
+#include "tools/cslrun/cslrun_app.h"
+#include "tools/cslrun/test_ccs_plugin.h"
 
 namespace csl::sim_runner::testing {
 
@@ -21,7 +23,11 @@ ScenarioRun run_sim_scenario(const std::string& name, std::vector<std::string> a
   std::vector<const char*> argv;
   for (const std::string& a : all) argv.push_back(a.c_str());
   std::ostringstream out, err;
-  run.code = run_sim(static_cast<int>(argv.size()), argv.data(), out, err);
+  std::vector<std::unique_ptr<tools::CcsPlugin>> plugins;
+  plugins.push_back(tools::make_test_ccs_plugin());
+  plugins.push_back(make_sim_plugin());
+  run.code = tools::run_cslrun(static_cast<int>(argv.size()), argv.data(), out, err,
+                               std::move(plugins));
   run.out = out.str();
   run.err = err.str();
   std::string error;

@@ -5,5 +5,5 @@ csl_library(csl_cslrun
   PUBLIC_DEPS csl_runtime_engine
   PRIVATE_DEPS csl_frontend CLI11::CLI11 fmt::fmt)
 add_executable(cslrun main.cpp)
-target_link_libraries(cslrun PRIVATE csl_cslrun)
+target_link_libraries(cslrun PRIVATE csl_cslrun csl_sim_runner)
 csl_target_warnings(cslrun)

@@ -4,10 +4,17 @@
 // runs against. cslrun has the TestCcs plugin (--test-ccs SCRIPT); the simulated fleet
 // adds its own (--sim --fleet FILE) from the sim library, and main.cpp lists it.
 // With no plugin selected the engine runs with a port that reports nothing.
+#include <iosfwd>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "runtime/engine/ccs_port.h"
+#include "runtime/engine/clock.h"
+
+namespace csl::runtime {
+class Engine;
+}
 
 namespace CLI {
 class App;
@@ -19,6 +26,7 @@ namespace csl::tools {
 struct CcsContext {
   double period = 0;
   std::string out_dir;
+  std::string rpl_dir;  // where timed patches are submitted, like a user's
 };
 
 class CcsPlugin {
@@ -32,6 +40,26 @@ class CcsPlugin {
   // Builds the port; nullptr with `error` (ready to print) on failure, e.g. a bad script.
   virtual std::unique_ptr<runtime::CcsPort> make(const CcsContext& context,
                                                  std::string& error) = 0;
+
+  // Run hooks, called only on the selected plugin; the defaults change nothing.
+  // The clock the run uses when --clock is not given.
+  [[nodiscard]] virtual std::optional<runtime::ClockKind> clock_kind() const {
+    return std::nullopt;
+  }
+  // Whether done() can end a run: `--until done` is accepted, and a simulated clock
+  // needs no --until.
+  [[nodiscard]] virtual bool can_end_run() const { return false; }
+  // After each cycle of a `--until done` run: true when nothing more can happen by
+  // itself, which ends the run (finished normally).
+  virtual bool done(const runtime::Engine& /*engine*/) { return false; }
+  // After each cycle: true ends the run with exit code 1 (after_run reports why).
+  [[nodiscard]] virtual bool failed() const { return false; }
+  // After the run (also after a failure): extra outputs, a summary on `out`. false with
+  // `error` makes the exit code 1.
+  virtual bool after_run(runtime::Engine& /*engine*/, std::ostream& /*out*/,
+                         std::string& /*error*/) {
+    return true;
+  }
 };
 
 // A port that publishes to nobody and reports nothing: tasks stay todo.

@@ -14,7 +14,7 @@ namespace {
 struct Options {
   runtime::EngineConfig engine;
   std::string initial;
-  std::optional<double> until;
+  std::string until;  // seconds, "done", or empty (no end)
   std::string clock_name = "wall";
   bool quiet = false;
 };
@@ -33,8 +33,9 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--period", o.engine.period, "Cycle period in seconds")
       ->default_val(runtime::kDefaultPeriod)
       ->check(CLI::PositiveNumber);
-  app.add_option("--until", o.until, "Run every cycle whose time is <= S seconds, then stop")
-      ->check(CLI::NonNegativeNumber);
+  app.add_option("--until", o.until,
+                 "S: run every cycle whose time is <= S seconds, then stop; done: stop when "
+                 "nothing more can happen by itself (with a CCS that can tell, e.g. --sim)");
   app.add_option("--clock", o.clock_name,
                  "wall: live, one cycle per period; simulated: as fast as the machine goes "
                  "(needs --until)")
@@ -51,9 +52,8 @@ void add_options(CLI::App& app, Options& o) {
 }
 
 // Picks the CCS port: the one plugin selected, or NullCcs.
-std::unique_ptr<runtime::CcsPort> make_port(std::vector<std::unique_ptr<CcsPlugin>>& plugins,
-                                            const CcsContext& context, std::ostream& err,
-                                            int& code) {
+CcsPlugin* chosen_plugin(std::vector<std::unique_ptr<CcsPlugin>>& plugins, std::ostream& err,
+                         int& code) {
   CcsPlugin* chosen = nullptr;
   for (auto& plugin : plugins) {
     if (!plugin->selected()) continue;
@@ -65,6 +65,11 @@ std::unique_ptr<runtime::CcsPort> make_port(std::vector<std::unique_ptr<CcsPlugi
     }
     chosen = plugin.get();
   }
+  return chosen;
+}
+
+std::unique_ptr<runtime::CcsPort> make_port(CcsPlugin* chosen, const CcsContext& context,
+                                            std::ostream& err, int& code) {
   if (chosen == nullptr) return std::make_unique<NullCcs>();
   std::string error;
   auto port = chosen->make(context, error);
@@ -90,16 +95,37 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
     int code = app.exit(e, out, err);
     return code == 0 ? kExitOk : kExitUsage;
   }
-  const runtime::ClockKind clock_kind =
+  int code = kExitOk;
+  CcsPlugin* plugin = chosen_plugin(plugins, err, code);
+  if (code != kExitOk) return code;
+  std::optional<double> until;
+  const bool until_done = o.until == "done";
+  if (until_done) {
+    if (plugin == nullptr || !plugin->can_end_run()) {
+      err << "cslrun: --until done needs a CCS that can tell when nothing more can happen "
+             "(--sim); give --until SECONDS\n";
+      return kExitUsage;
+    }
+  } else if (!o.until.empty()) {
+    until = parse_number(o.until);
+    if (!until || *until < 0) {
+      err << "cslrun: --until " << o.until << ": expected seconds (>= 0) or 'done'\n";
+      return kExitUsage;
+    }
+  }
+  runtime::ClockKind clock_kind =
       o.clock_name == "simulated" ? runtime::ClockKind::Simulated : runtime::ClockKind::Wall;
-  if (clock_kind == runtime::ClockKind::Simulated && !o.until) {
+  if (app.count("--clock") == 0 && plugin != nullptr && plugin->clock_kind()) {
+    clock_kind = *plugin->clock_kind();
+  }
+  if (clock_kind == runtime::ClockKind::Simulated && !until && !until_done) {
     err << "cslrun: --clock simulated needs --until (a simulated run has no natural end)\n";
     return kExitUsage;
   }
   if (!o.initial.empty()) o.engine.initial_path = o.initial;
 
-  int code = kExitOk;
-  auto port = make_port(plugins, CcsContext{o.engine.period, o.engine.out_dir}, err, code);
+  auto port = make_port(plugin, CcsContext{o.engine.period, o.engine.out_dir, o.engine.rpl_dir},
+                        err, code);
   if (!port) return code;
 
   runtime::PosixFileWriter writer(o.engine.sync ? runtime::SyncMode::Full
@@ -125,19 +151,30 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
   }
 
   std::optional<std::int64_t> last_cycle;
-  if (o.until) last_cycle = runtime::last_cycle_until(*o.until, o.engine.period);
+  if (until) last_cycle = runtime::last_cycle_until(*until, o.engine.period);
   auto clock = runtime::make_clock(clock_kind, o.engine.period, engine.next_cycle());
   runtime::ProgressPolicy policy(o.engine.period);
+  bool plugin_failed = false;
   auto on_status = [&](const runtime::EngineStatus& status) {
     if (!o.quiet && policy.due(status)) err << runtime::format_status(status) << '\n';
+    if (plugin == nullptr) return true;
+    if (plugin->failed()) {
+      plugin_failed = true;
+      return false;
+    }
+    return !(until_done && plugin->done(engine));
   };
   std::string error;
-  if (!engine.run(*clock, last_cycle, stop, on_status, error)) {
+  if (!engine.run_while(*clock, last_cycle, stop, on_status, error)) {
     err << "cslrun: " << error << '\n';
     return kExitRuntime;
   }
   if (!o.quiet) err << "cslrun: stopped: " << runtime::format_status(engine.status()) << '\n';
-  return kExitOk;
+  if (plugin != nullptr && !plugin->after_run(engine, out, error)) {
+    err << "cslrun: " << error << '\n';
+    return kExitRuntime;
+  }
+  return plugin_failed ? kExitRuntime : kExitOk;
 }
 
 }  // namespace csl::tools

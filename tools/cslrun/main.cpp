@@ -4,6 +4,7 @@
 #include <iostream>
 
 #include "tools/cslrun/cslrun_app.h"
+#include "sim/runner/sim_plugin.h"
 #include "tools/cslrun/test_ccs_plugin.h"
 
 namespace {
@@ -17,6 +18,6 @@ int main(int argc, char** argv) {
   std::signal(SIGTERM, request_stop);
   std::vector<std::unique_ptr<csl::tools::CcsPlugin>> plugins;
   plugins.push_back(csl::tools::make_test_ccs_plugin());
-  // The simulated fleet adds its plugin here (--sim --fleet FILE).
+  plugins.push_back(csl::sim_runner::make_sim_plugin());  // --sim --fleet FILE
   return csl::tools::run_cslrun(argc, argv, std::cout, std::cerr, std::move(plugins), &g_stop);
 }

@@ -1,0 +1,12 @@
+# csl_experiment: the paper's experiment (section V, Table II, Figures 13 and 14) rerun
+# through the engine and the simulated fleet, and the allocation-quality study
+# (docs/EXPERIMENTS.md). tools/cslexp is a thin main over it.
+csl_library(csl_experiment
+  SOURCES stats.cpp workload.cpp quality.cpp fleet_optimum.cpp engine_run.cpp report.cpp svg.cpp
+          experiment.cpp cli.cpp
+  PUBLIC_DEPS csl_sim_ccs csl_sim_geometry csl_sim_runner csl_runtime_engine
+  PRIVATE_DEPS CLI11::CLI11 fmt::fmt)
+add_executable(exp_scratch /tmp/scratch_main.cpp)
+target_link_libraries(exp_scratch PRIVATE csl_experiment)
+add_executable(exp_scratch2 /tmp/scratch_main2.cpp)
+target_link_libraries(exp_scratch2 PRIVATE csl_experiment)

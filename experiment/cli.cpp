@@ -1,0 +1,96 @@
+#include "experiment/cli.h"
+
+#include <CLI/CLI.hpp>
+
+#include <chrono>
+#include <ostream>
+
+#include "experiment/experiment.h"
+
+namespace csl::experiment {
+namespace {
+
+void add_common(CLI::App& command, ExperimentOptions& o) {
+  command.add_option("--seed", o.workload.seed, "Random seed of the workload")->default_val(1);
+  command.add_option("--batches", o.workload.batches, "Number of batches")
+      ->default_val(32)
+      ->check(CLI::Range(1, 1000));
+  command.add_option("--headings", o.headings, "Headings of the exact Dubins solver's grid")
+      ->default_val(16)
+      ->check(CLI::Range(1, 64));
+  command.add_option("--out", o.out_dir, "Output folder (report, CSV, SVG)")->required();
+}
+
+}  // namespace
+
+int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+  CLI::App app{"cslexp: the CSL paper's experiment (section V, Table II, Figures 13-14)"};
+  app.require_subcommand(1);
+  ExperimentOptions o;
+  bool quiet = false;
+  std::vector<std::string> runs;
+  int example = 0;
+  CLI::App* table = app.add_subcommand("table2", "Run the experiment through the engine");
+  add_common(*table, o);
+  table->add_option("--allocator", runs,
+                    "The CCS runs, side by side: distributed (the paper's protocol, greedy), "
+                    "greedy, improved (central); default all three")
+      ->delimiter(',')
+      ->check(CLI::IsMember({"distributed", "greedy", "improved"}));
+  table->add_option("--loss", o.distributed.network.loss,
+                    "distributed: probability that a message is lost")
+      ->default_val(0.0)
+      ->check(CLI::Range(0.0, 0.95));
+  table->add_option("--latency", o.distributed.network.latency_rounds,
+                    "distributed: message delay in rounds (one round per 0.25 s cycle)")
+      ->default_val(1)
+      ->check(CLI::Range(1, 100));
+  table->add_option("--work-dir", o.work_dir,
+                    "Keep the engine runs' RPL folders and journals here (default: a scratch folder "
+                    "in /dev/shm, removed at the end)");
+  table->add_option("--example-batch", example,
+                    "The batch drawn in figure 13 (1-based; default: the largest)")
+      ->check(CLI::PositiveNumber);
+  table->add_flag("--quiet,-q", quiet, "No progress lines");
+  CLI::App* quality = app.add_subcommand("quality", "Only the allocation-quality study");
+  add_common(*quality, o);
+  quality->add_option("--seeds", o.seeds, "Pool this many consecutive seeds")
+      ->default_val(1)
+      ->check(CLI::Range(1, 1000));
+  quality->add_flag("--quiet,-q", quiet, "No progress lines");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e, out, err) == 0 ? 0 : 2;
+  }
+  o.engine = table->parsed();
+  if (!runs.empty()) {
+    o.runs.clear();
+    for (const std::string& r : runs) {
+      o.runs.push_back(r == "distributed" ? RunKind::Distributed
+                       : r == "greedy"    ? RunKind::Greedy
+                                          : RunKind::Improved);
+    }
+  }
+  o.distributed.network.seed = o.workload.seed;
+  if (example > 0) o.example_batch = example;
+  const auto started = std::chrono::steady_clock::now();
+  if (!quiet) {
+    o.progress = [&err, started](const std::string& line) {
+      const double s =
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      err << "cslexp: [" << static_cast<int>(s * 10) / 10.0 << " s] " << line << '\n';
+    };
+  }
+  std::string error;
+  const std::optional<ExperimentResult> result = run_experiment(o, error);
+  if (!result) {
+    err << "cslexp: " << error << '\n';
+    return 1;
+  }
+  out << result->report;
+  for (const std::string& f : result->files) out << "wrote " << f << '\n';
+  return 0;
+}
+
+}  // namespace csl::experiment

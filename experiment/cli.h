@@ -1,0 +1,18 @@
+#pragma once
+// cslexp: the paper's experiment on the command line (docs/EXPERIMENTS.md).
+//
+//   cslexp table2  [--seed N] [--batches N] [--allocator distributed,greedy,improved]
+//                  [--loss P] [--latency N] --out DIR [--work-dir DIR] [--headings H] [--example-batch N] [--quiet]
+//   cslexp quality [--seed N] [--seeds K] [--batches N] [--headings H] --out DIR [--quiet]
+//
+// table2 runs the engine and the simulated fleet (one run per allocator), prints Table II
+// beside the paper's and the allocation quality, and writes the CSVs and the figures into
+// --out. quality runs only the allocation study (no engine). Progress goes to `err`.
+// Exit codes: 0 ok, 1 runtime error, 2 usage.
+#include <iosfwd>
+
+namespace csl::experiment {
+
+int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
+
+}  // namespace csl::experiment

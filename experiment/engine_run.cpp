@@ -1,0 +1,256 @@
+#include "experiment/engine_run.h"
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <system_error>
+
+#include "runtime/engine/atomic_file.h"
+#include "runtime/engine/engine.h"
+#include "sim/runner/allocator.h"
+#include "sim/runner/fleet_port.h"
+#include "sim/runner/summary.h"
+
+namespace csl::experiment {
+namespace {
+
+namespace fs = std::filesystem;
+using WallClock = std::chrono::steady_clock;
+
+double seconds_since(WallClock::time_point t) {
+  return std::chrono::duration<double>(WallClock::now() - t).count();
+}
+
+// The writer's side of the RPL folder protocol: N.xml.tmp, then rename to N.xml.
+bool submit(const fs::path& rpl, int number, const std::string& text, std::string& error) {
+  const fs::path final_path = rpl / (std::to_string(number) + ".xml");
+  const fs::path temp = rpl / (std::to_string(number) + ".xml.tmp");
+  {
+    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
+    out << text;
+    if (!out.flush()) {
+      error = temp.string() + ": cannot write";
+      return false;
+    }
+  }
+  std::error_code ec;
+  fs::rename(temp, final_path, ec);
+  if (ec) {
+    error = final_path.string() + ": cannot rename: " + ec.message();
+    return false;
+  }
+  return true;
+}
+
+std::vector<sim_runner::VehicleSpec> vehicle_specs(const Workload& w) {
+  const sim::LocalFrame frame = w.frame();
+  std::vector<sim_runner::VehicleSpec> specs;
+  for (const StartVehicle& v : w.vehicles) {
+    sim_runner::VehicleSpec s;
+    s.id = v.id;
+    s.params.speed = w.options.speed;
+    s.params.turn_radius = w.options.turn_radius;
+    s.position = frame.to_geo(v.pose.position, s.params.altitude);
+    s.yaw_degrees = sim::yaw_degrees_from_heading(v.pose.heading);
+    specs.push_back(s);
+  }
+  return specs;
+}
+
+std::vector<ccs::Agent> agents_now(const sim::Fleet& fleet) {
+  std::vector<ccs::Agent> agents;
+  for (const sim::Vehicle& v : fleet.vehicles()) {
+    agents.push_back(ccs::Agent{v.id(), v.pose(), v.params().speed, v.params().turn_radius});
+  }
+  return agents;
+}
+
+ccs::Problem problem_of(std::vector<ccs::Agent> agents, const Batch& batch) {
+  std::vector<ccs::Task> tasks;
+  for (const Arrival& a : batch.arrivals) {
+    sim::TaskGeometry g;
+    g.kind = ir::PrimitiveKind::VisitPoint;
+    g.points = {a.point};
+    tasks.push_back(ccs::Task{a.task, g});
+  }
+  return ccs::make_problem(std::move(agents), std::move(tasks));
+}
+
+// The three times of every mission from the journal's task history.
+bool read_times(runtime::Engine& engine, std::vector<MissionRecord>& missions,
+                std::string& error) {
+  const auto history = sim_runner::read_task_history(engine.journal().database(), error);
+  if (!history) return false;
+  std::map<std::string, MissionRecord*> by_task;
+  for (MissionRecord& m : missions) by_task[m.task] = &m;
+  std::map<std::string, bool> seen_assigned;
+  for (const sim_runner::HistoryEvent& e : *history) {
+    auto it = by_task.find(e.task);
+    if (it == by_task.end()) continue;
+    MissionRecord& m = *it->second;
+    if (!e.from) m.published = e.time;
+    if (e.to == ir::TaskStatus::Assigned) {
+      if (!seen_assigned[e.task]) m.assigned = e.time;
+      seen_assigned[e.task] = true;
+      ++m.assignments;
+    }
+    if (e.to == ir::TaskStatus::Done) {
+      m.done = e.time;
+      m.agent = e.agent;
+    }
+  }
+  for (const MissionRecord& m : missions) {
+    if (!seen_assigned[m.task] || m.done <= 0) {
+      error = "task " + m.task + ": no assignment or completion in the journal";
+      return false;
+    }
+  }
+  return true;
+}
+
+std::unique_ptr<sim_runner::Allocator> make_allocator(const EngineRunOptions& options,
+                                                      const sim::LocalFrame& frame) {
+  switch (options.kind) {
+    case RunKind::Distributed:
+      return sim_runner::make_distributed_allocator(options.distributed);
+    case RunKind::Greedy:
+    case RunKind::Improved:
+      return sim_runner::make_centralised_allocator(frame);
+  }
+  return sim_runner::make_centralised_allocator(frame);
+}
+
+}  // namespace
+
+std::string run_name(RunKind kind) {
+  switch (kind) {
+    case RunKind::Distributed:
+      return "distributed";
+    case RunKind::Greedy:
+      return "greedy";
+    case RunKind::Improved:
+      return "improved";
+  }
+  return "greedy";
+}
+
+std::optional<EngineRun> run_engine_experiment(const Workload& workload,
+                                               const EngineRunOptions& options,
+                                               std::string& error) {
+  const WallClock::time_point started = WallClock::now();
+  const fs::path dir(options.dir);
+  const fs::path rpl = dir / "rpl";
+  const fs::path engine_dir = dir / "engine";
+  std::error_code ec;
+  fs::remove_all(rpl, ec);
+  fs::remove_all(engine_dir, ec);
+  fs::create_directories(rpl, ec);
+  fs::create_directories(engine_dir, ec);
+  if (ec) {
+    error = dir.string() + ": cannot create: " + ec.message();
+    return std::nullopt;
+  }
+  const sim::LocalFrame frame = workload.frame();
+  sim_runner::FleetPortOptions port_options;
+  port_options.vehicles = vehicle_specs(workload);
+  port_options.rpl_dir = rpl.string();
+  // The Resource_State goes out whenever a vehicle's task changes; the periodic report
+  // only feeds resources.xml, which nothing here reads.
+  port_options.resource_period = 1e9;
+  sim_runner::FleetPort port(frame, make_allocator(options, frame), port_options);
+  runtime::PosixFileWriter writer(runtime::SyncMode::None);
+  runtime::EngineConfig config;
+  config.rpl_dir = rpl.string();
+  config.out_dir = engine_dir.string();
+  config.period = options.period;
+  config.sync = false;
+  auto opened = runtime::Engine::open(config, port, writer);
+  if (!opened.engine) {
+    error = opened.error;
+    return std::nullopt;
+  }
+  runtime::Engine& engine = *opened.engine;
+
+  EngineRun run;
+  run.allocator = run_name(options.kind);
+  int submitted = 0;
+  double idle_seconds = 0;
+  std::int64_t idle_cycles = 0;
+  for (const Batch& batch : workload.batches) {
+    BatchRecord record;
+    record.batch = batch.index;
+    record.start = static_cast<double>(engine.next_cycle()) * options.period;
+    record.problem = BatchProblem{batch.index, problem_of(agents_now(port.fleet()), batch)};
+    std::size_t next = 0;
+    const std::int64_t done_before = engine.status().count(ir::TaskStatus::Done);
+    const auto batch_size = static_cast<std::int64_t>(batch.arrivals.size());
+    for (;;) {
+      const double now = static_cast<double>(engine.next_cycle()) * options.period;
+      if (now - record.start > options.max_batch_seconds) {
+        error = "batch " + std::to_string(batch.index + 1) + " not done after " +
+                std::to_string(options.max_batch_seconds) + " s";
+        return std::nullopt;
+      }
+      while (next < batch.arrivals.size() && record.start + batch.arrivals[next].offset <= now) {
+        const Arrival& a = batch.arrivals[next++];
+        MissionRecord m;
+        m.batch = batch.index;
+        m.task = a.task;
+        m.mission = a.mission;
+        m.patch = ++submitted;
+        m.submitted = record.start + a.offset;
+        if (!submit(rpl, m.patch, mission_patch(a, frame), error)) return std::nullopt;
+        run.missions.push_back(m);
+      }
+      const std::int64_t applied_before = engine.status().applied;
+      const WallClock::time_point cycle_start = WallClock::now();
+      if (!engine.run_cycle(error)) return std::nullopt;
+      const double cycle_seconds = seconds_since(cycle_start);
+      if (!port.error().empty()) {
+        error = port.error();
+        return std::nullopt;
+      }
+      const runtime::EngineStatus status = engine.status();
+      if (status.rejected > 0) {
+        error = "a mission patch was rejected (see " + rpl.string() + ")";
+        return std::nullopt;
+      }
+      if (status.applied > applied_before) {
+        run.missions[static_cast<std::size_t>(status.applied - 1)].patch_cycle_ms =
+            cycle_seconds * 1e3;
+      } else {
+        idle_seconds += cycle_seconds;
+        ++idle_cycles;
+      }
+      const bool minute_over = now >= record.start + workload.options.batch_seconds;
+      if (minute_over && next == batch.arrivals.size() && status.applied == submitted &&
+          status.count(ir::TaskStatus::Done) - done_before == batch_size) {
+        record.end = now;
+        break;
+      }
+    }
+    run.batches.push_back(std::move(record));
+    if (options.progress) {
+      const BatchRecord& b = run.batches.back();
+      options.progress(run.allocator + ": batch " + std::to_string(b.batch + 1) + "/" +
+                       std::to_string(workload.batches.size()) + ", " +
+                       std::to_string(batch.arrivals.size()) + " missions, t=" +
+                       std::to_string(static_cast<long long>(b.end)) + " s");
+    }
+  }
+  if (!engine.finish(error)) return std::nullopt;
+  if (!read_times(engine, run.missions, error)) return std::nullopt;
+  for (const sim::Vehicle& v : port.fleet().vehicles()) {
+    VehicleTrack t{v.id(), {}};
+    for (const sim::TrackPoint& p : v.track()) t.samples.push_back(TrackSample{p.time, p.position});
+    run.tracks.push_back(std::move(t));
+  }
+  run.cycles = engine.next_cycle();
+  run.simulated_seconds = static_cast<double>(engine.next_cycle()) * options.period;
+  run.wall_seconds = seconds_since(started);
+  run.idle_cycle_us = idle_cycles > 0 ? idle_seconds / static_cast<double>(idle_cycles) * 1e6 : 0;
+  return run;
+}
+
+}  // namespace csl::experiment

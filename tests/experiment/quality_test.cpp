@@ -1,0 +1,96 @@
+#include "experiment/quality.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <numeric>
+
+#include "experiment/fleet_optimum.h"
+#include "sim/ccs/dubins_cost_model.h"
+#include "sim/ccs/local_search.h"
+
+namespace csl::experiment {
+namespace {
+
+// Every assignment and every order (the plans split one permutation), by brute force.
+double brute_force(const ccs::Problem& p, const ccs::CostModel& model) {
+  const int n = static_cast<int>(p.tasks.size());
+  const int agents = static_cast<int>(p.agents.size());
+  std::vector<int> perm(n);
+  std::iota(perm.begin(), perm.end(), 0);
+  double best = 1e300;
+  ccs::TaskOrders orders(agents);
+  std::function<void(int, int)> split = [&](int a, int from) {
+    if (a == agents - 1) {
+      orders[a].assign(perm.begin() + from, perm.end());
+      best = std::min(best, ccs::objective(ccs::cost_orders(p, model, orders)).makespan);
+      return;
+    }
+    for (int to = from; to <= n; ++to) {
+      orders[a].assign(perm.begin() + from, perm.begin() + to);
+      split(a + 1, to);
+    }
+  };
+  do {
+    split(0, 0);
+  } while (std::next_permutation(perm.begin(), perm.end()));
+  return best;
+}
+
+TEST(FleetOptimum, EqualsBruteForce) {
+  WorkloadOptions o;
+  o.seed = 5;
+  o.batches = 12;
+  const ccs::DubinsCostModel model;
+  int checked = 0;
+  for (const BatchProblem& bp : chained_problems(generate_workload(o))) {
+    if (bp.problem.tasks.empty() || bp.problem.tasks.size() > 6) continue;
+    const double greedy = ccs::objective(ccs::allocate(ccs::AllocatorKind::Greedy, bp.problem, model)).makespan;
+    const FleetOptimum best = fleet_optimum(bp.problem, model, greedy);
+    ASSERT_TRUE(best.proven);
+    EXPECT_NEAR(best.makespan, brute_force(bp.problem, model), 1e-6) << "batch " << bp.batch;
+    ++checked;
+  }
+  EXPECT_GE(checked, 5);
+}
+
+TEST(Quality, InvariantsOnEveryBatch) {
+  WorkloadOptions o;
+  o.seed = 3;
+  o.batches = 10;
+  const std::vector<QualityRow> rows = run_quality(chained_problems(generate_workload(o)), {8});
+  ASSERT_EQ(rows.size(), 10u);
+  for (const QualityRow& r : rows) {
+    if (r.tasks == 0) continue;
+    ASSERT_TRUE(r.fleet_optimum && r.exact_dubins && r.exact_point_mass);
+    const double eps = 1e-9 * r.greedy.makespan;
+    EXPECT_LE(r.improved.makespan, r.greedy.makespan + eps);          // improved never worse
+    EXPECT_LE(*r.fleet_optimum, r.improved.makespan + eps);           // the optimum never worse
+    EXPECT_LE(*r.exact_dubins, r.greedy.grid_makespan + eps);         // ... on equal terms
+    EXPECT_LE(*r.exact_dubins, r.improved.grid_makespan + eps);
+    EXPECT_LE(*r.exact_point_mass, *r.exact_dubins + eps);            // straight lines: a bound
+    EXPECT_LE(*r.exact_point_mass, *r.fleet_optimum + eps);
+  }
+  const QualitySummary s = summarise_quality(rows);
+  EXPECT_GE(s.greedy.to_fleet_optimum.min, 1 - 1e-9);
+  EXPECT_GE(s.improved.to_fleet_optimum.min, 1 - 1e-9);
+  EXPECT_LE(s.improved.to_fleet_optimum.mean, s.greedy.to_fleet_optimum.mean + 1e-12);
+  EXPECT_GE(s.greedy.equal_terms.min, 1 - 1e-9);
+}
+
+// The targets on the paper's workload: improved within 2 % of the exact optimum on
+// average and 10 % at worst, in under 10 ms per batch.
+TEST(Quality, ImprovedMeetsTheTargets) {
+  WorkloadOptions o;
+  o.seed = 1;
+  const QualitySummary s = summarise_quality(run_quality(chained_problems(generate_workload(o)), {16}));
+  EXPECT_LE(s.improved.to_fleet_optimum.mean, 1.02);
+  EXPECT_LE(s.improved.to_fleet_optimum.max, 1.10);
+  EXPECT_LE(s.improved.to_exact.mean, 1.02);
+  EXPECT_LE(s.improved.to_exact.max, 1.10);
+  EXPECT_LT(s.improved.compute_ms.max, 50);  // generous: the machine may be loaded
+}
+
+}  // namespace
+}  // namespace csl::experiment

@@ -115,8 +115,15 @@ std::unique_ptr<sim_runner::Allocator> make_allocator(const EngineRunOptions& op
     case RunKind::Distributed:
       return sim_runner::make_distributed_allocator(options.distributed);
     case RunKind::Greedy:
-    case RunKind::Improved:
       return sim_runner::make_centralised_allocator(frame);
+    case RunKind::Improved: {
+      ccs::CcsOptions improved;
+      improved.allocator = ccs::AllocatorKind::Improved;
+      // Its challenger is computed only when the tasks or agents change, not on every
+      // cycle's motion noise, so a smaller margin than the default 5 % is safe.
+      improved.hysteresis.relative = kImprovedHysteresis;
+      return sim_runner::make_centralised_allocator(frame, improved);
+    }
   }
   return sim_runner::make_centralised_allocator(frame);
 }

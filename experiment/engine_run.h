@@ -61,6 +61,8 @@ struct BatchRecord {
 // bids, the agreement takes network rounds), or the central Ccs facade with the greedy
 // or the improved allocator (in-process: it assigns in the cycle that published).
 enum class RunKind { Distributed, Greedy, Improved };
+// The improved run's re-plan margin (ccs::HysteresisOptions::relative; the greedy keeps 5 %).
+inline constexpr double kImprovedHysteresis = 0.01;
 [[nodiscard]] std::string run_name(RunKind kind);  // "distributed", "greedy", "improved"
 
 struct EngineRun {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 
 #include "ir/checker_messages.h"
@@ -16,8 +17,18 @@ struct MissionInfo {
   Location location;
 };
 
-void collect_missions(const std::vector<ast::Element>& elements,
-                      std::unordered_map<std::string, MissionInfo>& out) {
+// Keys view the document's ids (the document outlives every use).
+using MissionMap = std::unordered_map<std::string_view, MissionInfo>;
+
+std::size_t count_missions(const std::vector<ast::Element>& elements) {
+  std::size_t n = 0;
+  for (const ast::Element& e : elements) {
+    if (const auto* m = std::get_if<ast::Mission>(&e.node)) n += 1 + count_missions(m->children);
+  }
+  return n;
+}
+
+void collect_missions(const std::vector<ast::Element>& elements, MissionMap& out) {
   for (const ast::Element& e : elements) {
     if (const auto* m = std::get_if<ast::Mission>(&e.node)) {
       out.emplace(m->mid.text, MissionInfo{m->is_primitive(), m->location});
@@ -26,20 +37,19 @@ void collect_missions(const std::vector<ast::Element>& elements,
   }
 }
 
-std::vector<std::string> primitive_ids(const std::unordered_map<std::string, MissionInfo>& missions) {
+std::vector<std::string> primitive_ids(const MissionMap& missions) {
   std::vector<std::string> out;
   for (const auto& [id, info] : missions) {
-    if (info.primitive) out.push_back(id);
+    if (info.primitive) out.emplace_back(id);
   }
   std::sort(out.begin(), out.end(), [](const std::string& a, const std::string& b) { return natural_less(a, b); });
   return out;
 }
 
 // TOKEN and TASK at the top level: mission exists and is primitive; task ids unique.
-void check_initial_tasks(const ast::MclDocument& doc,
-                         const std::unordered_map<std::string, MissionInfo>& missions,
-                         Diagnostics& diags) {
-  std::unordered_map<std::string, const ast::Element*> seen;
+void check_initial_tasks(const ast::MclDocument& doc, const MissionMap& missions, Diagnostics& diags) {
+  std::unordered_map<std::string_view, const ast::Element*> seen;
+  seen.reserve(doc.elements.size());
   std::vector<std::string> primitives;
   bool primitives_ready = false;
   auto hint = [&](const std::string& wrong) {
@@ -54,14 +64,14 @@ void check_initial_tasks(const ast::MclDocument& doc,
     const ast::Ref& mission = e.kind() == ElementKind::Token ? std::get<ast::Token>(e.node).mission
                                                              : std::get<ast::Task>(e.node).mission;
     const ast::Ref& task = e.id();
-    std::string what = std::string(to_string(e.kind())) + " '" + task.text + "'";
     auto it = missions.find(mission.text);
+    auto what = [&] { return std::string(to_string(e.kind())) + " '" + task.text + "'"; };
     if (it == missions.end()) {
       diags.error(mission.location.known() ? mission.location : e.location(),
-                  "unknown mission '" + mission.text + "' in " + what + hint(mission.text));
+                  "unknown mission '" + mission.text + "' in " + what() + hint(mission.text));
     } else if (!it->second.primitive) {
       diags.error(mission.location.known() ? mission.location : e.location(),
-                  what + " is in composite mission '" + mission.text +
+                  what() + " is in composite mission '" + mission.text +
                       "'; a composite mission is a scope and holds no tasks" + hint(mission.text));
     }
     if (auto [pos, fresh] = seen.emplace(task.text, &e); !fresh) {
@@ -79,10 +89,12 @@ void check_initial_tasks(const ast::MclDocument& doc,
 std::optional<LoadedController> check_mcl(const ast::MclDocument& document, Diagnostics& diagnostics) {
   std::size_t errors_before = diagnostics.error_count();
   std::vector<const ast::Element*> declarations;
+  declarations.reserve(document.elements.size());
   for (const ast::Element& e : document.elements) {
     if (e.kind() != ElementKind::Token && e.kind() != ElementKind::Task) declarations.push_back(&e);
   }
-  std::unordered_map<std::string, MissionInfo> missions;
+  MissionMap missions;
+  missions.reserve(count_missions(document.elements));
   collect_missions(document.elements, missions);
   check_initial_tasks(document, missions, diagnostics);
 
@@ -90,6 +102,7 @@ std::optional<LoadedController> check_mcl(const ast::MclDocument& document, Diag
   bool added = add_elements(loaded.net, MissionId::none(), declarations, 0.0, diagnostics).has_value();
   if (!added || diagnostics.error_count() != errors_before) return std::nullopt;
 
+  loaded.tasks.reserve(document.elements.size() - declarations.size());
   for (ElementKind pass : {ElementKind::Token, ElementKind::Task}) {
     for (const ast::Element& e : document.elements) {
       if (e.kind() != pass) continue;

@@ -78,6 +78,25 @@ OutputArcId Net::add_output_arc(MissionId scope, std::string id, TransitionId tr
 }
 
 namespace {
+template <typename T>
+void grow(std::vector<T>& v, std::size_t more) {
+  if (v.capacity() - v.size() < more) v.reserve(std::max(v.size() + more, 2 * v.capacity()));
+}
+}  // namespace
+
+void Net::reserve(std::size_t missions, std::size_t transitions, std::size_t input_arcs,
+                  std::size_t output_arcs) {
+  grow(missions_, missions);
+  grow(transitions_, transitions);
+  grow(input_arcs_, input_arcs);
+  grow(output_arcs_, output_arcs);
+  std::size_t symbols = symbols_.size() + missions + transitions + input_arcs + output_arcs;
+  if (static_cast<double>(symbols) > static_cast<double>(symbols_.bucket_count()) * symbols_.max_load_factor()) {
+    symbols_.reserve(std::max(symbols, 2 * symbols_.size()));
+  }
+}
+
+namespace {
 template <typename T, typename Id>
 void pop_if_last(std::vector<T>& list, Id id) {
   assert(!list.empty() && list.back() == id);

@@ -119,6 +119,10 @@ class Net {
                            double since = 0);
   OutputArcId add_output_arc(MissionId scope, std::string id, TransitionId transition,
                              MissionId mission, Location location);
+  // Room for that many more of each kind, ahead of a large batch of adds (growth stays
+  // geometric, so repeated small batches do not reallocate each time).
+  void reserve(std::size_t missions, std::size_t transitions, std::size_t input_arcs,
+               std::size_t output_arcs);
   // Undoes the most recent add of that kind (which must be the latest add overall among
   // entities sharing its lists): used to roll back a failed patch.
   void unadd_last(ElementKind kind);

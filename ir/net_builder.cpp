@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <string>
+#include <string_view>
 #include <unordered_map>
 
 #include "ir/checker_messages.h"
@@ -37,6 +38,14 @@ class Builder {
   // standalone check of an RPL ADD, which cannot see the controller).
   Builder(Net& net, Diagnostics& diags, bool allow_unknown = false)
       : net_(net), diags_(diags), allow_unknown_(allow_unknown) {}
+
+  // Sizes the tables for a batch (one allocation each instead of growing).
+  void reserve(std::span<const ast::Element* const> elements) {
+    std::size_t n = 0;
+    for (const ast::Element* e : elements) n += count(*e);
+    decls_.reserve(n);
+    by_id_.reserve(n);
+  }
 
   void collect(std::span<const ast::Element* const> elements, std::int32_t scope,
                const ast::Mission* owner) {
@@ -73,6 +82,14 @@ class Builder {
 
   AddedEntities add(MissionId scope, double since) {
     AddedEntities out;
+    std::size_t per_kind[4] = {0, 0, 0, 0};
+    for (const Decl& d : decls_) ++per_kind[static_cast<std::size_t>(d.kind)];
+    net_.reserve(per_kind[0], per_kind[1], per_kind[2], per_kind[3]);
+    out.order.reserve(decls_.size());
+    out.missions.reserve(per_kind[0]);
+    out.transitions.reserve(per_kind[1]);
+    out.input_arcs.reserve(per_kind[2]);
+    out.output_arcs.reserve(per_kind[3]);
     auto scope_of = [&](const Decl& d) {
       return d.scope < 0 ? scope : MissionId(decls_[d.scope].added);
     };
@@ -116,6 +133,14 @@ class Builder {
   }
 
  private:
+  static std::size_t count(const ast::Element& e) {
+    std::size_t n = 1;
+    if (const auto* m = std::get_if<ast::Mission>(&e.node)) {
+      for (const ast::Element& c : m->children) n += count(c);
+    }
+    return n;
+  }
+
   void declare(const ast::Element& e, std::int32_t scope) {
     const ast::Ref& id = e.id();
     if (check_unique(e, id)) {
@@ -187,7 +212,7 @@ class Builder {
     return Location{};
   }
 
-  Target lookup(const std::string& id) const {
+  Target lookup(std::string_view id) const {
     Target t;
     if (auto it = by_id_.find(id); it != by_id_.end()) {
       const Decl& d = decls_[it->second];
@@ -207,7 +232,7 @@ class Builder {
   }
 
   // After add(): the Net index of a resolved reference.
-  std::int32_t index_of(const std::string& id) const {
+  std::int32_t index_of(std::string_view id) const {
     Target t = lookup(id);
     return t.decl >= 0 ? decls_[t.decl].added : t.index;
   }
@@ -218,7 +243,7 @@ class Builder {
       const Decl& d = decls_[ref];
       if (d.kind != kind) continue;
       if (primitive_only && !std::get<ast::Mission>(d.element->node).is_primitive()) continue;
-      out.push_back(id);
+      out.emplace_back(id);
     }
     for (std::string& id : net_.ids_of(kind)) {
       if (primitive_only && !net_.mission(net_.find_mission(id)).is_primitive()) continue;
@@ -230,6 +255,7 @@ class Builder {
 
   void resolve_mission(const ast::Ref& ref, const char* arc_kind, const std::string& arc_id) {
     Target t = lookup(ref.text);
+    if (t.found && t.kind == ElementKind::Mission && t.primitive) return;  // the common case
     std::string arc = std::string(arc_kind) + " '" + arc_id + "'";
     if (!t.found) {
       if (allow_unknown_) return;
@@ -249,6 +275,7 @@ class Builder {
 
   void resolve_transition(const ast::Ref& ref, const char* arc_kind, const std::string& arc_id) {
     Target t = lookup(ref.text);
+    if (t.found && t.kind == ElementKind::Transition) return;  // the common case
     std::string arc = std::string(arc_kind) + " '" + arc_id + "'";
     if (!t.found) {
       if (allow_unknown_) return;
@@ -265,7 +292,8 @@ class Builder {
   Diagnostics& diags_;
   bool allow_unknown_;
   std::vector<Decl> decls_;
-  std::unordered_map<std::string, std::int32_t> by_id_;
+  // Keys view the batch's ids (the elements outlive the builder).
+  std::unordered_map<std::string_view, std::int32_t> by_id_;
 };
 
 }  // namespace
@@ -275,6 +303,7 @@ std::optional<AddedEntities> add_elements(Net& net, MissionId scope,
                                           double since, Diagnostics& diagnostics) {
   std::size_t errors_before = diagnostics.error_count();
   Builder builder(net, diagnostics);
+  builder.reserve(elements);
   builder.collect(elements, -1, nullptr);
   builder.resolve();
   if (diagnostics.error_count() != errors_before) return std::nullopt;
@@ -286,6 +315,7 @@ bool check_elements_standalone(std::span<const ast::Element* const> elements,
   std::size_t errors_before = diagnostics.error_count();
   Net empty;
   Builder builder(empty, diagnostics, /*allow_unknown=*/true);
+  builder.reserve(elements);
   builder.collect(elements, -1, nullptr);
   builder.resolve();
   return diagnostics.error_count() == errors_before;

@@ -103,7 +103,26 @@ void check_polygon(const ast::Primitive& prim, const std::string& where, Diagnos
 
 }  // namespace
 
+namespace {
+
+// True when check_primitive has nothing to report about a point or line primitive (the
+// conditions below, without building any message).
+bool plainly_fine(const ast::Primitive& prim) {
+  if (prim.dimension != 0 && prim.dimension != 1) return false;  // polygons: the full check
+  if (prim.reference != "INERTIAL") return false;
+  if ((prim.radius && !(*prim.radius > 0)) || (prim.width && !(*prim.width > 0))) return false;
+  std::size_t n = prim.points.size();
+  if (prim.dimension == 0 ? n != 1 : n < static_cast<std::size_t>(min_points(prim.dimension))) return false;
+  for (const ast::Point& pt : prim.points) {
+    if (!(pt.lat >= -90 && pt.lat <= 90) || !(pt.lon >= -180 && pt.lon <= 180)) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 bool check_primitive(const ast::Primitive& prim, std::string_view owner, Diagnostics& diags) {
+  if (plainly_fine(prim)) return true;
   bool ok = true;
   std::string where = std::string(to_string(prim.behavior)) + " of mission '" +
                       std::string(owner) + "'";

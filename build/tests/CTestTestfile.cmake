@@ -5,6 +5,7 @@
 # This file includes the relevant testing commands required for 
 # testing this directory and lists subdirectories to be tested as well.
 subdirs("analysis")
+subdirs("experiment")
 subdirs("frontend_text")
 subdirs("frontend_xml")
 subdirs("golden")

@@ -21,6 +21,7 @@ csl_library(csl_frontend_xml
     xml_document.cpp
     source_positions.cpp
     dtd_precheck.cpp
+    fast_mcl_reader.cpp
     node_reader.cpp
     primitive_xml.cpp
     mcl_reader.cpp

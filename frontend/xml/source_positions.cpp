@@ -16,9 +16,12 @@ class TagScanner {
   explicit TagScanner(std::string_view text) : text_(text) {}
 
   // Appends every start tag to tags, and its attributes to attributes.
-  void scan(std::vector<SourcePositions::Tag>& tags,
-            std::vector<SourcePositions::Attribute>& attributes) {
+  // Returns the number of tags directly inside the root.
+  std::size_t scan(std::vector<SourcePositions::Tag>& tags,
+                   std::vector<SourcePositions::Attribute>& attributes) {
     std::size_t i = 0;
+    std::size_t depth = 0;
+    std::size_t root_children = 0;
     while ((i = text_.find('<', i)) != std::string_view::npos) {
       std::string_view rest = text_.substr(i);
       if (rest.starts_with("<!--")) {
@@ -31,11 +34,15 @@ class TagScanner {
         i = skip_doctype(i + 2);
       } else if (rest.starts_with("</")) {
         i = skip_past(i + 2, ">");
+        if (depth > 0) --depth;
       } else {
         tags.push_back(start_tag(i, attributes));
         i = end_;
+        if (depth == 1) ++root_children;
+        if (!self_closing_) ++depth;
       }
     }
+    return root_children;
   }
 
  private:
@@ -80,10 +87,10 @@ class TagScanner {
   SourcePositions::Tag start_tag(std::size_t at,
                                  std::vector<SourcePositions::Attribute>& attributes) {
     SourcePositions::Tag tag;
-    tag.offset = at;
+    tag.offset = static_cast<std::uint32_t>(at);
     tag.first = static_cast<std::uint32_t>(attributes.size());
     std::size_t i = name_end(at + 1);
-    tag.name = text_.substr(at + 1, i - at - 1);
+    tag.name_length = static_cast<std::uint32_t>(i - at - 1);
     while (i < text_.size()) {
       while (i < text_.size() && is_space(text_[i])) ++i;
       if (i >= text_.size() || text_[i] == '>' || text_[i] == '/') break;
@@ -93,10 +100,11 @@ class TagScanner {
         ++i;
         break;
       }
-      attributes.push_back({text_.substr(name_start, i - name_start), name_start});
+      attributes.push_back({static_cast<std::uint32_t>(name_start), static_cast<std::uint32_t>(i - name_start)});
       while (i < text_.size() && (is_space(text_[i]) || text_[i] == '=')) ++i;
       if (i < text_.size() && (text_[i] == '"' || text_[i] == '\'')) i = skip_quoted(i);
     }
+    self_closing_ = i < text_.size() && text_[i] == '/';
     end_ = std::min(text_.size(), i + 1);
     tag.count = static_cast<std::uint32_t>(attributes.size()) - tag.first;
     return tag;
@@ -104,6 +112,7 @@ class TagScanner {
 
   std::string_view text_;
   std::size_t end_ = 0;
+  bool self_closing_ = false;
 };
 
 }  // namespace
@@ -136,13 +145,16 @@ bool has_name(const xmlNode* node, std::string_view name) {
 }  // namespace
 
 void scan_start_tags(std::string_view text, std::vector<SourcePositions::Tag>& tags,
-                     std::vector<SourcePositions::Attribute>& attributes) {
+                     std::vector<SourcePositions::Attribute>& attributes,
+                     std::size_t* root_children) {
+  if (text.size() >= (std::size_t{1} << 32)) return;
   // Every start tag begins with '<': their number bounds the tags (and, roughly, the
   // attributes), so the tables are allocated once.
   auto opens = static_cast<std::size_t>(std::count(text.begin(), text.end(), '<'));
   tags.reserve(opens);
   attributes.reserve(opens * 2);
-  TagScanner(text).scan(tags, attributes);
+  std::size_t children = TagScanner(text).scan(tags, attributes);
+  if (root_children != nullptr) *root_children = children;
 }
 
 SourcePositions::SourcePositions(const SourceManager& sources, SourceId file, xmlDoc* doc)
@@ -154,7 +166,7 @@ SourcePositions::SourcePositions(const SourceManager& sources, SourceId file, xm
   xmlNode* node = xmlDocGetRootElement(doc);
   while (node != nullptr) {
     if (node->type == XML_ELEMENT_NODE) {
-      if (next >= tags_.size() || !has_name(node, tags_[next].name)) break;
+      if (next >= tags_.size() || !has_name(node, tags_[next].name(source_->text()))) break;
       node->_private = reinterpret_cast<void*>(static_cast<std::uintptr_t>(++next));
     }
     if (node->type == XML_ELEMENT_NODE && node->children != nullptr) {
@@ -187,7 +199,7 @@ Location SourcePositions::element(const xmlNode* node) const {
 Location SourcePositions::attribute(const xmlNode* node, std::string_view name) const {
   if (const Tag* tag = tag_of(node)) {
     for (std::uint32_t i = tag->first; i < tag->first + tag->count; ++i) {
-      if (attributes_[i].name == name) return at(attributes_[i].offset);
+      if (attributes_[i].name(source_->text()) == name) return at(attributes_[i].offset);
     }
   }
   return element(node);

@@ -30,16 +30,19 @@ class SourcePositions {
   [[nodiscard]] Location attribute(const xmlNode* node, std::string_view name) const;
   [[nodiscard]] SourceId file() const { return file_; }
 
-  // One start tag of the text; its attributes are attributes_[first, first + count).
+  // One start tag of the text (offsets fit 32 bits: the readers take at most 16 MiB);
+  // its attributes are attributes_[first, first + count).
   struct Tag {
-    std::size_t offset = 0;
-    std::string_view name;
+    std::uint32_t offset = 0;  // of the '<'
+    std::uint32_t name_length = 0;
     std::uint32_t first = 0;
     std::uint32_t count = 0;
+    [[nodiscard]] std::string_view name(std::string_view text) const { return text.substr(offset + 1, name_length); }
   };
   struct Attribute {
-    std::string_view name;
-    std::size_t offset = 0;
+    std::uint32_t offset = 0;  // of the name
+    std::uint32_t length = 0;
+    [[nodiscard]] std::string_view name(std::string_view text) const { return text.substr(offset, length); }
   };
 
  private:
@@ -53,9 +56,12 @@ class SourcePositions {
   std::vector<Attribute> attributes_;
 };
 
-// The start tags of a well-formed text, in document order, each with its attributes.
+// The start tags of a well-formed text, in document order, each with its attributes
+// (none for a text of 4 GiB or more). root_children, if given, receives the number of
+// elements directly inside the root (a capacity hint).
 void scan_start_tags(std::string_view text, std::vector<SourcePositions::Tag>& tags,
-                     std::vector<SourcePositions::Attribute>& attributes);
+                     std::vector<SourcePositions::Attribute>& attributes,
+                     std::size_t* root_children = nullptr);
 
 // "prefix:name" or "name".
 std::string qualified_name(const xmlNode* node);

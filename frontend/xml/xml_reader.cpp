@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include "frontend/xml/fast_mcl_reader.h"
 #include "frontend/xml/mcl_reader.h"
 #include "frontend/xml/node_reader.h"
 #include "frontend/xml/rpl_reader.h"
@@ -11,7 +12,15 @@ namespace csl::frontend {
 
 std::optional<ast::Document> read_xml(const SourceManager& sources, SourceId file,
                                       Diagnostics& diagnostics) {
+  return read_xml(sources, file, diagnostics, XmlReadOptions{});
+}
+
+std::optional<ast::Document> read_xml(const SourceManager& sources, SourceId file,
+                                      Diagnostics& diagnostics, const XmlReadOptions& options) {
   using namespace xml_detail;
+  if (options.fast_path) {
+    if (std::optional<ast::Document> fast = fast_read_mcl(sources, file)) return fast;
+  }
   std::optional<ParsedXml> parsed =
       parse_xml(sources, file, csl_dtd(), "<MCL> or <RPL>", diagnostics);
   if (!parsed) return std::nullopt;

@@ -22,4 +22,13 @@ namespace csl::frontend {
 std::optional<ast::Document> read_xml(const SourceManager& sources, SourceId file,
                                       Diagnostics& diagnostics);
 
+struct XmlReadOptions {
+  // Plainly valid MCL documents are read in one SAX pass, without a tree or a validation
+  // run (the same AST, much faster); anything else takes the full path. Off: always the
+  // full path (tests compare the two).
+  bool fast_path = true;
+};
+std::optional<ast::Document> read_xml(const SourceManager& sources, SourceId file,
+                                      Diagnostics& diagnostics, const XmlReadOptions& options);
+
 }  // namespace csl::frontend

@@ -43,6 +43,11 @@ struct EngineConfig {
   // kill -9 but not power loss. For tests and benchmarks; pair it with a FileWriter in
   // SyncMode::None.
   bool sync = true;
+  // The pre-patch check before every patch (analysis/prepatch.h): on by default; its new
+  // warnings are journaled with the patch. reject_patches_with_warnings makes the engine
+  // refuse such patches (for a higher-level controller that must not break the net).
+  bool pre_patch_check = true;
+  bool reject_patches_with_warnings = false;
 };
 
 class Engine {

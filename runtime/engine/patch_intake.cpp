@@ -4,6 +4,7 @@
 
 #include <sstream>
 
+#include "analysis/prepatch.h"
 #include "runtime/core/patch.h"
 #include "runtime/engine/content_hash.h"
 #include "runtime/engine/document_source.h"
@@ -46,10 +47,30 @@ std::string rejection_header(const PatchRecord& r) {
                      r.file, r.cycle, format_number(r.time), r.number + 1);
 }
 
+// Runs the pre-patch check; its new warnings go into `diags`. True when the policy
+// rejects the patch because of them.
+bool pre_patch_rejects(const CslState& state, const ast::RplProgram& program, double now,
+                       const PrePatchPolicy& policy, Diagnostics& diags) {
+  if (!policy.check) return false;
+  analysis::PrePatchOptions options;
+  options.now = now;
+  options.analysis.period = policy.period;
+  analysis::PrePatchReport pre = analysis::check_patch(state, program, options);
+  if (!pre.applies) return false;  // apply_patch reports why, with the same errors
+  for (const analysis::Finding& finding : pre.new_findings) analysis::report(finding, diags);
+  if (!analysis::should_reject(pre, policy.reject_on_warnings)) return false;
+  diags.error(program.location,
+              fmt::format("the pre-patch check found {} new warning(s) and the engine rejects "
+                          "patches with warnings (--reject-patches-with-warnings)",
+                          pre.warning_count()),
+              "patch-has-warnings");
+  return true;
+}
+
 }  // namespace
 
 PatchIntake take_patch(CslState& state, SourceManager& sources, const RplPoll& poll,
-                       std::int64_t cycle, double now) {
+                       std::int64_t cycle, double now, const PrePatchPolicy& policy) {
   PatchIntake out;
   PatchRecord& r = out.record;
   r.number = poll.number;
@@ -68,6 +89,11 @@ PatchIntake take_patch(CslState& state, SourceManager& sources, const RplPoll& p
   Diagnostics diags;
   auto program = parse_rpl(sources, poll.path, poll.text, diags);
   if (!program) {
+    r.diagnostics = render(sources, diags);
+    out.rejection_text = rejection_header(r) + r.diagnostics;
+    return out;
+  }
+  if (pre_patch_rejects(state, *program, now, policy, diags)) {
     r.diagnostics = render(sources, diags);
     out.rejection_text = rejection_header(r) + r.diagnostics;
     return out;

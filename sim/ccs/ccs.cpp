@@ -79,7 +79,18 @@ void Ccs::step(double now) {
     started[a] = flying && !p->second.empty() && p->second.front().task == *flying &&
                  !current[a].empty() && problem.tasks[current[a].front()].id == *flying;
   }
-  ReplanResult result = replan(problem, *model_, current, started, options_.hysteresis);
+  AllocatorKind kind = AllocatorKind::Greedy;
+  if (options_.allocator == AllocatorKind::Improved) {
+    std::string signature;
+    for (const Agent& a : problem.agents) signature += a.id + '\n';
+    signature += '\n';
+    for (const Task& t : problem.tasks) signature += t.id + '\n';
+    if (signature != improved_for_) {
+      kind = AllocatorKind::Improved;
+      improved_for_ = std::move(signature);
+    }
+  }
+  ReplanResult result = replan(problem, *model_, current, started, options_.hysteresis, kind);
   replaced_ = result.replaced;
 
   plans_.clear();

@@ -43,6 +43,11 @@ struct AgentStatus {
 
 struct CcsOptions {
   HysteresisOptions hysteresis;
+  // How the re-plan's challenger is built. Improved: the greedy then the local search
+  // (local_search.h), run when the open tasks or the agents changed since its last run;
+  // the steps in between use the greedy challenger (the incumbent keeps the improved
+  // orders, re-costed), so a cycle costs what the greedy costs.
+  AllocatorKind allocator = AllocatorKind::Greedy;
   double timeout_factor = 1.5;
   double timeout_margin_seconds = 10;
 };
@@ -97,6 +102,7 @@ class Ccs {
   std::vector<ir::TaskRecord> updates_;
   double now_ = 0;
   bool replaced_ = false;
+  std::string improved_for_;  // the open tasks and agents of the last improved challenger
 };
 
 }  // namespace csl::ccs

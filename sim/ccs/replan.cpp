@@ -16,7 +16,8 @@ std::size_t planned(const Allocation& a) {
 }  // namespace
 
 ReplanResult replan(const Problem& problem, const CostModel& model, const TaskOrders& current,
-                    const std::vector<bool>& started, const HysteresisOptions& options) {
+                    const std::vector<bool>& started, const HysteresisOptions& options,
+                    AllocatorKind kind) {
   const int task_count = static_cast<int>(problem.tasks.size());
   TaskOrders kept(problem.agents.size());
   TaskOrders pinned(problem.agents.size());
@@ -32,7 +33,7 @@ ReplanResult replan(const Problem& problem, const CostModel& model, const TaskOr
   }
   ReplanResult r;
   Allocation incumbent = greedy_allocate(problem, model, kept);
-  Allocation challenger = greedy_allocate(problem, model, pinned);
+  Allocation challenger = allocate(kind, problem, model, pinned);
   r.incumbent = objective(incumbent);
   r.challenger = objective(challenger);
   const double margin =

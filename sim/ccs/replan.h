@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "sim/ccs/cost_model.h"
+#include "sim/ccs/local_search.h"
 #include "sim/ccs/plan.h"
 #include "sim/ccs/problem.h"
 
@@ -34,9 +35,12 @@ struct ReplanResult {
 
 // current: per agent (Problem order) its current task order, indices into Problem::tasks
 // (entries that are out of range are dropped). started[a]: agent a is flying its first
-// step (current[a][0]).
+// step (current[a][0]). kind: how the challenger is built (Improved: the greedy followed by
+// the local search of local_search.h, started steps pinned); the incumbent is always
+// extended by the greedy.
 [[nodiscard]] ReplanResult replan(const Problem& problem, const CostModel& model,
                                   const TaskOrders& current, const std::vector<bool>& started,
-                                  const HysteresisOptions& options = {});
+                                  const HysteresisOptions& options = {},
+                                  AllocatorKind kind = AllocatorKind::Greedy);
 
 }  // namespace csl::ccs

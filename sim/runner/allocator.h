@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "ir/state.h"
+#include "sim/ccs/ccs.h"
 #include "sim/ccs/network.h"
 #include "sim/ccs/protocol_agent.h"
 #include "sim/geometry/local_frame.h"
@@ -55,7 +56,9 @@ class Allocator {
 };
 
 // The Ccs facade (sim/ccs/ccs.h): one central multi-step greedy with hysteresis.
-std::unique_ptr<Allocator> make_centralised_allocator(const sim::LocalFrame& frame);
+// options.allocator: the greedy (the paper's) or the improved one (sim/ccs/local_search.h).
+std::unique_ptr<Allocator> make_centralised_allocator(const sim::LocalFrame& frame,
+                                                      ccs::CcsOptions options = {});
 
 struct DistributedOptions {
   ccs::ProtocolOptions protocol;

@@ -9,7 +9,9 @@ namespace {
 
 class CentralisedAllocator final : public Allocator {
  public:
-  explicit CentralisedAllocator(const sim::LocalFrame& frame) : ccs_(frame) {}
+  CentralisedAllocator(const sim::LocalFrame& frame, ccs::CcsOptions options)
+      : ccs_(frame, nullptr, options),
+        improved_(options.allocator == ccs::AllocatorKind::Improved) {}
 
   void set_tasks(const OpenTasks& open) override {
     ir::TaskState state;
@@ -33,19 +35,21 @@ class CentralisedAllocator final : public Allocator {
     return ccs_.take_task_updates();
   }
   [[nodiscard]] std::string describe() const override {
-    return fmt::format("centralised multi-step greedy with hysteresis; {} re-plans replaced "
-                       "the incumbent", replans_);
+    return fmt::format("centralised multi-step greedy{} with hysteresis; {} re-plans replaced "
+                       "the incumbent", improved_ ? " + local search (improved)" : "", replans_);
   }
 
  private:
   ccs::Ccs ccs_;
+  bool improved_ = false;
   int replans_ = 0;
 };
 
 }  // namespace
 
-std::unique_ptr<Allocator> make_centralised_allocator(const sim::LocalFrame& frame) {
-  return std::make_unique<CentralisedAllocator>(frame);
+std::unique_ptr<Allocator> make_centralised_allocator(const sim::LocalFrame& frame,
+                                                      ccs::CcsOptions options) {
+  return std::make_unique<CentralisedAllocator>(frame, options);
 }
 
 }  // namespace csl::sim_runner

@@ -22,6 +22,7 @@ struct SimPlugin::Options {
   std::string fleet;
   std::vector<std::string> patches, joins, leaves;
   std::string ccs = "distributed";
+  std::string allocator = "greedy";
   double loss = 0;
   int latency = 1;
   std::uint64_t seed = 1;
@@ -52,6 +53,11 @@ void SimPlugin::add_options(CLI::App& app) {
                                    "centralised (one greedy re-planner)")
       ->check(CLI::IsMember({"distributed", "centralised"}))
       ->default_val("distributed");
+  sim->add_option("--allocator", o_->allocator,
+                  "Centralised CCS: greedy (the paper's multi-step greedy) or improved (greedy "
+                  "then local search, sim/ccs/local_search.h)")
+      ->check(CLI::IsMember({"greedy", "improved"}))
+      ->default_val("greedy");
   sim->add_option("--loss", o_->loss, "Distributed CCS: probability a message is lost")
       ->check(CLI::Range(0.0, 0.95))
       ->default_val(0);
@@ -118,7 +124,12 @@ std::unique_ptr<runtime::CcsPort> SimPlugin::make(const tools::CcsContext& conte
                         options.vehicles.front().position.lon, 0);
   std::unique_ptr<Allocator> allocator;
   if (o_->ccs == "centralised") {
-    allocator = make_centralised_allocator(frame);
+    ccs::CcsOptions ccs_options;
+    if (o_->allocator == "improved") {
+      ccs_options.allocator = ccs::AllocatorKind::Improved;
+      ccs_options.hysteresis.relative = 0.01;  // re-planned on changes only: less noise
+    }
+    allocator = make_centralised_allocator(frame, ccs_options);
   } else {
     DistributedOptions d;
     d.network.loss = o_->loss;

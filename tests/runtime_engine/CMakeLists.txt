@@ -8,6 +8,7 @@ csl_test(csl_runtime_engine_tests
     durability_test.cpp
     cslrun_test.cpp
     crash_test.cpp
+    pre_patch_test.cpp
     child_process.cpp
   DEPS csl_runtime_engine csl_cslrun csl_runtime_core fmt::fmt)
 target_compile_definitions(csl_runtime_engine_tests PRIVATE CSLRUN_PATH="$<TARGET_FILE:cslrun>")

@@ -6,6 +6,7 @@
 #include <set>
 
 #include "instances.h"
+#include "sim/ccs/ccs.h"
 #include "sim/ccs/dubins_cost_model.h"
 #include "sim/ccs/exact.h"
 #include "sim/ccs/exact_dubins.h"
@@ -133,6 +134,46 @@ TEST(LocalSearch, NearTheExactOptimum) {
   EXPECT_LE(worst_pm, 1.10);
   EXPECT_LE(sum_grid / n, 1.02);
   EXPECT_LE(worst_grid, 1.10);
+}
+
+// The Ccs facade with CcsOptions::allocator = Improved: every task planned, the plans'
+// makespan never above the greedy facade's on the same input.
+TEST(LocalSearch, CcsFacadeOption) {
+  const sim::LocalFrame frame(37.0, -122.0);
+  ir::TaskState state{"publisher", 0, {}};
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> offset(-0.045, 0.045);  // about 10 km square
+  for (int i = 0; i < 9; ++i) {
+    ir::TaskRecord r;
+    r.id = testing::numbered('t', i);
+    r.mission = "m" + r.id;
+    ast::Primitive prim;
+    prim.behavior = ir::Behavior::Travel;
+    prim.dimension = 0;
+    prim.points.push_back(ast::Point{37.0 + offset(rng), -122.0 + offset(rng), std::nullopt, {}});
+    r.definition = prim;
+    state.tasks.push_back(r);
+  }
+  auto makespan = [&](AllocatorKind kind) {
+    CcsOptions options;
+    options.allocator = kind;
+    Ccs ccs(frame, nullptr, options);
+    ccs.publish(state);
+    ccs.heartbeat(0, AgentStatus{"uav1", {sim::Vec2(-3000, 2000), 0.3}, 20, 100, {}});
+    ccs.heartbeat(0, AgentStatus{"uav2", {sim::Vec2(4000, -1000), 2.0}, 20, 100, {}});
+    ccs.heartbeat(0, AgentStatus{"uav3", {sim::Vec2(0, -4000), 4.0}, 20, 100, {}});
+    ccs.step(0);
+    double worst = 0;
+    std::size_t planned = 0;
+    for (const auto& [agent, plan] : ccs.plans()) {
+      planned += plan.size();
+      if (!plan.empty()) worst = std::max(worst, plan.back().completion_time);
+    }
+    EXPECT_EQ(planned, state.tasks.size());
+    EXPECT_EQ(ccs.take_task_updates().size(), state.tasks.size());
+    return worst;
+  };
+  EXPECT_LE(makespan(AllocatorKind::Improved), makespan(AllocatorKind::Greedy) * (1 + 1e-9));
 }
 
 }  // namespace

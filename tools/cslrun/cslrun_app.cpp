@@ -44,6 +44,11 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--max-firings", o.engine.max_firings, "Transitions fired per cycle at most")
       ->default_val(1)
       ->check(CLI::PositiveNumber);
+  app.add_flag("--reject-patches-with-warnings", o.engine.reject_patches_with_warnings,
+               "Reject a patch whose pre-patch check (cslc analyze --patch) finds new warnings");
+  app.add_flag_function(
+      "--no-pre-patch-check", [&o](std::int64_t) { o.engine.pre_patch_check = false; },
+      "Apply patches without running the pre-patch analysis first");
   app.add_flag("--quiet,-q", o.quiet, "No progress lines");
   app.add_flag_function(
       "--no-sync", [&o](std::int64_t) { o.engine.sync = false; },

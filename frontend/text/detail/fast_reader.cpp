@@ -127,9 +127,12 @@ class Lexer {
     }
   }
 
+  // Keywords are 2 to 10 lower-case letters: most identifiers are ruled out by their
+  // length and first letter before any comparison.
   static T keyword(std::string_view word) {
+    if (word.size() < 2 || word.size() > 10 || word[0] < 'a' || word[0] > 'z') return T::Ident;
     for (const Keyword& k : kKeywords) {
-      if (k.word[0] == word[0] && k.word == word) return k.type;
+      if (k.word.size() == word.size() && k.word[0] == word[0] && k.word == word) return k.type;
     }
     return T::Ident;
   }

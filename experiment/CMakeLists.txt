@@ -6,7 +6,3 @@ csl_library(csl_experiment
           experiment.cpp cli.cpp
   PUBLIC_DEPS csl_sim_ccs csl_sim_geometry csl_sim_runner csl_runtime_engine
   PRIVATE_DEPS CLI11::CLI11 fmt::fmt)
-add_executable(exp_scratch /tmp/scratch_main.cpp)
-target_link_libraries(exp_scratch PRIVATE csl_experiment)
-add_executable(exp_scratch2 /tmp/scratch_main2.cpp)
-target_link_libraries(exp_scratch2 PRIVATE csl_experiment)

@@ -10,9 +10,12 @@
 //   2-opt         a run of steps of one plan reversed;
 //   tail exchange the tails of two plans after any two cut points exchanged (2-opt*).
 // A move is taken as soon as it is strictly better (first improvement); passes repeat
-// until one finds nothing or max_passes / max_evaluations is reached. Then, up to `kicks`
-// times, the best allocation is perturbed deterministically (a segment of the
-// longest plan moved to the shortest) and searched again; the best is kept.
+// until one finds nothing or max_passes / max_evaluations is reached. Candidates are
+// bounded before they are costed (the model's lower_bound for the first changed step,
+// straight lines between visit points after it), so most cost no Dubins evaluation.
+// Then, `kicks` times, the best allocation is perturbed (1 to 3 runs of steps moved,
+// the first from the longest plan, by a generator with a fixed seed, so the result is
+// deterministic) and searched again; the best is kept.
 //
 // Pinned steps (the first pinned[a] steps of agent a, e.g. the task it is flying) never
 // move and nothing is put before them. A track task (never ends) may only be last in its

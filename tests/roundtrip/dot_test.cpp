@@ -1,5 +1,6 @@
 // The Graphviz drawing: the paper's marks and labels are there, and dot accepts it.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -41,7 +42,7 @@ TEST(Dot, GraphvizAcceptsEveryExample) {
   if (std::system("command -v dot >/dev/null 2>&1") != 0) GTEST_SKIP() << "graphviz not installed";
   for (const char* example : {"fig2-concurrent.xml", "fig3-sequencing.xml",
                               "fig5-constrained-concurrency.xml", "fig6-repeated-script.xml"}) {
-    std::filesystem::path file = std::filesystem::temp_directory_path() / "csl_dot_test.dot";
+    std::filesystem::path file = std::filesystem::temp_directory_path() / ("csl_dot_test_" + std::to_string(::getpid()) + ".dot");
     std::ofstream(file) << dot_of(example);
     std::string command = "dot -Tsvg " + file.string() + " -o /dev/null 2>&1";
     EXPECT_EQ(std::system(command.c_str()), 0) << example;

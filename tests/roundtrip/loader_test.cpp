@@ -1,6 +1,7 @@
 // Reading files: syntax detection, and the errors for files that cannot be CSL.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -35,7 +36,7 @@ TEST(Loader, DirectoryIsNotAFile) {
 }
 
 TEST(Loader, HundredMegabyteFileIsRefusedBeforeParsing) {
-  std::filesystem::path big = std::filesystem::temp_directory_path() / "csl_loader_100mb.xml";
+  std::filesystem::path big = std::filesystem::temp_directory_path() / ("csl_loader_100mb_" + std::to_string(::getpid()) + ".xml");
   {
     std::ofstream out(big, std::ios::binary);
     out << "<MCL>";

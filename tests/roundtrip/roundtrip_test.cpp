@@ -23,6 +23,8 @@ std::vector<std::string> inputs() {
   for (const char* dir : {"examples", "tests/golden/to-xml"}) {
     for (const auto& e : fs::recursive_directory_iterator(fs::path(CSL_SOURCE_DIR) / dir)) {
       std::string ext = e.path().extension().string();
+      // examples/fleets holds Resource_State documents (fleets), not MCL/RPL.
+      if (e.path().parent_path().filename() == "fleets") continue;
       if (e.is_regular_file() && (ext == ".xml" || ext == ".csl")) files.push_back(e.path().string());
     }
   }

@@ -1,5 +1,6 @@
 // The simulator's inputs: clear errors for a bad fleet file, --patch or fleet event.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <fstream>
 
@@ -24,7 +25,7 @@ TEST(SimInputs, FleetFileGivesIdsPositionsHeadingsAndSpeeds) {
 }
 
 TEST(SimInputs, BadFleetFileIsReportedWithItsLocation) {
-  const auto path = std::filesystem::temp_directory_path() / "csl-bad-fleet.xml";
+  const auto path = std::filesystem::temp_directory_path() / ("csl-bad-fleet-" + std::to_string(::getpid()) + ".xml");
   std::ofstream(path) << "<Resource_State agent_ID=\"f\" send_time=\"0\">\n"
                          "  <RESOURCE agent_id=\"a\" status=\"idle\" lat=\"1\" />\n"
                          "</Resource_State>\n";

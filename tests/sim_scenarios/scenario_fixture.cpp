@@ -1,5 +1,7 @@
 #include "tests/sim_scenarios/scenario_fixture.h"
 
+#include <unistd.h>
+
 #include <sstream>
 
 #include "runtime/engine/sqlite_db.h"
@@ -15,7 +17,10 @@ std::string example(const std::string& name) {
 
 ScenarioRun run_sim_scenario(const std::string& name, std::vector<std::string> args) {
   ScenarioRun run;
-  run.dir = std::filesystem::temp_directory_path() / ("csl-scenario-" + name);
+  // One folder per process: ctest runs tests in parallel, and a fixed name would let one
+  // test delete another's run.
+  run.dir = std::filesystem::temp_directory_path() /
+            ("csl-scenario-" + name + "-" + std::to_string(::getpid()));
   std::filesystem::remove_all(run.dir);
   std::vector<std::string> all = {"cslrun", "--sim", "--rpl-dir", (run.dir / "rpl").string(),
                                   "--out", (run.dir / "out").string(), "--no-sync", "-q"};

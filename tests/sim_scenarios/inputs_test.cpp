@@ -25,13 +25,14 @@ TEST(SimInputs, FleetFileGivesIdsPositionsHeadingsAndSpeeds) {
 }
 
 TEST(SimInputs, BadFleetFileIsReportedWithItsLocation) {
-  const auto path = std::filesystem::temp_directory_path() / ("csl-bad-fleet-" + std::to_string(::getpid()) + ".xml");
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("csl-bad-fleet-" + std::to_string(::getpid()) + ".xml");
   std::ofstream(path) << "<Resource_State agent_ID=\"f\" send_time=\"0\">\n"
                          "  <RESOURCE agent_id=\"a\" status=\"idle\" lat=\"1\" />\n"
                          "</Resource_State>\n";
   std::string error;
   EXPECT_FALSE(read_fleet_file(path.string(), std::nullopt, error));
-  EXPECT_NE(error.find("csl-bad-fleet.xml:2"), std::string::npos) << error;
+  EXPECT_NE(error.find(path.filename().string() + ":2"), std::string::npos) << error;
   EXPECT_NE(error.find("not a valid fleet file"), std::string::npos) << error;
   EXPECT_FALSE(read_fleet_file("/nonexistent/fleet.xml", std::nullopt, error));
   EXPECT_NE(error.find("/nonexistent/fleet.xml"), std::string::npos) << error;

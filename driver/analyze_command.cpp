@@ -18,6 +18,7 @@
 #include "runtime/core/ccs.h"
 #include "runtime/core/patch.h"
 #include "runtime/core/state.h"
+#include "sim/runner/fleet_timing.h"
 
 namespace csl::driver {
 namespace {
@@ -31,7 +32,23 @@ struct AnalyzeOptions {
   double period = 0.25;
   std::uint32_t bound = 3;
   std::size_t budget = 20000;
+  std::string fleet;  // a fleet file (Resource_State): gives the timing estimate
 };
+
+// The timing estimator for --fleet, or nothing (then the report says there is none).
+std::optional<sim_runner::FleetTimingEstimator> fleet_estimator(Session& session,
+                                                                const std::string& path,
+                                                                bool& failed) {
+  if (path.empty()) return std::nullopt;
+  std::string error;
+  auto vehicles = sim_runner::read_fleet_file(path, std::nullopt, error);
+  if (!vehicles) {
+    session.err << error << '\n';
+    failed = true;
+    return std::nullopt;
+  }
+  return sim_runner::FleetTimingEstimator(std::move(*vehicles));
+}
 
 std::optional<ast::MclDocument> load_mcl(Session& session, const std::string& path) {
   std::optional<ast::Document> document = session.load_checked(path);
@@ -107,6 +124,10 @@ int run(Session& session, const AnalyzeOptions& options) {
   analysis_options.state_budget = options.budget;
   const bool json = options.format == "json";
   std::size_t warnings = 0;
+  bool fleet_failed = false;
+  std::optional<sim_runner::FleetTimingEstimator> timing =
+      fleet_estimator(session, options.fleet, fleet_failed);
+  if (fleet_failed) return kExitErrors;
 
   if (!options.patch.empty()) {
     std::optional<ast::Document> patch = session.load_checked(options.patch);
@@ -117,6 +138,7 @@ int run(Session& session, const AnalyzeOptions& options) {
     }
     analysis::PrePatchOptions patch_options;
     patch_options.analysis = analysis_options;
+    if (timing) patch_options.timing = &*timing;
     const analysis::PrePatchReport report =
         analysis::check_patch(*state, std::get<ast::RplProgram>(patch->body), patch_options);
     session.out << (json ? analysis::render_json(report, &session.sources)
@@ -137,6 +159,13 @@ int run(Session& session, const AnalyzeOptions& options) {
                                  "structural; {} states explored\n",
                                  options.file, result.findings.size(), warnings, result.components, result.exact,
                                  result.bounded, result.structural, result.states);
+      if (timing) {
+        std::optional<double> seconds = timing->seconds_to_finish(*state);
+        session.out << (seconds ? fmt::format("timing: the open travel tasks are done in {:.0f} s "
+                                              "with the fleet (multi-step greedy, Dubins)\n",
+                                              *seconds)
+                                : std::string("timing: no estimate (the fleet has no vehicles)\n"));
+      }
     }
   }
   int code = session.finish();
@@ -155,6 +184,9 @@ Command add_analyze_command(CLI::App& parent) {
   app->add_option("--state", options->state_dir,
                   "Directory with the engine's state files (controller.xml, tasks.xml, tokens.xml)");
   app->add_option("--patch", options->patch, "RPL program to check before it is applied");
+  app->add_option("--fleet", options->fleet,
+                  "Fleet file (a Resource_State, as for cslrun --sim): estimate how long the "
+                  "open travel tasks take, before and after the patch");
   app->add_flag("--strict", options->strict, "Treat warnings as errors (exit 1)");
   app->add_option("--format", options->format, "Output format")
       ->check(CLI::IsMember({"text", "json"}))

@@ -130,11 +130,14 @@ std::string breakdown_svg(const std::string& title, const std::vector<BreakdownB
     std::string caption;
     for (std::size_t k = 0; k < parts.size(); ++k) {
       const double w = bar_width * parts[k] / total;
-      // Overheads are drawn at least 2 px wide so that they stay visible.
-      const double drawn = parts[k] > 0 ? std::max(w, 2.0) : 0;
+      // The overheads are drawn at least 2 px wide so that they stay visible; flying
+      // takes the rest of the bar.
+      const double drawn = k + 1 == parts.size() ? left + bar_width - x
+                           : parts[k] > 0        ? std::max(w, 2.0)
+                                                 : 0;
       s += fmt::format("<rect x=\"{:.2f}\" y=\"{:.0f}\" width=\"{:.2f}\" height=\"{:.0f}\" fill=\"{}\"/>\n",
                        x, y, drawn, bar_height, colours[k]);
-      x += w;
+      x += drawn;
       caption += fmt::format("{}{} {:.2f} % ({:.2f} s)", k ? ", " : "", names[k],
                              100 * parts[k] / total, parts[k]);
     }

@@ -17,8 +17,7 @@ struct MissionInfo {
   Location location;
 };
 
-// Keys view the document's ids (the document outlives every use).
-using MissionMap = std::unordered_map<std::string_view, MissionInfo>;
+using MissionMap = std::unordered_map<std::string, MissionInfo>;
 
 std::size_t count_missions(const std::vector<ast::Element>& elements) {
   std::size_t n = 0;
@@ -48,7 +47,7 @@ std::vector<std::string> primitive_ids(const MissionMap& missions) {
 
 // TOKEN and TASK at the top level: mission exists and is primitive; task ids unique.
 void check_initial_tasks(const ast::MclDocument& doc, const MissionMap& missions, Diagnostics& diags) {
-  std::unordered_map<std::string_view, const ast::Element*> seen;
+  std::unordered_map<std::string, const ast::Element*> seen;
   seen.reserve(doc.elements.size());
   std::vector<std::string> primitives;
   bool primitives_ready = false;

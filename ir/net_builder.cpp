@@ -212,7 +212,7 @@ class Builder {
     return Location{};
   }
 
-  Target lookup(std::string_view id) const {
+  Target lookup(const std::string& id) const {
     Target t;
     if (auto it = by_id_.find(id); it != by_id_.end()) {
       const Decl& d = decls_[it->second];
@@ -232,7 +232,7 @@ class Builder {
   }
 
   // After add(): the Net index of a resolved reference.
-  std::int32_t index_of(std::string_view id) const {
+  std::int32_t index_of(const std::string& id) const {
     Target t = lookup(id);
     return t.decl >= 0 ? decls_[t.decl].added : t.index;
   }
@@ -292,8 +292,8 @@ class Builder {
   Diagnostics& diags_;
   bool allow_unknown_;
   std::vector<Decl> decls_;
-  // Keys view the batch's ids (the elements outlive the builder).
-  std::unordered_map<std::string_view, std::int32_t> by_id_;
+  // Keys are copies: short ids live inside the node (SSO), so a probe touches no AST.
+  std::unordered_map<std::string, std::int32_t> by_id_;
 };
 
 }  // namespace

@@ -21,11 +21,12 @@ namespace {
 // libraries never touch the allocator. If the kernel has no THP, nothing changes.
 void tune_heap() {
   constexpr int kStep = 64 << 20;
-  mallopt(M_MMAP_THRESHOLD, kStep);
+  mallopt(M_MMAP_THRESHOLD, 32 << 20);  // glibc's maximum
   mallopt(M_TOP_PAD, kStep);
   mallopt(M_TRIM_THRESHOLD, 2 * kStep);
   auto* begin = static_cast<char*>(sbrk(0));
-  std::free(std::malloc(kStep / 2));  // more than the heap has: it grows by this and the pad
+  void* volatile grow = std::malloc(16 << 20);  // more than the heap has: it grows by the pad
+  std::free(grow);
   auto* end = static_cast<char*>(sbrk(0));
   constexpr std::uintptr_t kHuge = std::uintptr_t{2} << 20;
   auto first = (reinterpret_cast<std::uintptr_t>(begin) + kHuge - 1) & ~(kHuge - 1);

@@ -1,5 +1,6 @@
 #include "frontend/text/detail/fast_reader.h"
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string_view>
@@ -194,7 +195,7 @@ class Lexer {
 class Parser {
  public:
   Parser(std::string_view text, SourceId file, const TextLimits& limits)
-      : lexer_(text, limits), file_(file) {
+      : text_(text), lexer_(text, limits), file_(file) {
     look_ = lexer_.next();
   }
 
@@ -202,6 +203,10 @@ class Parser {
     if (look_.type != T::Mcl) throw GiveUp{};  // RPL (or nothing): the full path
     ast::MclDocument mcl;
     mcl.location = at(look_);
+    // Every element but a composite mission ends with ';', and a composite opens a '{':
+    // together an upper bound on the elements, so the list is allocated once.
+    mcl.elements.reserve(static_cast<std::size_t>(std::count(text_.begin(), text_.end(), ';') +
+                                                  std::count(text_.begin(), text_.end(), '{')));
     take();
     expect(T::LBrace);
     while (look_.type != T::RBrace) append(mcl.elements, false);
@@ -395,6 +400,7 @@ class Parser {
     return a;
   }
 
+  std::string_view text_;
   Lexer lexer_;
   SourceId file_;
   Tok look_;

@@ -5,25 +5,13 @@
 #include <fmt/format.h>
 
 #include "frontend/text/detail/lexical.h"
+#include "ir/canonical_order.h"
 #include "support/numbers.h"
 
 namespace csl::frontend {
 namespace {
 
 using detail::format_id;
-
-// Canonical rank of an element kind (lower first).
-int rank(ir::ElementKind kind) {
-  switch (kind) {
-    case ir::ElementKind::Transition: return 0;
-    case ir::ElementKind::InputArc: return 1;
-    case ir::ElementKind::OutputArc: return 2;
-    case ir::ElementKind::Mission: return 3;
-    case ir::ElementKind::Token: return 4;
-    case ir::ElementKind::Task: return 5;
-  }
-  return 6;
-}
 
 std::string_view keyword(ir::ElementKind kind) {
   switch (kind) {
@@ -88,12 +76,9 @@ class Printer {
       return;
     }
     out_ += head + " {\n";
-    for (int r = 0; r <= 5; ++r) {
-      for (const ast::Element& e : elements) {
-        if (rank(e.kind()) != r) continue;
-        indent(depth + 1);
-        element(e, depth + 1);
-      }
+    for (const ast::Element* e : ast::canonical_order(elements)) {
+      indent(depth + 1);
+      element(*e, depth + 1);
     }
     indent(depth);
     out_ += "}\n";

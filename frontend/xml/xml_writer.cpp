@@ -6,6 +6,7 @@
 
 #include "frontend/xml/primitive_xml.h"
 #include "frontend/xml/xml_emitter.h"
+#include "ir/canonical_order.h"
 #include "support/numbers.h"
 
 namespace csl::frontend {
@@ -14,28 +15,7 @@ namespace {
 using xml_detail::XmlAttributes;
 using xml_detail::XmlEmitter;
 
-// The canonical position of each kind (see xml_writer.h).
-int rank(ir::ElementKind kind) {
-  switch (kind) {
-    case ir::ElementKind::Transition: return 0;
-    case ir::ElementKind::InputArc: return 1;
-    case ir::ElementKind::OutputArc: return 2;
-    case ir::ElementKind::Mission: return 3;
-    case ir::ElementKind::Token: return 4;
-    case ir::ElementKind::Task: return 5;
-  }
-  return 6;
-}
-
-std::vector<const ast::Element*> canonical_order(const std::vector<ast::Element>& elements) {
-  std::vector<const ast::Element*> ordered;
-  ordered.reserve(elements.size());
-  for (const ast::Element& element : elements) ordered.push_back(&element);
-  std::stable_sort(ordered.begin(), ordered.end(), [](const auto* a, const auto* b) {
-    return rank(a->kind()) < rank(b->kind());
-  });
-  return ordered;
-}
+using ast::canonical_order;  // ir/canonical_order.h: the order of xml_writer.h
 
 XmlAttributes mission_attributes(const ast::Mission& mission) {
   XmlAttributes attributes{{"mid", mission.mid.text}};

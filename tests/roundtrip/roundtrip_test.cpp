@@ -46,32 +46,32 @@ ast::Document parse(std::string text, frontend::Syntax syntax, const std::string
   return *document;
 }
 
-TEST(RoundTrip, XmlThroughTextGivesCanonicalXml) {
+using Writer = std::string (*)(const ast::Document&);
+
+// For every input: its canonical form in `canonical` syntax, written in the `other` syntax
+// and read back, gives the same canonical form.
+void expect_round_trip(Writer canonical, frontend::Syntax canonical_syntax, Writer other,
+                       frontend::Syntax other_syntax) {
   for (const std::string& path : inputs()) {
     SCOPED_TRACE(path);
     SourceManager sources;
     Diagnostics diagnostics;
     std::optional<ast::Document> original = frontend::load(sources, path, diagnostics);
     ASSERT_TRUE(original) << path;
-    std::string canonical_xml = frontend::write_xml(*original);
-    std::string text = frontend::write_text(parse(canonical_xml, frontend::Syntax::Xml, "xml"));
-    std::string back = frontend::write_xml(parse(text, frontend::Syntax::Text, "text"));
-    EXPECT_EQ(canonical_xml, back);
+    std::string first = canonical(*original);
+    std::string middle = other(parse(first, canonical_syntax, "first"));
+    EXPECT_EQ(first, canonical(parse(middle, other_syntax, "middle")));
   }
 }
 
+TEST(RoundTrip, XmlThroughTextGivesCanonicalXml) {
+  expect_round_trip(&frontend::write_xml, frontend::Syntax::Xml, &frontend::write_text,
+                    frontend::Syntax::Text);
+}
+
 TEST(RoundTrip, TextThroughXmlGivesCanonicalText) {
-  for (const std::string& path : inputs()) {
-    SCOPED_TRACE(path);
-    SourceManager sources;
-    Diagnostics diagnostics;
-    std::optional<ast::Document> original = frontend::load(sources, path, diagnostics);
-    ASSERT_TRUE(original) << path;
-    std::string canonical_text = frontend::write_text(*original);
-    std::string xml = frontend::write_xml(parse(canonical_text, frontend::Syntax::Text, "text"));
-    std::string back = frontend::write_text(parse(xml, frontend::Syntax::Xml, "xml"));
-    EXPECT_EQ(canonical_text, back);
-  }
+  expect_round_trip(&frontend::write_text, frontend::Syntax::Text, &frontend::write_xml,
+                    frontend::Syntax::Xml);
 }
 
 TEST(RoundTrip, BothSyntaxesOfAnExampleSayTheSame) {

@@ -14,3 +14,6 @@ rm -rf out/demo
 "$build_dir/tools/cslrun/cslrun" --sim --initial examples/fig5-constrained-concurrency.xml \
   --fleet examples/fleets/two-uavs.xml --rpl-dir out/demo/rpl --out out/demo \
   --until done --no-sync --quiet
+echo
+echo "outputs in out/demo: tracks.kml (open in Google Earth), summary.txt, the state documents"
+echo "(controller.xml tasks.xml resources.xml tokens.xml) and the journal (journal.sqlite)"

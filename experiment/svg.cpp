@@ -1,4 +1,5 @@
 #include "experiment/svg.h"
+#include "support/xml_text.h"
 
 #include <fmt/format.h>
 
@@ -31,20 +32,6 @@ std::string polyline(const Axes& a, const std::vector<sim::Vec2>& points, const 
 
 }  // namespace
 
-std::string xml_escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
-
 std::string trajectories_svg(const TrajectoryFigure& f) {
   const Axes a{f.side, 600, 60};
   const double width = a.size + 2 * a.margin + 190, height = a.size + 2 * a.margin;
@@ -54,7 +41,7 @@ std::string trajectories_svg(const TrajectoryFigure& f) {
       "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
       width, height, width, height);
   s += fmt::format("<text x=\"{:.0f}\" y=\"30\" font-size=\"15\">{}</text>\n", a.margin,
-                   xml_escape(f.title));
+                   escape_xml_text(f.title));
   s += fmt::format("<rect x=\"{:.0f}\" y=\"{:.0f}\" width=\"{:.0f}\" height=\"{:.0f}\" "
                    "fill=\"none\" stroke=\"#444\"/>\n",
                    a.margin, a.margin, a.size, a.size);
@@ -92,16 +79,16 @@ std::string trajectories_svg(const TrajectoryFigure& f) {
     const double lx = a.margin + a.size + 20;
     s += fmt::format("<line x1=\"{0:.0f}\" y1=\"{1:.0f}\" x2=\"{2:.0f}\" y2=\"{1:.0f}\" stroke=\"{3}\" stroke-width=\"2\"/>"
                      "<text x=\"{4:.0f}\" y=\"{5:.0f}\">{6} flown (Dubins)</text>\n",
-                     lx, ly, lx + 30, colour, lx + 36, ly + 4, xml_escape(v.id));
+                     lx, ly, lx + 30, colour, lx + 36, ly + 4, escape_xml_text(v.id));
     s += fmt::format("<line x1=\"{0:.0f}\" y1=\"{1:.0f}\" x2=\"{2:.0f}\" y2=\"{1:.0f}\" stroke=\"{3}\" stroke-dasharray=\"6,4\"/>"
                      "<text x=\"{4:.0f}\" y=\"{5:.0f}\">{6} point-mass optimum</text>\n",
-                     lx, ly + 18, lx + 30, colour, lx + 36, ly + 22, xml_escape(v.id));
+                     lx, ly + 18, lx + 30, colour, lx + 36, ly + 22, escape_xml_text(v.id));
   }
   for (const FigurePoint& p : f.points) {
     s += fmt::format("<circle cx=\"{0:.1f}\" cy=\"{1:.1f}\" r=\"4\" fill=\"white\" stroke=\"black\"/>"
                      "<text x=\"{2:.1f}\" y=\"{3:.1f}\" font-size=\"10\">{4}</text>\n",
                      a.x(p.position.x()), a.y(p.position.y()), a.x(p.position.x()) + 6,
-                     a.y(p.position.y()) - 6, xml_escape(p.label));
+                     a.y(p.position.y()) - 6, escape_xml_text(p.label));
   }
   s += "</svg>\n";
   return s;
@@ -118,14 +105,14 @@ std::string breakdown_svg(const std::string& title, const std::vector<BreakdownB
       "viewBox=\"0 0 {0:.0f} {1:.0f}\" font-family=\"sans-serif\" font-size=\"12\">\n"
       "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       "<text x=\"20\" y=\"30\" font-size=\"15\">{2}</text>\n",
-      width, height, xml_escape(title));
+      width, height, escape_xml_text(title));
   for (std::size_t i = 0; i < bars.size(); ++i) {
     const BreakdownBar& b = bars[i];
     const double y = top + 60.0 * static_cast<double>(i);
     const double total = std::max(1e-12, b.csl + b.allocation + b.flying);
     const std::array<double, 3> parts = {b.csl, b.allocation, b.flying};
     s += fmt::format("<text x=\"{:.0f}\" y=\"{:.0f}\" text-anchor=\"end\">{}</text>\n", left - 10,
-                     y + bar_height / 2 + 4, xml_escape(b.label));
+                     y + bar_height / 2 + 4, escape_xml_text(b.label));
     double x = left;
     std::string caption;
     for (std::size_t k = 0; k < parts.size(); ++k) {
@@ -142,7 +129,7 @@ std::string breakdown_svg(const std::string& title, const std::vector<BreakdownB
                              100 * parts[k] / total, parts[k]);
     }
     s += fmt::format("<text x=\"{:.0f}\" y=\"{:.0f}\" font-size=\"10\">{}</text>\n", left,
-                     y + bar_height + 13, xml_escape(caption));
+                     y + bar_height + 13, escape_xml_text(caption));
   }
   const double ly = height - 30;
   for (std::size_t k = 0; k < names.size(); ++k) {

@@ -37,7 +37,4 @@ struct BreakdownBar {
 [[nodiscard]] std::string breakdown_svg(const std::string& title,
                                         const std::vector<BreakdownBar>& bars);
 
-// Escapes &, <, >, " for SVG text and attributes.
-[[nodiscard]] std::string xml_escape(const std::string& text);
-
 }  // namespace csl::experiment

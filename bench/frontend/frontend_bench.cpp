@@ -40,10 +40,15 @@ ast::Document generate(int missions) {
   return ast::Document{mcl};
 }
 
+// The generated controller written in one syntax.
+std::string generated_text(int missions, frontend::Syntax syntax) {
+  ast::Document document = generate(missions);
+  return syntax == frontend::Syntax::Xml ? frontend::write_xml(document)
+                                         : frontend::write_text(document);
+}
+
 void parse_and_check(benchmark::State& state, frontend::Syntax syntax) {
-  ast::Document document = generate(static_cast<int>(state.range(0)));
-  std::string text = syntax == frontend::Syntax::Xml ? frontend::write_xml(document)
-                                                     : frontend::write_text(document);
+  const std::string text = generated_text(static_cast<int>(state.range(0)), syntax);
   for (auto _ : state) {
     SourceManager sources;
     Diagnostics diagnostics;
@@ -57,9 +62,7 @@ void parse_and_check(benchmark::State& state, frontend::Syntax syntax) {
 }
 
 void parse_only(benchmark::State& state, frontend::Syntax syntax) {
-  ast::Document document = generate(static_cast<int>(state.range(0)));
-  std::string text = syntax == frontend::Syntax::Xml ? frontend::write_xml(document)
-                                                     : frontend::write_text(document);
+  const std::string text = generated_text(static_cast<int>(state.range(0)), syntax);
   for (auto _ : state) {
     SourceManager sources;
     Diagnostics diagnostics;

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "support/numbers.h"
+#include "support/xml_text.h"
 
 namespace csl::frontend {
 namespace {
@@ -19,20 +20,6 @@ std::string quoted(std::string_view prefix, std::string_view id) {
     out += c;
   }
   return out + "\"";
-}
-
-std::string html_escape(std::string_view text) {
-  std::string out;
-  for (char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
-    }
-  }
-  return out;
 }
 
 std::string plain_escape(std::string_view text) {
@@ -115,12 +102,12 @@ class DotWriter {
       return;
     }
     std::string rows = fmt::format("<TR><TD><B>{}</B></TD></TR><TR><TD><I>{}</I></TD></TR>",
-                                   html_escape(title), ir::to_string(m.primitive->kind()));
+                                   escape_xml_text(title), ir::to_string(m.primitive->kind()));
     auto it = tasks_.find(m.mid.text);
     if (it != tasks_.end()) {
       for (const TaskMark& task : it->second) {
         rows += fmt::format("<TR><TD ALIGN=\"LEFT\">{} Task {}</TD></TR>",
-                            task.token ? "&#9679;" : "&#9675;", html_escape(task.id));
+                            task.token ? "&#9679;" : "&#9675;", escape_xml_text(task.id));
       }
     }
     indent(depth);

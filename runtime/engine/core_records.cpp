@@ -10,30 +10,40 @@ FiringRecord firing_record(const Firing& firing) {
   return r;
 }
 
+TaskEventRecord created_task_event(std::string task, std::string mission, double time,
+                                   std::string cause) {
+  TaskEventRecord e;
+  e.task = std::move(task);
+  e.mission = std::move(mission);
+  e.to = ir::TaskStatus::Todo;
+  e.cause = std::move(cause);
+  e.time = time;
+  return e;
+}
+
+TaskEventRecord status_change_event(const CslState& state, const StatusChange& change,
+                                    std::string cause) {
+  TaskEventRecord e;
+  e.task = change.task_id;
+  e.mission = state.task(change.task).mission_id;
+  e.from = change.from;
+  e.to = change.to;
+  e.agent = change.agent;
+  e.cause = std::move(cause);
+  e.time = change.time;
+  return e;
+}
+
 void append_firing_events(const Firing& firing, double now, std::vector<TaskEventRecord>& out) {
   for (const CreatedTask& t : firing.created) {
-    TaskEventRecord e;
-    e.task = t.task_id;
-    e.mission = t.mission_id;
-    e.to = ir::TaskStatus::Todo;
-    e.cause = "firing";
-    e.time = now;
-    out.push_back(std::move(e));
+    out.push_back(created_task_event(t.task_id, t.mission_id, now, "firing"));
   }
 }
 
 void append_ccs_events(const CslState& state, const CcsApplyResult& result,
                        std::vector<TaskEventRecord>& out) {
   for (const StatusChange& change : result.changes) {
-    TaskEventRecord e;
-    e.task = change.task_id;
-    e.mission = state.task(change.task).mission_id;
-    e.from = change.from;
-    e.to = change.to;
-    e.agent = change.agent;
-    e.cause = "ccs";
-    e.time = change.time;
-    out.push_back(std::move(e));
+    out.push_back(status_change_event(state, change, "ccs"));
   }
 }
 

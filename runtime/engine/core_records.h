@@ -11,6 +11,12 @@
 namespace csl::runtime {
 
 FiringRecord firing_record(const Firing& firing);
+// A task created (in todo) as a history line; cause: "firing", "patch".
+TaskEventRecord created_task_event(std::string task, std::string mission, double time,
+                                   std::string cause);
+// A status change the core made as a history line; cause: "ccs", "patch".
+TaskEventRecord status_change_event(const CslState& state, const StatusChange& change,
+                                    std::string cause);
 // Each created task, as a history line ("firing").
 void append_firing_events(const Firing& firing, double now, std::vector<TaskEventRecord>& out);
 // Each status change the core took from a CCS report ("ccs").

@@ -7,6 +7,7 @@
 #include "analysis/prepatch.h"
 #include "runtime/core/patch.h"
 #include "runtime/engine/content_hash.h"
+#include "runtime/engine/core_records.h"
 #include "runtime/engine/document_source.h"
 #include "support/diagnostic_printer.h"
 #include "support/numbers.h"
@@ -109,24 +110,10 @@ PatchIntake take_patch(CslState& state, SourceManager& sources, const RplPoll& p
   r.applied = true;
   for (const PatchEffect& effect : result.effects) {
     if (effect.kind != PatchEffect::Kind::CreatedTask) continue;
-    TaskEventRecord e;
-    e.task = effect.id;
-    e.mission = effect.detail;
-    e.to = ir::TaskStatus::Todo;
-    e.cause = "patch";
-    e.time = now;
-    out.events.push_back(std::move(e));
+    out.events.push_back(created_task_event(effect.id, effect.detail, now, "patch"));
   }
   for (const StatusChange& change : result.status_changes) {
-    TaskEventRecord e;
-    e.task = change.task_id;
-    e.mission = state.task(change.task).mission_id;
-    e.from = change.from;
-    e.to = change.to;
-    e.agent = change.agent;
-    e.cause = "patch";
-    e.time = change.time;
-    out.events.push_back(std::move(e));
+    out.events.push_back(status_change_event(state, change, "patch"));
   }
   return out;
 }

@@ -3,25 +3,10 @@
 #include <fmt/format.h>
 
 #include "sim/fleet/fleet.h"
+#include "support/xml_text.h"
 
 namespace csl::sim {
 namespace {
-
-std::string escape(std::string_view text) {
-  std::string out;
-  out.reserve(text.size());
-  for (const char c : text) {
-    switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      case '\'': out += "&apos;"; break;
-      default: out += c;
-    }
-  }
-  return out;
-}
 
 // KML colours are aabbggrr.
 struct StatusStyle {
@@ -74,7 +59,7 @@ std::string write_kml(const std::vector<KmlTrack>& tracks, const std::vector<Kml
   std::string out =
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n";
-  out += fmt::format("<name>{}</name>\n", escape(document_name));
+  out += fmt::format("<name>{}</name>\n", escape_xml_text(document_name));
   for (const StatusStyle& s : kStyles) {
     out += fmt::format(
         "<Style id=\"task-{0}\"><IconStyle><color>{1}</color></IconStyle>"
@@ -85,7 +70,7 @@ std::string write_kml(const std::vector<KmlTrack>& tracks, const std::vector<Kml
   out += "<Style id=\"track\"><LineStyle><color>ff0000ff</color><width>2</width></LineStyle></Style>\n";
   out += "<Folder><name>Tracks</name>\n";
   for (const KmlTrack& track : tracks) {
-    out += fmt::format("<Placemark><name>{}</name><styleUrl>#track</styleUrl>", escape(track.vehicle_id));
+    out += fmt::format("<Placemark><name>{}</name><styleUrl>#track</styleUrl>", escape_xml_text(track.vehicle_id));
     out += "<LineString><altitudeMode>absolute</altitudeMode>";
     append_coordinates(out, track.points, false);
     out += "</LineString></Placemark>\n";
@@ -93,10 +78,10 @@ std::string write_kml(const std::vector<KmlTrack>& tracks, const std::vector<Kml
   out += "</Folder>\n<Folder><name>Tasks</name>\n";
   for (const KmlTask& task : tasks) {
     if (task.points.empty()) continue;
-    out += fmt::format("<Placemark><name>{}</name>", escape(task.id));
-    out += fmt::format("<description>mission {}, {}, {}{}</description>", escape(task.mission),
+    out += fmt::format("<Placemark><name>{}</name>", escape_xml_text(task.id));
+    out += fmt::format("<description>mission {}, {}, {}{}</description>", escape_xml_text(task.mission),
                        ir::to_string(task.kind), ir::to_string(task.status),
-                       task.agent_id.empty() ? "" : ", agent " + escape(task.agent_id));
+                       task.agent_id.empty() ? "" : ", agent " + escape_xml_text(task.agent_id));
     out += fmt::format("<styleUrl>#task-{}</styleUrl>", ir::to_string(task.status));
     append_task_geometry(out, task);
     out += "</Placemark>\n";

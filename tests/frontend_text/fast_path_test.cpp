@@ -10,6 +10,7 @@
 #include "frontend/text/detail/fast_reader.h"
 #include "tests/common/ast_full_dump.h"
 #include "text_test_support.h"
+#include "tests/common/random_edits.h"
 
 namespace csl::frontend::testing {
 namespace {
@@ -141,11 +142,8 @@ TEST(FastPath, AgreesWithAntlrOnRandomEdits) {
       "iarc j: m -> t when timer 2.5e1; /* x */ task \"q\\\"r\" in m; transition t; }",
   };
   const std::string alphabet = " \n\r\t{}();:,=->\"\\/*+-.eE0123456789amtsx_\x01\xc3\xa9";
-  std::uint64_t state = 12345;
-  auto random = [&](std::size_t n) {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<std::size_t>((state >> 33) % n);
-  };
+  csl::testing::TestRandom rng(12345);
+  auto random = [&](std::size_t n) { return rng.below(n); };
   int accepted = 0;
   for (const std::string& seed : seeds) {
     for (int round = 0; round < 600; ++round) {

@@ -13,6 +13,7 @@
 #include "frontend/xml/xml_writer.h"
 #include "tests/common/ast_full_dump.h"
 #include "xml_test_support.h"
+#include "tests/common/random_edits.h"
 
 namespace csl::frontend::testing {
 namespace {
@@ -175,22 +176,10 @@ TEST(XmlFastPath, AgreesWithTheFullPathOnRandomEdits) {
   const std::vector<std::string> fragments = {
       " ", "\n", "x", "<!-- c -->", "<POINT LAT=\"1\" LON=\"2\"/>", "<ACTION/>", "<CONDITION timer=\"2\"/>",
       "<TRANSITION id=\"z\"/>", " DIMENSION=\"1\"", " scope=\"mission\"", " id=\"q\"", "\"", "/>", "<MISSION mid=\"w\">"};
-  std::uint64_t state = 99;
-  auto random = [&](std::size_t n) {
-    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
-    return static_cast<std::size_t>((state >> 33) % n);
-  };
+  csl::testing::TestRandom random(99);
   int fast = 0;
   for (int round = 0; round < 800; ++round) {
-    std::string text = seed;
-    for (int edits = 1 + static_cast<int>(random(2)); edits > 0; --edits) {
-      std::size_t at = random(text.size());
-      switch (random(3)) {
-        case 0: text.insert(at, fragments[random(fragments.size())]); break;
-        case 1: text.erase(at, 1 + random(12)); break;
-        default: text.insert(at, text.substr(random(text.size()), random(40))); break;
-      }
-    }
+    std::string text = csl::testing::random_markup_edit(seed, fragments, random);
     SCOPED_TRACE(text);
     if (same_both_ways(text)) ++fast;
   }

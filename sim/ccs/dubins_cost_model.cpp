@@ -31,9 +31,10 @@ StepCost HeadingGridDubinsCostModel::append(const Agent& agent, const sim::Pose&
     return StepCost{c.total(), c.end};
   }
   StepCost best{std::numeric_limits<double>::infinity(), {}};
+  const sim::PreparedPose start(from);  // measured against every heading
   for (int k = 0; k < headings_; ++k) {
     const sim::Pose to{task.points.front(), 2 * M_PI * k / headings_};
-    const double length = sim::dubins_length(from, to, agent.turn_radius);
+    const double length = sim::dubins_length(start, sim::PreparedPose(to), agent.turn_radius);
     if (length < best.cost) best = StepCost{length, to};
   }
   return best;

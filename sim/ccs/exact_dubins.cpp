@@ -21,6 +21,8 @@ std::optional<Allocation> exact_dubins(const Problem& problem, int headings) {
   for (int s = 0; s < nh; ++s) {
     states[s] = sim::Pose{problem.tasks[s / h].geometry.points.front(), 2 * M_PI * (s % h) / h};
   }
+  // Every state is measured against every other: their headings' trigonometry once.
+  const std::vector<sim::PreparedPose> prepared(states.begin(), states.end());
   std::vector<detail::SubsetRoutes> routes;
   std::vector<double> speeds;
   for (const Agent& agent : problem.agents) {
@@ -32,18 +34,19 @@ std::optional<Allocation> exact_dubins(const Problem& problem, int headings) {
     c.start_final.resize(n);
     c.leg.resize(static_cast<std::size_t>(nh) * nh);
     c.leg_final.resize(static_cast<std::size_t>(nh) * n);
-    for (int s = 0; s < nh; ++s) c.start[s] = sim::dubins_length(agent.pose, states[s], r);
+    const sim::PreparedPose start(agent.pose);
+    for (int s = 0; s < nh; ++s) c.start[s] = sim::dubins_length(start, prepared[s], r);
     for (int j = 0; j < n; ++j) {
-      c.start_final[j] = sim::dubins_to_point(agent.pose, states[j * h].position, r).length;
+      c.start_final[j] = sim::dubins_to_point(start, states[j * h].position, r).length;
     }
     for (int s = 0; s < nh; ++s) {
       for (int t = 0; t < nh; ++t) {
         c.leg[static_cast<std::size_t>(s) * nh + t] =
-            s / h == t / h ? 0 : sim::dubins_length(states[s], states[t], r);
+            s / h == t / h ? 0 : sim::dubins_length(prepared[s], prepared[t], r);
       }
       for (int j = 0; j < n; ++j) {
         c.leg_final[static_cast<std::size_t>(s) * n + j] =
-            sim::dubins_to_point(states[s], states[j * h].position, r).length;
+            sim::dubins_to_point(prepared[s], states[j * h].position, r).length;
       }
     }
     routes.emplace_back(c);

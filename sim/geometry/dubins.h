@@ -26,6 +26,20 @@ struct DubinsPath {
 // Shortest path over the six words; never fails for radius > 0.
 DubinsPath dubins_shortest(const Pose& from, const Pose& to, double radius);
 double dubins_length(const Pose& from, const Pose& to, double radius);
+
+// A pose with the cosine and sine of its heading computed once, for callers that measure
+// paths between the same poses many times (the exact allocator: every heading-grid
+// state against every other). Saves about a fifth of a path length's cost.
+// Make one from a Pose: the kernels trust cos_heading and sin_heading to match heading.
+struct PreparedPose {
+  PreparedPose() = default;
+  explicit PreparedPose(const Pose& pose);
+  Vec2 position = Vec2::Zero();
+  double heading = 0;
+  double cos_heading = 1, sin_heading = 0;
+};
+// dubins_shortest(...).length(), without building the path (equal to within rounding).
+double dubins_length(const PreparedPose& from, const PreparedPose& to, double radius);
 // The length of one given word, or nothing if that word does not exist for this pair.
 std::optional<DubinsPath> dubins_word(const Pose& from, const Pose& to, double radius,
                                       DubinsWord word);
@@ -41,5 +55,6 @@ struct PointPath {
   DubinsPath path;
 };
 PointPath dubins_to_point(const Pose& from, const Vec2& to, double radius);
+PointPath dubins_to_point(const PreparedPose& from, const Vec2& to, double radius);
 
 }  // namespace csl::sim

@@ -1,108 +1,148 @@
 // dubins_length: the allocator's inner loop, made cheap. It equals
-// dubins_shortest(...).length() (the tests check it to 1e-9) but avoids most inverse
-// trigonometry and never allocates:
-//  - the normalised frame comes from sin/cos of the two headings and the offset vector
-//    (no atan2);
-//  - for LSL and RSR the two arcs add up to the net turn m or m + 2*pi, and which one is
-//    decided by whether the straight's direction lies inside the turn's arc: a pair of
-//    cross products, no atan2;
-//  - LSR and RSL need one atan2 each (not two: the straight's direction is the tangent
-//    direction rotated by an angle whose sine and cosine are algebraic), and are solved
-//    only when their lower bound (straight + least turning) can beat the best so far;
-//  - the three-arc words exist only when the circles are close (d < 4) and are solved
-//    only then, and only when their bound (middle arc >= pi) can win.
+// dubins_shortest(...).length() to within rounding (the tests check it to 1e-9) but
+// never allocates and needs no normalised angles. It solves every word rather than
+// skipping words by lower bounds: on random configurations those branches (and the
+// ones inside the C library's atan2 and sincos) mispredicted so often that they cost
+// more than the work they saved (docs/PERFORMANCE.md). The words, in pairs:
+//  - the vectors between circle centres are algebraic in the headings' sines and
+//    cosines and the offset between the poses (no frame to normalise into);
+//  - LSL and RSR always exist; their arcs add up to the net turn m or m + 2 pi, and
+//    which one is decided by whether the straight's direction lies inside the turn's
+//    arc: cross products, no inverse trigonometry;
+//  - LSR and RSL need one angle each (the straight's direction is the centre-to-centre
+//    direction rotated by an angle whose sine and cosine are algebraic): one atan2 pair;
+//  - RLR and LRL exist only when the circles are close (under 4 radii apart): one acos
+//    pair and one atan2 pair, only then.
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
 
+#include "sim/geometry/angle_pairs.h"
 #include "sim/geometry/dubins.h"
 #include "sim/geometry/dubins_words.h"
 
 namespace csl::sim {
 namespace {
 
+using dubins_detail::mod_two_pi;
+
 constexpr double kTwoPi = 2 * std::numbers::pi;
 constexpr double kTolerance = 1e-12;
+constexpr double kNone = std::numeric_limits<double>::infinity();
 
 double cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
+// "b ? 1.0 : 0.0" as a conversion: GCC compiles the ternary into a branch.
+double as_double(bool b) { return static_cast<double>(static_cast<int>(b)); }
+
+// mod_two_pi for an angle known to lie in (-2 pi, 4 pi): one wrap, as arithmetic (no
+// floor, which x86-64 without SSE4.1 has no instruction for).
+double wrap(double radians) {
+  const double a = radians + kTwoPi * (as_double(radians < 0) - as_double(radians >= kTwoPi));
+  return as_double((a >= 0) & (a < kTwoPi - 1e-12)) * a;
+}
 
 // Whether direction (wx, wy) lies on the counter-clockwise arc of size m (< 2 pi) that
 // starts at unit direction a and ends at unit direction b. Boundary cases count as
 // inside, as the word formulas map an arc of "2 pi minus rounding" to 0.
 bool on_ccw_arc(double ax, double ay, double bx, double by, double m, double wx, double wy) {
   const double tol = kTolerance * (std::abs(wx) + std::abs(wy));
-  if (m <= std::numbers::pi) {
-    return cross(ax, ay, wx, wy) >= -tol && cross(wx, wy, bx, by) >= -tol &&
-           wx * (ax + bx) + wy * (ay + by) >= -tol;
-  }
-  // Outside the complementary arc from b to a, which is smaller than pi.
-  return !(cross(bx, by, wx, wy) > tol && cross(wx, wy, ax, ay) > tol);
+  const bool in_small = (cross(ax, ay, wx, wy) >= -tol) & (cross(wx, wy, bx, by) >= -tol) &
+                        (wx * (ax + bx) + wy * (ay + by) >= -tol);
+  // For an arc over pi: outside the complementary arc from b to a (under pi).
+  const bool in_large = !((cross(bx, by, wx, wy) > tol) & (cross(wx, wy, ax, ay) > tol));
+  const bool small = m <= std::numbers::pi;
+  return (small & in_small) | (!small & in_large);
 }
 
 }  // namespace
 
-double dubins_length(const Pose& from, const Pose& to, double radius) {
-  const Vec2 delta = (to.position - from.position) / radius;
-  const double d = delta.norm();
-  // Direction of the line from start to goal (east if they coincide).
-  const double ct = d > 0 ? delta.x() / d : 1.0, st = d > 0 ? delta.y() / d : 0.0;
-  const double s0 = std::sin(from.heading), c0 = std::cos(from.heading);
-  const double s1 = std::sin(to.heading), c1 = std::cos(to.heading);
-  // alpha, beta: the headings relative to that line.
-  const double ca = c0 * ct + s0 * st, sa = s0 * ct - c0 * st;
-  const double cb = c1 * ct + s1 * st, sb = s1 * ct - c1 * st;
-  const double cab = ca * cb + sa * sb;
-  const double m = dubins_detail::mod_two_pi(to.heading - from.heading);  // net left turn
-  const double m_right = m > 0 ? kTwoPi - m : 0.0;                       // net right turn
-  const double diff = sa - sb, sum = sa + sb;
-  constexpr double kNone = std::numeric_limits<double>::infinity();
-  double best = kNone;
+PreparedPose::PreparedPose(const Pose& pose) : position(pose.position), heading(pose.heading) {
+  angle_pairs::Pair sin, cos;
+  angle_pairs::sincos({pose.heading, pose.heading}, sin, cos);
+  sin_heading = sin.first;
+  cos_heading = cos.first;
+}
 
-  // LSL: arcs t + q = m or m + 2 pi; the straight's direction is (d + sa - sb, cb - ca).
-  if (const double p2 = 2 + d * d - 2 * cab + 2 * d * diff; p2 >= 0) {
-    const bool inside = on_ccw_arc(ca, sa, cb, sb, m, d + diff, cb - ca);
-    best = std::min(best, std::sqrt(p2) + m + (inside ? 0 : kTwoPi));
+double dubins_length(const Pose& from, const Pose& to, double radius) {
+  // Both poses' trigonometry in one call.
+  angle_pairs::Pair sin, cos;
+  angle_pairs::sincos({from.heading, to.heading}, sin, cos);
+  const auto prepared = [](const Pose& pose, double sin_heading, double cos_heading) {
+    PreparedPose p;
+    p.position = pose.position;
+    p.heading = pose.heading;
+    p.sin_heading = sin_heading;
+    p.cos_heading = cos_heading;
+    return p;
+  };
+  return dubins_length(prepared(from, sin.first, cos.first), prepared(to, sin.second, cos.second),
+                       radius);
+}
+
+double dubins_length(const PreparedPose& from, const PreparedPose& to, double radius) {
+  // Everything in the world frame, in radius units: the offset D, the unit headings u0
+  // and u1, and for each word the vector between the centres of its two outer circles
+  // (left circle centre: position + (-sin, cos); right: position + (sin, -cos)).
+  const double dx = (to.position.x() - from.position.x()) / radius;
+  const double dy = (to.position.y() - from.position.y()) / radius;
+  const double c0 = from.cos_heading, s0 = from.sin_heading;
+  const double c1 = to.cos_heading, s1 = to.sin_heading;
+  const double m = mod_two_pi(to.heading - from.heading);  // net left turn
+  const double m_right = as_double(m > 0) * (kTwoPi - m);  // net right turn
+
+  // LSL: the straight is the centre-to-centre vector; the arcs add up to m, or m + 2 pi
+  // when the straight's direction is not on the left turn from u0 to u1.
+  const double lsl_x = dx + s0 - s1, lsl_y = dy + c1 - c0;
+  const double lsl = std::sqrt(lsl_x * lsl_x + lsl_y * lsl_y) + m +
+                     kTwoPi * as_double(!on_ccw_arc(c0, s0, c1, s1, m, lsl_x, lsl_y));
+  // RSR: the mirror image (a right turn from u0 to u1 is a left turn from u1 to u0).
+  const double rsr_x = dx + s1 - s0, rsr_y = dy + c0 - c1;
+  const double rsr = std::sqrt(rsr_x * rsr_x + rsr_y * rsr_y) + m_right +
+                     kTwoPi * as_double(!on_ccw_arc(c1, s1, c0, s0, m_right, rsr_x, rsr_y));
+  double best = std::min(lsl, rsr);
+
+  // LSR and RSL: the straight crosses between circles whose centres are W apart, so it
+  // exists when |W| >= 2 and is p = sqrt(|W|^2 - 4) long; its direction A is W's turned
+  // by +-atan(2 / p) (LSR +, RSL -), a rotation with algebraic sine and cosine (A is
+  // not normalised: atan2 does not need it). The first arc t goes from u0 to A (left
+  // for LSR, right for RSL); the last arc is t - m (LSR) or t + m (RSL), wrapped.
+  const double lsr_x = dx + s0 + s1, lsr_y = dy - c0 - c1;
+  const double rsl_x = dx - s0 - s1, rsl_y = dy + c0 + c1;
+  const double p2_lsr = lsr_x * lsr_x + lsr_y * lsr_y - 4;
+  const double p2_rsl = rsl_x * rsl_x + rsl_y * rsl_y - 4;
+  const double p_lsr = std::sqrt(std::max(0.0, p2_lsr)), p_rsl = std::sqrt(std::max(0.0, p2_rsl));
+  {
+    const double a1x = lsr_x * p_lsr - lsr_y * 2, a1y = lsr_y * p_lsr + lsr_x * 2;
+    const double a2x = rsl_x * p_rsl + rsl_y * 2, a2y = rsl_y * p_rsl - rsl_x * 2;
+    const angle_pairs::Pair first_arc = angle_pairs::atan2(
+        {cross(c0, s0, a1x, a1y), cross(a2x, a2y, c0, s0)}, {c0 * a1x + s0 * a1y, c0 * a2x + s0 * a2y});
+    const double t_lsr = wrap(first_arc.first), t_rsl = wrap(first_arc.second);
+    const double lsr = t_lsr + p_lsr + wrap(t_lsr - m);
+    const double rsl = t_rsl + p_rsl + wrap(t_rsl + m);
+    best = std::min(best, (p2_lsr >= 0 ? lsr : kNone));
+    best = std::min(best, (p2_rsl >= 0 ? rsl : kNone));
   }
-  // RSR: the mirror image (a clockwise arc from alpha to beta is a counter-clockwise arc
-  // from beta to alpha); the straight's direction is (d - sa + sb, ca - cb).
-  if (const double p2 = 2 + d * d - 2 * cab - 2 * d * diff; p2 >= 0) {
-    const bool inside = on_ccw_arc(cb, sb, ca, sa, m_right, d - diff, ca - cb);
-    best = std::min(best, std::sqrt(p2) + m_right + (inside ? 0 : kTwoPi));
-  }
-  // LSR and RSL: first arc u from alpha to the straight's direction A; the last arc is
-  // u - m or u - m + 2 pi (LSR), similarly mirrored for RSL.
-  const double reversal = std::min(m, kTwoPi - m);
-  if (const double p2 = -2 + d * d + 2 * cab + 2 * d * sum; p2 >= 0) {
-    const double p = std::sqrt(p2);
-    if (p + reversal < best) {
-      // A = atan2(-ca - cb, d + sa + sb) + atan(2 / p).
-      const double x = d + sum, y = -ca - cb, n = std::sqrt(p2 + 4);
-      const double ax = (x * p - y * 2) / n, ay = (y * p + x * 2) / n;
-      const double t = dubins_detail::mod_two_pi(std::atan2(cross(ca, sa, ax, ay), ca * ax + sa * ay));
-      const double q = dubins_detail::mod_two_pi(t - m);
-      best = std::min(best, t + p + q);
-    }
-  }
-  if (const double p2 = -2 + d * d + 2 * cab - 2 * d * sum; p2 >= 0) {
-    const double p = std::sqrt(p2);
-    if (p + reversal < best) {
-      // A = atan2(ca + cb, d - sa - sb) - atan(2 / p); t = alpha - A, q = beta - A.
-      const double x = d - sum, y = ca + cb, n = std::sqrt(p2 + 4);
-      const double ax = (x * p + y * 2) / n, ay = (y * p - x * 2) / n;
-      const double t = dubins_detail::mod_two_pi(std::atan2(cross(ax, ay, ca, sa), ca * ax + sa * ay));
-      const double q = dubins_detail::mod_two_pi(t + m);
-      best = std::min(best, t + p + q);
-    }
-  }
-  if (d < 4 && std::numbers::pi < best) {
-    const double theta = d > 0 ? std::atan2(st, ct) : 0.0;
-    const dubins_detail::Normalised n{d, dubins_detail::mod_two_pi(from.heading - theta),
-                                      dubins_detail::mod_two_pi(to.heading - theta),
-                                      sa, ca, sb, cb, cab};
-    for (DubinsWord word : {DubinsWord::RLR, DubinsWord::LRL}) {
-      if (const auto s = dubins_detail::solve(n, word)) best = std::min(best, (*s)[0] + (*s)[1] + (*s)[2]);
-    }
+
+  // RLR and LRL: outer circles V apart, |V| <= 4; the middle arc is p = 2 pi -
+  // acos(1 - |V|^2 / 8), in [pi, 2 pi]; the first arc is t = (angle from V to u0) + p / 2
+  // (RLR) or p / 2 - (that angle) (LRL); the outer arcs add up to p - m (RLR) or p + m
+  // (LRL), wrapped.
+  const double rlr_x = rsr_x, rlr_y = rsr_y, lrl_x = lsl_x, lrl_y = lsl_y;
+  const double v2_rlr = rlr_x * rlr_x + rlr_y * rlr_y, v2_lrl = lrl_x * lrl_x + lrl_y * lrl_y;
+  if (std::min(v2_rlr, v2_lrl) <= 16) {
+    const angle_pairs::Pair middle =
+        angle_pairs::acos({std::max(-1.0, 1 - v2_rlr / 8), std::max(-1.0, 1 - v2_lrl / 8)});
+    const double p_rlr = kTwoPi - middle.first, p_lrl = kTwoPi - middle.second;
+    const angle_pairs::Pair turn = angle_pairs::atan2(
+        {cross(rlr_x, rlr_y, c0, s0), cross(lrl_x, lrl_y, c0, s0)},
+        {rlr_x * c0 + rlr_y * s0, lrl_x * c0 + lrl_y * s0});
+    const double t_rlr = wrap(turn.first + p_rlr / 2);
+    const double t_lrl = wrap(p_lrl / 2 - turn.second);
+    const double rlr = t_rlr + p_rlr + wrap(wrap(p_rlr - m) - t_rlr);
+    const double lrl = t_lrl + p_lrl + wrap(p_lrl + m - t_lrl);
+    best = std::min(best, (v2_rlr <= 16 ? rlr : kNone));
+    best = std::min(best, (v2_lrl <= 16 ? lrl : kNone));
   }
   return best * radius;
 }

@@ -76,3 +76,28 @@ TEST(DubinsToPoint, MatchesBruteForceOverFinalHeadings) {
 
 }  // namespace
 }  // namespace csl::sim
+
+namespace csl::sim {
+namespace {
+
+// The end pose is the point itself with the heading the path arrives with, and the
+// prepared form gives the same path.
+TEST(DubinsToPoint, EndPoseIsWhereThePathArrives) {
+  std::mt19937 rng(9);
+  std::uniform_real_distribution<double> coord(-3, 3), angle(-7, 7);
+  for (int i = 0; i < 2000; ++i) {
+    const Pose from{Vec2(coord(rng), coord(rng)), angle(rng)};
+    const Vec2 to = from.position + Vec2(coord(rng), coord(rng));
+    const PointPath p = dubins_to_point(from, to, 1);
+    EXPECT_EQ(p.end.position, to);
+    const double sampled = p.path.sample(p.length).heading;
+    const double gap = std::abs(normalize_angle(sampled) - p.end.heading);
+    EXPECT_LT(std::min(gap, 2 * kPi - gap), 1e-9) << i;
+    const PointPath q = dubins_to_point(PreparedPose(from), to, 1);
+    EXPECT_EQ(q.length, p.length);
+    EXPECT_EQ(q.path.word, p.path.word);
+  }
+}
+
+}  // namespace
+}  // namespace csl::sim

@@ -164,3 +164,47 @@ RC_GTEST_PROP(DubinsProperty, InvariantUnderRigidMotionMirrorAndReversal, ()) {
 
 }  // namespace
 }  // namespace csl::sim
+
+namespace csl::sim {
+namespace {
+
+// The allocator's form: poses prepared once. Same lengths as from plain poses, for any
+// heading representation (negative, several turns, large).
+TEST(Dubins, PreparedPosesGiveTheSameLengths) {
+  std::mt19937 rng(11);
+  std::uniform_int_distribution<int> turns(-3, 3);
+  for (const auto& [from, to] : random_pairs(3000, 6, 12)) {
+    const double expected = dubins_length(from, to, 1);
+    EXPECT_NEAR(dubins_length(PreparedPose(from), PreparedPose(to), 1), expected, 1e-12);
+    const Pose from_turned{from.position, from.heading + 2 * kPi * turns(rng)};
+    const Pose to_turned{to.position, to.heading + 2 * kPi * turns(rng)};
+    EXPECT_NEAR(dubins_length(PreparedPose(from_turned), PreparedPose(to_turned), 1), expected, 1e-9);
+  }
+  const Pose far_heading{Vec2(0, 0), 1e5};
+  EXPECT_NEAR(dubins_length(PreparedPose(far_heading), PreparedPose(pose(3, 1, 2)), 1),
+              testing::reference_dubins_length(far_heading, pose(3, 1, 2), 1), 1e-8);
+}
+
+// Configurations on the boundaries between words: coincident positions, circles that
+// just touch (the crossing words appear at centre distance 2, the three-arc words
+// disappear at 4), goals straight ahead and behind.
+TEST(Dubins, BoundaryConfigurationsMatchTheReference) {
+  std::vector<std::pair<Pose, Pose>> cases;
+  for (int i = 0; i < 16; ++i) {
+    const double h = 2 * kPi * i / 16;
+    cases.emplace_back(pose(0, 0, 0), pose(0, 0, h));       // same place
+    cases.emplace_back(pose(0, 0, 0), pose(4, 0, h));       // left circles 4 apart when h = 0
+    cases.emplace_back(pose(0, 0, 0), pose(0, 2, h));       // centres coincide when h = pi
+    cases.emplace_back(pose(0, 0, h), pose(-3, 0, h));      // behind
+    cases.emplace_back(pose(0, 0, 0), pose(2, 0, kPi + h)); // crossing circles touching
+  }
+  for (const auto& [from, to] : cases) {
+    const double reference = testing::reference_dubins_length(from, to, 1);
+    EXPECT_NEAR(dubins_length(from, to, 1), reference, 1e-8)
+        << from.heading << " -> (" << to.position.transpose() << ") " << to.heading;
+    EXPECT_NEAR(dubins_shortest(from, to, 1).length(), reference, 1e-8);
+  }
+}
+
+}  // namespace
+}  // namespace csl::sim

@@ -120,8 +120,8 @@ double dubins_length(const PreparedPose& from, const PreparedPose& to, double ra
     const double t_lsr = wrap(first_arc.first), t_rsl = wrap(first_arc.second);
     const double lsr = t_lsr + p_lsr + wrap(t_lsr - m);
     const double rsl = t_rsl + p_rsl + wrap(t_rsl + m);
-    best = std::min(best, (p2_lsr >= 0 ? lsr : kNone));
-    best = std::min(best, (p2_rsl >= 0 ? rsl : kNone));
+    best = std::min(best, p2_lsr >= 0 ? lsr : kNone);
+    best = std::min(best, p2_rsl >= 0 ? rsl : kNone);
   }
 
   // RLR and LRL: outer circles V apart, |V| <= 4; the middle arc is p = 2 pi -
@@ -141,8 +141,8 @@ double dubins_length(const PreparedPose& from, const PreparedPose& to, double ra
     const double t_lrl = wrap(p_lrl / 2 - turn.second);
     const double rlr = t_rlr + p_rlr + wrap(wrap(p_rlr - m) - t_rlr);
     const double lrl = t_lrl + p_lrl + wrap(p_lrl + m - t_lrl);
-    best = std::min(best, (v2_rlr <= 16 ? rlr : kNone));
-    best = std::min(best, (v2_lrl <= 16 ? lrl : kNone));
+    best = std::min(best, v2_rlr <= 16 ? rlr : kNone);
+    best = std::min(best, v2_lrl <= 16 ? lrl : kNone);
   }
   return best * radius;
 }

@@ -26,6 +26,7 @@ namespace csl::sim {
 namespace {
 
 using dubins_detail::mod_two_pi;
+using dubins_detail::wrap_two_pi;
 
 constexpr double kTwoPi = 2 * std::numbers::pi;
 constexpr double kTolerance = 1e-12;
@@ -34,13 +35,6 @@ constexpr double kNone = std::numeric_limits<double>::infinity();
 double cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
 // "b ? 1.0 : 0.0" as a conversion: GCC compiles the ternary into a branch.
 double as_double(bool b) { return static_cast<double>(static_cast<int>(b)); }
-
-// mod_two_pi for an angle known to lie in (-2 pi, 4 pi): one wrap, as arithmetic (no
-// floor, which x86-64 without SSE4.1 has no instruction for).
-double wrap(double radians) {
-  const double a = radians + kTwoPi * (as_double(radians < 0) - as_double(radians >= kTwoPi));
-  return as_double((a >= 0) & (a < kTwoPi - 1e-12)) * a;
-}
 
 // Whether direction (wx, wy) lies on the counter-clockwise arc of size m (< 2 pi) that
 // starts at unit direction a and ends at unit direction b. Boundary cases count as
@@ -117,9 +111,9 @@ double dubins_length(const PreparedPose& from, const PreparedPose& to, double ra
     const double a2x = rsl_x * p_rsl + rsl_y * 2, a2y = rsl_y * p_rsl - rsl_x * 2;
     const angle_pairs::Pair first_arc = angle_pairs::atan2(
         {cross(c0, s0, a1x, a1y), cross(a2x, a2y, c0, s0)}, {c0 * a1x + s0 * a1y, c0 * a2x + s0 * a2y});
-    const double t_lsr = wrap(first_arc.first), t_rsl = wrap(first_arc.second);
-    const double lsr = t_lsr + p_lsr + wrap(t_lsr - m);
-    const double rsl = t_rsl + p_rsl + wrap(t_rsl + m);
+    const double t_lsr = wrap_two_pi(first_arc.first), t_rsl = wrap_two_pi(first_arc.second);
+    const double lsr = t_lsr + p_lsr + wrap_two_pi(t_lsr - m);
+    const double rsl = t_rsl + p_rsl + wrap_two_pi(t_rsl + m);
     best = std::min(best, p2_lsr >= 0 ? lsr : kNone);
     best = std::min(best, p2_rsl >= 0 ? rsl : kNone);
   }
@@ -137,10 +131,10 @@ double dubins_length(const PreparedPose& from, const PreparedPose& to, double ra
     const angle_pairs::Pair turn = angle_pairs::atan2(
         {cross(rlr_x, rlr_y, c0, s0), cross(lrl_x, lrl_y, c0, s0)},
         {rlr_x * c0 + rlr_y * s0, lrl_x * c0 + lrl_y * s0});
-    const double t_rlr = wrap(turn.first + p_rlr / 2);
-    const double t_lrl = wrap(p_lrl / 2 - turn.second);
-    const double rlr = t_rlr + p_rlr + wrap(wrap(p_rlr - m) - t_rlr);
-    const double lrl = t_lrl + p_lrl + wrap(p_lrl + m - t_lrl);
+    const double t_rlr = wrap_two_pi(turn.first + p_rlr / 2);
+    const double t_lrl = wrap_two_pi(p_lrl / 2 - turn.second);
+    const double rlr = t_rlr + p_rlr + wrap_two_pi(wrap_two_pi(p_rlr - m) - t_rlr);
+    const double lrl = t_lrl + p_lrl + wrap_two_pi(p_lrl + m - t_lrl);
     best = std::min(best, v2_rlr <= 16 ? rlr : kNone);
     best = std::min(best, v2_lrl <= 16 ? lrl : kNone);
   }

@@ -10,20 +10,28 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <numbers>
 
 #include "sim/geometry/angle_pairs.h"
 #include "sim/geometry/dubins.h"
-#include "sim/geometry/dubins_words.h"
 
 namespace csl::sim {
 namespace {
 
 using angle_pairs::Pair;
-using dubins_detail::wrap_two_pi;
 
 constexpr double kNone = std::numeric_limits<double>::infinity();
 
 double cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
+
+// An atan2 result (in [-pi, pi]) as a turn in [0, 2 pi), "2 pi minus rounding" as 0.
+// Unlike dubins_length's wrap_two_pi this keeps the ternaries: with this kernel's few
+// angles their branches are cheaper than the arithmetic (80 against 87 ns a path).
+double as_turn(double radians) {
+  constexpr double kTwoPi = 2 * std::numbers::pi;
+  const double a = radians < 0 ? radians + kTwoPi : radians;
+  return a >= kTwoPi - 1e-12 ? 0.0 : a;
+}
 
 
 struct Candidate {
@@ -56,8 +64,8 @@ void turn_turn(double vx, double vy, double dist, int side, double start_x, doub
     const Pair turns = angle_pairs::atan2({cross(start_x, start_y, ex, ey), cross(-ex, -ey, wx, wy)},
                                           {start_x * ex + start_y * ey, -ex * wx - ey * wy});
     Candidate c;
-    c.turn1 = wrap_two_pi(side * turns.first);
-    c.second = wrap_two_pi(-side * turns.second);
+    c.turn1 = as_turn(side * turns.first);
+    c.second = as_turn(-side * turns.second);
     c.length = c.turn1 + c.second;
     c.word = side > 0 ? DubinsWord::LRL : DubinsWord::RLR;
     c.second_is_turn = true;
@@ -88,11 +96,11 @@ PointPath dubins_to_point(const PreparedPose& from, const Vec2& to, double radiu
                                        {c * lax + s * lay, c * rax + s * ray});
   Candidate best;
   if (l_dist2 >= 1) {
-    const double t = wrap_two_pi(turn.first);
+    const double t = as_turn(turn.first);
     keep_shorter(best, {t + l_len, t, l_len, DubinsWord::LSL, false});
   }
   if (r_dist2 >= 1) {
-    const double t = wrap_two_pi(turn.second);
+    const double t = as_turn(turn.second);
     keep_shorter(best, {t + r_len, t, r_len, DubinsWord::RSR, false});
   }
   // Two turns, when the point is 1 to 3 radii from a circle's centre. The start radius

@@ -10,7 +10,7 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(nlohmann_json CONFIG REQUIRED)
 list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
-# SLEEF: branch-free vector atan2/acos/sincos for the Dubins length kernel.
+# SLEEF: branch-free vector atan2/acos/sincos for the Dubins kernels.
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
 find_program(ANTLR4_TOOL antlr4 REQUIRED)
 if(CSL_BUILD_TESTS)

@@ -107,6 +107,15 @@ double percentile(std::vector<double> v, double p) {
   return v[static_cast<std::size_t>(p * static_cast<double>(v.size() - 1))];
 }
 
+// Wall and thread-CPU microseconds per cycle or patch, as p50/p99 counters.
+void report_latencies(benchmark::State& state, const std::vector<double>& micros,
+                      const std::vector<double>& cpu) {
+  state.counters["p50_us"] = percentile(micros, 0.50);
+  state.counters["p99_us"] = percentile(micros, 0.99);
+  state.counters["cpu_p50_us"] = percentile(cpu, 0.50);
+  state.counters["cpu_p99_us"] = percentile(cpu, 0.99);
+}
+
 void BM_Cycle(benchmark::State& state) {
   int n = static_cast<int>(state.range(0));
   runtime::CslState s = load(n);
@@ -135,10 +144,7 @@ void BM_Cycle(benchmark::State& state) {
     micros.push_back(seconds * 1e6);
     state.SetIterationTime(seconds);
   }
-  state.counters["p50_us"] = percentile(micros, 0.50);
-  state.counters["p99_us"] = percentile(micros, 0.99);
-  state.counters["cpu_p50_us"] = percentile(cpu, 0.50);
-  state.counters["cpu_p99_us"] = percentile(cpu, 0.99);
+  report_latencies(state, micros, cpu);
   state.counters["tasks"] = static_cast<double>(s.task_count());
   state.counters["updates_per_cycle"] = updates / static_cast<double>(micros.size());
 }
@@ -186,10 +192,7 @@ void BM_Patch(benchmark::State& state) {
     micros.push_back(seconds * 1e6);
     state.SetIterationTime(seconds);
   }
-  state.counters["p50_us"] = percentile(micros, 0.50);
-  state.counters["p99_us"] = percentile(micros, 0.99);
-  state.counters["cpu_p50_us"] = percentile(cpu, 0.50);
-  state.counters["cpu_p99_us"] = percentile(cpu, 0.99);
+  report_latencies(state, micros, cpu);
 }
 BENCHMARK(BM_Patch)->ArgName("rejected")->Arg(0)->Arg(1)->UseManualTime()->Iterations(1000)->Unit(benchmark::kMicrosecond);
 

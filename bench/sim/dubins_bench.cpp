@@ -16,10 +16,12 @@ namespace {
 using csl::sim::Pose;
 using csl::sim::Vec2;
 
+constexpr std::size_t kPairs = 65536;
+
 std::vector<std::pair<Pose, Pose>> make_pairs(double spread) {
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> coord(-spread, spread), angle(0, 2 * std::numbers::pi);
-  std::vector<std::pair<Pose, Pose>> pairs(65536);
+  std::vector<std::pair<Pose, Pose>> pairs(kPairs);
   for (auto& [a, b] : pairs) {
     a = {Vec2(coord(rng), coord(rng)), angle(rng)};
     b = {Vec2(coord(rng), coord(rng)), angle(rng)};
@@ -31,15 +33,15 @@ void BM_DubinsLength(benchmark::State& state) {
   const auto pairs = make_pairs(static_cast<double>(state.range(0)));
   std::size_t i = 0;
   for (auto _ : state) {
-    const auto& [a, b] = pairs[i++ & 65535];
+    const auto& [a, b] = pairs[i++ % kPairs];
     benchmark::DoNotOptimize(csl::sim::dubins_length(a, b, 100));
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
 }
 BENCHMARK(BM_DubinsLength)->Arg(300)->Arg(3000);
 
-// As the allocator calls it: the poses prepared once (a plan's end pose, a task's pose)
-// and measured against each other many times.
+// As the exact allocator calls it: the poses prepared once and measured against each
+// other many times.
 void BM_DubinsLengthPrepared(benchmark::State& state) {
   std::vector<std::pair<csl::sim::PreparedPose, csl::sim::PreparedPose>> pairs;
   for (const auto& [a, b] : make_pairs(static_cast<double>(state.range(0)))) {
@@ -47,7 +49,7 @@ void BM_DubinsLengthPrepared(benchmark::State& state) {
   }
   std::size_t i = 0;
   for (auto _ : state) {
-    const auto& [a, b] = pairs[i++ & 65535];
+    const auto& [a, b] = pairs[i++ % kPairs];
     benchmark::DoNotOptimize(csl::sim::dubins_length(a, b, 100));
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
@@ -58,7 +60,7 @@ void BM_DubinsShortest(benchmark::State& state) {
   const auto pairs = make_pairs(3000);
   std::size_t i = 0;
   for (auto _ : state) {
-    const auto& [a, b] = pairs[i++ & 65535];
+    const auto& [a, b] = pairs[i++ % kPairs];
     benchmark::DoNotOptimize(csl::sim::dubins_shortest(a, b, 100));
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));
@@ -69,7 +71,7 @@ void BM_DubinsToPoint(benchmark::State& state) {
   const auto pairs = make_pairs(3000);
   std::size_t i = 0;
   for (auto _ : state) {
-    const auto& [a, b] = pairs[i++ & 65535];
+    const auto& [a, b] = pairs[i++ % kPairs];
     benchmark::DoNotOptimize(csl::sim::dubins_to_point(a, b.position, 100));
   }
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations()));

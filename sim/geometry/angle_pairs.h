@@ -1,7 +1,8 @@
 #pragma once
 // Inverse trigonometry two values at a time, without data-dependent branches: SLEEF's
-// SIMD functions (3.5 ULP) on x86-64, the C library elsewhere. The Dubins length kernel
-// solves its words in pairs (LSR with RSL, RLR with LRL) and pays for one call per pair;
+// SIMD functions (3.5 ULP) on x86-64, the C library elsewhere. The Dubins kernels solve
+// their words in pairs (LSR with RSL, RLR with LRL, a turn left with a turn right) and
+// pay for one call per pair;
 // with random inputs the C library's branches mispredict and cost more than the
 // arithmetic (docs/PERFORMANCE.md). Internal to csl_sim_geometry.
 #include <cmath>

@@ -25,6 +25,7 @@
 namespace csl::sim {
 namespace {
 
+using dubins_detail::as_double;
 using dubins_detail::mod_two_pi;
 using dubins_detail::wrap_two_pi;
 
@@ -33,8 +34,6 @@ constexpr double kTolerance = 1e-12;
 constexpr double kNone = std::numeric_limits<double>::infinity();
 
 double cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
-// "b ? 1.0 : 0.0" as a conversion: GCC compiles the ternary into a branch.
-double as_double(bool b) { return static_cast<double>(static_cast<int>(b)); }
 
 // Whether direction (wx, wy) lies on the counter-clockwise arc of size m (< 2 pi) that
 // starts at unit direction a and ends at unit direction b. Boundary cases count as

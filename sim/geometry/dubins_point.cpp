@@ -33,7 +33,6 @@ double as_turn(double radians) {
   return a >= kTwoPi - 1e-12 ? 0.0 : a;
 }
 
-
 struct Candidate {
   double length = kNone;  // radius units
   double turn1 = 0;       // radians

@@ -38,12 +38,15 @@ inline double mod_two_pi(double radians) {
   return a;
 }
 
+// "b ? 1.0 : 0.0" as a conversion: GCC compiles the ternary into a branch, which the
+// Dubins kernels' random configurations mispredict.
+inline double as_double(bool b) { return static_cast<double>(static_cast<int>(b)); }
+
 // mod_two_pi for an angle known to lie in (-2 pi, 4 pi): one wrap, as arithmetic, no
-// floor (which x86-64 without SSE4.1 has no instruction for) and no branch (GCC turns
-// a ternary on doubles into one). The form the Dubins kernels use.
+// floor (which x86-64 without SSE4.1 has no instruction for) and no branch. The form
+// dubins_length uses.
 inline double wrap_two_pi(double radians) {
   constexpr double kTwoPi = 2 * std::numbers::pi;
-  const auto as_double = [](bool b) { return static_cast<double>(static_cast<int>(b)); };
   const double a = radians + kTwoPi * (as_double(radians < 0) - as_double(radians >= kTwoPi));
   return as_double((a >= 0) & (a < kTwoPi - 1e-12)) * a;
 }

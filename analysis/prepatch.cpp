@@ -174,9 +174,15 @@ std::size_t PrePatchReport::warning_count() const {
 
 PrePatchReport check_patch(const runtime::CslState& state, const ast::RplProgram& program,
                            const PrePatchOptions& options) {
-  PrePatchReport report;
   runtime::CslState after = state;
-  runtime::PatchResult result = runtime::apply_patch(after, program, options.now);
+  const runtime::PatchResult result = runtime::apply_patch(after, program, options.now);
+  return review_patch(state, after, program, result, options);
+}
+
+PrePatchReport review_patch(const runtime::CslState& state, const runtime::CslState& after,
+                            const ast::RplProgram& program, const runtime::PatchResult& result,
+                            const PrePatchOptions& options) {
+  PrePatchReport report;
   report.patch_diagnostics.append(result.diagnostics);
   report.applies = result.applied;
   if (!result.applied) return report;

@@ -1,12 +1,12 @@
 #pragma once
 // The pre-patch check (the paper's conclusion: "model checking, safety verification, or
 // timing estimates ... before any RPL changes are sent to the Publisher"). Given the
-// current state and an RPL program, it applies the program to a copy of the state and
-// reports what would change: the diff, the tasks cancelled and vehicles released, the
+// state before and after an RPL program (applied once, by the caller or by check_patch),
+// it reports what changes: the diff, the tasks cancelled and vehicles released, the
 // arcs deleted by cascade, transitions that become dead, stop being dead or are enabled at
 // once, new (and resolved) analysis findings, and a timing estimate. Only the components
 // of the controller that the patch touches are analysed, before and after, so the check
-// costs little more than copying the state. The state itself is never changed.
+// costs little more than copying the state. The states themselves are never changed.
 #include <cstddef>
 #include <optional>
 #include <string>
@@ -15,6 +15,7 @@
 #include "analysis/analyze.h"
 #include "analysis/timing.h"
 #include "ir/ast.h"
+#include "runtime/core/patch.h"
 #include "runtime/core/state.h"
 #include "support/diagnostics.h"
 
@@ -63,6 +64,13 @@ struct PrePatchReport {
   [[nodiscard]] std::size_t warning_count() const;
 };
 
+// What `program` did: `after` is `before` with it applied, `result` what apply_patch
+// returned (the engine applies each patch once and reviews it, prepatch_reviewer.h).
+PrePatchReport review_patch(const runtime::CslState& before, const runtime::CslState& after,
+                            const ast::RplProgram& program, const runtime::PatchResult& result,
+                            const PrePatchOptions& options);
+// What `program` would do: applies it to a copy of `state` and reviews that
+// (cslc analyze --patch). `state` is not changed.
 PrePatchReport check_patch(const runtime::CslState& state, const ast::RplProgram& program,
                            const PrePatchOptions& options);
 

@@ -4,5 +4,5 @@
 csl_library(csl_experiment
   SOURCES stats.cpp workload.cpp quality.cpp fleet_optimum.cpp engine_run.cpp report.cpp svg.cpp
           experiment.cpp cli.cpp
-  PUBLIC_DEPS csl_sim_ccs csl_sim_geometry csl_sim_runner csl_runtime_engine
+  PUBLIC_DEPS csl_sim_ccs csl_sim_geometry csl_sim_runner csl_runtime_engine csl_analysis
   PRIVATE_DEPS CLI11::CLI11 fmt::fmt)

@@ -6,6 +6,7 @@
 #include <map>
 #include <system_error>
 
+#include "analysis/prepatch_reviewer.h"
 #include "runtime/engine/atomic_file.h"
 #include "runtime/engine/engine.h"
 #include "sim/runner/allocator.h"
@@ -172,6 +173,8 @@ std::optional<EngineRun> run_engine_experiment(const Workload& workload,
   config.out_dir = engine_dir.string();
   config.period = options.period;
   config.sync = false;
+  analysis::PrePatchReviewer reviewer({options.period, false});  // as cslrun does
+  config.reviewer = &reviewer;
   auto opened = runtime::Engine::open(config, port, writer);
   if (!opened.engine) {
     error = opened.error;

@@ -26,9 +26,7 @@ bool Engine::run_cycle(std::string& error) {
   RplPoll poll = folder_.poll(next_rpl_);
   next_file_absent_ = poll.status == RplPoll::Status::Absent;
   if (!next_file_absent_) {
-    PrePatchPolicy policy{config_.pre_patch_check, config_.reject_patches_with_warnings,
-                          config_.period};
-    PatchIntake intake = take_patch(state_, sources_, poll, k, now, policy);
+    PatchIntake intake = take_patch(state_, sources_, poll, k, now, config_.reviewer);
     if (intake.record.applied) {
       changes.state = true;
       ++status_.applied;

@@ -22,6 +22,7 @@
 #include "runtime/engine/file_lock.h"
 #include "runtime/engine/journal.h"
 #include "runtime/engine/outputs.h"
+#include "runtime/engine/patch_reviewer.h"
 #include "runtime/engine/progress.h"
 #include "runtime/engine/recovery.h"
 #include "runtime/engine/rpl_folder.h"
@@ -43,11 +44,10 @@ struct EngineConfig {
   // kill -9 but not power loss. For tests and benchmarks; pair it with a FileWriter in
   // SyncMode::None.
   bool sync = true;
-  // The pre-patch check before every patch (analysis/prepatch.h): on by default; its new
-  // warnings are journaled with the patch. reject_patches_with_warnings makes the engine
-  // refuse such patches (for a higher-level controller that must not break the net).
-  bool pre_patch_check = true;
-  bool reject_patches_with_warnings = false;
+  // Reviews every patch before it takes effect (patch_reviewer.h; not owned, outlives the
+  // engine). cslrun passes the pre-patch check (analysis/prepatch_reviewer.h); none: each
+  // patch is applied as it is.
+  PatchReviewer* reviewer = nullptr;
 };
 
 class Engine {

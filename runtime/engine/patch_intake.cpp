@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <optional>
 #include <sstream>
 
-#include "analysis/prepatch.h"
 #include "runtime/core/patch.h"
 #include "runtime/engine/content_hash.h"
 #include "runtime/engine/core_records.h"
@@ -48,30 +48,11 @@ std::string rejection_header(const PatchRecord& r) {
                      r.file, r.cycle, format_number(r.time), r.number + 1);
 }
 
-// Runs the pre-patch check; its new warnings go into `diags`. True when the policy
-// rejects the patch because of them.
-bool pre_patch_rejects(const CslState& state, const ast::RplProgram& program, double now,
-                       const PrePatchPolicy& policy, Diagnostics& diags) {
-  if (!policy.check) return false;
-  analysis::PrePatchOptions options;
-  options.now = now;
-  options.analysis.period = policy.period;
-  analysis::PrePatchReport pre = analysis::check_patch(state, program, options);
-  if (!pre.applies) return false;  // apply_patch reports why, with the same errors
-  for (const analysis::Finding& finding : pre.new_findings) analysis::report(finding, diags);
-  if (!analysis::should_reject(pre, policy.reject_on_warnings)) return false;
-  diags.error(program.location,
-              fmt::format("the pre-patch check found {} new warning(s) and the engine rejects "
-                          "patches with warnings (--reject-patches-with-warnings)",
-                          pre.warning_count()),
-              "patch-has-warnings");
-  return true;
-}
-
 }  // namespace
 
 PatchIntake take_patch(CslState& state, SourceManager& sources, const RplPoll& poll,
-                       std::int64_t cycle, double now, const PrePatchPolicy& policy) {
+                       std::int64_t cycle, double now, PatchReviewer* reviewer,
+                       const ApplyPatch& apply) {
   PatchIntake out;
   PatchRecord& r = out.record;
   r.number = poll.number;
@@ -94,12 +75,20 @@ PatchIntake take_patch(CslState& state, SourceManager& sources, const RplPoll& p
     out.rejection_text = rejection_header(r) + r.diagnostics;
     return out;
   }
-  if (pre_patch_rejects(state, *program, now, policy, diags)) {
-    r.diagnostics = render(sources, diags);
-    out.rejection_text = rejection_header(r) + r.diagnostics;
-    return out;
+  // The copy the reviewer sees, and the state after an accepted review.
+  std::optional<CslState> after;
+  if (reviewer != nullptr) after.emplace(state);
+  PatchResult result = apply(after ? *after : state, *program, now);
+  if (after && result.applied) {
+    PatchReview review = reviewer->review(state, *after, *program, result, now);
+    diags.append(review.diagnostics);
+    if (!review.accept) {
+      r.diagnostics = render(sources, diags);
+      out.rejection_text = rejection_header(r) + r.diagnostics;
+      return out;
+    }
+    state = std::move(*after);
   }
-  PatchResult result = apply_patch(state, *program, now);
   diags.append(result.diagnostics);
   r.diagnostics = render(sources, diags);
   if (!result.applied) {

@@ -3,11 +3,14 @@
 // nothing through the core, and turn the outcome into journal records. No I/O: the
 // file was read by RplFolder::poll; the caller writes the rejection file and commits.
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "runtime/core/patch.h"
 #include "runtime/core/state.h"
 #include "runtime/engine/journal_records.h"
+#include "runtime/engine/patch_reviewer.h"
 #include "runtime/engine/rpl_folder.h"
 #include "support/source.h"
 
@@ -19,17 +22,14 @@ struct PatchIntake {
   std::string rejection_text;           // what goes into N.xml.rejected.txt (rejected only)
 };
 
-// The pre-patch check the engine runs on every patch before applying it (the paper's
-// conclusion; docs/ANALYSIS.md): its new warnings are journaled with the patch's
-// diagnostics and written to the console's progress event.
-struct PrePatchPolicy {
-  bool check = true;                // run analysis::check_patch before apply_patch
-  bool reject_on_warnings = false;  // a patch whose check finds new warnings is rejected
-  double period = 0.25;             // for the timer-below-period warning
-};
+// How a program is applied to a state: runtime::apply_patch (tests count the calls).
+using ApplyPatch = std::function<PatchResult(CslState&, const ast::RplProgram&, double)>;
 
 // `poll` is Ready or Unreadable. The patch counts as added at `now` (the cycle's time).
+// With a reviewer, the program is applied once, to a copy of `state`, which replaces
+// `state` when the reviewer accepts (patch_reviewer.h); without one, in place.
 PatchIntake take_patch(CslState& state, SourceManager& sources, const RplPoll& poll,
-                       std::int64_t cycle, double now, const PrePatchPolicy& policy = {});
+                       std::int64_t cycle, double now, PatchReviewer* reviewer = nullptr,
+                       const ApplyPatch& apply = apply_patch);
 
 }  // namespace csl::runtime

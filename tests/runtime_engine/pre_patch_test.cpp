@@ -3,6 +3,9 @@
 // setting makes it reject patches with warnings").
 #include <gtest/gtest.h>
 
+#include "analysis/prepatch_reviewer.h"
+#include "runtime/core/debug_serialize.h"
+#include "runtime/engine/patch_intake.h"
 #include "tests/runtime_engine/engine_fixture.h"
 #include "tools/cslrun/ccs_plugin.h"
 
@@ -16,7 +19,8 @@ class PrePatch : public ::testing::Test {
   void SetUp() override { setup_ = {tmp_ / "rpl", tmp_ / "out"}; }
   Engine& open(bool reject_on_warnings) {
     EngineConfig config = setup_.config();
-    config.reject_patches_with_warnings = reject_on_warnings;
+    reviewer_.emplace(analysis::PrePatchReviewerOptions{config.period, reject_on_warnings});
+    config.reviewer = &*reviewer_;
     auto opened = Engine::open(config, null_, writer_);
     EXPECT_TRUE(opened.engine) << opened.error;
     engine_ = std::move(opened.engine);
@@ -38,6 +42,7 @@ class PrePatch : public ::testing::Test {
 
   TempDir tmp_;
   EngineSetup setup_;
+  std::optional<analysis::PrePatchReviewer> reviewer_;
   tools::NullCcs null_;
   PosixFileWriter writer_{SyncMode::None};
   std::unique_ptr<Engine> engine_;
@@ -73,6 +78,82 @@ TEST_F(PrePatch, CleanPatchIsAppliedEvenWhenWarningsAreRejected) {
   cycles(1);
   EXPECT_EQ(journal_rows(setup_.out_dir, "SELECT outcome FROM patches"),
             std::vector<std::string>{"applied"});
+}
+
+// The analysis's reviewer, recording what it was shown.
+class RecordingReviewer final : public PatchReviewer {
+ public:
+  explicit RecordingReviewer(bool reject_on_warnings) : inner_({0.25, reject_on_warnings}) {}
+  PatchReview review(const CslState& before, const CslState& after,
+                     const ast::RplProgram& program, const PatchResult& result,
+                     double now) override {
+    ++reviews;
+    reviewed_after = debug_serialize(after);
+    return inner_.review(before, after, program, result, now);
+  }
+  int reviews = 0;
+  std::string reviewed_after;
+
+ private:
+  analysis::PrePatchReviewer inner_;
+};
+
+struct CountedIntake {
+  PatchIntake intake;
+  int applications = 0;
+};
+
+CountedIntake take_counted(CslState& state, SourceManager& sources, const std::string& text,
+                           PatchReviewer* reviewer) {
+  RplPoll poll{RplPoll::Status::Ready, 1, "1.xml", "rpl/1.xml", text, ""};
+  CountedIntake out;
+  ApplyPatch counting = [&out](CslState& s, const ast::RplProgram& p, double now) {
+    ++out.applications;
+    return apply_patch(s, p, now);
+  };
+  out.intake = take_patch(state, sources, poll, 0, 0, reviewer, counting);
+  return out;
+}
+
+TEST(PatchIntake, AcceptedPatchIsAppliedExactlyOnceAndTheReviewedStateIsKept) {
+  CslState state;
+  SourceManager sources;
+  RecordingReviewer reviewer(false);
+  CountedIntake taken = take_counted(state, sources, rpl({add_visit("A"), add_token("A", "a1")}),
+                                     &reviewer);
+  EXPECT_TRUE(taken.intake.record.applied) << taken.intake.record.diagnostics;
+  EXPECT_EQ(taken.applications, 1);
+  EXPECT_EQ(reviewer.reviews, 1);
+  EXPECT_EQ(debug_serialize(state), reviewer.reviewed_after);
+  EXPECT_EQ(state.task_count(), 1u);
+}
+
+TEST(PatchIntake, PatchTheReviewerRejectsIsAppliedOnceToTheCopyAndTheStateStaysAsItWas) {
+  CslState state;
+  SourceManager sources;
+  const std::string empty = debug_serialize(state);
+  RecordingReviewer reviewer(true);
+  CountedIntake taken = take_counted(
+      state, sources,
+      rpl({"<ADD_ACTION><MISSION mid=\"P\"><TRACK DIMENSION=\"0\" REFERENCE=\"INERTIAL\">"
+           "<POINT LAT=\"35.7\" LON=\"-120.7\"/></TRACK></MISSION></ADD_ACTION>",
+           add_token("P", "p1"), add_transition("T"), add_iarc("WaitsForP", "P", "T", "done")}),
+      &reviewer);
+  EXPECT_FALSE(taken.intake.record.applied);
+  EXPECT_EQ(taken.applications, 1);
+  EXPECT_EQ(debug_serialize(state), empty);
+  EXPECT_NE(taken.intake.rejection_text.find("--reject-patches-with-warnings"), std::string::npos)
+      << taken.intake.rejection_text;
+}
+
+TEST(PatchIntake, WithoutAReviewerThePatchIsAppliedOnceInPlace) {
+  CslState state;
+  SourceManager sources;
+  CountedIntake taken =
+      take_counted(state, sources, rpl({add_visit("A"), add_token("A", "a1")}), nullptr);
+  EXPECT_TRUE(taken.intake.record.applied);
+  EXPECT_EQ(taken.applications, 1);
+  EXPECT_EQ(state.task_count(), 1u);
 }
 
 }  // namespace

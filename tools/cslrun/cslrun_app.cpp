@@ -5,6 +5,7 @@
 
 #include <ostream>
 
+#include "analysis/prepatch_reviewer.h"
 #include "runtime/engine/engine.h"
 #include "support/numbers.h"
 
@@ -17,6 +18,8 @@ struct Options {
   std::string until;  // seconds, "done", or empty (no end)
   std::string clock_name = "wall";
   bool quiet = false;
+  bool pre_patch_check = true;
+  analysis::PrePatchReviewerOptions review;
 };
 
 void add_options(CLI::App& app, Options& o) {
@@ -44,10 +47,10 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--max-firings", o.engine.max_firings, "Transitions fired per cycle at most")
       ->default_val(1)
       ->check(CLI::PositiveNumber);
-  app.add_flag("--reject-patches-with-warnings", o.engine.reject_patches_with_warnings,
+  app.add_flag("--reject-patches-with-warnings", o.review.reject_on_warnings,
                "Reject a patch whose pre-patch check (cslc analyze --patch) finds new warnings");
   app.add_flag_function(
-      "--no-pre-patch-check", [&o](std::int64_t) { o.engine.pre_patch_check = false; },
+      "--no-pre-patch-check", [&o](std::int64_t) { o.pre_patch_check = false; },
       "Apply patches without running the pre-patch analysis first");
   app.add_flag("--quiet,-q", o.quiet, "No progress lines");
   app.add_flag_function(
@@ -133,6 +136,9 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
                         err, code);
   if (!port) return code;
 
+  o.review.period = o.engine.period;
+  analysis::PrePatchReviewer reviewer(o.review);
+  if (o.pre_patch_check) o.engine.reviewer = &reviewer;
   runtime::PosixFileWriter writer(o.engine.sync ? runtime::SyncMode::Full
                                                 : runtime::SyncMode::None);
   auto opened = runtime::Engine::open(o.engine, *port, writer);

@@ -2,8 +2,11 @@ cmake_minimum_required(VERSION 3.25)
 project(csl VERSION 0.1.0 LANGUAGES CXX)
 
 # The CSL toolchain: one library per phase, dependencies one way only:
-#   support <- ir <- frontend <- runtime(core) <- analysis <- runtime(engine) <- sim
-# The command-line programs in tools/ are thin mains over these libraries.
+#   support <- ir <- frontend <- runtime (core <- engine) <- analysis <- sim <- experiment
+#   <- driver <- tools
+# The engine defines the interfaces the layers above plug into (the CCS port, the patch
+# reviewer); driver/ holds all command-line code, tools/ only the mains
+# (docs/ARCHITECTURE.md).
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)

@@ -1,7 +1,7 @@
-# csl_driver: the cslc subcommands, as a library so tests can run them in-process.
-csl_library(csl_driver
-  SOURCES cslc.cpp session.cpp check_command.cpp convert_commands.cpp
-          analyze_command.cpp promela_command.cpp
-  PUBLIC_DEPS csl_frontend csl_ir csl_analysis
-  # the timing estimate of `analyze --fleet` comes from the simulator's allocator
-  PRIVATE_DEPS csl_sim_runner CLI11::CLI11 fmt::fmt)
+# The command-line code of every program, as libraries so tests run it in-process;
+# tools/ holds only the mains. csl_driver is what the programs share (exit codes, parse
+# errors, the last line of defence of a main); one library per program below it.
+csl_library(csl_driver SOURCES command_line.cpp PRIVATE_DEPS CLI11::CLI11)
+add_subdirectory(cslc)
+add_subdirectory(cslrun)
+add_subdirectory(cslexp)

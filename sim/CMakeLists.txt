@@ -1,6 +1,6 @@
-# sim: geometry <- fleet, ccs <- runner (the simulated fleet as a cslrun plugin). Each subfolder is one library.
-foreach(part geometry fleet ccs runner)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
-    add_subdirectory(${part})
-  endif()
-endforeach()
+# sim: geometry <- fleet, ccs <- runner (the simulated fleet as the engine's CCS port).
+# Each subfolder is one library.
+add_subdirectory(geometry)
+add_subdirectory(fleet)
+add_subdirectory(ccs)
+add_subdirectory(runner)

@@ -1,6 +1,4 @@
-# The command-line programs: thin mains over the libraries.
-foreach(tool cslc cslrun cslexp)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${tool}/CMakeLists.txt)
-    add_subdirectory(${tool})
-  endif()
-endforeach()
+# The programs: each a main over its command-line library in driver/.
+add_subdirectory(cslc)
+add_subdirectory(cslrun)
+add_subdirectory(cslexp)

@@ -11,8 +11,8 @@
 #include "analysis/analyze.h"
 #include "analysis/prepatch.h"
 #include "analysis/prepatch_render.h"
-#include "driver/commands.h"
-#include "driver/session.h"
+#include "driver/cslc/commands.h"
+#include "driver/cslc/session.h"
 #include "frontend/load.h"
 #include "frontend/xml/state_xml.h"
 #include "runtime/core/ccs.h"
@@ -65,14 +65,20 @@ std::optional<ast::MclDocument> load_mcl(Session& session, const std::string& pa
 // CCS intake, cancelled through an RPL DELETE of the TASK, which keeps its token).
 std::optional<runtime::CslState> load_state(Session& session, const AnalyzeOptions& options) {
   namespace fs = std::filesystem;
+  // The non-throwing forms: a path the system refuses (too long, no permission) reads as absent.
+  const auto exists = [](const fs::path& p) {
+    std::error_code ec;
+    return fs::exists(p, ec);
+  };
   const fs::path dir(options.state_dir);
   std::string controller = options.file;
   if (!options.state_dir.empty()) {
-    if (!fs::is_directory(dir)) {
+    std::error_code ec;
+    if (!fs::is_directory(dir, ec)) {
       session.diagnostics.error(Location{}, fmt::format("--state: '{}' is not a directory", options.state_dir));
       return std::nullopt;
     }
-    if (fs::exists(dir / "controller.xml")) {
+    if (exists(dir / "controller.xml")) {
       controller = (dir / "controller.xml").string();
       session.diagnostics.report(Severity::Note, Location{},
                                  fmt::format("analysing the live controller {} instead of {}", controller, options.file));
@@ -83,7 +89,7 @@ std::optional<runtime::CslState> load_state(Session& session, const AnalyzeOptio
   std::optional<runtime::CslState> state = runtime::CslState::load(*mcl, 0, session.diagnostics);
   if (!state || options.state_dir.empty()) return state;
 
-  if (!fs::exists(dir / "tasks.xml")) {
+  if (!exists(dir / "tasks.xml")) {
     session.diagnostics.report(Severity::Note, Location{},
                                fmt::format("no {}: every tokened task is taken as todo", (dir / "tasks.xml").string()));
   } else if (std::optional<SourceId> id = frontend::read_source(session.sources, (dir / "tasks.xml").string(),
@@ -107,7 +113,7 @@ std::optional<runtime::CslState> load_state(Session& session, const AnalyzeOptio
       }
     }
   }
-  if (!fs::exists(dir / "controller.xml") && fs::exists(dir / "tokens.xml")) {
+  if (!exists(dir / "controller.xml") && exists(dir / "tokens.xml")) {
     session.diagnostics.report(Severity::Note, Location{},
                                fmt::format("{} is not used without controller.xml: the tokens are those of {}",
                                            (dir / "tokens.xml").string(), options.file));

@@ -5,8 +5,8 @@
 #include <memory>
 #include <ostream>
 
-#include "driver/commands.h"
-#include "driver/session.h"
+#include "driver/cslc/commands.h"
+#include "driver/cslc/session.h"
 #include "ir/ast_dump.h"
 
 namespace csl::driver {

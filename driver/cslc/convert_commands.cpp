@@ -3,8 +3,8 @@
 
 #include <memory>
 
-#include "driver/commands.h"
-#include "driver/session.h"
+#include "driver/cslc/commands.h"
+#include "driver/cslc/session.h"
 #include "frontend/dot/dot_writer.h"
 #include "frontend/text/text_printer.h"
 #include "frontend/xml/xml_writer.h"

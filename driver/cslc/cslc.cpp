@@ -1,13 +1,12 @@
-#include "driver/cslc.h"
+#include "driver/cslc/cslc.h"
 
 #include <CLI/CLI.hpp>
 #include <unistd.h>
 
 #include <ostream>
-#include <sstream>
 
-#include "driver/commands.h"
-#include "driver/session.h"
+#include "driver/cslc/commands.h"
+#include "driver/cslc/session.h"
 
 namespace csl::driver {
 
@@ -21,15 +20,7 @@ int run_cslc(int argc, const char* const* argv, std::ostream& out, std::ostream&
   std::vector<Command> commands = {add_check_command(app), add_to_xml_command(app),
                                    add_to_text_command(app), add_dot_command(app),
                                    add_analyze_command(app), add_to_promela_command(app)};
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    // --help is a "success" parse error: print it on stdout and exit 0.
-    std::ostringstream message;
-    int code = app.exit(e, e.get_exit_code() == 0 ? message : message, message);
-    (code == 0 ? out : err) << message.str();
-    return code == 0 ? kExitOk : kExitUsage;
-  }
+  if (auto code = parse_command_line(app, argc, argv, out, err)) return *code;
   Session session(out, err, error_limit);
   session.print.color = (&err == &std::cerr) && ::isatty(STDERR_FILENO) != 0 &&
                         std::getenv("NO_COLOR") == nullptr;

@@ -5,7 +5,8 @@
 
 namespace csl::driver {
 
-// Exit status: 0 clean or warnings only, 1 errors in the input, 2 usage errors.
+// Exit status (driver/command_line.h): 0 clean or warnings only, 1 errors in the input,
+// 2 usage errors.
 int run_cslc(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
 
 }  // namespace csl::driver

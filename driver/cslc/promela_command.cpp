@@ -6,8 +6,8 @@
 
 #include "analysis/model.h"
 #include "analysis/promela.h"
-#include "driver/commands.h"
-#include "driver/session.h"
+#include "driver/cslc/commands.h"
+#include "driver/cslc/session.h"
 #include "ir/checker.h"
 
 namespace csl::driver {

@@ -1,4 +1,4 @@
-#include "driver/session.h"
+#include "driver/cslc/session.h"
 
 #include <fmt/format.h>
 

@@ -5,14 +5,13 @@
 #include <optional>
 #include <string>
 
+#include "driver/command_line.h"
 #include "ir/ast.h"
 #include "support/diagnostic_printer.h"
 #include "support/diagnostics.h"
 #include "support/source.h"
 
 namespace csl::driver {
-
-enum ExitCode { kExitOk = 0, kExitErrors = 1, kExitUsage = 2 };
 
 struct Session {
   Session(std::ostream& out_stream, std::ostream& err_stream, std::size_t error_limit)

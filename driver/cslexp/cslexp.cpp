@@ -1,13 +1,19 @@
-#include "experiment/cli.h"
+#include "driver/cslexp/cslexp.h"
 
 #include <CLI/CLI.hpp>
 
 #include <chrono>
 #include <ostream>
 
+#include "driver/command_line.h"
 #include "experiment/experiment.h"
 
-namespace csl::experiment {
+namespace csl::driver {
+
+using experiment::ExperimentOptions;
+using experiment::ExperimentResult;
+using experiment::RunKind;
+using experiment::run_experiment;
 namespace {
 
 void add_common(CLI::App& command, ExperimentOptions& o) {
@@ -58,11 +64,7 @@ int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostrea
       ->default_val(1)
       ->check(CLI::Range(1, 1000));
   quality->add_flag("--quiet,-q", quiet, "No progress lines");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e, out, err) == 0 ? 0 : 2;
-  }
+  if (auto code = parse_command_line(app, argc, argv, out, err)) return *code;
   o.engine = table->parsed();
   if (!runs.empty()) {
     o.runs.clear();
@@ -86,11 +88,11 @@ int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostrea
   const std::optional<ExperimentResult> result = run_experiment(o, error);
   if (!result) {
     err << "cslexp: " << error << '\n';
-    return 1;
+    return kExitErrors;
   }
   out << result->report;
   for (const std::string& f : result->files) out << "wrote " << f << '\n';
-  return 0;
+  return kExitOk;
 }
 
-}  // namespace csl::experiment
+}  // namespace csl::driver

@@ -8,11 +8,11 @@
 // table2 runs the engine and the simulated fleet (one run per allocator), prints Table II
 // beside the paper's and the allocation quality, and writes the CSVs and the figures into
 // --out. quality runs only the allocation study (no engine). Progress goes to `err`.
-// Exit codes: 0 ok, 1 runtime error, 2 usage.
+// Exit codes (driver/command_line.h): 0 ok, 1 runtime error, 2 usage.
 #include <iosfwd>
 
-namespace csl::experiment {
+namespace csl::driver {
 
 int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostream& err);
 
-}  // namespace csl::experiment
+}  // namespace csl::driver

@@ -1,9 +1,9 @@
 #pragma once
 // The hook through which a CCS implementation plugs into cslrun: each plugin adds its
 // options to the command line and, when they were given, builds the CcsPort the engine
-// runs against. cslrun has the TestCcs plugin (--test-ccs SCRIPT); the simulated fleet
-// adds its own (--sim --fleet FILE) from the sim library, and main.cpp lists it.
-// With no plugin selected the engine runs with a port that reports nothing.
+// runs against. There are two: the TestCcs (--test-ccs SCRIPT, test_ccs_plugin.h) and the
+// simulated fleet (--sim, sim_plugin.h); tools/cslrun/main.cpp lists them, and a DDS
+// transport would be one more. With no plugin selected the engine runs with a NullCcs.
 #include <iosfwd>
 #include <memory>
 #include <optional>
@@ -20,13 +20,24 @@ namespace CLI {
 class App;
 }
 
-namespace csl::tools {
+namespace csl::driver {
+
+// The bounds of cslrun's numeric options (docs/ENGINE.md, "cslrun"): every time (--until,
+// --patch T, ...) is at most kMaxSeconds (about 31 years), every period at least
+// kMinPeriod, so that cycle numbers stay exact in an int64.
+inline constexpr double kMaxSeconds = 1e9;
+inline constexpr double kMinPeriod = 1e-3;
+inline constexpr double kMaxPeriod = 3600;
+inline constexpr double kMinTurnRadius = 1;       // metres
+inline constexpr double kMaxTurnRadius = 100000;  // metres
+inline constexpr int kMaxFiringsPerCycle = 1000000;
 
 // What a plugin may need to build its port.
 struct CcsContext {
   double period = 0;
   std::string out_dir;
   std::string rpl_dir;  // where timed patches are submitted, like a user's
+  std::optional<std::string> initial_path;  // the initial controller, if one was given
 };
 
 class CcsPlugin {
@@ -62,11 +73,4 @@ class CcsPlugin {
   }
 };
 
-// A port that publishes to nobody and reports nothing: tasks stay todo.
-class NullCcs final : public runtime::CcsPort {
- public:
-  void publish(const ir::TaskState& /*changed*/) override {}
-  runtime::CcsReport collect() override { return {}; }
-};
-
-}  // namespace csl::tools
+}  // namespace csl::driver

@@ -1,19 +1,23 @@
-#include "tools/cslrun/cslrun_app.h"
+#include "driver/cslrun/cslrun.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include <filesystem>
 #include <ostream>
 
 #include "analysis/prepatch_reviewer.h"
 #include "runtime/engine/engine.h"
 #include "support/numbers.h"
 
-namespace csl::tools {
+namespace csl::driver {
 namespace {
+
+namespace fs = std::filesystem;
 
 struct Options {
   runtime::EngineConfig engine;
+  std::string mission;  // the positional argument
   std::string initial;
   std::string until;  // seconds, "done", or empty (no end)
   std::string clock_name = "wall";
@@ -23,22 +27,30 @@ struct Options {
 };
 
 void add_options(CLI::App& app, Options& o) {
+  auto* mission = app.add_option("mission", o.mission,
+                                 "The initial controller, as --initial; without --out the "
+                                 "outputs go into a new folder runs/NAME")
+                      ->check(CLI::ExistingFile);
   app.add_option("--initial", o.initial,
                  "The initial controller (MCL, .xml or .csl); default: the Null controller")
-      ->check(CLI::ExistingFile);
+      ->check(CLI::ExistingFile)
+      ->excludes(mission);
   app.add_option("--rpl-dir", o.engine.rpl_dir,
-                 "The RPL folder: patches 1.xml, 2.xml, ... (write N.xml.tmp, then rename)")
-      ->required();
+                 "The RPL folder: patches 1.xml, 2.xml, ... (write N.xml.tmp, then rename); "
+                 "default: OUT/rpl");
   app.add_option("--out", o.engine.out_dir,
                  "Output folder: controller.xml tasks.xml resources.xml tokens.xml and the "
-                 "journal (journal.sqlite); a restart on the same folder resumes the run")
-      ->required();
-  app.add_option("--period", o.engine.period, "Cycle period in seconds")
+                 "journal (journal.sqlite); a restart on the same folder resumes the run. "
+                 "Needed unless the mission is given as the argument");
+  app.add_option("--period", o.engine.period,
+                 fmt::format("Cycle period in seconds ({:g} to {:g})", kMinPeriod, kMaxPeriod))
       ->default_val(runtime::kDefaultPeriod)
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(kMinPeriod, kMaxPeriod));
   app.add_option("--until", o.until,
-                 "S: run every cycle whose time is <= S seconds, then stop; done: stop when "
-                 "nothing more can happen by itself (with a CCS that can tell, e.g. --sim)");
+                 fmt::format("S: run every cycle whose time is <= S seconds (0 to {:g}), then "
+                             "stop; done: stop when nothing more can happen by itself (with a "
+                             "CCS that can tell, e.g. --sim)",
+                             kMaxSeconds));
   app.add_option("--clock", o.clock_name,
                  "wall: live, one cycle per period; simulated: as fast as the machine goes "
                  "(needs --until)")
@@ -46,7 +58,7 @@ void add_options(CLI::App& app, Options& o) {
       ->default_val("wall");
   app.add_option("--max-firings", o.engine.max_firings, "Transitions fired per cycle at most")
       ->default_val(1)
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(1, kMaxFiringsPerCycle));
   app.add_flag("--reject-patches-with-warnings", o.review.reject_on_warnings,
                "Reject a patch whose pre-patch check (cslc analyze --patch) finds new warnings");
   app.add_flag_function(
@@ -78,14 +90,31 @@ CcsPlugin* chosen_plugin(std::vector<std::unique_ptr<CcsPlugin>>& plugins, std::
 
 std::unique_ptr<runtime::CcsPort> make_port(CcsPlugin* chosen, const CcsContext& context,
                                             std::ostream& err, int& code) {
-  if (chosen == nullptr) return std::make_unique<NullCcs>();
+  if (chosen == nullptr) return std::make_unique<runtime::NullCcs>();
   std::string error;
   auto port = chosen->make(context, error);
   if (!port) {
     err << error << '\n';
-    code = kExitRuntime;
+    code = kExitErrors;
   }
   return port;
+}
+
+// runs/NAME, or NAME-2, NAME-3, ...: the first that does not exist, created now.
+std::optional<std::string> new_run_folder(const std::string& mission, std::string& error) {
+  const fs::path runs = "runs";
+  const std::string name = fs::path(mission).stem().string();
+  std::error_code ec;
+  fs::create_directories(runs, ec);
+  constexpr int kMaxTries = 10000;
+  for (int i = 1; !ec && i <= kMaxTries; ++i) {
+    const fs::path dir = runs / (i == 1 ? name : fmt::format("{}-{}", name, i));
+    if (fs::create_directory(dir, ec)) return dir.string();
+  }
+  error = ec ? fmt::format("cannot create a folder in '{}': {}", runs.string(), ec.message())
+             : fmt::format("'{}' already holds {} runs of {}: give --out", runs.string(),
+                           kMaxTries, name);
+  return std::nullopt;
 }
 
 }  // namespace
@@ -97,11 +126,11 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
   Options o;
   add_options(app, o);
   for (auto& plugin : plugins) plugin->add_options(app);
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    int code = app.exit(e, out, err);
-    return code == 0 ? kExitOk : kExitUsage;
+  if (auto code = parse_command_line(app, argc, argv, out, err)) return *code;
+  if (o.engine.out_dir.empty() && o.mission.empty()) {
+    err << "cslrun: --out DIR is required (or give the mission as the one argument: "
+           "cslrun --sim MISSION)\n";
+    return kExitUsage;
   }
   int code = kExitOk;
   CcsPlugin* plugin = chosen_plugin(plugins, err, code);
@@ -116,8 +145,9 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
     }
   } else if (!o.until.empty()) {
     until = parse_number(o.until);
-    if (!until || *until < 0) {
-      err << "cslrun: --until " << o.until << ": expected seconds (>= 0) or 'done'\n";
+    if (!until || *until < 0 || *until > kMaxSeconds) {
+      err << fmt::format("cslrun: --until {}: expected seconds (0 to {:g}) or 'done'\n",
+                         o.until, kMaxSeconds);
       return kExitUsage;
     }
   }
@@ -130,10 +160,26 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
     err << "cslrun: --clock simulated needs --until (a simulated run has no natural end)\n";
     return kExitUsage;
   }
+  if (!o.mission.empty()) o.initial = o.mission;
   if (!o.initial.empty()) o.engine.initial_path = o.initial;
+  const bool new_folder = o.engine.out_dir.empty();
+  if (new_folder) {
+    std::string error;
+    auto dir = new_run_folder(o.mission, error);
+    if (!dir) {
+      err << "cslrun: " << error << '\n';
+      return kExitErrors;
+    }
+    o.engine.out_dir = *dir;
+  }
+  if (o.engine.rpl_dir.empty()) {
+    o.engine.rpl_dir = (fs::path(o.engine.out_dir) / "rpl").string();
+    err << "cslrun: the RPL folder is " << o.engine.rpl_dir << " (patches 1.xml, 2.xml, ...)\n";
+  }
 
-  auto port = make_port(plugin, CcsContext{o.engine.period, o.engine.out_dir, o.engine.rpl_dir},
-                        err, code);
+  auto port = make_port(
+      plugin, CcsContext{o.engine.period, o.engine.out_dir, o.engine.rpl_dir, o.engine.initial_path},
+      err, code);
   if (!port) return code;
 
   o.review.period = o.engine.period;
@@ -144,7 +190,7 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
   auto opened = runtime::Engine::open(o.engine, *port, writer);
   if (!opened.engine) {
     err << "cslrun: " << opened.error << '\n';
-    return kExitRuntime;
+    return kExitErrors;
   }
   runtime::Engine& engine = *opened.engine;
   if (!o.quiet) {
@@ -178,14 +224,15 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
   std::string error;
   if (!engine.run_while(*clock, last_cycle, stop, on_status, error)) {
     err << "cslrun: " << error << '\n';
-    return kExitRuntime;
+    return kExitErrors;
   }
   if (!o.quiet) err << "cslrun: stopped: " << runtime::format_status(engine.status()) << '\n';
   if (plugin != nullptr && !plugin->after_run(engine, out, error)) {
     err << "cslrun: " << error << '\n';
-    return kExitRuntime;
+    return kExitErrors;
   }
-  return plugin_failed ? kExitRuntime : kExitOk;
+  if (new_folder) err << "cslrun: the outputs are in " << o.engine.out_dir << '\n';
+  return plugin_failed ? kExitErrors : kExitOk;
 }
 
-}  // namespace csl::tools
+}  // namespace csl::driver

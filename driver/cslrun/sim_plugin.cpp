@@ -1,4 +1,4 @@
-#include "sim/runner/sim_plugin.h"
+#include "driver/cslrun/sim_plugin.h"
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -6,20 +6,30 @@
 #include <chrono>
 #include <filesystem>
 #include <ostream>
+#include <sstream>
 
+#include "frontend/load.h"
 #include "runtime/core/export.h"
 #include "runtime/engine/atomic_file.h"
 #include "runtime/engine/engine.h"
 #include "sim/fleet/kml.h"
+#include "sim/runner/default_fleet.h"
 #include "sim/runner/fleet_port.h"
 #include "sim/runner/stop_predicate.h"
 #include "sim/runner/summary.h"
+#include "support/diagnostic_printer.h"
 
-namespace csl::sim_runner {
+namespace csl::driver {
+
+using sim_runner::FleetEvent;
+using sim_runner::FleetPort;
+using sim_runner::TimedPatch;
+using sim_runner::VehicleSpec;
 
 struct SimPlugin::Options {
   bool sim = false;
   std::string fleet;
+  std::optional<int> vehicles;
   std::vector<std::string> patches, joins, leaves;
   std::string ccs = "distributed";
   std::string allocator = "greedy";
@@ -42,10 +52,18 @@ std::optional<runtime::ClockKind> SimPlugin::clock_kind() const {
 
 void SimPlugin::add_options(CLI::App& app) {
   auto* sim = app.add_option_group("Simulator", "The simulated fleet and its CCS (--sim)");
-  sim->add_flag("--sim", o_->sim, "Run against the simulated fleet (needs --fleet)");
-  sim->add_option("--fleet", o_->fleet,
-                  "The fleet: a Resource_State document, one RESOURCE per vehicle (id, lat, "
-                  "lon, alt, yaw, velocity); see docs/SIMULATOR.md");
+  sim->add_flag("--sim", o_->sim, "Run against the simulated fleet");
+  auto* fleet = sim->add_option("--fleet", o_->fleet,
+                                "The fleet: a Resource_State document, one RESOURCE per vehicle "
+                                "(id, lat, lon, alt, yaw, velocity); see docs/SIMULATOR.md. "
+                                "Default: --vehicles vehicles a few km from the mission");
+  sim->add_option("--vehicles", o_->vehicles,
+                  fmt::format("Without --fleet: the size of the default fleet, placed {} km "
+                              "south-west of the centre of the mission's points (default {})",
+                              sim_runner::kDefaultFleetDistance / 1000,
+                              sim_runner::kDefaultFleetSize))
+      ->check(CLI::Range(1, sim_runner::kMaxDefaultFleetSize))
+      ->excludes(fleet);
   sim->add_option("--patch", o_->patches,
                   "T:FILE: write FILE into the RPL folder as the next N.xml at simulated "
                   "time T (repeatable)");
@@ -75,42 +93,77 @@ void SimPlugin::add_options(CLI::App& app) {
   sim->add_option("--turn-radius", o_->turn_radius,
                   "Minimum turn radius of every vehicle, metres (default: from its speed, "
                   "100 m at 20 m/s)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(kMinTurnRadius, kMaxTurnRadius));
   sim->add_option("--resource-period", o_->resource_period,
                   "Seconds between Resource_State reports to the engine")
-      ->check(CLI::PositiveNumber)
+      ->check(CLI::Range(kMinPeriod, kMaxSeconds))
       ->default_val(1.0);
 }
+
+namespace {
+
+// The times of --patch, --vehicle-joins and --vehicle-leaves have the bound of --until.
+bool time_in_range(double time, const char* option, const std::string& argument,
+                   std::string& error) {
+  if (time <= kMaxSeconds) return true;
+  error = fmt::format("{} {}: the time must be at most {:g} s", option, argument, kMaxSeconds);
+  return false;
+}
+
+}  // namespace
 
 bool SimPlugin::parse_events(std::vector<TimedPatch>& patches, std::vector<FleetEvent>& events,
                              std::string& error) const {
   for (const std::string& p : o_->patches) {
-    auto patch = parse_timed_patch(p, error);
-    if (!patch) return false;
+    auto patch = sim_runner::parse_timed_patch(p, error);
+    if (!patch || !time_in_range(patch->time, "--patch", p, error)) return false;
     patches.push_back(std::move(*patch));
   }
   for (const std::string& j : o_->joins) {
-    auto e = parse_vehicle_joins(j, o_->turn_radius, error);
-    if (!e) return false;
+    auto e = sim_runner::parse_vehicle_joins(j, o_->turn_radius, error);
+    if (!e || !time_in_range(e->time, "--vehicle-joins", j, error)) return false;
     events.push_back(std::move(*e));
   }
   for (const std::string& l : o_->leaves) {
-    auto e = parse_vehicle_leaves(l, error);
-    if (!e) return false;
+    auto e = sim_runner::parse_vehicle_leaves(l, error);
+    if (!e || !time_in_range(e->time, "--vehicle-leaves", l, error)) return false;
     events.push_back(std::move(*e));
   }
   return true;
 }
 
-std::unique_ptr<runtime::CcsPort> SimPlugin::make(const tools::CcsContext& context,
-                                                  std::string& error) {
-  if (o_->fleet.empty()) {
-    error = "cslrun: --sim needs --fleet FILE (a Resource_State document, docs/SIMULATOR.md)";
-    return nullptr;
+std::optional<std::vector<VehicleSpec>> SimPlugin::vehicles(const CcsContext& context,
+                                                            std::string& error) const {
+  if (!o_->fleet.empty()) return sim_runner::read_fleet_file(o_->fleet, o_->turn_radius, error);
+  if (!context.initial_path) {
+    error = "cslrun: --sim without --fleet places a default fleet near the mission: give the "
+            "mission (cslrun --sim MISSION, or --initial MISSION) or --fleet FILE";
+    return std::nullopt;
   }
-  auto vehicles = read_fleet_file(o_->fleet, o_->turn_radius, error);
+  SourceManager sources;
+  Diagnostics diags;
+  std::optional<ast::Document> document = frontend::load(sources, *context.initial_path, diags);
+  const auto* controller =
+      document ? std::get_if<ast::MclDocument>(&document->body) : nullptr;
+  std::optional<sim::GeoPosition> centre;
+  if (controller != nullptr) centre = sim_runner::centre_of_points(*controller);
+  if (!centre) {
+    std::ostringstream out;
+    print_diagnostics(out, sources, diags);
+    error = out.str() + fmt::format("cslrun: --sim: {} has no mission with a position to place "
+                                    "the default fleet near; give --fleet FILE",
+                                    *context.initial_path);
+    return std::nullopt;
+  }
+  return sim_runner::default_fleet(*centre, o_->vehicles.value_or(sim_runner::kDefaultFleetSize),
+                                   o_->turn_radius);
+}
+
+std::unique_ptr<runtime::CcsPort> SimPlugin::make(const CcsContext& context,
+                                                  std::string& error) {
+  auto vehicles = this->vehicles(context, error);
   if (!vehicles) return nullptr;
-  FleetPortOptions options;
+  sim_runner::FleetPortOptions options;
   if (!parse_events(options.patches, options.events, error)) {
     error = "cslrun: " + error;
     return nullptr;
@@ -122,21 +175,21 @@ std::unique_ptr<runtime::CcsPort> SimPlugin::make(const tools::CcsContext& conte
   // One frame per run, at the first vehicle's position (docs/FLEET.md).
   sim::LocalFrame frame(options.vehicles.front().position.lat,
                         options.vehicles.front().position.lon, 0);
-  std::unique_ptr<Allocator> allocator;
+  std::unique_ptr<sim_runner::Allocator> allocator;
   if (o_->ccs == "centralised") {
     ccs::CcsOptions ccs_options;
     if (o_->allocator == "improved") {
       ccs_options.allocator = ccs::AllocatorKind::Improved;
       ccs_options.hysteresis.relative = 0.01;  // re-planned on changes only: less noise
     }
-    allocator = make_centralised_allocator(frame, ccs_options);
+    allocator = sim_runner::make_centralised_allocator(frame, ccs_options);
   } else {
-    DistributedOptions d;
+    sim_runner::DistributedOptions d;
     d.network.loss = o_->loss;
     d.network.latency_rounds = o_->latency;
     d.network.seed = o_->seed;
     d.network.round_seconds = context.period;
-    allocator = make_distributed_allocator(d);
+    allocator = sim_runner::make_distributed_allocator(d);
   }
   auto port = std::make_unique<FleetPort>(std::move(frame), std::move(allocator), std::move(options));
   port_ = port.get();
@@ -150,12 +203,14 @@ bool SimPlugin::done(const runtime::Engine& engine) {
   if (port_ == nullptr) return false;
   if (port_->pending()) return false;
   // A patch a user has put in the folder, not yet read, keeps the run going.
+  std::error_code ec;  // an unreadable folder counts as empty: the engine reports it
   if (std::filesystem::exists(std::filesystem::path(rpl_dir_) /
-                              fmt::format("{}.xml", engine.next_rpl()))) {
+                                  fmt::format("{}.xml", engine.next_rpl()),
+                              ec)) {
     return false;
   }
   const double now = runtime::cycle_time(engine.next_cycle() - 1, period_);
-  return quiescent(engine.state(), now, {!port_->fleet().vehicles().empty()});
+  return sim_runner::quiescent(engine.state(), now, {!port_->fleet().vehicles().empty()});
 }
 
 bool SimPlugin::failed() const { return port_ != nullptr && !port_->error().empty(); }
@@ -169,14 +224,15 @@ bool SimPlugin::after_run(runtime::Engine& engine, std::ostream& out, std::strin
   const double now = runtime::cycle_time(std::max<std::int64_t>(engine.next_cycle() - 1, 0), period_);
   const ir::TaskState tasks = runtime::task_state(engine.state(), now);
   const std::string kml = sim::write_kml(port_->tracks(), sim::kml_tasks(tasks), "CSL simulation");
-  auto history = read_task_history(engine.journal().database(), error);
+  auto history = sim_runner::read_task_history(engine.journal().database(), error);
   if (!history) return false;
-  RunFacts facts;
+  sim_runner::RunFacts facts;
   facts.end_time = now;
   facts.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   facts.allocator = port_->allocator().describe();
-  const std::string summary = format_summary(summarise_tasks(*history), *port_, facts);
+  const std::string summary =
+      sim_runner::format_summary(sim_runner::summarise_tasks(*history), *port_, facts);
   const std::filesystem::path dir(out_dir_);
   for (const auto& [name, text] : {std::pair{"tracks.kml", &kml}, std::pair{"summary.txt", &summary}}) {
     runtime::WriteResult written =
@@ -190,6 +246,6 @@ bool SimPlugin::after_run(runtime::Engine& engine, std::ostream& out, std::strin
   return true;
 }
 
-std::unique_ptr<tools::CcsPlugin> make_sim_plugin() { return std::make_unique<SimPlugin>(); }
+std::unique_ptr<CcsPlugin> make_sim_plugin() { return std::make_unique<SimPlugin>(); }
 
-}  // namespace csl::sim_runner
+}  // namespace csl::driver

@@ -1,9 +1,10 @@
 #pragma once
-// The simulated fleet's cslrun plugin (tools/cslrun/ccs_plugin.h): `--sim --fleet FILE
+// The simulated fleet's cslrun plugin (ccs_plugin.h): `--sim [--fleet FILE | --vehicles N]
 // [--patch T:FILE]... [--ccs centralised|distributed] [--loss P] [--latency N] [--seed N]
-// [--realtime] [--vehicle-joins ...] [--vehicle-leaves ...]`. It builds the FleetPort,
-// says when a run is done (--until done), and after the run writes tracks.kml and
-// summary.txt into --out and prints the summary. docs/SIMULATOR.md.
+// [--realtime] [--vehicle-joins ...] [--vehicle-leaves ...]`. It builds the FleetPort
+// (sim/runner/fleet_port.h; without --fleet, the default fleet of sim/runner/default_fleet.h
+// near the initial controller), says when a run is done (--until done), and after the run
+// writes tracks.kml and summary.txt into --out and prints the summary. docs/SIMULATOR.md.
 #include <chrono>
 #include <iosfwd>
 #include <memory>
@@ -11,16 +12,19 @@
 #include <string>
 
 #include "runtime/engine/clock.h"
+#include "driver/cslrun/ccs_plugin.h"
 #include "runtime/engine/engine.h"
-#include "tools/cslrun/ccs_plugin.h"
 
 namespace csl::sim_runner {
-
 class FleetPort;
 struct TimedPatch;
 struct FleetEvent;
+struct VehicleSpec;
+}  // namespace csl::sim_runner
 
-class SimPlugin final : public tools::CcsPlugin {
+namespace csl::driver {
+
+class SimPlugin final : public CcsPlugin {
  public:
   SimPlugin();
   ~SimPlugin() override;
@@ -28,7 +32,7 @@ class SimPlugin final : public tools::CcsPlugin {
   void add_options(CLI::App& app) override;
   [[nodiscard]] bool selected() const override;
   [[nodiscard]] std::string name() const override { return "--sim"; }
-  std::unique_ptr<runtime::CcsPort> make(const tools::CcsContext& context,
+  std::unique_ptr<runtime::CcsPort> make(const CcsContext& context,
                                          std::string& error) override;
 
   // The run hooks, called by cslrun:
@@ -42,20 +46,22 @@ class SimPlugin final : public tools::CcsPlugin {
   // after the run: tracks.kml and summary.txt in --out, the summary on `out`.
   bool after_run(runtime::Engine& engine, std::ostream& out, std::string& error) override;
   // The port made by make() (owned by the caller), for tests.
-  [[nodiscard]] const FleetPort* port() const { return port_; }
+  [[nodiscard]] const sim_runner::FleetPort* port() const { return port_; }
 
  private:
   struct Options;
-  bool parse_events(std::vector<TimedPatch>& patches, std::vector<FleetEvent>& events,
-                    std::string& error) const;
+  bool parse_events(std::vector<sim_runner::TimedPatch>& patches,
+                    std::vector<sim_runner::FleetEvent>& events, std::string& error) const;
+  std::optional<std::vector<sim_runner::VehicleSpec>> vehicles(const CcsContext& context,
+                                                               std::string& error) const;
 
   std::unique_ptr<Options> o_;
-  FleetPort* port_ = nullptr;  // alive from make() until the caller drops the port
+  sim_runner::FleetPort* port_ = nullptr;  // alive from make() until the caller drops the port
   std::string out_dir_, rpl_dir_;
   double period_ = 0;
   std::chrono::steady_clock::time_point started_;
 };
 
-std::unique_ptr<tools::CcsPlugin> make_sim_plugin();
+std::unique_ptr<CcsPlugin> make_sim_plugin();
 
-}  // namespace csl::sim_runner
+}  // namespace csl::driver

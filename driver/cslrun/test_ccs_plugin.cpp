@@ -1,4 +1,4 @@
-#include "tools/cslrun/test_ccs_plugin.h"
+#include "driver/cslrun/test_ccs_plugin.h"
 
 #include <CLI/CLI.hpp>
 
@@ -8,7 +8,7 @@
 #include "runtime/engine/test_ccs.h"
 #include "support/diagnostic_printer.h"
 
-namespace csl::tools {
+namespace csl::driver {
 namespace {
 
 class TestCcsPlugin final : public CcsPlugin {
@@ -45,4 +45,4 @@ class TestCcsPlugin final : public CcsPlugin {
 
 std::unique_ptr<CcsPlugin> make_test_ccs_plugin() { return std::make_unique<TestCcsPlugin>(); }
 
-}  // namespace csl::tools
+}  // namespace csl::driver

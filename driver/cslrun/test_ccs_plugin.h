@@ -2,10 +2,10 @@
 // --test-ccs SCRIPT: the scripted CCS of runtime/engine/test_ccs.h.
 #include <memory>
 
-#include "tools/cslrun/ccs_plugin.h"
+#include "driver/cslrun/ccs_plugin.h"
 
-namespace csl::tools {
+namespace csl::driver {
 
 std::unique_ptr<CcsPlugin> make_test_ccs_plugin();
 
-}  // namespace csl::tools
+}  // namespace csl::driver

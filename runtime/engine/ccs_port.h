@@ -23,4 +23,12 @@ class CcsPort {
   virtual CcsReport collect() = 0;
 };
 
+// A port that publishes to nobody and reports nothing: tasks stay todo (cslrun without a
+// CCS plugin, and tests).
+class NullCcs final : public CcsPort {
+ public:
+  void publish(const ir::TaskState& /*changed*/) override {}
+  CcsReport collect() override { return {}; }
+};
+
 }  // namespace csl::runtime

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <sstream>
@@ -115,13 +116,17 @@ std::optional<TimedPatch> parse_timed_patch(std::string_view argument, std::stri
   auto time = parse_time(argument.substr(0, colon), "--patch", argument, error);
   if (!time) return std::nullopt;
   TimedPatch patch{*time, std::string(argument.substr(colon + 1)), {}};
-  std::ifstream in(patch.path, std::ios::binary);
-  if (!in) {
-    error = fmt::format("--patch {}: cannot read '{}'", argument, patch.path);
+  // A folder opens as a stream and reads as empty: it would be submitted as an empty file.
+  std::error_code ec;
+  std::ifstream in;
+  if (std::filesystem::is_regular_file(patch.path, ec)) in.open(patch.path, std::ios::binary);
+  std::ostringstream text;
+  if (in.is_open()) text << in.rdbuf();
+  if (!in.is_open() || in.bad()) {
+    error = fmt::format("--patch {}: cannot read '{}': {}", argument, patch.path,
+                        in.is_open() ? "read error" : "not a readable file");
     return std::nullopt;
   }
-  std::ostringstream text;
-  text << in.rdbuf();
   patch.text = text.str();
   return patch;
 }

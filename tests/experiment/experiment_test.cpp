@@ -9,7 +9,7 @@
 #include <set>
 #include <sstream>
 
-#include "experiment/cli.h"
+#include "driver/cslexp/cslexp.h"
 #include "experiment/engine_run.h"
 #include "experiment/quality.h"
 
@@ -103,13 +103,13 @@ TEST(Experiment, WritesTheTableTheCsvAndTheFigures) {
 TEST(Cslexp, UsageAndQualityOnly) {
   std::ostringstream out, err;
   const char* bad[] = {"cslexp", "table2", "--allocator", "magic", "--out", "x"};
-  EXPECT_EQ(run_cslexp(6, bad, out, err), 2);
+  EXPECT_EQ(driver::run_cslexp(6, bad, out, err), 2);
   const char* none[] = {"cslexp"};
-  EXPECT_EQ(run_cslexp(1, none, out, err), 2);
+  EXPECT_EQ(driver::run_cslexp(1, none, out, err), 2);
   const std::string dir = fresh_dir("quality").string();
   const char* quality[] = {"cslexp", "quality", "--batches", "2", "--headings", "4",
                            "--out", dir.c_str(), "--quiet"};
-  EXPECT_EQ(run_cslexp(9, quality, out, err), 0) << err.str();
+  EXPECT_EQ(driver::run_cslexp(9, quality, out, err), 0) << err.str();
   EXPECT_NE(out.str().find("improved / fleet-model optimum"), std::string::npos);
 }
 

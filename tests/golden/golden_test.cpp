@@ -11,7 +11,7 @@
 #include <string>
 #include <vector>
 
-#include "driver/cslc.h"
+#include "driver/cslc/cslc.h"
 
 namespace {
 

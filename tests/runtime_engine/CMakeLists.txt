@@ -10,6 +10,6 @@ csl_test(csl_runtime_engine_tests
     crash_test.cpp
     pre_patch_test.cpp
     child_process.cpp
-  DEPS csl_runtime_engine csl_cslrun csl_runtime_core csl_analysis fmt::fmt)
+  DEPS csl_runtime_engine csl_driver_cslrun csl_runtime_core csl_analysis fmt::fmt)
 target_compile_definitions(csl_runtime_engine_tests PRIVATE CSLRUN_PATH="$<TARGET_FILE:cslrun>")
 add_dependencies(csl_runtime_engine_tests cslrun)

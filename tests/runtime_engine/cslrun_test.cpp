@@ -24,11 +24,26 @@ TEST(Cslrun, HelpListsTheOptionsAndExitsZero) {
 
 TEST(Cslrun, UsageErrorsExitTwo) {
   std::string out;
-  EXPECT_EQ(cslrun({"--out", "/tmp/x"}, out), 2);
-  EXPECT_NE(out.find("--rpl-dir is required"), std::string::npos) << out;
+  EXPECT_EQ(cslrun({"--rpl-dir", "a"}, out), 2);
+  EXPECT_NE(out.find("--out DIR is required"), std::string::npos) << out;
   EXPECT_EQ(cslrun({"--rpl-dir", "a", "--out", "b", "--period", "-1"}, out), 2);
   EXPECT_EQ(cslrun({"--rpl-dir", "a", "--out", "b", "--clock", "simulated"}, out), 2);
   EXPECT_NE(out.find("needs --until"), std::string::npos) << out;
+}
+
+TEST(Cslrun, NumbersOutOfTheirDocumentedRangeAreUsageErrors) {
+  std::string out;
+  EXPECT_EQ(cslrun({"--out", "b", "--clock", "simulated", "--until", "1e19"}, out), 2);
+  EXPECT_NE(out.find("--until 1e19: expected seconds (0 to 1e+09)"), std::string::npos) << out;
+  EXPECT_EQ(cslrun({"--out", "b", "--clock", "simulated", "--until", "1", "--period", "1e-300"},
+                   out),
+            2);
+  EXPECT_NE(out.find("--period"), std::string::npos) << out;
+  EXPECT_EQ(cslrun({"--out", "b", "--clock", "simulated", "--until", "1", "--max-firings",
+                    "99999999999"},
+                   out),
+            2);
+  EXPECT_FALSE(exists("b")) << "nothing is created for a usage error";
 }
 
 TEST(Cslrun, UnwritableOutExitsOne) {

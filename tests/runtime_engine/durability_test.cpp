@@ -6,7 +6,6 @@
 
 #include "runtime/core/debug_serialize.h"
 #include "tests/runtime_engine/engine_fixture.h"
-#include "tools/cslrun/ccs_plugin.h"
 
 namespace csl::runtime {
 namespace {
@@ -109,7 +108,7 @@ TEST(Durability, SecondEngineOnTheSameOutIsRefused) {
   TempDir tmp;
   BusyRun run(tmp, "a");
   run.open();
-  tools::NullCcs null;
+  NullCcs null;
   PosixFileWriter writer{SyncMode::None};
   auto second = Engine::open(run.setup.config(), null, writer);
   EXPECT_FALSE(second.engine);
@@ -121,7 +120,7 @@ TEST(Durability, SecondEngineOnTheSameRplFolderIsRefused) {
   TempDir tmp;
   BusyRun run(tmp, "a");
   run.open();
-  tools::NullCcs null;
+  NullCcs null;
   PosixFileWriter writer{SyncMode::None};
   EngineConfig other = run.setup.config();
   other.out_dir = tmp / "other-out";
@@ -134,7 +133,7 @@ TEST(Durability, SecondEngineOnTheSameRplFolderIsRefused) {
 TEST(Durability, OutUnderARegularFileIsAClearError) {
   TempDir tmp;
   write_file(tmp / "file", "x");
-  tools::NullCcs null;
+  NullCcs null;
   PosixFileWriter writer{SyncMode::None};
   EngineSetup setup{tmp / "rpl", tmp / "file/out"};
   auto opened = Engine::open(setup.config(), null, writer);
@@ -146,7 +145,7 @@ TEST(Durability, OutUnderARegularFileIsAClearError) {
 TEST(Durability, FullDiskIsAClearErrorAndNothingIsHalfWritten) {
   TempDir tmp;
   EngineSetup setup{tmp / "rpl", tmp / "out"};
-  tools::NullCcs null;
+  NullCcs null;
   FullDiskWriter writer;
   auto opened = Engine::open(setup.config(), null, writer);
   ASSERT_TRUE(opened.engine) << opened.error;
@@ -173,7 +172,7 @@ TEST(Durability, RestartWithAnotherInitialControllerOrPeriodIsRefused) {
                             "</MISSION><TOKEN mid=\"A\" id=\"1\"/></MCL>");
   write_file(tmp / "b.xml", "<MCL/>");
   EngineSetup setup{tmp / "rpl", tmp / "out"};
-  tools::NullCcs null;
+  NullCcs null;
   PosixFileWriter writer{SyncMode::None};
   EngineConfig config = setup.config();
   config.initial_path = tmp / "a.xml";
@@ -200,7 +199,7 @@ TEST(Durability, InvalidInitialControllerIsReportedWithItsLocation) {
   TempDir tmp;
   write_file(tmp / "bad.xml", "<MCL>\n<TOKEN mid=\"nowhere\" id=\"1\"/>\n</MCL>\n");
   EngineSetup setup{tmp / "rpl", tmp / "out"};
-  tools::NullCcs null;
+  NullCcs null;
   PosixFileWriter writer{SyncMode::None};
   EngineConfig config = setup.config();
   config.initial_path = tmp / "bad.xml";

@@ -7,7 +7,6 @@
 #include "runtime/core/debug_serialize.h"
 #include "runtime/engine/patch_intake.h"
 #include "tests/runtime_engine/engine_fixture.h"
-#include "tools/cslrun/ccs_plugin.h"
 
 namespace csl::runtime {
 namespace {
@@ -43,7 +42,7 @@ class PrePatch : public ::testing::Test {
   TempDir tmp_;
   EngineSetup setup_;
   std::optional<analysis::PrePatchReviewer> reviewer_;
-  tools::NullCcs null_;
+  NullCcs null_;
   PosixFileWriter writer_{SyncMode::None};
   std::unique_ptr<Engine> engine_;
 };

@@ -4,7 +4,6 @@
 
 #include "runtime/core/debug_serialize.h"
 #include "tests/runtime_engine/engine_fixture.h"
-#include "tools/cslrun/ccs_plugin.h"
 
 namespace csl::runtime {
 namespace {
@@ -31,7 +30,7 @@ class PublisherCycle : public ::testing::Test {
 
   TempDir tmp_;
   EngineSetup setup_;
-  tools::NullCcs null_;
+  NullCcs null_;
   PosixFileWriter writer_{SyncMode::None};
   std::unique_ptr<Engine> engine_;
 };

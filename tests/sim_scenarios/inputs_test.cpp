@@ -60,7 +60,9 @@ TEST(SimInputs, BadPatchAndEventArgumentsSayWhatWasExpected) {
 TEST(SimInputs, CommandLineErrorsExitWithUsageOrRuntimeCodes) {
   ScenarioRun missing = run_sim_scenario("no-fleet", {"--until", "1"});
   EXPECT_EQ(missing.code, 1);
-  EXPECT_NE(missing.err.find("--sim needs --fleet"), std::string::npos) << missing.err;
+  EXPECT_NE(missing.err.find("--sim without --fleet places a default fleet near the mission"),
+            std::string::npos)
+      << missing.err;
   ScenarioRun bad_until = run_sim_scenario(
       "bad-until", {"--fleet", example("fleets/one-uav.xml"), "--until", "later"});
   EXPECT_EQ(bad_until.code, 2);

@@ -5,9 +5,9 @@
 #include <sstream>
 
 #include "runtime/engine/sqlite_db.h"
-#include "sim/runner/sim_plugin.h"
-#include "tools/cslrun/cslrun_app.h"
-#include "tools/cslrun/test_ccs_plugin.h"
+#include "driver/cslrun/sim_plugin.h"
+#include "driver/cslrun/cslrun.h"
+#include "driver/cslrun/test_ccs_plugin.h"
 
 namespace csl::sim_runner::testing {
 
@@ -28,10 +28,10 @@ ScenarioRun run_sim_scenario(const std::string& name, std::vector<std::string> a
   std::vector<const char*> argv;
   for (const std::string& a : all) argv.push_back(a.c_str());
   std::ostringstream out, err;
-  std::vector<std::unique_ptr<tools::CcsPlugin>> plugins;
-  plugins.push_back(tools::make_test_ccs_plugin());
-  plugins.push_back(make_sim_plugin());
-  run.code = tools::run_cslrun(static_cast<int>(argv.size()), argv.data(), out, err,
+  std::vector<std::unique_ptr<driver::CcsPlugin>> plugins;
+  plugins.push_back(driver::make_test_ccs_plugin());
+  plugins.push_back(driver::make_sim_plugin());
+  run.code = driver::run_cslrun(static_cast<int>(argv.size()), argv.data(), out, err,
                                std::move(plugins));
   run.out = out.str();
   run.err = err.str();

@@ -1,5 +1,5 @@
 #pragma once
-// Runs `cslrun --sim` in-process (tools::run_cslrun with the simulator plugin) on a
+// Runs `cslrun --sim` in-process (driver::run_cslrun with the simulator plugin) on a
 // fresh folder with the simulated clock, then reads the task history from the journal.
 #include <filesystem>
 #include <optional>

@@ -1,3 +1,3 @@
 add_executable(cslc main.cpp)
-target_link_libraries(cslc PRIVATE csl_driver)
+target_link_libraries(cslc PRIVATE csl_driver_cslc)
 csl_target_warnings(cslc)

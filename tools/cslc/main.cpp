@@ -1,7 +1,8 @@
-// cslc: check, convert and draw CSL files. All the work is in the driver library.
+// cslc: check, convert and draw CSL files. All the work is in driver/cslc.
 #include <iostream>
 
-#include "driver/cslc.h"
+#include "driver/command_line.h"
+#include "driver/cslc/cslc.h"
 
 #if defined(__linux__) && defined(__GLIBC__)
 #include <malloc.h>
@@ -43,5 +44,7 @@ void tune_heap() {}
 
 int main(int argc, char** argv) {
   tune_heap();
-  return csl::driver::run_cslc(argc, argv, std::cout, std::cerr);
+  return csl::driver::run_main("cslc", std::cerr, [&] {
+    return csl::driver::run_cslc(argc, argv, std::cout, std::cerr);
+  });
 }

@@ -1,4 +1,4 @@
-# cslexp: the paper's experiment (docs/EXPERIMENTS.md), a thin main over csl_experiment.
+# cslexp: the paper's experiment (docs/EXPERIMENTS.md), a main over csl_driver_cslexp.
 add_executable(cslexp main.cpp)
-target_link_libraries(cslexp PRIVATE csl_experiment)
+target_link_libraries(cslexp PRIVATE csl_driver_cslexp)
 csl_target_warnings(cslexp)

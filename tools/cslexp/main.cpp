@@ -1,8 +1,11 @@
-// cslexp: a thin main over csl_experiment (experiment/cli.h).
+// cslexp: the main over driver/cslexp.
 #include <iostream>
 
-#include "experiment/cli.h"
+#include "driver/command_line.h"
+#include "driver/cslexp/cslexp.h"
 
 int main(int argc, char** argv) {
-  return csl::experiment::run_cslexp(argc, argv, std::cout, std::cerr);
+  return csl::driver::run_main("cslexp", std::cerr, [&] {
+    return csl::driver::run_cslexp(argc, argv, std::cout, std::cerr);
+  });
 }

@@ -7,13 +7,9 @@ cd "$(dirname "$0")/.."
 build_dir=${1:-build}
 scripts/setup.sh "$build_dir"
 "$build_dir/tools/cslc/cslc" check examples/*.xml examples/fig8/*.xml
-# Figure 5 with two UAVs in the simulator (simulated clock, distributed CCS); prints the
-# summary: per task its mission, creation, assignment and done times, per vehicle the
-# distance flown. Google Earth opens out/demo/tracks.kml.
-rm -rf out/demo
-"$build_dir/tools/cslrun/cslrun" --sim --initial examples/fig5-constrained-concurrency.xml \
-  --fleet examples/fleets/two-uavs.xml --rpl-dir out/demo/rpl --out out/demo \
-  --until done --no-sync --quiet
-echo
-echo "outputs in out/demo: tracks.kml (open in Google Earth), summary.txt, the state documents"
-echo "(controller.xml tasks.xml resources.xml tokens.xml) and the journal (journal.sqlite)"
+# Figure 5 with two UAVs in the simulator (the default fleet, simulated clock,
+# distributed CCS); prints the summary: per task its mission, creation, assignment and
+# done times, per vehicle the distance flown, and the new folder under runs/ that holds
+# tracks.kml (open it in Google Earth), summary.txt, the state documents (controller.xml
+# tasks.xml resources.xml tokens.xml) and the journal (journal.sqlite).
+"$build_dir/tools/cslrun/cslrun" --sim examples/fig5-constrained-concurrency.csl --until done --quiet

@@ -1,14 +1,13 @@
 #pragma once
 // What the command lines of cslc, cslrun and cslexp share: the exit codes, the handling
 // of CLI11's parse errors, SIGPIPE, and the last line of defence of a main.
+#include <CLI/CLI.hpp>
+
+#include <cstdint>
 #include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string_view>
-
-namespace CLI {
-class App;
-}
 
 namespace csl::driver {
 
@@ -21,6 +20,13 @@ enum ExitCode : int { kExitOk = 0, kExitErrors = 1, kExitUsage = 2 };
 // on `err` (with CLI11's "Run with --help") and gives kExitUsage.
 std::optional<int> parse_command_line(CLI::App& app, int argc, const char* const* argv,
                                       std::ostream& out, std::ostream& err);
+
+// The checks of numeric options (every bound is documented with its option). CLI11's own
+// Range lets NaN through, and its unsigned conversion takes "-5"; these do not:
+// a finite number in [min, max];
+CLI::Validator number_in(double min, double max);
+// a whole number (decimal digits, no sign) in [min, max].
+CLI::Validator whole_number_in(std::uint64_t min, std::uint64_t max);
 
 // Runs a program's whole run (`body`) for its main. An exception escaping it is a bug, but
 // the user gets one line on `err` ("PROGRAM: internal error: WHAT") and exit 1, never an

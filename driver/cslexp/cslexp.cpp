@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <limits>
 #include <ostream>
 
 #include "driver/command_line.h"
@@ -17,7 +18,9 @@ using experiment::run_experiment;
 namespace {
 
 void add_common(CLI::App& command, ExperimentOptions& o) {
-  command.add_option("--seed", o.workload.seed, "Random seed of the workload")->default_val(1);
+  command.add_option("--seed", o.workload.seed, "Random seed of the workload")
+      ->default_val(1)
+      ->check(whole_number_in(0, std::numeric_limits<std::uint64_t>::max()));
   command.add_option("--batches", o.workload.batches, "Number of batches")
       ->default_val(32)
       ->check(CLI::Range(1, 1000));
@@ -46,7 +49,7 @@ int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostrea
   table->add_option("--loss", o.distributed.network.loss,
                     "distributed: probability that a message is lost")
       ->default_val(0.0)
-      ->check(CLI::Range(0.0, 0.95));
+      ->check(number_in(0, 0.95));
   table->add_option("--latency", o.distributed.network.latency_rounds,
                     "distributed: message delay in rounds (one round per 0.25 s cycle)")
       ->default_val(1)

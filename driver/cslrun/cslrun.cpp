@@ -45,7 +45,7 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--period", o.engine.period,
                  fmt::format("Cycle period in seconds ({:g} to {:g})", kMinPeriod, kMaxPeriod))
       ->default_val(runtime::kDefaultPeriod)
-      ->check(CLI::Range(kMinPeriod, kMaxPeriod));
+      ->check(number_in(kMinPeriod, kMaxPeriod));
   app.add_option("--until", o.until,
                  fmt::format("S: run every cycle whose time is <= S seconds (0 to {:g}), then "
                              "stop; done: stop when nothing more can happen by itself (with a "
@@ -177,10 +177,18 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
     err << "cslrun: the RPL folder is " << o.engine.rpl_dir << " (patches 1.xml, 2.xml, ...)\n";
   }
 
+  // A new folder that a failed start left empty goes again (a non-empty one stays).
+  const auto drop_if_empty = [&] {
+    std::error_code ec;
+    if (new_folder) fs::remove(o.engine.out_dir, ec);
+  };
   auto port = make_port(
       plugin, CcsContext{o.engine.period, o.engine.out_dir, o.engine.rpl_dir, o.engine.initial_path},
       err, code);
-  if (!port) return code;
+  if (!port) {
+    drop_if_empty();
+    return code;
+  }
 
   o.review.period = o.engine.period;
   analysis::PrePatchReviewer reviewer(o.review);
@@ -190,6 +198,7 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
   auto opened = runtime::Engine::open(o.engine, *port, writer);
   if (!opened.engine) {
     err << "cslrun: " << opened.error << '\n';
+    drop_if_empty();
     return kExitErrors;
   }
   runtime::Engine& engine = *opened.engine;

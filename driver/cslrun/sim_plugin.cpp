@@ -5,9 +5,11 @@
 
 #include <chrono>
 #include <filesystem>
+#include <limits>
 #include <ostream>
 #include <sstream>
 
+#include "driver/command_line.h"
 #include "frontend/load.h"
 #include "runtime/core/export.h"
 #include "runtime/engine/atomic_file.h"
@@ -77,13 +79,15 @@ void SimPlugin::add_options(CLI::App& app) {
       ->check(CLI::IsMember({"greedy", "improved"}))
       ->default_val("greedy");
   sim->add_option("--loss", o_->loss, "Distributed CCS: probability a message is lost")
-      ->check(CLI::Range(0.0, 0.95))
+      ->check(number_in(0, 0.95))
       ->default_val(0);
   sim->add_option("--latency", o_->latency, "Distributed CCS: message delay in rounds (one "
                                            "round per cycle)")
       ->check(CLI::Range(1, 1000))
       ->default_val(1);
-  sim->add_option("--seed", o_->seed, "Seed of the network's random losses")->default_val(1);
+  sim->add_option("--seed", o_->seed, "Seed of the network's random losses")
+      ->default_val(1)
+      ->check(whole_number_in(0, std::numeric_limits<std::uint64_t>::max()));
   sim->add_flag("--realtime", o_->realtime,
                 "Pace the run by the wall clock (default: as fast as possible)");
   sim->add_option("--vehicle-joins", o_->joins,
@@ -93,10 +97,10 @@ void SimPlugin::add_options(CLI::App& app) {
   sim->add_option("--turn-radius", o_->turn_radius,
                   "Minimum turn radius of every vehicle, metres (default: from its speed, "
                   "100 m at 20 m/s)")
-      ->check(CLI::Range(kMinTurnRadius, kMaxTurnRadius));
+      ->check(number_in(kMinTurnRadius, kMaxTurnRadius));
   sim->add_option("--resource-period", o_->resource_period,
                   "Seconds between Resource_State reports to the engine")
-      ->check(CLI::Range(kMinPeriod, kMaxSeconds))
+      ->check(number_in(kMinPeriod, kMaxSeconds))
       ->default_val(1.0);
 }
 
@@ -145,14 +149,17 @@ std::optional<std::vector<VehicleSpec>> SimPlugin::vehicles(const CcsContext& co
   std::optional<ast::Document> document = frontend::load(sources, *context.initial_path, diags);
   const auto* controller =
       document ? std::get_if<ast::MclDocument>(&document->body) : nullptr;
-  std::optional<sim::GeoPosition> centre;
-  if (controller != nullptr) centre = sim_runner::centre_of_points(*controller);
-  if (!centre) {
+  if (controller == nullptr) {
     std::ostringstream out;
     print_diagnostics(out, sources, diags);
-    error = out.str() + fmt::format("cslrun: --sim: {} has no mission with a position to place "
-                                    "the default fleet near; give --fleet FILE",
-                                    *context.initial_path);
+    error = out.str() + fmt::format("cslrun: {}: not a controller (MCL) to fly", *context.initial_path);
+    return std::nullopt;
+  }
+  const std::optional<sim::GeoPosition> centre = sim_runner::centre_of_points(*controller);
+  if (!centre) {
+    error = fmt::format("cslrun: --sim: {} has no mission with a position to place the default "
+                        "fleet near; give --fleet FILE",
+                        *context.initial_path);
     return std::nullopt;
   }
   return sim_runner::default_fleet(*centre, o_->vehicles.value_or(sim_runner::kDefaultFleetSize),

@@ -1,1 +1,1 @@
-csl_test(csl_driver_tests SOURCES command_line_test.cpp DEPS csl_driver CLI11::CLI11)
+csl_test(csl_driver_tests SOURCES command_line_test.cpp DEPS csl_driver)

@@ -43,5 +43,40 @@ TEST(ParseCommandLine, HelpGoesToOutAndExitsZeroAParseErrorToErrAndExitsTwo) {
   EXPECT_EQ(n, 3);
 }
 
+// Parses `value` for an option checked by `check`; the parse-error code or nullopt.
+std::optional<int> parse_checked(const CLI::Validator& check, const std::string& value,
+                                 std::string& err_text) {
+  CLI::App app{"cslx"};
+  std::string target;
+  app.add_option("--x", target)->check(check);
+  std::ostringstream out, err;
+  const char* argv[] = {"cslx", "--x", value.c_str()};
+  std::optional<int> code = parse_command_line(app, 3, argv, out, err);
+  err_text = err.str();
+  return code;
+}
+
+TEST(NumberIn, RefusesNaNInfinitiesAndNumbersOutsideTheBoundsAndSaysTheBounds) {
+  std::string err;
+  for (const char* bad : {"nan", "inf", "-inf", "1e-300", "3601", "x", ""}) {
+    EXPECT_EQ(parse_checked(number_in(0.001, 3600), bad, err), std::optional<int>(kExitUsage))
+        << bad;
+  }
+  EXPECT_NE(err.find("from 0.001 to 3600"), std::string::npos) << err;
+  for (const char* good : {"0.001", "0.25", "3600"}) {
+    EXPECT_EQ(parse_checked(number_in(0.001, 3600), good, err), std::nullopt) << good << err;
+  }
+}
+
+TEST(WholeNumberIn, RefusesSignsFractionsAndOverflow) {
+  std::string err;
+  for (const char* bad : {"-5", "+5", "1.5", "99999999999999999999999", "1e3", ""}) {
+    EXPECT_EQ(parse_checked(whole_number_in(0, 1000), bad, err), std::optional<int>(kExitUsage))
+        << bad;
+  }
+  EXPECT_EQ(parse_checked(whole_number_in(0, 1000), "1001", err), std::optional<int>(kExitUsage));
+  EXPECT_EQ(parse_checked(whole_number_in(0, 1000), "1000", err), std::nullopt) << err;
+}
+
 }  // namespace
 }  // namespace csl::driver

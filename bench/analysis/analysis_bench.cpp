@@ -1,12 +1,15 @@
 // Analysis time on generated controllers of 100, 1,000 and 10,000 elements (missions,
 // transitions and arcs), and the pre-patch check of a 10-command patch on a
-// 10,000-mission controller. Targets: 1,000 elements < 1 s; the patch check < 50 ms.
+// 10,000-mission controller, alone and as the engine runs it (applied once to a copy,
+// reviewed, swapped in). Targets: 1,000 elements < 1 s; the patch check < 50 ms.
 #include <benchmark/benchmark.h>
 
 #include <string>
 
 #include "analysis/analyze.h"
 #include "analysis/prepatch.h"
+#include "analysis/prepatch_reviewer.h"
+#include "runtime/core/patch.h"
 #include "runtime/core/state.h"
 
 namespace csl::analysis {
@@ -128,6 +131,25 @@ void BM_CheckPatch(benchmark::State& bench) {
   bench.counters["missions"] = static_cast<double>(state.net().mission_count());
 }
 BENCHMARK(BM_CheckPatch)->Unit(benchmark::kMillisecond);
+
+// The engine's step (1) for the same patch with the pre-patch check as its reviewer
+// (runtime/engine/patch_intake.cpp, without the parse): the patch applied once, to a copy,
+// reviewed, and the copy swapped in. Costs what BM_CheckPatch costs: no second application.
+void BM_ReviewedPatch(benchmark::State& bench) {
+  const runtime::CslState state = load(10000 / 5 * 13);
+  const ast::RplProgram patch = ten_commands();
+  PrePatchReviewer reviewer({0.25, false});
+  bool accepted = false;
+  for (auto _ : bench) {
+    runtime::CslState after = state;
+    const runtime::PatchResult result = runtime::apply_patch(after, patch, 0);
+    accepted = result.applied && reviewer.review(state, after, patch, result, 0).accept;
+    runtime::CslState current = std::move(after);  // the swap
+    benchmark::DoNotOptimize(current);
+  }
+  bench.counters["accepted"] = accepted ? 1 : 0;
+}
+BENCHMARK(BM_ReviewedPatch)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace csl::analysis

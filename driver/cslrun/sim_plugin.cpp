@@ -58,7 +58,7 @@ void SimPlugin::add_options(CLI::App& app) {
   auto* fleet = sim->add_option("--fleet", o_->fleet,
                                 "The fleet: a Resource_State document, one RESOURCE per vehicle "
                                 "(id, lat, lon, alt, yaw, velocity); see docs/SIMULATOR.md. "
-                                "Default: --vehicles vehicles a few km from the mission");
+                                "Default: a fleet of --vehicles vehicles near the mission");
   sim->add_option("--vehicles", o_->vehicles,
                   fmt::format("Without --fleet: the size of the default fleet, placed {} km "
                               "south-west of the centre of the mission's points (default {})",

@@ -4,11 +4,46 @@
 
 #include <fstream>
 
+#include "frontend/load.h"
+#include "sim/geometry/local_frame.h"
+#include "sim/runner/default_fleet.h"
 #include "sim/runner/sim_inputs.h"
 #include "tests/sim_scenarios/scenario_fixture.h"
 
 namespace csl::sim_runner::testing {
 namespace {
+
+TEST(DefaultFleet, VehiclesStartThreeKilometresSouthWestOfTheMissionsCentreHeadingForIt) {
+  SourceManager sources;
+  Diagnostics diags;
+  auto document = frontend::load(sources, example("fig5-constrained-concurrency.csl"), diags);
+  ASSERT_TRUE(document) << diags.error_count();
+  auto centre = centre_of_points(std::get<ast::MclDocument>(document->body));
+  ASSERT_TRUE(centre);
+  // The bounding box of the border (35.7, -120.79)-(35.7, -120.75) and the two points.
+  EXPECT_DOUBLE_EQ(centre->lat, (35.7 + 35.725) / 2);
+  EXPECT_DOUBLE_EQ(centre->lon, (-120.79 + -120.75) / 2);
+  const std::vector<VehicleSpec> fleet = default_fleet(*centre, 3, std::nullopt);
+  ASSERT_EQ(fleet.size(), 3u);
+  const sim::LocalFrame frame(centre->lat, centre->lon, 0);
+  for (const VehicleSpec& v : fleet) {
+    const sim::Vec2 at = frame.to_local(v.position.lat, v.position.lon);
+    EXPECT_LT(at.x(), 0) << v.id;  // west
+    EXPECT_LT(at.y(), 0) << v.id;  // south
+    EXPECT_NEAR(at.norm(), kDefaultFleetDistance, 50) << v.id;
+    EXPECT_EQ(v.yaw_degrees, 45);
+    EXPECT_EQ(v.params.speed, kDefaultSpeed);
+  }
+  EXPECT_EQ(fleet[2].id, "uav3");
+  EXPECT_NEAR((frame.to_local(fleet[0].position.lat, fleet[0].position.lon) -
+               frame.to_local(fleet[1].position.lat, fleet[1].position.lon))
+                  .norm(),
+              kDefaultFleetSpacing, 1);
+}
+
+TEST(DefaultFleet, ControllerWithoutPointsHasNoCentre) {
+  EXPECT_FALSE(centre_of_points(ast::MclDocument{}));
+}
 
 TEST(SimInputs, FleetFileGivesIdsPositionsHeadingsAndSpeeds) {
   std::string error;

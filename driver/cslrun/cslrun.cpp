@@ -42,8 +42,7 @@ void add_options(CLI::App& app, Options& o) {
                  "Output folder: controller.xml tasks.xml resources.xml tokens.xml and the "
                  "journal (journal.sqlite); a restart on the same folder resumes the run. "
                  "Needed unless the mission is given as the argument");
-  app.add_option("--period", o.engine.period,
-                 fmt::format("Cycle period in seconds ({:g} to {:g})", kMinPeriod, kMaxPeriod))
+  app.add_option("--period", o.engine.period, "Cycle period in seconds")
       ->default_val(runtime::kDefaultPeriod)
       ->check(number_in(kMinPeriod, kMaxPeriod));
   app.add_option("--until", o.until,

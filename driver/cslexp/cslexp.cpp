@@ -1,17 +1,26 @@
-#include "experiment/cli.h"
+#include "driver/cslexp/cslexp.h"
 
 #include <CLI/CLI.hpp>
 
 #include <chrono>
+#include <limits>
 #include <ostream>
 
+#include "driver/command_line.h"
 #include "experiment/experiment.h"
 
-namespace csl::experiment {
+namespace csl::driver {
+
+using experiment::ExperimentOptions;
+using experiment::ExperimentResult;
+using experiment::RunKind;
+using experiment::run_experiment;
 namespace {
 
 void add_common(CLI::App& command, ExperimentOptions& o) {
-  command.add_option("--seed", o.workload.seed, "Random seed of the workload")->default_val(1);
+  command.add_option("--seed", o.workload.seed, "Random seed of the workload")
+      ->default_val(1)
+      ->check(whole_number_in(0, std::numeric_limits<std::uint64_t>::max()));
   command.add_option("--batches", o.workload.batches, "Number of batches")
       ->default_val(32)
       ->check(CLI::Range(1, 1000));
@@ -40,7 +49,7 @@ int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostrea
   table->add_option("--loss", o.distributed.network.loss,
                     "distributed: probability that a message is lost")
       ->default_val(0.0)
-      ->check(CLI::Range(0.0, 0.95));
+      ->check(number_in(0, 0.95));
   table->add_option("--latency", o.distributed.network.latency_rounds,
                     "distributed: message delay in rounds (one round per 0.25 s cycle)")
       ->default_val(1)
@@ -58,11 +67,7 @@ int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostrea
       ->default_val(1)
       ->check(CLI::Range(1, 1000));
   quality->add_flag("--quiet,-q", quiet, "No progress lines");
-  try {
-    app.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return app.exit(e, out, err) == 0 ? 0 : 2;
-  }
+  if (auto code = parse_command_line(app, argc, argv, out, err)) return *code;
   o.engine = table->parsed();
   if (!runs.empty()) {
     o.runs.clear();
@@ -86,11 +91,11 @@ int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostrea
   const std::optional<ExperimentResult> result = run_experiment(o, error);
   if (!result) {
     err << "cslexp: " << error << '\n';
-    return 1;
+    return kExitErrors;
   }
   out << result->report;
   for (const std::string& f : result->files) out << "wrote " << f << '\n';
-  return 0;
+  return kExitOk;
 }
 
-}  // namespace csl::experiment
+}  // namespace csl::driver

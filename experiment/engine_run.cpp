@@ -2,11 +2,10 @@
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <map>
 #include <system_error>
 
-#include "runtime/engine/atomic_file.h"
+#include "runtime/engine/rpl_folder.h"
 #include "runtime/engine/engine.h"
 #include "sim/runner/allocator.h"
 #include "sim/runner/fleet_port.h"
@@ -20,27 +19,6 @@ using WallClock = std::chrono::steady_clock;
 
 double seconds_since(WallClock::time_point t) {
   return std::chrono::duration<double>(WallClock::now() - t).count();
-}
-
-// The writer's side of the RPL folder protocol: N.xml.tmp, then rename to N.xml.
-bool submit(const fs::path& rpl, int number, const std::string& text, std::string& error) {
-  const fs::path final_path = rpl / (std::to_string(number) + ".xml");
-  const fs::path temp = rpl / (std::to_string(number) + ".xml.tmp");
-  {
-    std::ofstream out(temp, std::ios::binary | std::ios::trunc);
-    out << text;
-    if (!out.flush()) {
-      error = temp.string() + ": cannot write";
-      return false;
-    }
-  }
-  std::error_code ec;
-  fs::rename(temp, final_path, ec);
-  if (ec) {
-    error = final_path.string() + ": cannot rename: " + ec.message();
-    return false;
-  }
-  return true;
 }
 
 std::vector<sim_runner::VehicleSpec> vehicle_specs(const Workload& w) {
@@ -161,7 +139,6 @@ std::optional<EngineRun> run_engine_experiment(const Workload& workload,
   const sim::LocalFrame frame = workload.frame();
   sim_runner::FleetPortOptions port_options;
   port_options.vehicles = vehicle_specs(workload);
-  port_options.rpl_dir = rpl.string();
   // The Resource_State goes out whenever a vehicle's task changes; the periodic report
   // only feeds resources.xml, which nothing here reads.
   port_options.resource_period = 1e9;
@@ -181,6 +158,7 @@ std::optional<EngineRun> run_engine_experiment(const Workload& workload,
 
   EngineRun run;
   run.allocator = run_name(options.kind);
+  const runtime::RplFolder folder(rpl.string());
   int submitted = 0;
   double idle_seconds = 0;
   std::int64_t idle_cycles = 0;
@@ -205,9 +183,11 @@ std::optional<EngineRun> run_engine_experiment(const Workload& workload,
         m.batch = batch.index;
         m.task = a.task;
         m.mission = a.mission;
-        m.patch = ++submitted;
         m.submitted = record.start + a.offset;
-        if (!submit(rpl, m.patch, mission_patch(a, frame), error)) return std::nullopt;
+        auto number = folder.submit(mission_patch(a, frame), runtime::SyncMode::None, error);
+        if (!number) return std::nullopt;
+        m.patch = static_cast<int>(*number);
+        ++submitted;
         run.missions.push_back(m);
       }
       const std::int64_t applied_before = engine.status().applied;

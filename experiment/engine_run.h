@@ -2,7 +2,7 @@
 // The experiment through the real system (issue 5, items 1 and 2): the engine
 // (runtime/engine) against the simulated fleet as its CCS port (sim/runner/fleet_port.h),
 // every mission submitted as an RPL file into the RPL folder at its arrival time
-// (N.xml.tmp, then rename, as any writer must), and the three times of each mission taken
+// (RplFolder::submit, the writer's side of the folder protocol), and the three times of each mission taken
 // from the engine's journal (task_events: its creation by the patch, which the engine
 // publishes to the CCS in the same cycle; its first assignment; done).
 //

@@ -21,6 +21,7 @@ csl_library(csl_runtime_engine
     sqlite_db.cpp
     test_ccs.cpp
     test_ccs_script.cpp
+    timed_patches.cpp
   PUBLIC_DEPS csl_runtime_core csl_ir csl_support
   PRIVATE_DEPS csl_analysis csl_frontend csl_frontend_xml SQLite::SQLite3 nlohmann_json::nlohmann_json
                fmt::fmt)

@@ -7,6 +7,7 @@
 #include <cerrno>
 #include <cstring>
 #include <filesystem>
+#include <random>
 
 namespace csl::runtime {
 namespace {
@@ -16,7 +17,7 @@ WriteResult failure(const std::string& path, const char* what, int err) {
   return {false, fmt::format("{}: {}: {}", path, what, std::strerror(err))};
 }
 
-// Closes a descriptor on every path out of write_file_atomic.
+// Closes a descriptor on every path out of a write.
 class Fd {
  public:
   explicit Fd(int fd) : fd_(fd) {}
@@ -36,53 +37,92 @@ class Fd {
   int fd_;
 };
 
-}  // namespace
+// An unpredictable suffix: a temporary's name cannot be planted in advance.
+std::string random_suffix() {
+  static thread_local std::mt19937_64 random(std::random_device{}());
+  return fmt::format("{:016x}", random());
+}
 
-WriteResult write_file_atomic(const std::string& path, std::string_view content,
-                              SyncMode sync) {
-  std::string tmp = path;
-  tmp.append(".tmp");
-  Fd fd(::open(tmp.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644));
-  if (fd.get() < 0) return failure(path, "cannot create temporary file", errno);
+bool write_all(int fd, std::string_view content) {
   const char* data = content.data();
   std::size_t left = content.size();
   while (left > 0) {
-    ssize_t n = ::write(fd.get(), data, left);
+    ssize_t n = ::write(fd, data, left);
     if (n < 0) {
       if (errno == EINTR) continue;
-      int err = errno;
-      ::unlink(tmp.c_str());
-      return failure(path, "cannot write", err);
+      return false;
     }
     data += n;
     left -= static_cast<std::size_t>(n);
   }
-  if (sync == SyncMode::Full && ::fsync(fd.get()) != 0) {
-    int err = errno;
+  return true;
+}
+
+std::string parent_of(const std::string& path) {
+  std::filesystem::path dir = std::filesystem::path(path).parent_path();
+  return dir.empty() ? std::string(".") : dir.string();
+}
+
+}  // namespace
+
+void sync_directory(const std::string& dir) {
+  Fd dfd(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
+  if (dfd.get() >= 0) ::fsync(dfd.get());
+}
+
+std::string write_temporary(const std::string& dir, const std::string& base,
+                            std::string_view content, SyncMode sync, mode_t mode,
+                            std::string& error) {
+  const std::string target = (std::filesystem::path(dir) / base).string();
+  std::string tmp;
+  int raw = -1;
+  for (int attempt = 0; attempt < 16 && raw < 0; ++attempt) {
+    tmp = (std::filesystem::path(dir) / fmt::format(".{}.{}.tmp", base, random_suffix())).string();
+    raw = ::open(tmp.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_NOFOLLOW | O_CLOEXEC, mode);
+    if (raw < 0 && errno != EEXIST) break;
+  }
+  Fd fd(raw);
+  if (fd.get() < 0) {
+    error = failure(target, "cannot create temporary file", errno).error;
+    return {};
+  }
+  if (!write_all(fd.get(), content)) {
+    error = failure(target, "cannot write", errno).error;
     ::unlink(tmp.c_str());
-    return failure(path, "cannot sync", err);
+    return {};
+  }
+  if (sync == SyncMode::Full && ::fsync(fd.get()) != 0) {
+    error = failure(target, "cannot sync", errno).error;
+    ::unlink(tmp.c_str());
+    return {};
   }
   if (fd.release_close() != 0) {
-    int err = errno;
+    error = failure(target, "cannot close", errno).error;
     ::unlink(tmp.c_str());
-    return failure(path, "cannot close", err);
+    return {};
   }
+  return tmp;
+}
+
+WriteResult write_file_atomic(const std::string& path, std::string_view content,
+                              SyncMode sync, mode_t mode) {
+  const std::string dir = parent_of(path);
+  std::string error;
+  const std::string tmp = write_temporary(
+      dir, std::filesystem::path(path).filename().string(), content, sync, mode, error);
+  if (tmp.empty()) return {false, error};
   if (::rename(tmp.c_str(), path.c_str()) != 0) {
     int err = errno;
     ::unlink(tmp.c_str());
     return failure(path, "cannot rename temporary file", err);
   }
-  if (sync == SyncMode::None) return {};
-  // Make the rename itself durable.
-  std::filesystem::path dir = std::filesystem::path(path).parent_path();
-  if (dir.empty()) dir = std::filesystem::path(".");
-  Fd dfd(::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC));
-  if (dfd.get() >= 0) ::fsync(dfd.get());
+  if (sync == SyncMode::Full) sync_directory(dir);  // make the rename itself durable
   return {};
 }
 
-WriteResult PosixFileWriter::write_atomic(const std::string& path, std::string_view content) {
-  return write_file_atomic(path, content, sync_);
+WriteResult PosixFileWriter::write_atomic(const std::string& path, std::string_view content,
+                                          mode_t mode) {
+  return write_file_atomic(path, content, sync_, mode);
 }
 
 }  // namespace csl::runtime

@@ -35,8 +35,7 @@ bool Engine::run_cycle(std::string& error) {
       status_.event = "applied " + poll.name;
     } else {
       ++status_.rejected;
-      WriteResult written =
-          writer_.write_atomic(folder_.rejection_path(poll.number), intake.rejection_text);
+      WriteResult written = folder_.write_rejection(writer_, poll.number, intake.rejection_text);
       status_.event = written.ok
                           ? fmt::format("rejected {} (see {}.rejected.txt)", poll.name, poll.name)
                           : fmt::format("rejected {} (its diagnostics are in the journal only: {})",
@@ -70,6 +69,9 @@ bool Engine::run_cycle(std::string& error) {
     record.report = std::move(report);
   }
 
+  // Timed patches due: numbered now, journaled with the cycle, written after the commit.
+  record.submissions = timed_.take_due(now, folder_, next_rpl_);
+
   record.next_rpl = next_rpl_;
   count_events(record.task_events);
   next_cycle_ = k + 1;
@@ -77,11 +79,16 @@ bool Engine::run_cycle(std::string& error) {
   status_.time = now;
   status_.next_rpl = next_rpl_;
 
-  const bool eventful = record.patch || !record.firings.empty() || record.report;
+  const bool eventful =
+      record.patch || !record.firings.empty() || record.report || !record.submissions.empty();
   const auto since_commit = std::chrono::steady_clock::now() - last_commit_;
   if (eventful || std::chrono::duration<double>(since_commit).count() >=
                       config_.idle_commit_seconds) {
     if (!commit(record, error)) return false;
+  }
+  if (!timed_.write(record.submissions, folder_, config_.sync ? SyncMode::Full : SyncMode::None,
+                    error)) {
+    return false;
   }
   return outputs_.refresh(state_, now, changes, error);
 }

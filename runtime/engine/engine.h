@@ -25,6 +25,7 @@
 #include "runtime/engine/progress.h"
 #include "runtime/engine/recovery.h"
 #include "runtime/engine/rpl_folder.h"
+#include "runtime/engine/timed_patches.h"
 #include "support/source.h"
 
 namespace csl::runtime {
@@ -48,6 +49,14 @@ struct EngineConfig {
   // refuse such patches (for a higher-level controller that must not break the net).
   bool pre_patch_check = true;
   bool reject_patches_with_warnings = false;
+  // The RPL folder's size limits (rpl_folder.h): the largest patch read, the longest
+  // rejection file written.
+  RplFolderLimits rpl_limits;
+  // Patches the engine writes into its RPL folder at given times (timed_patches.h).
+  std::vector<TimedPatch> timed_patches;
+  // false: the CCS port cannot continue a run from the journal (the simulated fleet
+  // restarts from its file), so a journal that has committed cycles is refused.
+  bool port_resumes = true;
 };
 
 class Engine {
@@ -86,6 +95,7 @@ class Engine {
   // The status after the last cycle (for progress lines).
   [[nodiscard]] EngineStatus status();
   [[nodiscard]] Journal& journal() { return *journal_; }
+  [[nodiscard]] const TimedPatches& timed_patches() const { return timed_; }
 
  private:
   Engine(const EngineConfig& config, CcsPort& port, FileWriter& writer);
@@ -97,11 +107,12 @@ class Engine {
   EngineConfig config_;
   CcsPort& port_;
   FileWriter& writer_;
-  std::optional<FileLock> out_lock_, rpl_lock_;
+  std::optional<FolderLock> out_lock_, rpl_lock_;
   std::optional<Journal> journal_;
   SourceManager sources_;
   CslState state_;
   RplFolder folder_;
+  TimedPatches timed_;
   OutputWriter outputs_;
 
   std::int64_t next_cycle_ = 0;

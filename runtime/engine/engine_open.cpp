@@ -10,6 +10,7 @@
 #include "runtime/engine/document_source.h"
 #include "runtime/engine/engine.h"
 #include "support/diagnostic_printer.h"
+#include "support/numbers.h"
 
 namespace csl::runtime {
 namespace {
@@ -46,7 +47,8 @@ Engine::Engine(const EngineConfig& config, CcsPort& port, FileWriter& writer)
     : config_(config),
       port_(port),
       writer_(writer),
-      folder_(config.rpl_dir),
+      folder_(config.rpl_dir, config.rpl_limits),
+      timed_(config.timed_patches),
       outputs_(config.out_dir, writer) {}
 
 Engine::~Engine() = default;
@@ -68,12 +70,16 @@ bool Engine::start(std::string& error) {
       !ensure_directory(config_.rpl_dir, "--rpl-dir", error)) {
     return false;
   }
-  out_lock_ = FileLock::acquire((fs::path(config_.out_dir) / "cslrun.lock").string(), error);
+  // Each folder is locked by a descriptor of the folder itself (file_lock.h); once when
+  // --out and --rpl-dir are the same folder.
+  out_lock_ = FolderLock::acquire(config_.out_dir, error);
   if (!out_lock_) return false;
-  rpl_lock_ = FileLock::acquire((fs::path(config_.rpl_dir) / ".cslrun.lock").string(), error);
-  if (!rpl_lock_) return false;
-  journal_ = Journal::open((fs::path(config_.out_dir) / "journal.sqlite").string(),
-                           config_.sync, error);
+  if (!out_lock_->holds(config_.rpl_dir)) {
+    rpl_lock_ = FolderLock::acquire(config_.rpl_dir, error);
+    if (!rpl_lock_) return false;
+  }
+  const std::string journal_path = (fs::path(config_.out_dir) / "journal.sqlite").string();
+  journal_ = Journal::open(journal_path, config_.sync, error);
   if (!journal_) return false;
 
   // The initial controller as given now (checked against the journal on a restart).
@@ -92,10 +98,28 @@ bool Engine::start(std::string& error) {
     given.initial_text = std::move(loaded->text);
   }
 
-  std::optional<JournalSetup> journaled = journal_->setup();
+  std::optional<JournalSetup> journaled = journal_->setup(error);
+  if (!error.empty()) {
+    error = journal_path + ": " + error;
+    return false;
+  }
   const JournalSetup& setup = journaled ? *journaled : given;
+  std::optional<JournalProgress> progress;
   if (journaled) {
-    const std::string where = (fs::path(config_.out_dir) / "journal.sqlite").string();
+    const std::string& where = journal_path;
+    progress = journal_->progress(error);
+    if (!progress) {
+      error = where + ": " + error;
+      return false;
+    }
+    if (!config_.port_resumes && progress->next_cycle > 0) {
+      error = fmt::format("{}: this run already ran to {} s (cycle {}), and its CCS cannot resume "
+                          "from the journal (the simulated fleet would start again from its "
+                          "file); use a fresh --out",
+                          where, format_number(cycle_time(progress->next_cycle - 1, journaled->period)),
+                          progress->next_cycle - 1);
+      return false;
+    }
     if (std::abs(journaled->period - given.period) > 1e-12 * given.period) {
       error = fmt::format("{}: this run was started with --period {}; restart it with the same "
                           "period, or use a fresh --out",
@@ -125,11 +149,27 @@ bool Engine::start(std::string& error) {
   state_ = std::move(*initial);
 
   if (journaled) {
-    if (!replay_journal(*journal_, state_, sources_, folder_, recovery_, error)) return false;
-    JournalProgress p = journal_->progress();
-    next_cycle_ = p.next_cycle;
-    next_rpl_ = p.next_rpl;
+    if (!replay_journal(*journal_, state_, sources_, folder_, recovery_, error)) {
+      error = journal_path + ": " + error;
+      return false;
+    }
+    next_cycle_ = progress->next_cycle;
+    next_rpl_ = progress->next_rpl;
     recovered_ = true;
+    // Timed patches already submitted are not submitted again; one numbered in the last
+    // commit but not written before a crash is written now.
+    auto submitted = journal_->submissions(error);
+    if (!submitted || !timed_.resume(*submitted, error)) {
+      error = journal_path + ": " + error;
+      return false;
+    }
+    std::vector<SubmissionRecord> unread;
+    for (const SubmissionRecord& s : timed_.submitted()) {
+      if (s.number >= next_rpl_) unread.push_back(s);
+    }
+    if (!timed_.write(unread, folder_, config_.sync ? SyncMode::Full : SyncMode::None, error)) {
+      return false;
+    }
     Journal::Totals totals = journal_->totals();
     status_.applied = totals.applied;
     status_.rejected = totals.rejected;

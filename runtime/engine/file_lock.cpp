@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -11,43 +12,44 @@
 
 namespace csl::runtime {
 
-std::optional<FileLock> FileLock::acquire(const std::string& path, std::string& error) {
-  int fd = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+std::optional<FolderLock> FolderLock::acquire(const std::string& dir, std::string& error) {
+  int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
   if (fd < 0) {
-    error = path + ": cannot open lock file: " + std::strerror(errno);
+    error = dir + ": cannot open the folder to lock it: " + std::strerror(errno);
     return std::nullopt;
   }
   if (::flock(fd, LOCK_EX | LOCK_NB) != 0) {
     int err = errno;
     ::close(fd);
     if (err == EWOULDBLOCK) {
-      error = path + ": locked by another engine (only one cslrun may use a folder at a time)";
+      error = dir + ": locked by another engine (only one cslrun may use a folder at a time)";
     } else {
-      error = path + ": cannot lock: " + std::strerror(err);
+      error = dir + ": cannot lock: " + std::strerror(err);
     }
     return std::nullopt;
   }
-  // Record who holds it, for a person looking at the folder; the lock is the flock.
-  std::string pid = std::to_string(::getpid()) + "\n";
-  if (::ftruncate(fd, 0) == 0) {
-    [[maybe_unused]] ssize_t n = ::write(fd, pid.data(), pid.size());
-  }
-  return FileLock(fd, path);
+  return FolderLock(fd, dir);
 }
 
-FileLock::FileLock(FileLock&& other) noexcept
-    : fd_(std::exchange(other.fd_, -1)), path_(std::move(other.path_)) {}
+bool FolderLock::holds(const std::string& dir) const {
+  struct stat mine {}, other {};
+  if (fd_ < 0 || ::fstat(fd_, &mine) != 0 || ::stat(dir.c_str(), &other) != 0) return false;
+  return mine.st_dev == other.st_dev && mine.st_ino == other.st_ino;
+}
 
-FileLock& FileLock::operator=(FileLock&& other) noexcept {
+FolderLock::FolderLock(FolderLock&& other) noexcept
+    : fd_(std::exchange(other.fd_, -1)), dir_(std::move(other.dir_)) {}
+
+FolderLock& FolderLock::operator=(FolderLock&& other) noexcept {
   if (this != &other) {
     if (fd_ >= 0) ::close(fd_);
     fd_ = std::exchange(other.fd_, -1);
-    path_ = std::move(other.path_);
+    dir_ = std::move(other.dir_);
   }
   return *this;
 }
 
-FileLock::~FileLock() {
+FolderLock::~FolderLock() {
   if (fd_ >= 0) ::close(fd_);  // closing the last descriptor releases the flock
 }
 

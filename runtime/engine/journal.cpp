@@ -1,8 +1,20 @@
 #include "runtime/engine/journal.h"
 
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+
+#include "runtime/engine/atomic_file.h"
 #include "runtime/engine/report_codec.h"
+#include "runtime/engine/rpl_folder.h"
+#include "support/numbers.h"
 
 namespace csl::runtime {
 namespace {
@@ -48,6 +60,12 @@ CREATE TABLE IF NOT EXISTS task_events(
   agent       TEXT NOT NULL,
   cause       TEXT NOT NULL);
 CREATE INDEX IF NOT EXISTS task_events_task ON task_events(task);
+CREATE TABLE IF NOT EXISTS submissions(
+  idx    INTEGER PRIMARY KEY,
+  number INTEGER NOT NULL UNIQUE,
+  source TEXT NOT NULL,
+  cycle  INTEGER NOT NULL,
+  time   REAL NOT NULL);
 )sql";
 
 std::string refs_json(const std::vector<TaskRef>& refs) {
@@ -69,46 +87,184 @@ std::optional<std::string> meta_value(sql::Database& db, const char* key) {
   return stmt->column_text(0);
 }
 
+// The value of a column as text, for messages about it.
+std::string shown(const sql::Statement& s, int col) {
+  return s.column_type(col) == sql::Statement::Type::Null ? std::string("NULL")
+                                                          : "'" + s.column_text(col) + "'";
+}
+
+// Reads an integer column that must be >= `min`; `what` names it ("progress.next_cycle").
+bool read_int(const sql::Statement& s, int col, std::int64_t min, const std::string& what,
+              std::int64_t& out, std::string& error) {
+  if (s.column_type(col) != sql::Statement::Type::Integer || s.column_int(col) < min) {
+    error = fmt::format("journal: {} is {}, not an integer >= {} (the journal is damaged)", what,
+                        shown(s, col), min);
+    return false;
+  }
+  out = s.column_int(col);
+  return true;
+}
+
+// Reads a time column: a finite number >= 0.
+bool read_time(const sql::Statement& s, int col, const std::string& what, double& out,
+               std::string& error) {
+  const auto type = s.column_type(col);
+  const double value = s.column_double(col);
+  if ((type != sql::Statement::Type::Real && type != sql::Statement::Type::Integer) ||
+      !std::isfinite(value) || value < 0) {
+    error = fmt::format("journal: {} is {}, not a finite time in seconds (the journal is damaged)",
+                        what, shown(s, col));
+    return false;
+  }
+  out = value;
+  return true;
+}
+
+// The first number of a cycle record that is not finite, named for the message.
+std::optional<std::string> non_finite(const CycleRecord& c) {
+  if (!std::isfinite(c.time)) return fmt::format("the cycle time = {}", c.time);
+  if (c.patch && !std::isfinite(c.patch->time)) {
+    return fmt::format("{} time = {}", c.patch->file, c.patch->time);
+  }
+  for (const TaskEventRecord& e : c.task_events) {
+    if (!std::isfinite(e.time)) return fmt::format("task {} event time = {}", e.task, e.time);
+  }
+  for (const SubmissionRecord& s : c.submissions) {
+    if (!std::isfinite(s.time)) return fmt::format("timed patch {} time = {}", s.source, s.time);
+  }
+  if (c.report) {
+    if (auto field = non_finite_field(*c.report)) return "CCS report: " + *field;
+  }
+  return std::nullopt;
+}
+
+// Creates an empty journal of this version at `path`: built under a temporary name in the
+// same folder and linked into place, so `path` is either absent or a whole journal.
+bool create_journal(const std::string& path, std::string& error) {
+  const std::string dir = std::filesystem::path(path).parent_path().string();
+  std::string tmp = write_temporary(dir.empty() ? "." : dir,
+                                    std::filesystem::path(path).filename().string(), "",
+                                    SyncMode::None, kPublicFileMode, error);
+  if (tmp.empty()) return false;
+  {
+    auto db = sql::Database::open(tmp, error, sql::Database::Mode::Existing);
+    const std::string setup =
+        fmt::format("PRAGMA application_id={}; PRAGMA journal_mode=WAL; BEGIN; {} "
+                    "INSERT INTO meta(key, value) VALUES('schema_version', '{}'); COMMIT;",
+                    Journal::kApplicationId, kSchema, Journal::kSchemaVersion);
+    if (!db || !db->exec(setup)) {
+      if (db) error = db->error();
+      error = path + ": cannot create journal: " + error;
+      ::unlink(tmp.c_str());
+      return false;
+    }
+  }  // closed: the WAL is checkpointed into the file and removed
+  const int rc = ::link(tmp.c_str(), path.c_str());
+  const int err = errno;
+  ::unlink(tmp.c_str());
+  if (rc != 0) {
+    error = fmt::format("{}: cannot create journal: {}", path, std::strerror(err));
+    return false;
+  }
+  sync_directory(dir.empty() ? "." : dir);
+  return true;
+}
+
+// Refuses a file at `path` that is not a journal of this version (docs/ENGINE.md).
+bool check_existing(const std::string& path, sql::Database& db, std::string& error) {
+  auto id = sql::Statement::prepare(db, "PRAGMA application_id");
+  if (!id || id->step() != sql::Statement::Step::Row) {
+    error = fmt::format("{}: not a cslrun journal ({}); refusing to adopt it: move it away or "
+                        "use a fresh --out",
+                        path, db.error());
+    return false;
+  }
+  if (id->column_int(0) != Journal::kApplicationId) {
+    error = fmt::format("{}: not a cslrun journal (an SQLite database of another program or "
+                        "version); refusing to adopt it: move it away or use a fresh --out",
+                        path);
+    return false;
+  }
+  auto version = meta_value(db, "schema_version");
+  if (!version || *version != std::to_string(Journal::kSchemaVersion)) {
+    error = fmt::format("{}: journal schema version {} is not {} (written by another version of "
+                        "cslrun)",
+                        path, version ? *version : "(none)", Journal::kSchemaVersion);
+    return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 std::optional<Journal> Journal::open(const std::string& path, bool sync, std::string& error) {
-  auto db = sql::Database::open(path, error);
+  struct stat st {};
+  if (::lstat(path.c_str(), &st) != 0) {
+    if (errno != ENOENT) {
+      error = fmt::format("{}: cannot examine journal: {}", path, std::strerror(errno));
+      return std::nullopt;
+    }
+    if (!create_journal(path, error)) return std::nullopt;
+  } else if (!S_ISREG(st.st_mode)) {
+    error = fmt::format("{}: not a cslrun journal (not a regular file: a symbolic link, a "
+                        "directory or a device); refusing to adopt it",
+                        path);
+    return std::nullopt;
+  } else if (st.st_size == 0) {
+    error = fmt::format("{}: not a cslrun journal (the file is empty); refusing to adopt it: "
+                        "move it away or use a fresh --out",
+                        path);
+    return std::nullopt;
+  }
+  auto db = sql::Database::open(path, error, sql::Database::Mode::Existing);
   if (!db) {
     error = path + ": cannot open journal: " + error;
     return std::nullopt;
   }
+  if (!check_existing(path, *db, error)) return std::nullopt;
   // WAL: a commit is one append to the log; synchronous=FULL: it is on disk when COMMIT
   // returns, so a committed cycle survives kill -9 and power loss.
   if (!db->exec("PRAGMA journal_mode=WAL") ||
-      !db->exec(sync ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=OFF") ||
-      !db->exec(kSchema)) {
+      !db->exec(sync ? "PRAGMA synchronous=FULL" : "PRAGMA synchronous=OFF")) {
     error = path + ": cannot set up journal: " + db->error();
     return std::nullopt;
   }
-  Journal journal(std::move(*db));
-  if (auto version = meta_value(journal.db_, "schema_version")) {
-    if (*version != std::to_string(kSchemaVersion)) {
-      error = path + ": journal schema version " + *version + " is not " +
-              std::to_string(kSchemaVersion) + " (written by another version of cslrun)";
-      return std::nullopt;
-    }
-  }
-  return journal;
+  return Journal(std::move(*db));
 }
 
-std::optional<JournalSetup> Journal::setup() {
+std::optional<JournalSetup> Journal::setup(std::string& error) {
+  error.clear();
   auto period = meta_value(db_, "period");
   if (!period) return std::nullopt;
   JournalSetup s;
-  s.period = std::stod(*period);
-  s.initial_name = meta_value(db_, "initial_name").value_or("");
-  s.initial_text = meta_value(db_, "initial_text").value_or("");
-  s.rpl_dir = meta_value(db_, "rpl_dir").value_or("");
+  auto parsed = parse_number(*period);
+  if (!parsed || !(*parsed > 0)) {
+    error = fmt::format("journal: meta.period is '{}', not a positive finite number of seconds "
+                        "(the journal is damaged)",
+                        *period);
+    return std::nullopt;
+  }
+  s.period = *parsed;
+  auto initial_name = meta_value(db_, "initial_name");
+  auto initial_text = meta_value(db_, "initial_text");
+  auto rpl_dir = meta_value(db_, "rpl_dir");
+  if (!initial_name || !initial_text || !rpl_dir || rpl_dir->empty()) {
+    error = "journal: meta lacks initial_name, initial_text or rpl_dir (the journal is damaged)";
+    return std::nullopt;
+  }
+  s.initial_name = std::move(*initial_name);
+  s.initial_text = std::move(*initial_text);
+  s.rpl_dir = std::move(*rpl_dir);
   return s;
 }
 
 bool Journal::initialize(const JournalSetup& setup,
                          const std::vector<TaskEventRecord>& initial_tasks, std::string& error) {
+  if (!std::isfinite(setup.period) || !(setup.period > 0)) {
+    error = fmt::format("journal: refusing to record the period {} (not a positive finite number)",
+                        setup.period);
+    return false;
+  }
   sql::Transaction tx(db_);
   if (!tx.began()) return fail(db_, error, "cannot begin");
   auto stmt = sql::Statement::prepare(db_, "INSERT OR REPLACE INTO meta(key, value) VALUES(?, ?)");
@@ -116,11 +272,8 @@ bool Journal::initialize(const JournalSetup& setup,
   auto put = [&](std::string_view key, const std::string& value) {
     return stmt->bind(1, key).bind(2, std::string_view(value)).run();
   };
-  char period[64];
-  std::snprintf(period, sizeof period, "%.17g", setup.period);
-  if (!put("schema_version", std::to_string(kSchemaVersion)) || !put("period", period) ||
-      !put("initial_name", setup.initial_name) || !put("initial_text", setup.initial_text) ||
-      !put("rpl_dir", setup.rpl_dir)) {
+  if (!put("period", format_number(setup.period)) || !put("initial_name", setup.initial_name) ||
+      !put("initial_text", setup.initial_text) || !put("rpl_dir", setup.rpl_dir)) {
     return fail(db_, error, "cannot record setup");
   }
   if (!db_.exec("INSERT OR REPLACE INTO progress(id, next_cycle, next_rpl) VALUES(1, 0, 1)")) {
@@ -131,14 +284,45 @@ bool Journal::initialize(const JournalSetup& setup,
   return true;
 }
 
-JournalProgress Journal::progress() {
+std::optional<JournalProgress> Journal::progress(std::string& error) {
   JournalProgress p;
   auto stmt = sql::Statement::prepare(db_, "SELECT next_cycle, next_rpl FROM progress WHERE id = 1");
-  if (stmt && stmt->step() == sql::Statement::Step::Row) {
-    p.next_cycle = stmt->column_int(0);
-    p.next_rpl = stmt->column_int(1);
+  if (!stmt || stmt->step() != sql::Statement::Step::Row) {
+    error = "journal: the progress row is missing (the journal is damaged)";
+    return std::nullopt;
+  }
+  if (!read_int(*stmt, 0, 0, "progress.next_cycle", p.next_cycle, error) ||
+      !read_int(*stmt, 1, 1, "progress.next_rpl", p.next_rpl, error)) {
+    return std::nullopt;
   }
   return p;
+}
+
+std::optional<std::vector<SubmissionRecord>> Journal::submissions(std::string& error) {
+  std::vector<SubmissionRecord> out;
+  auto stmt = sql::Statement::prepare(
+      db_, "SELECT idx, number, source, time FROM submissions ORDER BY idx");
+  if (!stmt) {
+    fail(db_, error, "prepare submissions");
+    return std::nullopt;
+  }
+  while (true) {
+    auto s = stmt->step();
+    if (s == sql::Statement::Step::Done) return out;
+    if (s == sql::Statement::Step::Error) {
+      fail(db_, error, "submissions");
+      return std::nullopt;
+    }
+    SubmissionRecord r;
+    const std::string row = fmt::format("submissions row {}", out.size() + 1);
+    if (!read_int(*stmt, 0, 0, row + " idx", r.index, error) ||
+        !read_int(*stmt, 1, 1, row + " number", r.number, error) ||
+        !read_time(*stmt, 3, row + " time", r.time, error)) {
+      return std::nullopt;
+    }
+    r.source = stmt->column_text(2);
+    out.push_back(std::move(r));
+  }
 }
 
 bool Journal::insert_task_events(const std::vector<TaskEventRecord>& events, std::int64_t cycle,
@@ -165,6 +349,12 @@ bool Journal::insert_task_events(const std::vector<TaskEventRecord>& events, std
 }
 
 bool Journal::commit_cycle(const CycleRecord& c, std::string& error) {
+  if (auto bad = non_finite(c)) {
+    error = fmt::format("journal: refusing to record a number that is not finite in cycle {} "
+                        "({}); nothing of the cycle was committed",
+                        c.cycle, *bad);
+    return false;
+  }
   sql::Transaction tx(db_);
   if (!tx.began()) return fail(db_, error, "cannot begin");
   if (c.patch) {
@@ -209,6 +399,16 @@ bool Journal::commit_cycle(const CycleRecord& c, std::string& error) {
     stmt->bind(1, c.cycle).bind(2, c.time).bind(3, std::string_view(encode_report(*c.report)));
     if (!stmt->run()) return fail(db_, error, "cannot record CCS report");
   }
+  if (!c.submissions.empty()) {
+    auto stmt = sql::Statement::prepare(
+        db_, "INSERT INTO submissions(idx, number, source, cycle, time) VALUES(?, ?, ?, ?, ?)");
+    if (!stmt) return fail(db_, error, "prepare submissions");
+    for (const SubmissionRecord& s : c.submissions) {
+      stmt->bind(1, s.index).bind(2, s.number).bind(3, std::string_view(s.source));
+      stmt->bind(4, c.cycle).bind(5, s.time);
+      if (!stmt->run()) return fail(db_, error, "cannot record timed patch " + s.source);
+    }
+  }
   if (!insert_task_events(c.task_events, c.cycle, error)) return false;
   auto stmt = sql::Statement::prepare(
       db_, "UPDATE progress SET next_cycle = ?, next_rpl = ? WHERE id = 1");
@@ -223,12 +423,13 @@ bool Journal::replay(const std::function<bool(const ReplayStep&)>& step, std::st
   // The three inputs merged in cycle order; within a cycle: patch, firings, report (the
   // order of the Publisher cycle).
   auto stmt = sql::Statement::prepare(db_, R"sql(
-      SELECT cycle, 0 AS phase, time, file, text, outcome FROM patches WHERE text IS NOT NULL
+      SELECT cycle, 0 AS phase, time, file, text, outcome, number FROM patches
+        WHERE text IS NOT NULL
       UNION ALL
-      SELECT cycle, 1, MIN(time), NULL, NULL, json_group_array(transition)
+      SELECT cycle, 1, MIN(time), NULL, NULL, json_group_array(transition), NULL
         FROM (SELECT * FROM firings ORDER BY seq) GROUP BY cycle
       UNION ALL
-      SELECT cycle, 2, time, NULL, report, NULL FROM ccs_reports
+      SELECT cycle, 2, time, NULL, report, NULL, NULL FROM ccs_reports
       ORDER BY 1, 2)sql");
   if (!stmt) return fail(db_, error, "prepare replay");
   while (true) {
@@ -236,15 +437,27 @@ bool Journal::replay(const std::function<bool(const ReplayStep&)>& step, std::st
     if (s == sql::Statement::Step::Done) return true;
     if (s == sql::Statement::Step::Error) return fail(db_, error, "replay");
     ReplayStep r;
-    r.cycle = stmt->column_int(0);
-    r.time = stmt->column_double(2);
-    switch (stmt->column_int(1)) {
-      case 0:
+    std::int64_t phase = 0;
+    if (!read_int(*stmt, 1, 0, "replay phase", phase, error) ||
+        !read_int(*stmt, 0, 0, "a cycle number", r.cycle, error) ||
+        !read_time(*stmt, 2, fmt::format("the time of cycle {}", r.cycle), r.time, error)) {
+      return false;
+    }
+    switch (phase) {
+      case 0: {
         r.kind = ReplayStep::Kind::Patch;
+        if (!read_int(*stmt, 6, 1, "patches.number", r.number, error)) return false;
         r.file = stmt->column_text(3);
+        if (r.file != RplFolder::file_name(r.number)) {
+          error = fmt::format("journal: patches.file of patch {} is {}, not '{}' (the journal is "
+                              "damaged)",
+                              r.number, shown(*stmt, 3), RplFolder::file_name(r.number));
+          return false;
+        }
         r.text = stmt->column_text(4);
         r.applied = stmt->column_text(5) == "applied";
         break;
+      }
       case 1: {
         r.kind = ReplayStep::Kind::Firings;
         auto list = nlohmann::json::parse(stmt->column_text(5), nullptr, false);
@@ -264,7 +477,10 @@ bool Journal::replay(const std::function<bool(const ReplayStep&)>& step, std::st
       default: {
         r.kind = ReplayStep::Kind::Report;
         auto report = decode_report(stmt->column_text(4), error);
-        if (!report) return false;
+        if (!report) {
+          error = fmt::format("journal: the CCS report of cycle {}: {}", r.cycle, error);
+          return false;
+        }
         r.report = std::move(*report);
         break;
       }

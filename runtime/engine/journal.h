@@ -28,6 +28,7 @@ struct ReplayStep {
   // Patch: the file name and text, and whether it was applied (a rejected file that was
   // read is replayed into the SourceManager only, so source ids stay as they were).
   // Firings: the transitions that fired, in order.
+  std::int64_t number = 0;
   std::string file;
   std::string text;
   bool applied = false;
@@ -35,26 +36,39 @@ struct ReplayStep {
   CcsReport report;  // Report
 };
 
+// Every value read back is checked (types, ranges, finite numbers, file names): a damaged
+// or hand-edited journal is a located error ("journal.sqlite: meta.period 'abc' is not
+// ..."), never a crash or a silent default.
 class Journal {
  public:
-  static constexpr int kSchemaVersion = 1;
+  static constexpr int kSchemaVersion = 2;
+  // PRAGMA application_id of every journal ("CSLJ"): a file without it is not adopted.
+  static constexpr std::int32_t kApplicationId = 0x43534C4A;
 
-  // Opens or creates the journal. nullopt with `error` on failure (unwritable folder,
-  // not a database, a newer schema). sync false: synchronous=OFF, which survives kill -9
-  // but not power loss (for tests and benchmarks).
+  // Opens the journal at `path`, or creates it when there is no file there (built under a
+  // temporary name and linked into place, so a crash never leaves half a journal).
+  // nullopt with `error` on failure: an unwritable folder, and a file that is not a
+  // journal of this version (empty, a symbolic link, not SQLite, another program's
+  // database, another schema) is refused rather than adopted. sync false:
+  // synchronous=OFF, which survives kill -9 but not power loss (tests and benchmarks).
   static std::optional<Journal> open(const std::string& path, bool sync, std::string& error);
 
   Journal(Journal&&) noexcept = default;
   Journal& operator=(Journal&&) noexcept = default;
   ~Journal() = default;
 
-  // The setup it was started with; nullopt for a journal never initialized.
-  [[nodiscard]] std::optional<JournalSetup> setup();
+  // The setup it was started with; nullopt for a journal never initialized (`error`
+  // empty) or a damaged one (`error` says which value).
+  [[nodiscard]] std::optional<JournalSetup> setup(std::string& error);
   // Records the setup and the initial tasks, with progress (0, 1), in one transaction.
   bool initialize(const JournalSetup& setup, const std::vector<TaskEventRecord>& initial_tasks,
                   std::string& error);
-  [[nodiscard]] JournalProgress progress();
+  [[nodiscard]] std::optional<JournalProgress> progress(std::string& error);
+  // The timed patches submitted so far, in index order.
+  [[nodiscard]] std::optional<std::vector<SubmissionRecord>> submissions(std::string& error);
 
+  // Commits the cycle in one transaction. A record holding a number that is not finite
+  // (a NaN time, cost or position) is refused before anything is written.
   bool commit_cycle(const CycleRecord& cycle, std::string& error);
 
   // Calls `step` for every replayable step in order. A step that returns false stops the

@@ -58,6 +58,16 @@ struct TaskEventRecord {
   double time = 0;
 };
 
+// A timed patch the engine wrote into the RPL folder (EngineConfig::timed_patches):
+// `index` is its place in the schedule (time order), `number` the N of the N.xml it was
+// written as. Journaled before the file is written, so a restart writes each exactly once.
+struct SubmissionRecord {
+  std::int64_t index = 0;
+  std::int64_t number = 0;
+  std::string source;  // where its text came from (the --patch FILE), for people
+  double time = 0;     // the cycle time it was submitted at
+};
+
 // Everything one cycle did, committed in one transaction.
 struct CycleRecord {
   std::int64_t cycle = 0;
@@ -66,6 +76,7 @@ struct CycleRecord {
   std::vector<FiringRecord> firings;
   std::optional<CcsReport> report;  // journaled when it carried anything
   std::vector<TaskEventRecord> task_events;
+  std::vector<SubmissionRecord> submissions;
   std::int64_t next_rpl = 1;  // after this cycle
 };
 

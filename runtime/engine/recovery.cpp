@@ -11,14 +11,6 @@
 #include "support/diagnostic_printer.h"
 
 namespace csl::runtime {
-namespace {
-
-std::int64_t number_of_file(const std::string& file) {
-  return std::stoll(file.substr(0, file.find('.')));
-}
-
-}  // namespace
-
 std::optional<CslState> load_initial(SourceManager& sources, const JournalSetup& setup,
                                      Diagnostics& diags) {
   if (setup.initial_name.empty()) return CslState();
@@ -33,7 +25,7 @@ bool replay_journal(Journal& journal, CslState& state, SourceManager& sources,
     switch (s.kind) {
       case ReplayStep::Kind::Patch: {
         // The live run named each file by its path in the folder; so does the replay.
-        std::string name = folder.path_of(number_of_file(s.file));
+        std::string name = folder.path_of(s.number);
         if (!s.applied) {
           sources.add(std::move(name), s.text);  // keeps later source ids aligned
           return true;

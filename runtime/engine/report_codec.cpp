@@ -1,19 +1,32 @@
 #include "runtime/engine/report_codec.h"
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
+
+#include <cmath>
 
 namespace csl::runtime {
 namespace {
 
 using nlohmann::json;
 
+// A number read back from the journal: JSON holds only finite numbers, but a damaged or
+// hand-edited file may hold null, text, or a literal too large for a double (inf).
+double finite(const json& j, const char* key) {
+  const double value = j.at(key).get<double>();
+  if (!std::isfinite(value)) throw std::runtime_error(fmt::format("{} is not finite", key));
+  return value;
+}
+
 template <typename T>
 void put_optional(json& j, const char* key, const std::optional<T>& value) {
   if (value) j[key] = *value;
 }
-template <typename T>
-void get_optional(const json& j, const char* key, std::optional<T>& value) {
-  if (j.contains(key)) value = j.at(key).get<T>();
+void get_optional(const json& j, const char* key, std::optional<std::string>& value) {
+  if (j.contains(key)) value = j.at(key).get<std::string>();
+}
+void get_optional(const json& j, const char* key, std::optional<double>& value) {
+  if (j.contains(key)) value = finite(j, key);
 }
 
 json encode_task(const ir::TaskRecord& t) {
@@ -29,14 +42,14 @@ ir::TaskRecord decode_task(const json& j) {
   ir::TaskRecord t;
   t.id = j.at("id").get<std::string>();
   t.mission = j.at("mission").get<std::string>();
-  t.creation_time = j.at("creation_time").get<double>();
+  t.creation_time = finite(j, "creation_time");
   auto status = ir::parse_task_status(j.at("status").get<std::string>());
   if (!status) throw std::runtime_error("bad task status");
   t.status = *status;
-  t.status_time = j.at("status_time").get<double>();
+  t.status_time = finite(j, "status_time");
   t.agent_id = j.at("agent").get<std::string>();
   t.step = j.at("step").get<int>();
-  t.cost = j.at("cost").get<double>();
+  t.cost = finite(j, "cost");
   return t;
 }
 
@@ -60,10 +73,10 @@ ir::ResourceRecord decode_resource(const json& j) {
   r.agent_id = j.at("agent").get<std::string>();
   r.status = j.at("status").get<std::string>() == "assigned" ? ir::ResourceStatus::Assigned
                                                              : ir::ResourceStatus::Idle;
-  r.status_time = j.at("status_time").get<double>();
-  r.lat = j.at("lat").get<double>();
-  r.lon = j.at("lon").get<double>();
-  r.alt = j.at("alt").get<double>();
+  r.status_time = finite(j, "status_time");
+  r.lat = finite(j, "lat");
+  r.lon = finite(j, "lon");
+  r.alt = finite(j, "alt");
   get_optional(j, "task", r.task_id);
   get_optional(j, "pitch", r.pitch);
   get_optional(j, "roll", r.roll);
@@ -93,6 +106,34 @@ std::string encode_report(const CcsReport& report) {
   return j.dump();
 }
 
+std::optional<std::string> non_finite_field(const CcsReport& report) {
+  auto bad = [](double v) { return !std::isfinite(v); };
+  auto bad_opt = [&](const std::optional<double>& v) { return v && bad(*v); };
+  for (const ir::TaskRecord& t : report.task_updates) {
+    for (auto [name, value] : {std::pair{"creation_time", t.creation_time},
+                               std::pair{"status_time", t.status_time}, std::pair{"cost", t.cost}}) {
+      if (bad(value)) return fmt::format("task {} {} = {}", t.id, name, value);
+    }
+  }
+  if (!report.resources) return std::nullopt;
+  if (bad(report.resources->send_time)) {
+    return fmt::format("Resource_State send_time = {}", report.resources->send_time);
+  }
+  for (const ir::ResourceRecord& r : report.resources->resources) {
+    for (auto [name, value] : {std::pair{"status_time", r.status_time}, std::pair{"lat", r.lat},
+                               std::pair{"lon", r.lon}, std::pair{"alt", r.alt}}) {
+      if (bad(value)) return fmt::format("resource {} {} = {}", r.agent_id, name, value);
+    }
+    for (auto [name, value] : {std::pair{"pitch", &r.pitch}, std::pair{"roll", &r.roll},
+                               std::pair{"yaw", &r.yaw}, std::pair{"velocity", &r.velocity},
+                               std::pair{"fuel_level", &r.fuel_level},
+                               std::pair{"battery_level", &r.battery_level}}) {
+      if (bad_opt(*value)) return fmt::format("resource {} {} = {}", r.agent_id, name, **value);
+    }
+  }
+  return std::nullopt;
+}
+
 std::optional<CcsReport> decode_report(const std::string& text, std::string& error) {
   // nlohmann reports malformed input by exceptions; they stay inside this function.
   try {
@@ -103,7 +144,7 @@ std::optional<CcsReport> decode_report(const std::string& text, std::string& err
       const json& rs = j.at("resources");
       ir::ResourceState state;
       state.agent_id = rs.at("agent").get<std::string>();
-      state.send_time = rs.at("send_time").get<double>();
+      state.send_time = finite(rs, "send_time");
       for (const auto& r : rs.at("resources")) state.resources.push_back(decode_resource(r));
       report.resources = std::move(state);
     }

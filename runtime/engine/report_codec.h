@@ -10,7 +10,12 @@
 namespace csl::runtime {
 
 std::string encode_report(const CcsReport& report);
-// nullopt (and `error`) when the text is not a report this version wrote.
+// The first field of `report` holding a NaN or an infinity ("task 352 cost = nan"), which
+// JSON cannot carry (it would be written as null and never read back): the journal
+// refuses such a report. nullopt when every number is finite.
+std::optional<std::string> non_finite_field(const CcsReport& report);
+// nullopt (and `error`) when the text is not a report this version wrote, or holds a
+// number that is not finite.
 std::optional<CcsReport> decode_report(const std::string& text, std::string& error);
 
 }  // namespace csl::runtime

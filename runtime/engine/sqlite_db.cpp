@@ -7,11 +7,11 @@ namespace csl::runtime::sql {
 void Database::Closer::operator()(sqlite3* db) const { sqlite3_close_v2(db); }
 void Statement::Finalizer::operator()(sqlite3_stmt* stmt) const { sqlite3_finalize(stmt); }
 
-std::optional<Database> Database::open(const std::string& path, std::string& error) {
+std::optional<Database> Database::open(const std::string& path, std::string& error, Mode mode) {
   sqlite3* raw = nullptr;
-  int rc = sqlite3_open_v2(path.c_str(), &raw,
-                           SQLITE_OPEN_READWRITE | SQLITE_OPEN_CREATE | SQLITE_OPEN_NOMUTEX,
-                           nullptr);
+  int flags = SQLITE_OPEN_READWRITE | SQLITE_OPEN_NOMUTEX | SQLITE_OPEN_NOFOLLOW;
+  if (mode == Mode::Create) flags |= SQLITE_OPEN_CREATE;
+  int rc = sqlite3_open_v2(path.c_str(), &raw, flags, nullptr);
   Database db(raw);  // owns the handle even when opening failed
   if (rc != SQLITE_OK) {
     error = raw != nullptr ? sqlite3_errmsg(raw) : sqlite3_errstr(rc);
@@ -93,6 +93,16 @@ std::string Statement::column_text(int index) const {
 }
 bool Statement::column_is_null(int index) const {
   return sqlite3_column_type(stmt_.get(), index) == SQLITE_NULL;
+}
+
+Statement::Type Statement::column_type(int index) const {
+  switch (sqlite3_column_type(stmt_.get(), index)) {
+    case SQLITE_INTEGER: return Type::Integer;
+    case SQLITE_FLOAT: return Type::Real;
+    case SQLITE_TEXT: return Type::Text;
+    case SQLITE_BLOB: return Type::Blob;
+    default: return Type::Null;
+  }
 }
 
 Transaction::Transaction(Database& db) : db_(db) { began_ = db_.exec("BEGIN IMMEDIATE"); }

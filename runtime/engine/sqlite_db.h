@@ -15,8 +15,11 @@ namespace csl::runtime::sql {
 
 class Database {
  public:
-  // Opens (creating if needed) a database file. nullopt with `error` set on failure.
-  static std::optional<Database> open(const std::string& path, std::string& error);
+  // Opens a database file (Create: creating it if needed; Existing: it must exist). A
+  // symbolic link is never followed. nullopt with `error` set on failure.
+  enum class Mode { Create, Existing };
+  static std::optional<Database> open(const std::string& path, std::string& error,
+                                      Mode mode = Mode::Create);
 
   Database(Database&&) noexcept = default;
   Database& operator=(Database&&) noexcept = default;
@@ -62,6 +65,10 @@ class Statement {
   [[nodiscard]] double column_double(int index) const;
   [[nodiscard]] std::string column_text(int index) const;
   [[nodiscard]] bool column_is_null(int index) const;
+  // The storage class of a column's value (SQLite's dynamic typing: a column declared
+  // INTEGER may hold text in a damaged or hand-edited file).
+  enum class Type { Integer, Real, Text, Blob, Null };
+  [[nodiscard]] Type column_type(int index) const;
 
  private:
   struct Finalizer {

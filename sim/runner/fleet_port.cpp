@@ -30,8 +30,7 @@ FleetPort::FleetPort(sim::LocalFrame frame, std::unique_ptr<Allocator> allocator
                      FleetPortOptions options)
     : fleet_(std::move(frame)),
       allocator_(std::move(allocator)),
-      options_(std::move(options)),
-      submitter_(options_.rpl_dir, options_.patches) {
+      options_(std::move(options)) {
   std::stable_sort(options_.events.begin(), options_.events.end(),
                    [](const FleetEvent& a, const FleetEvent& b) { return a.time < b.time; });
   for (const VehicleSpec& v : options_.vehicles) join(v);
@@ -43,7 +42,7 @@ void FleetPort::join(const VehicleSpec& spec) {
 }
 
 bool FleetPort::pending() const {
-  return submitter_.pending() || next_event_ < options_.events.size();
+  return next_event_ < options_.events.size();
 }
 
 void FleetPort::publish(const ir::TaskState& changed) {
@@ -180,8 +179,6 @@ runtime::CcsReport FleetPort::collect() {
   for (const sim::Vehicle& v : fleet_.vehicles()) allocator_->heartbeat(now, status_of(v, now));
   allocator_->step(now);
   assign_plans();
-  if (error_.empty() && !submitter_.submit_due(now, error_)) { /* error_ is set */
-  }
 
   runtime::CcsReport report;
   report.task_updates = filter(allocator_->take_task_updates());

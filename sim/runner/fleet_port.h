@@ -7,8 +7,7 @@
 //   collect()         scripted fleet events due by t; the fleet flies from its time to t
 //                     (fixed 0.1 s integration steps inside); heartbeats and completions
 //                     go to the allocator, which steps; each vehicle gets its plan (the
-//                     first step is flown); timed patches due are written to the RPL
-//                     folder; returns the task updates and, at most once per
+//                     first step is flown); returns the task updates and, at most once per
 //                     resource_period (and whenever a vehicle's task changes), the
 //                     fleet's Resource_State.
 #include <map>
@@ -21,7 +20,6 @@
 #include "sim/fleet/fleet.h"
 #include "sim/fleet/kml.h"
 #include "sim/runner/allocator.h"
-#include "sim/runner/patch_submitter.h"
 #include "sim/runner/sim_inputs.h"
 
 namespace csl::sim_runner {
@@ -29,8 +27,6 @@ namespace csl::sim_runner {
 struct FleetPortOptions {
   std::vector<VehicleSpec> vehicles;  // at time 0
   std::vector<FleetEvent> events;     // joins and leaves
-  std::vector<TimedPatch> patches;
-  std::string rpl_dir;
   double resource_period = 1.0;  // seconds between Resource_State reports
 };
 
@@ -59,10 +55,9 @@ class FleetPort final : public runtime::CcsPort {
   [[nodiscard]] const Allocator& allocator() const { return *allocator_; }
   [[nodiscard]] const std::map<std::string, VehicleLog>& vehicle_logs() const { return logs_; }
   [[nodiscard]] const std::vector<Completion>& completions() const { return completions_; }
-  [[nodiscard]] const PatchSubmitter& patches() const { return submitter_; }
-  // Timed patches or fleet events still to come.
+  // Fleet events still to come (timed patches are the engine's: runtime/engine/timed_patches.h).
   [[nodiscard]] bool pending() const;
-  // A failure the run should stop on (a patch that could not be written); empty if none.
+  // A failure the run should stop on; empty if none.
   [[nodiscard]] const std::string& error() const { return error_; }
   // Tracks of every vehicle that flew, including those that left.
   [[nodiscard]] std::vector<sim::KmlTrack> tracks() const;
@@ -85,7 +80,6 @@ class FleetPort final : public runtime::CcsPort {
   sim::Fleet fleet_;
   std::unique_ptr<Allocator> allocator_;
   FleetPortOptions options_;
-  PatchSubmitter submitter_;
   std::size_t next_event_ = 0;
   OpenTasks open_;
   std::map<std::string, ir::TaskRecord> forwarded_;  // last update sent per task

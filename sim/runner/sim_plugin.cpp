@@ -111,13 +111,18 @@ std::unique_ptr<runtime::CcsPort> SimPlugin::make(const tools::CcsContext& conte
   auto vehicles = read_fleet_file(o_->fleet, o_->turn_radius, error);
   if (!vehicles) return nullptr;
   FleetPortOptions options;
-  if (!parse_events(options.patches, options.events, error)) {
+  std::vector<TimedPatch> patches;
+  if (!parse_events(patches, options.events, error)) {
     error = "cslrun: " + error;
     return nullptr;
   }
+  // Timed patches are submitted by the engine's run loop (runtime/engine/timed_patches.h).
+  timed_patches_.clear();
+  for (TimedPatch& p : patches) {
+    timed_patches_.push_back(runtime::TimedPatch{p.time, p.path, std::move(p.text)});
+  }
   options.vehicles = std::move(*vehicles);
   rpl_dir_ = context.rpl_dir;
-  options.rpl_dir = rpl_dir_;
   options.resource_period = o_->resource_period;
   // One frame per run, at the first vehicle's position (docs/FLEET.md).
   sim::LocalFrame frame(options.vehicles.front().position.lat,
@@ -148,7 +153,7 @@ std::unique_ptr<runtime::CcsPort> SimPlugin::make(const tools::CcsContext& conte
 
 bool SimPlugin::done(const runtime::Engine& engine) {
   if (port_ == nullptr) return false;
-  if (port_->pending()) return false;
+  if (port_->pending() || engine.timed_patches().pending()) return false;
   // A patch a user has put in the folder, not yet read, keeps the run going.
   if (std::filesystem::exists(std::filesystem::path(rpl_dir_) /
                               fmt::format("{}.xml", engine.next_rpl()))) {
@@ -176,6 +181,7 @@ bool SimPlugin::after_run(runtime::Engine& engine, std::ostream& out, std::strin
   facts.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   facts.allocator = port_->allocator().describe();
+  facts.patches = engine.timed_patches().submitted();
   const std::string summary = format_summary(summarise_tasks(*history), *port_, facts);
   const std::filesystem::path dir(out_dir_);
   for (const auto& [name, text] : {std::pair{"tracks.kml", &kml}, std::pair{"summary.txt", &summary}}) {
@@ -188,6 +194,12 @@ bool SimPlugin::after_run(runtime::Engine& engine, std::ostream& out, std::strin
   }
   out << summary;
   return true;
+}
+
+void SimPlugin::configure(runtime::EngineConfig& config) const {
+  config.timed_patches = timed_patches_;
+  // The fleet starts again from its file: it cannot continue a journaled run.
+  config.port_resumes = false;
 }
 
 std::unique_ptr<tools::CcsPlugin> make_sim_plugin() { return std::make_unique<SimPlugin>(); }

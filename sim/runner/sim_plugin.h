@@ -41,6 +41,8 @@ class SimPlugin final : public tools::CcsPlugin {
   [[nodiscard]] bool failed() const override;
   // after the run: tracks.kml and summary.txt in --out, the summary on `out`.
   bool after_run(runtime::Engine& engine, std::ostream& out, std::string& error) override;
+  // the timed patches (--patch), and that the fleet cannot resume a journaled run.
+  void configure(runtime::EngineConfig& config) const override;
   // The port made by make() (owned by the caller), for tests.
   [[nodiscard]] const FleetPort* port() const { return port_; }
 
@@ -51,6 +53,7 @@ class SimPlugin final : public tools::CcsPlugin {
 
   std::unique_ptr<Options> o_;
   FleetPort* port_ = nullptr;  // alive from make() until the caller drops the port
+  std::vector<runtime::TimedPatch> timed_patches_;
   std::string out_dir_, rpl_dir_;
   double period_ = 0;
   std::chrono::steady_clock::time_point started_;

@@ -70,8 +70,8 @@ std::string format_summary(const std::vector<TaskSummary>& tasks, const FleetPor
                                 facts.end_time, facts.wall_seconds,
                                 facts.wall_seconds > 0 ? facts.end_time / facts.wall_seconds : 0);
   out += "CCS: " + facts.allocator + "\n";
-  for (const PatchSubmitter::Submitted& p : port.patches().submitted()) {
-    out += fmt::format("patch {} submitted as {} at t={:.2f}\n", p.source, p.file, p.time);
+  for (const runtime::SubmissionRecord& p : facts.patches) {
+    out += fmt::format("patch {} submitted as {}.xml at t={:.2f}\n", p.source, p.number, p.time);
   }
   out += fmt::format("\ntasks\n{:<8} {:<14} {:>9} {:>9} {:<10} {:>9} {:<9} {}\n", "task",
                      "mission", "created", "assigned", "agent", "ended", "status", "assignments");

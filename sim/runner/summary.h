@@ -10,6 +10,7 @@
 
 #include "ir/state.h"
 #include "ir/vocabulary.h"
+#include "runtime/engine/journal_records.h"
 #include "runtime/engine/sqlite_db.h"
 #include "sim/runner/fleet_port.h"
 
@@ -46,6 +47,7 @@ struct RunFacts {
   double end_time = 0;
   double wall_seconds = 0;
   std::string allocator;  // Allocator::describe()
+  std::vector<runtime::SubmissionRecord> patches;  // the timed patches the engine submitted
 };
 std::string format_summary(const std::vector<TaskSummary>& tasks, const FleetPort& port,
                            const RunFacts& facts);

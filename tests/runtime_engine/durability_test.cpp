@@ -16,11 +16,13 @@ using namespace testing;
 // Writes like PosixFileWriter until told to fail, then reports ENOSPC for `victim`.
 class FullDiskWriter final : public FileWriter {
  public:
-  WriteResult write_atomic(const std::string& path, std::string_view content) override {
+  using FileWriter::write_atomic;
+  WriteResult write_atomic(const std::string& path, std::string_view content,
+                           mode_t mode) override {
     if (full && path.ends_with(victim)) {
       return {false, path + ": cannot write: " + std::strerror(ENOSPC)};
     }
-    return real.write_atomic(path, content);
+    return real.write_atomic(path, content, mode);
   }
   bool full = false;
   std::string victim = "tasks.xml";
@@ -113,7 +115,7 @@ TEST(Durability, SecondEngineOnTheSameOutIsRefused) {
   PosixFileWriter writer{SyncMode::None};
   auto second = Engine::open(run.setup.config(), null, writer);
   EXPECT_FALSE(second.engine);
-  EXPECT_NE(second.error.find("cslrun.lock: locked by another engine"), std::string::npos)
+  EXPECT_NE(second.error.find(run.setup.out_dir + ": locked by another engine"), std::string::npos)
       << second.error;
 }
 
@@ -127,7 +129,7 @@ TEST(Durability, SecondEngineOnTheSameRplFolderIsRefused) {
   other.out_dir = tmp / "other-out";
   auto second = Engine::open(other, null, writer);
   EXPECT_FALSE(second.engine);
-  EXPECT_NE(second.error.find(".cslrun.lock: locked by another engine"), std::string::npos)
+  EXPECT_NE(second.error.find(run.setup.rpl_dir + ": locked by another engine"), std::string::npos)
       << second.error;
 }
 

@@ -1,7 +1,11 @@
 // The small pieces: clock rules, atomic writes, locks, the content hash, the report codec.
 #include <gtest/gtest.h>
 
+#include <sys/resource.h>
+#include <sys/stat.h>
+
 #include <chrono>
+#include <csignal>
 #include <filesystem>
 
 #include "runtime/engine/atomic_file.h"
@@ -72,28 +76,81 @@ TEST(AtomicFile, FolderUnderARegularFileIsAClearError) {
       << r.error;
 }
 
-TEST(AtomicFile, FullDiskLeavesTheOldFile) {
-  // /dev/full answers every write with ENOSPC; a symlink named like the temporary makes
-  // write_file_atomic write into it (O_TRUNC on a device is harmless).
+TEST(AtomicFile, FailedWriteLeavesTheOldFile) {
+  // A file size limit makes write() fail (EFBIG) for root too, unlike permission bits.
   TempDir dir;
   ASSERT_TRUE(write_file_atomic(dir / "a.xml", "old").ok);
-  std::filesystem::create_symlink("/dev/full", dir / "a.xml.tmp");
-  WriteResult r = write_file_atomic(dir / "a.xml", "new");
+  struct rlimit saved {};
+  ASSERT_EQ(::getrlimit(RLIMIT_FSIZE, &saved), 0);
+  auto* previous = std::signal(SIGXFSZ, SIG_IGN);
+  struct rlimit tiny = saved;
+  tiny.rlim_cur = 4;
+  ASSERT_EQ(::setrlimit(RLIMIT_FSIZE, &tiny), 0);
+  WriteResult r = write_file_atomic(dir / "a.xml", "new and longer than four bytes");
+  ::setrlimit(RLIMIT_FSIZE, &saved);
+  std::signal(SIGXFSZ, previous);
   EXPECT_FALSE(r.ok);
-  EXPECT_NE(r.error.find("No space left on device"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("a.xml: cannot write: File too large"), std::string::npos) << r.error;
   EXPECT_EQ(testing::read_file(dir / "a.xml"), "old");
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()),
+                          std::filesystem::directory_iterator()),
+            1)
+      << "the temporary is removed";
 }
 
-TEST(FileLock, SecondHolderIsRefused) {
+TEST(AtomicFile, NeverWritesThroughASymlinkPlantedAtTheTemporaryOrTheTarget) {
+  TempDir dir;
+  testing::write_file(dir / "victim", "secret");
+  std::filesystem::create_symlink(dir / "victim", dir / "a.xml.tmp");  // the old fixed name
+  std::filesystem::create_symlink(dir / "victim", dir / "b.xml");
+  ASSERT_TRUE(write_file_atomic(dir / "a.xml", "one").ok);
+  ASSERT_TRUE(write_file_atomic(dir / "b.xml", "two").ok);
+  EXPECT_EQ(testing::read_file(dir / "victim"), "secret");
+  EXPECT_EQ(testing::read_file(dir / "a.xml"), "one");
+  EXPECT_FALSE(std::filesystem::is_symlink(dir / "b.xml")) << "the link itself is replaced";
+  EXPECT_EQ(testing::read_file(dir / "b.xml"), "two");
+}
+
+TEST(AtomicFile, TemporaryNamesAreUnpredictable) {
   TempDir dir;
   std::string error;
-  auto first = FileLock::acquire(dir / "lock", error);
+  const std::string a = write_temporary(dir.path().string(), "x", "1", SyncMode::None,
+                                        kPrivateFileMode, error);
+  const std::string b = write_temporary(dir.path().string(), "x", "2", SyncMode::None,
+                                        kPrivateFileMode, error);
+  ASSERT_FALSE(a.empty()) << error;
+  ASSERT_FALSE(b.empty()) << error;
+  EXPECT_NE(a, b);
+  struct stat st {};
+  ASSERT_EQ(::stat(a.c_str(), &st), 0);
+  EXPECT_EQ(st.st_mode & 0777, 0600u);
+}
+
+TEST(FolderLock, SecondHolderIsRefused) {
+  TempDir dir;
+  std::string error;
+  auto first = FolderLock::acquire(dir.path().string(), error);
   ASSERT_TRUE(first.has_value()) << error;
-  auto second = FileLock::acquire(dir / "lock", error);
+  auto second = FolderLock::acquire(dir.path().string(), error);
   EXPECT_FALSE(second.has_value());
   EXPECT_NE(error.find("locked by another engine"), std::string::npos) << error;
   first.reset();
-  EXPECT_TRUE(FileLock::acquire(dir / "lock", error).has_value());
+  EXPECT_TRUE(FolderLock::acquire(dir.path().string(), error).has_value());
+}
+
+TEST(FolderLock, LocksTheFolderNotAFileInIt) {
+  // Nothing to delete to steal the lock, and nothing written: a planted link is left alone.
+  TempDir dir;
+  testing::write_file(dir / "victim", "secret");
+  std::filesystem::create_symlink(dir / "victim", dir / ".cslrun.lock");
+  std::filesystem::create_symlink(dir / "victim", dir / "cslrun.lock");
+  std::string error;
+  auto first = FolderLock::acquire(dir.path().string(), error);
+  ASSERT_TRUE(first.has_value()) << error;
+  std::filesystem::remove(dir / ".cslrun.lock");
+  std::filesystem::remove(dir / "cslrun.lock");
+  EXPECT_FALSE(FolderLock::acquire(dir.path().string(), error).has_value());
+  EXPECT_EQ(testing::read_file(dir / "victim"), "secret");
 }
 
 TEST(ContentHash, IsStableFnv1a) {

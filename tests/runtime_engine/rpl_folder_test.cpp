@@ -58,7 +58,7 @@ TEST(RplFolder, UnreadableFileIsRejectedWithAReason) {
   std::filesystem::create_symlink(dir / "nowhere.xml", dir / "2.xml");
   poll = folder.poll(2);
   EXPECT_EQ(poll.status, RplPoll::Status::Unreadable);
-  EXPECT_EQ(poll.error, "broken symbolic link");
+  EXPECT_EQ(poll.error, "is a symbolic link (a patch must be a regular file in the folder)");
 }
 
 TEST(RplFolder, RejectionFileSitsBesideTheFile) {

@@ -14,6 +14,7 @@
 
 namespace csl::runtime {
 class Engine;
+struct EngineConfig;
 }
 
 namespace CLI {
@@ -54,6 +55,9 @@ class CcsPlugin {
   virtual bool done(const runtime::Engine& /*engine*/) { return false; }
   // After each cycle: true ends the run with exit code 1 (after_run reports why).
   [[nodiscard]] virtual bool failed() const { return false; }
+  // After make(): what the plugin's run needs of the engine (timed patches, whether its
+  // port can continue a journaled run).
+  virtual void configure(runtime::EngineConfig& /*config*/) const {}
   // After the run (also after a failure): extra outputs, a summary on `out`. false with
   // `error` makes the exit code 1.
   virtual bool after_run(runtime::Engine& /*engine*/, std::ostream& /*out*/,

@@ -132,6 +132,7 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
   auto port = make_port(plugin, CcsContext{o.engine.period, o.engine.out_dir, o.engine.rpl_dir},
                         err, code);
   if (!port) return code;
+  if (plugin != nullptr) plugin->configure(o.engine);
 
   runtime::PosixFileWriter writer(o.engine.sync ? runtime::SyncMode::Full
                                                 : runtime::SyncMode::None);

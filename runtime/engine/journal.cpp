@@ -424,7 +424,6 @@ bool Journal::replay(const std::function<bool(const ReplayStep&)>& step, std::st
   // order of the Publisher cycle).
   auto stmt = sql::Statement::prepare(db_, R"sql(
       SELECT cycle, 0 AS phase, time, file, text, outcome, number FROM patches
-        WHERE text IS NOT NULL
       UNION ALL
       SELECT cycle, 1, MIN(time), NULL, NULL, json_group_array(transition), NULL
         FROM (SELECT * FROM firings ORDER BY seq) GROUP BY cycle
@@ -454,6 +453,9 @@ bool Journal::replay(const std::function<bool(const ReplayStep&)>& step, std::st
                               r.number, shown(*stmt, 3), RplFolder::file_name(r.number));
           return false;
         }
+        // An unreadable file (no text) changed nothing and is not replayed; its row is
+        // checked all the same.
+        if (stmt->column_is_null(4)) continue;
         r.text = stmt->column_text(4);
         r.applied = stmt->column_text(5) == "applied";
         break;

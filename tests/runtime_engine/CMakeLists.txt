@@ -9,6 +9,9 @@ csl_test(csl_runtime_engine_tests
     cslrun_test.cpp
     crash_test.cpp
     pre_patch_test.cpp
+    journal_test.cpp
+    folder_safety_test.cpp
+    timed_patches_test.cpp
     child_process.cpp
   DEPS csl_runtime_engine csl_cslrun csl_runtime_core fmt::fmt)
 target_compile_definitions(csl_runtime_engine_tests PRIVATE CSLRUN_PATH="$<TARGET_FILE:cslrun>")

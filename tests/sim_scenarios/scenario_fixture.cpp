@@ -16,12 +16,17 @@ std::string example(const std::string& name) {
 }
 
 ScenarioRun run_sim_scenario(const std::string& name, std::vector<std::string> args) {
-  ScenarioRun run;
   // One folder per process: ctest runs tests in parallel, and a fixed name would let one
   // test delete another's run.
-  run.dir = std::filesystem::temp_directory_path() /
-            ("csl-scenario-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(run.dir);
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("csl-scenario-" + name + "-" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return run_sim_in(dir, std::move(args));
+}
+
+ScenarioRun run_sim_in(const std::filesystem::path& dir, std::vector<std::string> args) {
+  ScenarioRun run;
+  run.dir = dir;
   std::vector<std::string> all = {"cslrun", "--sim", "--rpl-dir", (run.dir / "rpl").string(),
                                   "--out", (run.dir / "out").string(), "--no-sync", "-q"};
   all.insert(all.end(), args.begin(), args.end());

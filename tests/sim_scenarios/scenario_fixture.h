@@ -26,5 +26,7 @@ struct ScenarioRun {
 std::string example(const std::string& name);  // CSL_SOURCE_DIR/examples/NAME
 // args: after --sim --rpl-dir --out --no-sync -q.
 ScenarioRun run_sim_scenario(const std::string& name, std::vector<std::string> args);
+// The same in `dir` (DIR/rpl, DIR/out) as it is: a second call on one folder is a restart.
+ScenarioRun run_sim_in(const std::filesystem::path& dir, std::vector<std::string> args);
 
 }  // namespace csl::sim_runner::testing

@@ -140,7 +140,8 @@ std::optional<std::string> non_finite(const CycleRecord& c) {
 
 // Creates an empty journal of this version at `path`: built under a temporary name in the
 // same folder and linked into place, so `path` is either absent or a whole journal.
-bool create_journal(const std::string& path, std::string& error) {
+// Messages name the file `shown`.
+bool create_journal(const std::string& path, const std::string& shown, std::string& error) {
   const std::string dir = std::filesystem::path(path).parent_path().string();
   std::string tmp = write_temporary(dir.empty() ? "." : dir,
                                     std::filesystem::path(path).filename().string(), "",
@@ -154,7 +155,7 @@ bool create_journal(const std::string& path, std::string& error) {
                     Journal::kApplicationId, kSchema, Journal::kSchemaVersion);
     if (!db || !db->exec(setup)) {
       if (db) error = db->error();
-      error = path + ": cannot create journal: " + error;
+      error = shown + ": cannot create journal: " + error;
       ::unlink(tmp.c_str());
       return false;
     }
@@ -163,7 +164,7 @@ bool create_journal(const std::string& path, std::string& error) {
   const int err = errno;
   ::unlink(tmp.c_str());
   if (rc != 0) {
-    error = fmt::format("{}: cannot create journal: {}", path, std::strerror(err));
+    error = fmt::format("{}: cannot create journal: {}", shown, std::strerror(err));
     return false;
   }
   sync_directory(dir.empty() ? "." : dir);
@@ -195,16 +196,28 @@ bool check_existing(const std::string& path, sql::Database& db, std::string& err
   return true;
 }
 
+// `path` with its folder resolved: SQLite is told not to follow links (the journal itself
+// must be a regular file), which it applies to every component of the name, and a --out
+// reached through a linked folder is fine.
+std::string resolved(const std::string& path) {
+  std::error_code ec;
+  const std::filesystem::path p(path);
+  const std::filesystem::path dir = p.parent_path().empty() ? "." : p.parent_path();
+  const std::filesystem::path real = std::filesystem::canonical(dir, ec);
+  return ec ? path : (real / p.filename()).string();
+}
+
 }  // namespace
 
 std::optional<Journal> Journal::open(const std::string& path, bool sync, std::string& error) {
+  const std::string real = resolved(path);
   struct stat st {};
-  if (::lstat(path.c_str(), &st) != 0) {
+  if (::lstat(real.c_str(), &st) != 0) {
     if (errno != ENOENT) {
       error = fmt::format("{}: cannot examine journal: {}", path, std::strerror(errno));
       return std::nullopt;
     }
-    if (!create_journal(path, error)) return std::nullopt;
+    if (!create_journal(real, path, error)) return std::nullopt;
   } else if (!S_ISREG(st.st_mode)) {
     error = fmt::format("{}: not a cslrun journal (not a regular file: a symbolic link, a "
                         "directory or a device); refusing to adopt it",
@@ -216,7 +229,7 @@ std::optional<Journal> Journal::open(const std::string& path, bool sync, std::st
                         path);
     return std::nullopt;
   }
-  auto db = sql::Database::open(path, error, sql::Database::Mode::Existing);
+  auto db = sql::Database::open(real, error, sql::Database::Mode::Existing);
   if (!db) {
     error = path + ": cannot open journal: " + error;
     return std::nullopt;

@@ -91,6 +91,18 @@ TEST_F(JournalFixture, RefusesAJournalThatIsASymbolicLink) {
   EXPECT_NE(error.find("not a regular file"), std::string::npos) << error;
 }
 
+TEST_F(JournalFixture, AJournalInAFolderReachedThroughALinkIsUsed) {
+  std::filesystem::create_directories(tmp_ / "real");
+  std::filesystem::create_symlink(tmp_ / "real", tmp_ / "linked");
+  setup_.out_dir = tmp_ / "linked/out";
+  run_once();
+  tools::NullCcs null;
+  auto again = open(null);
+  ASSERT_TRUE(again.engine) << again.error;
+  EXPECT_TRUE(again.engine->recovered());
+  EXPECT_TRUE(std::filesystem::is_regular_file(tmp_ / "real/out/journal.sqlite"));
+}
+
 TEST_F(JournalFixture, ANewJournalIsCreatedWholeWithNoTemporaryLeft) {
   run_once();
   for (const auto& e : std::filesystem::directory_iterator(setup_.out_dir)) {

@@ -212,6 +212,15 @@ std::string resolved(const std::string& path) {
 std::optional<Journal> Journal::open(const std::string& path, bool sync, std::string& error) {
   const std::string real = resolved(path);
   struct stat st {};
+  // SQLite's own files beside it (it would refuse a link there, with a vaguer message).
+  for (const char* suffix : {"-wal", "-shm"}) {
+    if (::lstat((real + suffix).c_str(), &st) == 0 && !S_ISREG(st.st_mode)) {
+      error = fmt::format("{}{}: not a regular file (a symbolic link, a directory or a device); "
+                          "refusing to use it: remove it",
+                          path, suffix);
+      return std::nullopt;
+    }
+  }
   if (::lstat(real.c_str(), &st) != 0) {
     if (errno != ENOENT) {
       error = fmt::format("{}: cannot examine journal: {}", path, std::strerror(errno));

@@ -91,6 +91,20 @@ TEST_F(JournalFixture, RefusesAJournalThatIsASymbolicLink) {
   EXPECT_NE(error.find("not a regular file"), std::string::npos) << error;
 }
 
+TEST_F(JournalFixture, RefusesLinkedWalOrShmFilesAndLeavesTheirTargetsAlone) {
+  std::filesystem::create_directories(setup_.out_dir);
+  write_file(tmp_ / "victim", "precious");
+  for (const char* suffix : {"-wal", "-shm"}) {
+    std::filesystem::create_symlink(tmp_ / "victim", journal_path() + suffix);
+    const std::string error = open_error();
+    EXPECT_NE(error.find(std::string("journal.sqlite") + suffix + ": not a regular file"),
+              std::string::npos)
+        << error;
+    std::filesystem::remove(journal_path() + suffix);
+  }
+  EXPECT_EQ(read_file(tmp_ / "victim"), "precious");
+}
+
 TEST_F(JournalFixture, AJournalInAFolderReachedThroughALinkIsUsed) {
   std::filesystem::create_directories(tmp_ / "real");
   std::filesystem::create_symlink(tmp_ / "real", tmp_ / "linked");

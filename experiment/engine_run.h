@@ -2,9 +2,9 @@
 // The experiment through the real system (issue 5, items 1 and 2): the engine
 // (runtime/engine) against the simulated fleet as its CCS port (sim/runner/fleet_port.h),
 // every mission submitted as an RPL file into the RPL folder at its arrival time
-// (RplFolder::submit, the writer's side of the folder protocol), and the three times of each mission taken
-// from the engine's journal (task_events: its creation by the patch, which the engine
-// publishes to the CCS in the same cycle; its first assignment; done).
+// (RplFolder::submit, the writer's side of the folder protocol), and the three times of
+// each mission taken from the engine's journal (task_events: its creation by the patch,
+// which the engine publishes to the CCS in the same cycle; its first assignment; done).
 //
 // Simulated time: the engine's nominal cycle times (period 0.25 s), the clock the fleet
 // flies by. A mission arriving at t is written before the first cycle at or after t; the

@@ -54,9 +54,10 @@ struct EngineConfig {
   RplFolderLimits rpl_limits;
   // Patches the engine writes into its RPL folder at given times (timed_patches.h).
   std::vector<TimedPatch> timed_patches;
-  // false: the CCS port cannot continue a run from the journal (the simulated fleet
-  // restarts from its file), so a journal that has committed cycles is refused.
-  bool port_resumes = true;
+  // Non-empty: why the CCS port cannot continue a run from the journal ("the simulated
+  // fleet would start again from its file"); a journal with committed cycles is then
+  // refused with this reason.
+  std::string port_cannot_resume;
 };
 
 class Engine {

@@ -112,12 +112,12 @@ bool Engine::start(std::string& error) {
       error = where + ": " + error;
       return false;
     }
-    if (!config_.port_resumes && progress->next_cycle > 0) {
+    if (!config_.port_cannot_resume.empty() && progress->next_cycle > 0) {
+      const std::int64_t last = progress->next_cycle - 1;
       error = fmt::format("{}: this run already ran to {} s (cycle {}), and its CCS cannot resume "
-                          "from the journal (the simulated fleet would start again from its "
-                          "file); use a fresh --out",
-                          where, format_number(cycle_time(progress->next_cycle - 1, journaled->period)),
-                          progress->next_cycle - 1);
+                          "from the journal ({}); use a fresh --out",
+                          where, format_number(cycle_time(last, journaled->period)), last,
+                          config_.port_cannot_resume);
       return false;
     }
     if (std::abs(journaled->period - given.period) > 1e-12 * given.period) {

@@ -110,8 +110,9 @@ std::optional<std::string> non_finite_field(const CcsReport& report) {
   auto bad = [](double v) { return !std::isfinite(v); };
   auto bad_opt = [&](const std::optional<double>& v) { return v && bad(*v); };
   for (const ir::TaskRecord& t : report.task_updates) {
-    for (auto [name, value] : {std::pair{"creation_time", t.creation_time},
-                               std::pair{"status_time", t.status_time}, std::pair{"cost", t.cost}}) {
+    for (auto [name, value] :
+         {std::pair{"creation_time", t.creation_time}, std::pair{"status_time", t.status_time},
+          std::pair{"cost", t.cost}}) {
       if (bad(value)) return fmt::format("task {} {} = {}", t.id, name, value);
     }
   }

@@ -198,8 +198,8 @@ bool SimPlugin::after_run(runtime::Engine& engine, std::ostream& out, std::strin
 
 void SimPlugin::configure(runtime::EngineConfig& config) const {
   config.timed_patches = timed_patches_;
-  // The fleet starts again from its file: it cannot continue a journaled run.
-  config.port_resumes = false;
+  // Neither the vehicles nor the allocator are in the journal.
+  config.port_cannot_resume = "the simulated fleet would start again from its file";
 }
 
 std::unique_ptr<tools::CcsPlugin> make_sim_plugin() { return std::make_unique<SimPlugin>(); }

@@ -116,7 +116,7 @@ TEST_F(TimedPatchRun, RestartWithOtherTimedPatchesIsRefused) {
 
 TEST_F(TimedPatchRun, APortThatCannotResumeRefusesAJournalWithCommittedCycles) {
   EngineConfig c = config();
-  c.port_resumes = false;
+  c.port_cannot_resume = "it keeps no state";
   {
     auto opened = open(c);
     ASSERT_TRUE(opened.engine) << opened.error;
@@ -125,7 +125,7 @@ TEST_F(TimedPatchRun, APortThatCannotResumeRefusesAJournalWithCommittedCycles) {
   auto opened = open(c);
   EXPECT_FALSE(opened.engine);
   EXPECT_NE(opened.error.find("this run already ran to 0.5 s (cycle 2), and its CCS cannot "
-                              "resume from the journal"),
+                              "resume from the journal (it keeps no state)"),
             std::string::npos)
       << opened.error;
   EXPECT_EQ(folder(), std::vector<std::string>{"1.xml"}) << "nothing submitted again";

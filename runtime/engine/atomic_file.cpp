@@ -1,10 +1,12 @@
 #include "runtime/engine/atomic_file.h"
 
 #include <fcntl.h>
+#include <sys/random.h>
 #include <fmt/format.h>
 #include <unistd.h>
 
 #include <cerrno>
+#include <cstdint>
 #include <cstring>
 #include <filesystem>
 #include <random>
@@ -37,10 +39,14 @@ class Fd {
   int fd_;
 };
 
-// An unpredictable suffix: a temporary's name cannot be planted in advance.
+// An unpredictable suffix (from the kernel's random source, no state kept here): a
+// temporary's name cannot be planted in advance.
 std::string random_suffix() {
-  static thread_local std::mt19937_64 random(std::random_device{}());
-  return fmt::format("{:016x}", random());
+  std::uint64_t value = 0;
+  if (::getrandom(&value, sizeof value, 0) != static_cast<ssize_t>(sizeof value)) {
+    value = std::random_device{}();  // getrandom cannot fail for 8 bytes; belt and braces
+  }
+  return fmt::format("{:016x}", value);
 }
 
 bool write_all(int fd, std::string_view content) {

@@ -188,6 +188,7 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
     drop_if_empty();
     return code;
   }
+  if (plugin != nullptr) plugin->configure(o.engine);
 
   o.review.period = o.engine.period;
   analysis::PrePatchReviewer reviewer(o.review);

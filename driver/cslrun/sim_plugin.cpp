@@ -171,13 +171,18 @@ std::unique_ptr<runtime::CcsPort> SimPlugin::make(const CcsContext& context,
   auto vehicles = this->vehicles(context, error);
   if (!vehicles) return nullptr;
   sim_runner::FleetPortOptions options;
-  if (!parse_events(options.patches, options.events, error)) {
+  std::vector<TimedPatch> patches;
+  if (!parse_events(patches, options.events, error)) {
     error = "cslrun: " + error;
     return nullptr;
   }
+  // Timed patches are submitted by the engine's run loop (runtime/engine/timed_patches.h).
+  timed_patches_.clear();
+  for (TimedPatch& p : patches) {
+    timed_patches_.push_back(runtime::TimedPatch{p.time, p.path, std::move(p.text)});
+  }
   options.vehicles = std::move(*vehicles);
   rpl_dir_ = context.rpl_dir;
-  options.rpl_dir = rpl_dir_;
   options.resource_period = o_->resource_period;
   // One frame per run, at the first vehicle's position (docs/FLEET.md).
   sim::LocalFrame frame(options.vehicles.front().position.lat,
@@ -208,7 +213,7 @@ std::unique_ptr<runtime::CcsPort> SimPlugin::make(const CcsContext& context,
 
 bool SimPlugin::done(const runtime::Engine& engine) {
   if (port_ == nullptr) return false;
-  if (port_->pending()) return false;
+  if (port_->pending() || engine.timed_patches().pending()) return false;
   // A patch a user has put in the folder, not yet read, keeps the run going.
   std::error_code ec;  // an unreadable folder counts as empty: the engine reports it
   if (std::filesystem::exists(std::filesystem::path(rpl_dir_) /
@@ -238,6 +243,7 @@ bool SimPlugin::after_run(runtime::Engine& engine, std::ostream& out, std::strin
   facts.wall_seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started_).count();
   facts.allocator = port_->allocator().describe();
+  facts.patches = engine.timed_patches().submitted();
   const std::string summary =
       sim_runner::format_summary(sim_runner::summarise_tasks(*history), *port_, facts);
   const std::filesystem::path dir(out_dir_);
@@ -251,6 +257,12 @@ bool SimPlugin::after_run(runtime::Engine& engine, std::ostream& out, std::strin
   }
   out << summary;
   return true;
+}
+
+void SimPlugin::configure(runtime::EngineConfig& config) const {
+  config.timed_patches = timed_patches_;
+  // Neither the vehicles nor the allocator are in the journal.
+  config.port_cannot_resume = "the simulated fleet would start again from its file";
 }
 
 std::unique_ptr<CcsPlugin> make_sim_plugin() { return std::make_unique<SimPlugin>(); }

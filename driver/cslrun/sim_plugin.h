@@ -45,6 +45,8 @@ class SimPlugin final : public CcsPlugin {
   [[nodiscard]] bool failed() const override;
   // after the run: tracks.kml and summary.txt in --out, the summary on `out`.
   bool after_run(runtime::Engine& engine, std::ostream& out, std::string& error) override;
+  // the timed patches (--patch), and that the fleet cannot resume a journaled run.
+  void configure(runtime::EngineConfig& config) const override;
   // The port made by make() (owned by the caller), for tests.
   [[nodiscard]] const sim_runner::FleetPort* port() const { return port_; }
 
@@ -57,6 +59,7 @@ class SimPlugin final : public CcsPlugin {
 
   std::unique_ptr<Options> o_;
   sim_runner::FleetPort* port_ = nullptr;  // alive from make() until the caller drops the port
+  std::vector<runtime::TimedPatch> timed_patches_;
   std::string out_dir_, rpl_dir_;
   double period_ = 0;
   std::chrono::steady_clock::time_point started_;

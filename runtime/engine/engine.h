@@ -26,6 +26,7 @@
 #include "runtime/engine/progress.h"
 #include "runtime/engine/recovery.h"
 #include "runtime/engine/rpl_folder.h"
+#include "runtime/engine/timed_patches.h"
 #include "support/source.h"
 
 namespace csl::runtime {
@@ -48,6 +49,15 @@ struct EngineConfig {
   // engine). cslrun passes the pre-patch check (analysis/prepatch_reviewer.h); none: each
   // patch is applied as it is.
   PatchReviewer* reviewer = nullptr;
+  // The RPL folder's size limits (rpl_folder.h): the largest patch read, the longest
+  // rejection file written.
+  RplFolderLimits rpl_limits;
+  // Patches the engine writes into its RPL folder at given times (timed_patches.h).
+  std::vector<TimedPatch> timed_patches;
+  // Non-empty: why the CCS port cannot continue a run from the journal ("the simulated
+  // fleet would start again from its file"); a journal with committed cycles is then
+  // refused with this reason.
+  std::string port_cannot_resume;
 };
 
 class Engine {
@@ -86,6 +96,7 @@ class Engine {
   // The status after the last cycle (for progress lines).
   [[nodiscard]] EngineStatus status();
   [[nodiscard]] Journal& journal() { return *journal_; }
+  [[nodiscard]] const TimedPatches& timed_patches() const { return timed_; }
 
  private:
   Engine(const EngineConfig& config, CcsPort& port, FileWriter& writer);
@@ -97,11 +108,12 @@ class Engine {
   EngineConfig config_;
   CcsPort& port_;
   FileWriter& writer_;
-  std::optional<FileLock> out_lock_, rpl_lock_;
+  std::optional<FolderLock> out_lock_, rpl_lock_;
   std::optional<Journal> journal_;
   SourceManager sources_;
   CslState state_;
   RplFolder folder_;
+  TimedPatches timed_;
   OutputWriter outputs_;
 
   std::int64_t next_cycle_ = 0;

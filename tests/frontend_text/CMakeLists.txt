@@ -1,10 +1,9 @@
-# Tests of the text front end: golden files under data/ (valid/ with expected dumps and
-# canonical prints, errors/ with expected diagnostics inline), round trips, robustness.
-# Set CSL_UPDATE_GOLDEN=1 to rewrite the expected files of data/valid (review the diff).
+# Tests of the text front end: round trips, errors, robustness. Its golden files (dumps,
+# canonical prints, diagnostics) are cases of the one golden harness, tests/golden
+# (ok_text_* and fail_text_*).
 csl_test(frontend_text_tests
   SOURCES
     reader_test.cpp
-    golden_test.cpp
     printer_test.cpp
     errors_test.cpp
     robustness_test.cpp

@@ -52,14 +52,18 @@ void expect_round_trip(const ast::Document& document) {
   EXPECT_EQ(ast::dump(canonical_order(document), false), ast::dump(*reread.document, false));
 }
 
+// The text inputs of the golden to-text cases (tests/golden/to-text/*.csl).
 TEST(Printer, RoundTripsEveryGoldenInput) {
-  for (const auto& entry : std::filesystem::directory_iterator(data_path("valid"))) {
+  int files = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(std::string(CSL_SOURCE_DIR) + "/tests/golden/to-text")) {
     if (entry.path().extension() != ".csl") continue;
     SCOPED_TRACE(entry.path().string());
     Parsed parsed = parse(slurp(entry.path().string()));
     ASSERT_TRUE(parsed.document) << parsed.errors;
     expect_round_trip(*parsed.document);
+    ++files;
   }
+  EXPECT_GE(files, 8);
 }
 
 TEST(Printer, CanonicalInputPrintsItselfAndDumpsEqual) {

@@ -1,5 +1,5 @@
 #pragma once
-// Helpers shared by the text front end tests: read a string or a data file, and show
+// Helpers shared by the text front end tests: read a string or a file, and show
 // diagnostics as "LINE:COL: message" lines.
 #include <fstream>
 #include <optional>
@@ -12,10 +12,6 @@
 #include "support/source.h"
 
 namespace csl::frontend::testing {
-
-inline std::string data_path(const std::string& relative) {
-  return std::string(CSL_SOURCE_DIR) + "/tests/frontend_text/data/" + relative;
-}
 
 inline std::string slurp(const std::string& path) {
   std::ifstream in(path, std::ios::binary);

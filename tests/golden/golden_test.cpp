@@ -34,6 +34,9 @@ struct GoldenCase {
   std::string name;     // the file name
 };
 
+// gtest prints a failing case by its input path.
+void PrintTo(const GoldenCase& c, std::ostream* os) { *os << c.input; }
+
 bool is_case_input(const fs::path& path) {
   const std::string ext = path.extension().string();
   return (ext == ".xml" || ext == ".csl") && path.filename().string().find(".patch.") == std::string::npos;

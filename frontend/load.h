@@ -12,7 +12,7 @@
 
 namespace csl::frontend {
 
-enum class Syntax { Xml, Text };
+using Syntax = ast::Syntax;  // Xml or Text
 
 // By extension (.xml / .csl) when it has one of those, else by content: XML when the
 // first non-blank character (after an optional UTF-8 byte-order mark) is '<'.

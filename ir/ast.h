@@ -14,6 +14,10 @@
 
 namespace csl::ast {
 
+// The syntax a document was read from: XML (the paper's format) or the text syntax
+// (docs/SYNTAX.md). The checker words its messages in it (ir/checker_messages.h).
+enum class Syntax { Xml, Text };
+
 // A name in the source with where it was written.
 struct Ref {
   std::string text;
@@ -114,6 +118,7 @@ struct Element {
 struct MclDocument {
   std::vector<Element> elements;
   Location location;
+  Syntax syntax = Syntax::Xml;
 };
 
 // RPL commands. ADD carries the element to add; UPDATE the replacement element.
@@ -141,6 +146,7 @@ struct Command {
 struct RplProgram {
   std::vector<Command> commands;
   Location location;
+  Syntax syntax = Syntax::Xml;
 };
 
 struct Document {

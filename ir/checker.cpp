@@ -47,6 +47,7 @@ std::vector<std::string> primitive_ids(const MissionMap& missions) {
 
 // TOKEN and TASK at the top level: mission exists and is primitive; task ids unique.
 void check_initial_tasks(const ast::MclDocument& doc, const MissionMap& missions, Diagnostics& diags) {
+  const Words words(doc.syntax);
   std::unordered_map<std::string, const ast::Element*> seen;
   seen.reserve(doc.elements.size());
   std::vector<std::string> primitives;
@@ -64,7 +65,7 @@ void check_initial_tasks(const ast::MclDocument& doc, const MissionMap& missions
                                                              : std::get<ast::Task>(e.node).mission;
     const ast::Ref& task = e.id();
     auto it = missions.find(mission.text);
-    auto what = [&] { return std::string(to_string(e.kind())) + " '" + task.text + "'"; };
+    auto what = [&] { return words.element(e.kind()) + " '" + task.text + "'"; };
     if (it == missions.end()) {
       diags.error(mission.location.known() ? mission.location : e.location(),
                   "unknown mission '" + mission.text + "' in " + what() + hint(mission.text));
@@ -76,7 +77,7 @@ void check_initial_tasks(const ast::MclDocument& doc, const MissionMap& missions
     if (auto [pos, fresh] = seen.emplace(task.text, &e); !fresh) {
       Diagnostic& d = diags.error(task.location.known() ? task.location : e.location(),
                                   "duplicate task id '" + task.text + "': already used by " +
-                                      std::string(to_string(pos->second->kind())) + " at " +
+                                      words.element(pos->second->kind()) + " at " +
                                       describe(pos->second->location()));
       d.notes.push_back(DiagnosticNote{pos->second->location(), "task '" + task.text + "' first created here"});
     }
@@ -98,7 +99,8 @@ std::optional<LoadedController> check_mcl(const ast::MclDocument& document, Diag
   check_initial_tasks(document, missions, diagnostics);
 
   LoadedController loaded;
-  bool added = add_elements(loaded.net, MissionId::none(), declarations, 0.0, diagnostics).has_value();
+  bool added =
+      add_elements(loaded.net, MissionId::none(), declarations, 0.0, diagnostics, document.syntax).has_value();
   if (!added || diagnostics.error_count() != errors_before) return std::nullopt;
 
   loaded.tasks.reserve(document.elements.size() - declarations.size());
@@ -116,6 +118,7 @@ std::optional<LoadedController> check_mcl(const ast::MclDocument& document, Diag
 
 bool check_rpl_standalone(const ast::RplProgram& program, Diagnostics& diagnostics) {
   std::size_t errors_before = diagnostics.error_count();
+  const Words words(program.syntax);
   for (std::size_t i = 0; i < program.commands.size(); ++i) {
     const ast::Command& command = program.commands[i];
     std::string where = "command " + std::to_string(i + 1) + " (line " +
@@ -125,30 +128,36 @@ bool check_rpl_standalone(const ast::RplProgram& program, Diagnostics& diagnosti
       ElementKind kind = add->element.kind();
       if (kind == ElementKind::Token || kind == ElementKind::Task) {
         if (add->parent) {
+          const std::string element = words.element(kind);
           local.error(add->parent->location.known() ? add->parent->location : add->location,
-                      "ADD_ACTION of a " + std::string(to_string(kind)) +
-                          " takes no parent; a " + std::string(to_string(kind)) +
-                          " names its mission with mid");
+                      words.text() ? "'add into' a mission cannot add a " + element + "; a " + element +
+                                         " names its mission after 'in' (add it at the top level)"
+                                   : "ADD_ACTION of a " + element + " takes no parent; a " + element +
+                                         " names its mission with mid");
         }
       } else {
         const ast::Element* element = &add->element;
-        check_elements_standalone(std::span<const ast::Element* const>(&element, 1), local);
+        check_elements_standalone(std::span<const ast::Element* const>(&element, 1), local, program.syntax);
       }
     } else if (const auto* update = std::get_if<ast::UpdateCommand>(&command.action)) {
       if (const auto* m = std::get_if<ast::Mission>(&update->replacement)) {
         if (m->mid.text != update->target.text) {
           local.error(m->mid.location.known() ? m->mid.location : m->location,
-                      "UPDATE_ACTION id '" + update->target.text + "' differs from its MISSION mid '" +
-                          m->mid.text + "'; they must be equal");
+                      words.either("UPDATE_ACTION id '", "update of '") + update->target.text +
+                          words.either("' differs from its MISSION mid '", "' names mission '") + m->mid.text +
+                          "'; they must be equal");
         }
         if (!m->is_primitive()) {
-          local.error(m->location, "UPDATE_ACTION replaces a primitive mission: MISSION '" + m->mid.text +
-                                       "' must hold one TRAVEL or TRACK; to change a composite, "
-                                       "use DELETE then ADD");
+          local.error(m->location,
+                      words.text() ? "update replaces a primitive mission: mission '" + m->mid.text +
+                                         "' must be '= PRIMITIVE;'; to change a composite, use delete then add"
+                                   : "UPDATE_ACTION replaces a primitive mission: MISSION '" + m->mid.text +
+                                         "' must hold one TRAVEL or TRACK; to change a composite, "
+                                         "use DELETE then ADD");
         } else {
-          check_primitive(*m->primitive, m->mid.text, local);
+          check_primitive(*m->primitive, m->mid.text, local, program.syntax);
           if (!m->children.empty()) {
-            local.error(m->location, "MISSION '" + m->mid.text +
+            local.error(m->location, words.element(ElementKind::Mission) + " '" + m->mid.text +
                                          "' has a primitive and also child elements");
           }
         }
@@ -156,12 +165,13 @@ bool check_rpl_standalone(const ast::RplProgram& program, Diagnostics& diagnosti
         const auto& arc = std::get<ast::InputArc>(update->replacement);
         if (arc.id.text != update->target.text) {
           local.error(arc.id.location.known() ? arc.id.location : arc.location,
-                      "UPDATE_ACTION id '" + update->target.text + "' differs from its IARC id '" +
-                          arc.id.text + "'; they must be equal");
+                      words.either("UPDATE_ACTION id '", "update of '") + update->target.text +
+                          words.either("' differs from its IARC id '", "' names iarc '") + arc.id.text +
+                          "'; they must be equal");
         }
         if (const auto* t = std::get_if<ast::TimerCondition>(&arc.condition.test)) {
           if (!(t->seconds > 0)) {
-            local.error(arc.condition.location, "IARC '" + arc.id.text +
+            local.error(arc.condition.location, words.element(ElementKind::InputArc) + " '" + arc.id.text +
                                                     "': the timer must be a positive number of seconds");
           }
         }

@@ -21,8 +21,6 @@ struct Decl {
   std::int32_t added = -1;  // the entity's index once added
 };
 
-std::string kind_name(ElementKind k) { return std::string(to_string(k)); }
-
 // A reference resolved either to a batch declaration or to a live Net entity.
 struct Target {
   ElementKind kind = ElementKind::Mission;
@@ -36,8 +34,9 @@ class Builder {
  public:
   // allow_unknown: references that the batch does not declare are not errors (the
   // standalone check of an RPL ADD, which cannot see the controller).
-  Builder(Net& net, Diagnostics& diags, bool allow_unknown = false)
-      : net_(net), diags_(diags), allow_unknown_(allow_unknown) {}
+  // syntax: the words of the messages (checker_messages.h).
+  Builder(Net& net, Diagnostics& diags, ast::Syntax syntax, bool allow_unknown = false)
+      : net_(net), diags_(diags), syntax_(syntax), words_(syntax), allow_unknown_(allow_unknown) {}
 
   // Sizes the tables for a batch (one allocation each instead of growing).
   void reserve(std::span<const ast::Element* const> elements) {
@@ -58,10 +57,11 @@ class Builder {
     }
     for (const ast::Element* e : elements) {
       if (e->kind() == ElementKind::Token || e->kind() == ElementKind::Task) {
-        std::string where = owner ? "inside MISSION '" + owner->mid.text + "'" : "here";
-        diags_.error(e->location(), kind_name(e->kind()) + " '" + e->id().text +
-                                        "' is not allowed " + where +
-                                        "; TOKEN and TASK belong at the top level of MCL");
+        std::string where = owner ? "inside " + kind_name(ElementKind::Mission) + " '" + owner->mid.text + "'" : "here";
+        diags_.error(e->location(), kind_name(e->kind()) + " '" + e->id().text + "' is not allowed " + where +
+                                        words_.either("; TOKEN and TASK belong at the top level of MCL",
+                                                      "; tokens and tasks belong at the top level of 'mcl' "
+                                                      "(or in an RPL 'add')"));
       }
     }
   }
@@ -70,12 +70,12 @@ class Builder {
     for (const Decl& d : decls_) {
       if (d.kind == ElementKind::InputArc) {
         const auto& arc = std::get<ast::InputArc>(d.element->node);
-        resolve_mission(arc.mission, "IARC", arc.id.text);
-        resolve_transition(arc.transition, "IARC", arc.id.text);
+        resolve_mission(arc.mission, ElementKind::InputArc, arc.id.text);
+        resolve_transition(arc.transition, ElementKind::InputArc, arc.id.text);
       } else if (d.kind == ElementKind::OutputArc) {
         const auto& arc = std::get<ast::OutputArc>(d.element->node);
-        resolve_transition(arc.transition, "OARC", arc.id.text);
-        resolve_mission(arc.mission, "OARC", arc.id.text);
+        resolve_transition(arc.transition, ElementKind::OutputArc, arc.id.text);
+        resolve_mission(arc.mission, ElementKind::OutputArc, arc.id.text);
       }
     }
   }
@@ -133,6 +133,9 @@ class Builder {
   }
 
  private:
+  // "MISSION" ... "TASK" in XML, "mission" ... "task" in the text syntax.
+  [[nodiscard]] std::string kind_name(ElementKind k) const { return words_.element(k); }
+
   static std::size_t count(const ast::Element& e) {
     std::size_t n = 1;
     if (const auto* m = std::get_if<ast::Mission>(&e.node)) {
@@ -150,12 +153,15 @@ class Builder {
     std::int32_t self = static_cast<std::int32_t>(decls_.size() - 1);
     if (const auto* m = std::get_if<ast::Mission>(&e.node)) {
       if (m->primitive) {
-        check_primitive(*m->primitive, m->mid.text, diags_);
+        check_primitive(*m->primitive, m->mid.text, diags_, syntax_);
         if (!m->children.empty()) {
-          diags_.error(m->location, "MISSION '" + m->mid.text + "' has a " +
-                                        std::string(to_string(m->primitive->behavior)) +
-                                        " and also child elements; a mission is either "
-                                        "primitive (one TRAVEL or TRACK) or composite");
+          diags_.error(m->location,
+                       words_.text() ? "mission '" + m->mid.text + "' has a primitive and also child elements; "
+                                           "a mission is either primitive ('= PRIMITIVE;') or composite ('{ ... }')"
+                                     : "MISSION '" + m->mid.text + "' has a " +
+                                           std::string(to_string(m->primitive->behavior)) +
+                                           " and also child elements; a mission is either "
+                                           "primitive (one TRAVEL or TRACK) or composite");
         }
       } else {
         std::vector<const ast::Element*> children;
@@ -166,7 +172,7 @@ class Builder {
     } else if (const auto* a = std::get_if<ast::InputArc>(&e.node)) {
       if (const auto* t = std::get_if<ast::TimerCondition>(&a->condition.test)) {
         if (!(t->seconds > 0)) {
-          diags_.error(a->condition.location, "IARC '" + a->id.text +
+          diags_.error(a->condition.location, kind_name(ElementKind::InputArc) + " '" + a->id.text +
                                                   "': the timer must be a positive number of "
                                                   "seconds, not " + format_number(t->seconds));
         }
@@ -253,10 +259,10 @@ class Builder {
     return out;
   }
 
-  void resolve_mission(const ast::Ref& ref, const char* arc_kind, const std::string& arc_id) {
+  void resolve_mission(const ast::Ref& ref, ElementKind arc_kind, const std::string& arc_id) {
     Target t = lookup(ref.text);
     if (t.found && t.kind == ElementKind::Mission && t.primitive) return;  // the common case
-    std::string arc = std::string(arc_kind) + " '" + arc_id + "'";
+    std::string arc = kind_name(arc_kind) + " '" + arc_id + "'";
     if (!t.found) {
       if (allow_unknown_) return;
       diags_.error(ref.location, "unknown mission '" + ref.text + "' in " + arc +
@@ -273,10 +279,10 @@ class Builder {
     }
   }
 
-  void resolve_transition(const ast::Ref& ref, const char* arc_kind, const std::string& arc_id) {
+  void resolve_transition(const ast::Ref& ref, ElementKind arc_kind, const std::string& arc_id) {
     Target t = lookup(ref.text);
     if (t.found && t.kind == ElementKind::Transition) return;  // the common case
-    std::string arc = std::string(arc_kind) + " '" + arc_id + "'";
+    std::string arc = kind_name(arc_kind) + " '" + arc_id + "'";
     if (!t.found) {
       if (allow_unknown_) return;
       diags_.error(ref.location, "unknown transition '" + ref.text + "' in " + arc +
@@ -290,6 +296,8 @@ class Builder {
 
   Net& net_;
   Diagnostics& diags_;
+  ast::Syntax syntax_;
+  Words words_;
   bool allow_unknown_;
   std::vector<Decl> decls_;
   // Keys are copies: short ids live inside the node (SSO), so a probe touches no AST.
@@ -300,9 +308,9 @@ class Builder {
 
 std::optional<AddedEntities> add_elements(Net& net, MissionId scope,
                                           std::span<const ast::Element* const> elements,
-                                          double since, Diagnostics& diagnostics) {
+                                          double since, Diagnostics& diagnostics, ast::Syntax syntax) {
   std::size_t errors_before = diagnostics.error_count();
-  Builder builder(net, diagnostics);
+  Builder builder(net, diagnostics, syntax);
   builder.reserve(elements);
   builder.collect(elements, -1, nullptr);
   builder.resolve();
@@ -311,10 +319,10 @@ std::optional<AddedEntities> add_elements(Net& net, MissionId scope,
 }
 
 bool check_elements_standalone(std::span<const ast::Element* const> elements,
-                               Diagnostics& diagnostics) {
+                               Diagnostics& diagnostics, ast::Syntax syntax) {
   std::size_t errors_before = diagnostics.error_count();
   Net empty;
-  Builder builder(empty, diagnostics, /*allow_unknown=*/true);
+  Builder builder(empty, diagnostics, syntax, /*allow_unknown=*/true);
   builder.reserve(elements);
   builder.collect(elements, -1, nullptr);
   builder.resolve();

@@ -24,15 +24,17 @@ struct AddedEntities {
 };
 
 // elements: MISSION, TRANSITION, IARC, OARC (TOKEN/TASK are reported as misplaced).
-// since: the time stamp of new input arcs (their timer reference).
+// since: the time stamp of new input arcs (their timer reference). syntax: the one the
+// elements were written in; the messages use its words (checker_messages.h).
 std::optional<AddedEntities> add_elements(Net& net, MissionId scope,
                                           std::span<const ast::Element* const> elements,
-                                          double since, Diagnostics& diagnostics);
+                                          double since, Diagnostics& diagnostics,
+                                          ast::Syntax syntax = ast::Syntax::Xml);
 
 // The same checks without a controller: ids unique within the batch, primitives and
 // timers well formed, references that name batch elements of the right kind; references
 // to elements outside the batch are not errors (the controller may hold them).
 bool check_elements_standalone(std::span<const ast::Element* const> elements,
-                               Diagnostics& diagnostics);
+                               Diagnostics& diagnostics, ast::Syntax syntax = ast::Syntax::Xml);
 
 }  // namespace csl::ir

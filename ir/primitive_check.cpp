@@ -3,6 +3,7 @@
 #include <cmath>
 #include <string>
 
+#include "ir/checker_messages.h"
 #include "support/numbers.h"
 
 namespace csl::ir {
@@ -39,10 +40,9 @@ bool segments_meet(P a, P b, P c, P d) {
   return false;
 }
 
-std::string point_name(std::size_t i) { return "POINT " + std::to_string(i + 1); }
-
-void check_polygon(const ast::Primitive& prim, const std::string& where, Diagnostics& diags,
-                   bool& ok) {
+void check_polygon(const ast::Primitive& prim, const std::string& where, const Words& words,
+                   Diagnostics& diags, bool& ok) {
+  auto point_name = [&](std::size_t i) { return words.point(i); };
   const auto& pts = prim.points;
   std::size_t n = pts.size();
   std::vector<P> p(n);
@@ -54,8 +54,9 @@ void check_polygon(const ast::Primitive& prim, const std::string& where, Diagnos
       repeated = true;
       ok = false;
       if (j == 0) {
-        diags.error(pts[i].location, where + ": the last POINT repeats the first; a polygon is "
-                                             "closed implicitly, do not repeat its first point");
+        diags.error(pts[i].location, where + ": the last " + words.either("POINT", "point") +
+                                         " repeats the first; a polygon is closed implicitly, do not "
+                                         "repeat its first point");
       } else {
         diags.error(pts[j].location, where + ": " + point_name(j) + " repeats " + point_name(i) +
                                          "; a polygon needs distinct consecutive points");
@@ -121,43 +122,49 @@ bool plainly_fine(const ast::Primitive& prim) {
 
 }  // namespace
 
-bool check_primitive(const ast::Primitive& prim, std::string_view owner, Diagnostics& diags) {
+bool check_primitive(const ast::Primitive& prim, std::string_view owner, Diagnostics& diags,
+                     ast::Syntax syntax) {
   if (plainly_fine(prim)) return true;
   bool ok = true;
-  std::string where = std::string(to_string(prim.behavior)) + " of mission '" +
-                      std::string(owner) + "'";
+  const Words words(syntax);
+  // XML: "TRAVEL of mission '7'"; text: "mission '7'" (its one primitive is named below).
+  std::string where = (words.text() ? std::string() : std::string(to_string(prim.behavior)) + " of ") +
+                      "mission '" + std::string(owner) + "'";
   if (prim.dimension < 0 || prim.dimension > 2) {
-    diags.error(prim.location, where + ": DIMENSION must be 0, 1 or 2, not " +
-                                   std::to_string(prim.dimension));
+    diags.error(prim.location, where + words.either(": DIMENSION", ": the primitive's dimension") +
+                                   " must be 0, 1 or 2, not " + std::to_string(prim.dimension));
     return false;
   }
   if (prim.reference != "INERTIAL") {
     ok = false;
-    diags.error(prim.location, where + ": REFERENCE must be INERTIAL, not '" + prim.reference + "'");
+    diags.error(prim.location, where + words.either(": REFERENCE", ": reference") +
+                                   " must be INERTIAL, not '" + prim.reference + "'");
   }
   if (prim.radius && !(*prim.radius > 0)) {
     ok = false;
-    diags.error(prim.location, where + ": RADIUS must be positive (metres), not " +
-                                   format_number(*prim.radius));
+    diags.error(prim.location, where + words.either(": RADIUS", ": radius") +
+                                   " must be positive (metres), not " + format_number(*prim.radius));
   }
   if (prim.width && !(*prim.width > 0)) {
     ok = false;
-    diags.error(prim.location, where + ": WIDTH must be positive (metres), not " +
-                                   format_number(*prim.width));
+    diags.error(prim.location, where + words.either(": WIDTH", ": width") +
+                                   " must be positive (metres), not " + format_number(*prim.width));
   }
   std::size_t n = prim.points.size();
   std::string kind(to_string(prim.kind()));
   bool count_ok = true;
+  // XML: "a visit line (DIMENSION 1) needs at least 2 POINTs"; text: "a visit line needs
+  // at least 2 points" (the text names the primitive by its kind only).
+  const std::string dimension = words.text() ? "" : " (DIMENSION " + std::to_string(prim.dimension) + ")";
   if (prim.dimension == 0 && n != 1) {
     count_ok = false;
-    diags.error(prim.location, where + ": a " + kind + " (DIMENSION 0) has exactly 1 POINT, not " +
-                                   std::to_string(n));
+    diags.error(prim.location, where + ": a " + kind + dimension + " has exactly 1 " +
+                                   words.either("POINT", "point") + ", not " + std::to_string(n));
   } else if (prim.dimension > 0 && n < static_cast<std::size_t>(min_points(prim.dimension))) {
     count_ok = false;
-    diags.error(prim.location, where + ": a " + kind + " (DIMENSION " +
-                                   std::to_string(prim.dimension) + ") needs at least " +
-                                   std::to_string(min_points(prim.dimension)) + " POINTs, not " +
-                                   std::to_string(n));
+    diags.error(prim.location, where + ": a " + kind + dimension + " needs at least " +
+                                   std::to_string(min_points(prim.dimension)) +
+                                   words.either(" POINTs", " points") + ", not " + std::to_string(n));
   }
   ok = ok && count_ok;
   bool ranges_ok = true;
@@ -165,17 +172,17 @@ bool check_primitive(const ast::Primitive& prim, std::string_view owner, Diagnos
     const ast::Point& pt = prim.points[i];
     if (!(pt.lat >= -90 && pt.lat <= 90)) {
       ranges_ok = false;
-      diags.error(pt.location, where + ": " + point_name(i) + " has LAT " + format_number(pt.lat) +
-                                   "; latitude must be in [-90, 90]");
+      diags.error(pt.location, where + ": " + words.point(i) + words.either(" has LAT ", " has latitude ") +
+                                   format_number(pt.lat) + "; latitude must be in [-90, 90]");
     }
     if (!(pt.lon >= -180 && pt.lon <= 180)) {
       ranges_ok = false;
-      diags.error(pt.location, where + ": " + point_name(i) + " has LON " + format_number(pt.lon) +
-                                   "; longitude must be in [-180, 180]");
+      diags.error(pt.location, where + ": " + words.point(i) + words.either(" has LON ", " has longitude ") +
+                                   format_number(pt.lon) + "; longitude must be in [-180, 180]");
     }
   }
   ok = ok && ranges_ok;
-  if (prim.dimension == 2 && count_ok && ranges_ok) check_polygon(prim, where, diags, ok);
+  if (prim.dimension == 2 && count_ok && ranges_ok) check_polygon(prim, where, words, diags, ok);
   return ok;
 }
 

@@ -11,8 +11,9 @@
 
 namespace csl::ir {
 
-// owner: the mission id, for messages. Reports every problem; true if none.
+// owner: the mission id, for messages, which use the words of `syntax`. Reports every
+// problem; true if none.
 bool check_primitive(const ast::Primitive& primitive, std::string_view owner,
-                     Diagnostics& diagnostics);
+                     Diagnostics& diagnostics, ast::Syntax syntax = ast::Syntax::Xml);
 
 }  // namespace csl::ir

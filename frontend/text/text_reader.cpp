@@ -72,7 +72,10 @@ std::optional<ast::Document> read_text(const SourceManager& sources, SourceId fi
       diagnostics.error(Location{}, "text reader: unknown source file");
       return std::nullopt;
     }
-    return read(sources.file(file), limits, sink);
+    std::optional<ast::Document> document = read(sources.file(file), limits, sink);
+    // The checker words its messages in the syntax the user wrote.
+    if (document) std::visit([](auto& body) { body.syntax = ast::Syntax::Text; }, document->body);
+    return document;
   } catch (const detail::ErrorLimitReached&) {
     return std::nullopt;
   } catch (const std::bad_alloc&) {

@@ -29,8 +29,8 @@ TEST(Checker, AcceptsThePapersExample) {
 }
 
 TEST(Checker, UnknownMissionListsKnownIdsAndSuggestsNearest) {
-  std::string e = errors_of(mcl({mission("1"), mission("2"), mission("9"), transition("4"), iarc("5", "99", "4")}));
-  EXPECT_THAT(e, HasSubstr("unknown mission '99' in IARC '5'; primitive missions here are: 1, 2, 9; did you mean '9'?"));
+  std::string e = errors_of(mcl({mission("1"), mission("north"), mission("9"), transition("4"), iarc("5", "nort", "4")}));
+  EXPECT_THAT(e, HasSubstr("unknown mission 'nort' in IARC '5'; primitive missions here are: 1, 9, north; did you mean 'north'?"));
 }
 
 TEST(Checker, UnknownTransitionIsReported) {

@@ -1,2 +1,2 @@
 csl_test(experiment_tests SOURCES workload_test.cpp quality_test.cpp experiment_test.cpp
-         DEPS csl_experiment)
+         DEPS csl_experiment LibXml2::LibXml2)

@@ -3,15 +3,23 @@
 #include "experiment/experiment.h"
 
 #include <gtest/gtest.h>
+#include <libxml/parser.h>
+#include <libxml/tree.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
+#include <map>
+#include <memory>
 #include <set>
 #include <sstream>
 
 #include "experiment/cli.h"
 #include "experiment/engine_run.h"
 #include "experiment/quality.h"
+#include "sim/fleet/task_executor.h"
 
 namespace csl::experiment {
 namespace {
@@ -31,11 +39,44 @@ fs::path fresh_dir(const std::string& name) {
   return dir;
 }
 
-TEST(EngineRun, EveryMissionCompletesAndItsTimesAddUp) {
+const VehicleTrack* track_of(const EngineRun& run, const std::string& vehicle) {
+  for (const VehicleTrack& t : run.tracks) {
+    if (t.vehicle == vehicle) return &t;
+  }
+  return nullptr;
+}
+
+// The nearest the track came to `point` between two times, and where it was at `from`
+// (the sample nearest that time).
+struct Approach {
+  double nearest = std::numeric_limits<double>::infinity();
+  double start_distance = std::numeric_limits<double>::infinity();
+};
+Approach approach(const VehicleTrack& track, double from, double to, const sim::Vec2& point) {
+  Approach a;
+  double start_gap = std::numeric_limits<double>::infinity();
+  for (const TrackSample& s : track.samples) {
+    const double d = (s.position - point).norm();
+    if (std::abs(s.time - from) < start_gap) {
+      start_gap = std::abs(s.time - from);
+      a.start_distance = d;
+    }
+    if (s.time >= from - 1 && s.time <= to + 1) a.nearest = std::min(a.nearest, d);
+  }
+  return a;
+}
+
+TEST(EngineRun, EveryMissionIsFlownToItsPointByTheVehicleThatDidIt) {
   WorkloadOptions w;
   w.seed = 7;
   w.batches = 3;
   const Workload workload = generate_workload(w);
+  std::map<std::string, sim::Vec2> points;  // task id -> its visit point (local frame)
+  for (const Batch& b : workload.batches) {
+    for (const Arrival& a : b.arrivals) points.emplace(a.task, a.point);
+  }
+  // Track samples are one a second: a vehicle moves this far between two.
+  const double sample_gap = w.speed * 1.0;
   for (RunKind kind : {RunKind::Distributed, RunKind::Greedy, RunKind::Improved}) {
     EngineRunOptions o;
     o.kind = kind;
@@ -51,9 +92,16 @@ TEST(EngineRun, EveryMissionCompletesAndItsTimesAddUp) {
       EXPECT_LT(m.csl_seconds(), 10) << m.task;  // one file a cycle: a short queue at most
       EXPECT_GE(m.allocation_seconds(), 0) << m.task;
       EXPECT_GT(m.flying_seconds(), 0) << m.task;
-      EXPECT_NEAR(m.csl_seconds() + m.allocation_seconds() + m.flying_seconds(),
-                  m.total_seconds(), 1e-9);
-      EXPECT_FALSE(m.agent.empty());
+      // The vehicle that did the task came within the acceptance radius of its point
+      // between the assignment and done, and no faster than it can fly from where it
+      // was when the task was assigned.
+      const VehicleTrack* track = track_of(*run, m.agent);
+      ASSERT_NE(track, nullptr) << m.task << " done by an unknown vehicle '" << m.agent << "'";
+      ASSERT_EQ(points.count(m.task), 1u) << m.task;
+      const Approach a = approach(*track, m.assigned, m.done, points.at(m.task));
+      EXPECT_LE(a.nearest, sim::kDefaultAcceptanceRadius + sample_gap) << m.task;
+      EXPECT_GE(m.flying_seconds() * w.speed + sim::kDefaultAcceptanceRadius + sample_gap, a.start_distance)
+          << m.task;
       EXPECT_GE(m.assignments, 1);
       EXPECT_TRUE(patches.insert(m.patch).second);
       const BatchRecord& b = run->batches[static_cast<std::size_t>(m.batch)];
@@ -69,6 +117,42 @@ TEST(EngineRun, EveryMissionCompletesAndItsTimesAddUp) {
       EXPECT_TRUE(fs::exists(fs::path(o.dir) / "rpl" / (std::to_string(n) + ".xml")));
     }
   }
+}
+
+struct DocDeleter {
+  void operator()(xmlDoc* d) const { xmlFreeDoc(d); }
+};
+struct Svg {
+  std::unique_ptr<xmlDoc, DocDeleter> doc;  // null when the text is not well-formed XML
+};
+Svg parse_svg(const std::string& text) {
+  return Svg{std::unique_ptr<xmlDoc, DocDeleter>(
+      xmlReadMemory(text.data(), static_cast<int>(text.size()), "figure.svg", nullptr,
+                    XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING))};
+}
+
+int count(xmlNode* node, const char* name) {
+  int n = 0;
+  for (xmlNode* c = node; c != nullptr; c = c->next) {
+    if (c->type == XML_ELEMENT_NODE && xmlStrcmp(c->name, reinterpret_cast<const xmlChar*>(name)) == 0) ++n;
+    n += count(c->children, name);
+  }
+  return n;
+}
+
+// The content of every <text> element, in document order.
+std::vector<std::string> texts(xmlNode* node) {
+  std::vector<std::string> out;
+  for (xmlNode* c = node; c != nullptr; c = c->next) {
+    if (c->type == XML_ELEMENT_NODE && xmlStrcmp(c->name, reinterpret_cast<const xmlChar*>("text")) == 0) {
+      xmlChar* content = xmlNodeGetContent(c);
+      out.emplace_back(reinterpret_cast<const char*>(content));
+      xmlFree(content);
+    }
+    std::vector<std::string> inner = texts(c->children);
+    out.insert(out.end(), inner.begin(), inner.end());
+  }
+  return out;
 }
 
 TEST(Experiment, WritesTheTableTheCsvAndTheFigures) {
@@ -93,10 +177,33 @@ TEST(Experiment, WritesTheTableTheCsvAndTheFigures) {
   EXPECT_EQ(lines, 1 + 3 * generate_workload(o.workload).missions());  // three runs
   const std::string quality = read(fs::path(o.out_dir) / "quality.csv");
   EXPECT_EQ(std::count(quality.begin(), quality.end(), '\n'), 1 + 3);
-  for (const char* svg : {"figure13-trajectories.svg", "figure14-breakdown.svg"}) {
-    const std::string text = read(fs::path(o.out_dir) / svg);
-    EXPECT_EQ(text.rfind("<svg xmlns=\"http://www.w3.org/2000/svg\"", 0), 0u) << svg;
-    EXPECT_NE(text.find("</svg>"), std::string::npos) << svg;
+
+  // Figure 13: per vehicle its flown track and its optimal route (two polylines) and its
+  // start (a triangle), one circle per visit point, a legend entry per vehicle.
+  const Svg trajectories = parse_svg(read(fs::path(o.out_dir) / "figure13-trajectories.svg"));
+  ASSERT_NE(trajectories.doc, nullptr);
+  xmlNode* root = xmlDocGetRootElement(trajectories.doc.get());
+  ASSERT_STREQ(reinterpret_cast<const char*>(root->name), "svg");
+  ASSERT_NE(root->ns, nullptr);
+  EXPECT_STREQ(reinterpret_cast<const char*>(root->ns->href), "http://www.w3.org/2000/svg");
+  EXPECT_EQ(count(root, "polyline"), 2 * o.workload.vehicles);
+  EXPECT_EQ(count(root, "polygon"), o.workload.vehicles);
+  EXPECT_GE(count(root, "circle"), 1);
+  const std::vector<std::string> labels = texts(root);
+  for (const char* legend : {"uav1 flown (Dubins)", "uav2 point-mass optimum", "east (km)"}) {
+    EXPECT_NE(std::find(labels.begin(), labels.end(), legend), labels.end()) << legend;
+  }
+
+  // Figure 14: a bar of three parts for the paper and for each of the three runs.
+  const Svg breakdown = parse_svg(read(fs::path(o.out_dir) / "figure14-breakdown.svg"));
+  ASSERT_NE(breakdown.doc, nullptr);
+  root = xmlDocGetRootElement(breakdown.doc.get());
+  ASSERT_STREQ(reinterpret_cast<const char*>(root->name), "svg");
+  EXPECT_EQ(count(root, "rect"), 1 + 4 * 3 + 3);  // background, 4 bars, 3 legend keys
+  const std::vector<std::string> bars = texts(root);
+  for (const char* label : {"paper (HIL, internet)", "this run, distributed", "this run, greedy",
+                            "this run, improved"}) {
+    EXPECT_NE(std::find(bars.begin(), bars.end(), label), bars.end()) << label;
   }
 }
 

@@ -61,8 +61,10 @@ TEST(Quality, InvariantsOnEveryBatch) {
   o.batches = 10;
   const std::vector<QualityRow> rows = run_quality(chained_problems(generate_workload(o)), {8});
   ASSERT_EQ(rows.size(), 10u);
+  int checked = 0;
   for (const QualityRow& r : rows) {
     if (r.tasks == 0) continue;
+    ++checked;
     ASSERT_TRUE(r.fleet_optimum && r.exact_dubins && r.exact_point_mass);
     const double eps = 1e-9 * r.greedy.makespan;
     EXPECT_LE(r.improved.makespan, r.greedy.makespan + eps);          // improved never worse
@@ -72,6 +74,7 @@ TEST(Quality, InvariantsOnEveryBatch) {
     EXPECT_LE(*r.exact_point_mass, *r.exact_dubins + eps);            // straight lines: a bound
     EXPECT_LE(*r.exact_point_mass, *r.fleet_optimum + eps);
   }
+  EXPECT_GE(checked, 5);  // the invariants were checked on batches that have tasks
   const QualitySummary s = summarise_quality(rows);
   EXPECT_GE(s.greedy.to_fleet_optimum.min, 1 - 1e-9);
   EXPECT_GE(s.improved.to_fleet_optimum.min, 1 - 1e-9);

@@ -3,10 +3,11 @@
 // no crash, no hang, no exception.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <chrono>
 #include <random>
+#include <sstream>
 
-#include "frontend/text/text_printer.h"
 #include "text_test_support.h"
 
 namespace csl::frontend::testing {
@@ -49,7 +50,23 @@ TEST(Robustness, NulBytesAndBinaryGarbage) {
   }
 }
 
-TEST(Robustness, GarbageMadeOfValidWordsTerminates) {
+// Each diagnostic line is "LINE:COL: message" with a position inside the text.
+void expect_located(const std::string& errors, const std::string& text) {
+  const auto lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1;
+  std::istringstream in(errors);
+  for (std::string line; std::getline(in, line);) {
+    std::size_t line_number = 0, column = 0;
+    char colon1 = 0, colon2 = 0;
+    std::istringstream fields(line);
+    fields >> line_number >> colon1 >> column >> colon2;
+    EXPECT_TRUE(fields && colon1 == ':' && colon2 == ':') << line;
+    EXPECT_GE(line_number, 1u) << line;
+    EXPECT_LE(line_number, lines) << line;
+    EXPECT_GE(column, 1u) << line;
+  }
+}
+
+TEST(Robustness, GarbageMadeOfValidWordsEndsWithLocatedErrors) {
   const char* words[] = {"mcl", "rpl", "{", "}", "(", ")", ";", ":", "->", "mission", "iarc", "7", "\"s",
                          "=", "visit", "point", "when", "done", "update", "add", "into", ",", "\"x\""};
   std::mt19937 random(7);
@@ -57,10 +74,13 @@ TEST(Robustness, GarbageMadeOfValidWordsTerminates) {
     std::string text;
     for (int i = 0; i < 200; ++i) text += std::string(words[random() % std::size(words)]) + " ";
     Parsed parsed = parse(text);
-    if (parsed.document) {
-      Parsed reread = parse(write_text(*parsed.document));  // whatever parses must print and re-read
-      EXPECT_TRUE(reread.document) << reread.errors;
-    }
+    // 200 random words are never a document: the reader must say why, at positions in
+    // the text, and stop at the error limit (50, then "too many errors").
+    EXPECT_FALSE(parsed.document) << text;
+    const auto errors = std::count(parsed.errors.begin(), parsed.errors.end(), '\n');
+    EXPECT_GE(errors, 1) << text;
+    EXPECT_LE(errors, 51) << text;
+    expect_located(parsed.errors, text);
   }
 }
 

@@ -75,10 +75,12 @@ TEST(RoundTrip, TextThroughXmlGivesCanonicalText) {
 }
 
 TEST(RoundTrip, BothSyntaxesOfAnExampleSayTheSame) {
+  int pairs = 0;
   for (const std::string& path : inputs()) {
     if (fs::path(path).extension() != ".xml") continue;
     std::string twin = fs::path(path).replace_extension(".csl").string();
     if (!fs::exists(twin)) continue;
+    ++pairs;
     SCOPED_TRACE(path);
     SourceManager sources;
     Diagnostics diagnostics;
@@ -87,6 +89,7 @@ TEST(RoundTrip, BothSyntaxesOfAnExampleSayTheSame) {
     ASSERT_TRUE(xml && text);
     EXPECT_EQ(frontend::write_xml(*xml), frontend::write_xml(*text));
   }
+  EXPECT_GE(pairs, 10);  // the examples and the golden to-xml cases come in both syntaxes
 }
 
 }  // namespace

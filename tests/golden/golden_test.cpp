@@ -4,6 +4,7 @@
 // succeed: `ok_` cases exit 0, `fail_` cases exit non-zero; any other name is an error.
 // Files named *.patch.* are inputs of other cases, not cases. CSL_UPDATE_GOLDEN=1
 // rewrites the expectations (scripts/update-golden.sh); the exit-code rule still holds.
+// An .expected or .args file without its case is an error too.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <spawn.h>
@@ -160,6 +161,20 @@ TEST(GoldenFolders, EachHoldsCases) {
                                      [](const GoldenCase& c) { return c.name.starts_with("fail_"); });
   EXPECT_GT(failing, 0);
   EXPECT_LT(failing, static_cast<std::ptrdiff_t>(cases.size()));
+}
+
+// An expectation or an argument file without its case is left over from a renamed or
+// deleted case: it would never be checked.
+TEST(GoldenFolders, EveryExpectationAndArgumentFileHasItsCase) {
+  const fs::path root = fs::path(CSL_SOURCE_DIR) / "tests" / "golden";
+  for (const char* command : kCommands) {
+    for (const auto& entry : fs::directory_iterator(root / command)) {
+      const std::string ext = entry.path().extension().string();
+      if (ext != ".expected" && ext != ".args") continue;
+      const fs::path input = fs::path(entry.path()).replace_extension();
+      EXPECT_TRUE(fs::exists(input) && is_case_input(input)) << entry.path() << " belongs to no case";
+    }
+  }
 }
 
 std::string case_name(const testing::TestParamInfo<GoldenCase>& info) {

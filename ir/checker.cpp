@@ -83,6 +83,36 @@ void check_initial_tasks(const ast::MclDocument& doc, const MissionMap& missions
   }
 }
 
+// How deep the composites a program adds nest at least, by id: an ADD into one of them
+// is at least one deeper, so that a patch of flat ADDs, each one level under the last,
+// is refused for nesting deeper than kMaxMissionDepth without seeing the controller.
+class AddedDepths {
+ public:
+  // The least depth of an ADD's target scope: 0 at the top level; a parent the program
+  // did not add is some mission, so at least 1.
+  [[nodiscard]] std::size_t scope_depth(const std::optional<ast::Ref>& parent) const {
+    if (!parent) return 0;
+    auto it = depth_.find(parent->text);
+    return it != depth_.end() ? it->second : 1;
+  }
+  // Records the composites of an added element (iteratively: its depth is not yet checked).
+  void add(const ast::Element& element, std::size_t scope_depth) {
+    std::vector<std::pair<const ast::Element*, std::size_t>> todo{{&element, scope_depth + 1}};
+    while (!todo.empty()) {
+      auto [e, depth] = todo.back();
+      todo.pop_back();
+      const auto* m = std::get_if<ast::Mission>(&e->node);
+      if (m == nullptr || m->is_primitive()) continue;
+      depth_[m->mid.text] = depth;
+      for (const ast::Element& child : m->children) todo.emplace_back(&child, depth + 1);
+    }
+  }
+  void remove(const std::string& id) { depth_.erase(id); }
+
+ private:
+  std::unordered_map<std::string, std::size_t> depth_;
+};
+
 }  // namespace
 
 std::optional<LoadedController> check_mcl(const ast::MclDocument& document, Diagnostics& diagnostics) {
@@ -116,6 +146,7 @@ std::optional<LoadedController> check_mcl(const ast::MclDocument& document, Diag
 
 bool check_rpl_standalone(const ast::RplProgram& program, Diagnostics& diagnostics) {
   std::size_t errors_before = diagnostics.error_count();
+  AddedDepths depths;
   for (std::size_t i = 0; i < program.commands.size(); ++i) {
     const ast::Command& command = program.commands[i];
     std::string where = "command " + std::to_string(i + 1) + " (line " +
@@ -132,8 +163,12 @@ bool check_rpl_standalone(const ast::RplProgram& program, Diagnostics& diagnosti
         }
       } else {
         const ast::Element* element = &add->element;
-        check_elements_standalone(std::span<const ast::Element* const>(&element, 1), local);
+        std::size_t scope_depth = depths.scope_depth(add->parent);
+        check_elements_standalone(std::span<const ast::Element* const>(&element, 1), local, scope_depth);
+        depths.add(add->element, scope_depth);
       }
+    } else if (const auto* del = std::get_if<ast::DeleteCommand>(&command.action)) {
+      depths.remove(del->target.text);
     } else if (const auto* update = std::get_if<ast::UpdateCommand>(&command.action)) {
       if (const auto* m = std::get_if<ast::Mission>(&update->replacement)) {
         if (m->mid.text != update->target.text) {

@@ -234,4 +234,10 @@ bool natural_less(std::string_view a, std::string_view b) {
   return a < b;  // equal under the natural order (e.g. "01" vs "1"): fall back to bytes
 }
 
+std::size_t mission_depth(const Net& net, MissionId mission) {
+  std::size_t depth = 0;
+  for (MissionId m = mission; m.valid(); m = net.mission(m).parent) ++depth;
+  return depth;
+}
+
 }  // namespace csl::ir

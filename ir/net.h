@@ -198,6 +198,10 @@ class Net {
 // them). Every ACTION is written.
 ast::MclDocument to_document(const Net& net);
 
+// How deeply a mission nests: 1 at the top level, its parent's depth + 1 below (0 for
+// none, the top-level scope). Walks the parents (at most ir::kMaxMissionDepth of them).
+std::size_t mission_depth(const Net& net, MissionId mission);
+
 // Natural order for ids: digit runs compare as numbers ("2" < "10"), the rest bytewise.
 bool natural_less(std::string_view a, std::string_view b);
 

@@ -8,6 +8,7 @@
 #include <unordered_map>
 
 #include "ir/checker_messages.h"
+#include "ir/net_limits.h"
 #include "ir/primitive_check.h"
 
 namespace csl::ir {
@@ -19,6 +20,7 @@ struct Decl {
   const ast::Element* element;
   std::int32_t scope;  // index of the enclosing composite's Decl; -1: the target scope
   std::int32_t added = -1;  // the entity's index once added
+  std::size_t depth = 0;    // missions: mission_depth once added
 };
 
 std::string kind_name(ElementKind k) { return std::string(to_string(k)); }
@@ -36,8 +38,10 @@ class Builder {
  public:
   // allow_unknown: references that the batch does not declare are not errors (the
   // standalone check of an RPL ADD, which cannot see the controller).
-  Builder(Net& net, Diagnostics& diags, bool allow_unknown = false)
-      : net_(net), diags_(diags), allow_unknown_(allow_unknown) {}
+  // scope_depth: the mission_depth of the scope the batch is added to (a lower bound
+  // when allow_unknown).
+  Builder(Net& net, Diagnostics& diags, std::size_t scope_depth, bool allow_unknown = false)
+      : net_(net), diags_(diags), allow_unknown_(allow_unknown), scope_depth_(scope_depth) {}
 
   // Sizes the tables for a batch (one allocation each instead of growing).
   void reserve(std::span<const ast::Element* const> elements) {
@@ -146,9 +150,21 @@ class Builder {
     if (check_unique(e, id)) {
       by_id_.emplace(id.text, static_cast<std::int32_t>(decls_.size()));
     }
-    decls_.push_back(Decl{e.kind(), &e, scope});
+    const std::size_t depth = (scope < 0 ? scope_depth_ : decls_[scope].depth) + 1;
+    decls_.push_back(Decl{e.kind(), &e, scope, -1, depth});
     std::int32_t self = static_cast<std::int32_t>(decls_.size() - 1);
     if (const auto* m = std::get_if<ast::Mission>(&e.node)) {
+      if (depth > kMaxMissionDepth) {
+        // Once per batch: what is below the first too-deep mission is deeper still.
+        if (!too_deep_reported_) {
+          diags_.error(m->location, "MISSION '" + m->mid.text + "' would be nested " +
+                                        (allow_unknown_ ? "at least " : "") + std::to_string(depth) +
+                                        " levels deep; missions nest at most " +
+                                        std::to_string(kMaxMissionDepth) + " levels");
+          too_deep_reported_ = true;
+        }
+        return;
+      }
       if (m->primitive) {
         check_primitive(*m->primitive, m->mid.text, diags_);
         if (!m->children.empty()) {
@@ -291,6 +307,8 @@ class Builder {
   Net& net_;
   Diagnostics& diags_;
   bool allow_unknown_;
+  std::size_t scope_depth_;
+  bool too_deep_reported_ = false;
   std::vector<Decl> decls_;
   // Keys are copies: short ids live inside the node (SSO), so a probe touches no AST.
   std::unordered_map<std::string, std::int32_t> by_id_;
@@ -302,7 +320,7 @@ std::optional<AddedEntities> add_elements(Net& net, MissionId scope,
                                           std::span<const ast::Element* const> elements,
                                           double since, Diagnostics& diagnostics) {
   std::size_t errors_before = diagnostics.error_count();
-  Builder builder(net, diagnostics);
+  Builder builder(net, diagnostics, mission_depth(net, scope));
   builder.reserve(elements);
   builder.collect(elements, -1, nullptr);
   builder.resolve();
@@ -311,10 +329,10 @@ std::optional<AddedEntities> add_elements(Net& net, MissionId scope,
 }
 
 bool check_elements_standalone(std::span<const ast::Element* const> elements,
-                               Diagnostics& diagnostics) {
+                               Diagnostics& diagnostics, std::size_t scope_depth) {
   std::size_t errors_before = diagnostics.error_count();
   Net empty;
-  Builder builder(empty, diagnostics, /*allow_unknown=*/true);
+  Builder builder(empty, diagnostics, scope_depth, /*allow_unknown=*/true);
   builder.reserve(elements);
   builder.collect(elements, -1, nullptr);
   builder.resolve();

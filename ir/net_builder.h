@@ -24,7 +24,8 @@ struct AddedEntities {
 };
 
 // elements: MISSION, TRANSITION, IARC, OARC (TOKEN/TASK are reported as misplaced).
-// since: the time stamp of new input arcs (their timer reference).
+// since: the time stamp of new input arcs (their timer reference). A mission that would
+// nest deeper than ir::kMaxMissionDepth in the resulting Net is an error.
 std::optional<AddedEntities> add_elements(Net& net, MissionId scope,
                                           std::span<const ast::Element* const> elements,
                                           double since, Diagnostics& diagnostics);
@@ -32,7 +33,9 @@ std::optional<AddedEntities> add_elements(Net& net, MissionId scope,
 // The same checks without a controller: ids unique within the batch, primitives and
 // timers well formed, references that name batch elements of the right kind; references
 // to elements outside the batch are not errors (the controller may hold them).
+// scope_depth: how deep the target scope is known to be at least (mission_depth), so
+// that a mission deeper than ir::kMaxMissionDepth is reported without the controller.
 bool check_elements_standalone(std::span<const ast::Element* const> elements,
-                               Diagnostics& diagnostics);
+                               Diagnostics& diagnostics, std::size_t scope_depth = 0);
 
 }  // namespace csl::ir

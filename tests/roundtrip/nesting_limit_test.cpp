@@ -1,0 +1,77 @@
+// A controller nesting missions exactly as deep as the checker allows (ir/net_limits.h)
+// is written and read back by both syntaxes: what the engine writes it can read again.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "frontend/load.h"
+#include "frontend/text/text_printer.h"
+#include "frontend/xml/xml_writer.h"
+#include "ir/ast_dump.h"
+#include "ir/checker.h"
+#include "ir/net_limits.h"
+#include "support/diagnostic_printer.h"
+
+namespace csl {
+namespace {
+
+// Composites n0 > n1 > ... nesting `levels` missions; the deepest is a primitive with a
+// point, inside a scope that also holds a transition and arcs.
+ast::MclDocument nested(std::size_t levels) {
+  auto ref = [](std::string s) { return ast::Ref{std::move(s), {}}; };
+  ast::Mission leaf;
+  leaf.mid = ref("n" + std::to_string(levels - 1));
+  ast::Primitive p;
+  p.points.push_back(ast::Point{35.0, -120.0, {}, {}});
+  leaf.primitive = p;
+  ast::Mission scope;
+  scope.mid = ref("n" + std::to_string(levels - 2));
+  scope.children.push_back(ast::Element{ast::Transition{ref("t"), {}}});
+  ast::InputArc in;
+  in.id = ref("i");
+  in.mission = leaf.mid;
+  in.transition = ref("t");
+  in.condition.test = ast::StatusCondition{ir::TaskStatus::Done, ir::Scope::Task};
+  scope.children.push_back(ast::Element{in});
+  scope.children.push_back(ast::Element{ast::OutputArc{ref("o"), ref("t"), leaf.mid, {}}});
+  scope.children.push_back(ast::Element{leaf});
+  ast::Element inner{std::move(scope)};
+  for (std::size_t i = levels - 2; i-- > 0;) {
+    ast::Mission m;
+    m.mid = ref("n" + std::to_string(i));
+    m.children.push_back(std::move(inner));
+    inner = ast::Element{std::move(m)};
+  }
+  ast::MclDocument doc;
+  doc.elements.push_back(std::move(inner));
+  return doc;
+}
+
+// Checks the document, writes its controller in the syntax and reads and checks it back.
+void expect_round_trip(frontend::Syntax syntax) {
+  Diagnostics diagnostics;
+  std::optional<ir::LoadedController> loaded = ir::check_mcl(nested(ir::kMaxMissionDepth), diagnostics);
+  ASSERT_TRUE(loaded);
+  ast::Document written{ir::to_document(loaded->net)};
+  std::string text = syntax == frontend::Syntax::Xml ? frontend::write_xml(written) : frontend::write_text(written);
+  SourceManager sources;
+  SourceId id = sources.add("deep", std::move(text));
+  std::optional<ast::Document> read = frontend::parse(sources, id, diagnostics, syntax);
+  std::ostringstream shown;
+  print_diagnostics(shown, sources, diagnostics);
+  ASSERT_TRUE(read) << shown.str();
+  const auto& mcl = std::get<ast::MclDocument>(read->body);
+  ASSERT_TRUE(ir::check_mcl(mcl, diagnostics)) << shown.str();
+  EXPECT_EQ(ast::dump(*read, false), ast::dump(written, false));
+}
+
+TEST(MissionNesting, AControllerAtExactlyTheLimitRoundTripsThroughTheXmlWriterAndReader) {
+  expect_round_trip(frontend::Syntax::Xml);
+}
+
+TEST(MissionNesting, AControllerAtExactlyTheLimitRoundTripsThroughTheTextWriterAndReader) {
+  expect_round_trip(frontend::Syntax::Text);
+}
+
+}  // namespace
+}  // namespace csl

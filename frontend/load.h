@@ -6,6 +6,8 @@
 #include <string>
 #include <string_view>
 
+#include "frontend/text/text_reader.h"
+#include "frontend/xml/limits.h"
 #include "ir/ast.h"
 #include "support/diagnostics.h"
 #include "support/source.h"
@@ -18,21 +20,31 @@ enum class Syntax { Xml, Text };
 // first non-blank character (after an optional UTF-8 byte-order mark) is '<'.
 Syntax detect_syntax(std::string_view path, std::string_view text);
 
+// The size limits of every CSL input, in one place for the tools' options (cslc and
+// cslrun --max-bytes, --max-elements, --max-tokens; docs/XML.md, docs/SYNTAX.md). They
+// stop bombs, not honest big files: the defaults read a 1,000,000-mission controller.
 struct ReadOptions {
-  // Files larger than this are refused before parsing (a mission file is kilobytes; a
-  // 10,000-mission controller is a few megabytes).
-  std::size_t max_bytes = std::size_t{64} << 20;
+  // Files larger than this are refused before reading.
+  std::size_t max_bytes = XmlLimits{}.max_bytes;
+  // XML elements in one document (the parser is stopped beyond).
+  std::size_t max_elements = XmlLimits{}.max_elements;
+  // Tokens of one text document (bounds the full reader's token list and parse tree).
+  std::size_t max_tokens = TextLimits{}.max_tokens;
+  // Off: a symbolic link is refused (files in folders others can write).
+  bool follow_symlinks = true;
 };
 
 // Reads a whole file into the source manager. Errors (cannot open, not a regular file,
-// too large) are reported at the file and give nothing. "-" reads standard input.
+// too large, a read error) are reported at the file and give nothing. "-" reads
+// standard input.
 std::optional<SourceId> read_source(SourceManager& sources, const std::string& path,
                                     Diagnostics& diagnostics, const ReadOptions& options = {});
 
 // Parses a source in the given syntax (or the detected one).
 std::optional<ast::Document> parse(const SourceManager& sources, SourceId id,
                                    Diagnostics& diagnostics,
-                                   std::optional<Syntax> syntax = std::nullopt);
+                                   std::optional<Syntax> syntax = std::nullopt,
+                                   const ReadOptions& options = {});
 
 // read_source + parse.
 std::optional<ast::Document> load(SourceManager& sources, const std::string& path,

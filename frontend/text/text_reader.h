@@ -18,10 +18,12 @@
 namespace csl::frontend {
 
 struct TextLimits {
-  // Larger inputs are rejected before lexing (a controller is kilobytes, not megabytes).
-  std::size_t max_bytes = std::size_t{8} << 20;  // 8 MiB
-  // Tokens the parser may see (bounds the memory of the token list and the parse tree).
-  std::size_t max_tokens = 2'000'000;
+  // Larger inputs are rejected before lexing. Like every size limit it stops bombs, not
+  // honest big files (a 100,000-mission controller is about 20 MB; cslc --max-bytes).
+  std::size_t max_bytes = std::size_t{256} << 20;  // 256 MiB
+  // Tokens the full (ANTLR) reader may see: bounds the memory of its token list and parse
+  // tree. The fast path of valid controllers keeps no token list (cslc --max-tokens).
+  std::size_t max_tokens = 40'000'000;
   // Nesting of '{' (the 'mcl {' or 'rpl {' block counts as one): deeper input is
   // rejected before parsing, so the recursive-descent parser cannot overflow the stack.
   std::size_t max_depth = 256;

@@ -31,12 +31,13 @@ struct GiveUp {};  // thrown by the element handlers, caught in the SAX callback
 
 class Reader {
  public:
-  Reader(const SourceFile& source, SourceId file) : source_(source), file_(file) {}
+  Reader(const SourceFile& source, SourceId file, const XmlLimits& limits)
+      : source_(source), file_(file), limits_(limits) {}
 
   std::optional<ast::Document> run() {
     std::string_view text = source_.text();
     // Entity and character references, comments, CDATA and the DOCTYPE: the full path.
-    if (text.size() > kMaxXmlInputBytes || text.find('&') != std::string_view::npos ||
+    if (text.size() > limits_.max_bytes || text.find('&') != std::string_view::npos ||
         text.find("<!") != std::string_view::npos) {
       return std::nullopt;
     }
@@ -186,7 +187,7 @@ class Reader {
   std::vector<ast::Element>& container() { return missions_.empty() ? doc_.elements : missions_.back().children; }
 
   void start(std::string_view name, int count, const xmlChar** attributes) {
-    if (++elements_ > kMaxXmlElements) throw GiveUp{};
+    if (++elements_ > limits_.max_elements) throw GiveUp{};
     if (next_tag_ >= tags_.size() || tags_[next_tag_].name(source_.text()) != name) throw GiveUp{};
     tag_ = &tags_[next_tag_++];
     here_ = at(tag_->offset);
@@ -341,6 +342,7 @@ class Reader {
 
   const SourceFile& source_;
   SourceId file_;
+  XmlLimits limits_;
   std::vector<SourcePositions::Tag> tags_;
   std::vector<SourcePositions::Attribute> attributes_;
   xmlParserCtxtPtr ctxt_ = nullptr;
@@ -365,8 +367,9 @@ class Reader {
 
 }  // namespace
 
-std::optional<ast::Document> fast_read_mcl(const SourceManager& sources, SourceId file) {
-  Reader reader(sources.file(file), file);
+std::optional<ast::Document> fast_read_mcl(const SourceManager& sources, SourceId file,
+                                           const XmlLimits& limits) {
+  Reader reader(sources.file(file), file, limits);
   return reader.run();
 }
 

@@ -11,11 +11,13 @@
 // (the same ids, values and locations; tests compare the two).
 #include <optional>
 
+#include "frontend/xml/limits.h"
 #include "ir/ast.h"
 #include "support/source.h"
 
 namespace csl::frontend::xml_detail {
 
-std::optional<ast::Document> fast_read_mcl(const SourceManager& sources, SourceId file);
+std::optional<ast::Document> fast_read_mcl(const SourceManager& sources, SourceId file,
+                                           const XmlLimits& limits = {});
 
 }  // namespace csl::frontend::xml_detail

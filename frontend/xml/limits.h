@@ -1,13 +1,18 @@
 #pragma once
-// Resource limits of the XML reader. They bound memory and time on hostile input; a
-// real controller is far below them. Nesting is bounded by libxml2 itself (256 levels
+// Resource limits of the XML reader. They stop bombs (entity expansion is refused
+// outright, see docs/XML.md), not honest big files: the defaults admit a controller of
+// well over 100,000 missions, and every tool can change them (cslc and cslrun
+// --max-bytes / --max-elements). Nesting is bounded by libxml2 itself (256 levels
 // without XML_PARSE_HUGE, which the reader never sets) and again by the AST conversion.
 #include <cstddef>
 
 namespace csl::frontend {
 
-inline constexpr std::size_t kMaxXmlInputBytes = std::size_t{16} * 1024 * 1024;
-inline constexpr std::size_t kMaxXmlElements = 200'000;
+struct XmlLimits {
+  std::size_t max_bytes = std::size_t{256} << 20;  // 256 MiB
+  std::size_t max_elements = 4'000'000;
+};
+
 inline constexpr int kMaxXmlNesting = 256;
 
 }  // namespace csl::frontend

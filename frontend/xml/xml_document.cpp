@@ -42,6 +42,7 @@ struct ErrorSink {
   bool stopped = false;        // the reader stopped the parser (and said why)
   std::size_t elements = 0;
   std::size_t errors_before = 0;
+  XmlLimits limits;
 };
 
 std::string trimmed(const char* message) {
@@ -130,10 +131,11 @@ void on_start_element(void* ctx, const xmlChar* localname, const xmlChar* prefix
   auto* ctxt = static_cast<xmlParserCtxtPtr>(ctx);
   ErrorSink* sink = sink_of(ctx);
   if (sink->stopped) return;
-  if (++sink->elements > kMaxXmlElements) {
+  if (++sink->elements > sink->limits.max_elements) {
     sink->diagnostics->error(here(ctxt, *sink),
-                             fmt::format("too many elements: the XML reader accepts at most {}",
-                                         kMaxXmlElements));
+                             fmt::format("too many elements: the XML reader accepts at most {} "
+                                         "(raise the limit with --max-elements)",
+                                         sink->limits.max_elements));
     sink->stopped = true;
     xmlStopParser(ctxt);
     return;
@@ -171,14 +173,14 @@ DocPtr parse(const SourceFile& source, ErrorSink& sink) {
 
 std::optional<ParsedXml> parse_xml(const SourceManager& sources, SourceId file,
                                    std::string_view dtd, std::string_view what_roots,
-                                   Diagnostics& diagnostics) {
+                                   Diagnostics& diagnostics, const XmlLimits& limits) {
   const SourceFile& source = sources.file(file);
   std::string_view text = source.text();
   Location start{file, 1, 1};
-  if (text.size() > kMaxXmlInputBytes) {
+  if (text.size() > limits.max_bytes) {
     diagnostics.error(start, fmt::format("the file is too large for the XML reader ({} bytes; "
-                                         "the limit is {} bytes)",
-                                         text.size(), kMaxXmlInputBytes));
+                                         "the limit is {} bytes, see --max-bytes)",
+                                         text.size(), limits.max_bytes));
     return std::nullopt;
   }
   if (blank(text)) {
@@ -188,7 +190,11 @@ std::optional<ParsedXml> parse_xml(const SourceManager& sources, SourceId file,
   }
 
   ParsedXml parsed;
-  ErrorSink sink{file, &diagnostics, &parsed.validity_errors};
+  ErrorSink sink;
+  sink.file = file;
+  sink.diagnostics = &diagnostics;
+  sink.validity = &parsed.validity_errors;
+  sink.limits = limits;
   sink.errors_before = diagnostics.error_count();
   ErrorHandlerGuard guard(&sink, on_error);
 

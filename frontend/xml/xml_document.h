@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "frontend/xml/libxml_ptr.h"
+#include "frontend/xml/limits.h"
 #include "frontend/xml/source_positions.h"
 #include "support/diagnostics.h"
 #include "support/source.h"
@@ -33,6 +34,6 @@ struct ParsedXml {
 // what_roots names the expected roots for messages, e.g. "<MCL> or <RPL>".
 std::optional<ParsedXml> parse_xml(const SourceManager& sources, SourceId file,
                                    std::string_view dtd, std::string_view what_roots,
-                                   Diagnostics& diagnostics);
+                                   Diagnostics& diagnostics, const XmlLimits& limits = {});
 
 }  // namespace csl::frontend::xml_detail

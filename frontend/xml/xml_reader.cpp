@@ -19,10 +19,10 @@ std::optional<ast::Document> read_xml(const SourceManager& sources, SourceId fil
                                       Diagnostics& diagnostics, const XmlReadOptions& options) {
   using namespace xml_detail;
   if (options.fast_path) {
-    if (std::optional<ast::Document> fast = fast_read_mcl(sources, file)) return fast;
+    if (std::optional<ast::Document> fast = fast_read_mcl(sources, file, options.limits)) return fast;
   }
   std::optional<ParsedXml> parsed =
-      parse_xml(sources, file, csl_dtd(), "<MCL> or <RPL>", diagnostics);
+      parse_xml(sources, file, csl_dtd(), "<MCL> or <RPL>", diagnostics, options.limits);
   if (!parsed) return std::nullopt;
 
   ReadContext context(*parsed, diagnostics, kCslVocabulary);

@@ -27,6 +27,7 @@ struct XmlReadOptions {
   // run (the same AST, much faster); anything else takes the full path. Off: always the
   // full path (tests compare the two).
   bool fast_path = true;
+  XmlLimits limits;
 };
 std::optional<ast::Document> read_xml(const SourceManager& sources, SourceId file,
                                       Diagnostics& diagnostics, const XmlReadOptions& options);

@@ -35,20 +35,82 @@ TEST(Loader, DirectoryIsNotAFile) {
   EXPECT_THAT(diagnostics.all().at(0).message, HasSubstr("is not a regular file"));
 }
 
-TEST(Loader, HundredMegabyteFileIsRefusedBeforeParsing) {
-  std::filesystem::path big = std::filesystem::temp_directory_path() / ("csl_loader_100mb_" + std::to_string(::getpid()) + ".xml");
-  {
-    std::ofstream out(big, std::ios::binary);
-    out << "<MCL>";
-    std::string chunk(1 << 20, ' ');
-    for (int i = 0; i < 100; ++i) out << chunk;
-    out << "</MCL>";
+// A file in this process's own temp folder, removed at the end of the test.
+class TempFile {
+ public:
+  TempFile(const std::string& name, const std::string& text)
+      : path_(std::filesystem::temp_directory_path() / ("csl_loader_" + std::to_string(::getpid()) + "_" + name)) {
+    std::ofstream(path_, std::ios::binary) << text;
   }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  ~TempFile() { std::filesystem::remove(path_); }
+  [[nodiscard]] std::string path() const { return path_.string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
+TEST(Loader, AFileOverTheByteLimitIsRefusedBeforeReading) {
+  TempFile big("big.xml", "<MCL>" + std::string(2 << 20, ' ') + "</MCL>");
   SourceManager sources;
   Diagnostics diagnostics;
-  EXPECT_FALSE(frontend::load(sources, big.string(), diagnostics));
-  EXPECT_THAT(diagnostics.all().at(0).message, HasSubstr("the limit is 64.0 MiB"));
-  std::filesystem::remove(big);
+  frontend::ReadOptions options;
+  options.max_bytes = 1 << 20;
+  EXPECT_FALSE(frontend::load(sources, big.path(), diagnostics, options));
+  EXPECT_THAT(diagnostics.all().at(0).message, HasSubstr("the limit is 1.0 MiB"));
+}
+
+TEST(Loader, TheDefaultLimitsReadAHundredThousandMissionController) {
+  std::string text = "mcl {\n";
+  for (int i = 0; i < 100'000; ++i) {
+    text += "  mission m" + std::to_string(i) + " = visit point (35, -120);\n  token k" + std::to_string(i) +
+            " in m" + std::to_string(i) + ";\n";
+  }
+  text += "}\n";
+  TempFile file("big.csl", text);
+  SourceManager sources;
+  Diagnostics diagnostics;
+  std::optional<ast::Document> document = frontend::load(sources, file.path(), diagnostics);
+  ASSERT_TRUE(document) << (diagnostics.all().empty() ? "" : diagnostics.all()[0].message);
+  EXPECT_EQ(std::get<ast::MclDocument>(document->body).elements.size(), 200'000u);
+}
+
+TEST(Loader, AReadErrorIsADiagnosticNotAnException) {
+  // /proc/self/mem is a regular file of size 0 whose read fails with EIO at offset 0.
+  SourceManager sources;
+  Diagnostics diagnostics;
+  EXPECT_FALSE(frontend::load(sources, "/proc/self/mem", diagnostics));
+  ASSERT_EQ(diagnostics.error_count(), 1u);
+  EXPECT_THAT(diagnostics.all()[0].message, HasSubstr("cannot read '/proc/self/mem': Input/output error"));
+}
+
+TEST(Loader, ASymbolicLinkIsRefusedWhenLinksAreNotFollowed) {
+  TempFile target("target.csl", "mcl {}\n");
+  std::filesystem::path link = target.path() + ".link";
+  std::filesystem::create_symlink(target.path(), link);
+  SourceManager sources;
+  Diagnostics followed;
+  EXPECT_TRUE(frontend::read_source(sources, link.string(), followed)) << followed.all().at(0).message;
+  frontend::ReadOptions options;
+  options.follow_symlinks = false;
+  Diagnostics refused;
+  EXPECT_FALSE(frontend::read_source(sources, link.string(), refused, options));
+  EXPECT_THAT(refused.all().at(0).message, HasSubstr("is a symbolic link"));
+  std::filesystem::remove(link);
+}
+
+TEST(Loader, AByteOrderMarkIsAcceptedInBothSyntaxes) {
+  for (const char* name : {"bom.csl", "bom.xml"}) {
+    std::string body = std::string(name) == "bom.csl" ? "mcl { mission 1 = visit point (1, 2); }\n"
+                                                      : "<MCL><MISSION mid=\"1\"><TRAVEL DIMENSION=\"0\" REFERENCE=\"INERTIAL\"><POINT "
+                                                        "LAT=\"1\" LON=\"2\"/></TRAVEL></MISSION></MCL>\n";
+    TempFile file(name, "\xEF\xBB\xBF" + body);
+    SourceManager sources;
+    Diagnostics diagnostics;
+    EXPECT_TRUE(frontend::load(sources, file.path(), diagnostics))
+        << name << ": " << (diagnostics.all().empty() ? "" : diagnostics.all()[0].message);
+  }
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <cstdlib>
 
 namespace csl {
 
@@ -20,9 +21,17 @@ std::optional<double> parse_number(std::string_view text) {
   double value = 0;
   auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value,
                                    std::chars_format::general);
-  if (ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value)) {
-    return std::nullopt;
+  if (end != text.data() + text.size()) return std::nullopt;
+  if (ec == std::errc::result_out_of_range) {
+    // Too large is an error; too small (1e-400) is a number like any other, rounded to the
+    // nearest double: 0 or a subnormal (docs/SYNTAX.md "Numbers"). strtod tells the two
+    // apart (from_chars leaves the value unset either way).
+    std::string copy(text);
+    double rounded = std::strtod(copy.c_str(), nullptr);
+    if (!std::isfinite(rounded)) return std::nullopt;
+    return rounded == 0 ? 0.0 : rounded;  // -1e-400 is 0, as format_number writes it
   }
+  if (ec != std::errc() || !std::isfinite(value)) return std::nullopt;
   return value;
 }
 

@@ -12,6 +12,7 @@ size_t ByteStream::LA(ssize_t i) {
   auto position = static_cast<ssize_t>(position_);
   ssize_t at = i > 0 ? position + i - 1 : position + i;
   if (at < 0 || at >= static_cast<ssize_t>(text_.size())) return antlr4::IntStream::EOF;
+  if (static_cast<size_t>(at) < bom_) return ' ';
   return static_cast<unsigned char>(text_[static_cast<size_t>(at)]);
 }
 

@@ -13,7 +13,10 @@ namespace csl::frontend::detail {
 
 class ByteStream final : public antlr4::CharStream {
  public:
-  ByteStream(std::string_view text, std::string name) : text_(text), name_(std::move(name)) {}
+  ByteStream(std::string_view text, std::string name) : text_(text), name_(std::move(name)) {
+    // A UTF-8 byte-order mark at the start reads as three blanks (columns count bytes).
+    if (text_.substr(0, 3) == "\xEF\xBB\xBF") bom_ = 3;
+  }
 
   void consume() override;
   size_t LA(ssize_t i) override;
@@ -30,6 +33,7 @@ class ByteStream final : public antlr4::CharStream {
   std::string_view text_;
   std::string name_;
   size_t position_ = 0;
+  size_t bom_ = 0;
 };
 
 }  // namespace csl::frontend::detail

@@ -56,7 +56,10 @@ struct GiveUp {};  // thrown inside this file only, caught by fast_read
 // follow ANTLR's LexerATNSimulator: '\n' starts a line, every other byte is a column.
 class Lexer {
  public:
-  Lexer(std::string_view text, const TextLimits& limits) : text_(text), limits_(limits) {}
+  Lexer(std::string_view text, const TextLimits& limits) : text_(text), limits_(limits) {
+    // A UTF-8 byte-order mark is skipped like blanks (as ByteStream does for ANTLR).
+    if (text_.substr(0, 3) == "\xEF\xBB\xBF") pos_ = column0_ = 3;
+  }
 
   Tok next() {
     skip_blanks_and_comments();

@@ -26,6 +26,15 @@ std::optional<ast::Document> Session::load_checked(const std::string& path) {
 }
 
 int Session::finish() {
+  // Every subcommand ends here, so one check covers all their output: a full disk or a
+  // closed pipe on standard output is an error, not a silent exit 0.
+  errno = 0;
+  out.flush();
+  if (!out) {
+    int error = errno;
+    diagnostics.error(Location{}, error != 0 ? fmt::format("cannot write the output: {}", std::strerror(error))
+                                             : std::string("cannot write the output"));
+  }
   print_diagnostics(err, sources, diagnostics, print);
   return diagnostics.has_errors() ? kExitErrors : kExitOk;
 }

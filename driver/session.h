@@ -27,7 +27,8 @@ struct Session {
   // Reads, parses and checks one file (MCL: the structure rules; RPL: what can be
   // checked without a running controller). Nothing if it has errors.
   std::optional<ast::Document> load_checked(const std::string& path);
-  // Prints the diagnostics collected so far and returns the exit code they imply.
+  // Flushes `out` (a failed write is an error), prints the diagnostics collected so far
+  // and returns the exit code they imply. Every subcommand returns through it.
   int finish();
 };
 

@@ -2,7 +2,10 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <optional>
 #include <ostream>
+#include <string_view>
 
 namespace csl {
 namespace {
@@ -25,6 +28,47 @@ const char* severity_color(Severity s) {
   return "";
 }
 
+// At most this many bytes of a source line are shown: a window around the column (a
+// whole file on one line must cost the same to print as a short line).
+constexpr std::size_t kExcerptBytes = 200;
+
+struct Excerpt {
+  std::string text;                   // the window, with "..." where the line goes on
+  std::optional<std::string> caret;   // the padding before '^', when the column is shown
+};
+
+// UTF-8 continuation bytes are not the start of a character.
+bool continues(char c) { return (static_cast<unsigned char>(c) & 0xC0) == 0x80; }
+
+Excerpt excerpt_of(std::string_view line, std::uint32_t column) {
+  std::size_t begin = 0;
+  // Columns are 1-based bytes; a column far to the right gets a window that ends a
+  // quarter of the width after it.
+  if (column > kExcerptBytes) {
+    begin = std::min<std::size_t>(column - 1 - kExcerptBytes * 3 / 4, line.size());
+    while (begin > 0 && begin < line.size() && continues(line[begin])) --begin;
+  }
+  std::size_t end = std::min(line.size(), begin + kExcerptBytes);
+  while (end < line.size() && end > begin && continues(line[end])) --end;
+  Excerpt excerpt;
+  const std::string_view shown = line.substr(begin, end - begin);
+  const std::string_view before = begin > 0 ? "..." : "";
+  excerpt.text.reserve(shown.size() + 6);
+  excerpt.text += before;
+  // Control bytes (binary input) would garble the terminal: show them as '?'.
+  for (char c : shown) {
+    auto u = static_cast<unsigned char>(c);
+    excerpt.text.push_back(u < 0x20 && c != '\t' ? '?' : c);
+  }
+  if (end < line.size()) excerpt.text += "...";
+  if (column > begin && column <= end + 1) {
+    std::string pad(before.size(), ' ');
+    for (std::size_t i = begin; i + 1 < column; ++i) pad.push_back(line[i] == '\t' ? '\t' : ' ');
+    excerpt.caret = std::move(pad);
+  }
+  return excerpt;
+}
+
 void print_one(std::ostream& out, const SourceManager& sources, Severity severity,
                const Location& location, const std::string& message, const std::string& code,
                const PrintOptions& options) {
@@ -40,20 +84,9 @@ void print_one(std::ostream& out, const SourceManager& sources, Severity severit
   if (static_cast<std::size_t>(location.file.index) >= sources.size()) return;
   std::string_view line = sources.file(location.file).line(location.line);
   if (line.empty()) return;
-  // Control bytes (binary input) would garble the terminal: show them as '?'.
-  std::string shown;
-  shown.reserve(line.size());
-  for (char c : line) {
-    auto u = static_cast<unsigned char>(c);
-    shown.push_back(u < 0x20 && c != '\t' ? '?' : c);
-  }
-  if (shown.size() > 200) shown = shown.substr(0, 200) + "...";
-  out << shown << '\n';
-  if (location.column > 0 && location.column <= shown.size() + 1) {
-    std::string pad;
-    for (std::size_t i = 0; i + 1 < location.column; ++i) pad.push_back(shown[i] == '\t' ? '\t' : ' ');
-    out << pad << "^\n";
-  }
+  Excerpt excerpt = excerpt_of(line, location.column);
+  out << excerpt.text << '\n';
+  if (excerpt.caret) out << *excerpt.caret << "^\n";
 }
 
 }  // namespace
@@ -87,9 +120,8 @@ std::string summary_line(const Diagnostics& ds) {
     line += plural(ds.warning_count(), "warning");
   }
   if (!line.empty()) line += " generated.";
-  if (ds.dropped_errors() > 0) {
-    line += fmt::format(" ({} not shown: error limit reached)", ds.dropped_errors());
-  }
+  if (ds.dropped_errors() > 0) line += " " + plural(ds.dropped_errors(), "more error") + " not shown.";
+  if (ds.dropped_warnings() > 0) line += " " + plural(ds.dropped_warnings(), "more warning") + " not shown.";
   return line;
 }
 

@@ -6,15 +6,19 @@ namespace csl {
 
 Diagnostic& Diagnostics::report(Severity severity, Location location, std::string message,
                                 std::string code) {
+  bool dropped = false;
   if (severity == Severity::Error) {
     ++error_count_;
-    if (error_limit_ != 0 && error_count_ > error_limit_) {
-      ++dropped_;
-      overflow_ = Diagnostic{};
-      return overflow_;
-    }
+    dropped = limit_ != 0 && error_count_ > limit_;
+    if (dropped) ++dropped_errors_;
   } else if (severity == Severity::Warning) {
     ++warning_count_;
+    dropped = limit_ != 0 && warning_count_ > limit_;
+    if (dropped) ++dropped_warnings_;
+  }
+  if (dropped) {
+    overflow_ = Diagnostic{};
+    return overflow_;
   }
   items_.push_back(Diagnostic{severity, location, std::move(message), std::move(code), {}});
   return items_.back();
@@ -25,8 +29,10 @@ void Diagnostics::append(const Diagnostics& other) {
     Diagnostic& copy = report(d.severity, d.location, d.message, d.code);
     copy.notes = d.notes;
   }
-  dropped_ += other.dropped_;
-  error_count_ += other.dropped_;
+  dropped_errors_ += other.dropped_errors_;
+  error_count_ += other.dropped_errors_;
+  dropped_warnings_ += other.dropped_warnings_;
+  warning_count_ += other.dropped_warnings_;
 }
 
 std::vector<Diagnostic> Diagnostics::sorted() const {
@@ -39,7 +45,7 @@ std::vector<Diagnostic> Diagnostics::sorted() const {
 
 void Diagnostics::clear() {
   items_.clear();
-  error_count_ = warning_count_ = dropped_ = 0;
+  error_count_ = warning_count_ = dropped_errors_ = dropped_warnings_ = 0;
 }
 
 }  // namespace csl

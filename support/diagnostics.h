@@ -26,10 +26,17 @@ struct Diagnostic {
   std::vector<DiagnosticNote> notes;
 };
 
+// How many errors, and separately how many warnings, one collector keeps by default: a
+// file or a patch with thousands of problems is reported by its first hundred and a
+// count ("N more errors not shown"), so that printing, storing and journaling its
+// diagnostics stays bounded. cslc changes it with --error-limit.
+inline constexpr std::size_t kDefaultDiagnosticLimit = 100;
+
 class Diagnostics {
  public:
-  // error_limit: after this many errors further errors are counted but not kept (0 = no limit).
-  explicit Diagnostics(std::size_t error_limit = 0) : error_limit_(error_limit) {}
+  // limit: after this many errors (and, counted apart, this many warnings) further ones
+  // are counted but not kept (0 = no limit). Notes always stay with their diagnostic.
+  explicit Diagnostics(std::size_t limit = kDefaultDiagnosticLimit) : limit_(limit) {}
 
   Diagnostic& report(Severity severity, Location location, std::string message,
                      std::string code = {});
@@ -45,18 +52,21 @@ class Diagnostics {
   [[nodiscard]] bool has_errors() const { return error_count_ > 0; }
   [[nodiscard]] std::size_t error_count() const { return error_count_; }
   [[nodiscard]] std::size_t warning_count() const { return warning_count_; }
-  // Errors that were counted but dropped because the error limit was reached.
-  [[nodiscard]] std::size_t dropped_errors() const { return dropped_; }
+  // Errors (warnings) that were counted but not kept because the limit was reached.
+  [[nodiscard]] std::size_t dropped_errors() const { return dropped_errors_; }
+  [[nodiscard]] std::size_t dropped_warnings() const { return dropped_warnings_; }
+  [[nodiscard]] std::size_t limit() const { return limit_; }
   [[nodiscard]] const std::vector<Diagnostic>& all() const { return items_; }
   // Sorted by position (stable: equal positions keep report order).
   [[nodiscard]] std::vector<Diagnostic> sorted() const;
   void clear();
 
  private:
-  std::size_t error_limit_;
+  std::size_t limit_;
   std::size_t error_count_ = 0;
   std::size_t warning_count_ = 0;
-  std::size_t dropped_ = 0;
+  std::size_t dropped_errors_ = 0;
+  std::size_t dropped_warnings_ = 0;
   std::vector<Diagnostic> items_;
   Diagnostic overflow_;  // receives reports beyond the limit
 };

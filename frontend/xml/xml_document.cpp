@@ -163,8 +163,12 @@ DocPtr parse(const SourceFile& source, ErrorSink& sink) {
   // less per attribute, the same tree to read.
   const int options = XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_COMPACT;
   std::string_view text = source.text();
+  // No document URL: nothing is resolved against it (no external entity or DTD is ever
+  // loaded), messages are located by SourceId, and libxml2 raises each error on a node of
+  // a document with a URL by walking back over every node before it (for XInclude
+  // markers): 16,000 validity errors in one flat document took 100 s instead of 0.1.
   DocPtr doc(xmlCtxtReadMemory(ctxt.get(), text.data(), static_cast<int>(text.size()),
-                               source.path().c_str(), nullptr, options));
+                               nullptr, nullptr, options));
   if (sink.stopped || !ctxt->wellFormed) return nullptr;
   return doc;
 }

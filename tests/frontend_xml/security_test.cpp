@@ -50,13 +50,18 @@ TEST(HostileXml, BinaryGarbage) {
   EXPECT_TRUE(bad_utf8.diagnostics.has_errors());
 }
 
-TEST(HostileXml, HundredMegabyteInputIsRefusedQuickly) {
+XmlReadOptions limited(std::size_t max_bytes, std::size_t max_elements) {
+  XmlReadOptions options;
+  options.limits = XmlLimits{max_bytes, max_elements};
+  return options;
+}
+
+TEST(HostileXml, InputOverTheByteLimitIsRefusedQuickly) {
   std::string huge = "<MCL>";
-  huge.reserve(100u << 20);
-  while (huge.size() < (100u << 20)) huge += "<TRANSITION id=\"t\"/>";
+  while (huge.size() < (3u << 20)) huge += "<TRANSITION id=\"t\"/>";
   huge += "</MCL>";
   auto start = Clock::now();
-  ReadResult r = read_text(std::move(huge));
+  ReadResult r = read_text(std::move(huge), "test.xml", limited(2u << 20, 4'000'000));
   EXPECT_LT(seconds_since(start), 5.0);
   EXPECT_FALSE(r.document);
   ASSERT_EQ(r.diagnostics.error_count(), 1u);
@@ -66,15 +71,18 @@ TEST(HostileXml, HundredMegabyteInputIsRefusedQuickly) {
 
 TEST(HostileXml, TooManyElementsStopsTheParser) {
   std::string many = "<MCL>";
-  while (many.size() < kMaxXmlInputBytes - 100) many += "<TASK mid='m' id='t'/>";
+  for (int i = 0; i < 2000; ++i) many += "<TASK mid='m' id='t'/>";
   many += "</MCL>";
-  auto start = Clock::now();
-  ReadResult r = read_text(std::move(many));
-  EXPECT_LT(seconds_since(start), 10.0);
+  ReadResult r = read_text(std::move(many), "test.xml", limited(1u << 20, 1000));
   EXPECT_FALSE(r.document);
-  EXPECT_NE(r.error_containing("too many elements: the XML reader accepts at most 200000"),
-            nullptr)
+  EXPECT_NE(r.error_containing("too many elements: the XML reader accepts at most 1000"), nullptr)
       << r.all_messages();
+}
+
+TEST(HostileXml, TheDefaultLimitsAdmitAMillionElementsAndHonestBigFiles) {
+  // Size limits stop bombs (entities are refused outright), not big controllers.
+  EXPECT_GE(XmlLimits{}.max_elements, 1'000'000u);
+  EXPECT_GE(XmlLimits{}.max_bytes, std::size_t{100} << 20);
 }
 
 TEST(HostileXml, LargeValidDocumentIsRead) {

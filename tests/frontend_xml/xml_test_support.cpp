@@ -42,10 +42,10 @@ std::string read_file(const std::string& path) {
   return text.str();
 }
 
-ReadResult read_text(std::string text, std::string path) {
+ReadResult read_text(std::string text, std::string path, const XmlReadOptions& options) {
   ReadResult result;
   SourceId id = result.sources.add(std::move(path), std::move(text));
-  result.document = read_xml(result.sources, id, result.diagnostics);
+  result.document = read_xml(result.sources, id, result.diagnostics, options);
   return result;
 }
 

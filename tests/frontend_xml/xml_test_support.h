@@ -25,7 +25,7 @@ struct ReadResult {
 
 std::string data_path(const std::string& name);
 std::string read_file(const std::string& path);
-ReadResult read_text(std::string text, std::string path = "test.xml");
+ReadResult read_text(std::string text, std::string path = "test.xml", const XmlReadOptions& options = {});
 ReadResult read_data(const std::string& name);
 
 // Runs `xmllint --noout --dtdvalid DTD` on text written to a temporary file. Returns

@@ -1,0 +1,5 @@
+# The command lines end to end, in-process: every user-visible failure is a clear message
+# and exit 1 (never an uncaught exception).
+csl_test(csl_driver_tests
+  SOURCES read_errors_test.cpp
+  DEPS csl_driver csl_cslrun csl_sim_runner csl_runtime_engine)

@@ -87,7 +87,7 @@ std::optional<runtime::CslState> load_state(Session& session, const AnalyzeOptio
     session.diagnostics.report(Severity::Note, Location{},
                                fmt::format("no {}: every tokened task is taken as todo", (dir / "tasks.xml").string()));
   } else if (std::optional<SourceId> id = frontend::read_source(session.sources, (dir / "tasks.xml").string(),
-                                                                 session.diagnostics)) {
+                                                                 session.diagnostics, session.read)) {
     if (std::optional<ir::TaskState> tasks = frontend::read_task_state(session.sources, *id, session.diagnostics)) {
       runtime::CcsReport report;
       ast::RplProgram cancels;

@@ -8,6 +8,7 @@
 
 #include "driver/commands.h"
 #include "driver/session.h"
+#include "frontend/read_limit_options.h"
 
 namespace csl::driver {
 
@@ -16,8 +17,11 @@ int run_cslc(int argc, const char* const* argv, std::ostream& out, std::ostream&
                "cslc"};
   app.require_subcommand(1);
   std::size_t error_limit = 50;
-  app.add_option("--error-limit", error_limit, "Stop listing errors after N (0: no limit)")
+  app.add_option("--error-limit", error_limit,
+                 "Stop listing errors, and apart from them warnings, after N each (0: no limit)")
       ->capture_default_str();
+  frontend::ReadOptions read;
+  add_read_limit_options(app, read);
   std::vector<Command> commands = {add_check_command(app), add_to_xml_command(app),
                                    add_to_text_command(app), add_dot_command(app),
                                    add_analyze_command(app), add_to_promela_command(app)};
@@ -31,6 +35,7 @@ int run_cslc(int argc, const char* const* argv, std::ostream& out, std::ostream&
     return code == 0 ? kExitOk : kExitUsage;
   }
   Session session(out, err, error_limit);
+  session.read = read;
   session.print.color = (&err == &std::cerr) && ::isatty(STDERR_FILENO) != 0 &&
                         std::getenv("NO_COLOR") == nullptr;
   for (const Command& command : commands) {

@@ -14,7 +14,7 @@ namespace csl::driver {
 
 std::optional<ast::Document> Session::load_checked(const std::string& path) {
   std::size_t errors_before = diagnostics.error_count();
-  std::optional<ast::Document> document = frontend::load(sources, path, diagnostics);
+  std::optional<ast::Document> document = frontend::load(sources, path, diagnostics, read);
   if (!document) return std::nullopt;
   if (const auto* mcl = std::get_if<ast::MclDocument>(&document->body)) {
     ir::check_mcl(*mcl, diagnostics);

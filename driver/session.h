@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "frontend/load.h"
 #include "ir/ast.h"
 #include "support/diagnostic_printer.h"
 #include "support/diagnostics.h"
@@ -23,6 +24,7 @@ struct Session {
   std::ostream& out;
   std::ostream& err;
   PrintOptions print;
+  frontend::ReadOptions read;  // --max-bytes, --max-elements, --max-tokens
 
   // Reads, parses and checks one file (MCL: the structure rules; RPL: what can be
   // checked without a running controller). Nothing if it has errors.

@@ -22,5 +22,6 @@ csl_library(csl_runtime_engine
     test_ccs.cpp
     test_ccs_script.cpp
   PUBLIC_DEPS csl_runtime_core csl_ir csl_support
-  PRIVATE_DEPS csl_analysis csl_frontend csl_frontend_xml SQLite::SQLite3 nlohmann_json::nlohmann_json
+    csl_frontend  # EngineConfig holds the input limits (frontend::ReadOptions)
+  PRIVATE_DEPS csl_analysis csl_frontend_xml SQLite::SQLite3 nlohmann_json::nlohmann_json
                fmt::fmt)

@@ -20,10 +20,11 @@ std::optional<ast::RplProgram> parse_rpl(SourceManager& sources, std::string nam
 }
 
 std::optional<ast::MclDocument> parse_mcl(SourceManager& sources, std::string name,
-                                          std::string text, Diagnostics& diags) {
+                                          std::string text, Diagnostics& diags,
+                                          const frontend::ReadOptions& limits) {
   SourceId id = sources.add(name, std::move(text));
   auto document = frontend::parse(sources, id, diags,
-                                  frontend::detect_syntax(name, sources.file(id).text()));
+                                  frontend::detect_syntax(name, sources.file(id).text()), limits);
   if (!document || diags.has_errors()) return std::nullopt;
   if (!document->is_mcl()) {
     diags.error(document->location(),
@@ -34,11 +35,11 @@ std::optional<ast::MclDocument> parse_mcl(SourceManager& sources, std::string na
 }
 
 std::optional<LoadedMcl> load_mcl_file(SourceManager& sources, const std::string& path,
-                                       Diagnostics& diags) {
-  auto id = frontend::read_source(sources, path, diags);
+                                       Diagnostics& diags, const frontend::ReadOptions& limits) {
+  auto id = frontend::read_source(sources, path, diags, limits);
   if (!id) return std::nullopt;
   std::string text(sources.file(*id).text());
-  auto document = frontend::parse(sources, *id, diags);
+  auto document = frontend::parse(sources, *id, diags, std::nullopt, limits);
   if (!document || diags.has_errors()) return std::nullopt;
   if (!document->is_mcl()) {
     diags.error(document->location(),

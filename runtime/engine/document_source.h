@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 
+#include "frontend/load.h"
 #include "ir/ast.h"
 #include "support/diagnostics.h"
 #include "support/source.h"
@@ -18,7 +19,8 @@ std::optional<ast::RplProgram> parse_rpl(SourceManager& sources, std::string nam
 
 // Adds `text` to `sources` as `name` and parses it as an MCL controller.
 std::optional<ast::MclDocument> parse_mcl(SourceManager& sources, std::string name,
-                                          std::string text, Diagnostics& diags);
+                                          std::string text, Diagnostics& diags,
+                                          const frontend::ReadOptions& limits = {});
 
 // Reads and parses the --initial controller file. `text` is its whole text, which the
 // journal keeps so that recovery does not depend on the file staying as it was.
@@ -27,6 +29,6 @@ struct LoadedMcl {
   std::string text;
 };
 std::optional<LoadedMcl> load_mcl_file(SourceManager& sources, const std::string& path,
-                                       Diagnostics& diags);
+                                       Diagnostics& diags, const frontend::ReadOptions& limits = {});
 
 }  // namespace csl::runtime

@@ -48,6 +48,9 @@ struct EngineConfig {
   // refuse such patches (for a higher-level controller that must not break the net).
   bool pre_patch_check = true;
   bool reject_patches_with_warnings = false;
+  // Size limits of the initial controller, also when a restart reads it back from the
+  // journal (cslrun --max-bytes, --max-elements, --max-tokens; docs/XML.md).
+  frontend::ReadOptions input;
 };
 
 class Engine {

@@ -83,7 +83,7 @@ bool Engine::start(std::string& error) {
   if (config_.initial_path) {
     SourceManager scratch;
     Diagnostics diags;
-    auto loaded = load_mcl_file(scratch, *config_.initial_path, diags);
+    auto loaded = load_mcl_file(scratch, *config_.initial_path, diags, config_.input);
     if (!loaded) {
       error = render(scratch, diags) + "cslrun: the initial controller cannot be read";
       return false;
@@ -117,7 +117,7 @@ bool Engine::start(std::string& error) {
   }
 
   Diagnostics diags;
-  auto initial = load_initial(sources_, setup, diags);
+  auto initial = load_initial(sources_, setup, diags, config_.input);
   if (!initial) {
     error = render(sources_, diags) + "cslrun: the initial controller is not valid";
     return false;

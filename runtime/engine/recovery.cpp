@@ -20,9 +20,9 @@ std::int64_t number_of_file(const std::string& file) {
 }  // namespace
 
 std::optional<CslState> load_initial(SourceManager& sources, const JournalSetup& setup,
-                                     Diagnostics& diags) {
+                                     Diagnostics& diags, const frontend::ReadOptions& limits) {
   if (setup.initial_name.empty()) return CslState();
-  auto document = parse_mcl(sources, setup.initial_name, setup.initial_text, diags);
+  auto document = parse_mcl(sources, setup.initial_name, setup.initial_text, diags, limits);
   if (!document) return std::nullopt;
   return CslState::load(*document, 0.0, diags);
 }

@@ -7,6 +7,7 @@
 #include <optional>
 #include <string>
 
+#include "frontend/load.h"
 #include "runtime/core/state.h"
 #include "runtime/engine/journal.h"
 #include "runtime/engine/rpl_folder.h"
@@ -15,9 +16,10 @@
 
 namespace csl::runtime {
 
-// Loads the initial controller from its text (the Null controller when `name` is empty).
+// Loads the initial controller from its text (the Null controller when `name` is empty),
+// within the size limits it was first read with.
 std::optional<CslState> load_initial(SourceManager& sources, const JournalSetup& setup,
-                                     Diagnostics& diags);
+                                     Diagnostics& diags, const frontend::ReadOptions& limits = {});
 
 struct RecoveryStats {
   std::int64_t patches = 0;

@@ -5,6 +5,7 @@
 
 #include <ostream>
 
+#include "frontend/read_limit_options.h"
 #include "runtime/engine/engine.h"
 #include "support/numbers.h"
 
@@ -30,6 +31,7 @@ void add_options(CLI::App& app, Options& o) {
                  "Output folder: controller.xml tasks.xml resources.xml tokens.xml and the "
                  "journal (journal.sqlite); a restart on the same folder resumes the run")
       ->required();
+  frontend::add_read_limit_options(app, o.engine.input);
   app.add_option("--period", o.engine.period, "Cycle period in seconds")
       ->default_val(runtime::kDefaultPeriod)
       ->check(CLI::PositiveNumber);

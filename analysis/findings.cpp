@@ -2,6 +2,8 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <set>
+#include <utility>
 
 #include "analysis/codes.h"
 #include "analysis/component_analysis.h"
@@ -210,41 +212,52 @@ class Emitter {
     note(f, first.location, "then repeat forever: " + describe(net_, comp_, w.cycle));
   }
 
+  // One finding per pair of transitions, naming the missions they share (the first few
+  // of them: a dense controller shares dozens).
   void conflict(const Conflict& c, bool approx) {
     const ir::TransitionNode& a = transition(c.first);
     const ir::TransitionNode& b = transition(c.second);
+    constexpr std::size_t kNamed = 5;
+    std::vector<std::string> names;
+    for (std::size_t i = 0; i < c.missions.size() && i < kNamed; ++i) names.push_back(mission(c.missions[i]).id);
+    std::string missions = c.missions.size() == 1 ? "mission " + names.front()
+                                                  : fmt::format("missions {}", fmt::join(names, ", "));
+    if (c.missions.size() > kNamed) missions += fmt::format(" and {} more", c.missions.size() - kNamed);
     Finding& f = add(codes::kConflict, Severity::Warning, b.location, b.id,
-                     fmt::format("transitions {} and {} compete for the tokens of mission {}: both can be enabled at "
+                     fmt::format("transitions {} and {} compete for the tokens of {}: both can be enabled at "
                                  "once, and the one that fires first may disable the other",
-                                 a.id, b.id, mission(c.mission).id));
+                                 a.id, b.id, missions));
     f.approximate = approx;
     note(f, a.location, fmt::format("{} is declared here", a.id));
     if (approx) note(f, b.location, "found in an over-approximation: it may be spurious");
   }
 
   void conflicts() {
-    for (const Conflict& c : an_.exact_conflicts) conflict(c, false);
-    auto known = [&](const Conflict& c) {
-      return std::any_of(an_.exact_conflicts.begin(), an_.exact_conflicts.end(),
-                         [&](const Conflict& o) { return o.first == c.first && o.second == c.second; });
-    };
+    std::set<std::pair<int, int>> known;
+    for (const Conflict& c : an_.exact_conflicts) {
+      conflict(c, false);
+      known.emplace(c.first, c.second);
+    }
     if (an_.precision == Precision::Bounded) {
       for (const Conflict& c : s_->conflicts) {
-        if (!known(c)) conflict(c, true);
+        if (!known.count({c.first, c.second})) conflict(c, true);
       }
     } else if (an_.precision == Precision::Structural) {
-      for (int m = 0; m < static_cast<int>(comp_.missions.size()); ++m) {
-        const std::vector<int>& arcs = comp_.missions[static_cast<std::size_t>(m)].input_arcs;
-        for (std::size_t i = 0; i < arcs.size(); ++i) {
-          for (std::size_t j = i + 1; j < arcs.size(); ++j) {
-            int x = std::min(model_arc(arcs[i]).transition, model_arc(arcs[j]).transition);
-            int y = std::max(model_arc(arcs[i]).transition, model_arc(arcs[j]).transition);
-            Conflict c{x, y, m};
-            if (x != y && fired(x) && fired(y) && held(arcs[i]) && held(arcs[j]) && !known(c)) conflict(c, true);
-          }
-        }
+      // A pair conflicts on the missions whose arcs into each can hold, when both may fire.
+      for (Conflict c : sharing_pairs(comp_)) {
+        if (known.count({c.first, c.second}) || !fired(c.first) || !fired(c.second)) continue;
+        std::erase_if(c.missions, [&](int m) { return !arc_may_hold(m, c.first) || !arc_may_hold(m, c.second); });
+        if (!c.missions.empty()) conflict(c, true);
       }
     }
+  }
+
+  // Some input arc from mission m into transition t can hold.
+  bool arc_may_hold(int m, int t) const {
+    for (int a : comp_.missions[static_cast<std::size_t>(m)].input_arcs) {
+      if (model_arc(a).transition == t && held(a)) return true;
+    }
+    return false;
   }
 
   void approximate() {

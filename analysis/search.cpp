@@ -1,8 +1,10 @@
 #include "analysis/search.h"
 
 #include <algorithm>
+#include <map>
 #include <set>
 #include <tuple>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace csl::analysis {
@@ -110,6 +112,25 @@ bool pumpable(const Semantics& sem, const std::vector<Move>& cycle, State a, Sta
 
 }  // namespace
 
+std::vector<Conflict> sharing_pairs(const Component& comp) {
+  // By mission: the transitions taking its tokens; each pair of them shares it.
+  std::map<std::pair<int, int>, std::vector<int>> shared;
+  std::vector<int> takers;
+  for (std::size_t m = 0; m < comp.missions.size(); ++m) {
+    takers.clear();
+    for (int a : comp.missions[m].input_arcs) takers.push_back(comp.arcs[static_cast<std::size_t>(a)].transition);
+    std::sort(takers.begin(), takers.end());
+    takers.erase(std::unique(takers.begin(), takers.end()), takers.end());
+    for (std::size_t x = 0; x < takers.size(); ++x) {
+      for (std::size_t y = x + 1; y < takers.size(); ++y) shared[{takers[x], takers[y]}].push_back(static_cast<int>(m));
+    }
+  }
+  std::vector<Conflict> out;
+  out.reserve(shared.size());
+  for (auto& [pair, missions] : shared) out.push_back(Conflict{pair.first, pair.second, std::move(missions)});
+  return out;
+}
+
 SearchResult search(const Component& comp, const SearchOptions& options) {
   const Semantics sem(comp, options.capped, options.bound);
   const std::size_t counters = comp.missions.size() * kStatusCount;
@@ -118,11 +139,22 @@ SearchResult search(const Component& comp, const SearchOptions& options) {
   result.token.assign(comp.missions.size(), 0);
   result.arc_held.assign(comp.arcs.size(), 0);
   result.arc_removed.assign(comp.arcs.size(), 0);
-  std::set<std::tuple<int, int, int>> conflicts;
+  // Pairs that share a mission (index into `pairs`, by (first, second)), and whether
+  // some state enables both.
+  const std::vector<Conflict> pairs = sharing_pairs(comp);
+  const std::size_t transitions = comp.transitions.size();
+  std::unordered_map<std::size_t, std::size_t> pair_index;  // first * transitions + second
+  pair_index.reserve(pairs.size());
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    pair_index.emplace(static_cast<std::size_t>(pairs[p].first) * transitions + static_cast<std::size_t>(pairs[p].second), p);
+  }
+  std::vector<char> seen_enabled(pairs.size(), 0);
 
   Store store(comp.width());
-  const std::size_t budget =
-      std::max<std::size_t>(1, std::min(options.state_budget, options.cell_budget / std::max<std::size_t>(1, comp.width())));
+  const std::size_t per_state = std::max<std::size_t>(1, comp.width() + comp.transitions.size() + comp.arcs.size());
+  const std::size_t budget = std::max<std::size_t>(
+      1, std::min({options.state_budget, options.cell_budget / std::max<std::size_t>(1, comp.width()),
+                   options.work_budget / per_state}));
   store.add(sem.initial(), -1, Move{}, counters);
   std::vector<std::uint32_t> current;
   std::vector<int> enabled;
@@ -144,15 +176,11 @@ SearchResult search(const Component& comp, const SearchOptions& options) {
     for (std::size_t t = 0; t < comp.transitions.size(); ++t) {
       if (sem.enabled(s, static_cast<int>(t))) enabled.push_back(static_cast<int>(t));
     }
-    for (std::size_t x = 0; x < enabled.size(); ++x) {
-      for (std::size_t y = x + 1; y < enabled.size(); ++y) {
-        for (int ax : comp.transitions[static_cast<std::size_t>(enabled[x])].input_arcs) {
-          const int m = comp.arcs[static_cast<std::size_t>(ax)].mission;
-          bool shared = false;
-          for (int ay : comp.transitions[static_cast<std::size_t>(enabled[y])].input_arcs) {
-            shared = shared || comp.arcs[static_cast<std::size_t>(ay)].mission == m;
-          }
-          if (shared) conflicts.emplace(enabled[x], enabled[y], m);
+    if (!pairs.empty()) {
+      for (std::size_t x = 0; x < enabled.size(); ++x) {
+        for (std::size_t y = x + 1; y < enabled.size(); ++y) {
+          auto it = pair_index.find(static_cast<std::size_t>(enabled[x]) * transitions + static_cast<std::size_t>(enabled[y]));
+          if (it != pair_index.end()) seen_enabled[it->second] = 1;
         }
       }
     }
@@ -203,13 +231,8 @@ SearchResult search(const Component& comp, const SearchOptions& options) {
   }
   result.states = store.size();
   result.complete = !budget_hit && !result.unbounded;
-  for (const auto& [x, y, m] : conflicts) {
-    Conflict c{x, y, m};
-    if (std::find_if(result.conflicts.begin(), result.conflicts.end(), [&](const Conflict& o) {
-          return o.first == x && o.second == y;
-        }) == result.conflicts.end()) {
-      result.conflicts.push_back(c);
-    }
+  for (std::size_t p = 0; p < pairs.size(); ++p) {
+    if (seen_enabled[p]) result.conflicts.push_back(pairs[p]);
   }
   return result;
 }

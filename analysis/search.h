@@ -19,6 +19,11 @@ struct SearchOptions {
   std::uint32_t bound = 3;        // capped counters: 0..bound exact, then omega
   std::size_t state_budget = 20000;
   std::size_t cell_budget = std::size_t{1} << 24;  // states x counters kept (64 MiB)
+  // States x (counters + transitions + arcs): what visiting a state costs, so a dense
+  // component (60 transitions each joining 60 missions) is searched in tens of
+  // milliseconds, then analysed approximately, instead of taking seconds. Deterministic,
+  // unlike a clock: the same controller gets the same findings on every machine.
+  std::size_t work_budget = std::size_t{1} << 22;
   std::size_t ancestor_window = 256;  // how far back a new state is compared (pumping)
 };
 
@@ -28,12 +33,18 @@ struct Witness {
   std::vector<int> missions;
 };
 
+// One per pair of transitions, however many missions they share: a dense patch (60
+// transitions all joined on 60 missions) gives 1,770 findings, not 106,200.
 struct Conflict {
   int first = 0;   // transitions (local), first < second
   int second = 0;
-  int mission = 0; // a mission both take tokens from
+  std::vector<int> missions;  // every mission both take tokens from, ascending
   friend bool operator==(const Conflict&, const Conflict&) = default;
 };
+
+// Every pair of transitions of the component that take tokens of a common mission, with
+// those missions, ordered by (first, second). Depends on the arcs only, not on a state.
+std::vector<Conflict> sharing_pairs(const Component& component);
 
 struct SearchResult {
   bool complete = false;     // every reachable state (of this semantics) was visited

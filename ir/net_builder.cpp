@@ -14,17 +14,6 @@
 namespace csl::ir {
 namespace {
 
-// One declaration of the batch, in canonical order.
-struct Decl {
-  ElementKind kind;
-  const ast::Element* element;
-  std::int32_t scope;  // index of the enclosing composite's Decl; -1: the target scope
-  std::int32_t added = -1;  // the entity's index once added
-  std::size_t depth = 0;    // missions: mission_depth once added
-};
-
-std::string kind_name(ElementKind k) { return std::string(to_string(k)); }
-
 // A reference resolved either to a batch declaration or to a live Net entity.
 struct Target {
   ElementKind kind = ElementKind::Mission;
@@ -33,6 +22,19 @@ struct Target {
   bool primitive = false;
   bool found = false;
 };
+
+// One declaration of the batch, in canonical order.
+struct Decl {
+  ElementKind kind;
+  const ast::Element* element;
+  std::int32_t scope;  // index of the enclosing composite's Decl; -1: the target scope
+  std::int32_t added = -1;  // the entity's index once added
+  std::size_t depth = 0;    // missions: mission_depth once added
+  Target mission;           // arcs: what their references resolved to (resolve())
+  Target transition;
+};
+
+std::string kind_name(ElementKind k) { return std::string(to_string(k)); }
 
 class Builder {
  public:
@@ -71,15 +73,15 @@ class Builder {
   }
 
   void resolve() {
-    for (const Decl& d : decls_) {
+    for (Decl& d : decls_) {
       if (d.kind == ElementKind::InputArc) {
         const auto& arc = std::get<ast::InputArc>(d.element->node);
-        resolve_mission(arc.mission, "IARC", arc.id.text);
-        resolve_transition(arc.transition, "IARC", arc.id.text);
+        d.mission = resolve_mission(arc.mission, "IARC", arc.id.text);
+        d.transition = resolve_transition(arc.transition, "IARC", arc.id.text);
       } else if (d.kind == ElementKind::OutputArc) {
         const auto& arc = std::get<ast::OutputArc>(d.element->node);
-        resolve_transition(arc.transition, "OARC", arc.id.text);
-        resolve_mission(arc.mission, "OARC", arc.id.text);
+        d.transition = resolve_transition(arc.transition, "OARC", arc.id.text);
+        d.mission = resolve_mission(arc.mission, "OARC", arc.id.text);
       }
     }
   }
@@ -116,8 +118,8 @@ class Builder {
     for (Decl& d : decls_) {
       if (d.kind != ElementKind::InputArc) continue;
       const auto& a = std::get<ast::InputArc>(d.element->node);
-      InputArcId id = net_.add_input_arc(scope_of(d), a.id.text, MissionId(index_of(a.mission.text)),
-                                         TransitionId(index_of(a.transition.text)), a.condition,
+      InputArcId id = net_.add_input_arc(scope_of(d), a.id.text, MissionId(index_of(d.mission)),
+                                         TransitionId(index_of(d.transition)), a.condition,
                                          a.action, a.action_written, a.location, since);
       d.added = id.index;
       out.input_arcs.push_back(id);
@@ -127,8 +129,8 @@ class Builder {
       if (d.kind != ElementKind::OutputArc) continue;
       const auto& a = std::get<ast::OutputArc>(d.element->node);
       OutputArcId id = net_.add_output_arc(scope_of(d), a.id.text,
-                                           TransitionId(index_of(a.transition.text)),
-                                           MissionId(index_of(a.mission.text)), a.location);
+                                           TransitionId(index_of(d.transition)),
+                                           MissionId(index_of(d.mission)), a.location);
       d.added = id.index;
       out.output_arcs.push_back(id);
       out.order.push_back(ElementKind::OutputArc);
@@ -147,11 +149,9 @@ class Builder {
 
   void declare(const ast::Element& e, std::int32_t scope) {
     const ast::Ref& id = e.id();
-    if (check_unique(e, id)) {
-      by_id_.emplace(id.text, static_cast<std::int32_t>(decls_.size()));
-    }
+    claim_id(e, id, static_cast<std::int32_t>(decls_.size()));
     const std::size_t depth = (scope < 0 ? scope_depth_ : decls_[scope].depth) + 1;
-    decls_.push_back(Decl{e.kind(), &e, scope, -1, depth});
+    decls_.push_back(Decl{e.kind(), &e, scope, -1, depth, {}, {}});
     std::int32_t self = static_cast<std::int32_t>(decls_.size() - 1);
     if (const auto* m = std::get_if<ast::Mission>(&e.node)) {
       if (depth > kMaxMissionDepth) {
@@ -190,9 +190,11 @@ class Builder {
     }
   }
 
-  // False when the id is already taken (reported).
-  bool check_unique(const ast::Element& e, const ast::Ref& id) {
-    if (auto it = by_id_.find(id.text); it != by_id_.end()) {
+  // Registers the id for the declaration `index`; false when it is already taken
+  // (reported). One probe of the table: the common case is a fresh id.
+  bool claim_id(const ast::Element& e, const ast::Ref& id, std::int32_t index) {
+    auto [it, fresh] = by_id_.try_emplace(id.text, index);
+    if (!fresh) {
       // Declarations are visited in canonical order; report at the later one in the text.
       const ast::Element* first = decls_[it->second].element;
       const ast::Element* second = &e;
@@ -204,7 +206,8 @@ class Builder {
       d.notes.push_back(DiagnosticNote{first->location(), "'" + id.text + "' first declared here"});
       return false;
     }
-    if (auto ref = net_.find(id.text)) {
+    if (auto ref = net_empty_ ? std::nullopt : net_.find(id.text)) {
+      by_id_.erase(it);
       Location first = entity_location(*ref);
       Diagnostic& d = diags_.error(id.location.known() ? id.location : e.location(),
                                    "duplicate id '" + id.text + "': already used by " +
@@ -248,10 +251,7 @@ class Builder {
   }
 
   // After add(): the Net index of a resolved reference.
-  std::int32_t index_of(const std::string& id) const {
-    Target t = lookup(id);
-    return t.decl >= 0 ? decls_[t.decl].added : t.index;
-  }
+  std::int32_t index_of(const Target& t) const { return t.decl >= 0 ? decls_[t.decl].added : t.index; }
 
   std::vector<std::string> candidates(ElementKind kind, bool primitive_only) const {
     std::vector<std::string> out;
@@ -269,12 +269,13 @@ class Builder {
     return out;
   }
 
-  void resolve_mission(const ast::Ref& ref, const char* arc_kind, const std::string& arc_id) {
+  // The reference's target (reported when it is not a primitive mission).
+  Target resolve_mission(const ast::Ref& ref, const char* arc_kind, const std::string& arc_id) {
     Target t = lookup(ref.text);
-    if (t.found && t.kind == ElementKind::Mission && t.primitive) return;  // the common case
+    if (t.found && t.kind == ElementKind::Mission && t.primitive) return t;  // the common case
     std::string arc = std::string(arc_kind) + " '" + arc_id + "'";
     if (!t.found) {
-      if (allow_unknown_) return;
+      if (allow_unknown_) return t;
       diags_.error(ref.location, "unknown mission '" + ref.text + "' in " + arc +
                                      known_ids_hint("primitive missions", ref.text,
                                                     candidates(ElementKind::Mission, true)));
@@ -287,14 +288,16 @@ class Builder {
                                      known_ids_hint("primitive missions", ref.text,
                                                     candidates(ElementKind::Mission, true)));
     }
+    return t;
   }
 
-  void resolve_transition(const ast::Ref& ref, const char* arc_kind, const std::string& arc_id) {
+  // The reference's target (reported when it is not a transition).
+  Target resolve_transition(const ast::Ref& ref, const char* arc_kind, const std::string& arc_id) {
     Target t = lookup(ref.text);
-    if (t.found && t.kind == ElementKind::Transition) return;  // the common case
+    if (t.found && t.kind == ElementKind::Transition) return t;  // the common case
     std::string arc = std::string(arc_kind) + " '" + arc_id + "'";
     if (!t.found) {
-      if (allow_unknown_) return;
+      if (allow_unknown_) return t;
       diags_.error(ref.location, "unknown transition '" + ref.text + "' in " + arc +
                                      known_ids_hint("transitions", ref.text,
                                                     candidates(ElementKind::Transition, false)));
@@ -302,6 +305,7 @@ class Builder {
       diags_.error(ref.location, "'" + ref.text + "' in " + arc + " is a " + kind_name(t.kind) +
                                      ", not a transition");
     }
+    return t;
   }
 
   Net& net_;
@@ -309,6 +313,9 @@ class Builder {
   bool allow_unknown_;
   std::size_t scope_depth_;
   bool too_deep_reported_ = false;
+  // Loading a controller adds into an empty Net: no id can collide with it.
+  bool net_empty_ = net_.mission_count() + net_.transition_count() + net_.input_arc_count() +
+                        net_.output_arc_count() == 0;
   std::vector<Decl> decls_;
   // Keys are copies: short ids live inside the node (SSO), so a probe touches no AST.
   std::unordered_map<std::string, std::int32_t> by_id_;

@@ -2,7 +2,7 @@
 // How deeply missions may nest: one number for every controller, however it was built
 // (an MCL document, or RPL ADDs that each add one level under the last). A mission at the
 // top level is at depth 1, a child of it at depth 2. The checker refuses a document or a
-// patch whose resulting controller would be deeper (docs/SEMANTICS.md "Limits"), so every
+// patch whose resulting controller would be deeper (docs/XML.md, "Limits"), so every
 // recursion over the mission tree (writers, the checker, removal, analysis) is bounded by
 // it, and every controller the engine writes can be read back: in XML the deepest mission
 // is an element at depth kMaxMissionDepth + 1 (under <MCL>, or <RPL><ADD_ACTION> for a

@@ -1,5 +1,5 @@
 // Parse + check of a generated 10,000-mission controller, in each syntax (issue target:
-// under 200 ms each). The controller is a chain of visit-point missions joined by
+// under 200 ms each), and of a 100,000-mission one. The controller is a chain of visit-point missions joined by
 // transitions, with a token in each mission, so every kind of element is present.
 #include <benchmark/benchmark.h>
 
@@ -82,15 +82,17 @@ void check_only(benchmark::State& state) {
 void BM_ParseXml(benchmark::State& state) { parse_only(state, frontend::Syntax::Xml); }
 void BM_ParseText(benchmark::State& state) { parse_only(state, frontend::Syntax::Text); }
 void BM_Check(benchmark::State& state) { check_only(state); }
-BENCHMARK(BM_ParseXml)->Arg(10000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ParseText)->Arg(10000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Check)->Arg(10000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ParseXml)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ParseText)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_Check)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 void BM_ParseCheckXml(benchmark::State& state) { parse_and_check(state, frontend::Syntax::Xml); }
 void BM_ParseCheckText(benchmark::State& state) { parse_and_check(state, frontend::Syntax::Text); }
 
-BENCHMARK(BM_ParseCheckXml)->Arg(10000)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ParseCheckText)->Arg(10000)->Unit(benchmark::kMillisecond);
+// 100,000 missions (900,000 XML elements, 40 MB of XML, 19 MB of text): the default
+// input limits read it (issue 11: compare `xmllint --dtdvalid`, 2.8 s and 650 MB).
+BENCHMARK(BM_ParseCheckXml)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ParseCheckText)->Arg(10000)->Arg(100000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace csl

@@ -71,8 +71,8 @@ TEST(FastPath, TakesEveryLexicalFormOfValidInput) {
   };
   for (const char* text : valid) {
     SCOPED_TRACE(text);
-    bool fast = same_both_ways(text);
-    EXPECT_EQ(fast, std::string_view(text).substr(0, 3) != "\xef\xbb\xbf");
+    // Every form, a leading byte-order mark included, takes the fast path.
+    EXPECT_TRUE(same_both_ways(text));
   }
 }
 

@@ -64,16 +64,24 @@ TEST(Robustness, GarbageMadeOfValidWordsTerminates) {
   }
 }
 
-TEST(Robustness, HundredMegabyteInputIsRejectedQuickly) {
+TEST(Robustness, InputOverTheByteLimitIsRejectedQuickly) {
   std::string big = "mcl {\n";
-  while (big.size() < (std::size_t{100} << 20)) big += "  mission 1 = visit point (1, 2);\n";
+  while (big.size() < (std::size_t{3} << 20)) big += "  mission 1 = visit point (1, 2);\n";
   big += "}\n";
+  TextLimits limits;
+  limits.max_bytes = std::size_t{2} << 20;
   auto start = Clock::now();
-  Parsed parsed = parse(std::move(big));
+  Parsed parsed = parse(std::move(big), limits);
   EXPECT_LT(seconds_since(start), 5.0);
   EXPECT_FALSE(parsed.document);
   EXPECT_NE(parsed.errors.find("1:1: input too large: "), std::string::npos) << parsed.errors;
-  EXPECT_NE(parsed.errors.find("at most 8388608 bytes"), std::string::npos) << parsed.errors;
+  EXPECT_NE(parsed.errors.find("at most 2097152 bytes"), std::string::npos) << parsed.errors;
+}
+
+TEST(Robustness, TheDefaultLimitsAdmitHonestBigFiles) {
+  // A 100,000-mission controller is about 20 MB of text.
+  EXPECT_GE(TextLimits{}.max_bytes, std::size_t{100} << 20);
+  EXPECT_GE(TextLimits{}.max_tokens, std::size_t{20'000'000});
 }
 
 TEST(Robustness, LargeValidInputParsesInBoundedTime) {

@@ -8,18 +8,11 @@
 #include <unordered_map>
 
 #include "ir/checker_messages.h"
+#include "ir/net_limits.h"
 #include "ir/primitive_check.h"
 
 namespace csl::ir {
 namespace {
-
-// One declaration of the batch, in canonical order.
-struct Decl {
-  ElementKind kind;
-  const ast::Element* element;
-  std::int32_t scope;  // index of the enclosing composite's Decl; -1: the target scope
-  std::int32_t added = -1;  // the entity's index once added
-};
 
 // A reference resolved either to a batch declaration or to a live Net entity.
 struct Target {
@@ -30,13 +23,28 @@ struct Target {
   bool found = false;
 };
 
+// One declaration of the batch, in canonical order.
+struct Decl {
+  ElementKind kind;
+  const ast::Element* element;
+  std::int32_t scope;  // index of the enclosing composite's Decl; -1: the target scope
+  std::int32_t added = -1;  // the entity's index once added
+  std::size_t depth = 0;    // missions: mission_depth once added
+  Target mission;           // arcs: what their references resolved to (resolve())
+  Target transition;
+};
+
+
 class Builder {
  public:
   // allow_unknown: references that the batch does not declare are not errors (the
   // standalone check of an RPL ADD, which cannot see the controller).
-  // syntax: the words of the messages (checker_messages.h).
-  Builder(Net& net, Diagnostics& diags, ast::Syntax syntax, bool allow_unknown = false)
-      : net_(net), diags_(diags), syntax_(syntax), words_(syntax), allow_unknown_(allow_unknown) {}
+  // syntax: the words of the messages (checker_messages.h). scope_depth: the
+  // mission_depth of the scope the batch is added to (a lower bound when allow_unknown).
+  Builder(Net& net, Diagnostics& diags, ast::Syntax syntax, std::size_t scope_depth,
+          bool allow_unknown = false)
+      : net_(net), diags_(diags), syntax_(syntax), words_(syntax), allow_unknown_(allow_unknown),
+        scope_depth_(scope_depth) {}
 
   // Sizes the tables for a batch (one allocation each instead of growing).
   void reserve(std::span<const ast::Element* const> elements) {
@@ -67,15 +75,15 @@ class Builder {
   }
 
   void resolve() {
-    for (const Decl& d : decls_) {
+    for (Decl& d : decls_) {
       if (d.kind == ElementKind::InputArc) {
         const auto& arc = std::get<ast::InputArc>(d.element->node);
-        resolve_mission(arc.mission, ElementKind::InputArc, arc.id.text);
-        resolve_transition(arc.transition, ElementKind::InputArc, arc.id.text);
+        d.mission = resolve_mission(arc.mission, ElementKind::InputArc, arc.id.text);
+        d.transition = resolve_transition(arc.transition, ElementKind::InputArc, arc.id.text);
       } else if (d.kind == ElementKind::OutputArc) {
         const auto& arc = std::get<ast::OutputArc>(d.element->node);
-        resolve_transition(arc.transition, ElementKind::OutputArc, arc.id.text);
-        resolve_mission(arc.mission, ElementKind::OutputArc, arc.id.text);
+        d.transition = resolve_transition(arc.transition, ElementKind::OutputArc, arc.id.text);
+        d.mission = resolve_mission(arc.mission, ElementKind::OutputArc, arc.id.text);
       }
     }
   }
@@ -112,8 +120,8 @@ class Builder {
     for (Decl& d : decls_) {
       if (d.kind != ElementKind::InputArc) continue;
       const auto& a = std::get<ast::InputArc>(d.element->node);
-      InputArcId id = net_.add_input_arc(scope_of(d), a.id.text, MissionId(index_of(a.mission.text)),
-                                         TransitionId(index_of(a.transition.text)), a.condition,
+      InputArcId id = net_.add_input_arc(scope_of(d), a.id.text, MissionId(index_of(d.mission)),
+                                         TransitionId(index_of(d.transition)), a.condition,
                                          a.action, a.action_written, a.location, since);
       d.added = id.index;
       out.input_arcs.push_back(id);
@@ -123,8 +131,8 @@ class Builder {
       if (d.kind != ElementKind::OutputArc) continue;
       const auto& a = std::get<ast::OutputArc>(d.element->node);
       OutputArcId id = net_.add_output_arc(scope_of(d), a.id.text,
-                                           TransitionId(index_of(a.transition.text)),
-                                           MissionId(index_of(a.mission.text)), a.location);
+                                           TransitionId(index_of(d.transition)),
+                                           MissionId(index_of(d.mission)), a.location);
       d.added = id.index;
       out.output_arcs.push_back(id);
       out.order.push_back(ElementKind::OutputArc);
@@ -146,12 +154,22 @@ class Builder {
 
   void declare(const ast::Element& e, std::int32_t scope) {
     const ast::Ref& id = e.id();
-    if (check_unique(e, id)) {
-      by_id_.emplace(id.text, static_cast<std::int32_t>(decls_.size()));
-    }
-    decls_.push_back(Decl{e.kind(), &e, scope});
+    claim_id(e, id, static_cast<std::int32_t>(decls_.size()));
+    const std::size_t depth = (scope < 0 ? scope_depth_ : decls_[scope].depth) + 1;
+    decls_.push_back(Decl{e.kind(), &e, scope, -1, depth, {}, {}});
     std::int32_t self = static_cast<std::int32_t>(decls_.size() - 1);
     if (const auto* m = std::get_if<ast::Mission>(&e.node)) {
+      if (depth > kMaxMissionDepth) {
+        // Once per batch: what is below the first too-deep mission is deeper still.
+        if (!too_deep_reported_) {
+          diags_.error(m->location, "MISSION '" + m->mid.text + "' would be nested " +
+                                        (allow_unknown_ ? "at least " : "") + std::to_string(depth) +
+                                        " levels deep; missions nest at most " +
+                                        std::to_string(kMaxMissionDepth) + " levels");
+          too_deep_reported_ = true;
+        }
+        return;
+      }
       if (m->primitive) {
         check_primitive(*m->primitive, m->mid.text, diags_, syntax_);
         if (!m->children.empty()) {
@@ -180,9 +198,11 @@ class Builder {
     }
   }
 
-  // False when the id is already taken (reported).
-  bool check_unique(const ast::Element& e, const ast::Ref& id) {
-    if (auto it = by_id_.find(id.text); it != by_id_.end()) {
+  // Registers the id for the declaration `index`; false when it is already taken
+  // (reported). One probe of the table: the common case is a fresh id.
+  bool claim_id(const ast::Element& e, const ast::Ref& id, std::int32_t index) {
+    auto [it, fresh] = by_id_.try_emplace(id.text, index);
+    if (!fresh) {
       // Declarations are visited in canonical order; report at the later one in the text.
       const ast::Element* first = decls_[it->second].element;
       const ast::Element* second = &e;
@@ -194,7 +214,8 @@ class Builder {
       d.notes.push_back(DiagnosticNote{first->location(), "'" + id.text + "' first declared here"});
       return false;
     }
-    if (auto ref = net_.find(id.text)) {
+    if (auto ref = net_empty_ ? std::nullopt : net_.find(id.text)) {
+      by_id_.erase(it);
       Location first = entity_location(*ref);
       Diagnostic& d = diags_.error(id.location.known() ? id.location : e.location(),
                                    "duplicate id '" + id.text + "': already used by " +
@@ -238,10 +259,7 @@ class Builder {
   }
 
   // After add(): the Net index of a resolved reference.
-  std::int32_t index_of(const std::string& id) const {
-    Target t = lookup(id);
-    return t.decl >= 0 ? decls_[t.decl].added : t.index;
-  }
+  std::int32_t index_of(const Target& t) const { return t.decl >= 0 ? decls_[t.decl].added : t.index; }
 
   std::vector<std::string> candidates(ElementKind kind, bool primitive_only) const {
     std::vector<std::string> out;
@@ -259,12 +277,13 @@ class Builder {
     return out;
   }
 
-  void resolve_mission(const ast::Ref& ref, ElementKind arc_kind, const std::string& arc_id) {
+  // The reference's target (reported when it is not a primitive mission).
+  Target resolve_mission(const ast::Ref& ref, ElementKind arc_kind, const std::string& arc_id) {
     Target t = lookup(ref.text);
-    if (t.found && t.kind == ElementKind::Mission && t.primitive) return;  // the common case
+    if (t.found && t.kind == ElementKind::Mission && t.primitive) return t;  // the common case
     std::string arc = kind_name(arc_kind) + " '" + arc_id + "'";
     if (!t.found) {
-      if (allow_unknown_) return;
+      if (allow_unknown_) return t;
       diags_.error(ref.location, "unknown mission '" + ref.text + "' in " + arc +
                                      known_ids_hint("primitive missions", ref.text,
                                                     candidates(ElementKind::Mission, true)));
@@ -277,14 +296,16 @@ class Builder {
                                      known_ids_hint("primitive missions", ref.text,
                                                     candidates(ElementKind::Mission, true)));
     }
+    return t;
   }
 
-  void resolve_transition(const ast::Ref& ref, ElementKind arc_kind, const std::string& arc_id) {
+  // The reference's target (reported when it is not a transition).
+  Target resolve_transition(const ast::Ref& ref, ElementKind arc_kind, const std::string& arc_id) {
     Target t = lookup(ref.text);
-    if (t.found && t.kind == ElementKind::Transition) return;  // the common case
+    if (t.found && t.kind == ElementKind::Transition) return t;  // the common case
     std::string arc = kind_name(arc_kind) + " '" + arc_id + "'";
     if (!t.found) {
-      if (allow_unknown_) return;
+      if (allow_unknown_) return t;
       diags_.error(ref.location, "unknown transition '" + ref.text + "' in " + arc +
                                      known_ids_hint("transitions", ref.text,
                                                     candidates(ElementKind::Transition, false)));
@@ -292,6 +313,7 @@ class Builder {
       diags_.error(ref.location, "'" + ref.text + "' in " + arc + " is a " + kind_name(t.kind) +
                                      ", not a transition");
     }
+    return t;
   }
 
   Net& net_;
@@ -299,6 +321,11 @@ class Builder {
   ast::Syntax syntax_;
   Words words_;
   bool allow_unknown_;
+  std::size_t scope_depth_;
+  bool too_deep_reported_ = false;
+  // Loading a controller adds into an empty Net: no id can collide with it.
+  bool net_empty_ = net_.mission_count() + net_.transition_count() + net_.input_arc_count() +
+                        net_.output_arc_count() == 0;
   std::vector<Decl> decls_;
   // Keys are copies: short ids live inside the node (SSO), so a probe touches no AST.
   std::unordered_map<std::string, std::int32_t> by_id_;
@@ -310,7 +337,7 @@ std::optional<AddedEntities> add_elements(Net& net, MissionId scope,
                                           std::span<const ast::Element* const> elements,
                                           double since, Diagnostics& diagnostics, ast::Syntax syntax) {
   std::size_t errors_before = diagnostics.error_count();
-  Builder builder(net, diagnostics, syntax);
+  Builder builder(net, diagnostics, syntax, mission_depth(net, scope));
   builder.reserve(elements);
   builder.collect(elements, -1, nullptr);
   builder.resolve();
@@ -319,10 +346,11 @@ std::optional<AddedEntities> add_elements(Net& net, MissionId scope,
 }
 
 bool check_elements_standalone(std::span<const ast::Element* const> elements,
-                               Diagnostics& diagnostics, ast::Syntax syntax) {
+                               Diagnostics& diagnostics, ast::Syntax syntax,
+                               std::size_t scope_depth) {
   std::size_t errors_before = diagnostics.error_count();
   Net empty;
-  Builder builder(empty, diagnostics, syntax, /*allow_unknown=*/true);
+  Builder builder(empty, diagnostics, syntax, scope_depth, /*allow_unknown=*/true);
   builder.reserve(elements);
   builder.collect(elements, -1, nullptr);
   builder.resolve();

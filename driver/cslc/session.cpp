@@ -14,7 +14,7 @@ namespace csl::driver {
 
 std::optional<ast::Document> Session::load_checked(const std::string& path) {
   std::size_t errors_before = diagnostics.error_count();
-  std::optional<ast::Document> document = frontend::load(sources, path, diagnostics);
+  std::optional<ast::Document> document = frontend::load(sources, path, diagnostics, read);
   if (!document) return std::nullopt;
   if (const auto* mcl = std::get_if<ast::MclDocument>(&document->body)) {
     ir::check_mcl(*mcl, diagnostics);
@@ -26,6 +26,15 @@ std::optional<ast::Document> Session::load_checked(const std::string& path) {
 }
 
 int Session::finish() {
+  // Every subcommand ends here, so one check covers all their output: a full disk or a
+  // closed pipe on standard output is an error, not a silent exit 0.
+  errno = 0;
+  out.flush();
+  if (!out) {
+    int error = errno;
+    diagnostics.error(Location{}, error != 0 ? fmt::format("cannot write the output: {}", std::strerror(error))
+                                             : std::string("cannot write the output"));
+  }
   print_diagnostics(err, sources, diagnostics, print);
   return diagnostics.has_errors() ? kExitErrors : kExitOk;
 }

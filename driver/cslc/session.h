@@ -6,6 +6,7 @@
 #include <string>
 
 #include "driver/command_line.h"
+#include "frontend/load.h"
 #include "ir/ast.h"
 #include "support/diagnostic_printer.h"
 #include "support/diagnostics.h"
@@ -22,11 +23,13 @@ struct Session {
   std::ostream& out;
   std::ostream& err;
   PrintOptions print;
+  frontend::ReadOptions read;  // --max-bytes, --max-elements, --max-tokens
 
   // Reads, parses and checks one file (MCL: the structure rules; RPL: what can be
   // checked without a running controller). Nothing if it has errors.
   std::optional<ast::Document> load_checked(const std::string& path);
-  // Prints the diagnostics collected so far and returns the exit code they imply.
+  // Flushes `out` (a failed write is an error), prints the diagnostics collected so far
+  // and returns the exit code they imply. Every subcommand returns through it.
   int finish();
 };
 

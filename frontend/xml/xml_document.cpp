@@ -42,6 +42,7 @@ struct ErrorSink {
   bool stopped = false;        // the reader stopped the parser (and said why)
   std::size_t elements = 0;
   std::size_t errors_before = 0;
+  XmlLimits limits;
 };
 
 std::string trimmed(const char* message) {
@@ -130,10 +131,11 @@ void on_start_element(void* ctx, const xmlChar* localname, const xmlChar* prefix
   auto* ctxt = static_cast<xmlParserCtxtPtr>(ctx);
   ErrorSink* sink = sink_of(ctx);
   if (sink->stopped) return;
-  if (++sink->elements > kMaxXmlElements) {
+  if (++sink->elements > sink->limits.max_elements) {
     sink->diagnostics->error(here(ctxt, *sink),
-                             fmt::format("too many elements: the XML reader accepts at most {}",
-                                         kMaxXmlElements));
+                             fmt::format("too many elements: the XML reader accepts at most {} "
+                                         "(raise the limit with --max-elements)",
+                                         sink->limits.max_elements));
     sink->stopped = true;
     xmlStopParser(ctxt);
     return;
@@ -161,8 +163,12 @@ DocPtr parse(const SourceFile& source, ErrorSink& sink) {
   // less per attribute, the same tree to read.
   const int options = XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_COMPACT;
   std::string_view text = source.text();
+  // No document URL: nothing is resolved against it (no external entity or DTD is ever
+  // loaded), messages are located by SourceId, and libxml2 raises each error on a node of
+  // a document with a URL by walking back over every node before it (for XInclude
+  // markers): 16,000 validity errors in one flat document took 100 s instead of 0.1.
   DocPtr doc(xmlCtxtReadMemory(ctxt.get(), text.data(), static_cast<int>(text.size()),
-                               source.path().c_str(), nullptr, options));
+                               nullptr, nullptr, options));
   if (sink.stopped || !ctxt->wellFormed) return nullptr;
   return doc;
 }
@@ -171,14 +177,14 @@ DocPtr parse(const SourceFile& source, ErrorSink& sink) {
 
 std::optional<ParsedXml> parse_xml(const SourceManager& sources, SourceId file,
                                    std::string_view dtd, std::string_view what_roots,
-                                   Diagnostics& diagnostics) {
+                                   Diagnostics& diagnostics, const XmlLimits& limits) {
   const SourceFile& source = sources.file(file);
   std::string_view text = source.text();
   Location start{file, 1, 1};
-  if (text.size() > kMaxXmlInputBytes) {
+  if (text.size() > limits.max_bytes) {
     diagnostics.error(start, fmt::format("the file is too large for the XML reader ({} bytes; "
-                                         "the limit is {} bytes)",
-                                         text.size(), kMaxXmlInputBytes));
+                                         "the limit is {} bytes, see --max-bytes)",
+                                         text.size(), limits.max_bytes));
     return std::nullopt;
   }
   if (blank(text)) {
@@ -188,7 +194,11 @@ std::optional<ParsedXml> parse_xml(const SourceManager& sources, SourceId file,
   }
 
   ParsedXml parsed;
-  ErrorSink sink{file, &diagnostics, &parsed.validity_errors};
+  ErrorSink sink;
+  sink.file = file;
+  sink.diagnostics = &diagnostics;
+  sink.validity = &parsed.validity_errors;
+  sink.limits = limits;
   sink.errors_before = diagnostics.error_count();
   ErrorHandlerGuard guard(&sink, on_error);
 

@@ -58,6 +58,9 @@ struct EngineConfig {
   // fleet would start again from its file"); a journal with committed cycles is then
   // refused with this reason.
   std::string port_cannot_resume;
+  // Size limits of the initial controller, also when a restart reads it back from the
+  // journal (cslrun --max-bytes, --max-elements, --max-tokens; docs/XML.md).
+  frontend::ReadOptions input;
 };
 
 class Engine {

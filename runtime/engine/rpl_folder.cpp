@@ -17,8 +17,8 @@
 namespace csl::runtime {
 namespace {
 
-static_assert(RplFolderLimits{}.max_patch_bytes == frontend::kMaxXmlInputBytes,
-              "the RPL folder's default limit is the XML reader's");
+static_assert(RplFolderLimits{}.max_patch_bytes <= frontend::XmlLimits{}.max_bytes,
+              "the RPL folder's default limit is within the XML reader's");
 
 std::string too_large(std::size_t limit) {
   return fmt::format("file too large (more than {} bytes, the RPL folder's limit)", limit);

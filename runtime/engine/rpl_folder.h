@@ -43,8 +43,9 @@ struct RplPoll {
 // The folder's bounds (EngineConfig carries them; docs/ENGINE.md).
 struct RplFolderLimits {
   // A patch file larger than this is rejected unread, and so never copied into the
-  // journal. The default is the XML reader's own limit (frontend/xml/limits.h), above
-  // which it would be rejected anyway.
+  // journal. Patches are small edits: 16 MiB holds ~40,000 missions in XML. It stays
+  // within the readers' own limit (frontend/xml/limits.h, 256 MiB), so what the folder
+  // accepts the reader can read.
   std::size_t max_patch_bytes = std::size_t{16} << 20;
   // A rejection file is cut at this size (at a line end), with a last line saying how
   // many lines and bytes are left out; the journal keeps the whole text.

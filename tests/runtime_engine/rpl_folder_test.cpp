@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tests/runtime_engine/engine_fixture.h"
+#include "frontend/xml/limits.h"
 
 namespace csl::runtime {
 namespace {
@@ -108,8 +109,9 @@ TEST(RplFolder, RefusesAPatchLargerThanTheLimitUnread) {
   EXPECT_EQ(folder.poll(2).status, RplPoll::Status::Ready);
 }
 
-TEST(RplFolder, DefaultPatchLimitIsTheXmlReadersLimit) {
+TEST(RplFolder, DefaultPatchLimitIsSixteenMebibytesWithinTheReadersLimit) {
   EXPECT_EQ(RplFolderLimits{}.max_patch_bytes, std::size_t{16} << 20);
+  EXPECT_LE(RplFolderLimits{}.max_patch_bytes, frontend::XmlLimits{}.max_bytes);
 }
 
 TEST(RplFolder, RejectionFileIsCutAtItsLimitWithAMoreLine) {

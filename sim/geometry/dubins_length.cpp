@@ -1,5 +1,6 @@
 // dubins_length: the allocator's inner loop, made cheap. It equals
-// dubins_shortest(...).length() to within rounding (the tests check it to 1e-9) but
+// dubins_shortest(...).length() to within rounding (the tests check it to 1e-9 on
+// random poses, 1e-6 m on exact tangencies: docs/FLEET.md) but
 // never allocates and needs no normalised angles. It solves every word rather than
 // skipping words by lower bounds: on random configurations those branches (and the
 // ones inside the C library's atan2 and sincos) mispredicted so often that they cost
@@ -26,6 +27,7 @@ namespace csl::sim {
 namespace {
 
 using dubins_detail::as_double;
+using dubins_detail::kExistenceTolerance;
 using dubins_detail::mod_two_pi;
 using dubins_detail::wrap_two_pi;
 
@@ -113,8 +115,10 @@ double dubins_length(const PreparedPose& from, const PreparedPose& to, double ra
     const double t_lsr = wrap_two_pi(first_arc.first), t_rsl = wrap_two_pi(first_arc.second);
     const double lsr = t_lsr + p_lsr + wrap_two_pi(t_lsr - m);
     const double rsl = t_rsl + p_rsl + wrap_two_pi(t_rsl + m);
-    best = std::min(best, p2_lsr >= 0 ? lsr : kNone);
-    best = std::min(best, p2_rsl >= 0 ? rsl : kNone);
+    // Exact tangencies (a straight of length 0) round to either side: within the
+    // tolerance the word exists, with p = 0 (dubins_words.h).
+    best = std::min(best, p2_lsr >= -kExistenceTolerance ? lsr : kNone);
+    best = std::min(best, p2_rsl >= -kExistenceTolerance ? rsl : kNone);
   }
 
   // RLR and LRL: outer circles V apart, |V| <= 4; the middle arc is p = 2 pi -
@@ -123,7 +127,8 @@ double dubins_length(const PreparedPose& from, const PreparedPose& to, double ra
   // (LRL), wrapped.
   const double rlr_x = rsr_x, rlr_y = rsr_y, lrl_x = lsl_x, lrl_y = lsl_y;
   const double v2_rlr = rlr_x * rlr_x + rlr_y * rlr_y, v2_lrl = lrl_x * lrl_x + lrl_y * lrl_y;
-  if (std::min(v2_rlr, v2_lrl) <= 16) {
+  constexpr double kCloseLimit = 16 + kExistenceTolerance;
+  if (std::min(v2_rlr, v2_lrl) <= kCloseLimit) {
     const angle_pairs::Pair middle =
         angle_pairs::acos({std::max(-1.0, 1 - v2_rlr / 8), std::max(-1.0, 1 - v2_lrl / 8)});
     const double p_rlr = kTwoPi - middle.first, p_lrl = kTwoPi - middle.second;
@@ -134,8 +139,8 @@ double dubins_length(const PreparedPose& from, const PreparedPose& to, double ra
     const double t_lrl = wrap_two_pi(p_lrl / 2 - turn.second);
     const double rlr = t_rlr + p_rlr + wrap_two_pi(wrap_two_pi(p_rlr - m) - t_rlr);
     const double lrl = t_lrl + p_lrl + wrap_two_pi(p_lrl + m - t_lrl);
-    best = std::min(best, v2_rlr <= 16 ? rlr : kNone);
-    best = std::min(best, v2_lrl <= 16 ? lrl : kNone);
+    best = std::min(best, v2_rlr <= kCloseLimit ? rlr : kNone);
+    best = std::min(best, v2_lrl <= kCloseLimit ? lrl : kNone);
   }
   return best * radius;
 }

@@ -14,6 +14,7 @@
 
 #include "sim/geometry/angle_pairs.h"
 #include "sim/geometry/dubins.h"
+#include "sim/geometry/dubins_words.h"
 
 namespace csl::sim {
 namespace {
@@ -30,7 +31,7 @@ double cross(double ax, double ay, double bx, double by) { return ax * by - ay *
 double as_turn(double radians) {
   constexpr double kTwoPi = 2 * std::numbers::pi;
   const double a = radians < 0 ? radians + kTwoPi : radians;
-  return a >= kTwoPi - 1e-12 ? 0.0 : a;
+  return a >= kTwoPi - dubins_detail::kFullTurnTolerance ? 0.0 : a;
 }
 
 struct Candidate {
@@ -93,19 +94,23 @@ PointPath dubins_to_point(const PreparedPose& from, const Vec2& to, double radiu
   const double rax = rx * r_len + ry, ray = ry * r_len - rx;
   const Pair turn = angle_pairs::atan2({cross(c, s, lax, lay), cross(rax, ray, c, s)},
                                        {c * lax + s * lay, c * rax + s * ray});
+  // Exact tangencies (the point on a turning circle) round to either side: within the
+  // tolerance the candidate exists (dubins_words.h).
+  constexpr double kOnCircle = 1 - dubins_detail::kExistenceTolerance;
+  constexpr double kThreeRadii = 9 + dubins_detail::kExistenceTolerance;
   Candidate best;
-  if (l_dist2 >= 1) {
+  if (l_dist2 >= kOnCircle) {
     const double t = as_turn(turn.first);
     keep_shorter(best, {t + l_len, t, l_len, DubinsWord::LSL, false});
   }
-  if (r_dist2 >= 1) {
+  if (r_dist2 >= kOnCircle) {
     const double t = as_turn(turn.second);
     keep_shorter(best, {t + r_len, t, r_len, DubinsWord::RSR, false});
   }
   // Two turns, when the point is 1 to 3 radii from a circle's centre. The start radius
   // (centre to vehicle) is -side * (-s, c).
-  if (l_dist2 >= 1 && l_dist2 <= 9) turn_turn(lx, ly, std::sqrt(l_dist2), 1, s, -c, best);
-  if (r_dist2 >= 1 && r_dist2 <= 9) turn_turn(rx, ry, std::sqrt(r_dist2), -1, -s, c, best);
+  if (l_dist2 >= kOnCircle && l_dist2 <= kThreeRadii) turn_turn(lx, ly, std::sqrt(l_dist2), 1, s, -c, best);
+  if (r_dist2 >= kOnCircle && r_dist2 <= kThreeRadii) turn_turn(rx, ry, std::sqrt(r_dist2), -1, -s, c, best);
 
   PointPath result;
   result.path.start = Pose{from.position, normalize_angle(from.heading)};

@@ -29,12 +29,24 @@ std::optional<std::array<double, 3>> solve(const Normalised& n, DubinsWord word)
 // Segment types of each word.
 std::array<SegmentType, 3> segments(DubinsWord word);
 
-// An angle into [0, 2*pi), with values within rounding of 2*pi mapped to 0 (so that a
-// path whose arc is "a full turn minus 1e-16" is the straight path it means).
+// The tolerances of exact tangencies, in radius units, for poses such as hand-written
+// missions give (positions on a grid, headings multiples of pi/4), where a word's
+// straight has length exactly 0 or an arc exactly 2 pi in theory and rounding (which
+// changes with compile flags: FMA contraction under -march=native) lands on either side:
+//  - a word exists when its existence quantity (the squared straight, |V|^2 - 16, ...)
+//    is short of the boundary by at most kExistenceTolerance; it is then clamped, so a
+//    "straight of length -1e-16" is a straight of length 0, not a missing word;
+//  - an arc within kFullTurnTolerance of 2 pi is 0 (a full circle is never part of a
+//    shortest path; "2 pi minus rounding" is the straight path it means).
+// Both move the path's end by under 1e-6 radius (tests/sim_geometry, lattice test).
+inline constexpr double kExistenceTolerance = 1e-9;
+inline constexpr double kFullTurnTolerance = 1e-9;
+
+// An angle into [0, 2*pi), with values within kFullTurnTolerance of 2*pi mapped to 0.
 inline double mod_two_pi(double radians) {
   constexpr double kTwoPi = 2 * std::numbers::pi;
   double a = radians - kTwoPi * std::floor(radians * (1 / kTwoPi));
-  if (a >= kTwoPi - 1e-12 || a < 0) a = 0;
+  if (a >= kTwoPi - kFullTurnTolerance || a < 0) a = 0;
   return a;
 }
 
@@ -48,7 +60,7 @@ inline double as_double(bool b) { return static_cast<double>(static_cast<int>(b)
 inline double wrap_two_pi(double radians) {
   constexpr double kTwoPi = 2 * std::numbers::pi;
   const double a = radians + kTwoPi * (as_double(radians < 0) - as_double(radians >= kTwoPi));
-  return as_double((a >= 0) & (a < kTwoPi - 1e-12)) * a;
+  return as_double((a >= 0) & (a < kTwoPi - kFullTurnTolerance)) * a;
 }
 
 }  // namespace csl::sim::dubins_detail

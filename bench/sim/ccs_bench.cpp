@@ -1,8 +1,10 @@
 // CCS allocation benchmarks (docs/CCS.md, "Complexity"): the incremental greedy on
 // 1,000 tasks x 100 vehicles (target < 100 ms), with Dubins and point-mass costs; the
-// exact solvers on 10 tasks x 3 vehicles; re-planning; the distributed protocol.
+// exact solvers on 10 tasks x 3 vehicles; re-planning; the distributed protocol, also at
+// fleet scale (100 to 1,000 vehicles x 100 tasks).
 #include <benchmark/benchmark.h>
 
+#include <ctime>
 #include <random>
 
 #include "sim/ccs/distributed.h"
@@ -84,6 +86,35 @@ void BM_DistributedLoss30(benchmark::State& state) {
   state.counters["rounds"] = rounds;
 }
 BENCHMARK(BM_DistributedLoss30)->Unit(benchmark::kMillisecond);
+
+// The distributed protocol at fleet scale: N vehicles x 100 tasks, no loss, from the
+// first round until every agent agrees. Counters: the rounds it took; the CPU time of
+// one round of the whole simulation (every vehicle's agent, and every delivery, in this
+// one process) and of one vehicle's share of it, which is what a vehicle computes per
+// cycle when each runs its own agent. Max RSS of one size:
+//   /usr/bin/time -v build/bench/sim/csl_bench_ccs --benchmark_filter=BM_DistributedFleet/200/
+void BM_DistributedFleet(benchmark::State& state) {
+  const int vehicles = static_cast<int>(state.range(0));
+  const Problem p = random_problem(vehicles, 100, 4);
+  TaskBook book;
+  for (const Task& t : p.tasks) book[t.id] = t.geometry;
+  const DubinsCostModel model;
+  int rounds = 0;
+  double cpu_seconds = 0;
+  for (auto _ : state) {
+    DistributedCcs run(book, model, p.agents, ProtocolOptions{1.5, 60},
+                       NetworkOptions{1, 0, 0, 0.25, 7});
+    const std::clock_t start = std::clock();
+    run.run_until_converged(10000);
+    cpu_seconds += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+    rounds = run.round();
+  }
+  const double round_ms = 1e3 * cpu_seconds / static_cast<double>(state.iterations()) / rounds;
+  state.counters["rounds"] = rounds;
+  state.counters["round_ms"] = round_ms;
+  state.counters["vehicle_round_ms"] = round_ms / vehicles;
+}
+BENCHMARK(BM_DistributedFleet)->Arg(100)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 }  // namespace
 

@@ -12,10 +12,11 @@ DistributedCcs::DistributedCcs(TaskBook tasks, const CostModel& model,
   for (const Agent& a : initial) epoch.members.push_back(a.id);
   std::sort(epoch.members.begin(), epoch.members.end());
   for (const auto& [id, geometry] : tasks_) epoch.tasks.push_back(id);
+  const auto shared = std::make_shared<const Epoch>(std::move(epoch));  // one for all
   for (const Agent& a : initial) {
     network_.attach(a.id);
     agents_.push_back(
-        std::make_unique<ProtocolAgent>(a, tasks_, model_, protocol_, epoch, now()));
+        std::make_unique<ProtocolAgent>(a, tasks_, model_, protocol_, shared, now()));
   }
 }
 
@@ -35,7 +36,7 @@ void DistributedCcs::silence(const std::string& agent) {
 void DistributedCcs::run_round() {
   const double t = now();
   for (auto& a : agents_) {
-    for (const AgentMessage& m : network_.receive(a->id(), round_)) a->receive(m, t);
+    for (const auto& m : network_.receive(a->id(), round_)) a->receive(*m, t);
     a->update(t);
   }
   for (auto& a : agents_) network_.broadcast(a->message(t), round_);
@@ -58,7 +59,7 @@ bool DistributedCcs::converged() const {
   const ProtocolAgent& first = *agents_.front();
   if (first.epoch().members != live || !first.complete()) return false;
   for (const auto& a : agents_) {
-    if (!(a->epoch() == first.epoch()) || !a->complete()) return false;
+    if (!same_epoch(a->shared_epoch(), first.shared_epoch()) || !a->complete()) return false;
     if (a->claims().size() != first.claims().size()) return false;
     for (std::size_t i = 0; i < first.claims().size(); ++i) {
       if (a->claims()[i].task != first.claims()[i].task ||

@@ -9,35 +9,38 @@ SimNetwork::SimNetwork(NetworkOptions options) : options_(options), rng_(options
   options_.jitter_rounds = std::max(0, options_.jitter_rounds);
 }
 
-void SimNetwork::attach(const std::string& node) { nodes_.insert(node); }
+void SimNetwork::attach(const std::string& node) { inboxes_.try_emplace(node); }
 
-void SimNetwork::detach(const std::string& node) {
-  nodes_.erase(node);
-  std::erase_if(in_flight_, [&](const InFlight& m) { return m.to == node; });
-}
+void SimNetwork::detach(const std::string& node) { inboxes_.erase(node); }
 
-void SimNetwork::broadcast(const AgentMessage& message, int round) {
-  if (!nodes_.contains(message.sender)) return;
+void SimNetwork::broadcast(AgentMessage message, int round) {
+  if (!inboxes_.contains(message.sender)) return;
+  const auto shared = std::make_shared<const AgentMessage>(std::move(message));
   std::uniform_real_distribution<double> unit(0, 1);
   std::uniform_int_distribution<int> jitter(0, options_.jitter_rounds);
-  for (const std::string& to : nodes_) {
-    if (to == message.sender) continue;
+  // The same draws in the same order (recipients in id order) as when each delivery held
+  // its own copy, so a seeded run loses the same messages.
+  for (auto& [to, inbox] : inboxes_) {
+    if (to == shared->sender) continue;
     ++sent_;
     if (unit(rng_) < options_.loss) {
       ++lost_;
       continue;
     }
-    in_flight_.push_back(InFlight{round + options_.latency_rounds + jitter(rng_), to, message});
+    inbox.push_back(Delivery{round + options_.latency_rounds + jitter(rng_), shared});
   }
 }
 
-std::vector<AgentMessage> SimNetwork::receive(const std::string& node, int round) {
-  std::vector<AgentMessage> out;
-  auto due = [&](const InFlight& m) { return m.to == node && m.due <= round; };
-  for (InFlight& m : in_flight_) {
-    if (due(m)) out.push_back(std::move(m.message));
+std::vector<std::shared_ptr<const AgentMessage>> SimNetwork::receive(const std::string& node,
+                                                                     int round) {
+  std::vector<std::shared_ptr<const AgentMessage>> out;
+  const auto inbox = inboxes_.find(node);
+  if (inbox == inboxes_.end()) return out;
+  std::vector<Delivery>& queue = inbox->second;
+  for (Delivery& d : queue) {
+    if (d.due <= round) out.push_back(std::move(d.message));
   }
-  std::erase_if(in_flight_, due);
+  std::erase_if(queue, [](const Delivery& d) { return d.message == nullptr; });
   return out;
 }
 

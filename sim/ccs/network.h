@@ -2,10 +2,12 @@
 // A simulated broadcast network for the distributed CCS: each message sent in round r
 // reaches each other attached node independently with probability 1 - loss, in round
 // r + latency (+ a uniform extra delay of 0..jitter rounds). One seeded RNG per network,
-// so a run is reproducible. Rounds last round_seconds of simulated time.
+// so a run is reproducible. Rounds last round_seconds of simulated time. A broadcast is
+// kept once, shared by the deliveries to every recipient (each a pointer and a round).
 #include <cstdint>
+#include <map>
+#include <memory>
 #include <random>
-#include <set>
 #include <string>
 #include <vector>
 
@@ -28,24 +30,22 @@ class SimNetwork {
   void attach(const std::string& node);
   void detach(const std::string& node);  // it no longer sends nor receives
   // Sent in round `round` to every attached node but the sender.
-  void broadcast(const AgentMessage& message, int round);
+  void broadcast(AgentMessage message, int round);
   // The messages due for `node` by round `round`, in send order; removes them.
-  std::vector<AgentMessage> receive(const std::string& node, int round);
+  std::vector<std::shared_ptr<const AgentMessage>> receive(const std::string& node, int round);
 
   [[nodiscard]] const NetworkOptions& options() const { return options_; }
   [[nodiscard]] std::size_t sent() const { return sent_; }
   [[nodiscard]] std::size_t lost() const { return lost_; }
 
  private:
-  struct InFlight {
+  struct Delivery {
     int due = 0;
-    std::string to;
-    AgentMessage message;
+    std::shared_ptr<const AgentMessage> message;
   };
   NetworkOptions options_;
   std::mt19937_64 rng_;
-  std::set<std::string> nodes_;
-  std::vector<InFlight> in_flight_;
+  std::map<std::string, std::vector<Delivery>> inboxes_;  // attached nodes, send order
   std::size_t sent_ = 0, lost_ = 0;
 };
 

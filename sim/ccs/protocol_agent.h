@@ -39,6 +39,9 @@ class ProtocolAgent {
   // (a fresh joiner: number -1, members {self}).
   ProtocolAgent(Agent self, const TaskBook& tasks, const CostModel& model,
                 ProtocolOptions options, Epoch initial, double now);
+  // The same, starting in an epoch shared with other agents (not null).
+  ProtocolAgent(Agent self, const TaskBook& tasks, const CostModel& model,
+                ProtocolOptions options, SharedEpoch initial, double now);
 
   void set_pose(const sim::Pose& pose) { self_.pose = pose; }
   // The step the agent is flying, which stays its own (it is not in the epoch's tasks):
@@ -55,13 +58,15 @@ class ProtocolAgent {
   [[nodiscard]] AgentMessage message(double now) const;
 
   [[nodiscard]] const std::string& id() const { return self_.id; }
-  [[nodiscard]] const Epoch& epoch() const { return epoch_; }
+  [[nodiscard]] const Epoch& epoch() const { return *epoch_; }
+  [[nodiscard]] const SharedEpoch& shared_epoch() const { return epoch_; }
   [[nodiscard]] const std::vector<Claim>& claims() const { return claims_; }
   // Every task of the epoch is claimed, or no member can take more.
   [[nodiscard]] bool complete() const;
 
  private:
-  void adopt(Epoch epoch, double now);
+  void adopt(SharedEpoch epoch, double now);
+  [[nodiscard]] bool is_member(const std::string& agent) const;
   [[nodiscard]] Bid own_bid() const;
   [[nodiscard]] std::vector<std::string> open_tasks() const;
   [[nodiscard]] bool timed_out(const std::string& agent, double now) const;
@@ -77,12 +82,15 @@ class ProtocolAgent {
   const TaskBook& tasks_;
   const CostModel& model_;
   ProtocolOptions options_;
-  Epoch epoch_;
+  SharedEpoch epoch_;
   std::vector<Claim> claims_;
   std::map<std::string, Bid> bids_;  // for stage claims_.size()
   bool all_empty_ = false;           // the last stage's bids were all empty
-  std::map<std::string, double> last_heard_;
-  std::map<std::string, double> reported_seconds_;
+  struct Heard {
+    double last = 0;     // when its last message arrived
+    double seconds = 0;  // the current_task_seconds it reported
+  };
+  std::map<std::string, Heard> heard_;
   std::set<std::string> joiners_;
 };
 

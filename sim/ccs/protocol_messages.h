@@ -3,6 +3,7 @@
 // Every agent broadcasts one AgentMessage per round: the Task_State part (the epoch's
 // tasks and the claims agreed so far, with bids) and the Resource_State part (the
 // sender's heartbeat: pose and how long its current task should still take).
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -40,10 +41,20 @@ struct Bid {
   double bid = 0;
 };
 
+// An epoch is shared, never copied: every member's state and every message of a round
+// name the same members and tasks, and copying them per message and per recipient made
+// the protocol's memory grow with the cube of the fleet (docs/CCS.md, "Scale").
+using SharedEpoch = std::shared_ptr<const Epoch>;
+
+// Equal epochs, by identity first (the common case: both hold the same object).
+inline bool same_epoch(const SharedEpoch& a, const SharedEpoch& b) {
+  return a == b || *a == *b;
+}
+
 struct AgentMessage {
   std::string sender;
   double send_time = 0;  // seconds
-  Epoch epoch;
+  SharedEpoch epoch;     // never null
   std::vector<Claim> claims;  // the agreed stages 0 .. claims.size()-1
   std::vector<Bid> bids;      // bids the sender knows for stage claims.size() (relayed)
   // Resource_State part.

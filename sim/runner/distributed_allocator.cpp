@@ -103,11 +103,12 @@ void DistributedAllocator::update_members(double now) {
   if (first_step_) {
     for (const auto& [id, s] : heard_) initial.members.push_back(id);
   }
+  const auto shared_initial = std::make_shared<const ccs::Epoch>(initial);  // one for all
   for (const auto& [id, s] : heard_) {
     status_[id] = s;
     if (agents_.contains(id)) continue;
-    ccs::Epoch epoch = initial;
-    if (!first_step_) epoch.members = {id};
+    ccs::SharedEpoch epoch = shared_initial;
+    if (!first_step_) epoch = std::make_shared<const ccs::Epoch>(ccs::Epoch{-1, {id}, open});
     network_.attach(id);
     agents_[id] = std::make_unique<ccs::ProtocolAgent>(
         ccs::Agent{id, s.pose, s.speed, s.turn_radius}, book_, model_, options_.protocol,
@@ -132,7 +133,7 @@ void DistributedAllocator::run_rounds(double now) {
   for (int r = options_.rounds_per_step - 1; r >= 0; --r) {
     const double t = now - r * dt;
     for (auto& [id, agent] : agents_) {
-      for (const ccs::AgentMessage& m : network_.receive(id, round_)) agent->receive(m, t);
+      for (const auto& m : network_.receive(id, round_)) agent->receive(*m, t);
       agent->update(t);
     }
     for (auto& [id, agent] : agents_) network_.broadcast(agent->message(t), round_);
@@ -173,14 +174,16 @@ std::vector<std::string> DistributedAllocator::plan(const std::string& vehicle) 
 // (in the greatest epoch, allocation complete); todo for tasks nobody settled claims
 // once all agents agree, or whose agent is no longer a member.
 void DistributedAllocator::report() {
-  const ccs::Epoch* latest = nullptr;
+  const ccs::SharedEpoch* latest_shared = nullptr;
   for (const auto& [id, agent] : agents_) {
-    if (latest == nullptr || *latest < agent->epoch()) latest = &agent->epoch();
+    const ccs::SharedEpoch& e = agent->shared_epoch();
+    if (latest_shared == nullptr || (*latest_shared != e && **latest_shared < *e)) latest_shared = &e;
   }
+  const ccs::Epoch* latest = latest_shared == nullptr ? nullptr : latest_shared->get();
   std::map<std::string, ir::TaskRecord> desired;
   bool all_settled = true;
   for (const auto& [id, agent] : agents_) {
-    const bool settled = agent->epoch() == *latest && agent->complete();
+    const bool settled = ccs::same_epoch(agent->shared_epoch(), *latest_shared) && agent->complete();
     all_settled = all_settled && settled;
     if (!settled) continue;
     const VehicleStatus& s = status_.at(id);

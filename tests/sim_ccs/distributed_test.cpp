@@ -2,10 +2,14 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <memory>
 #include <set>
 
 #include "instances.h"
 #include "sim/ccs/greedy.h"
+#include "sim/ccs/network.h"
+#include "sim/ccs/protocol_agent.h"
 
 namespace csl::ccs {
 namespace {
@@ -98,6 +102,56 @@ TEST(Distributed, ConvergesWithLossAndChurn) {
   ASSERT_TRUE(run.run_until_converged(2000));
   expect_each_task_once(run, 25);
   EXPECT_FALSE(run.plans().contains(p.agents[1].id));
+}
+
+// Memory linear in the messages kept (docs/CCS.md, "Scale"): a broadcast is one object
+// however many nodes receive it, and agents in one epoch hold one Epoch object.
+TEST(SimNetwork, KeepsOneCopyOfABroadcastForAllItsRecipients) {
+  SimNetwork network(NetworkOptions{1, 0, 0.0, 0.25, 1});
+  for (const char* id : {"a", "b", "c", "d"}) network.attach(id);
+  AgentMessage message;
+  message.sender = "a";
+  message.epoch = std::make_shared<const Epoch>(Epoch{0, {"a", "b", "c", "d"}, {"t1"}});
+  network.broadcast(message, 0);
+  EXPECT_TRUE(network.receive("b", 0).empty());  // latency 1
+  const auto b = network.receive("b", 1), c = network.receive("c", 1), d = network.receive("d", 1);
+  ASSERT_EQ(b.size(), 1u);
+  ASSERT_EQ(c.size(), 1u);
+  ASSERT_EQ(d.size(), 1u);
+  EXPECT_EQ(b[0].get(), c[0].get());
+  EXPECT_EQ(c[0].get(), d[0].get());
+  EXPECT_TRUE(network.receive("a", 1).empty());  // not to the sender
+  EXPECT_TRUE(network.receive("b", 2).empty());  // received once
+}
+
+TEST(Distributed, AgentsThatAgreeOnAnEpochShareOneEpochObject) {
+  const PointMassCostModel model;
+  const Problem p = testing::random_problem(5, 10, 3);
+  const TaskBook book = book_of(p);
+  Epoch epoch;
+  for (const Agent& a : p.agents) epoch.members.push_back(a.id);
+  std::sort(epoch.members.begin(), epoch.members.end());
+  for (const auto& [id, geometry] : book) epoch.tasks.push_back(id);
+  SimNetwork network(NetworkOptions{1, 0, 0.0, 0.25, 1});
+  std::vector<std::unique_ptr<ProtocolAgent>> agents;
+  for (const Agent& a : p.agents) {  // each starts with its own copy of the epoch
+    network.attach(a.id);
+    agents.push_back(std::make_unique<ProtocolAgent>(a, book, model, ProtocolOptions{}, epoch, 0.0));
+  }
+  for (int round = 0; round < 30; ++round) {
+    const double t = round * 0.25;
+    for (auto& a : agents) {
+      for (const auto& m : network.receive(a->id(), round)) a->receive(*m, t);
+      a->update(t);
+    }
+    for (auto& a : agents) network.broadcast(a->message(t), round);
+  }
+  std::set<const Epoch*> objects;
+  for (const auto& a : agents) {
+    objects.insert(&a->epoch());
+    EXPECT_EQ(a->claims().size(), 10u);
+  }
+  EXPECT_EQ(objects.size(), 1u);
 }
 
 }  // namespace

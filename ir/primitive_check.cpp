@@ -1,6 +1,8 @@
 #include "ir/primitive_check.h"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <string>
 
 #include "support/numbers.h"
@@ -121,7 +123,41 @@ bool plainly_fine(const ast::Primitive& prim) {
 
 }  // namespace
 
-bool check_primitive(const ast::Primitive& prim, std::string_view owner, Diagnostics& diags) {
+double sweep_lane_count(const ast::Primitive& prim) {
+  if (prim.kind() != PrimitiveKind::SweepArea || prim.points.size() < 3) return 0;
+  // Metres per degree on the WGS84 ellipsoid's mean radius; the simulator's local frame
+  // (GeographicLib) differs by well under 1 % at the scale of a sweep.
+  constexpr double kMetresPerDegree = 6'371'008.8 * std::numbers::pi / 180;
+  const ast::Point& origin = prim.points.front();
+  const double east = kMetresPerDegree * std::cos(origin.lat * std::numbers::pi / 180);
+  std::vector<P> m;
+  for (const ast::Point& pt : prim.points) {
+    m.push_back(P{(pt.lon - origin.lon) * east, (pt.lat - origin.lat) * kMetresPerDegree});
+  }
+  // Across the longest edge, as sim/geometry/sweep_lanes.cpp does.
+  P along{1, 0};
+  double longest = 0;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const P& a = m[i];
+    const P& b = m[(i + 1) % m.size()];
+    const double length = std::hypot(b.x - a.x, b.y - a.y);
+    if (length > longest) {
+      longest = length;
+      along = P{(b.x - a.x) / length, (b.y - a.y) / length};
+    }
+  }
+  double low = 0, high = 0;
+  for (std::size_t i = 0; i < m.size(); ++i) {
+    const double across = -along.y * m[i].x + along.x * m[i].y;
+    low = i == 0 ? across : std::min(low, across);
+    high = i == 0 ? across : std::max(high, across);
+  }
+  const double width = prim.width.value_or(kDefaultSweepWidth);
+  return std::max(1.0, std::ceil((high - low) / width - 1e-9));
+}
+
+bool check_primitive(const ast::Primitive& prim, std::string_view owner, Diagnostics& diags,
+                     const PrimitiveLimits& limits) {
   if (plainly_fine(prim)) return true;
   bool ok = true;
   std::string where = std::string(to_string(prim.behavior)) + " of mission '" +
@@ -176,6 +212,18 @@ bool check_primitive(const ast::Primitive& prim, std::string_view owner, Diagnos
   }
   ok = ok && ranges_ok;
   if (prim.dimension == 2 && count_ok && ranges_ok) check_polygon(prim, where, diags, ok);
+  if (ok && prim.kind() == PrimitiveKind::SweepArea && (!prim.width || *prim.width > 0)) {
+    const double lanes = sweep_lane_count(prim);
+    if (lanes > static_cast<double>(limits.max_sweep_lanes)) {
+      ok = false;
+      diags.error(prim.location,
+                  where + ": a sweep area this wide at WIDTH " +
+                      format_number(prim.width.value_or(kDefaultSweepWidth)) + " m takes " +
+                      format_number(lanes) + " lanes, more than the limit of " +
+                      std::to_string(limits.max_sweep_lanes) +
+                      "; give a larger WIDTH or split the area");
+    }
+  }
   return ok;
 }
 

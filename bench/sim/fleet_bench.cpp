@@ -1,12 +1,15 @@
 // Simulation speed: one simulated hour of a 10-vehicle fleet flying visit-point tasks
 // (each vehicle gets a new random point, 1 to 3 km away, whenever it is done), at the
-// fixed integration step. Target: well under 1 s of wall time per simulated hour.
+// fixed integration step. Target: well under 1 s of wall time per simulated hour. And
+// what pricing a sweep at the lane limit costs (ir::PrimitiveLimits: the most a
+// Publisher's cycle can be asked to expand one task into).
 #include <benchmark/benchmark.h>
 
 #include <random>
 #include <string>
 
 #include "sim/fleet/fleet.h"
+#include "sim/geometry/task_geometry.h"
 
 namespace {
 
@@ -47,6 +50,17 @@ void BM_FleetHourVisitPoints(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(done) / static_cast<double>(state.iterations()));
 }
 BENCHMARK(BM_FleetHourVisitPoints)->Arg(10)->Unit(benchmark::kMillisecond);
+
+// One task_cost of a sweep area flown in `lanes` lanes (a 10 km square); 1,000 is the
+// default limit, what a 60 x 20 degree area at WIDTH 0.2 m is capped to.
+void BM_SweepCostAtLaneCount(benchmark::State& state) {
+  TaskGeometry sweep;
+  sweep.kind = csl::ir::PrimitiveKind::SweepArea;
+  sweep.points = {Vec2(0, 0), Vec2(10000, 0), Vec2(10000, 10000), Vec2(0, 10000)};
+  sweep.width = 10000.0 / static_cast<double>(state.range(0));
+  for (auto _ : state) benchmark::DoNotOptimize(task_cost(sweep, Pose{Vec2(-500, 0), 0}, 100));
+}
+BENCHMARK(BM_SweepCostAtLaneCount)->Arg(100)->Arg(1'000)->Arg(10'000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

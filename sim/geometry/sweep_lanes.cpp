@@ -83,9 +83,10 @@ std::vector<Interval> strip_projection(const std::vector<Vec2>& polygon, const V
 
 }  // namespace
 
-std::vector<std::vector<Lane>> sweep_passes(const std::vector<Vec2>& polygon, double width) {
+std::vector<std::vector<Lane>> sweep_passes(const std::vector<Vec2>& polygon, double width,
+                                            std::size_t max_lanes) {
   std::vector<std::vector<Lane>> passes;
-  if (polygon.size() < 3 || !(width > 0)) return passes;
+  if (polygon.size() < 3 || !(width > 0) || max_lanes == 0) return passes;
   const Vec2 along = lane_direction(polygon);
   const Vec2 across(-along.y(), along.x());
   double low = across.dot(polygon[0]), high = low;
@@ -94,7 +95,8 @@ std::vector<std::vector<Lane>> sweep_passes(const std::vector<Vec2>& polygon, do
     high = std::max(high, across.dot(v));
   }
   const double extent = high - low;
-  const auto count = static_cast<std::size_t>(std::max(1.0, std::ceil(extent / width - 1e-9)));
+  const double wanted = std::max(1.0, std::ceil(extent / width - 1e-9));
+  const auto count = static_cast<std::size_t>(std::min(wanted, static_cast<double>(max_lanes)));
   const double spacing = extent / static_cast<double>(count);
   for (std::size_t k = 0; k < count; ++k) {
     const double lo = low + static_cast<double>(k) * spacing;

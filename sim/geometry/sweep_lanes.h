@@ -10,8 +10,10 @@
 // spacing/2 <= width/2 of a lane, corners included; where an edge is slanted a lane end
 // can lie outside the polygon by up to spacing/2. For a concave polygon a strip can
 // hold several separate pieces: one pass flies them all, straight across the gaps.
+#include <cstddef>
 #include <vector>
 
+#include "ir/primitive_check.h"
 #include "sim/geometry/pose.h"
 
 namespace csl::sim {
@@ -22,8 +24,12 @@ struct Lane {
 };
 
 // One pass per strip, each a list of intervals in increasing order along the lane
-// direction. Empty when the polygon has fewer than 3 points or width <= 0.
-std::vector<std::vector<Lane>> sweep_passes(const std::vector<Vec2>& polygon, double width);
+// direction. Empty when the polygon has fewer than 3 points or width <= 0. Never more
+// than max_lanes strips: a wider area (which the checker refuses at its default,
+// ir::PrimitiveLimits) is cut into max_lanes strips wider than `width`, so that no
+// primitive makes a route of unbounded size in the Publisher's cycle.
+std::vector<std::vector<Lane>> sweep_passes(const std::vector<Vec2>& polygon, double width,
+                                            std::size_t max_lanes = ir::PrimitiveLimits{}.max_sweep_lanes);
 
 // The unit direction of the polygon's longest edge (the lane direction).
 Vec2 lane_direction(const std::vector<Vec2>& polygon);

@@ -9,15 +9,15 @@
 #include <optional>
 #include <vector>
 
+#include "ir/primitive_check.h"
 #include "ir/vocabulary.h"
 #include "sim/geometry/pose.h"
 
 namespace csl::sim {
 
-// Lane spacing of a sweep whose primitive gives no WIDTH: the ground footprint of a
-// small UAV's downward camera at ~100 m altitude. (The loiter radius defaults to the
-// vehicle's turn radius: see loiter_radius in route.h.)
-inline constexpr double kDefaultSweepWidth = 100.0;
+// Lane spacing of a sweep whose primitive gives no WIDTH, the checker's (ir/primitive_check.h).
+// (The loiter radius defaults to the vehicle's turn radius: see loiter_radius in route.h.)
+inline constexpr double kDefaultSweepWidth = ir::kDefaultSweepWidth;
 
 struct TaskGeometry {
   ir::PrimitiveKind kind = ir::PrimitiveKind::VisitPoint;

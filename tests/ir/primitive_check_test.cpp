@@ -89,5 +89,39 @@ TEST(Primitive, ReferenceMustBeInertial) {
   EXPECT_THAT(check(p), HasSubstr("REFERENCE must be INERTIAL, not 'BODY'"));
 }
 
+// The lane bound (ir::PrimitiveLimits): a sweep's lanes are its extent across its longest
+// edge over WIDTH; past the limit it is refused, with the numbers, at the primitive.
+TEST(Primitive, SweepAreaWithMoreLanesThanTheLimitIsRefused) {
+  ast::Primitive wide = primitive(Behavior::Travel, 2, {{0, 0}, {0, 60}, {20, 60}, {20, 0}}, 4);
+  wide.width = 1;
+  Diagnostics d;
+  EXPECT_FALSE(check_primitive(wide, "7", d));
+  ASSERT_EQ(d.error_count(), 1u);
+  EXPECT_EQ(d.all().front().location.line, 4u);
+  EXPECT_THAT(messages(d), HasSubstr("TRAVEL of mission '7': a sweep area this wide at WIDTH 1 m "
+                                     "takes 2223902 lanes, more than the limit of 1000"));
+  wide.width = 0.2;  // what ended in std::bad_alloc
+  EXPECT_THAT(check(wide), HasSubstr("more than the limit of 1000"));
+  // Without WIDTH: 100 m lanes.
+  wide.width.reset();
+  EXPECT_THAT(check(wide), HasSubstr("at WIDTH 100 m takes 22240 lanes"));
+}
+
+TEST(Primitive, SweepAreaWithinTheLaneLimitIsAccepted) {
+  // 0.01 degree (1.1 km) at 10 m: 112 lanes.
+  ast::Primitive field = square(0.01);
+  field.width = 10;
+  EXPECT_EQ(check(field), "");
+  EXPECT_NEAR(sweep_lane_count(field), 112, 1);
+  // The limit is an option.
+  Diagnostics d;
+  EXPECT_FALSE(check_primitive(field, "7", d, PrimitiveLimits{100}));
+  EXPECT_THAT(messages(d), HasSubstr("takes 112 lanes, more than the limit of 100"));
+  // Patrol areas are not flown in lanes.
+  ast::Primitive patrol = primitive(Behavior::Track, 2, {{0, 0}, {0, 60}, {20, 60}, {20, 0}});
+  patrol.width = 1;
+  EXPECT_EQ(check(patrol), "");
+}
+
 }  // namespace
 }  // namespace csl::ir

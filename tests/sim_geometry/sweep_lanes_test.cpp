@@ -93,5 +93,17 @@ TEST(SweepLanes, DegenerateInput) {
   EXPECT_TRUE(sweep_passes({{0, 0}, {1, 0}, {0, 1}}, 0).empty());
 }
 
+// The fleet never expands a sweep past the lane limit (ir::PrimitiveLimits), even for a
+// primitive no checker saw: a 2,000 km wide area at WIDTH 0.2 m is cut into the limit's
+// strips, wider than asked.
+TEST(SweepLanes, NeverMoreStripsThanTheLaneLimit) {
+  const std::vector<Vec2> huge{{0, 0}, {6.6e6, 0}, {6.6e6, 2.2e6}, {0, 2.2e6}};
+  const auto passes = sweep_passes(huge, 0.2);
+  EXPECT_EQ(passes.size(), ir::PrimitiveLimits{}.max_sweep_lanes);
+  EXPECT_EQ(sweep_passes(huge, 0.2, 50).size(), 50u);
+  // Within the limit, the width is kept: 10 lanes of a 1 km square at 100 m.
+  EXPECT_EQ(sweep_passes({{0, 0}, {1000, 0}, {1000, 1000}, {0, 1000}}, 100).size(), 10u);
+}
+
 }  // namespace
 }  // namespace csl::sim

@@ -1,12 +1,16 @@
 #include <fmt/format.h>
 
 #include <array>
+#include <map>
+#include <string>
 
 #include "frontend/xml/dtd.h"
 #include "frontend/xml/node_reader.h"
 #include "frontend/xml/primitive_xml.h"
 #include "frontend/xml/state_xml.h"
 #include "frontend/xml/xml_document.h"
+#include "ir/state_records.h"
+#include "support/numbers.h"
 
 namespace csl::frontend {
 namespace {
@@ -18,11 +22,6 @@ using xml_detail::element_name;
 constexpr std::array<std::string_view, 8> kStateVocabulary = {
     "Task_State", "TASK", "TRAVEL", "TRACK", "POINT", "Resource_State", "RESOURCE", "Token_State"};
 
-std::optional<ir::ResourceStatus> parse_resource_status(std::string_view text) {
-  if (text == "idle") return ir::ResourceStatus::Idle;
-  if (text == "assigned") return ir::ResourceStatus::Assigned;
-  return std::nullopt;
-}
 
 // Parses `file`, checks that its root is `root_name` and hands the root to `read`.
 template <typename State, typename Read>
@@ -87,7 +86,23 @@ ir::TaskState read_task_state_root(ReadContext& context, const xmlNode* root) {
   return state;
 }
 
-ir::ResourceRecord read_resource(ReadContext& context, const xmlNode* node) {
+// A number of a RESOURCE that must lie in `range` (ir/state_records.h), reported at its
+// attribute otherwise: no NaN, no position off the globe enters the state.
+std::optional<double> number_in(ReadContext& context, const xmlNode* node,
+                                AttributeReader& attributes, std::string_view name,
+                                ir::ValueRange range) {
+  std::optional<double> value = attributes.number(name);
+  if (value && !range.contains(*value)) {
+    context.error(node, attributes.location(name),
+                  fmt::format("{}={} on <RESOURCE> is out of range; it must be in [{}, {}]", name,
+                              format_number(*value), format_number(range.low),
+                              format_number(range.high)));
+  }
+  return value;
+}
+
+ir::ResourceRecord read_resource(ReadContext& context, const xmlNode* node,
+                                 const ResourceStateRules& rules) {
   AttributeReader attributes(
       context, node,
       {{"agent_id", true}, {"task_id", false}, {"status", true}, {"status_time", true},
@@ -96,21 +111,27 @@ ir::ResourceRecord read_resource(ReadContext& context, const xmlNode* node) {
        {"error_message", false}});
   ir::ResourceRecord resource;
   resource.agent_id = attributes.text("agent_id").value_or("");
+  if (attributes.has("agent_id") && resource.agent_id.empty()) {
+    context.error(node, attributes.location("agent_id"), "agent_id on <RESOURCE> is empty");
+  }
   resource.task_id = attributes.text("task_id");
   resource.status = attributes
-                        .choice<ir::ResourceStatus>("status", parse_resource_status,
+                        .choice<ir::ResourceStatus>("status", ir::parse_resource_status,
                                                     "a resource status", "one of idle, assigned")
                         .value_or(ir::ResourceStatus::Idle);
-  resource.status_time = attributes.number("status_time").value_or(0);
-  resource.lat = attributes.number("lat").value_or(0);
-  resource.lon = attributes.number("lon").value_or(0);
-  resource.alt = attributes.number("alt").value_or(0);
-  resource.pitch = attributes.number("pitch");
-  resource.roll = attributes.number("roll");
-  resource.yaw = attributes.number("yaw");
-  resource.velocity = attributes.number("velocity");
-  resource.fuel_level = attributes.number("fuel_level");
-  resource.battery_level = attributes.number("battery_level");
+  const auto in = [&](std::string_view name, ir::ValueRange range) {
+    return number_in(context, node, attributes, name, range);
+  };
+  resource.status_time = in("status_time", ir::kTimeRange).value_or(0);
+  resource.lat = in("lat", ir::kLatitudeRange).value_or(0);
+  resource.lon = in("lon", ir::kLongitudeRange).value_or(0);
+  resource.alt = in("alt", ir::kAltitudeRange).value_or(0);
+  resource.pitch = in("pitch", ir::kAngleRange);
+  resource.roll = in("roll", ir::kAngleRange);
+  resource.yaw = in("yaw", ir::kAngleRange);
+  resource.velocity = in("velocity", rules.velocity);
+  resource.fuel_level = in("fuel_level", ir::kLevelRange);
+  resource.battery_level = in("battery_level", ir::kLevelRange);
   resource.error_message = attributes.text("error_message");
   for (const xmlNode* child : context.children(node)) {
     context.unexpected_child(node, child, "nothing (RESOURCE is empty)");
@@ -118,14 +139,24 @@ ir::ResourceRecord read_resource(ReadContext& context, const xmlNode* node) {
   return resource;
 }
 
-ir::ResourceState read_resource_state_root(ReadContext& context, const xmlNode* root) {
+ir::ResourceState read_resource_state_root(ReadContext& context, const xmlNode* root,
+                                           const ResourceStateRules& rules) {
   ir::ResourceState state;
   AttributeReader attributes(context, root, {{"agent_ID", true}, {"send_time", true}});
   state.agent_id = attributes.text("agent_ID").value_or("");
   state.send_time = attributes.number("send_time").value_or(0);
+  std::map<std::string, const xmlNode*> seen;  // agent_id -> its first RESOURCE
   for (const xmlNode* child : context.children(root)) {
     if (element_name(child) == "RESOURCE") {
-      state.resources.push_back(read_resource(context, child));
+      state.resources.push_back(read_resource(context, child, rules));
+      const std::string& id = state.resources.back().agent_id;
+      if (id.empty()) continue;
+      const auto [first, fresh] = seen.emplace(id, child);
+      if (!fresh) {
+        context.error(child, fmt::format("agent_id '{}' has a RESOURCE already (line {}); one "
+                                          "RESOURCE per agent", id,
+                                          context.where(first->second).line));
+      }
     } else {
       context.unexpected_child(root, child, "RESOURCE");
     }
@@ -161,8 +192,17 @@ std::optional<ir::TaskState> read_task_state(const SourceManager& sources, Sourc
 
 std::optional<ir::ResourceState> read_resource_state(const SourceManager& sources, SourceId file,
                                                      Diagnostics& diagnostics) {
-  return read_state<ir::ResourceState>(sources, file, diagnostics, "Resource_State",
-                                       read_resource_state_root);
+  return read_resource_state_with(sources, file, diagnostics, ResourceStateRules{});
+}
+
+std::optional<ir::ResourceState> read_resource_state_with(const SourceManager& sources,
+                                                          SourceId file, Diagnostics& diagnostics,
+                                                          const ResourceStateRules& rules) {
+  return read_state<ir::ResourceState>(
+      sources, file, diagnostics, "Resource_State",
+      [&](ReadContext& context, const xmlNode* root) {
+        return read_resource_state_root(context, root, rules);
+      });
 }
 
 std::optional<ir::TokenState> read_token_state(const SourceManager& sources, SourceId file,

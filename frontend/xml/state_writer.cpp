@@ -1,6 +1,7 @@
 #include "frontend/xml/primitive_xml.h"
 #include "frontend/xml/state_xml.h"
 #include "frontend/xml/xml_emitter.h"
+#include "ir/state_records.h"
 #include "support/numbers.h"
 
 namespace csl::frontend {
@@ -55,7 +56,7 @@ std::string write_resource_state(const ir::ResourceState& state) {
   for (const ir::ResourceRecord& r : state.resources) {
     XmlAttributes attributes{{"agent_id", r.agent_id}};
     if (r.task_id) attributes.emplace_back("task_id", *r.task_id);
-    attributes.emplace_back("status", r.status == ir::ResourceStatus::Idle ? "idle" : "assigned");
+    attributes.emplace_back("status", std::string(ir::to_string(r.status)));
     attributes.emplace_back("status_time", format_number(r.status_time));
     attributes.emplace_back("lat", format_number(r.lat));
     attributes.emplace_back("lon", format_number(r.lon));

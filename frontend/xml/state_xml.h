@@ -7,6 +7,7 @@
 #include <string>
 
 #include "ir/state.h"
+#include "ir/state_records.h"
 #include "support/diagnostics.h"
 #include "support/source.h"
 
@@ -18,9 +19,21 @@ std::optional<ir::TaskState> read_task_state(const SourceManager& sources, Sourc
                                              Diagnostics& diagnostics);
 std::string write_task_state(const ir::TaskState& state);
 
+// What a Resource_State document must hold beyond the DTD: every number of a RESOURCE
+// in its range (ir/state_records.h: lat, lon, alt, angles, levels, times), a non-empty
+// agent_id, one RESOURCE per agent; each error at its attribute. `velocity` is the
+// range of velocity (the fleet file asks for a speed a vehicle can fly).
+struct ResourceStateRules {
+  ir::ValueRange velocity = ir::kVelocityRange;
+};
+
 // <Resource_State agent_ID send_time> with RESOURCE elements, as printed in the paper.
 std::optional<ir::ResourceState> read_resource_state(const SourceManager& sources, SourceId file,
                                                      Diagnostics& diagnostics);
+// The same with other rules (the fleet file's speeds).
+std::optional<ir::ResourceState> read_resource_state_with(const SourceManager& sources,
+                                                          SourceId file, Diagnostics& diagnostics,
+                                                          const ResourceStateRules& rules);
 std::string write_resource_state(const ir::ResourceState& state);
 
 // <Token_State> with TOKEN mid id.

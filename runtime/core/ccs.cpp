@@ -1,7 +1,12 @@
 // Applying a CCS report: legal status moves only (CSL-SEMANTICS.md section 3).
 #include "runtime/core/ccs.h"
 
+#include <cmath>
+#include <string>
+
+#include "ir/state_records.h"
 #include "runtime/core/state_editor.h"
+#include "support/numbers.h"
 
 namespace csl::runtime {
 namespace {
@@ -26,6 +31,12 @@ CcsApplyResult apply_ccs_report(CslState& state, const CcsReport& report, double
     TaskId id = state.find_task(record.id);
     if (!id.valid()) {
       out.ignored.push_back(IgnoredUpdate{record.id, "unknown task"});
+      continue;
+    }
+    if (!(record.cost >= 0 && std::isfinite(record.cost)) || record.step < ir::kNoStep) {
+      out.ignored.push_back(IgnoredUpdate{
+          record.id, "step " + std::to_string(record.step) + " and cost " +
+                         format_number(record.cost) + " are not a plan position and metres"});
       continue;
     }
     const TaskEntry& task = state.task(id);
@@ -53,7 +64,7 @@ CcsApplyResult apply_ccs_report(CslState& state, const CcsReport& report, double
     if (to == TaskStatus::Todo) {
       // Back to the pool: the change names the agent that left, then the task has none.
       if (from != to) move(editor, id, to, now, out);
-      editor.set_assignment(id, std::string(), -1, 0);
+      editor.set_assignment(id, std::string(), ir::kNoStep, 0);
       continue;
     }
     if (task.agent != record.agent_id || task.step != record.step || task.cost != record.cost) {
@@ -63,7 +74,17 @@ CcsApplyResult apply_ccs_report(CslState& state, const CcsReport& report, double
     if (from == TaskStatus::Todo && to == TaskStatus::Done) move(editor, id, TaskStatus::Assigned, now, out);
     move(editor, id, to, now, out);
   }
-  if (report.resources) editor.set_resources(*report.resources);
+  if (report.resources) {
+    // Only records whose numbers are in range (ir/state_records.h): no NaN position
+    // enters the state, or its journal.
+    ir::ResourceState resources = *report.resources;
+    std::erase_if(resources.resources, [&](const ir::ResourceRecord& r) {
+      std::optional<std::string> problem = ir::resource_problem(r);
+      if (problem) out.ignored.push_back(IgnoredUpdate{r.agent_id, std::move(*problem)});
+      return problem.has_value();
+    });
+    editor.set_resources(std::move(resources));
+  }
   return out;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "ir/ast_dump.h"
+#include "ir/state_records.h"
 #include "support/numbers.h"
 
 namespace csl::runtime {
@@ -106,7 +107,7 @@ std::string debug_serialize(const CslState& state) {
          "\nfresh " + std::to_string(state.fresh_counter()) + "\nrr " + std::to_string(state.round_robin_start()) +
          "\nresources " + state.resources().agent_id + "@" + num(state.resources().send_time);
   for (const ir::ResourceRecord& r : state.resources().resources) {
-    out += " " + r.agent_id + ":" + r.task_id.value_or("-") + ":" + (r.status == ir::ResourceStatus::Idle ? "idle" : "assigned") +
+    out += " " + r.agent_id + ":" + r.task_id.value_or("-") + ":" + std::string(ir::to_string(r.status)) +
            ":" + num(r.lat) + "," + num(r.lon) + "," + num(r.alt);
   }
   out += "\n";

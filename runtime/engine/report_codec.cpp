@@ -2,7 +2,14 @@
 
 #include <nlohmann/json.hpp>
 
-namespace csl::runtime {
+#include <stdexcept>
+
+#include "ir/state_records.h"
+
+// JSON of the records (nlohmann's to_json/from_json, found by argument-dependent lookup,
+// so they live in the records' namespace). The key names are the journal's format: do
+// not rename them.
+namespace csl::ir {
 namespace {
 
 using nlohmann::json;
@@ -16,34 +23,39 @@ void get_optional(const json& j, const char* key, std::optional<T>& value) {
   if (j.contains(key)) value = j.at(key).get<T>();
 }
 
-json encode_task(const ir::TaskRecord& t) {
-  return json{{"id", t.id},         {"mission", t.mission},
-              {"creation_time", t.creation_time},
-              {"status", std::string(ir::to_string(t.status))},
-              {"status_time", t.status_time},
-              {"agent", t.agent_id}, {"step", t.step},
-              {"cost", t.cost}};
+}  // namespace
+
+void to_json(json& j, const TaskRecord& t) {
+  j = json{{"id", t.id},
+           {"mission", t.mission},
+           {"creation_time", t.creation_time},
+           {"status", std::string(to_string(t.status))},
+           {"status_time", t.status_time},
+           {"agent", t.agent_id},
+           {"step", t.step},
+           {"cost", t.cost}};
 }
 
-ir::TaskRecord decode_task(const json& j) {
-  ir::TaskRecord t;
+void from_json(const json& j, TaskRecord& t) {
   t.id = j.at("id").get<std::string>();
   t.mission = j.at("mission").get<std::string>();
   t.creation_time = j.at("creation_time").get<double>();
-  auto status = ir::parse_task_status(j.at("status").get<std::string>());
+  const auto status = parse_task_status(j.at("status").get<std::string>());
   if (!status) throw std::runtime_error("bad task status");
   t.status = *status;
   t.status_time = j.at("status_time").get<double>();
   t.agent_id = j.at("agent").get<std::string>();
   t.step = j.at("step").get<int>();
   t.cost = j.at("cost").get<double>();
-  return t;
 }
 
-json encode_resource(const ir::ResourceRecord& r) {
-  json j{{"agent", r.agent_id},
-         {"status", r.status == ir::ResourceStatus::Assigned ? "assigned" : "idle"},
-         {"status_time", r.status_time}, {"lat", r.lat}, {"lon", r.lon}, {"alt", r.alt}};
+void to_json(json& j, const ResourceRecord& r) {
+  j = json{{"agent", r.agent_id},
+           {"status", std::string(to_string(r.status))},
+           {"status_time", r.status_time},
+           {"lat", r.lat},
+           {"lon", r.lon},
+           {"alt", r.alt}};
   put_optional(j, "task", r.task_id);
   put_optional(j, "pitch", r.pitch);
   put_optional(j, "roll", r.roll);
@@ -52,14 +64,13 @@ json encode_resource(const ir::ResourceRecord& r) {
   put_optional(j, "fuel_level", r.fuel_level);
   put_optional(j, "battery_level", r.battery_level);
   put_optional(j, "error_message", r.error_message);
-  return j;
 }
 
-ir::ResourceRecord decode_resource(const json& j) {
-  ir::ResourceRecord r;
+void from_json(const json& j, ResourceRecord& r) {
   r.agent_id = j.at("agent").get<std::string>();
-  r.status = j.at("status").get<std::string>() == "assigned" ? ir::ResourceStatus::Assigned
-                                                             : ir::ResourceStatus::Idle;
+  const auto status = parse_resource_status(j.at("status").get<std::string>());
+  if (!status) throw std::runtime_error("bad resource status");
+  r.status = *status;
   r.status_time = j.at("status_time").get<double>();
   r.lat = j.at("lat").get<double>();
   r.lon = j.at("lon").get<double>();
@@ -72,41 +83,35 @@ ir::ResourceRecord decode_resource(const json& j) {
   get_optional(j, "fuel_level", r.fuel_level);
   get_optional(j, "battery_level", r.battery_level);
   get_optional(j, "error_message", r.error_message);
-  return r;
 }
 
-}  // namespace
+void to_json(json& j, const ResourceState& s) {
+  j = json{{"agent", s.agent_id}, {"send_time", s.send_time}, {"resources", s.resources}};
+}
+
+void from_json(const json& j, ResourceState& s) {
+  s.agent_id = j.at("agent").get<std::string>();
+  s.send_time = j.at("send_time").get<double>();
+  s.resources = j.at("resources").get<std::vector<ResourceRecord>>();
+}
+
+}  // namespace csl::ir
+
+namespace csl::runtime {
 
 std::string encode_report(const CcsReport& report) {
-  json j;
-  j["tasks"] = json::array();
-  for (const auto& t : report.task_updates) j["tasks"].push_back(encode_task(t));
-  if (report.resources) {
-    json resources{{"agent", report.resources->agent_id},
-                   {"send_time", report.resources->send_time},
-                   {"resources", json::array()}};
-    for (const auto& r : report.resources->resources) {
-      resources["resources"].push_back(encode_resource(r));
-    }
-    j["resources"] = std::move(resources);
-  }
+  nlohmann::json j{{"tasks", report.task_updates}};
+  if (report.resources) j["resources"] = *report.resources;
   return j.dump();
 }
 
 std::optional<CcsReport> decode_report(const std::string& text, std::string& error) {
   // nlohmann reports malformed input by exceptions; they stay inside this function.
   try {
-    json j = json::parse(text);
+    const nlohmann::json j = nlohmann::json::parse(text);
     CcsReport report;
-    for (const auto& t : j.at("tasks")) report.task_updates.push_back(decode_task(t));
-    if (j.contains("resources")) {
-      const json& rs = j.at("resources");
-      ir::ResourceState state;
-      state.agent_id = rs.at("agent").get<std::string>();
-      state.send_time = rs.at("send_time").get<double>();
-      for (const auto& r : rs.at("resources")) state.resources.push_back(decode_resource(r));
-      report.resources = std::move(state);
-    }
+    report.task_updates = j.at("tasks").get<std::vector<ir::TaskRecord>>();
+    if (j.contains("resources")) report.resources = j.at("resources").get<ir::ResourceState>();
     return report;
   } catch (const std::exception& e) {
     error = std::string("malformed CCS report in journal: ") + e.what();

@@ -72,7 +72,8 @@ std::optional<std::vector<VehicleSpec>> read_fleet_file(const std::string& path,
   Diagnostics diags;
   std::optional<ir::ResourceState> state;
   if (auto id = frontend::read_source(sources, path, diags)) {
-    state = frontend::read_resource_state(sources, *id, diags);
+    state = frontend::read_resource_state_with(sources, *id, diags,
+                                               frontend::ResourceStateRules{kFleetSpeedRange});
   }
   if (!state || diags.has_errors()) {
     std::ostringstream out;
@@ -82,21 +83,10 @@ std::optional<std::vector<VehicleSpec>> read_fleet_file(const std::string& path,
     return std::nullopt;
   }
   std::vector<VehicleSpec> fleet;
+  // The reader refused duplicate ids and numbers out of range, at their attributes.
   for (const ir::ResourceRecord& r : state->resources) {
-    for (const VehicleSpec& other : fleet) {
-      if (other.id == r.agent_id) {
-        error = fmt::format("cslrun: --fleet {}: vehicle '{}' is listed twice", path, r.agent_id);
-        return std::nullopt;
-      }
-    }
-    const double speed = r.velocity.value_or(kDefaultSpeed);
-    if (!(speed > 0)) {
-      error = fmt::format("cslrun: --fleet {}: vehicle '{}': velocity must be > 0 m/s", path,
-                          r.agent_id);
-      return std::nullopt;
-    }
-    fleet.push_back(make_vehicle(r.agent_id, {r.lat, r.lon, r.alt}, r.yaw.value_or(0), speed,
-                                 turn_radius));
+    fleet.push_back(make_vehicle(r.agent_id, {r.lat, r.lon, r.alt}, r.yaw.value_or(0),
+                                 r.velocity.value_or(kDefaultSpeed), turn_radius));
   }
   if (fleet.empty()) {
     error = fmt::format("cslrun: --fleet {}: the fleet has no vehicle (no RESOURCE)", path);
@@ -148,7 +138,7 @@ std::optional<FleetEvent> parse_vehicle_joins(std::string_view argument,
   const auto parts = split(argument, ':');
   const auto usage = [&] {
     error = fmt::format("--vehicle-joins {}: expected T:ID:LAT:LON:YAW[:SPEED] (LAT, LON in "
-                        "degrees, YAW degrees clockwise from north, SPEED m/s), e.g. "
+                        "degrees, YAW degrees clockwise from north, SPEED m/s in [1, 1000]), e.g. "
                         "--vehicle-joins 60:uav3:35.70:-120.77:90", argument);
     return std::nullopt;
   };
@@ -160,8 +150,9 @@ std::optional<FleetEvent> parse_vehicle_joins(std::string_view argument,
   auto lon = parse_double(parts[3]);
   auto yaw = parse_double(parts[4]);
   auto speed = parts.size() == 6 ? parse_double(parts[5]) : std::optional<double>(kDefaultSpeed);
-  if (!lat || !lon || !yaw || !speed || std::abs(*lat) > 90 || std::abs(*lon) > 180 ||
-      !(*speed > 0)) {
+  if (!lat || !lon || !yaw || !speed || !ir::kLatitudeRange.contains(*lat) ||
+      !ir::kLongitudeRange.contains(*lon) || !ir::kAngleRange.contains(*yaw) ||
+      !kFleetSpeedRange.contains(*speed)) {
     return usage();
   }
   FleetEvent e;

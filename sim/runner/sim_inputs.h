@@ -7,6 +7,7 @@
 #include <string_view>
 #include <vector>
 
+#include "ir/state_records.h"
 #include "sim/fleet/kinematics.h"
 #include "sim/geometry/local_frame.h"
 
@@ -15,6 +16,9 @@ namespace csl::sim_runner {
 // The speed, and the turn radius derived from it at a constant bank angle
 // (r = v^2 / (g tan phi), phi = 22.2 degrees): 100 m at the default 20 m/s.
 inline constexpr double kDefaultSpeed = 20.0;
+// The speeds a simulated vehicle may be given (fleet file velocity, --vehicle-joins
+// SPEED), m/s: at 1 m/s the turn radius is 0.25 m; slower ones round it towards 0.
+inline constexpr ir::ValueRange kFleetSpeedRange{1, 1'000};
 double turn_radius_for_speed(double speed);
 
 struct VehicleSpec {
@@ -26,7 +30,8 @@ struct VehicleSpec {
 
 // A fleet file is a Resource_State document (the paper's DTD, unchanged): one RESOURCE per
 // vehicle with agent_id, lat, lon, alt, yaw (default 0 = north) and velocity (m/s,
-// default 20). The turn radius is turn_radius_for_speed(velocity), or `turn_radius` for
+// default 20, in kFleetSpeedRange), every number in its range (frontend/xml/state_xml.h,
+// errors at the attribute). The turn radius is turn_radius_for_speed(velocity), or `turn_radius` for
 // every vehicle when given (cslrun --turn-radius).
 std::optional<std::vector<VehicleSpec>> read_fleet_file(const std::string& path,
                                                         std::optional<double> turn_radius,

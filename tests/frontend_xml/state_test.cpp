@@ -162,6 +162,36 @@ TEST(ResourceStateXml, Errors) {
                           "lat=\"x\" on <RESOURCE> is not a number"}));
 }
 
+// No NaN, no position off the globe, no unnamed or repeated agent enters the state: every
+// number of a RESOURCE in its range (ir/state_records.h), each error at its attribute.
+TEST(ResourceStateXml, RefusesNumbersOutOfRangeAtTheirAttribute) {
+  Diagnostics d;
+  EXPECT_FALSE(read_state_text<ir::ResourceState>(
+      read_resource_state,
+      "<Resource_State agent_ID='a' send_time='0'>\n"
+      "<RESOURCE agent_id='u' status='idle' status_time='0' lat='91' lon='-180.5' alt='1e9'\n"
+      "  yaw='720' velocity='-1' battery_level='101'/>\n"
+      "<RESOURCE agent_id='' status='idle' status_time='0' lat='0' lon='0' alt='0'/>\n"
+      "<RESOURCE agent_id='u' status='idle' status_time='0' lat='0' lon='0' alt='0'/>\n"
+      "</Resource_State>",
+      d));
+  std::vector<std::string> messages;
+  for (const auto& diagnostic : d.all()) {
+    messages.push_back(std::to_string(diagnostic.location.line) + ":" +
+                       std::to_string(diagnostic.location.column) + " " + diagnostic.message);
+  }
+  EXPECT_EQ(messages,
+            (std::vector<std::string>{
+                "2:54 lat=91 on <RESOURCE> is out of range; it must be in [-90, 90]",
+                "2:63 lon=-180.5 on <RESOURCE> is out of range; it must be in [-180, 180]",
+                "2:76 alt=1000000000 on <RESOURCE> is out of range; it must be in [-1000, 100000]",
+                "3:3 yaw=720 on <RESOURCE> is out of range; it must be in [-360, 360]",
+                "3:13 velocity=-1 on <RESOURCE> is out of range; it must be in [0, 1000]",
+                "3:27 battery_level=101 on <RESOURCE> is out of range; it must be in [0, 100]",
+                "4:11 agent_id on <RESOURCE> is empty",
+                "5:1 agent_id 'u' has a RESOURCE already (line 2); one RESOURCE per agent"}));
+}
+
 TEST(TokenStateXml, RoundTrip) {
   ir::TokenState state;
   state.tokens = {{"7", "352"}, {"patrol", "t9"}};

@@ -38,6 +38,38 @@ TEST(SimInputs, BadFleetFileIsReportedWithItsLocation) {
   EXPECT_NE(error.find("/nonexistent/fleet.xml"), std::string::npos) << error;
 }
 
+// Every number that enters the fleet's state is in range, each error at its attribute:
+// what made the position NaN (lat 91, velocity 1e-300, agent_id "") is refused.
+TEST(SimInputs, FleetFileNumbersOutOfRangeAreRefusedAtTheirAttribute) {
+  const auto path = std::filesystem::temp_directory_path() /
+                    ("csl-range-fleet-" + std::to_string(::getpid()) + ".xml");
+  std::ofstream(path) << "<Resource_State agent_ID=\"f\" send_time=\"0\">\n"
+                         "  <RESOURCE agent_id=\"a\" status=\"idle\" status_time=\"0\" "
+                         "lat=\"91\" lon=\"0\" alt=\"0\" />\n"
+                         "  <RESOURCE agent_id=\"b\" status=\"idle\" status_time=\"0\" "
+                         "lat=\"0\" lon=\"0\" alt=\"0\" velocity=\"1e-300\" />\n"
+                         "  <RESOURCE agent_id=\"\" status=\"idle\" status_time=\"0\" "
+                         "lat=\"0\" lon=\"0\" alt=\"0\" />\n"
+                         "</Resource_State>\n";
+  std::string error;
+  EXPECT_FALSE(read_fleet_file(path.string(), std::nullopt, error));
+  const std::string file = path.filename().string();
+  EXPECT_NE(error.find(file + ":2:56: error: lat=91 on <RESOURCE> is out of range; it must be in "
+                              "[-90, 90]"),
+            std::string::npos)
+      << error;
+  EXPECT_NE(error.find(file + ":3:80: error: velocity=1e-300 on <RESOURCE> is out of range; it "
+                              "must be in [1, 1000]"),
+            std::string::npos)
+      << error;
+  EXPECT_NE(error.find(file + ":4:13: error: agent_id on <RESOURCE> is empty"), std::string::npos)
+      << error;
+  std::filesystem::remove(path);
+  EXPECT_FALSE(parse_vehicle_joins("60:uav3:91:-120.7:90", std::nullopt, error));
+  EXPECT_FALSE(parse_vehicle_joins("60:uav3:35.7:-120.7:90:1e-300", std::nullopt, error));
+  EXPECT_NE(error.find("SPEED m/s in [1, 1000]"), std::string::npos) << error;
+}
+
 TEST(SimInputs, BadPatchAndEventArgumentsSayWhatWasExpected) {
   std::string error;
   EXPECT_FALSE(parse_timed_patch("examples/fig8/1.xml", error));

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <set>
 
+#include "ir/state_records.h"
+
 namespace csl::runtime {
 
 TestCcs::TestCcs(TestCcsScript script, double period)
@@ -54,13 +56,9 @@ CcsReport TestCcs::collect() {
     record.status_time = now_;
     record.definition.reset();
     if (event.status == ir::TaskStatus::Assigned) {
-      record.agent_id = event.agent;
-      record.step = event.step;
-      record.cost = event.cost;
+      ir::set_assigned(record, event.agent, event.step, event.cost);
     } else if (event.status == ir::TaskStatus::Todo) {
-      record.agent_id.clear();
-      record.step = -1;
-      record.cost = 0;
+      ir::set_todo(record);
     }
     apply_update(record, report.task_updates);
   }
@@ -71,9 +69,7 @@ CcsReport TestCcs::collect() {
     const double age = now_ - task->status_time;
     if (script_.rule_agent && task->status == ir::TaskStatus::Todo &&
         age >= script_.rule_assign_after) {
-      record.status = ir::TaskStatus::Assigned;
-      record.agent_id = *script_.rule_agent;
-      record.step = 0;
+      ir::set_assigned(record, *script_.rule_agent, 0, record.cost);
       record.status_time = now_;
       apply_update(record, report.task_updates);
     } else if (script_.rule_done_after && task->status == ir::TaskStatus::Assigned &&

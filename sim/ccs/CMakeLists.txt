@@ -6,7 +6,7 @@
 set(ccs_sources
   problem.cpp cost_model.cpp plan.cpp greedy.cpp local_search.cpp replan.cpp route_dp.cpp
   exact.cpp
-  network.cpp protocol_agent.cpp distributed.cpp)
+  network.cpp protocol_agent.cpp distributed.cpp task_updates.cpp)
 set(ccs_deps csl_ir Eigen3::Eigen)
 if(TARGET csl_sim_geometry)
   list(APPEND ccs_sources dubins_cost_model.cpp exact_dubins.cpp ccs.cpp)

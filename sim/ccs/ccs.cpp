@@ -1,5 +1,6 @@
 #include "sim/ccs/ccs.h"
 
+#include "ir/state_records.h"
 #include "sim/ccs/dubins_cost_model.h"
 #include "sim/ccs/problem.h"
 #include "sim/geometry/primitive_geometry.h"
@@ -12,12 +13,17 @@ Ccs::Ccs(sim::LocalFrame frame, std::unique_ptr<CostModel> model, CcsOptions opt
 }
 
 void Ccs::publish(const ir::TaskState& state) {
-  std::map<std::string, KnownTask> next;
+  OpenTasks open;
   for (const ir::TaskRecord& r : state.tasks) {
-    if (ir::is_terminal(r.status) || !r.definition || done_.contains(r.id)) continue;
-    next[r.id] = KnownTask{r, sim::task_geometry(*r.definition, frame_)};
+    if (ir::is_terminal(r.status) || !r.definition) continue;
+    open[r.id] = OpenTask{r, sim::task_geometry(*r.definition, frame_)};
   }
-  tasks_ = std::move(next);
+  publish(std::move(open));
+}
+
+void Ccs::publish(OpenTasks tasks) {
+  std::erase_if(tasks, [&](const auto& entry) { return done_.contains(entry.first); });
+  tasks_ = std::move(tasks);
 }
 
 void Ccs::heartbeat(double now, const AgentStatus& status) {
@@ -33,13 +39,9 @@ void Ccs::drop_agent(const std::string& agent) {
 
 void Ccs::task_done(const std::string& task, double now) {
   done_.insert(task);
-  tasks_.erase(task);
-  ir::TaskRecord r;
-  if (auto it = reported_.find(task); it != reported_.end()) r = it->second;
-  r.id = task;
-  r.status = ir::TaskStatus::Done;
-  r.status_time = now;
-  emit(r);
+  const auto open = tasks_.find(task);
+  updates_.done(task, open == tasks_.end() ? nullptr : &open->second.record, now);
+  if (open != tasks_.end()) tasks_.erase(open);
 }
 
 void Ccs::step(double now) {
@@ -105,40 +107,21 @@ void Ccs::step(double now) {
       out.push_back(PlannedStep{task, s.cost, s.completion_time});
       assigned.insert(task);
       ir::TaskRecord r = tasks_.at(task).record;
-      r.status = ir::TaskStatus::Assigned;
-      r.agent_id = agent;
-      r.step = static_cast<int>(k);
-      r.cost = s.cost;
+      ir::set_assigned(r, agent, static_cast<int>(k), s.cost);
       emit(r);
     }
   }
   for (const auto& [id, t] : tasks_) {
     if (assigned.contains(id)) continue;
     ir::TaskRecord r = t.record;
-    r.status = ir::TaskStatus::Todo;
-    r.agent_id.clear();
-    r.step = -1;
-    r.cost = 0;
+    ir::set_todo(r);
     emit(r);
   }
 }
 
 void Ccs::emit(const ir::TaskRecord& desired) {
-  const auto it = reported_.find(desired.id);
-  const ir::TaskRecord* last = it == reported_.end() ? nullptr : &it->second;
-  // Compare with what we reported, or for a task we never reported, with what was published.
-  const ir::TaskRecord* base = last;
-  if (base == nullptr) {
-    if (auto t = tasks_.find(desired.id); t != tasks_.end()) base = &t->second.record;
-  }
-  const bool changed = base == nullptr || base->status != desired.status ||
-                       base->agent_id != desired.agent_id || base->step != desired.step ||
-                       base->cost != desired.cost;
-  if (!changed) return;
-  ir::TaskRecord r = desired;
-  if (base == nullptr || base->status != desired.status) r.status_time = now_;
-  reported_[r.id] = r;
-  updates_.push_back(std::move(r));
+  const auto published = tasks_.find(desired.id);
+  updates_.report(desired, published == tasks_.end() ? nullptr : &published->second.record, now_);
 }
 
 const std::vector<PlannedStep>& Ccs::plan(const std::string& agent) const {
@@ -147,10 +130,6 @@ const std::vector<PlannedStep>& Ccs::plan(const std::string& agent) const {
   return it == plans_.end() ? kEmpty : it->second;
 }
 
-std::vector<ir::TaskRecord> Ccs::take_task_updates() {
-  std::vector<ir::TaskRecord> out;
-  out.swap(updates_);
-  return out;
-}
+std::vector<ir::TaskRecord> Ccs::take_task_updates() { return updates_.take(); }
 
 }  // namespace csl::ccs

@@ -29,7 +29,9 @@
 #include "ir/state.h"
 #include "sim/ccs/cost_model.h"
 #include "sim/ccs/replan.h"
+#include "sim/ccs/task_updates.h"
 #include "sim/geometry/local_frame.h"
+#include "sim/geometry/task_geometry.h"
 
 namespace csl::ccs {
 
@@ -52,6 +54,14 @@ struct CcsOptions {
   double timeout_margin_seconds = 10;
 };
 
+// An open task (todo or assigned) as the engine published it, with its geometry in the
+// local frame (computed once, by whoever converted the definition: the fleet port).
+struct OpenTask {
+  ir::TaskRecord record;
+  sim::TaskGeometry geometry;
+};
+using OpenTasks = std::map<std::string, OpenTask>;
+
 struct PlannedStep {
   std::string task;
   double cost = 0;             // metres
@@ -64,7 +74,11 @@ class Ccs {
   explicit Ccs(sim::LocalFrame frame, std::unique_ptr<CostModel> model = nullptr,
                CcsOptions options = {});
 
+  // The open tasks: every record of `state` with a definition and not terminal; their
+  // geometry is computed here (sim::task_geometry in the Ccs's frame).
   void publish(const ir::TaskState& state);
+  // The same with the geometry computed already (the fleet port's): not recomputed.
+  void publish(OpenTasks tasks);
   void heartbeat(double now, const AgentStatus& status);
   void leave(const std::string& agent);
   void task_done(const std::string& task, double now);
@@ -84,22 +98,17 @@ class Ccs {
     AgentStatus status;
     double last_heard = 0;
   };
-  struct KnownTask {
-    ir::TaskRecord record;  // as published
-    sim::TaskGeometry geometry;
-  };
   void drop_agent(const std::string& agent);
   void emit(const ir::TaskRecord& desired);
 
   sim::LocalFrame frame_;
   std::unique_ptr<CostModel> model_;
   CcsOptions options_;
-  std::map<std::string, KnownTask> tasks_;  // open tasks with a definition
+  OpenTasks tasks_;  // open tasks with a definition, as published
   std::set<std::string> done_;
   std::map<std::string, KnownAgent> agents_;
   std::map<std::string, std::vector<PlannedStep>> plans_;
-  std::map<std::string, ir::TaskRecord> reported_;  // last record sent per task
-  std::vector<ir::TaskRecord> updates_;
+  TaskUpdates updates_;
   double now_ = 0;
   bool replaced_ = false;
   std::string improved_for_;  // the open tasks and agents of the last improved challenger

@@ -32,12 +32,10 @@ struct VehicleStatus {
   bool flying_closed = false;
 };
 
-// An open task (todo or assigned) as the engine published it, with its geometry.
-struct OpenTask {
-  ir::TaskRecord record;
-  sim::TaskGeometry geometry;
-};
-using OpenTasks = std::map<std::string, OpenTask>;
+// An open task (todo or assigned) as the engine published it, with its geometry: the
+// fleet port converts each definition once and every allocator takes it from there.
+using OpenTask = ccs::OpenTask;
+using OpenTasks = ccs::OpenTasks;
 
 class Allocator {
  public:

@@ -14,9 +14,7 @@ class CentralisedAllocator final : public Allocator {
         improved_(options.allocator == ccs::AllocatorKind::Improved) {}
 
   void set_tasks(const OpenTasks& open) override {
-    ir::TaskState state;
-    for (const auto& [id, task] : open) state.tasks.push_back(task.record);
-    ccs_.publish(state);  // it replaces what it knew: always the whole open state
+    ccs_.publish(open);  // it replaces what it knew: always the whole open state
   }
   void heartbeat(double now, const VehicleStatus& s) override {
     ccs_.heartbeat(now, ccs::AgentStatus{s.id, s.pose, s.speed, s.turn_radius, s.flying});

@@ -7,7 +7,9 @@
 #include <algorithm>
 #include <set>
 
+#include "ir/state_records.h"
 #include "sim/ccs/dubins_cost_model.h"
+#include "sim/ccs/task_updates.h"
 #include "sim/runner/allocator.h"
 
 namespace csl::sim_runner {
@@ -26,24 +28,14 @@ class DistributedAllocator final : public Allocator {
   void heartbeat(double /*now*/, const VehicleStatus& status) override {
     heard_[status.id] = status;
   }
-  void task_done(const std::string& task, double /*now*/) override {
+  void task_done(const std::string& task, double now) override {
     done_.insert(task);
-    ir::TaskRecord r;
-    if (auto it = reported_.find(task); it != reported_.end()) {
-      r = it->second;
-    } else if (auto t = open_.find(task); t != open_.end()) {
-      r = t->second.record;
-    }
-    r.id = task;
-    r.status = ir::TaskStatus::Done;
-    emit(r, true);
+    updates_.done(task, published(task), now);
   }
   void step(double now) override;
   [[nodiscard]] std::vector<std::string> plan(const std::string& vehicle) const override;
   [[nodiscard]] std::vector<ir::TaskRecord> take_task_updates() override {
-    std::vector<ir::TaskRecord> out;
-    out.swap(updates_);
-    return out;
+    return updates_.take();
   }
   [[nodiscard]] std::string describe() const override {
     return fmt::format("distributed protocol: {} rounds, {} messages delivered or lost, {} "
@@ -55,12 +47,15 @@ class DistributedAllocator final : public Allocator {
  private:
   void update_members(double now);
   void run_rounds(double now);
-  void report();
+  void report(double now);
   [[nodiscard]] std::vector<std::string> own_claims(const ccs::ProtocolAgent& agent) const;
   [[nodiscard]] bool is_open(const std::string& task) const {
     return open_.contains(task) && !done_.contains(task);
   }
-  void emit(const ir::TaskRecord& desired, bool force = false);
+  [[nodiscard]] const ir::TaskRecord* published(const std::string& task) const {
+    const auto it = open_.find(task);
+    return it == open_.end() ? nullptr : &it->second.record;
+  }
 
   DistributedOptions options_;
   ccs::DubinsCostModel model_;
@@ -74,8 +69,7 @@ class DistributedAllocator final : public Allocator {
   std::map<std::string, std::string> flying_;  // task -> the vehicle flying it
   int round_ = 0;
   bool first_step_ = true;
-  std::map<std::string, ir::TaskRecord> reported_;
-  std::vector<ir::TaskRecord> updates_;
+  ccs::TaskUpdates updates_;
 };
 
 void DistributedAllocator::update_members(double now) {
@@ -144,7 +138,7 @@ void DistributedAllocator::run_rounds(double now) {
 void DistributedAllocator::step(double now) {
   update_members(now);
   run_rounds(now);
-  report();
+  report(now);
 }
 
 std::vector<std::string> DistributedAllocator::own_claims(const ccs::ProtocolAgent& agent) const {
@@ -173,7 +167,7 @@ std::vector<std::string> DistributedAllocator::plan(const std::string& vehicle) 
 // What the engine is told: the started tasks; the claims of the agents that settled
 // (in the greatest epoch, allocation complete); todo for tasks nobody settled claims
 // once all agents agree, or whose agent is no longer a member.
-void DistributedAllocator::report() {
+void DistributedAllocator::report(double now) {
   const ccs::SharedEpoch* latest_shared = nullptr;
   for (const auto& [id, agent] : agents_) {
     const ccs::SharedEpoch& e = agent->shared_epoch();
@@ -191,56 +185,35 @@ void DistributedAllocator::report() {
     const std::vector<std::string> ids = plan(id);
     for (std::size_t k = 0; k < ids.size(); ++k) {
       ir::TaskRecord r = open_.at(ids[k]).record;
-      r.status = ir::TaskStatus::Assigned;
-      r.agent_id = id;
-      r.step = static_cast<int>(k);
+      double cost = r.cost;
       for (const ccs::Claim& c : agent->claims()) {
         if (c.task != ids[k]) continue;
-        r.cost = (c.bid - previous) * s.speed;  // bids are completion times
+        cost = (c.bid - previous) * s.speed;  // bids are completion times
         previous = c.bid;
       }
+      ir::set_assigned(r, id, static_cast<int>(k), cost);
       desired[r.id] = std::move(r);
     }
   }
   for (const auto& [task, vehicle] : flying_) {  // started tasks stay with their vehicle
     ir::TaskRecord r = open_.at(task).record;
-    r.status = ir::TaskStatus::Assigned;
-    r.agent_id = vehicle;
-    r.step = 0;
     const VehicleStatus& s = status_.at(vehicle);
-    r.cost = s.flying_seconds * s.speed;
+    ir::set_assigned(r, vehicle, 0, s.flying_seconds * s.speed);
     desired[task] = std::move(r);
   }
   for (const auto& [id, task] : open_) {
     if (done_.contains(id) || desired.contains(id)) continue;
-    const auto last = reported_.find(id);
+    const ir::TaskRecord* last = updates_.last(id);
     const bool agent_gone =
-        last != reported_.end() && !last->second.agent_id.empty() &&
-        (latest == nullptr || !std::binary_search(latest->members.begin(), latest->members.end(),
-                                                  last->second.agent_id));
+        last != nullptr && !last->agent_id.empty() &&
+        (latest == nullptr ||
+         !std::binary_search(latest->members.begin(), latest->members.end(), last->agent_id));
     if (!all_settled && !agent_gone) continue;
     ir::TaskRecord r = task.record;
-    r.status = ir::TaskStatus::Todo;
-    r.agent_id.clear();
-    r.step = -1;
-    r.cost = 0;
+    ir::set_todo(r);
     desired[id] = std::move(r);
   }
-  for (const auto& [id, r] : desired) emit(r);
-}
-
-void DistributedAllocator::emit(const ir::TaskRecord& desired, bool force) {
-  const auto it = reported_.find(desired.id);
-  const ir::TaskRecord* base = it != reported_.end() ? &it->second : nullptr;
-  if (base == nullptr) {
-    if (auto t = open_.find(desired.id); t != open_.end()) base = &t->second.record;
-  }
-  const bool changed = force || base == nullptr || base->status != desired.status ||
-                       base->agent_id != desired.agent_id || base->step != desired.step ||
-                       base->cost != desired.cost;
-  if (!changed) return;
-  reported_[desired.id] = desired;
-  updates_.push_back(desired);
+  for (const auto& [id, r] : desired) updates_.report(r, published(id), now);
 }
 
 }  // namespace

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ir/state_records.h"
 #include "sim/ccs/dubins_cost_model.h"
 #include "sim/ccs/problem.h"
 #include "sim/geometry/primitive_geometry.h"
@@ -158,10 +159,7 @@ std::vector<ir::TaskRecord> FleetPort::filter(std::vector<ir::TaskRecord> update
       if (l.status == ir::TaskStatus::Assigned && u.status == ir::TaskStatus::Assigned &&
           l.agent_id != u.agent_id) {
         ir::TaskRecord back = u;
-        back.status = ir::TaskStatus::Todo;
-        back.agent_id.clear();
-        back.step = -1;
-        back.cost = 0;
+        ir::set_todo(back);
         out.push_back(std::move(back));
       }
     }

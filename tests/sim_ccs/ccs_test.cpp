@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include "ir/state_records.h"
+
 namespace csl::ccs {
 namespace {
 
@@ -104,6 +106,69 @@ TEST_F(CcsTest, WithoutAgentsTasksStayTodo) {
   ccs.publish(state);
   ccs.step(0);
   EXPECT_TRUE(ccs.take_task_updates().empty());  // published as todo, still todo
+}
+
+// The fleet port converts a definition once; the Ccs plans with the geometry it is given.
+TEST_F(CcsTest, PlansWithTheGeometryItIsGivenWithoutRecomputingIt) {
+  OpenTasks open;
+  sim::TaskGeometry far;
+  far.points = {sim::Vec2(0, 20000)};  // 20 km north, whatever the definition says
+  open["t1"] = OpenTask{visit_task("t1", 0.01, 0), far};
+  ccs.publish(std::move(open));
+  ccs.heartbeat(0, AgentStatus{"uav1", {sim::Vec2(0, 0), 1.57}, 20, 100, {}});
+  ccs.step(0);
+  const auto updates = ccs.take_task_updates();
+  const ir::TaskRecord* t1 = find(updates, "t1");
+  ASSERT_NE(t1, nullptr);
+  EXPECT_GT(t1->cost, 19000);  // the definition's point is 1.1 km away
+}
+
+// One TaskUpdates for both CCS kinds: a change of status is stamped with the time it was
+// seen, an unchanged allocation is not reported again, done is reported once.
+TEST(TaskUpdates, StampsAChangeOfStatusAndReportsEachChangeOnce) {
+  TaskUpdates updates;
+  ir::TaskRecord published = visit_task("t1", 0, 0);
+  published.status_time = 1;
+  ir::TaskRecord assigned = published;
+  ir::set_assigned(assigned, "uav1", 0, 500);
+  updates.report(assigned, &published, 7);
+  updates.report(assigned, &published, 8);  // unchanged
+  ir::TaskRecord cheaper = assigned;
+  cheaper.cost = 400;
+  updates.report(cheaper, &published, 9);  // a change of cost alone: not re-stamped
+  updates.done("t1", &published, 12);
+  updates.done("t1", &published, 13);  // once
+  const auto out = updates.take();
+  ASSERT_EQ(out.size(), 3u);
+  EXPECT_EQ(out[0].status_time, 7);
+  EXPECT_EQ(out[1].cost, 400);
+  EXPECT_EQ(out[1].status_time, 1);  // the record's own
+  EXPECT_EQ(out[2].status, ir::TaskStatus::Done);
+  EXPECT_EQ(out[2].status_time, 12);
+  EXPECT_EQ(out[2].agent_id, "uav1");
+  EXPECT_TRUE(updates.take().empty());
+  // Back to todo: no agent, no step, no cost.
+  ir::TaskRecord todo = assigned;
+  ir::set_todo(todo);
+  EXPECT_EQ(todo.status, ir::TaskStatus::Todo);
+  EXPECT_EQ(todo.agent_id, "");
+  EXPECT_EQ(todo.step, ir::kNoStep);
+  EXPECT_EQ(todo.cost, 0);
+}
+
+TEST_F(CcsTest, ATaskDoneIsStampedWithTheTimeItWasDone) {
+  ccs.publish(state);
+  heartbeat(0);
+  ccs.step(0);
+  (void)ccs.take_task_updates();
+  heartbeat(5);
+  ccs.step(5);
+  ccs.task_done("t1", 6.5);
+  const auto updates = ccs.take_task_updates();
+  const ir::TaskRecord* t1 = find(updates, "t1");
+  ASSERT_NE(t1, nullptr);
+  EXPECT_EQ(t1->status, ir::TaskStatus::Done);
+  EXPECT_EQ(t1->status_time, 6.5);  // not the last step's time (the copies had drifted)
 }
 
 }  // namespace

@@ -19,6 +19,9 @@ inline constexpr double kDefaultSpeed = 20.0;
 // The speeds a simulated vehicle may be given (fleet file velocity, --vehicle-joins
 // SPEED), m/s: at 1 m/s the turn radius is 0.25 m; slower ones round it towards 0.
 inline constexpr ir::ValueRange kFleetSpeedRange{1, 1'000};
+// The turn radii --turn-radius may set, metres (a radius near 0 divides Dubins lengths
+// by nearly 0: positions would become NaN).
+inline constexpr ir::ValueRange kTurnRadiusRange{1, 100'000};
 double turn_radius_for_speed(double speed);
 
 struct VehicleSpec {

@@ -75,7 +75,7 @@ void SimPlugin::add_options(CLI::App& app) {
   sim->add_option("--turn-radius", o_->turn_radius,
                   "Minimum turn radius of every vehicle, metres (default: from its speed, "
                   "100 m at 20 m/s)")
-      ->check(CLI::PositiveNumber);
+      ->check(CLI::Range(kTurnRadiusRange.low, kTurnRadiusRange.high));
   sim->add_option("--resource-period", o_->resource_period,
                   "Seconds between Resource_State reports to the engine")
       ->check(CLI::PositiveNumber)

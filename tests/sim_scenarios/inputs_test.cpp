@@ -100,6 +100,11 @@ TEST(SimInputs, CommandLineErrorsExitWithUsageOrRuntimeCodes) {
       "bad-patch", {"--fleet", example("fleets/one-uav.xml"), "--until", "1", "--patch", "x"});
   EXPECT_EQ(bad_patch.code, 1);
   EXPECT_NE(bad_patch.err.find("expected T:FILE"), std::string::npos) << bad_patch.err;
+  ScenarioRun tiny_radius = run_sim_scenario(
+      "tiny-radius",
+      {"--fleet", example("fleets/one-uav.xml"), "--until", "1", "--turn-radius", "1e-300"});
+  EXPECT_EQ(tiny_radius.code, 2);
+  EXPECT_NE(tiny_radius.err.find("--turn-radius"), std::string::npos) << tiny_radius.err;
 }
 
 }  // namespace

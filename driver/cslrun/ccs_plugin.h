@@ -29,8 +29,6 @@ namespace csl::driver {
 inline constexpr double kMaxSeconds = 1e9;
 inline constexpr double kMinPeriod = 1e-3;
 inline constexpr double kMaxPeriod = 3600;
-inline constexpr double kMinTurnRadius = 1;       // metres
-inline constexpr double kMaxTurnRadius = 100000;  // metres
 inline constexpr int kMaxFiringsPerCycle = 1000000;
 
 // What a plugin may need to build its port.

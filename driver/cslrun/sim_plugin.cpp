@@ -97,7 +97,7 @@ void SimPlugin::add_options(CLI::App& app) {
   sim->add_option("--turn-radius", o_->turn_radius,
                   "Minimum turn radius of every vehicle, metres (default: from its speed, "
                   "100 m at 20 m/s)")
-      ->check(number_in(kMinTurnRadius, kMaxTurnRadius));
+      ->check(number_in(sim_runner::kTurnRadiusRange.low, sim_runner::kTurnRadiusRange.high));
   sim->add_option("--resource-period", o_->resource_period,
                   "Seconds between Resource_State reports to the engine")
       ->check(number_in(kMinPeriod, kMaxSeconds))

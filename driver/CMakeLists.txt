@@ -2,6 +2,7 @@
 csl_library(csl_driver
   SOURCES cslc.cpp session.cpp check_command.cpp convert_commands.cpp
           analyze_command.cpp promela_command.cpp
-  PUBLIC_DEPS csl_frontend csl_ir csl_analysis
+          fmt_command.cpp lsp_command.cpp
+  PUBLIC_DEPS csl_frontend csl_ir csl_analysis csl_editor
   # the timing estimate of `analyze --fleet` comes from the simulator's allocator
   PRIVATE_DEPS csl_sim_runner CLI11::CLI11 fmt::fmt)

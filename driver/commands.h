@@ -24,5 +24,7 @@ Command add_to_text_command(CLI::App& parent);
 Command add_dot_command(CLI::App& parent);
 Command add_analyze_command(CLI::App& parent);     // driver/analyze_command.cpp
 Command add_to_promela_command(CLI::App& parent);  // driver/promela_command.cpp
+Command add_fmt_command(CLI::App& parent);         // driver/fmt_command.cpp
+Command add_lsp_command(CLI::App& parent);         // driver/lsp_command.cpp
 
 }  // namespace csl::driver

@@ -20,7 +20,8 @@ int run_cslc(int argc, const char* const* argv, std::ostream& out, std::ostream&
       ->capture_default_str();
   std::vector<Command> commands = {add_check_command(app), add_to_xml_command(app),
                                    add_to_text_command(app), add_dot_command(app),
-                                   add_analyze_command(app), add_to_promela_command(app)};
+                                   add_analyze_command(app), add_to_promela_command(app),
+                                   add_fmt_command(app), add_lsp_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -6,12 +6,29 @@
 // iarcs, oarcs, missions; at the mcl root transitions, iarcs, oarcs, missions, tokens,
 // tasks; document order within a kind. RPL commands keep their order.
 // write_text(read_text(write_text(d))) == write_text(d).
+#include <functional>
 #include <string>
+#include <vector>
 
 #include "ir/ast.h"
 
 namespace csl::frontend {
 
 std::string write_text(const ast::Document& document);
+
+// Comments written back around an element, a command or the document (`cslc fmt`): each
+// string is one comment as written (`// ...` or `/* ... */`), without indentation.
+struct PrintedComments {
+  std::vector<std::string> before;        // own lines before it
+  std::string after;                      // at the end of its first line (after '{' for a block)
+  std::vector<std::string> before_close;  // own lines before the '}' of its block
+  std::string after_close;                // after the '}' of its block
+  std::vector<std::string> after_lines;   // own lines after its last line (the document's end)
+};
+// Looked up by the location of an element, of a command (`add` ...) or of the document
+// (`mcl`/`rpl`); null when it has none. Elements keep the canonical order, so a comment
+// moves with the element it is attached to.
+using CommentLookup = std::function<const PrintedComments*(const Location&)>;
+std::string write_text(const ast::Document& document, const CommentLookup& comments);
 
 }  // namespace csl::frontend

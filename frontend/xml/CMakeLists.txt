@@ -29,6 +29,7 @@ csl_library(csl_frontend_xml
     xml_reader.cpp
     xml_emitter.cpp
     xml_writer.cpp
+    xml_layout.cpp
     state_reader.cpp
     state_writer.cpp
     ${csl_embedded_sources}

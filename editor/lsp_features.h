@@ -1,0 +1,42 @@
+#pragma once
+// The language features over one analysed document, as LSP 3.17 JSON: each takes the
+// request's params and gives its result (or throws FeatureError, which the server sends
+// as an error response: rename refusals). Positions are converted between the
+// protocol's units (UTF-16 or UTF-8, negotiated) and the AST's 1-based byte columns.
+#include <stdexcept>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "editor/document_analysis.h"
+
+namespace csl::editor {
+
+// A request the server refuses, with its reason (sent as a RequestFailed error).
+struct FeatureError : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
+struct FeatureContext {
+  const AnalysedDocument& doc;
+  std::string uri;             // of doc.file
+  std::string controller_uri;  // of doc.controller_file, if any
+  bool utf16 = true;           // positions in UTF-16 code units (else UTF-8 bytes)
+};
+
+nlohmann::json lsp_diagnostics(const FeatureContext& ctx);
+nlohmann::json hover(const FeatureContext& ctx, const nlohmann::json& params);
+nlohmann::json definition(const FeatureContext& ctx, const nlohmann::json& params);
+nlohmann::json references(const FeatureContext& ctx, const nlohmann::json& params);
+nlohmann::json rename(const FeatureContext& ctx, const nlohmann::json& params);
+nlohmann::json document_symbols(const FeatureContext& ctx);
+nlohmann::json formatting(const FeatureContext& ctx);
+nlohmann::json completion(const FeatureContext& ctx);
+nlohmann::json semantic_tokens(const FeatureContext& ctx);
+nlohmann::json semantic_tokens_legend();
+
+// file:// URIs and paths (percent-encoding decoded / written for unsafe bytes).
+std::string uri_to_path(const std::string& uri);
+std::string path_to_uri(const std::string& path);
+
+}  // namespace csl::editor

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <chrono>
 #include <condition_variable>
 #include <deque>
@@ -156,6 +158,13 @@ class Server {
     if (method == "shutdown") {
       shutdown_ = true;
       return nullptr;
+    }
+    static constexpr std::array<std::string_view, 8> kDocumentRequests = {
+        "textDocument/hover",          "textDocument/definition", "textDocument/references",
+        "textDocument/rename",         "textDocument/documentSymbol", "textDocument/formatting",
+        "textDocument/completion",     "textDocument/semanticTokens/full"};
+    if (std::find(kDocumentRequests.begin(), kDocumentRequests.end(), method) == kDocumentRequests.end()) {
+      throw UnknownMethod{};
     }
     const std::string uri = params.at("textDocument").at("uri").get<std::string>();
     auto it = documents_.find(uri);

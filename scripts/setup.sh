@@ -31,6 +31,20 @@ if ((${#missing[@]})); then
   DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
 fi
 
+# The LSP client test (tests/lsp) runs under Node.js with its npm packages. Node 18 or
+# later is enough (Debian 12's nodejs and npm); an existing node (e.g. NodeSource's,
+# which bundles npm) is kept.
+if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
+  echo "setup: installing nodejs npm" >&2
+  as_root=()
+  [ "$(id -u)" -ne 0 ] && as_root=(sudo)
+  "${as_root[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null
+fi
+if [ ! -d tests/lsp/node_modules ]; then
+  (cd tests/lsp && npm ci --no-audit --no-fund)
+fi
+
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCSL_WERROR=ON >/dev/null
 cmake --build "$build_dir" -j "$jobs"

@@ -1,0 +1,82 @@
+// The server in-process, over string streams (the node test in tests/lsp drives the
+// real binary with a real client).
+#include <gtest/gtest.h>
+
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "editor/lsp_server.h"
+#include "editor/lsp_transport.h"
+
+namespace csl::editor {
+namespace {
+
+using nlohmann::json;
+
+std::string frame(const json& message) {
+  const std::string body = message.dump();
+  return "Content-Length: " + std::to_string(body.size()) + "\r\n\r\n" + body;
+}
+
+std::vector<json> run(const std::vector<json>& messages, int* code = nullptr) {
+  std::string input;
+  for (const json& m : messages) input += frame(m);
+  std::istringstream in(input);
+  std::ostringstream out;
+  const int exit_code = run_language_server(in, out, ServerOptions{});
+  if (code != nullptr) *code = exit_code;
+  std::istringstream replies(out.str());
+  std::vector<json> got;
+  while (std::optional<std::string> body = read_message(replies)) got.push_back(json::parse(*body));
+  return got;
+}
+
+json request(int id, const std::string& method, const json& params) {
+  return {{"jsonrpc", "2.0"}, {"id", id}, {"method", method}, {"params", params}};
+}
+json notification(const std::string& method, const json& params) {
+  return {{"jsonrpc", "2.0"}, {"method", method}, {"params", params}};
+}
+
+TEST(LanguageServer, PublishesDiagnosticsOnOpenAndExitsCleanlyAfterShutdown) {
+  int code = -1;
+  const std::vector<json> got = run(
+      {request(1, "initialize", {{"capabilities", json::object()}}),
+       notification("textDocument/didOpen",
+                    {{"textDocument",
+                      {{"uri", "file:///tmp/x.csl"}, {"version", 1}, {"text", "mcl {\n  oarc 6: 4 -> 99;\n}\n"}}}}),
+       request(2, "shutdown", nullptr), notification("exit", nullptr)},
+      &code);
+  EXPECT_EQ(code, 0);
+  bool published = false;
+  for (const json& m : got) {
+    if (m.value("method", "") != "textDocument/publishDiagnostics") continue;
+    published = true;
+    ASSERT_FALSE(m["params"]["diagnostics"].empty());
+    EXPECT_EQ(m["params"]["diagnostics"][0]["range"]["start"]["line"], 1);
+  }
+  EXPECT_TRUE(published);
+}
+
+TEST(LanguageServer, AnswersUnknownRequestsWithMethodNotFound) {
+  const std::vector<json> got = run({request(1, "initialize", {{"capabilities", json::object()}}),
+                                     request(2, "workspace/unheardOf", json::object())});
+  ASSERT_EQ(got.size(), 2u);
+  EXPECT_EQ(got[1]["error"]["code"], -32601);
+}
+
+TEST(LanguageServer, RefusesRequestsBeforeInitialize) {
+  const std::vector<json> got = run({request(1, "textDocument/hover", json::object())});
+  ASSERT_EQ(got.size(), 1u);
+  EXPECT_EQ(got[0]["error"]["code"], -32002);
+}
+
+TEST(LanguageServer, ExitsWithOneWhenTheInputEndsWithoutShutdown) {
+  int code = -1;
+  run({request(1, "initialize", {{"capabilities", json::object()}})}, &code);
+  EXPECT_EQ(code, 1);
+}
+
+}  // namespace
+}  // namespace csl::editor

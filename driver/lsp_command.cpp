@@ -20,6 +20,15 @@ Command add_lsp_command(CLI::App& parent) {
                   "Wait this long after the last change before checking a document")
       ->check(CLI::Range(0, 10000))
       ->capture_default_str();
+  app->add_option("--analysis-budget", options->analysis_budget,
+                  "State budget of the analysis behind the warnings (per component and search)")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app->add_option("--max-document-bytes", options->max_document_bytes,
+                  "Documents larger than this are not analysed")
+      ->check(CLI::PositiveNumber)
+      ->capture_default_str();
+  app->add_flag("!--no-analysis", options->analysis, "Publish the check diagnostics only, not the analysis warnings");
   return {app, [options, stdio](Session& session) {
             std::ios::sync_with_stdio(false);
             return editor::run_language_server(std::cin, session.out, *options);

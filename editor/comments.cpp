@@ -9,9 +9,11 @@ namespace {
 using Position = std::pair<std::uint32_t, std::uint32_t>;  // line, column
 
 // What the attachment needs of a text: its comments and the tokens that open, close and
-// end elements; every other token only says "code here".
+// end elements ('{' '}' ';'). Other tokens are not kept (a 10,000-mission file has two
+// million bytes): an anchor starts at the first event after its position, which comes
+// before anything that depends on it.
 struct Event {
-  enum Kind { Open, Close, End, Code, Comment } kind = Code;
+  enum Kind { Open, Close, End, Comment } kind = End;
   Position at;
   std::uint32_t end_line = 0;  // comments: the line of their last character
   bool own_line = false;
@@ -70,11 +72,11 @@ std::vector<Event> scan(std::string_view text) {
       ++i;
       while (i < text.size() && text[i] != '"' && text[i] != '\n') i += text[i] == '\\' && i + 1 < text.size() ? 2 : 1;
       if (i < text.size() && text[i] == '"') ++i;
-      events.push_back({Event::Code, at, 0, false, {}});
       continue;
     }
-    const Event::Kind kind = c == '{' ? Event::Open : c == '}' ? Event::Close : c == ';' ? Event::End : Event::Code;
-    events.push_back({kind, at, 0, false, {}});
+    if (c == '{' || c == '}' || c == ';') {
+      events.push_back({c == '{' ? Event::Open : c == '}' ? Event::Close : Event::End, at, 0, false, {}});
+    }
     ++i;
   }
   return events;
@@ -191,9 +193,7 @@ AttachedComments::AttachedComments(std::string_view text, const ast::Document& d
           in_progress = kNone;
           just_closed = kNone;
           break;
-        case Event::Code:
         case Event::Comment:
-          just_closed = kNone;
           break;
       }
       continue;

@@ -68,6 +68,17 @@ std::string find_controller(const std::string& patch_path, int levels) {
   return {};
 }
 
+std::vector<Diagnostic> analysis_diagnostics(const ast::MclDocument& mcl, const AnalysisSettings& settings) {
+  Diagnostics diagnostics;
+  Diagnostics load_diagnostics;
+  if (std::optional<runtime::CslState> state = runtime::CslState::load(mcl, 0, load_diagnostics)) {
+    analysis::AnalysisOptions options;
+    options.state_budget = settings.state_budget;
+    analysis::report(analysis::analyze(*state, options), diagnostics);
+  }
+  return diagnostics.all();
+}
+
 std::unique_ptr<AnalysedDocument> analyse_document(const std::string& path, std::string text,
                                                    const AnalysisSettings& settings) {
   auto result = std::make_unique<AnalysedDocument>();
@@ -80,9 +91,8 @@ std::unique_ptr<AnalysedDocument> analyse_document(const std::string& path, std:
     const std::size_t errors = diagnostics.error_count();
     ir::check_mcl(mcl, diagnostics);
     if (settings.run_analysis && diagnostics.error_count() == errors) {
-      Diagnostics load_diagnostics;
-      if (std::optional<runtime::CslState> state = runtime::CslState::load(mcl, 0, load_diagnostics)) {
-        analysis::report(analysis::analyze(*state, analysis::AnalysisOptions{}), diagnostics);
+      for (Diagnostic& d : analysis_diagnostics(mcl, settings)) {
+        diagnostics.report(d.severity, d.location, std::move(d.message), std::move(d.code)).notes = std::move(d.notes);
       }
     }
   } else if (doc.document) {
@@ -106,7 +116,7 @@ std::unique_ptr<AnalysedDocument> analyse_document(const std::string& path, std:
       // its own errors first; the patch is not checked against the controller
     } else if (state) {
       analysis::PrePatchOptions options;
-      if (!settings.run_analysis) options.analysis.state_budget = 1;
+      options.analysis.state_budget = settings.run_analysis ? settings.state_budget : 1;
       const analysis::PrePatchReport report = analysis::check_patch(*state, rpl, options);
       if (!report.applies) {
         diagnostics.append(report.patch_diagnostics);

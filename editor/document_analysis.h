@@ -33,11 +33,19 @@ struct AnalysedDocument {
 
 struct AnalysisSettings {
   std::string controller;   // RPL: the controller to check against; empty: the nearest
-  bool run_analysis = true; // add the `cslc analyze` findings (MCL) / pre-patch check (RPL)
+  bool run_analysis = true; // add the `cslc analyze` findings (MCL) / pre-patch findings (RPL)
+  // The analysis's state budget per component and search (`cslc analyze --budget`):
+  // smaller than analyze's 20,000 so that an editor gets its warnings in about a second
+  // on a 10,000-mission controller; past it the analysis is structural (still sound).
+  std::size_t state_budget = 2000;
 };
 
 std::unique_ptr<AnalysedDocument> analyse_document(const std::string& path, std::string text,
                                                    const AnalysisSettings& settings);
+
+// The `cslc analyze` findings of a checked MCL controller, as diagnostics (warnings and
+// notes): the language server computes them after the check diagnostics, off its loop.
+std::vector<Diagnostic> analysis_diagnostics(const ast::MclDocument& mcl, const AnalysisSettings& settings);
 
 // The MCL controller an RPL patch at `patch_path` resolves against: the first (by name)
 // .csl or .xml file in the patch's folder that holds an MCL document, else the same in

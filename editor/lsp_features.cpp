@@ -183,9 +183,12 @@ std::string path_to_uri(const std::string& path) {
   return out;
 }
 
-json lsp_diagnostics(const FeatureContext& ctx) {
+json lsp_diagnostics(const FeatureContext& ctx) { return lsp_diagnostics(ctx, ctx.doc.diagnostics); }
+
+json lsp_diagnostics(const FeatureContext& ctx, const std::vector<Diagnostic>& diagnostics) {
   json out = json::array();
-  for (const Diagnostic& d : ctx.doc.diagnostics) {
+  for (const Diagnostic& d : diagnostics) {
+    if (d.location.known() && d.location.file != ctx.doc.file) continue;
     Location at = d.location;
     if (!at.known()) at = Location{ctx.doc.file, 1, 1};
     at.file = ctx.doc.file;

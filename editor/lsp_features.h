@@ -24,7 +24,8 @@ struct FeatureContext {
   bool utf16 = true;           // positions in UTF-16 code units (else UTF-8 bytes)
 };
 
-nlohmann::json lsp_diagnostics(const FeatureContext& ctx);
+nlohmann::json lsp_diagnostics(const FeatureContext& ctx);  // doc.diagnostics
+nlohmann::json lsp_diagnostics(const FeatureContext& ctx, const std::vector<Diagnostic>& diagnostics);
 nlohmann::json hover(const FeatureContext& ctx, const nlohmann::json& params);
 nlohmann::json definition(const FeatureContext& ctx, const nlohmann::json& params);
 nlohmann::json references(const FeatureContext& ctx, const nlohmann::json& params);

@@ -7,6 +7,8 @@
 #include <chrono>
 #include <condition_variable>
 #include <deque>
+#include <functional>
+#include <future>
 #include <map>
 #include <memory>
 #include <mutex>
@@ -32,6 +34,7 @@ struct Inbox {
   std::condition_variable ready;
   std::deque<std::string> messages;
   bool closed = false;  // the input ended
+  bool woken = false;   // an analysis finished
 };
 
 struct OpenDocument {
@@ -40,6 +43,13 @@ struct OpenDocument {
   std::int64_t version = 0;
   std::optional<Clock::time_point> due;  // analyse then (debounced)
   std::unique_ptr<AnalysedDocument> analysed;
+  nlohmann::json check_diagnostics = nlohmann::json::array();  // published for analysed
+  // The analysis warnings come second, from a worker thread (they can take a second on
+  // a large controller): for analysis_version, while the text is still that version.
+  std::future<std::vector<Diagnostic>> analysis;
+  std::int64_t analysis_version = -1;
+  bool analysis_wanted = false;  // the text changed while an analysis was running
+  std::jthread worker;           // last member: joined first when the document closes
 };
 
 // JSON-RPC error codes (LSP 3.17).
@@ -50,7 +60,30 @@ constexpr int kServerNotInitialized = -32002;
 
 class Server {
  public:
-  Server(std::ostream& out, const ServerOptions& options) : out_(out), options_(options) {}
+  Server(std::ostream& out, const ServerOptions& options, std::function<void()> wake)
+      : out_(out), options_(options), wake_(std::move(wake)) {
+    settings_.state_budget = options.analysis_budget;
+    settings_.run_analysis = false;  // the check only: the analysis runs in the background
+  }
+
+  // Publishes the analysis warnings that are ready (for the text they were made for).
+  void collect_analyses() {
+    for (auto& [uri, doc] : documents_) {
+      if (!doc.analysis.valid() ||
+          doc.analysis.wait_for(std::chrono::seconds(0)) != std::future_status::ready) {
+        continue;
+      }
+      std::vector<Diagnostic> warnings = doc.analysis.get();
+      if (doc.analysis_version == doc.version && doc.analysed && !doc.due) {
+        json all = doc.check_diagnostics;
+        AnalysedDocument& analysed = *doc.analysed;
+        analysed.diagnostics.insert(analysed.diagnostics.end(), warnings.begin(), warnings.end());
+        for (json& d : lsp_diagnostics(context(uri, doc), warnings)) all.push_back(std::move(d));
+        notify("textDocument/publishDiagnostics", {{"uri", uri}, {"version", doc.version}, {"diagnostics", all}});
+      }
+      if (doc.analysis_wanted) start_analysis(doc);
+    }
+  }
 
   // Handles one message; false once the server should stop.
   bool handle(const std::string& body) {
@@ -237,12 +270,34 @@ class Server {
       return;
     }
     doc.analysed = analyse_document(doc.path, doc.text, settings_);
+    doc.check_diagnostics = lsp_diagnostics(context(uri, doc));
     notify("textDocument/publishDiagnostics",
-           {{"uri", uri}, {"version", doc.version}, {"diagnostics", lsp_diagnostics(context(uri, doc))}});
+           {{"uri", uri}, {"version", doc.version}, {"diagnostics", doc.check_diagnostics}});
+    doc.analysis_wanted = true;
+    if (!doc.analysis.valid()) start_analysis(doc);
+  }
+
+  // Starts the analysis of the current text, if it is a controller without errors.
+  void start_analysis(OpenDocument& doc) {
+    doc.analysis_wanted = false;
+    if (!options_.analysis || !doc.analysed || !doc.analysed->document || !doc.analysed->document->is_mcl()) return;
+    for (const Diagnostic& d : doc.analysed->diagnostics) {
+      if (d.severity == Severity::Error) return;
+    }
+    doc.analysis_version = doc.version;
+    std::promise<std::vector<Diagnostic>> promise;
+    doc.analysis = promise.get_future();
+    // The previous worker has finished (its future was ready): assigning joins it.
+    doc.worker = std::jthread([promise = std::move(promise), mcl = std::get<ast::MclDocument>(doc.analysed->document->body),
+                               settings = settings_, wake = wake_]() mutable {
+      promise.set_value(analysis_diagnostics(mcl, settings));
+      wake();  // after the value is set, so the loop finds it ready
+    });
   }
 
   std::ostream& out_;
   ServerOptions options_;
+  std::function<void()> wake_;  // tells the loop that an analysis finished
   AnalysisSettings settings_;
   bool initialized_ = false;
   bool shutdown_ = false;
@@ -264,7 +319,11 @@ int run_language_server(std::istream& in, std::ostream& out, const ServerOptions
     inbox->closed = true;
     inbox->ready.notify_one();
   });
-  Server server(out, options);
+  Server server(out, options, [inbox] {
+    std::lock_guard lock(inbox->mutex);
+    inbox->woken = true;
+    inbox->ready.notify_one();
+  });
   bool running = true;
   bool input_ended = false;
   while (running) {
@@ -272,12 +331,13 @@ int run_language_server(std::istream& in, std::ostream& out, const ServerOptions
     {
       std::unique_lock lock(inbox->mutex);
       std::optional<Clock::time_point> due = server.analyse_due();
-      auto has_work = [&] { return !inbox->messages.empty() || inbox->closed; };
+      auto has_work = [&] { return !inbox->messages.empty() || inbox->closed || inbox->woken; };
       if (due) {
         inbox->ready.wait_until(lock, *due, has_work);
       } else {
         inbox->ready.wait(lock, has_work);
       }
+      inbox->woken = false;
       if (!inbox->messages.empty()) {
         body = std::move(inbox->messages.front());
         inbox->messages.pop_front();
@@ -286,12 +346,19 @@ int run_language_server(std::istream& in, std::ostream& out, const ServerOptions
         running = false;
       }
     }
+    server.collect_analyses();
     if (body) running = server.handle(*body);
   }
   server.flush_all();
-  // After `exit` the input may still be open (the client closes it when we are gone):
-  // the reader then owns nothing of ours but the shared inbox and the stream.
-  if (input_ended) {
+  // After `exit` the client closes the input: the reader ends then. If it has not within
+  // a moment (a client that keeps the pipe open), it is left blocked in its read, owning
+  // nothing of ours but the shared inbox and the stream (std::cin in cslc).
+  bool reader_done = false;
+  {
+    std::unique_lock lock(inbox->mutex);
+    reader_done = inbox->ready.wait_for(lock, std::chrono::milliseconds(500), [&] { return inbox->closed; });
+  }
+  if (reader_done) {
     reader.join();
   } else {
     reader.detach();

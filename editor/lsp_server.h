@@ -11,10 +11,16 @@ namespace csl::editor {
 
 struct ServerOptions {
   int debounce_ms = 30;
+  // Publish the `cslc analyze` warnings too (computed after the check diagnostics, on a
+  // worker thread, and published with them when done), with this state budget.
+  bool analysis = true;
+  std::size_t analysis_budget = 2000;
   // Documents larger than this are not analysed (one diagnostic says so).
   std::size_t max_document_bytes = std::size_t{16} << 20;
 };
 
+// `in` is read on a thread of its own; when the client keeps it open after `exit`, that
+// thread stays blocked in its read, so `in` must then outlive the process (std::cin).
 int run_language_server(std::istream& in, std::ostream& out, const ServerOptions& options);
 
 }  // namespace csl::editor

@@ -205,3 +205,11 @@ test('an RPL patch resolves its ids against the controller in its folder', async
   });
   assert.match(result.uri, /a-controller\.csl$/);
 });
+
+test('the analysis warnings of cslc analyze come as warnings with their codes', async () => {
+  const uri = open('dead.csl', 'mcl {\n  transition 4;\n  iarc 5: 7 -> 4 when done;\n  mission 7 = visit point (1, 2);\n}\n');
+  const got = await waitForDiagnostics(uri, (d) => d.some((x) => x.severity === 2));
+  const warning = got.find((x) => x.severity === 2);
+  assert.equal(warning.source, 'cslc');
+  assert.ok(typeof warning.code === 'string' && warning.code.length > 0, JSON.stringify(warning));
+});

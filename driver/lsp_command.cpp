@@ -24,6 +24,9 @@ Command add_lsp_command(CLI::App& parent) {
                   "State budget of the analysis behind the warnings (per component and search)")
       ->check(CLI::PositiveNumber)
       ->capture_default_str();
+  app->add_option("--analysis-search-max-elements", options->analysis_search_max_elements,
+                  "Controllers with more elements get the structural analysis only (no state search)")
+      ->capture_default_str();
   app->add_option("--max-document-bytes", options->max_document_bytes,
                   "Documents larger than this are not analysed")
       ->check(CLI::PositiveNumber)

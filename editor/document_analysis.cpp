@@ -47,6 +47,14 @@ bool holds_mcl(const fs::path& path) {
   return false;
 }
 
+std::size_t element_count(const std::vector<ast::Element>& elements) {
+  std::size_t n = elements.size();
+  for (const ast::Element& e : elements) {
+    if (const auto* m = std::get_if<ast::Mission>(&e.node)) n += element_count(m->children);
+  }
+  return n;
+}
+
 }  // namespace
 
 std::string find_controller(const std::string& patch_path, int levels) {
@@ -73,7 +81,7 @@ std::vector<Diagnostic> analysis_diagnostics(const ast::MclDocument& mcl, const 
   Diagnostics load_diagnostics;
   if (std::optional<runtime::CslState> state = runtime::CslState::load(mcl, 0, load_diagnostics)) {
     analysis::AnalysisOptions options;
-    options.state_budget = settings.state_budget;
+    options.state_budget = element_count(mcl.elements) > settings.search_max_elements ? 1 : settings.state_budget;
     analysis::report(analysis::analyze(*state, options), diagnostics);
   }
   return diagnostics.all();

@@ -38,6 +38,10 @@ struct AnalysisSettings {
   // smaller than analyze's 20,000 so that an editor gets its warnings in about a second
   // on a 10,000-mission controller; past it the analysis is structural (still sound).
   std::size_t state_budget = 2000;
+  // Controllers with more elements than this get the structural analysis only (budget 1):
+  // each explored state costs time in proportion to the controller's size, and a
+  // 10,000-mission chain takes 8 s for 100 states, 0.4 s structurally.
+  std::size_t search_max_elements = 2000;
 };
 
 std::unique_ptr<AnalysedDocument> analyse_document(const std::string& path, std::string text,

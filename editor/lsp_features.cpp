@@ -341,10 +341,10 @@ json completion(const FeatureContext& ctx) {
   return {{"isIncomplete", false}, {"items", items}};
 }
 
-json semantic_tokens(const FeatureContext& ctx) {
-  json data = json::array();
+json semantic_tokens(const FeatureContext& ctx, std::uint32_t first_line, std::uint32_t last_line) {
+  std::vector<std::uint32_t> data;  // converted once at the end: a json array per number is slow
   const SourceFile& file = ctx.doc.sources.file(ctx.doc.file);
-  if (frontend::detect_syntax(file.path(), file.text()) == frontend::Syntax::Xml) return {{"data", data}};
+  if (frontend::detect_syntax(file.path(), file.text()) == frontend::Syntax::Xml) return {{"data", json::array()}};
   std::uint32_t previous_line = 0, previous_start = 0;
   auto emit = [&](std::uint32_t line, std::uint32_t byte_start, std::uint32_t byte_length, std::uint32_t type,
                   std::uint32_t modifiers) {
@@ -362,19 +362,21 @@ json semantic_tokens(const FeatureContext& ctx) {
     previous_start = start;
   };
   bool in_block = false;  // inside a /* */ comment that began on an earlier line
-  for (std::uint32_t l = 1; l <= file.line_count(); ++l) {
+  for (std::uint32_t l = 1; l <= file.line_count() && l - 1 <= last_line; ++l) {
     const std::string_view line = file.line(l);
+    // Lines before the range are scanned only for the comment that may span into it.
+    const bool visible = l - 1 >= first_line;
     std::size_t i = 0;
     while (i < line.size()) {
       const char c = line[i];
       if (in_block) {
         std::size_t end = line.find("*/", i);
         const std::size_t stop = end == std::string_view::npos ? line.size() : end + 2;
-        emit(l - 1, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(stop - i), kComment, 0);
+        if (visible) emit(l - 1, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(stop - i), kComment, 0);
         in_block = end == std::string_view::npos;
         i = stop;
       } else if (c == '/' && i + 1 < line.size() && line[i + 1] == '/') {
-        emit(l - 1, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(line.size() - i), kComment, 0);
+        if (visible) emit(l - 1, static_cast<std::uint32_t>(i), static_cast<std::uint32_t>(line.size() - i), kComment, 0);
         i = line.size();
       } else if (c == '/' && i + 1 < line.size() && line[i + 1] == '*') {
         in_block = true;
@@ -382,6 +384,10 @@ json semantic_tokens(const FeatureContext& ctx) {
                  c == '.') {
         auto [column, length] = id_extent(line, static_cast<std::uint32_t>(i + 1));
         if (length == 0) length = 1;
+        if (!visible) {
+          i += length;
+          continue;
+        }
         const std::string_view word = line.substr(i, length);
         const Occurrence* o = ctx.doc.index.occurrence_at(ctx.doc.file, l, static_cast<std::uint32_t>(i + 1));
         if (o != nullptr && o->location.column == i + 1) {

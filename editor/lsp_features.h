@@ -3,6 +3,8 @@
 // request's params and gives its result (or throws FeatureError, which the server sends
 // as an error response: rename refusals). Positions are converted between the
 // protocol's units (UTF-16 or UTF-8, negotiated) and the AST's 1-based byte columns.
+#include <cstdint>
+#include <limits>
 #include <stdexcept>
 #include <string>
 
@@ -33,7 +35,9 @@ nlohmann::json rename(const FeatureContext& ctx, const nlohmann::json& params);
 nlohmann::json document_symbols(const FeatureContext& ctx);
 nlohmann::json formatting(const FeatureContext& ctx);
 nlohmann::json completion(const FeatureContext& ctx);
-nlohmann::json semantic_tokens(const FeatureContext& ctx);
+// The tokens of lines [first_line, last_line] (0-based; the whole file by default).
+nlohmann::json semantic_tokens(const FeatureContext& ctx, std::uint32_t first_line = 0,
+                               std::uint32_t last_line = std::numeric_limits<std::uint32_t>::max());
 nlohmann::json semantic_tokens_legend();
 
 // file:// URIs and paths (percent-encoding decoded / written for unsafe bytes).

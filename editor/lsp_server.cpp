@@ -63,6 +63,7 @@ class Server {
   Server(std::ostream& out, const ServerOptions& options, std::function<void()> wake)
       : out_(out), options_(options), wake_(std::move(wake)) {
     settings_.state_budget = options.analysis_budget;
+    settings_.search_max_elements = options.analysis_search_max_elements;
     settings_.run_analysis = false;  // the check only: the analysis runs in the background
   }
 
@@ -182,7 +183,7 @@ class Server {
               {"documentSymbolProvider", true},
               {"documentFormattingProvider", true},
               {"completionProvider", json::object()},
-              {"semanticTokensProvider", {{"legend", semantic_tokens_legend()}, {"full", true}}}}},
+              {"semanticTokensProvider", {{"legend", semantic_tokens_legend()}, {"full", true}, {"range", true}}}}},
             {"serverInfo", {{"name", "cslc lsp"}}}};
   }
 
@@ -192,7 +193,8 @@ class Server {
       shutdown_ = true;
       return nullptr;
     }
-    static constexpr std::array<std::string_view, 8> kDocumentRequests = {
+    static constexpr std::array<std::string_view, 9> kDocumentRequests = {
+        "textDocument/semanticTokens/range",
         "textDocument/hover",          "textDocument/definition", "textDocument/references",
         "textDocument/rename",         "textDocument/documentSymbol", "textDocument/formatting",
         "textDocument/completion",     "textDocument/semanticTokens/full"};
@@ -216,6 +218,10 @@ class Server {
     if (method == "textDocument/formatting") return formatting(ctx);
     if (method == "textDocument/completion") return completion(ctx);
     if (method == "textDocument/semanticTokens/full") return semantic_tokens(ctx);
+    if (method == "textDocument/semanticTokens/range") {
+      return semantic_tokens(ctx, params.at("range").at("start").at("line").get<std::uint32_t>(),
+                             params.at("range").at("end").at("line").get<std::uint32_t>());
+    }
     throw UnknownMethod{};
   }
 

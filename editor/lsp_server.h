@@ -10,11 +10,12 @@
 namespace csl::editor {
 
 struct ServerOptions {
-  int debounce_ms = 30;
+  int debounce_ms = 20;
   // Publish the `cslc analyze` warnings too (computed after the check diagnostics, on a
   // worker thread, and published with them when done), with this state budget.
   bool analysis = true;
   std::size_t analysis_budget = 2000;
+  std::size_t analysis_search_max_elements = 2000;  // larger: the structural analysis only
   // Documents larger than this are not analysed (one diagnostic says so).
   std::size_t max_document_bytes = std::size_t{16} << 20;
 };

@@ -82,6 +82,7 @@ std::size_t SymbolIndex::record(IdSpace space, const ast::Ref& ref, bool declara
     o.location.column = column;
     o.length = length;
   }
+  by_line_[{o.location.file.index, o.location.line}].push_back(occurrences_.size());
   occurrences_.push_back(std::move(o));
   return occurrences_.size() - 1;
 }
@@ -151,10 +152,12 @@ void SymbolIndex::add(const ast::Document& document, const SourceManager& source
 }
 
 const Occurrence* SymbolIndex::occurrence_at(SourceId file, std::uint32_t line, std::uint32_t column) const {
-  for (const Occurrence& o : occurrences_) {
-    if (o.location.file == file && o.location.line == line && column >= o.location.column &&
-        column < o.location.column + std::max<std::uint32_t>(o.length, 1) + 1) {
-      // the cursor right after the id still names it (as editors expect)
+  auto it = by_line_.find({file.index, line});
+  if (it == by_line_.end()) return nullptr;
+  for (std::size_t i : it->second) {
+    const Occurrence& o = occurrences_[i];
+    // the cursor right after the id still names it (as editors expect)
+    if (column >= o.location.column && column < o.location.column + std::max<std::uint32_t>(o.length, 1) + 1) {
       return &o;
     }
   }

@@ -64,6 +64,8 @@ class SymbolIndex {
   std::vector<Declaration> declarations_;
   std::map<std::pair<IdSpace, std::string>, std::size_t> by_id_;  // first declaration
   std::vector<std::size_t> untyped_deletes_;  // `delete X;`: a task only if no element is X
+  // The occurrences on each (file, line), so that a position is found without a scan.
+  std::map<std::pair<std::int32_t, std::uint32_t>, std::vector<std::size_t>> by_line_;
 };
 
 // The extent of the id written at `column` (1-based, bytes) of `line`: a quoted string,

@@ -34,18 +34,32 @@ std::string generated(int missions) {
   return text + "}\n";
 }
 
-// What the server does after the debounce of a change: parse, check, analyse, index,
-// and the publishDiagnostics JSON.
+// What the server does after the debounce of a change before it publishes: parse,
+// check, index, and the publishDiagnostics JSON (the analysis warnings follow, below).
 void BM_DiagnosticsAfterChange(benchmark::State& state) {
   const std::string text = generated(static_cast<int>(state.range(0)));
+  AnalysisSettings settings;
+  settings.run_analysis = false;
   for (auto _ : state) {
-    auto doc = analyse_document("/tmp/generated.csl", text, AnalysisSettings{});
+    auto doc = analyse_document("/tmp/generated.csl", text, settings);
     const nlohmann::json diagnostics = lsp_diagnostics(FeatureContext{*doc, "file:///tmp/generated.csl", {}, true});
     benchmark::DoNotOptimize(diagnostics.dump());
   }
   state.counters["bytes"] = static_cast<double>(text.size());
 }
 BENCHMARK(BM_DiagnosticsAfterChange)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// The analysis warnings, computed on the server's worker thread after the above.
+void BM_AnalysisWarnings(benchmark::State& state) {
+  const std::string text = generated(static_cast<int>(state.range(0)));
+  AnalysisSettings settings;
+  settings.run_analysis = false;
+  auto doc = analyse_document("/tmp/generated.csl", text, settings);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(analysis_diagnostics(std::get<ast::MclDocument>(doc->document->body), AnalysisSettings{}));
+  }
+}
+BENCHMARK(BM_AnalysisWarnings)->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMillisecond);
 
 // The whole server loop in-process: initialize, open, one change, shutdown (debounce 0,
 // so each of the two analyses is published at once).
@@ -75,6 +89,29 @@ void BM_ServerOpenAndChange(benchmark::State& state) {
 }
 BENCHMARK(BM_ServerOpenAndChange)->Arg(10000)->Unit(benchmark::kMillisecond);
 
+// Semantic tokens of the whole file (the editor asks after each change) and one hover.
+void BM_SemanticTokens(benchmark::State& state) {
+  const std::string text = generated(static_cast<int>(state.range(0)));
+  AnalysisSettings settings;
+  settings.run_analysis = false;
+  auto doc = analyse_document("/tmp/generated.csl", text, settings);
+  const FeatureContext ctx{*doc, "file:///tmp/generated.csl", {}, true};
+  for (auto _ : state) benchmark::DoNotOptimize(semantic_tokens(ctx).dump());
+}
+BENCHMARK(BM_SemanticTokens)->Arg(10000)->Unit(benchmark::kMillisecond);
+
+// What an editor asks for while scrolling a large file: the tokens of 100 lines at its end.
+void BM_SemanticTokensRange(benchmark::State& state) {
+  const std::string text = generated(static_cast<int>(state.range(0)));
+  AnalysisSettings settings;
+  settings.run_analysis = false;
+  auto doc = analyse_document("/tmp/generated.csl", text, settings);
+  const FeatureContext ctx{*doc, "file:///tmp/generated.csl", {}, true};
+  const std::uint32_t last = doc->sources.file(doc->file).line_count();
+  for (auto _ : state) benchmark::DoNotOptimize(semantic_tokens(ctx, last - 100, last).dump());
+}
+BENCHMARK(BM_SemanticTokensRange)->Arg(10000)->Unit(benchmark::kMillisecond);
+
 void BM_Format(benchmark::State& state) {
   const std::string text = generated(static_cast<int>(state.range(0)));
   for (auto _ : state) {
@@ -90,9 +127,11 @@ BENCHMARK(BM_Format)->Arg(10000)->Unit(benchmark::kMillisecond);
 void BM_MemoryPerDocument(benchmark::State& state) {
   const std::string text = generated(static_cast<int>(state.range(0)));
   double bytes = 0;
+  AnalysisSettings settings;
+  settings.run_analysis = false;
   for (auto _ : state) {
     const std::size_t before = mallinfo2().uordblks;
-    auto doc = analyse_document("/tmp/generated.csl", text, AnalysisSettings{});
+    auto doc = analyse_document("/tmp/generated.csl", text, settings);
     const std::size_t after = mallinfo2().uordblks;
     bytes = static_cast<double>(after - before);
     benchmark::DoNotOptimize(doc);

@@ -183,6 +183,32 @@ std::string path_to_uri(const std::string& path) {
   return out;
 }
 
+bool apply_content_change(std::string& text, const json& change, bool utf16) {
+  const std::string replacement = change.at("text").get<std::string>();
+  if (!change.contains("range")) {
+    text = replacement;
+    return true;
+  }
+  auto offset = [&](const json& pos) -> std::optional<std::size_t> {
+    const auto line = pos.at("line").get<std::uint32_t>();
+    std::size_t start = 0;
+    for (std::uint32_t l = 0; l < line; ++l) {
+      start = text.find('\n', start);
+      if (start == std::string::npos) return std::nullopt;
+      ++start;
+    }
+    std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) end = text.size();
+    const std::string_view line_text(text.data() + start, end - start);
+    return start + to_byte(line_text, pos.at("character").get<std::uint32_t>(), utf16);
+  };
+  const std::optional<std::size_t> from = offset(change["range"].at("start"));
+  const std::optional<std::size_t> to = offset(change["range"].at("end"));
+  if (!from || !to || *to < *from) return false;
+  text.replace(*from, *to - *from, replacement);
+  return true;
+}
+
 json lsp_diagnostics(const FeatureContext& ctx) { return lsp_diagnostics(ctx, ctx.doc.diagnostics); }
 
 json lsp_diagnostics(const FeatureContext& ctx, const std::vector<Diagnostic>& diagnostics) {

@@ -40,6 +40,11 @@ nlohmann::json semantic_tokens(const FeatureContext& ctx, std::uint32_t first_li
                                std::uint32_t last_line = std::numeric_limits<std::uint32_t>::max());
 nlohmann::json semantic_tokens_legend();
 
+// Applies one TextDocumentContentChangeEvent: with a range, that range is replaced
+// (incremental synchronisation); without, the whole text. False when the range is not
+// in the text (the text is then unchanged).
+bool apply_content_change(std::string& text, const nlohmann::json& change, bool utf16);
+
 // file:// URIs and paths (percent-encoding decoded / written for unsafe bytes).
 std::string uri_to_path(const std::string& uri);
 std::string path_to_uri(const std::string& path);

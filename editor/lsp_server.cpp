@@ -175,7 +175,7 @@ class Server {
     utf16_ = encoding == "utf-16";
     return {{"capabilities",
              {{"positionEncoding", encoding},
-              {"textDocumentSync", {{"openClose", true}, {"change", 1}}},
+              {"textDocumentSync", {{"openClose", true}, {"change", 2}}},
               {"hoverProvider", true},
               {"definitionProvider", true},
               {"referencesProvider", true},
@@ -241,8 +241,10 @@ class Server {
         const std::string uri = params.at("textDocument").at("uri").get<std::string>();
         auto it = documents_.find(uri);
         if (it == documents_.end()) return true;
-        // Full synchronisation: the last change holds the whole text.
-        for (const json& change : params.at("contentChanges")) it->second.text = change.at("text").get<std::string>();
+        // Incremental synchronisation: the changes apply in order (one without a range
+        // replaces the whole text). A change outside the text asks for nothing we can do
+        // but re-analyse what we have; the client's next full text repairs it.
+        for (const json& change : params.at("contentChanges")) apply_content_change(it->second.text, change, utf16_);
         it->second.version = params["textDocument"].value("version", it->second.version);
         it->second.due = Clock::now() + std::chrono::milliseconds(options_.debounce_ms);
       } else if (method == "textDocument/didClose") {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <tuple>
 #include <type_traits>
 
 #include "support/numbers.h"
@@ -82,7 +83,6 @@ std::size_t SymbolIndex::record(IdSpace space, const ast::Ref& ref, bool declara
     o.location.column = column;
     o.length = length;
   }
-  by_line_[{o.location.file.index, o.location.line}].push_back(occurrences_.size());
   occurrences_.push_back(std::move(o));
   return occurrences_.size() - 1;
 }
@@ -119,6 +119,7 @@ void SymbolIndex::add(const ast::Document& document, const SourceManager& source
   sources_ = &sources;
   if (const auto* mcl = std::get_if<ast::MclDocument>(&document.body)) {
     for (const ast::Element& e : mcl->elements) element(e, std::nullopt);
+    sort_positions();
     return;
   }
   for (const ast::Command& command : std::get<ast::RplProgram>(document.body).commands) {
@@ -145,17 +146,33 @@ void SymbolIndex::add(const ast::Document& document, const SourceManager& source
           update.replacement);
     }
   }
+  sort_positions();
   for (std::size_t at : untyped_deletes_) {
     Occurrence& o = occurrences_[at];
     if (!by_id_.contains({IdSpace::Element, o.id}) && by_id_.contains({IdSpace::Task, o.id})) o.space = IdSpace::Task;
   }
 }
 
+void SymbolIndex::sort_positions() {
+  by_position_.resize(occurrences_.size());
+  for (std::size_t i = 0; i < by_position_.size(); ++i) by_position_[i] = i;
+  std::stable_sort(by_position_.begin(), by_position_.end(), [this](std::size_t a, std::size_t b) {
+    const Location& x = occurrences_[a].location;
+    const Location& y = occurrences_[b].location;
+    return std::tie(x.file.index, x.line, x.column) < std::tie(y.file.index, y.line, y.column);
+  });
+}
+
 const Occurrence* SymbolIndex::occurrence_at(SourceId file, std::uint32_t line, std::uint32_t column) const {
-  auto it = by_line_.find({file.index, line});
-  if (it == by_line_.end()) return nullptr;
-  for (std::size_t i : it->second) {
-    const Occurrence& o = occurrences_[i];
+  auto key = [this](std::size_t i) {
+    const Location& l = occurrences_[i].location;
+    return std::make_pair(l.file.index, l.line);
+  };
+  const std::pair<std::int32_t, std::uint32_t> wanted{file.index, line};
+  auto first = std::lower_bound(by_position_.begin(), by_position_.end(), wanted,
+                                [&](std::size_t i, const auto& w) { return key(i) < w; });
+  for (auto it = first; it != by_position_.end() && key(*it) == wanted; ++it) {
+    const Occurrence& o = occurrences_[*it];
     // the cursor right after the id still names it (as editors expect)
     if (column >= o.location.column && column < o.location.column + std::max<std::uint32_t>(o.length, 1) + 1) {
       return &o;

@@ -58,14 +58,15 @@ class SymbolIndex {
   void element(const ast::Element& e, const std::optional<std::string>& parent);
   void reference(IdSpace space, const ast::Ref& ref);
   std::size_t record(IdSpace space, const ast::Ref& ref, bool declaration);
+  void sort_positions();
 
   const SourceManager* sources_ = nullptr;
   std::vector<Occurrence> occurrences_;
   std::vector<Declaration> declarations_;
   std::map<std::pair<IdSpace, std::string>, std::size_t> by_id_;  // first declaration
   std::vector<std::size_t> untyped_deletes_;  // `delete X;`: a task only if no element is X
-  // The occurrences on each (file, line), so that a position is found without a scan.
-  std::map<std::pair<std::int32_t, std::uint32_t>, std::vector<std::size_t>> by_line_;
+  // Occurrence indexes sorted by (file, line, column): a position is a binary search.
+  std::vector<std::size_t> by_position_;
 };
 
 // The extent of the id written at `column` (1-based, bytes) of `line`: a quoted string,

@@ -6,6 +6,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "editor/lsp_features.h"
 #include "editor/lsp_server.h"
 #include "editor/lsp_transport.h"
 
@@ -76,6 +77,29 @@ TEST(LanguageServer, ExitsWithOneWhenTheInputEndsWithoutShutdown) {
   int code = -1;
   run({request(1, "initialize", {{"capabilities", json::object()}})}, &code);
   EXPECT_EQ(code, 1);
+}
+
+TEST(ContentChange, ReplacesTheRangeCountedInUtf16Units) {
+  std::string text = "mcl {\n  mission \"\xC3\xA9t\xC3\xA9\" = visit point (1, 2);\n}\n";
+  // `"été"`: the t is character 12 in UTF-16 units, byte 13.
+  const json change = {{"range", {{"start", {{"line", 1}, {"character", 12}}}, {"end", {{"line", 1}, {"character", 13}}}}},
+                       {"text", "T"}};
+  ASSERT_TRUE(apply_content_change(text, change, true));
+  EXPECT_EQ(text, "mcl {\n  mission \"\xC3\xA9T\xC3\xA9\" = visit point (1, 2);\n}\n");
+}
+
+TEST(ContentChange, WithoutARangeReplacesTheWholeText) {
+  std::string text = "old";
+  ASSERT_TRUE(apply_content_change(text, {{"text", "new"}}, true));
+  EXPECT_EQ(text, "new");
+}
+
+TEST(ContentChange, RefusesARangeOutsideTheText) {
+  std::string text = "a\n";
+  EXPECT_FALSE(apply_content_change(
+      text, {{"range", {{"start", {{"line", 5}, {"character", 0}}}, {"end", {{"line", 5}, {"character", 1}}}}}, {"text", "x"}},
+      true));
+  EXPECT_EQ(text, "a\n");
 }
 
 }  // namespace

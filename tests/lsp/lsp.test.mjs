@@ -100,7 +100,8 @@ test('an unknown mission in an output arc is reported on its line, then no more 
   assert.equal(unknown.severity, 1);
   connection.sendNotification(DidChangeTextDocumentNotification.type, {
     textDocument: { uri, version: 2 },
-    contentChanges: [{ text: controller.replace('4 -> 99', '4 -> 8') }],
+    // as an editor sends a keystroke: the edited range only (incremental sync)
+    contentChanges: [{ range: { start: { line: 3, character: 15 }, end: { line: 3, character: 17 } }, text: '8' }],
   });
   const fixed = await waitForDiagnostics(uri, (d) => d.every((x) => !x.message.includes('99')));
   assert.equal(fixed.filter((d) => d.severity === 1).length, 0, JSON.stringify(fixed));

@@ -1,6 +1,7 @@
 #include "editor/document_analysis.h"
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <fstream>
 #include <sstream>

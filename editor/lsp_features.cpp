@@ -408,8 +408,7 @@ json semantic_tokens(const FeatureContext& ctx, std::uint32_t first_line, std::u
         in_block = true;
       } else if (c == '"' || std::isalnum(static_cast<unsigned char>(c)) != 0 || c == '_' || c == '-' || c == '+' ||
                  c == '.') {
-        auto [column, length] = id_extent(line, static_cast<std::uint32_t>(i + 1));
-        if (length == 0) length = 1;
+        const std::uint32_t length = std::max<std::uint32_t>(id_extent(line, static_cast<std::uint32_t>(i + 1)).second, 1);
         if (!visible) {
           i += length;
           continue;
@@ -427,7 +426,6 @@ json semantic_tokens(const FeatureContext& ctx, std::uint32_t first_line, std::u
         } else if (std::isalpha(static_cast<unsigned char>(c)) == 0 && c != '_') {
           emit(l - 1, static_cast<std::uint32_t>(i), length, kNumber, 0);
         }
-        (void)column;
         i += length;
       } else {
         ++i;

@@ -20,6 +20,7 @@
 
 #include "editor/lsp_features.h"
 #include "editor/lsp_transport.h"
+#include "frontend/load.h"
 
 namespace csl::editor {
 namespace {
@@ -277,12 +278,31 @@ class Server {
       doc.analysed = analyse_document(doc.path, "", settings_);
       return;
     }
+    if (!csl_document(doc)) {
+      // Editors hand every .xml file to the server: only CSL's (MCL/RPL) get diagnostics.
+      doc.analysed = analyse_document(doc.path, "", settings_);
+      doc.analysed->diagnostics.clear();
+      notify("textDocument/publishDiagnostics", {{"uri", uri}, {"diagnostics", json::array()}});
+      return;
+    }
     doc.analysed = analyse_document(doc.path, doc.text, settings_);
     doc.check_diagnostics = lsp_diagnostics(context(uri, doc));
     notify("textDocument/publishDiagnostics",
            {{"uri", uri}, {"version", doc.version}, {"diagnostics", doc.check_diagnostics}});
     doc.analysis_wanted = true;
     if (!doc.analysis.valid()) start_analysis(doc);
+  }
+
+  // A .csl file, or an XML file whose root is <MCL> or <RPL> (judged by its text: the
+  // first of them before any other element name would need a parse).
+  static bool csl_document(const OpenDocument& doc) {
+    if (frontend::detect_syntax(doc.path, doc.text) != frontend::Syntax::Xml) return true;
+    for (std::size_t at = doc.text.find('<'); at != std::string::npos; at = doc.text.find('<', at + 1)) {
+      const char next = at + 1 < doc.text.size() ? doc.text[at + 1] : '\0';
+      if (next == '?' || next == '!') continue;  // declaration, comment, DOCTYPE
+      return doc.text.compare(at, 4, "<MCL") == 0 || doc.text.compare(at, 4, "<RPL") == 0;
+    }
+    return true;  // no element yet: let the reader say what is missing
   }
 
   // Starts the analysis of the current text, if it is a controller without errors.

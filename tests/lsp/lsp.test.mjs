@@ -214,3 +214,16 @@ test('the analysis warnings of cslc analyze come as warnings with their codes', 
   assert.equal(warning.source, 'cslc');
   assert.ok(typeof warning.code === 'string' && warning.code.length > 0, JSON.stringify(warning));
 });
+
+test('an XML file that is not a CSL document gets no diagnostics', async () => {
+  const uri = open('other.xml', '<?xml version="1.0"?>\n<project><name>x</name></project>\n');
+  const got = await waitForDiagnostics(uri, () => true);
+  assert.deepEqual(got, []);
+});
+
+test('a CSL XML controller gets the same diagnostics as the text', async () => {
+  const uri = open('unknown.xml',
+    '<MCL>\n  <TRANSITION id="4"/>\n  <OARC id="6" transition="4" mission="99"/>\n</MCL>\n');
+  const got = await waitForDiagnostics(uri, (d) => d.length > 0);
+  assert.ok(got.some((d) => d.message.includes('99') && d.range.start.line === 2), JSON.stringify(got));
+});

@@ -13,7 +13,8 @@ import {
   InitializeRequest, InitializedNotification, DidOpenTextDocumentNotification,
   DidChangeTextDocumentNotification, PublishDiagnosticsNotification, DefinitionRequest,
   ReferencesRequest, RenameRequest, HoverRequest, DocumentFormattingRequest,
-  DocumentSymbolRequest, ShutdownRequest, ExitNotification,
+  DocumentSymbolRequest, ShutdownRequest, ExitNotification, CompletionRequest,
+  SemanticTokensRequest,
 } from 'vscode-languageserver-protocol';
 
 const cslc = process.env.CSLC;
@@ -226,4 +227,24 @@ test('a CSL XML controller gets the same diagnostics as the text', async () => {
     '<MCL>\n  <TRANSITION id="4"/>\n  <OARC id="6" transition="4" mission="99"/>\n</MCL>\n');
   const got = await waitForDiagnostics(uri, (d) => d.length > 0);
   assert.ok(got.some((d) => d.message.includes('99') && d.range.start.line === 2), JSON.stringify(got));
+});
+
+test('completion offers the keywords and the ids declared', async () => {
+  const uri = open('completion.csl', fixed);
+  const result = await connection.sendRequest(CompletionRequest.type, {
+    textDocument: { uri }, position: { line: 7, character: 0 },
+  });
+  const labels = result.items.map((i) => i.label);
+  for (const label of ['mission', 'loiter', 'when', '7', '8', '4', '352']) assert.ok(labels.includes(label), label);
+});
+
+test('semantic tokens type the ids by what they name', async () => {
+  const uri = open('tokens.csl', '// c\nmcl {\n  transition 4;\n}\n');
+  const result = await connection.sendRequest(SemanticTokensRequest.type, { textDocument: { uri } });
+  // (line delta, start, length, type, modifiers) per token: the comment, mcl, transition, 4
+  const tokens = [];
+  for (let i = 0; i < result.data.length; i += 5) tokens.push(result.data.slice(i, i + 5));
+  assert.equal(tokens.length, 4, JSON.stringify(result.data));
+  assert.deepEqual(tokens[0], [0, 0, 4, 1, 0]);   // comment
+  assert.deepEqual(tokens[3], [0, 11, 1, 6, 1]);  // the 4 of `transition 4` (11 after `transition`): an event, declared
 });

@@ -23,7 +23,8 @@ int run_cslc(int argc, const char* const* argv, std::ostream& out, std::ostream&
   add_read_limit_options(app, read);
   std::vector<Command> commands = {add_check_command(app), add_to_xml_command(app),
                                    add_to_text_command(app), add_dot_command(app),
-                                   add_analyze_command(app), add_to_promela_command(app)};
+                                   add_analyze_command(app), add_to_promela_command(app),
+                                   add_fmt_command(app), add_lsp_command(app)};
   if (auto code = parse_command_line(app, argc, argv, out, err)) return *code;
   Session session(out, err, error_limit);
   session.read = read;

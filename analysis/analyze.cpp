@@ -1,7 +1,7 @@
 #include "analysis/analyze.h"
 
 #include "analysis/component_analysis.h"
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 
 namespace csl::analysis {
 

@@ -3,7 +3,7 @@
 #include <numeric>
 #include <variant>
 
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 
 namespace csl::analysis {
 namespace {

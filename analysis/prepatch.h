@@ -16,7 +16,7 @@
 #include "analysis/timing.h"
 #include "ir/ast.h"
 #include "runtime/core/patch.h"
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 #include "support/diagnostics.h"
 
 namespace csl::analysis {

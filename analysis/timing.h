@@ -3,7 +3,7 @@
 // fleet's allocator (sim/) implements this interface; the analysis never depends on sim.
 #include <optional>
 
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 
 namespace csl::analysis {
 

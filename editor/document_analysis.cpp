@@ -11,7 +11,7 @@
 #include "analysis/prepatch.h"
 #include "frontend/load.h"
 #include "ir/checker.h"
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 
 namespace csl::editor {
 namespace {

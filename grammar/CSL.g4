@@ -1,5 +1,5 @@
 // CSL.g4: the textual syntax of CSL (docs/SYNTAX.md), one to one with the XML
-// vocabulary of CSL-SEMANTICS.md section 1.
+// vocabulary of docs/SEMANTICS.md section 1.
 //
 //   mcl { ... }   an MCL controller (<MCL>)
 //   rpl { ... }   an RPL patch program (<RPL>)

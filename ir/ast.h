@@ -1,7 +1,7 @@
 #pragma once
 // The document IR: what an MCL controller or an RPL program says, as both front ends
 // produce it and both printers consume it. Ids and references are the strings of the
-// source (ids are strings: CSL-SEMANTICS.md section 1); resolving them is the job of
+// source (ids are strings: docs/SEMANTICS.md section 1); resolving them is the job of
 // the Net (ir/net.h) and the checker. Every node carries the location of its element,
 // and every reference the location of the attribute or word that names it.
 #include <optional>

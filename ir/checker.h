@@ -1,5 +1,5 @@
 #pragma once
-// The structure checker (CSL-SEMANTICS.md section 2). It reports every problem it
+// The structure checker (docs/SEMANTICS.md section 2). It reports every problem it
 // finds, each at the element or attribute that causes it, and builds the Net only
 // when the document is well formed.
 //

@@ -1,5 +1,5 @@
 #pragma once
-// Well-formedness of one TRAVEL/TRACK primitive (CSL-SEMANTICS.md sections 1 and 2):
+// Well-formedness of one TRAVEL/TRACK primitive (docs/SEMANTICS.md sections 1 and 2):
 // point counts per dimension, LAT/LON ranges, REFERENCE, positive RADIUS/WIDTH, and
 // simple polygons for 2-D primitives (no repeated consecutive points, no three
 // consecutive collinear points, non-zero area, no crossing edges). Coordinates are

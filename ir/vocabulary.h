@@ -1,5 +1,5 @@
 #pragma once
-// The enumerations of CSL (CSL-SEMANTICS.md section 1) and their spellings.
+// The enumerations of CSL (docs/SEMANTICS.md section 1) and their spellings.
 // The XML attribute values and the text syntax keywords are the same words, so both
 // front ends and both printers use these tables.
 #include <optional>

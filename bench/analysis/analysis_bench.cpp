@@ -10,7 +10,7 @@
 #include "analysis/prepatch.h"
 #include "analysis/prepatch_reviewer.h"
 #include "runtime/core/patch.h"
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 
 namespace csl::analysis {
 namespace {

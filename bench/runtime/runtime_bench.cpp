@@ -17,7 +17,7 @@
 #include "runtime/core/export.h"
 #include "runtime/core/firing.h"
 #include "runtime/core/patch.h"
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 
 namespace {
 using namespace csl;

@@ -17,7 +17,7 @@
 #include "frontend/xml/state_xml.h"
 #include "runtime/core/ccs.h"
 #include "runtime/core/patch.h"
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 #include "sim/runner/fleet_timing.h"
 
 namespace csl::driver {

@@ -182,7 +182,7 @@ class Printer {
       out_ += format_id(del->target.text) + ";";
       end_line(nullptr);
     } else {
-      // The UPDATE_ACTION id is the replacement's own id (CSL-SEMANTICS.md section 1).
+      // The UPDATE_ACTION id is the replacement's own id (docs/SEMANTICS.md section 1).
       const auto& update = std::get<ast::UpdateCommand>(c.action);
       out_ += "update ";
       std::visit([&](const auto& node) { element(ast::Element{node}, 1); }, update.replacement);

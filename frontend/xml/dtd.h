@@ -5,7 +5,7 @@
 
 namespace csl::frontend {
 
-// MCL controllers and RPL patch programs (CSL-SEMANTICS.md section 1).
+// MCL controllers and RPL patch programs (docs/SEMANTICS.md section 1).
 std::string_view csl_dtd();
 // Task_State, Resource_State and Token_State documents.
 std::string_view csl_state_dtd();

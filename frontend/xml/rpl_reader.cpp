@@ -51,7 +51,7 @@ ast::DeleteCommand read_delete(ReadContext& context, const xmlNode* node) {
 }
 
 // The paper: "the updating option is available only for missions and incoming arcs";
-// CSL-SEMANTICS.md section 5 narrows missions to primitive ones.
+// docs/SEMANTICS.md section 5 narrows missions to primitive ones.
 void cannot_update(ReadContext& context, const xmlNode* node, const xmlNode* child,
                    std::string_view what) {
   context.error(child, fmt::format("<UPDATE_ACTION> cannot update {}: only primitive missions "

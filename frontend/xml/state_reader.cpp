@@ -9,7 +9,7 @@
 #include "frontend/xml/primitive_xml.h"
 #include "frontend/xml/state_xml.h"
 #include "frontend/xml/xml_document.h"
-#include "ir/state_records.h"
+#include "ir/state_vocabulary.h"
 #include "support/numbers.h"
 
 namespace csl::frontend {
@@ -86,7 +86,7 @@ ir::TaskState read_task_state_root(ReadContext& context, const xmlNode* root) {
   return state;
 }
 
-// A number of a RESOURCE that must lie in `range` (ir/state_records.h), reported at its
+// A number of a RESOURCE that must lie in `range` (ir/state_vocabulary.h), reported at its
 // attribute otherwise: no NaN, no position off the globe enters the state.
 std::optional<double> number_in(ReadContext& context, const xmlNode* node,
                                 AttributeReader& attributes, std::string_view name,

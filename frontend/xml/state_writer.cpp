@@ -1,7 +1,7 @@
 #include "frontend/xml/primitive_xml.h"
 #include "frontend/xml/state_xml.h"
 #include "frontend/xml/xml_emitter.h"
-#include "ir/state_records.h"
+#include "ir/state_vocabulary.h"
 #include "support/numbers.h"
 
 namespace csl::frontend {

@@ -1,13 +1,13 @@
 #pragma once
-// The CSL state documents as XML (ir/state.h; CSL-SEMANTICS.md section 1, "State
+// The CSL state documents as XML (ir/state_documents.h; docs/SEMANTICS.md section 1, "State
 // documents"; docs/XML.md): Task_State, Resource_State, Token_State. Reading is as safe
 // as read_xml and validates against the embedded state DTD (csl_state_dtd()); writing
 // is canonical (attributes in DTD order, numbers by csl::format_number) and valid.
 #include <optional>
 #include <string>
 
-#include "ir/state.h"
-#include "ir/state_records.h"
+#include "ir/state_documents.h"
+#include "ir/state_vocabulary.h"
 #include "support/diagnostics.h"
 #include "support/source.h"
 
@@ -20,7 +20,7 @@ std::optional<ir::TaskState> read_task_state(const SourceManager& sources, Sourc
 std::string write_task_state(const ir::TaskState& state);
 
 // What a Resource_State document must hold beyond the DTD: every number of a RESOURCE
-// in its range (ir/state_records.h: lat, lon, alt, angles, levels, times), a non-empty
+// in its range (ir/state_vocabulary.h: lat, lon, alt, angles, levels, times), a non-empty
 // agent_id, one RESOURCE per agent; each error at its attribute. `velocity` is the
 // range of velocity (the fleet file asks for a speed a vehicle can fly).
 struct ResourceStateRules {

@@ -1,5 +1,5 @@
 #pragma once
-// Reads a CSL document in its XML syntax (CSL-SEMANTICS.md section 1, docs/XML.md):
+// Reads a CSL document in its XML syntax (docs/SEMANTICS.md section 1, docs/XML.md):
 // an <MCL> controller or an <RPL> patch program, as the root element decides.
 //
 // The file is parsed by libxml2 without network access, entity expansion or external

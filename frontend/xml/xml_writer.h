@@ -2,7 +2,7 @@
 // Writes a document in canonical XML (docs/XML.md, "Canonical form"):
 //   - <?xml version="1.0" encoding="UTF-8"?>, one element a line, 2-space indentation,
 //     empty elements as <NAME .../>, a final newline;
-//   - attributes in the order of CSL-SEMANTICS.md section 1 (MISSION mid name; TRAVEL/
+//   - attributes in the order of docs/SEMANTICS.md section 1 (MISSION mid name; TRAVEL/
 //     TRACK DIMENSION REFERENCE RADIUS WIDTH; POINT LAT LON ALT; IARC id mission
 //     transition; CONDITION onStatus scope | timer; ACTION remove; OARC id transition
 //     mission; TOKEN/TASK mid id; ADD_ACTION parent; DELETE_ACTION id kind;

@@ -1,10 +1,10 @@
-// Applying a CCS report: legal status moves only (CSL-SEMANTICS.md section 3).
+// Applying a CCS report: legal status moves only (docs/SEMANTICS.md section 3).
 #include "runtime/core/ccs.h"
 
 #include <cmath>
 #include <string>
 
-#include "ir/state_records.h"
+#include "ir/state_vocabulary.h"
 #include "runtime/core/state_editor.h"
 #include "support/numbers.h"
 
@@ -75,7 +75,7 @@ CcsApplyResult apply_ccs_report(CslState& state, const CcsReport& report, double
     move(editor, id, to, now, out);
   }
   if (report.resources) {
-    // Only records whose numbers are in range (ir/state_records.h): no NaN position
+    // Only records whose numbers are in range (ir/state_vocabulary.h): no NaN position
     // enters the state, or its journal.
     ir::ResourceState resources = *report.resources;
     std::erase_if(resources.resources, [&](const ir::ResourceRecord& r) {

@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "runtime/core/ccs_report.h"
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 
 namespace csl::runtime {
 

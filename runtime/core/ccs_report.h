@@ -5,7 +5,7 @@
 #include <optional>
 #include <vector>
 
-#include "ir/state.h"
+#include "ir/state_documents.h"
 
 namespace csl::runtime {
 

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "ir/ast_dump.h"
-#include "ir/state_records.h"
+#include "ir/state_vocabulary.h"
 #include "support/numbers.h"
 
 namespace csl::runtime {

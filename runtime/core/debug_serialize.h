@@ -5,7 +5,7 @@
 // the all-or-nothing tests compare these.
 #include <string>
 
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 
 namespace csl::runtime {
 

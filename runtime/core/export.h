@@ -1,8 +1,8 @@
 #pragma once
 // The state documents the engine writes and publishes.
 #include "ir/ast.h"
-#include "ir/state.h"
-#include "runtime/core/state.h"
+#include "ir/state_documents.h"
+#include "runtime/core/csl_state.h"
 
 namespace csl::runtime {
 

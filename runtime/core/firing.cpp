@@ -1,4 +1,4 @@
-// Conditions, actions and firing (CSL-SEMANTICS.md section 4).
+// Conditions, actions and firing (docs/SEMANTICS.md section 4).
 #include "runtime/core/firing.h"
 
 #include <algorithm>

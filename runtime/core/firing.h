@@ -1,9 +1,9 @@
 #pragma once
-// Conditions, actions and firing (CSL-SEMANTICS.md section 4).
+// Conditions, actions and firing (docs/SEMANTICS.md section 4).
 #include <string>
 #include <vector>
 
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 
 namespace csl::runtime {
 

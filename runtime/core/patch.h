@@ -1,5 +1,5 @@
 #pragma once
-// RPL application (CSL-SEMANTICS.md section 5): commands in order, each sees the ones
+// RPL application (docs/SEMANTICS.md section 5): commands in order, each sees the ones
 // before it; all or nothing. On any error the state is exactly as before (an undo log
 // rolls back every change) and the error names the command (index and line).
 #include <cstddef>
@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "ir/ast.h"
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 #include "support/diagnostics.h"
 
 namespace csl::runtime {

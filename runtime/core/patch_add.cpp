@@ -1,4 +1,4 @@
-// ADD_ACTION (CSL-SEMANTICS.md section 5).
+// ADD_ACTION (docs/SEMANTICS.md section 5).
 #include "ir/checker_messages.h"
 #include "runtime/core/patch_commands.h"
 

@@ -1,4 +1,4 @@
-// DELETE_ACTION (CSL-SEMANTICS.md section 5).
+// DELETE_ACTION (docs/SEMANTICS.md section 5).
 #include "runtime/core/patch_commands.h"
 
 namespace csl::runtime {

@@ -1,4 +1,4 @@
-// UPDATE_ACTION (CSL-SEMANTICS.md section 5): primitive missions and input arcs only.
+// UPDATE_ACTION (docs/SEMANTICS.md section 5): primitive missions and input arcs only.
 #include "runtime/core/patch_commands.h"
 
 namespace csl::runtime {

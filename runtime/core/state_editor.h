@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "ir/net_builder.h"
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 
 namespace csl::runtime {
 

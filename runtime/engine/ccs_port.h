@@ -7,7 +7,7 @@
 #include <optional>
 #include <vector>
 
-#include "ir/state.h"
+#include "ir/state_documents.h"
 #include "runtime/core/ccs_report.h"  // CcsReport: the data, kept in the pure core
 
 namespace csl::runtime {

@@ -1,5 +1,5 @@
 #pragma once
-// The engine's clocks (CSL-SEMANTICS.md section 4, "the clock"): cycle k runs at time
+// The engine's clocks (docs/SEMANTICS.md section 4, "the clock"): cycle k runs at time
 // k x period, the first at time 0. Times inside the engine are always these nominal
 // cycle times, whichever clock paces the loop, so a run is reproducible from its journal.
 //  - SimulatedClock: no waiting; cycles run as fast as the machine goes.

@@ -5,7 +5,7 @@
 
 #include "runtime/core/ccs.h"
 #include "runtime/core/firing.h"
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 #include "runtime/engine/journal_records.h"
 
 namespace csl::runtime {

@@ -1,4 +1,4 @@
-// The Publisher cycle (CSL-SEMANTICS.md section 6) and the run loop.
+// The Publisher cycle (docs/SEMANTICS.md section 6) and the run loop.
 #include "runtime/engine/engine.h"
 
 #include <fmt/format.h>

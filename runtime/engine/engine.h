@@ -1,5 +1,5 @@
 #pragma once
-// The execution engine: the paper's Publisher (section IV.A, CSL-SEMANTICS.md section 6)
+// The execution engine: the paper's Publisher (section IV.A, docs/SEMANTICS.md section 6)
 // over the pure core, with the RPL folder, the journal and the output documents.
 //
 // Each cycle k, at time k x period: (1) the next expected RPL file, if present, applied
@@ -15,7 +15,7 @@
 #include <optional>
 #include <string>
 
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 #include "runtime/engine/atomic_file.h"
 #include "runtime/engine/ccs_port.h"
 #include "runtime/engine/clock.h"

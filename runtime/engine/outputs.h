@@ -6,7 +6,7 @@
 // only when its text differs from what it holds.
 #include <string>
 
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 #include "runtime/engine/atomic_file.h"
 
 namespace csl::runtime {

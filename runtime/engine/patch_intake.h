@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "runtime/core/patch.h"
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 #include "runtime/engine/journal_records.h"
 #include "runtime/engine/patch_reviewer.h"
 #include "runtime/engine/rpl_folder.h"

@@ -7,7 +7,7 @@
 // applies patches in place, all or nothing, as the core does.
 #include "ir/ast.h"
 #include "runtime/core/patch.h"
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 #include "support/diagnostics.h"
 
 namespace csl::runtime {

@@ -8,7 +8,7 @@
 #include <string>
 
 #include "frontend/load.h"
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 #include "runtime/engine/journal.h"
 #include "runtime/engine/rpl_folder.h"
 #include "support/diagnostics.h"

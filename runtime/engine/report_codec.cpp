@@ -6,7 +6,7 @@
 #include <cmath>
 #include <stdexcept>
 
-#include "ir/state_records.h"
+#include "ir/state_vocabulary.h"
 
 // JSON of the records (nlohmann's to_json/from_json, found by argument-dependent lookup,
 // so they live in the records' namespace). The key names are the journal's format: do

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <set>
 
-#include "ir/state_records.h"
+#include "ir/state_vocabulary.h"
 
 namespace csl::runtime {
 

@@ -1,6 +1,6 @@
 #include "sim/ccs/ccs.h"
 
-#include "ir/state_records.h"
+#include "ir/state_vocabulary.h"
 #include "sim/ccs/dubins_cost_model.h"
 #include "sim/ccs/problem.h"
 #include "sim/geometry/primitive_geometry.h"

@@ -1,5 +1,5 @@
 #pragma once
-// The Collaborative Control System facade (CSL-SEMANTICS.md section 7): what the fleet
+// The Collaborative Control System facade (docs/SEMANTICS.md section 7): what the fleet
 // simulator and, through runtime/engine/ccs_port.h, the engine drive. It holds the
 // Task_State it was published, the agents it hears from, and their plans; every step()
 // re-plans with hysteresis (replan.h) from the agents' current poses.
@@ -26,7 +26,7 @@
 #include <string>
 #include <vector>
 
-#include "ir/state.h"
+#include "ir/state_documents.h"
 #include "sim/ccs/cost_model.h"
 #include "sim/ccs/replan.h"
 #include "sim/ccs/task_updates.h"

@@ -1,5 +1,5 @@
 #pragma once
-// The centralised multi-step greedy (CSL-SEMANTICS.md section 7, the paper's [17]), the
+// The centralised multi-step greedy (docs/SEMANTICS.md section 7, the paper's [17]), the
 // reference allocation that the distributed protocol reproduces.
 //
 // Starting from `prefixes` (per agent, task indices already in its plan, e.g. the task

@@ -6,7 +6,7 @@
 // first from the agent's pose); its completion time is the plan's cumulative cost divided
 // by the agent's speed, in seconds from now.
 //
-// The objective (CSL-SEMANTICS.md section 7, the paper's "minimises the total time
+// The objective (docs/SEMANTICS.md section 7, the paper's "minimises the total time
 // necessary to complete all missions"): the earliest completion of all tasks, i.e.
 //   1. minimise the makespan = the largest completion time over all plans (seconds);
 //   2. among equal makespans (within kObjectiveEpsilon relative), minimise the total

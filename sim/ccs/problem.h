@@ -31,7 +31,7 @@ struct Problem {
 // Sorts agents and tasks by id. Ids are expected to be unique in each vector.
 Problem make_problem(std::vector<Agent> agents, std::vector<Task> tasks);
 
-// Track tasks (loiter, patrol) never end by themselves (CSL-SEMANTICS.md section 3): a
+// Track tasks (loiter, patrol) never end by themselves (docs/SEMANTICS.md section 3): a
 // plan that holds one is closed after it and takes no further steps.
 [[nodiscard]] bool never_ends(ir::PrimitiveKind kind);
 

@@ -1,6 +1,6 @@
 #include "sim/ccs/task_updates.h"
 
-#include "ir/state_records.h"
+#include "ir/state_vocabulary.h"
 
 namespace csl::ccs {
 

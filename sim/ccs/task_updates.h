@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "ir/state.h"
+#include "ir/state_documents.h"
 
 namespace csl::ccs {
 

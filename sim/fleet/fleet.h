@@ -5,7 +5,7 @@
 #include <string_view>
 #include <vector>
 
-#include "ir/state.h"
+#include "ir/state_documents.h"
 #include "sim/fleet/vehicle.h"
 #include "sim/geometry/local_frame.h"
 

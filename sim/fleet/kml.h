@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "ir/state.h"
+#include "ir/state_documents.h"
 #include "ir/vocabulary.h"
 #include "sim/geometry/local_frame.h"
 

@@ -12,7 +12,7 @@
 #include <string_view>
 #include <vector>
 
-#include "ir/state.h"
+#include "ir/state_documents.h"
 #include "sim/fleet/kinematics.h"
 #include "sim/fleet/task_executor.h"
 #include "sim/geometry/local_frame.h"

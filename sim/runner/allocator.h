@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "ir/state.h"
+#include "ir/state_documents.h"
 #include "sim/ccs/ccs.h"
 #include "sim/ccs/network.h"
 #include "sim/ccs/protocol_agent.h"

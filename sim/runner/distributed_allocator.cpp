@@ -7,7 +7,7 @@
 #include <algorithm>
 #include <set>
 
-#include "ir/state_records.h"
+#include "ir/state_vocabulary.h"
 #include "sim/ccs/dubins_cost_model.h"
 #include "sim/ccs/task_updates.h"
 #include "sim/runner/allocator.h"

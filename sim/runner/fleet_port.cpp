@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "ir/state_records.h"
+#include "ir/state_vocabulary.h"
 #include "sim/ccs/dubins_cost_model.h"
 #include "sim/ccs/problem.h"
 #include "sim/geometry/primitive_geometry.h"
@@ -142,7 +142,7 @@ void FleetPort::assign_plans() {
 }
 
 // Updates for the engine: a task that moves from one agent to another goes through todo
-// (CSL-SEMANTICS.md section 3: assigned -> todo when the CCS reallocates), and a change of
+// (docs/SEMANTICS.md section 3: assigned -> todo when the CCS reallocates), and a change of
 // cost alone (as vehicles move) is sent only when it is large, so that idle cycles stay
 // idle in the journal.
 std::vector<ir::TaskRecord> FleetPort::filter(std::vector<ir::TaskRecord> updates) {

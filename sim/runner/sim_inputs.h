@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "ir/state_records.h"
+#include "ir/state_vocabulary.h"
 #include "sim/fleet/kinematics.h"
 #include "sim/geometry/local_frame.h"
 

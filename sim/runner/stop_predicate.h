@@ -2,7 +2,7 @@
 // `cslrun --sim --until done`: the run stops when nothing more can happen by itself
 // (docs/SIMULATOR.md). This is the controller's half of that test; the simulator adds
 // its own (no timed patch or fleet event still to come, no RPL file waiting).
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 
 namespace csl::sim_runner {
 

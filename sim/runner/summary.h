@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "ir/state.h"
+#include "ir/state_documents.h"
 #include "ir/vocabulary.h"
 #include "runtime/engine/journal_records.h"
 #include "runtime/engine/sqlite_db.h"

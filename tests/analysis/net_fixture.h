@@ -6,7 +6,7 @@
 
 #include "analysis/analyze.h"
 #include "ir/ast.h"
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 #include "support/diagnostics.h"
 #include "support/source.h"
 

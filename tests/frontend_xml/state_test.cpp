@@ -163,7 +163,7 @@ TEST(ResourceStateXml, Errors) {
 }
 
 // No NaN, no position off the globe, no unnamed or repeated agent enters the state: every
-// number of a RESOURCE in its range (ir/state_records.h), each error at its attribute.
+// number of a RESOURCE in its range (ir/state_vocabulary.h), each error at its attribute.
 TEST(ResourceStateXml, RefusesNumbersOutOfRangeAtTheirAttribute) {
   Diagnostics d;
   EXPECT_FALSE(read_state_text<ir::ResourceState>(

@@ -1,4 +1,4 @@
-// The structure checker (CSL-SEMANTICS.md section 2), one test per rule.
+// The structure checker (docs/SEMANTICS.md section 2), one test per rule.
 #include "ir/checker.h"
 
 #include <gmock/gmock.h>

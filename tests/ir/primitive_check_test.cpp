@@ -1,4 +1,4 @@
-// Primitive well-formedness (CSL-SEMANTICS.md sections 1 and 2).
+// Primitive well-formedness (docs/SEMANTICS.md sections 1 and 2).
 #include "ir/primitive_check.h"
 
 #include <gmock/gmock.h>

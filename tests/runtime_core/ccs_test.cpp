@@ -1,4 +1,4 @@
-// Taking in CCS reports: legal status moves only (CSL-SEMANTICS.md section 3).
+// Taking in CCS reports: legal status moves only (docs/SEMANTICS.md section 3).
 #include "runtime/core/ccs.h"
 
 #include <cmath>
@@ -74,7 +74,7 @@ TEST(Ccs, UnknownTasksAreIgnored) {
   EXPECT_EQ(debug_serialize(s), before);
 }
 
-// No number out of range enters the state from a CCS report (ir/state_records.h).
+// No number out of range enters the state from a CCS report (ir/state_vocabulary.h).
 TEST(Ccs, UpdatesWithACostThatIsNotFiniteMetresAreIgnored) {
   CslState s = one_task();
   const std::string before = debug_serialize(s);

@@ -1,4 +1,4 @@
-// Conditions, actions, firing, timers, round robin, fresh ids (CSL-SEMANTICS.md section 4).
+// Conditions, actions, firing, timers, round robin, fresh ids (docs/SEMANTICS.md section 4).
 #include <gmock/gmock.h>
 
 #include "runtime/core/ccs.h"

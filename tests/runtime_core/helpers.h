@@ -4,7 +4,7 @@
 #include "runtime/core/debug_serialize.h"
 #include "runtime/core/firing.h"
 #include "runtime/core/patch.h"
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 #include "tests/ir/ast_builders.h"
 
 namespace csl::runtime::testing {

@@ -1,4 +1,4 @@
-// RPL application (CSL-SEMANTICS.md section 5), one test per rule.
+// RPL application (docs/SEMANTICS.md section 5), one test per rule.
 #include <gmock/gmock.h>
 
 #include "ir/net.h"

@@ -1,4 +1,4 @@
-// The Publisher cycle (CSL-SEMANTICS.md section 6) and the clock rules of section 4,
+// The Publisher cycle (docs/SEMANTICS.md section 6) and the clock rules of section 4,
 // through the Engine on real folders.
 #include <gtest/gtest.h>
 

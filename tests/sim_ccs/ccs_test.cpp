@@ -4,7 +4,7 @@
 
 #include <algorithm>
 
-#include "ir/state_records.h"
+#include "ir/state_vocabulary.h"
 
 namespace csl::ccs {
 namespace {

@@ -1,5 +1,5 @@
 #pragma once
-// The CSL state (r, t, a) of CSL-SEMANTICS.md section 3: the controller (a Net), the
+// The CSL state (r, t, a) of docs/SEMANTICS.md section 3: the controller (a Net), the
 // Task_State (every task ever created, terminal ones kept forever), the Token_State
 // (a flag on each task) and the latest Resource_State. Pure data plus O(1) queries;
 // the operations are free functions: apply_patch (patch.h), fire (firing.h),
@@ -21,7 +21,7 @@
 #include "ir/ast.h"
 #include "ir/ids.h"
 #include "ir/net.h"
-#include "ir/state.h"
+#include "ir/state_documents.h"
 #include "ir/vocabulary.h"
 #include "support/diagnostics.h"
 

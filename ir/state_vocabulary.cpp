@@ -1,4 +1,4 @@
-#include "ir/state_records.h"
+#include "ir/state_vocabulary.h"
 
 #include "support/numbers.h"
 

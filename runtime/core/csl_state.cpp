@@ -1,4 +1,4 @@
-#include "runtime/core/state.h"
+#include "runtime/core/csl_state.h"
 
 #include "ir/checker.h"
 #include "runtime/core/state_editor.h"

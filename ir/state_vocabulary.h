@@ -1,5 +1,5 @@
 #pragma once
-// The vocabulary of the state documents' records (ir/state.h), written once: the
+// The vocabulary of the state documents' records (ir/state_documents.h), written once: the
 // Resource status words, what "back to todo" and "assigned" mean for a TaskRecord
 // (docs/SEMANTICS.md section 3), and the ranges of a RESOURCE's numbers, which every
 // reader checks (state XML files, the fleet file, CCS reports) so that no NaN or
@@ -8,7 +8,7 @@
 #include <string>
 #include <string_view>
 
-#include "ir/state.h"
+#include "ir/state_documents.h"
 
 namespace csl::ir {
 

@@ -1,5 +1,5 @@
 #pragma once
-// The CSL state documents (CSL-SEMANTICS.md section 1, "State documents"): the records
+// The CSL state documents (docs/SEMANTICS.md section 1, "State documents"): the records
 // of Task_State, Resource_State and Token_State as plain data. The runtime owns the live
 // state; these are what crosses a boundary (files in --out, the CCS, later DDS and the
 // web server). Times are seconds since the run started.

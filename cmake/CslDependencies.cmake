@@ -12,6 +12,11 @@ list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
 find_package(GeographicLib REQUIRED)
 # SLEEF: branch-free vector atan2/acos/sincos for the Dubins kernels.
 pkg_check_modules(SLEEF REQUIRED IMPORTED_TARGET sleef)
+# The operator server: cpp-httplib is a compiled library whose flags (its
+# CPPHTTPLIB_*_SUPPORT defines) must come from pkg-config, or it links and then crashes.
+pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
+# SHA-256 of user tokens (server/users.cpp); libssl-dev comes with libcpp-httplib-dev.
+find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_program(ANTLR4_TOOL antlr4 REQUIRED)
 if(CSL_BUILD_TESTS)
   find_package(GTest REQUIRED)

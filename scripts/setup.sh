@@ -11,7 +11,7 @@ packages=(
   libxml2-dev libxml2-utils
   antlr4 libantlr4-runtime-dev uuid-dev
   libeigen3-dev libfmt-dev libcli11-dev nlohmann-json3-dev
-  libgeographiclib-dev libsqlite3-dev libsleef-dev
+  libgeographiclib-dev libsqlite3-dev libsleef-dev libcpp-httplib-dev libssl-dev curl
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
   graphviz spin gcc
 )

@@ -2,6 +2,6 @@
 # reviewer) and its CCS plugins: --test-ccs (runtime/engine/test_ccs.h) and --sim (the
 # simulated fleet, sim/runner).
 csl_library(csl_driver_cslrun
-  SOURCES cslrun.cpp test_ccs_plugin.cpp sim_plugin.cpp
-  PUBLIC_DEPS csl_driver csl_runtime_engine
+  SOURCES cslrun.cpp serve.cpp test_ccs_plugin.cpp sim_plugin.cpp
+  PUBLIC_DEPS csl_driver csl_runtime_engine csl_server
   PRIVATE_DEPS csl_analysis csl_sim_runner csl_sim_fleet csl_frontend CLI11::CLI11 fmt::fmt)

@@ -7,6 +7,7 @@
 #include <ostream>
 
 #include "analysis/prepatch_reviewer.h"
+#include "driver/cslrun/serve.h"
 #include "runtime/engine/engine.h"
 #include "support/numbers.h"
 
@@ -24,6 +25,7 @@ struct Options {
   bool quiet = false;
   bool pre_patch_check = true;
   analysis::PrePatchReviewerOptions review;
+  ServeOptions serve;
 };
 
 void add_options(CLI::App& app, Options& o) {
@@ -63,6 +65,7 @@ void add_options(CLI::App& app, Options& o) {
   app.add_flag_function(
       "--no-pre-patch-check", [&o](std::int64_t) { o.pre_patch_check = false; },
       "Apply patches without running the pre-patch analysis first");
+  add_serve_options(app, o.serve);
   app.add_flag("--quiet,-q", o.quiet, "No progress lines");
   app.add_flag_function(
       "--no-sync", [&o](std::int64_t) { o.engine.sync = false; },
@@ -120,6 +123,9 @@ std::optional<std::string> new_run_folder(const std::string& mission, std::strin
 
 int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
                std::vector<std::unique_ptr<CcsPlugin>> plugins, const std::atomic<bool>* stop) {
+  if (argc > 1 && std::string_view(argv[1]) == "users") {
+    return run_users_command(argc - 1, argv + 1, out, err);
+  }
   CLI::App app{"cslrun: run a CSL controller (the Publisher): read RPL patches from a folder, "
                "fire transitions, exchange the Task_State with a CCS, journal everything"};
   Options o;
@@ -155,6 +161,9 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
   if (app.count("--clock") == 0 && plugin != nullptr && plugin->clock_kind()) {
     clock_kind = *plugin->clock_kind();
   }
+  const bool serving = o.serve.enabled();
+  const bool paced = serving || app.count("--speed") > 0;
+  if (paced && app.count("--clock") == 0) clock_kind = runtime::ClockKind::Wall;
   if (clock_kind == runtime::ClockKind::Simulated && !until && !until_done) {
     err << "cslrun: --clock simulated needs --until (a simulated run has no natural end)\n";
     return kExitUsage;
@@ -190,6 +199,16 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
   }
   if (plugin != nullptr) plugin->configure(o.engine);
 
+  if (serving && !check_serve_options(o.serve, err)) {
+    drop_if_empty();
+    return kExitUsage;
+  }
+  server::SnapshotStore store;
+  if (serving) {
+    o.engine.observer = &store;
+    o.engine.patch_author = [&store](std::int64_t number) { return store.author_of(number); };
+  }
+
   o.review.period = o.engine.period;
   analysis::PrePatchReviewer reviewer(o.review);
   if (o.pre_patch_check) o.engine.reviewer = &reviewer;
@@ -218,7 +237,19 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
 
   std::optional<std::int64_t> last_cycle;
   if (until) last_cycle = runtime::last_cycle_until(*until, o.engine.period);
-  auto clock = runtime::make_clock(clock_kind, o.engine.period, engine.next_cycle());
+  std::optional<RunningServer> served;
+  if (serving) {
+    served = start_server(o.serve, store, o.engine, out, err);
+    if (!served->server) return kExitErrors;
+  }
+  // --speed X: X simulated seconds per wall second (the cycle times stay k x period).
+  std::unique_ptr<runtime::Clock> clock;
+  if (clock_kind == runtime::ClockKind::Wall) {
+    clock = std::make_unique<runtime::WallClock>(o.engine.period / o.serve.speed,
+                                                 engine.next_cycle());
+  } else {
+    clock = runtime::make_clock(clock_kind, o.engine.period, engine.next_cycle());
+  }
   runtime::ProgressPolicy policy(o.engine.period);
   bool plugin_failed = false;
   auto on_status = [&](const runtime::EngineStatus& status) {
@@ -236,6 +267,7 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
     return kExitErrors;
   }
   if (!o.quiet) err << "cslrun: stopped: " << runtime::format_status(engine.status()) << '\n';
+  if (served) serve_until_stopped(*served, stop, err);
   if (plugin != nullptr && !plugin->after_run(engine, out, error)) {
     err << "cslrun: " << error << '\n';
     return kExitErrors;

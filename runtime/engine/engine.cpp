@@ -27,6 +27,7 @@ bool Engine::run_cycle(std::string& error) {
   next_file_absent_ = poll.status == RplPoll::Status::Absent;
   if (!next_file_absent_) {
     PatchIntake intake = take_patch(state_, sources_, poll, k, now, config_.reviewer);
+    if (config_.patch_author) intake.record.author = config_.patch_author(poll.number);
     if (intake.record.applied) {
       changes.state = true;
       ++status_.applied;
@@ -88,7 +89,23 @@ bool Engine::run_cycle(std::string& error) {
                     error)) {
     return false;
   }
-  return outputs_.refresh(state_, now, changes, error);
+  if (!outputs_.refresh(state_, now, changes, error)) return false;
+  notify(&record, changes);
+  return true;
+}
+
+void Engine::notify(const CycleRecord* record, OutputChanges changes) {
+  if (config_.observer == nullptr) return;
+  CycleView view{record != nullptr ? record->cycle : next_cycle_ - 1,
+                 status_.time,
+                 state_,
+                 changes.state,
+                 changes.resources,
+                 record,
+                 {outputs_.controller_text(), outputs_.tasks_text(), outputs_.resources_text(),
+                  outputs_.tokens_text()},
+                 next_rpl_};
+  config_.observer->published(view);
 }
 
 bool Engine::commit(const CycleRecord& record, std::string& error) {

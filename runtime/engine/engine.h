@@ -26,6 +26,7 @@
 #include "runtime/engine/progress.h"
 #include "runtime/engine/recovery.h"
 #include "runtime/engine/rpl_folder.h"
+#include "runtime/engine/state_observer.h"
 #include "runtime/engine/timed_patches.h"
 #include "support/source.h"
 
@@ -58,6 +59,12 @@ struct EngineConfig {
   // fleet would start again from its file"); a journal with committed cycles is then
   // refused with this reason.
   std::string port_cannot_resume;
+  // Sees the state after start-up and after every cycle (state_observer.h; not owned,
+  // outlives the engine). None: nothing is published.
+  StateObserver* observer = nullptr;
+  // The author journaled with patch N (e.g. the operator who submitted it over the
+  // server); none, or an empty answer: no author.
+  std::function<std::string(std::int64_t number)> patch_author;
 };
 
 class Engine {
@@ -104,6 +111,7 @@ class Engine {
   bool commit(const CycleRecord& record, std::string& error);
   void count_events(const std::vector<TaskEventRecord>& events);
   void recount_tasks();
+  void notify(const CycleRecord* record, OutputChanges changes);
 
   EngineConfig config_;
   CcsPort& port_;

@@ -183,7 +183,9 @@ bool Engine::start(std::string& error) {
   status_.cycle = next_cycle_ - 1;
   status_.time = cycle_time(std::max<std::int64_t>(next_cycle_ - 1, 0), config_.period);
   status_.next_rpl = next_rpl_;
-  return outputs_.write_all(state_, status_.time, error);
+  if (!outputs_.write_all(state_, status_.time, error)) return false;
+  notify(nullptr, {true, true});
+  return true;
 }
 
 void Engine::recount_tasks() {

@@ -36,7 +36,8 @@ CREATE TABLE IF NOT EXISTS patches(
   diagnostics    TEXT NOT NULL,
   cycle          INTEGER NOT NULL,
   time           REAL NOT NULL,
-  text           TEXT);
+  text           TEXT,
+  author         TEXT NOT NULL DEFAULT '');
 CREATE TABLE IF NOT EXISTS firings(
   seq            INTEGER PRIMARY KEY AUTOINCREMENT,
   cycle          INTEGER NOT NULL,
@@ -67,6 +68,16 @@ CREATE TABLE IF NOT EXISTS submissions(
   cycle  INTEGER NOT NULL,
   time   REAL NOT NULL);
 )sql";
+
+// Journals of version 2 written before patches had an author get the column (empty for
+// every patch they hold); the column is all that differs.
+bool add_author_column(sql::Database& db) {
+  auto stmt = sql::Statement::prepare(
+      db, "SELECT COUNT(*) FROM pragma_table_info('patches') WHERE name = 'author'");
+  if (!stmt || stmt->step() != sql::Statement::Step::Row) return false;
+  if (stmt->column_int(0) != 0) return true;
+  return db.exec("ALTER TABLE patches ADD COLUMN author TEXT NOT NULL DEFAULT ''");
+}
 
 std::string refs_json(const std::vector<TaskRef>& refs) {
   nlohmann::json j = nlohmann::json::array();
@@ -251,6 +262,10 @@ std::optional<Journal> Journal::open(const std::string& path, bool sync, std::st
     error = path + ": cannot set up journal: " + db->error();
     return std::nullopt;
   }
+  if (!add_author_column(*db)) {
+    error = path + ": cannot add the patches.author column: " + db->error();
+    return std::nullopt;
+  }
   return Journal(std::move(*db));
 }
 
@@ -384,7 +399,7 @@ bool Journal::commit_cycle(const CycleRecord& c, std::string& error) {
     auto stmt = sql::Statement::prepare(
         db_,
         "INSERT INTO patches(number, file, hash, outcome, failed_command, diagnostics, cycle,"
-        " time, text) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?)");
+        " time, text, author) VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
     if (!stmt) return fail(db_, error, "prepare patches");
     stmt->bind(1, p.number).bind(2, std::string_view(p.file)).bind(3, std::string_view(p.hash));
     stmt->bind(4, std::string_view(p.applied ? "applied" : "rejected"));
@@ -399,6 +414,7 @@ bool Journal::commit_cycle(const CycleRecord& c, std::string& error) {
     } else {
       stmt->bind_null(9);
     }
+    stmt->bind(10, std::string_view(p.author));
     if (!stmt->run()) return fail(db_, error, "cannot record patch " + p.file);
   }
   if (!c.firings.empty()) {

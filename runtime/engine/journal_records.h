@@ -34,6 +34,7 @@ struct PatchRecord {
   std::int64_t cycle = 0;
   double time = 0;
   std::string text;  // the file's text (kept whenever it was read: recovery replays it)
+  std::string author;  // who submitted it (the server's user); empty: not known
 };
 
 struct TaskRef {

@@ -29,6 +29,11 @@ class OutputWriter {
   }
 
   [[nodiscard]] std::string path_of(const char* name) const;
+  // What each file holds now.
+  [[nodiscard]] const std::string& controller_text() const { return controller_; }
+  [[nodiscard]] const std::string& tasks_text() const { return tasks_; }
+  [[nodiscard]] const std::string& resources_text() const { return resources_; }
+  [[nodiscard]] const std::string& tokens_text() const { return tokens_; }
 
  private:
   bool put(const char* name, std::string text, std::string& last, std::string& error);

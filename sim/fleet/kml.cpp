@@ -55,7 +55,7 @@ void append_task_geometry(std::string& out, const KmlTask& task) {
 }  // namespace
 
 std::string write_kml(const std::vector<KmlTrack>& tracks, const std::vector<KmlTask>& tasks,
-                      std::string_view document_name) {
+                      std::string_view document_name, const std::vector<KmlVehicle>& vehicles) {
   std::string out =
       "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
       "<kml xmlns=\"http://www.opengis.net/kml/2.2\">\n<Document>\n";
@@ -68,6 +68,20 @@ std::string write_kml(const std::vector<KmlTrack>& tracks, const std::vector<Kml
         ir::to_string(s.status), s.colour, std::string("60") + (s.colour + 2));
   }
   out += "<Style id=\"track\"><LineStyle><color>ff0000ff</color><width>2</width></LineStyle></Style>\n";
+  if (!vehicles.empty()) out += "<Folder><name>Vehicles</name>\n";
+  for (const KmlVehicle& v : vehicles) {
+    out += fmt::format("<Placemark><name>{}</name>", escape_xml_text(v.id));
+    if (!v.description.empty()) {
+      out += fmt::format("<description>{}</description>", escape_xml_text(v.description));
+    }
+    out += "<Style><IconStyle>";
+    if (v.heading) out += fmt::format("<heading>{:.1f}</heading>", *v.heading);
+    out += "<Icon><href>http://maps.google.com/mapfiles/kml/shapes/airports.png</href></Icon>"
+           "</IconStyle></Style><Point><altitudeMode>absolute</altitudeMode>";
+    append_coordinates(out, {v.position}, false);
+    out += "</Point></Placemark>\n";
+  }
+  if (!vehicles.empty()) out += "</Folder>\n";
   out += "<Folder><name>Tracks</name>\n";
   for (const KmlTrack& track : tracks) {
     out += fmt::format("<Placemark><name>{}</name><styleUrl>#track</styleUrl>", escape_xml_text(track.vehicle_id));

@@ -3,6 +3,7 @@
 // per vehicle and one placemark per task, drawn by its primitive (a point for visit and
 // loiter point, a line for visit and patrol line, a polygon for sweep and patrol area)
 // and styled by its status (todo yellow, assigned blue, done green, cancelled grey).
+#include <optional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -29,9 +30,19 @@ struct KmlTask {
   std::vector<GeoPosition> points;  // areas: the polygon, not closed
 };
 
-// The whole document, UTF-8, every text escaped.
+// A vehicle where it is now, drawn as an icon turned to its heading (the live view).
+struct KmlVehicle {
+  std::string id;
+  GeoPosition position;
+  std::optional<double> heading;  // degrees clockwise from north
+  std::string description;        // e.g. "assigned t3"
+};
+
+// The whole document, UTF-8, every text escaped. `vehicles` (may be empty) come first,
+// in a folder of their own.
 std::string write_kml(const std::vector<KmlTrack>& tracks, const std::vector<KmlTask>& tasks,
-                      std::string_view document_name = "CSL");
+                      std::string_view document_name = "CSL",
+                      const std::vector<KmlVehicle>& vehicles = {});
 
 // Each vehicle's recorded track and its current position, in lat/lon/alt.
 std::vector<KmlTrack> kml_tracks(const Fleet& fleet);

@@ -1,0 +1,41 @@
+#pragma once
+// The engine's hook for watching a run: after start-up and after every cycle the engine
+// hands the observer a view of its state, on the engine's thread. The operator server
+// implements it (server/snapshot_store.h): it copies what it needs into an immutable
+// snapshot and returns, so readers never hold the engine up. cslrun wires the two
+// together; without an observer nothing is published.
+#include <cstdint>
+#include <string>
+
+#include "runtime/core/state.h"
+#include "runtime/engine/journal_records.h"
+
+namespace csl::runtime {
+
+// The output documents as the engine last rendered them (outputs.h), canonical XML.
+struct DocumentTexts {
+  const std::string& controller;
+  const std::string& tasks;
+  const std::string& resources;
+  const std::string& tokens;
+};
+
+struct CycleView {
+  std::int64_t cycle = 0;  // -1 before the first cycle
+  double time = 0;
+  const CslState& state;
+  bool state_changed = false;      // controller, tasks or tokens may differ from the last view
+  bool resources_changed = false;  // a Resource_State came in
+  const CycleRecord* record = nullptr;  // what the cycle did; null at start-up
+  DocumentTexts documents;
+  std::int64_t next_rpl = 1;
+};
+
+class StateObserver {
+ public:
+  virtual ~StateObserver() = default;
+  // Must return quickly: the next cycle waits for it.
+  virtual void published(const CycleView& view) = 0;
+};
+
+}  // namespace csl::runtime

@@ -1,0 +1,415 @@
+#include "server/server.h"
+
+#include <arpa/inet.h>
+#include <fmt/format.h>
+#include <httplib.h>
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <optional>
+#include <regex>
+#include <thread>
+
+#include "analysis/prepatch.h"
+#include "analysis/prepatch_render.h"
+#include "frontend/load.h"
+#include "frontend/xml/xml_writer.h"
+#include "ir/checker.h"
+#include "runtime/engine/rpl_folder.h"
+#include "server/kml_feed.h"
+#include "server/patch_scope.h"
+#include "server/state_json.h"
+
+namespace csl::server {
+namespace {
+
+constexpr const char* kJson = "application/json";
+constexpr const char* kCookie = "csl_session";
+// An event stream waits this long for news before it looks at the stop flag again.
+constexpr int kStreamWaitMs = 200;
+// A comment line keeps idle streams (and proxies) alive.
+constexpr double kKeepAliveSeconds = 15;
+
+constexpr const char* kPlaceholderPage = R"(<!DOCTYPE html>
+<html lang="en"><head><meta charset="utf-8"><title>CSL operator server</title></head>
+<body><h1>CSL operator server</h1>
+<p>The operator page is not written yet. The API is under <code>/api/v1/</code>
+(<a href="/api/v1/state">state</a>, <a href="/api/v1/patches">patches</a>,
+<a href="/api/v1/events">events</a>); docs/SERVER.md describes it.</p></body></html>
+)";
+
+std::string cookie_value(const httplib::Request& req, std::string_view name) {
+  const std::string cookies = req.get_header_value("Cookie");
+  std::size_t pos = 0;
+  while (pos < cookies.size()) {
+    std::size_t end = cookies.find(';', pos);
+    if (end == std::string::npos) end = cookies.size();
+    std::string_view part(cookies.data() + pos, end - pos);
+    while (!part.empty() && part.front() == ' ') part.remove_prefix(1);
+    if (part.size() > name.size() && part.substr(0, name.size()) == name &&
+        part[name.size()] == '=') {
+      return std::string(part.substr(name.size() + 1));
+    }
+    pos = end + 1;
+  }
+  return {};
+}
+
+enum class Via { None, Bearer, Query, Cookie };
+
+struct Credential {
+  std::string token;
+  Via via = Via::None;
+};
+
+Credential credential(const httplib::Request& req) {
+  const std::string auth = req.get_header_value("Authorization");
+  if (auth.rfind("Bearer ", 0) == 0) return {auth.substr(7), Via::Bearer};
+  if (req.has_param("token")) return {req.get_param_value("token"), Via::Query};
+  std::string cookie = cookie_value(req, kCookie);
+  if (!cookie.empty()) return {cookie, Via::Cookie};
+  return {};
+}
+
+void send_error(httplib::Response& res, int status, const std::string& message,
+                const Diagnostics* diagnostics = nullptr) {
+  res.status = status;
+  res.set_content(error_json(message, diagnostics), kJson);
+}
+
+std::string media_type(const httplib::Request& req) {
+  std::string type = req.get_header_value("Content-Type");
+  type = type.substr(0, type.find(';'));
+  while (!type.empty() && type.back() == ' ') type.pop_back();
+  for (char& c : type) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+  return type;
+}
+
+}  // namespace
+
+bool is_loopback(const std::string& host) {
+  if (host == "localhost" || host == "::1") return true;
+  in_addr addr{};
+  return ::inet_pton(AF_INET, host.c_str(), &addr) == 1 && (ntohl(addr.s_addr) >> 24) == 127;
+}
+
+struct Server::Impl {
+  ServerOptions options;
+  Users users;
+  SnapshotStore& store;
+  const std::atomic<bool>& read_only;
+  httplib::Server http;
+  std::thread thread;
+  std::atomic<bool> stopping{false};
+  runtime::RplFolder folder;
+
+  Impl(ServerOptions o, Users u, SnapshotStore& s, const std::atomic<bool>& ro)
+      : options(std::move(o)), users(std::move(u)), store(s), read_only(ro),
+        folder(options.rpl_dir) {}
+
+  // The user, or an answer (401) already in `res`.
+  std::optional<User> authenticate(const httplib::Request& req, httplib::Response& res,
+                                   Via* via = nullptr) const {
+    Credential c = credential(req);
+    if (via != nullptr) *via = c.via;
+    if (c.via == Via::None) {
+      send_error(res, 401, "no token: send 'Authorization: Bearer TOKEN' or open /?token=TOKEN");
+      return std::nullopt;
+    }
+    std::optional<User> user = users.authenticate(c.token);
+    if (!user) send_error(res, 401, "the token is not valid");
+    return user;
+  }
+
+  std::shared_ptr<const Snapshot> snapshot(httplib::Response& res) const {
+    auto s = store.latest();
+    if (!s) send_error(res, 503, "the engine has not published its state yet");
+    return s;
+  }
+
+  void routes();
+  void post_patch(const httplib::Request& req, httplib::Response& res);
+  void events(const httplib::Request& req, httplib::Response& res);
+};
+
+void Server::Impl::routes() {
+  http.Get("/", [this](const httplib::Request& req, httplib::Response& res) {
+    if (req.has_param("token")) {
+      // The browser's way in: the token becomes a session cookie and leaves the address.
+      if (!authenticate(req, res)) return;
+      res.set_header("Set-Cookie", fmt::format("{}={}; HttpOnly; SameSite=Strict; Path=/", kCookie,
+                                               req.get_param_value("token")));
+      res.set_redirect("/", 303);
+      return;
+    }
+    res.set_content(kPlaceholderPage, "text/html; charset=utf-8");
+  });
+
+  http.Get("/api/v1/state", [this](const httplib::Request& req, httplib::Response& res) {
+    if (!authenticate(req, res)) return;
+    if (auto s = snapshot(res)) res.set_content(state_json(*s), kJson);
+  });
+
+  http.Get(R"(/api/v1/documents/(controller|tasks|resources|tokens)\.xml)",
+           [this](const httplib::Request& req, httplib::Response& res) {
+             if (!authenticate(req, res)) return;
+             auto s = snapshot(res);
+             if (!s) return;
+             const std::string& which = req.matches[1].str();
+             const Documents& d = *s->documents;
+             const std::string& text = which == "controller" ? d.controller
+                                       : which == "tasks"    ? d.tasks
+                                       : which == "resources" ? d.resources
+                                                              : d.tokens;
+             res.set_content(text, "application/xml");
+           });
+
+  http.Post("/api/v1/patches", [this](const httplib::Request& req, httplib::Response& res) {
+    post_patch(req, res);
+  });
+
+  http.Get("/api/v1/patches", [this](const httplib::Request& req, httplib::Response& res) {
+    if (!authenticate(req, res)) return;
+    res.set_content(patches_json(store.patches()), kJson);
+  });
+
+  http.Get(R"(/api/v1/patches/(\d{1,18}))",
+           [this](const httplib::Request& req, httplib::Response& res) {
+             if (!authenticate(req, res)) return;
+             auto entry = store.patch(std::stoll(req.matches[1].str()));
+             if (!entry) {
+               send_error(res, 404, fmt::format("no patch {} was submitted through this server",
+                                                req.matches[1].str()));
+               return;
+             }
+             res.set_content(patch_json(*entry), kJson);
+           });
+
+  http.Get("/api/v1/events", [this](const httplib::Request& req, httplib::Response& res) {
+    events(req, res);
+  });
+
+  http.Get("/kml/live.kml", [this](const httplib::Request& req, httplib::Response& res) {
+    if (!authenticate(req, res)) return;
+    const std::string host = req.get_header_value("Host");
+    const std::string url =
+        fmt::format("http://{}/kml/fleet.kml?token={}",
+                    host.empty() ? fmt::format("{}:{}", options.host, options.port) : host,
+                    httplib::detail::encode_query_param(credential(req).token));
+    res.set_content(live_kml(url), "application/vnd.google-earth.kml+xml");
+  });
+
+  http.Get("/kml/fleet.kml", [this](const httplib::Request& req, httplib::Response& res) {
+    if (!authenticate(req, res)) return;
+    if (auto s = snapshot(res)) {
+      res.set_content(fleet_kml(*s, store.tracks()), "application/vnd.google-earth.kml+xml");
+    }
+  });
+
+  // Everything else, and httplib's own refusals (413, 400): one JSON error.
+  http.set_error_handler([](const httplib::Request& req, httplib::Response& res) {
+    if (!res.body.empty()) return;
+    const std::string message =
+        res.status == 404   ? fmt::format("no such resource: {} {}", req.method, req.path)
+        : res.status == 413 ? "the request body is larger than the server's limit"
+                            : fmt::format("HTTP {}", res.status);
+    res.set_content(error_json(message), kJson);
+  });
+}
+
+void Server::Impl::post_patch(const httplib::Request& req, httplib::Response& res) {
+  Via via = Via::None;
+  std::optional<User> user = authenticate(req, res, &via);
+  if (!user) return;
+  if (via == Via::Cookie) {
+    // A cookie travels with cross-site requests too: only the page's own origin may post.
+    const std::string origin = req.get_header_value("Origin");
+    if (origin.empty() || origin != "http://" + req.get_header_value("Host")) {
+      send_error(res, 403, "a request authenticated by cookie must come from this server's origin");
+      return;
+    }
+  }
+  if (user->role == Role::Viewer) {
+    send_error(res, 403, fmt::format("user '{}' is a viewer: submitting patches needs the "
+                                     "operator or admin role",
+                                     user->name));
+    return;
+  }
+  const bool dry_run = req.has_param("dry_run") && req.get_param_value("dry_run") != "0";
+  if (read_only.load() && !dry_run) {
+    send_error(res, 409, "the run has ended: the server answers read-only");
+    return;
+  }
+  const std::string type = media_type(req);
+  std::optional<frontend::Syntax> syntax;
+  if (type == "text/plain" || type == "text/x-csl") syntax = frontend::Syntax::Text;
+  if (type == "application/xml" || type == "text/xml") syntax = frontend::Syntax::Xml;
+  if (!syntax) {
+    send_error(res, 415, fmt::format("Content-Type '{}': send RPL as text/plain, text/x-csl or "
+                                     "application/xml",
+                                     type));
+    return;
+  }
+  if (req.body.size() > options.max_body_bytes) {  // httplib refuses most of these first
+    send_error(res, 413, fmt::format("the patch is larger than {} bytes", options.max_body_bytes));
+    return;
+  }
+  auto snap = snapshot(res);
+  if (!snap) return;
+
+  // The same parse and check the engine will do, so errors come back located in the
+  // submitted text rather than as a rejected file later.
+  SourceManager sources;
+  Diagnostics diags;
+  const SourceId id = sources.add("patch", req.body);
+  std::optional<ast::Document> document = frontend::parse(sources, id, diags, syntax);
+  const ast::RplProgram* parsed =
+      document ? std::get_if<ast::RplProgram>(&document->body) : nullptr;
+  if (document && parsed == nullptr) {
+    diags.error(document->location(), "expected an RPL program; this is an MCL controller");
+  }
+  if (parsed != nullptr) ir::check_rpl_standalone(*parsed, diags);
+  if (parsed == nullptr || diags.has_errors()) {
+    send_error(res, 422, "the patch does not parse or check", &diags);
+    return;
+  }
+  const ast::RplProgram& program = *parsed;
+  if (user->role == Role::Operator && !user->scope.empty()) {
+    if (auto violation = scope_violation(*snap->state, program, user->scope)) {
+      Diagnostics scope_diags;
+      scope_diags.error(violation->location, violation->message);
+      send_error(res, 403, violation->message, &scope_diags);
+      return;
+    }
+  }
+  analysis::PrePatchOptions review;
+  review.analysis.period = options.period;
+  review.now = snap->time;
+  const analysis::PrePatchReport report = analysis::check_patch(*snap->state, program, review);
+  if (!report.applies) {
+    send_error(res, 422, "the patch would not apply to the current state",
+               &report.patch_diagnostics);
+    return;
+  }
+  if (dry_run) {
+    res.set_content(analysis::render_json(report, &sources), kJson);
+    return;
+  }
+  const std::string xml =
+      *syntax == frontend::Syntax::Xml ? req.body : frontend::write_xml(*document);
+  std::string error;
+  std::optional<std::int64_t> number = store.submit(user->name, snap->time, [&] {
+    return folder.submit(xml, options.sync, error, snap->next_rpl);
+  });
+  if (!number) {
+    send_error(res, 500, "cannot write the patch into the RPL folder: " + error);
+    return;
+  }
+  res.status = 202;
+  res.set_content(nlohmann::json{{"number", *number}, {"status", "pending"}}.dump(), kJson);
+}
+
+void Server::Impl::events(const httplib::Request& req, httplib::Response& res) {
+  if (!authenticate(req, res)) return;
+  std::int64_t last = store.last_event_id();
+  const std::string header = req.get_header_value("Last-Event-ID");
+  if (!header.empty()) {
+    try {
+      last = std::stoll(header);
+    } catch (const std::exception&) {
+      last = -1;  // unreadable: treated as too old, so the client resyncs
+    }
+  }
+  res.set_header("Cache-Control", "no-cache");
+  auto position = std::make_shared<std::int64_t>(last);
+  auto greeted = std::make_shared<bool>(header.empty());
+  auto idle_since = std::make_shared<std::chrono::steady_clock::time_point>(
+      std::chrono::steady_clock::now());
+  res.set_chunked_content_provider(
+      "text/event-stream", [this, position, greeted, idle_since](std::size_t,
+                                                                 httplib::DataSink& sink) {
+        if (stopping.load()) return false;
+        const auto write = [&](const std::string& text) {
+          return sink.write(text.data(), text.size());
+        };
+        if (*greeted) {
+          // A new stream starts with where the run is, so a client sees something at once.
+          *greeted = false;
+          auto s = store.latest();
+          const std::string hello =
+              nlohmann::json{{"cycle", s ? s->cycle : -1}, {"time", s ? s->time : 0.0}}.dump();
+          if (!write(fmt::format("id: {}\nevent: hello\ndata: {}\n\n", *position, hello))) {
+            return false;
+          }
+        }
+        std::optional<std::vector<Event>> events = store.events_after(*position);
+        if (!events) {
+          *position = store.last_event_id();
+          return write(fmt::format("id: {}\nevent: resync\ndata: {{}}\n\n", *position));
+        }
+        if (events->empty()) {
+          store.wait_for_event(*position, kStreamWaitMs);
+          const auto now = std::chrono::steady_clock::now();
+          if (std::chrono::duration<double>(now - *idle_since).count() >= kKeepAliveSeconds) {
+            *idle_since = now;
+            return write(": keep-alive\n\n");
+          }
+          return true;
+        }
+        for (const Event& e : *events) {
+          if (!write(fmt::format("id: {}\nevent: {}\ndata: {}\n\n", e.id, e.type, e.data))) {
+            return false;
+          }
+          *position = e.id;
+        }
+        *idle_since = std::chrono::steady_clock::now();
+        return true;
+      });
+}
+
+Server::Server(ServerOptions options, Users users, SnapshotStore& store)
+    : impl_(std::make_unique<Impl>(std::move(options), std::move(users), store, read_only_)) {}
+
+Server::~Server() { stop(); }
+
+bool Server::start(std::string& error) {
+  Impl& s = *impl_;
+  const std::size_t threads = s.options.threads;
+  // httplib owns the queue it is given (its API takes a raw pointer).
+  s.http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
+  s.http.set_payload_max_length(s.options.max_body_bytes);
+  s.http.set_read_timeout(10, 0);
+  s.http.set_write_timeout(10, 0);
+  s.routes();
+  if (s.options.port == 0) {
+    port_ = s.http.bind_to_any_port(s.options.host);
+  } else {
+    port_ = s.http.bind_to_port(s.options.host, s.options.port) ? s.options.port : -1;
+  }
+  if (port_ <= 0) {
+    error = fmt::format("cannot listen on {}:{}: {}", s.options.host, s.options.port,
+                        std::strerror(errno));
+    return false;
+  }
+  s.options.port = port_;
+  s.thread = std::thread([&s] { s.http.listen_after_bind(); });
+  // 0.11 has no wait_until_ready(): the listener is bound already; wait for the loop.
+  for (int i = 0; i < 200 && !s.http.is_running(); ++i) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+  return true;
+}
+
+std::string Server::base_url() const {
+  return fmt::format("http://{}:{}", impl_->options.host, port_);
+}
+
+void Server::stop() {
+  if (!impl_ || !impl_->thread.joinable()) return;
+  impl_->stopping.store(true);
+  impl_->store.wake_all();
+  impl_->http.stop();
+  impl_->thread.join();
+}
+
+}  // namespace csl::server

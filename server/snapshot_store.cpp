@@ -1,0 +1,172 @@
+#include "server/snapshot_store.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+
+#include "ir/vocabulary.h"
+
+namespace csl::server {
+namespace {
+
+double steady_seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
+
+nlohmann::json cycle_event(const runtime::CycleView& view) {
+  nlohmann::json j{{"cycle", view.cycle}, {"time", view.time}};
+  const runtime::CycleRecord& r = *view.record;
+  if (r.patch) {
+    j["patch"] = {{"number", r.patch->number},
+                  {"status", r.patch->applied ? "applied" : "rejected"},
+                  {"author", r.patch->author}};
+  }
+  nlohmann::json firings = nlohmann::json::array();
+  for (const runtime::FiringRecord& f : r.firings) firings.push_back(f.transition);
+  j["firings"] = std::move(firings);
+  nlohmann::json tasks = nlohmann::json::array();
+  for (const runtime::TaskEventRecord& e : r.task_events) {
+    tasks.push_back({{"task", e.task},
+                     {"mission", e.mission},
+                     {"from", e.from ? nlohmann::json(ir::to_string(*e.from)) : nlohmann::json()},
+                     {"to", ir::to_string(e.to)},
+                     {"agent", e.agent},
+                     {"cause", e.cause}});
+  }
+  j["tasks"] = std::move(tasks);
+  return j;
+}
+
+}  // namespace
+
+void SnapshotStore::published(const runtime::CycleView& view) {
+  auto next = std::make_shared<Snapshot>();
+  next->cycle = view.cycle;
+  next->time = view.time;
+  next->next_rpl = view.next_rpl;
+  {
+    std::lock_guard lock(snapshot_mutex_);
+    if (snapshot_) {
+      next->state = snapshot_->state;
+      next->documents = snapshot_->documents;
+    }
+  }
+  const bool changed = view.state_changed || view.resources_changed || !next->state;
+  if (changed) {
+    next->state = std::make_shared<const runtime::CslState>(view.state);
+    next->documents = std::make_shared<const Documents>(
+        Documents{view.documents.controller, view.documents.tasks, view.documents.resources,
+                  view.documents.tokens});
+  }
+  {
+    std::lock_guard lock(snapshot_mutex_);
+    snapshot_ = std::move(next);
+  }
+  if (view.record != nullptr) {
+    if (view.record->patch) record_patch(*view.record->patch);
+    if (view.record->patch || !view.record->firings.empty() || !view.record->task_events.empty()) {
+      push_event("cycle", cycle_event(view).dump());
+    }
+  }
+  if (view.resources_changed) record_positions(view.state.resources());
+}
+
+void SnapshotStore::record_patch(const runtime::PatchRecord& record) {
+  std::lock_guard lock(ledger_mutex_);
+  PatchEntry& entry = patches_[record.number];
+  entry.number = record.number;
+  if (entry.author.empty()) entry.author = record.author;
+  entry.status = record.applied ? "applied" : "rejected";
+  entry.diagnostics = record.diagnostics;
+  entry.cycle = record.cycle;
+  entry.time = record.time;
+}
+
+void SnapshotStore::record_positions(const ir::ResourceState& resources) {
+  nlohmann::json vehicles = nlohmann::json::array();
+  {
+    std::lock_guard lock(events_mutex_);
+    for (const ir::ResourceRecord& r : resources.resources) {
+      Track& track = tracks_[r.agent_id];
+      track.vehicle = r.agent_id;
+      track.points.push_back({r.lat, r.lon, r.alt});
+      while (track.points.size() > limits_.track_points) track.points.pop_front();
+      vehicles.push_back({{"id", r.agent_id},
+                          {"lat", r.lat},
+                          {"lon", r.lon},
+                          {"alt", r.alt},
+                          {"heading", r.yaw ? nlohmann::json(*r.yaw) : nlohmann::json()},
+                          {"task", r.task_id ? nlohmann::json(*r.task_id) : nlohmann::json()}});
+    }
+  }
+  const double now = steady_seconds();
+  if (now - last_vehicle_event_ < limits_.vehicle_event_seconds) return;
+  last_vehicle_event_ = now;
+  push_event("vehicles", nlohmann::json{{"vehicles", std::move(vehicles)}}.dump());
+}
+
+void SnapshotStore::push_event(std::string type, std::string data) {
+  {
+    std::lock_guard lock(events_mutex_);
+    events_.push_back(Event{next_event_id_++, std::move(type), std::move(data)});
+    while (events_.size() > limits_.events) events_.pop_front();
+  }
+  events_changed_.notify_all();
+}
+
+std::string SnapshotStore::author_of(std::int64_t number) {
+  std::lock_guard lock(ledger_mutex_);
+  auto it = patches_.find(number);
+  return it == patches_.end() ? std::string() : it->second.author;
+}
+
+std::shared_ptr<const Snapshot> SnapshotStore::latest() const {
+  std::lock_guard lock(snapshot_mutex_);
+  return snapshot_;
+}
+
+std::vector<PatchEntry> SnapshotStore::patches() const {
+  std::lock_guard lock(ledger_mutex_);
+  std::vector<PatchEntry> out;
+  for (const auto& [number, entry] : patches_) out.push_back(entry);
+  return out;
+}
+
+std::optional<PatchEntry> SnapshotStore::patch(std::int64_t number) const {
+  std::lock_guard lock(ledger_mutex_);
+  auto it = patches_.find(number);
+  if (it == patches_.end()) return std::nullopt;
+  return it->second;
+}
+
+std::optional<std::vector<Event>> SnapshotStore::events_after(std::int64_t last_id) const {
+  std::lock_guard lock(events_mutex_);
+  std::vector<Event> out;
+  if (last_id + 1 >= next_event_id_) return out;
+  if (events_.empty() || events_.front().id > last_id + 1) return std::nullopt;
+  for (const Event& e : events_) {
+    if (e.id > last_id) out.push_back(e);
+  }
+  return out;
+}
+
+void SnapshotStore::wait_for_event(std::int64_t last_id, int timeout_ms) const {
+  std::unique_lock lock(events_mutex_);
+  events_changed_.wait_for(lock, std::chrono::milliseconds(timeout_ms),
+                           [&] { return next_event_id_ - 1 > last_id; });
+}
+
+std::int64_t SnapshotStore::last_event_id() const {
+  std::lock_guard lock(events_mutex_);
+  return next_event_id_ - 1;
+}
+
+std::vector<SnapshotStore::Track> SnapshotStore::tracks() const {
+  std::lock_guard lock(events_mutex_);
+  std::vector<Track> out;
+  for (const auto& [id, track] : tracks_) out.push_back(track);
+  return out;
+}
+
+}  // namespace csl::server

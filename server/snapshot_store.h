@@ -1,0 +1,122 @@
+#pragma once
+// What the operator server knows of the run: the engine publishes into it once per cycle
+// (runtime/engine/state_observer.h) and request threads read from it. Every reader gets
+// an immutable Snapshot (a shared_ptr swapped under a mutex), so no client, slow or hung,
+// can hold a Publisher cycle up: the engine's side copies what changed and returns.
+//
+// Beside the snapshot it keeps, bounded: the event ring the SSE stream replays from,
+// each vehicle's recent track (for fleet.kml), and the ledger of patches submitted
+// through the server (author, submission time, outcome).
+#include <condition_variable>
+#include <cstdint>
+#include <deque>
+#include <map>
+#include <memory>
+#include <mutex>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "runtime/core/state.h"
+#include "runtime/engine/state_observer.h"
+#include "sim/geometry/local_frame.h"
+
+namespace csl::server {
+
+struct Documents {
+  std::string controller, tasks, resources, tokens;  // canonical XML, as in --out
+};
+
+struct Snapshot {
+  std::int64_t cycle = -1;
+  double time = 0;
+  std::int64_t next_rpl = 1;
+  std::shared_ptr<const runtime::CslState> state;  // shared while nothing changes
+  std::shared_ptr<const Documents> documents;
+};
+
+struct Event {
+  std::int64_t id = 0;
+  std::string type;  // "cycle", "vehicles", "resync"
+  std::string data;  // JSON
+};
+
+struct PatchEntry {
+  std::int64_t number = 0;
+  std::string author;
+  double submitted = 0;  // the run's time when it was submitted
+  std::string status = "pending";  // pending | applied | rejected
+  std::string diagnostics;         // clang-style text, as journaled
+  std::optional<std::int64_t> cycle;
+  std::optional<double> time;      // when it was applied or rejected
+};
+
+struct StoreLimits {
+  std::size_t events = 1024;        // events kept for Last-Event-ID replay
+  std::size_t track_points = 600;   // per vehicle, for fleet.kml
+  double vehicle_event_seconds = 0.5;  // vehicle positions at most 2 Hz (wall clock)
+};
+
+class SnapshotStore final : public runtime::StateObserver {
+ public:
+  explicit SnapshotStore(StoreLimits limits = {}) : limits_(limits) {}
+
+  // The engine's side (its thread).
+  void published(const runtime::CycleView& view) override;
+  // The author of patch N, for the journal (EngineConfig::patch_author).
+  std::string author_of(std::int64_t number);
+
+  [[nodiscard]] std::shared_ptr<const Snapshot> latest() const;
+
+  // Patches. Submission runs `write` (which returns the number it wrote, or nullopt) while
+  // holding the ledger, so the engine cannot read N.xml before N's author is known.
+  template <class Write>
+  std::optional<std::int64_t> submit(const std::string& author, double now, Write&& write) {
+    std::lock_guard lock(ledger_mutex_);
+    std::optional<std::int64_t> number = write();
+    if (number) {
+      PatchEntry& entry = patches_[*number];
+      entry.number = *number;
+      entry.author = author;
+      entry.submitted = now;
+    }
+    return number;
+  }
+  [[nodiscard]] std::vector<PatchEntry> patches() const;
+  [[nodiscard]] std::optional<PatchEntry> patch(std::int64_t number) const;
+
+  // Events after `last_id`; nullopt when some of them have left the ring (send resync).
+  [[nodiscard]] std::optional<std::vector<Event>> events_after(std::int64_t last_id) const;
+  // Waits until an event after `last_id` exists or `timeout_ms` passed.
+  void wait_for_event(std::int64_t last_id, int timeout_ms) const;
+  [[nodiscard]] std::int64_t last_event_id() const;
+  // Wakes every waiting stream (at shutdown).
+  void wake_all() const { events_changed_.notify_all(); }
+
+  struct Track {
+    std::string vehicle;
+    std::deque<sim::GeoPosition> points;
+  };
+  [[nodiscard]] std::vector<Track> tracks() const;
+
+ private:
+  void push_event(std::string type, std::string data);
+  void record_patch(const runtime::PatchRecord& record);
+  void record_positions(const ir::ResourceState& resources);
+
+  StoreLimits limits_;
+  mutable std::mutex snapshot_mutex_;
+  std::shared_ptr<const Snapshot> snapshot_;
+
+  mutable std::mutex ledger_mutex_;
+  std::map<std::int64_t, PatchEntry> patches_;
+
+  mutable std::mutex events_mutex_;
+  mutable std::condition_variable events_changed_;
+  std::deque<Event> events_;
+  std::int64_t next_event_id_ = 1;
+  std::map<std::string, Track> tracks_;
+  double last_vehicle_event_ = -1e300;  // steady-clock seconds
+};
+
+}  // namespace csl::server

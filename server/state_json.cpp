@@ -1,0 +1,132 @@
+#include "server/state_json.h"
+
+#include <nlohmann/json.hpp>
+
+#include "ir/net.h"
+#include "runtime/core/export.h"
+
+namespace csl::server {
+namespace {
+
+using nlohmann::json;
+
+json optional_number(const std::optional<double>& v) { return v ? json(*v) : json(); }
+
+json tasks_json(const runtime::CslState& state, double now) {
+  json out = json::array();
+  for (const ir::TaskRecord& t : runtime::task_state(state, now).tasks) {
+    out.push_back({{"id", t.id},
+                   {"mission", t.mission},
+                   {"status", ir::to_string(t.status)},
+                   {"agent", t.agent_id},
+                   {"created", t.creation_time},
+                   {"status_time", t.status_time},
+                   {"step", t.step},
+                   {"cost", t.cost}});
+  }
+  return out;
+}
+
+json resources_json(const ir::ResourceState& resources) {
+  json out = json::array();
+  for (const ir::ResourceRecord& r : resources.resources) {
+    out.push_back({{"id", r.agent_id},
+                   {"task", r.task_id ? json(*r.task_id) : json()},
+                   {"status", r.status == ir::ResourceStatus::Idle ? "idle" : "assigned"},
+                   {"status_time", r.status_time},
+                   {"lat", r.lat},
+                   {"lon", r.lon},
+                   {"alt", r.alt},
+                   {"heading", optional_number(r.yaw)},
+                   {"velocity", optional_number(r.velocity)},
+                   {"fuel_level", optional_number(r.fuel_level)},
+                   {"battery_level", optional_number(r.battery_level)},
+                   {"error", r.error_message ? json(*r.error_message) : json()}});
+  }
+  return out;
+}
+
+json tokens_json(const runtime::CslState& state) {
+  json out = json::array();
+  for (const ir::TokenRecord& t : runtime::token_state(state).tokens) {
+    out.push_back({{"mission", t.mission}, {"task", t.task}});
+  }
+  return out;
+}
+
+json controller_json(const ir::Net& net) {
+  json missions = json::array();
+  for (std::size_t i = 0; i < net.mission_count(); ++i) {
+    const ir::MissionNode& m = net.mission(ir::MissionId(static_cast<std::int32_t>(i)));
+    if (!m.alive) continue;
+    missions.push_back({{"id", m.id},
+                        {"name", m.name ? json(*m.name) : json()},
+                        {"parent", m.parent.valid() ? json(net.mission(m.parent).id) : json()},
+                        {"primitive", m.primitive ? json(ir::to_string(m.primitive->kind()))
+                                                  : json()}});
+  }
+  json transitions = json::array();
+  for (std::size_t i = 0; i < net.transition_count(); ++i) {
+    const ir::TransitionNode& t = net.transition(ir::TransitionId(static_cast<std::int32_t>(i)));
+    if (!t.alive) continue;
+    transitions.push_back({{"id", t.id},
+                           {"scope", t.scope.valid() ? json(net.mission(t.scope).id) : json()},
+                           {"last_fired", optional_number(t.last_fired)}});
+  }
+  return {{"missions", std::move(missions)}, {"transitions", std::move(transitions)}};
+}
+
+std::string_view severity_name(Severity s) {
+  switch (s) {
+    case Severity::Note: return "note";
+    case Severity::Warning: return "warning";
+    case Severity::Error: return "error";
+  }
+  return "error";
+}
+
+}  // namespace
+
+std::string state_json(const Snapshot& snapshot) {
+  const runtime::CslState& state = *snapshot.state;
+  json j{{"time", snapshot.time},
+         {"cycle", snapshot.cycle},
+         {"next_rpl", snapshot.next_rpl},
+         {"tasks", tasks_json(state, snapshot.time)},
+         {"resources", resources_json(state.resources())},
+         {"tokens", tokens_json(state)},
+         {"controller", controller_json(state.net())}};
+  return j.dump();
+}
+
+std::string error_json(const std::string& message, const Diagnostics* diagnostics) {
+  json list = json::array();
+  if (diagnostics != nullptr) {
+    for (const Diagnostic& d : diagnostics->sorted()) {
+      list.push_back({{"line", d.location.line},
+                      {"column", d.location.column},
+                      {"severity", severity_name(d.severity)},
+                      {"message", d.message}});
+    }
+  }
+  return json{{"error", message}, {"diagnostics", std::move(list)}}.dump();
+}
+
+std::string patch_json(const PatchEntry& e) {
+  return json{{"number", e.number},
+              {"author", e.author},
+              {"submitted", e.submitted},
+              {"status", e.status},
+              {"diagnostics", e.diagnostics},
+              {"cycle", e.cycle ? json(*e.cycle) : json()},
+              {"time", e.time ? json(*e.time) : json()}}
+      .dump();
+}
+
+std::string patches_json(const std::vector<PatchEntry>& entries) {
+  json out = json::array();
+  for (const PatchEntry& e : entries) out.push_back(json::parse(patch_json(e)));
+  return json{{"patches", std::move(out)}}.dump();
+}
+
+}  // namespace csl::server

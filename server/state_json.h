@@ -1,0 +1,21 @@
+#pragma once
+// The JSON the API answers with (docs/SERVER.md, "API"), built on a request thread from
+// an immutable snapshot.
+#include <string>
+
+#include "server/snapshot_store.h"
+#include "support/diagnostics.h"
+#include "support/source.h"
+
+namespace csl::server {
+
+// GET /api/v1/state: {"time","cycle","next_rpl","tasks","resources","tokens","controller"}.
+std::string state_json(const Snapshot& snapshot);
+// {"error": message, "diagnostics": [{"line","column","severity","message"}]}: the
+// diagnostics located in `sources` (the submitted text), line 0 when unlocated.
+std::string error_json(const std::string& message, const Diagnostics* diagnostics = nullptr);
+// One patch of GET /api/v1/patches.
+std::string patch_json(const PatchEntry& entry);
+std::string patches_json(const std::vector<PatchEntry>& entries);
+
+}  // namespace csl::server

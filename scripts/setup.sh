@@ -11,7 +11,8 @@ packages=(
   libxml2-dev libxml2-utils
   antlr4 libantlr4-runtime-dev uuid-dev
   libeigen3-dev libfmt-dev libcli11-dev nlohmann-json3-dev
-  libgeographiclib-dev libsqlite3-dev libsleef-dev libcpp-httplib-dev libssl-dev curl
+  libgeographiclib-dev libsqlite3-dev libsleef-dev libcpp-httplib-dev libssl-dev
+  curl sqlite3
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
   graphviz spin gcc
 )

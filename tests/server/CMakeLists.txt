@@ -1,0 +1,5 @@
+# The operator server: a black-box script against a real cslrun --serve on an ephemeral
+# 127.0.0.1 port (curl, xmllint against tests/data/kml-2.2), and the library's unit tests.
+add_test(NAME ServerBlackBox.AuthPatchesKmlEventsAndBadInput
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/server_blackbox.sh $<TARGET_FILE:cslrun> ${PROJECT_SOURCE_DIR})
+set_tests_properties(ServerBlackBox.AuthPatchesKmlEventsAndBadInput PROPERTIES TIMEOUT 120)

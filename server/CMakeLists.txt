@@ -3,6 +3,6 @@
 # users and roles (OpenSSL's SHA-256), the live KML for Google Earth.
 csl_library(csl_server
   SOURCES snapshot_store.cpp users.cpp patch_scope.cpp state_json.cpp kml_feed.cpp server.cpp
-  PUBLIC_DEPS csl_runtime_engine csl_runtime_core csl_sim_geometry csl_ir csl_support
+  PUBLIC_DEPS csl_runtime_engine csl_runtime_core csl_ir csl_support
   PRIVATE_DEPS csl_analysis csl_frontend csl_frontend_xml csl_sim_fleet PkgConfig::HTTPLIB
                OpenSSL::Crypto nlohmann_json::nlohmann_json fmt::fmt)

@@ -30,7 +30,9 @@ std::string fleet_kml(const Snapshot& snapshot, const std::vector<SnapshotStore:
   std::vector<sim::KmlTrack> kml_tracks;
   for (const SnapshotStore::Track& t : tracks) {
     if (t.points.size() < 2) continue;  // a LineString needs two points
-    kml_tracks.push_back({t.vehicle, {t.points.begin(), t.points.end()}});
+    sim::KmlTrack track{t.vehicle, {}};
+    for (const TrackPoint& p : t.points) track.points.push_back({p.lat, p.lon, p.alt});
+    kml_tracks.push_back(std::move(track));
   }
   return sim::write_kml(kml_tracks, sim::kml_tasks(runtime::task_state(state, snapshot.time)),
                         fmt::format("CSL at {:.2f} s (cycle {})", snapshot.time, snapshot.cycle),

@@ -100,6 +100,7 @@ void SnapshotStore::record_positions(const ir::ResourceState& resources) {
                           {"task", r.task_id ? nlohmann::json(*r.task_id) : nlohmann::json()}});
     }
   }
+  if (vehicles.empty()) return;
   const double now = steady_seconds();
   if (now - last_vehicle_event_ < limits_.vehicle_event_seconds) return;
   last_vehicle_event_ = now;

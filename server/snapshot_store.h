@@ -19,7 +19,6 @@
 
 #include "runtime/core/state.h"
 #include "runtime/engine/state_observer.h"
-#include "sim/geometry/local_frame.h"
 
 namespace csl::server {
 
@@ -33,6 +32,10 @@ struct Snapshot {
   std::int64_t next_rpl = 1;
   std::shared_ptr<const runtime::CslState> state;  // shared while nothing changes
   std::shared_ptr<const Documents> documents;
+};
+
+struct TrackPoint {
+  double lat = 0, lon = 0, alt = 0;  // degrees, metres
 };
 
 struct Event {
@@ -95,7 +98,7 @@ class SnapshotStore final : public runtime::StateObserver {
 
   struct Track {
     std::string vehicle;
-    std::deque<sim::GeoPosition> points;
+    std::deque<TrackPoint> points;
   };
   [[nodiscard]] std::vector<Track> tracks() const;
 

@@ -1,0 +1,290 @@
+// The operator server's library (server/): users and tokens, scopes, the snapshot store,
+// the engine's observer hook and the journal's author column, and the HTTP API served
+// in-process to an httplib::Client.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "frontend/load.h"
+#include "runtime/engine/engine.h"
+#include "runtime/engine/sqlite_db.h"
+#include "server/patch_scope.h"
+#include "server/server.h"
+#include "server/snapshot_store.h"
+#include "server/users.h"
+#include "tests/runtime_engine/engine_fixture.h"
+// After the project's headers: <resolv.h>, which it pulls in, defines a macro `_res`.
+#include <httplib.h>
+
+namespace csl::server {
+namespace {
+
+using runtime::testing::TempDir;
+
+std::optional<ast::Document> parse_text(SourceManager& sources, const std::string& text) {
+  Diagnostics diags;
+  const SourceId id = sources.add("test.csl", text);
+  return frontend::parse(sources, id, diags, frontend::Syntax::Text);
+}
+
+runtime::CslState zones_state() {
+  SourceManager sources;
+  auto doc = parse_text(sources,
+                        "mcl {\n  mission 7 = visit point (35.7, -120.7);\n"
+                        "  mission Z { mission Z1 = visit point (35.72, -120.77); }\n"
+                        "  token 352 in 7;\n  token 353 in Z1;\n}\n");
+  Diagnostics diags;
+  auto state = runtime::CslState::load(std::get<ast::MclDocument>(doc->body), 0, diags);
+  EXPECT_TRUE(state) << "the test controller does not load";
+  return std::move(*state);
+}
+
+std::optional<ScopeViolation> violation_of(const std::string& patch) {
+  SourceManager sources;
+  auto doc = parse_text(sources, patch);
+  EXPECT_TRUE(doc && !doc->is_mcl()) << patch;
+  return scope_violation(zones_state(), std::get<ast::RplProgram>(doc->body), {"Z"});
+}
+
+TEST(Users, HashesTokensWithSha256) {
+  EXPECT_EQ(sha256_hex("abc"), "ba7816bf8f01cfea414140de5dae2223b00361a396177a9cb410ff61f20015ad");
+}
+
+TEST(Users, MakesFreshRandomTokensOf64HexDigits) {
+  const std::string a = random_token(), b = random_token();
+  EXPECT_EQ(a.size(), 64u);
+  EXPECT_NE(a, b);
+}
+
+TEST(Users, AuthenticatesATokenByItsHashAndNothingElse) {
+  Users users = Users::single_admin("secret");
+  ASSERT_TRUE(users.authenticate("secret"));
+  EXPECT_EQ(users.authenticate("secret")->role, Role::Admin);
+  EXPECT_FALSE(users.authenticate("Secret"));
+  EXPECT_FALSE(users.authenticate(""));
+  EXPECT_FALSE(users.authenticate(sha256_hex("secret")));
+}
+
+TEST(Users, AddsUsersToAFileThatKeepsOnlyTheHashes) {
+  TempDir tmp;
+  const std::string file = tmp / "users.json";
+  std::string error;
+  auto ann = add_user(file, "ann", Role::Operator, {"Z"}, error);
+  ASSERT_TRUE(ann) << error;
+  auto bob = add_user(file, "bob", Role::Viewer, {}, error);
+  ASSERT_TRUE(bob) << error;
+  EXPECT_FALSE(add_user(file, "ann", Role::Admin, {}, error));
+  EXPECT_NE(error.find("already"), std::string::npos) << error;
+  const std::string text = runtime::testing::read_file(file);
+  EXPECT_EQ(text.find(*ann), std::string::npos) << "a token is stored in clear";
+  auto users = Users::load(file, error);
+  ASSERT_TRUE(users) << error;
+  auto user = users->authenticate(*ann);
+  ASSERT_TRUE(user);
+  EXPECT_EQ(user->name, "ann");
+  EXPECT_EQ(user->scope, std::vector<std::string>{"Z"});
+  EXPECT_EQ(users->authenticate(*bob)->role, Role::Viewer);
+}
+
+TEST(Users, RefusesAUsersFileWithAnUnknownRoleNamingTheUser) {
+  TempDir tmp;
+  runtime::testing::write_file(
+      tmp / "u.json", R"({"users":[{"name":"x","role":"boss","token_sha256":")" +
+                          sha256_hex("t") + R"("}]})");
+  std::string error;
+  EXPECT_FALSE(Users::load(tmp / "u.json", error));
+  EXPECT_NE(error.find("user 1: \"role\""), std::string::npos) << error;
+}
+
+TEST(Users, RefusesAHashThatIsNot64HexDigits) {
+  TempDir tmp;
+  runtime::testing::write_file(tmp / "u.json",
+                               R"({"users":[{"name":"x","role":"viewer","token_sha256":"abc"}]})");
+  std::string error;
+  EXPECT_FALSE(Users::load(tmp / "u.json", error));
+  EXPECT_NE(error.find("token_sha256"), std::string::npos) << error;
+}
+
+TEST(PatchScope, AllowsAddsIntoTheScopeAndItsNewComposites) {
+  EXPECT_FALSE(violation_of("rpl {\n  add into Z: mission Z2 = visit point (1, 2);\n}\n"));
+  EXPECT_FALSE(violation_of("rpl {\n  add into Z: mission Y {}\n"
+                            "  add into Y: mission Y1 = visit point (1, 2);\n"
+                            "  add token t in Y1;\n}\n"));
+}
+
+TEST(PatchScope, AllowsDeletesAndUpdatesOfElementsInsideTheScope) {
+  EXPECT_FALSE(violation_of("rpl {\n  update mission Z1 = visit point (1, 2);\n"
+                            "  delete token 353;\n  delete Z1;\n}\n"));
+}
+
+TEST(PatchScope, RefusesATopLevelAddNamingTheCommandAndElement) {
+  auto v = violation_of("rpl {\n  add into Z: mission Z2 = visit point (1, 2);\n"
+                        "  add mission P = visit point (1, 2);\n}\n");
+  ASSERT_TRUE(v);
+  EXPECT_EQ(v->command, 2u);
+  EXPECT_EQ(v->element, "P");
+  EXPECT_EQ(v->location.line, 3u);
+  EXPECT_NE(v->message.find("command 2 (ADD MISSION 'P')"), std::string::npos) << v->message;
+}
+
+TEST(PatchScope, RefusesDeletingTheScopeItselfOrAnythingOutside) {
+  EXPECT_TRUE(violation_of("rpl {\n  delete Z;\n}\n"));
+  EXPECT_TRUE(violation_of("rpl {\n  delete 7;\n}\n"));
+  EXPECT_TRUE(violation_of("rpl {\n  delete token 352;\n}\n"));
+  EXPECT_TRUE(violation_of("rpl {\n  add token t in 7;\n}\n"));
+}
+
+// An engine on a temporary folder with the store as its observer.
+struct ObservedEngine {
+  TempDir tmp;
+  SnapshotStore store{StoreLimits{4, 10, 0.5}};
+  runtime::NullCcs port;
+  runtime::PosixFileWriter writer{runtime::SyncMode::None};
+  std::unique_ptr<runtime::Engine> engine;
+  ObservedEngine() {
+    runtime::testing::EngineSetup setup{tmp / "rpl", tmp / "out"};
+    runtime::EngineConfig config = setup.config();
+    config.observer = &store;
+    config.patch_author = [this](std::int64_t n) { return store.author_of(n); };
+    auto opened = runtime::Engine::open(config, port, writer);
+    EXPECT_TRUE(opened.engine) << opened.error;
+    engine = std::move(opened.engine);
+  }
+  void cycle() {
+    std::string error;
+    ASSERT_TRUE(engine->run_cycle(error)) << error;
+  }
+};
+
+TEST(SnapshotStore, HasASnapshotFromStartUpAndOneEveryCycle) {
+  ObservedEngine e;
+  auto first = e.store.latest();
+  ASSERT_TRUE(first);
+  EXPECT_EQ(first->cycle, -1);
+  e.cycle();
+  e.cycle();
+  auto later = e.store.latest();
+  EXPECT_EQ(later->cycle, 1);
+  EXPECT_EQ(later->time, 0.25);
+  EXPECT_EQ(later->state, first->state) << "an idle cycle copied the state";
+  EXPECT_EQ(first->cycle, -1) << "a published snapshot changed";
+}
+
+TEST(SnapshotStore, JournalsThePatchAuthorAndReportsTheOutcome) {
+  ObservedEngine e;
+  runtime::RplFolder folder(e.tmp / "rpl");
+  std::string error;
+  auto number = e.store.submit("ann", 0, [&] {
+    return folder.submit(runtime::testing::rpl({runtime::testing::add_visit("M")}),
+                         runtime::SyncMode::None, error);
+  });
+  ASSERT_TRUE(number) << error;
+  EXPECT_EQ(e.store.patch(*number)->status, "pending");
+  e.cycle();
+  auto entry = e.store.patch(*number);
+  EXPECT_EQ(entry->status, "applied");
+  EXPECT_EQ(entry->author, "ann");
+  auto stmt = runtime::sql::Statement::prepare(e.engine->journal().database(),
+                                               "SELECT author FROM patches WHERE number = 1");
+  ASSERT_TRUE(stmt);
+  ASSERT_EQ(stmt->step(), runtime::sql::Statement::Step::Row);
+  EXPECT_EQ(stmt->column_text(0), "ann");
+  EXPECT_TRUE(e.store.latest()->state->net().find_mission("M").valid());
+}
+
+TEST(SnapshotStore, ReplaysEventsAfterAnIdAndAsksForAResyncOnceTheyAreGone) {
+  ObservedEngine e;  // a ring of 4 events
+  for (int i = 0; i < 6; ++i) {
+    runtime::testing::publish_rpl(e.tmp / "rpl", i + 1,
+                                  runtime::testing::rpl({runtime::testing::add_visit(
+                                      "M" + std::to_string(i))}));
+    e.cycle();
+  }
+  EXPECT_EQ(e.store.last_event_id(), 6);
+  auto recent = e.store.events_after(4);
+  ASSERT_TRUE(recent);
+  ASSERT_EQ(recent->size(), 2u);
+  EXPECT_EQ(recent->front().id, 5);
+  EXPECT_NE(recent->front().data.find("\"applied\""), std::string::npos);
+  EXPECT_TRUE(e.store.events_after(6)->empty());
+  EXPECT_FALSE(e.store.events_after(1)) << "events 2 left the ring: the client must resync";
+}
+
+// The API in-process, over the engine above.
+struct LiveServer {
+  ObservedEngine e;
+  std::unique_ptr<Server> server;
+  std::string token = random_token();
+  LiveServer() {
+    ServerOptions options;
+    options.rpl_dir = e.tmp / "rpl";
+    options.threads = 4;
+    options.sync = runtime::SyncMode::None;
+    server = std::make_unique<Server>(options, Users::single_admin(token), e.store);
+    std::string error;
+    EXPECT_TRUE(server->start(error)) << error;
+  }
+  httplib::Client client() const {
+    httplib::Client c("127.0.0.1", server->port());
+    c.set_connection_timeout(5);
+    c.set_read_timeout(5);
+    return c;
+  }
+  httplib::Headers auth() const { return {{"Authorization", "Bearer " + token}}; }
+};
+
+TEST(Server, AnswersStateToABearerTokenOnly) {
+  LiveServer s;
+  auto c = s.client();
+  auto none = c.Get("/api/v1/state");
+  ASSERT_TRUE(none);
+  EXPECT_EQ(none->status, 401);
+  auto ok = c.Get("/api/v1/state", s.auth());
+  ASSERT_TRUE(ok);
+  EXPECT_EQ(ok->status, 200);
+  EXPECT_NE(ok->body.find("\"cycle\":-1"), std::string::npos) << ok->body;
+}
+
+TEST(Server, SubmitsAPatchThatTheNextCycleApplies) {
+  LiveServer s;
+  auto c = s.client();
+  auto r = c.Post("/api/v1/patches", s.auth(), "rpl {\n  add mission M = visit point (1, 2);\n}\n",
+                  "text/plain");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 202) << r->body;
+  EXPECT_EQ(r->body, R"({"number":1,"status":"pending"})");
+  s.e.cycle();
+  auto p = c.Get("/api/v1/patches/1", s.auth());
+  ASSERT_TRUE(p);
+  EXPECT_NE(p->body.find("\"status\":\"applied\""), std::string::npos) << p->body;
+}
+
+TEST(Server, RefusesAPatchWhenReadOnlyAfterTheRun) {
+  LiveServer s;
+  s.server->set_read_only();
+  auto r = s.client().Post("/api/v1/patches", s.auth(),
+                           "rpl {\n  add mission M = visit point (1, 2);\n}\n", "text/plain");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 409);
+}
+
+TEST(Server, ReportsParseErrorsAtLinesOfTheSubmittedText) {
+  LiveServer s;
+  auto r = s.client().Post("/api/v1/patches", s.auth(), "rpl {\n\n  add mission M = visit point (1 2);\n}\n",
+                           "text/x-csl");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 422);
+  EXPECT_NE(r->body.find("\"line\":3"), std::string::npos) << r->body;
+}
+
+TEST(Server, KnowsLoopbackAddresses) {
+  EXPECT_TRUE(is_loopback("127.0.0.1"));
+  EXPECT_TRUE(is_loopback("127.1.2.3"));
+  EXPECT_TRUE(is_loopback("localhost"));
+  EXPECT_FALSE(is_loopback("0.0.0.0"));
+  EXPECT_FALSE(is_loopback("192.168.1.4"));
+}
+
+}  // namespace
+}  // namespace csl::server

@@ -6,6 +6,8 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <cmath>
+#include <limits>
 #include <optional>
 #include <regex>
 #include <thread>
@@ -16,9 +18,11 @@
 #include "frontend/xml/xml_writer.h"
 #include "ir/checker.h"
 #include "runtime/engine/rpl_folder.h"
+#include "server/history.h"
 #include "server/kml_feed.h"
 #include "server/patch_scope.h"
 #include "server/state_json.h"
+#include "support/numbers.h"
 
 namespace csl::server {
 namespace {
@@ -102,10 +106,11 @@ struct Server::Impl {
   std::thread thread;
   std::atomic<bool> stopping{false};
   runtime::RplFolder folder;
+  History history;
 
   Impl(ServerOptions o, Users u, SnapshotStore& s, const std::atomic<bool>& ro)
       : options(std::move(o)), users(std::move(u)), store(s), read_only(ro),
-        folder(options.rpl_dir) {}
+        folder(options.rpl_dir), history(options.journal_path, options.history_rows) {}
 
   // The user, or an answer (401) already in `res`.
   std::optional<User> authenticate(const httplib::Request& req, httplib::Response& res,
@@ -187,6 +192,29 @@ void Server::Impl::routes() {
 
   http.Get("/api/v1/events", [this](const httplib::Request& req, httplib::Response& res) {
     events(req, res);
+  });
+
+  http.Get("/api/v1/history", [this](const httplib::Request& req, httplib::Response& res) {
+    if (!authenticate(req, res)) return;
+    const auto bound = [&](const char* name, double fallback) -> std::optional<double> {
+      if (!req.has_param(name)) return fallback;
+      auto v = parse_number(req.get_param_value(name));
+      if (!v || !std::isfinite(*v)) return std::nullopt;
+      return v;
+    };
+    auto from = bound("from", 0);
+    auto to = bound("to", std::numeric_limits<double>::max());
+    if (!from || !to) {
+      send_error(res, 400, "from and to are run times in seconds");
+      return;
+    }
+    std::string error;
+    auto answer = history.between(*from, *to, error);
+    if (!answer) {
+      send_error(res, 500, "cannot read the journal: " + error);
+      return;
+    }
+    res.set_content(*answer, kJson);
   });
 
   http.Get("/kml/live.kml", [this](const httplib::Request& req, httplib::Response& res) {

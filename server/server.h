@@ -27,6 +27,8 @@ struct ServerOptions {
   runtime::SyncMode sync = runtime::SyncMode::Full;
   double period = 0.25;                           // the engine's, for the dry run's analysis
   bool users_file = false;                        // tokens come from --users (not the one admin)
+  std::string journal_path;                       // OUT/journal.sqlite, for the history
+  std::size_t history_rows = 10000;               // per table in one history answer
 };
 
 // Loopback addresses are served to anyone holding a token; others only with --users.

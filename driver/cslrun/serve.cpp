@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <chrono>
+#include <filesystem>
 #include <ostream>
 #include <thread>
 
@@ -17,6 +18,7 @@ constexpr double kMinSpeed = 0.01;
 constexpr double kMaxSpeed = 1000;
 constexpr std::uint64_t kMaxServeThreads = 4096;
 constexpr std::uint64_t kMaxBodyBytes = std::uint64_t{64} << 20;
+constexpr std::uint64_t kMaxHistoryRows = 10000000;
 
 void add_serve_options(CLI::App& app, ServeOptions& o) {
   app.add_option("--serve", o.serve,
@@ -37,6 +39,10 @@ void add_serve_options(CLI::App& app, ServeOptions& o) {
                  "The largest patch the server takes, in bytes (larger: 413)")
       ->default_val(std::size_t{1} << 20)
       ->check(CLI::Range(std::uint64_t{1}, kMaxBodyBytes));
+  app.add_option("--serve-history-rows", o.history_rows,
+                 "The most patches, firings and task changes (each) in one history answer")
+      ->default_val(10000)
+      ->check(CLI::Range(std::uint64_t{1}, kMaxHistoryRows));
 }
 
 bool check_serve_options(ServeOptions& o, std::ostream& err) {
@@ -94,6 +100,8 @@ RunningServer start_server(const ServeOptions& o, server::SnapshotStore& store,
   options.sync = engine.sync ? runtime::SyncMode::Full : runtime::SyncMode::None;
   options.period = engine.period;
   options.users_file = !o.users_file.empty();
+  options.journal_path = (std::filesystem::path(engine.out_dir) / "journal.sqlite").string();
+  options.history_rows = o.history_rows;
   RunningServer running{std::make_unique<server::Server>(options, std::move(*users), store)};
   if (!running.server->start(error)) {
     err << "cslrun: " << error << '\n';

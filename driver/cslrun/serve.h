@@ -20,6 +20,7 @@ struct ServeOptions {
   double speed = 1;  // simulated seconds per wall second (a wall-clock run)
   std::size_t threads = 64;
   std::size_t max_body_bytes = std::size_t{1} << 20;
+  std::size_t history_rows = 10000;
   // From `serve`, by check_serve_options.
   std::string host = "127.0.0.1";
   int port = 0;

@@ -98,6 +98,9 @@ done
 [[ $status == applied ]] && pass "patch $number reported applied" || fail "patch $number is '$status', not applied"
 grep -q '"author":"ann"' <(curl -s -m 5 -H "$(bearer "$tok_ann")" "$base/api/v1/patches/$number") || fail "patch $number has no author ann"
 curl -s -m 5 -H "$(bearer "$tok_viewer")" "$base/api/v1/state" | grep -q '"id":"p1"' && pass "task p1 is in the state" || fail "task p1 is not in the state"
+expect "history" 200 -H "$(bearer "$tok_viewer")" "$base/api/v1/history?from=0&to=100000"
+grep -q '"author":"ann"' "$work/body" && grep -q '"task":"p1"' "$work/body" && pass "the history says who added p1" || fail "history: $(head -c 300 "$work/body")"
+expect "history with a bad bound" 400 -H "$(bearer "$tok_viewer")" "$base/api/v1/history?from=abc"
 expect "XML patch from an admin" 202 -H "$(bearer "$tok_root")" -H 'Content-Type: application/xml' \
   --data-binary '<RPL><ADD_ACTION><MISSION mid="R"><TRAVEL DIMENSION="0" REFERENCE="INERTIAL"><POINT LAT="35.7" LON="-120.75"/></TRAVEL></MISSION></ADD_ACTION></RPL>' "$base/api/v1/patches"
 
@@ -161,6 +164,8 @@ elapsed=$(( ($(date +%s%N) - start) / 1000000 ))
 [[ $code == 0 && $elapsed -lt 2000 ]] && pass "SIGTERM: exit 0 in $elapsed ms" || fail "SIGTERM: exit $code in $elapsed ms"
 sqlite3 "$work/out/journal.sqlite" "SELECT author FROM patches WHERE number = $number" 2>/dev/null | grep -qx ann \
   && pass "the journal has patch $number's author" || fail "the journal has no author ann for patch $number"
+
+[[ -f $work/out/tracks.kml ]] && { xmllint --nonet --noout --schema "$schema" "$work/out/tracks.kml" 2> "$work/xmllint" && pass "tracks.kml validates" || fail "tracks.kml: $(cat "$work/xmllint")"; }
 
 if (( failures > 0 )); then echo "$failures failures" >&2; exit 1; fi
 echo "all passed"

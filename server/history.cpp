@@ -1,0 +1,80 @@
+#include "server/history.h"
+
+#include <nlohmann/json.hpp>
+
+namespace csl::server {
+namespace {
+
+using nlohmann::json;
+using runtime::sql::Statement;
+
+json text_or_null(const Statement& s, int column) {
+  return s.column_is_null(column) ? json() : json(s.column_text(column));
+}
+
+}  // namespace
+
+std::optional<std::string> History::between(double from, double to, std::string& error) {
+  std::lock_guard lock(mutex_);
+  if (!db_) {
+    db_ = runtime::sql::Database::open(path_, error, runtime::sql::Database::Mode::Existing);
+    if (!db_) return std::nullopt;
+  }
+  const auto limit = static_cast<std::int64_t>(max_rows_);
+  bool truncated = false;
+  json patches = json::array(), firings = json::array(), tasks = json::array();
+  auto query = [&](const char* sql, auto&& row) {
+    auto stmt = Statement::prepare(*db_, sql);
+    if (!stmt) {
+      error = db_->error();
+      return false;
+    }
+    stmt->bind(1, from).bind(2, to).bind(3, limit + 1);
+    std::int64_t n = 0;
+    for (auto step = stmt->step(); step == Statement::Step::Row; step = stmt->step()) {
+      if (++n > limit) {
+        truncated = true;
+        break;
+      }
+      row(*stmt);
+    }
+    return true;
+  };
+  const bool ok =
+      query("SELECT number, author, outcome, cycle, time, diagnostics FROM patches "
+            "WHERE time >= ? AND time <= ? ORDER BY number LIMIT ?",
+            [&](const Statement& s) {
+              patches.push_back({{"number", s.column_int(0)},
+                                 {"author", s.column_text(1)},
+                                 {"status", s.column_text(2)},
+                                 {"cycle", s.column_int(3)},
+                                 {"time", s.column_double(4)},
+                                 {"diagnostics", s.column_text(5)}});
+            }) &&
+      query("SELECT cycle, time, transition FROM firings "
+            "WHERE time >= ? AND time <= ? ORDER BY seq LIMIT ?",
+            [&](const Statement& s) {
+              firings.push_back({{"cycle", s.column_int(0)},
+                                 {"time", s.column_double(1)},
+                                 {"transition", s.column_text(2)}});
+            }) &&
+      query("SELECT cycle, time, task, mission, from_status, to_status, agent, cause "
+            "FROM task_events WHERE time >= ? AND time <= ? ORDER BY seq LIMIT ?",
+            [&](const Statement& s) {
+              tasks.push_back({{"cycle", s.column_int(0)},
+                               {"time", s.column_double(1)},
+                               {"task", s.column_text(2)},
+                               {"mission", s.column_text(3)},
+                               {"from", text_or_null(s, 4)},
+                               {"to", s.column_text(5)},
+                               {"agent", s.column_text(6)},
+                               {"cause", s.column_text(7)}});
+            });
+  if (!ok) return std::nullopt;
+  return json{{"from", from},         {"to", to},           {"patches", std::move(patches)},
+              {"firings", std::move(firings)}, {"task_events", std::move(tasks)},
+              {"truncated", truncated}}
+      .dump();
+}
+
+}  // namespace csl::server

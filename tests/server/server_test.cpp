@@ -193,6 +193,24 @@ TEST(SnapshotStore, JournalsThePatchAuthorAndReportsTheOutcome) {
   EXPECT_TRUE(e.store.latest()->state->net().find_mission("M").valid());
 }
 
+TEST(JournalAuthor, AnOlderJournalWithoutTheColumnGetsItWhenOpened) {
+  TempDir tmp;
+  const std::string path = tmp / "journal.sqlite";
+  std::string error;
+  {
+    auto journal = runtime::Journal::open(path, false, error);
+    ASSERT_TRUE(journal) << error;
+    ASSERT_TRUE(journal->database().exec("ALTER TABLE patches DROP COLUMN author"));
+  }
+  auto journal = runtime::Journal::open(path, false, error);
+  ASSERT_TRUE(journal) << error;
+  auto stmt = runtime::sql::Statement::prepare(
+      journal->database(), "SELECT COUNT(*) FROM pragma_table_info('patches') WHERE name = 'author'");
+  ASSERT_TRUE(stmt);
+  ASSERT_EQ(stmt->step(), runtime::sql::Statement::Step::Row);
+  EXPECT_EQ(stmt->column_int(0), 1);
+}
+
 TEST(SnapshotStore, ReplaysEventsAfterAnIdAndAsksForAResyncOnceTheyAreGone) {
   ObservedEngine e;  // a ring of 4 events
   for (int i = 0; i < 6; ++i) {

@@ -5,6 +5,8 @@
 //   cslrun [MISSION | --initial MCL] [--out DIR] [--rpl-dir DIR] [--period S]
 //          [--until S|done] [--clock wall|simulated] [--max-firings N]
 //          [--test-ccs SCRIPT | --sim ...] [--quiet]
+//          [--serve [ADDR:]PORT [--users FILE] [--speed X] ...]   (the operator server)
+//   cslrun users add NAME --role ROLE [--scope ID ...] --file FILE
 //
 // MISSION, the one positional argument, is the initial controller, and without --out the
 // run's outputs go into a new folder runs/NAME (NAME: the file's name without extension;

@@ -1,0 +1,95 @@
+#!/usr/bin/env node
+// A load run against a live `cslrun --serve` (docs/SERVER.md, docs/PERFORMANCE.md): N SSE
+// clients stay connected while patches are submitted at R per second for S seconds; then
+// it reports how many clients got events, every patch's outcome and order, the run
+// time from submission to application (p50/p99, in the engine's cycle times) and the
+// server's RSS and threads. Not a test: figures go into docs/PERFORMANCE.md.
+//   node bench/server/sse_load.js BASE_URL TOKEN PID [CLIENTS=200] [RATE=20] [SECONDS=60]
+'use strict';
+const http = require('http');
+const fs = require('fs');
+const [base, token, pid] = process.argv.slice(2, 5);
+const clients = Number(process.argv[5] || 200);
+const rate = Number(process.argv[6] || 20);
+const seconds = Number(process.argv[7] || 60);
+const url = new URL(base);
+const auth = { Authorization: `Bearer ${token}` };
+const agent = new http.Agent({ keepAlive: true, maxSockets: clients + 16 });
+
+function request(method, path, body, type) {
+  return new Promise((resolve, reject) => {
+    const headers = { ...auth };
+    if (body !== undefined) headers['Content-Type'] = type;
+    const req = http.request({ host: url.hostname, port: url.port, method, path, headers, agent }, (res) => {
+      let data = '';
+      res.on('data', (c) => (data += c));
+      res.on('end', () => resolve({ status: res.statusCode, body: data }));
+    });
+    req.on('error', reject);
+    if (body !== undefined) req.write(body);
+    req.end();
+  });
+}
+
+const received = new Array(clients).fill(0);
+const streams = [];
+for (let i = 0; i < clients; ++i) {
+  const req = http.get({ host: url.hostname, port: url.port, path: '/api/v1/events', headers: auth }, (res) => {
+    res.on('data', (chunk) => (received[i] += (chunk.toString().match(/^id: /gm) || []).length));
+  });
+  req.on('error', () => {});
+  streams.push(req);
+}
+
+function status() {
+  const text = fs.readFileSync(`/proc/${pid}/status`, 'utf8');
+  const get = (k) => (text.match(new RegExp(`^${k}:\\s*(\\d+)`, 'm')) || [])[1];
+  return { rss_kib: Number(get('VmRSS')), threads: Number(get('Threads')) };
+}
+
+(async () => {
+  await new Promise((r) => setTimeout(r, 1000));
+  const accepted = [];
+  let refused = 0;
+  const total = Math.round(rate * seconds);
+  const start = Date.now();
+  for (let i = 0; i < total; ++i) {
+    const due = start + (i * 1000) / rate;
+    const wait = due - Date.now();
+    if (wait > 0) await new Promise((r) => setTimeout(r, wait));
+    const patch = `rpl {\n  add mission L${i} = visit point (35.7, -120.7);\n}\n`;
+    const r = await request('POST', '/api/v1/patches', patch, 'text/plain');
+    if (r.status === 202) accepted.push(JSON.parse(r.body).number);
+    else ++refused;
+  }
+  const during = status();
+  await new Promise((r) => setTimeout(r, 3000));
+  const list = JSON.parse((await request('GET', '/api/v1/patches')).body).patches;
+  const byNumber = new Map(list.map((p) => [p.number, p]));
+  const latencies = [];
+  let applied = 0, lastCycle = -1, ordered = true;
+  for (const n of accepted) {
+    const p = byNumber.get(n);
+    if (!p || p.status !== 'applied') continue;
+    ++applied;
+    if (p.cycle < lastCycle) ordered = false;
+    lastCycle = p.cycle;
+    latencies.push(p.time - p.submitted);
+  }
+  latencies.sort((a, b) => a - b);
+  const q = (f) => latencies[Math.min(latencies.length - 1, Math.floor(f * latencies.length))];
+  const history = JSON.parse((await request('GET', '/api/v1/history')).body);
+  const journaled = new Map();
+  for (const p of history.patches) journaled.set(p.number, (journaled.get(p.number) || 0) + 1);
+  const once = accepted.every((n) => journaled.get(n) === 1);
+  const silent = received.filter((n) => n === 0).length;
+  console.log(JSON.stringify({
+    clients, rate, seconds, submitted: total, accepted: accepted.length, refused, applied,
+    applied_in_submission_order: ordered, journaled_exactly_once: once,
+    submit_to_applied_run_seconds: { p50: q(0.5), p99: q(0.99), max: latencies[latencies.length - 1] },
+    clients_without_events: silent, server_during_load: during,
+  }, null, 2));
+  for (const s of streams) s.destroy();
+  agent.destroy();
+  process.exit(0);
+})();

@@ -63,8 +63,13 @@ function status() {
     else ++refused;
   }
   const during = status();
-  await new Promise((r) => setTimeout(r, 3000));
-  const list = JSON.parse((await request('GET', '/api/v1/patches')).body).patches;
+  // The engine reads one patch a cycle: wait (at most 120 s) until the queue has drained.
+  let list = [];
+  for (let waited = 0; waited < 120000; waited += 500) {
+    list = JSON.parse((await request('GET', '/api/v1/patches')).body).patches;
+    if (!list.some((p) => p.status === 'pending')) break;
+    await new Promise((r) => setTimeout(r, 500));
+  }
   const byNumber = new Map(list.map((p) => [p.number, p]));
   const latencies = [];
   let applied = 0, lastCycle = -1, ordered = true;

@@ -167,5 +167,42 @@ sqlite3 "$work/out/journal.sqlite" "SELECT author FROM patches WHERE number = $n
 
 [[ -f $work/out/tracks.kml ]] && { xmllint --nonet --noout --schema "$schema" "$work/out/tracks.kml" 2> "$work/xmllint" && pass "tracks.kml validates" || fail "tracks.kml: $(cat "$work/xmllint")"; }
 
+# kill -9 during submissions loses no patch that got a 202; a restart with --serve
+# resumes and serves the same history.
+start_engine() {  # the engine alone (a simulated fleet cannot resume), one admin token
+  "$cslrun" --initial "$src/tests/server/data/zones.csl" --out "$work/crash" --serve 127.0.0.1:0 \
+    -q > "$work/crash.stdout" 2> "$work/crash.stderr" &
+  pids+=($!)
+  engine_pid=$!
+  for _ in $(seq 100); do grep -q "serving on" "$work/crash.stdout" && break; sleep 0.05; done
+  url=$(grep -o 'http://[^ ]*' "$work/crash.stdout" | head -1)
+  cbase=${url%%/?token=*}
+  ctok=${url#*token=}
+}
+start_engine
+accepted=()
+for i in $(seq 12); do
+  code=$(curl -s -m 5 -o "$work/body" -w '%{http_code}' -H "$(bearer "$ctok")" -H 'Content-Type: text/plain' \
+    --data-binary $'rpl {\n  add mission K'"$i"$' = visit point (35.7, -120.7);\n}\n' "$cbase/api/v1/patches")
+  [[ $code == 202 ]] && accepted+=("$(sed -n 's/.*"number":\([0-9]*\).*/\1/p' "$work/body")")
+done
+kill -9 "$engine_pid"
+wait "$engine_pid" 2> /dev/null
+start_engine
+history=""
+for _ in $(seq 100); do
+  history=$(curl -s -m 5 -H "$(bearer "$ctok")" "$cbase/api/v1/history")
+  [[ $(grep -o '"status":"applied"' <<< "$history" | wc -l) -ge ${#accepted[@]} ]] && break
+  sleep 0.1
+done
+lost=0
+for n in "${accepted[@]}"; do
+  [[ $(grep -o "\"number\":$n," <<< "$history" | wc -l) == 1 ]] || lost=$((lost + 1))
+done
+[[ ${#accepted[@]} == 12 && $lost == 0 ]] && pass "kill -9: all 12 accepted patches applied once after the restart" \
+  || fail "kill -9: ${#accepted[@]} accepted, $lost not applied exactly once: $(head -c 400 <<< "$history")"
+kill -TERM "$engine_pid"
+wait "$engine_pid" || fail "the restarted engine did not exit 0 on SIGTERM"
+
 if (( failures > 0 )); then echo "$failures failures" >&2; exit 1; fi
 echo "all passed"

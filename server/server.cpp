@@ -406,8 +406,13 @@ bool Server::start(std::string& error) {
   // httplib owns the queue it is given (its API takes a raw pointer).
   s.http.new_task_queue = [threads] { return new httplib::ThreadPool(threads); };
   s.http.set_payload_max_length(s.options.max_body_bytes);
+  // An idle connection (also one that connected and sent nothing) is closed after 1 s:
+  // httplib's stop() does not interrupt that wait, so it bounds the time shutdown takes.
+  s.http.set_keep_alive_timeout(1);
   s.http.set_read_timeout(10, 0);
-  s.http.set_write_timeout(10, 0);
+  // A client that stops reading holds its thread until a write has waited this long
+  // with its socket buffer full; short, so shutdown never waits long for one.
+  s.http.set_write_timeout(1, 0);
   s.routes();
   if (s.options.port == 0) {
     port_ = s.http.bind_to_any_port(s.options.host);

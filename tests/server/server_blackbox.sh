@@ -152,7 +152,20 @@ grep -q '^event: vehicles' "$work/events" && grep -q '^id: [0-9]' "$work/events"
 timeout 2 curl -s -N -H "$(bearer "$tok_viewer")" -H 'Last-Event-ID: -5' "$base/api/v1/events" > "$work/events" 2>/dev/null
 grep -q '^event: resync' "$work/events" && pass "an old Last-Event-ID gets resync" || fail "no resync: $(head -c 300 "$work/events")"
 
-# SIGTERM with a stream open: the cycle finished, exit 0 within 2 s.
+# A client that connects and sends nothing, and one that asks for events and never
+# reads them: the others are still answered and the run goes on.
+port=${base##*:}
+exec 5<> "/dev/tcp/127.0.0.1/$port"
+exec 6<> "/dev/tcp/127.0.0.1/$port"
+printf 'GET /api/v1/events HTTP/1.1\r\nHost: 127.0.0.1\r\nAuthorization: Bearer %s\r\n\r\n' "$tok_viewer" >&6
+cycle_of() { curl -s -m 2 -H "$(bearer "$tok_viewer")" "$base/api/v1/state" | sed -n 's/.*"cycle":\([0-9-]*\).*/\1/p'; }
+c1=$(cycle_of)
+sleep 1
+c2=$(cycle_of)
+[[ -n $c1 && -n $c2 && $c2 -gt $c1 ]] && pass "a silent client and a non-reading stream delay nobody (cycle $c1 -> $c2)" \
+  || fail "with a silent client: cycle '$c1' -> '$c2'"
+
+# SIGTERM with streams open (one not reading): the cycle finished, exit 0 within 2 s.
 curl -s -N -H "$(bearer "$tok_viewer")" "$base/api/v1/events" > /dev/null 2>&1 &
 pids+=($!)
 sleep 0.3
@@ -162,6 +175,7 @@ code=0
 wait "$server_pid" || code=$?
 elapsed=$(( ($(date +%s%N) - start) / 1000000 ))
 [[ $code == 0 && $elapsed -lt 2000 ]] && pass "SIGTERM: exit 0 in $elapsed ms" || fail "SIGTERM: exit $code in $elapsed ms"
+exec 5>&- 6>&-
 sqlite3 "$work/out/journal.sqlite" "SELECT author FROM patches WHERE number = $number" 2>/dev/null | grep -qx ann \
   && pass "the journal has patch $number's author" || fail "the journal has no author ann for patch $number"
 

@@ -2,7 +2,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include <fcntl.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
 
 #include "ir/vocabulary.h"
 
@@ -119,7 +127,52 @@ void SnapshotStore::push_event(std::string type, std::string data) {
 std::string SnapshotStore::author_of(std::int64_t number) {
   std::lock_guard lock(ledger_mutex_);
   auto it = patches_.find(number);
-  return it == patches_.end() ? std::string() : it->second.author;
+  if (it != patches_.end() && !it->second.author.empty()) return it->second.author;
+  auto logged = logged_authors_.find(number);
+  return logged == logged_authors_.end() ? std::string() : logged->second;
+}
+
+bool SnapshotStore::keep_authors_in(const std::string& path, std::string& error) {
+  std::lock_guard lock(ledger_mutex_);
+  authors_path_ = path;
+  std::ifstream in(path, std::ios::binary);
+  if (!in) return true;  // none yet
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  std::size_t start = 0, n = 0;
+  while (start < text.size()) {
+    ++n;
+    const std::size_t end = text.find('\n', start);
+    if (end == std::string::npos) {
+      // A last line cut by a crash: dropped, so the next line starts on a line of its own.
+      std::error_code ec;
+      std::filesystem::resize_file(path, start, ec);
+      if (ec) {
+        error = path + ": cannot cut its unfinished last line: " + ec.message();
+        return false;
+      }
+      break;
+    }
+    nlohmann::json j = nlohmann::json::parse(text.substr(start, end - start), nullptr, false);
+    if (j.is_discarded() || !j.is_object() || !j["number"].is_number_integer() ||
+        !j["author"].is_string()) {
+      error = path + ":" + std::to_string(n) + ": not a {\"number\", \"author\"} line";
+      return false;
+    }
+    logged_authors_[j["number"].get<std::int64_t>()] = j["author"].get<std::string>();
+    start = end + 1;
+  }
+  return true;
+}
+
+void SnapshotStore::log_author(std::int64_t number, const std::string& author) {
+  if (authors_path_.empty()) return;
+  const std::string line = nlohmann::json{{"number", number}, {"author", author}}.dump() + "\n";
+  // O_APPEND: each line lands whole at the end; fsync before the 202 goes out.
+  const int fd = ::open(authors_path_.c_str(), O_WRONLY | O_CREAT | O_APPEND | O_CLOEXEC, 0600);
+  if (fd < 0) return;  // the author is still journaled unless the process dies first
+  const ssize_t written = ::write(fd, line.data(), line.size());
+  if (written == static_cast<ssize_t>(line.size())) ::fsync(fd);
+  ::close(fd);
 }
 
 std::shared_ptr<const Snapshot> SnapshotStore::latest() const {

@@ -71,6 +71,11 @@ class SnapshotStore final : public runtime::StateObserver {
 
   [[nodiscard]] std::shared_ptr<const Snapshot> latest() const;
 
+  // Keeps who submitted which number in `path` too (one JSON line each, fsync'ed), so a
+  // patch accepted before a crash is journaled with its author after the restart. Reads
+  // the lines already there; false with `error` if the file cannot be read.
+  bool keep_authors_in(const std::string& path, std::string& error);
+
   // Patches. Submission runs `write` (which returns the number it wrote, or nullopt) while
   // holding the ledger, so the engine cannot read N.xml before N's author is known.
   template <class Write>
@@ -82,6 +87,7 @@ class SnapshotStore final : public runtime::StateObserver {
       entry.number = *number;
       entry.author = author;
       entry.submitted = now;
+      log_author(*number, author);
     }
     return number;
   }
@@ -106,6 +112,7 @@ class SnapshotStore final : public runtime::StateObserver {
   void push_event(std::string type, std::string data);
   void record_patch(const runtime::PatchRecord& record);
   void record_positions(const ir::ResourceState& resources);
+  void log_author(std::int64_t number, const std::string& author);
 
   StoreLimits limits_;
   mutable std::mutex snapshot_mutex_;
@@ -113,6 +120,8 @@ class SnapshotStore final : public runtime::StateObserver {
 
   mutable std::mutex ledger_mutex_;
   std::map<std::int64_t, PatchEntry> patches_;
+  std::string authors_path_;
+  std::map<std::int64_t, std::string> logged_authors_;  // from earlier runs
 
   mutable std::mutex events_mutex_;
   mutable std::condition_variable events_changed_;

@@ -205,6 +205,12 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
   }
   server::SnapshotStore store;
   if (serving) {
+    std::string error;
+    if (!store.keep_authors_in((fs::path(o.engine.out_dir) / "authors.jsonl").string(), error)) {
+      err << "cslrun: " << error << '\n';
+      drop_if_empty();
+      return kExitErrors;
+    }
     o.engine.observer = &store;
     o.engine.patch_author = [&store](std::int64_t number) { return store.author_of(number); };
   }

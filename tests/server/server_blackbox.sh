@@ -200,8 +200,7 @@ for i in $(seq 12); do
     --data-binary $'rpl {\n  add mission K'"$i"$' = visit point (35.7, -120.7);\n}\n' "$cbase/api/v1/patches")
   [[ $code == 202 ]] && accepted+=("$(sed -n 's/.*"number":\([0-9]*\).*/\1/p' "$work/body")")
 done
-kill -9 "$engine_pid"
-wait "$engine_pid" 2> /dev/null
+{ kill -9 "$engine_pid"; wait "$engine_pid"; } 2> /dev/null
 start_engine
 history=""
 for _ in $(seq 100); do
@@ -215,6 +214,8 @@ for n in "${accepted[@]}"; do
 done
 [[ ${#accepted[@]} == 12 && $lost == 0 ]] && pass "kill -9: all 12 accepted patches applied once after the restart" \
   || fail "kill -9: ${#accepted[@]} accepted, $lost not applied exactly once: $(head -c 400 <<< "$history")"
+authored=$(grep -o '"author":"admin"' <<< "$history" | wc -l)
+[[ $authored == 12 ]] && pass "kill -9: each journaled with its author" || fail "kill -9: $authored of 12 patches have their author"
 kill -TERM "$engine_pid"
 wait "$engine_pid" || fail "the restarted engine did not exit 0 on SIGTERM"
 

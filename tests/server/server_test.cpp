@@ -193,6 +193,32 @@ TEST(SnapshotStore, JournalsThePatchAuthorAndReportsTheOutcome) {
   EXPECT_TRUE(e.store.latest()->state->net().find_mission("M").valid());
 }
 
+TEST(SnapshotStore, KnowsTheAuthorsOfAnEarlierRunAndSkipsALineCutByACrash) {
+  TempDir tmp;
+  runtime::testing::write_file(tmp / "authors.jsonl",
+                               "{\"number\":3,\"author\":\"ann\"}\n{\"number\":4,\"au");
+  SnapshotStore store;
+  std::string error;
+  ASSERT_TRUE(store.keep_authors_in(tmp / "authors.jsonl", error)) << error;
+  EXPECT_EQ(store.author_of(3), "ann");
+  EXPECT_EQ(store.author_of(4), "");
+  auto number = store.submit("bob", 0, [] { return std::optional<std::int64_t>(5); });
+  ASSERT_TRUE(number);
+  SnapshotStore restarted;
+  ASSERT_TRUE(restarted.keep_authors_in(tmp / "authors.jsonl", error)) << error;
+  EXPECT_EQ(restarted.author_of(5), "bob");
+}
+
+TEST(SnapshotStore, RefusesAnAuthorsFileWithABadLineInTheMiddle) {
+  TempDir tmp;
+  runtime::testing::write_file(tmp / "authors.jsonl",
+                               "garbage\n{\"number\":3,\"author\":\"ann\"}\n");
+  SnapshotStore store;
+  std::string error;
+  EXPECT_FALSE(store.keep_authors_in(tmp / "authors.jsonl", error));
+  EXPECT_NE(error.find("authors.jsonl:1"), std::string::npos) << error;
+}
+
 TEST(JournalAuthor, AnOlderJournalWithoutTheColumnGetsItWhenOpened) {
   TempDir tmp;
   const std::string path = tmp / "journal.sqlite";

@@ -2,6 +2,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+
 namespace csl::server {
 namespace {
 
@@ -14,12 +16,40 @@ json text_or_null(const Statement& s, int column) {
 
 }  // namespace
 
+bool History::open(std::string& error) {
+  if (!db_) db_ = runtime::sql::Database::open(path_, error, runtime::sql::Database::Mode::Existing);
+  return db_.has_value();
+}
+
+std::optional<std::vector<PatchEntry>> History::patches(std::string& error) {
+  std::lock_guard lock(mutex_);
+  if (!open(error)) return std::nullopt;
+  auto stmt = Statement::prepare(
+      *db_, "SELECT number, author, outcome, cycle, time, diagnostics FROM patches "
+            "ORDER BY number DESC LIMIT ?");
+  if (!stmt) {
+    error = db_->error();
+    return std::nullopt;
+  }
+  stmt->bind(1, static_cast<std::int64_t>(max_rows_));
+  std::vector<PatchEntry> out;
+  for (auto step = stmt->step(); step == Statement::Step::Row; step = stmt->step()) {
+    PatchEntry e;
+    e.number = stmt->column_int(0);
+    e.author = stmt->column_text(1);
+    e.status = stmt->column_text(2);
+    e.cycle = stmt->column_int(3);
+    e.time = stmt->column_double(4);
+    e.diagnostics = stmt->column_text(5);
+    out.push_back(std::move(e));
+  }
+  std::reverse(out.begin(), out.end());
+  return out;
+}
+
 std::optional<std::string> History::between(double from, double to, std::string& error) {
   std::lock_guard lock(mutex_);
-  if (!db_) {
-    db_ = runtime::sql::Database::open(path_, error, runtime::sql::Database::Mode::Existing);
-    if (!db_) return std::nullopt;
-  }
+  if (!open(error)) return std::nullopt;
   const auto limit = static_cast<std::int64_t>(max_rows_);
   bool truncated = false;
   json patches = json::array(), firings = json::array(), tasks = json::array();

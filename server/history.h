@@ -8,6 +8,7 @@
 #include <string>
 
 #include "runtime/engine/sqlite_db.h"
+#include "server/snapshot_store.h"
 
 namespace csl::server {
 
@@ -17,11 +18,15 @@ class History {
   History(std::string journal, std::size_t max_rows) : path_(std::move(journal)), max_rows_(max_rows) {}
   // The JSON answer, or nullopt with `error`.
   std::optional<std::string> between(double from, double to, std::string& error);
+  // The journaled patches (applied or rejected, this run and the ones before a restart),
+  // by number, at most `max_rows`; `submitted` is left 0 (the journal does not keep it).
+  std::optional<std::vector<PatchEntry>> patches(std::string& error);
 
  private:
   std::string path_;
   std::size_t max_rows_;
   std::mutex mutex_;  // one request at a time on the one connection
+  bool open(std::string& error);
   std::optional<runtime::sql::Database> db_;
 };
 

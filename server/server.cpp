@@ -8,6 +8,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <map>
 #include <optional>
 #include <regex>
 #include <thread>
@@ -132,6 +133,30 @@ struct Server::Impl {
     return s;
   }
 
+  // The journal's patches, with the submission times this process knows and the ones
+  // still pending; nullopt with a 500 in `res`.
+  std::optional<std::vector<PatchEntry>> all_patches(httplib::Response& res) {
+    std::string error;
+    auto journaled = history.patches(error);
+    if (!journaled) {
+      send_error(res, 500, "cannot read the journal: " + error);
+      return std::nullopt;
+    }
+    std::map<std::int64_t, PatchEntry> merged;
+    for (PatchEntry& e : *journaled) merged[e.number] = std::move(e);
+    for (const PatchEntry& mine : store.patches()) {
+      auto it = merged.find(mine.number);
+      if (it == merged.end()) {
+        merged[mine.number] = mine;
+      } else {
+        it->second.submitted = mine.submitted;
+      }
+    }
+    std::vector<PatchEntry> out;
+    for (auto& [number, e] : merged) out.push_back(std::move(e));
+    return out;
+  }
+
   void routes();
   void post_patch(const httplib::Request& req, httplib::Response& res);
   void events(const httplib::Request& req, httplib::Response& res);
@@ -175,16 +200,26 @@ void Server::Impl::routes() {
 
   http.Get("/api/v1/patches", [this](const httplib::Request& req, httplib::Response& res) {
     if (!authenticate(req, res)) return;
-    res.set_content(patches_json(store.patches()), kJson);
+    if (auto all = all_patches(res)) res.set_content(patches_json(*all), kJson);
   });
 
   http.Get(R"(/api/v1/patches/(\d{1,18}))",
            [this](const httplib::Request& req, httplib::Response& res) {
              if (!authenticate(req, res)) return;
-             auto entry = store.patch(std::stoll(req.matches[1].str()));
+             const std::int64_t number = std::stoll(req.matches[1].str());
+             std::optional<PatchEntry> entry = store.patch(number);
+             if (!entry || entry->status == "pending") {
+               // Outcomes not seen by this process (before a restart) are in the journal.
+               if (auto all = all_patches(res)) {
+                 for (const PatchEntry& e : *all) {
+                   if (e.number == number) entry = e;
+                 }
+               } else {
+                 return;
+               }
+             }
              if (!entry) {
-               send_error(res, 404, fmt::format("no patch {} was submitted through this server",
-                                                req.matches[1].str()));
+               send_error(res, 404, fmt::format("no patch {} (submitted or journaled)", number));
                return;
              }
              res.set_content(patch_json(*entry), kJson);

@@ -214,6 +214,8 @@ for n in "${accepted[@]}"; do
 done
 [[ ${#accepted[@]} == 12 && $lost == 0 ]] && pass "kill -9: all 12 accepted patches applied once after the restart" \
   || fail "kill -9: ${#accepted[@]} accepted, $lost not applied exactly once: $(head -c 400 <<< "$history")"
+listed=$(curl -s -m 5 -H "$(bearer "$ctok")" "$cbase/api/v1/patches" | grep -o '"number":[0-9]*,"status":"applied"' | wc -l)
+[[ $listed == 12 ]] && pass "after the restart /api/v1/patches lists the 12 applied" || fail "after the restart /api/v1/patches lists $listed of 12"
 authored=$(grep -o '"author":"admin"' <<< "$history" | wc -l)
 [[ $authored == 12 ]] && pass "kill -9: each journaled with its author" || fail "kill -9: $authored of 12 patches have their author"
 kill -TERM "$engine_pid"

@@ -263,6 +263,7 @@ struct LiveServer {
   LiveServer() {
     ServerOptions options;
     options.rpl_dir = e.tmp / "rpl";
+    options.journal_path = e.tmp / "out/journal.sqlite";
     options.threads = 4;
     options.sync = runtime::SyncMode::None;
     server = std::make_unique<Server>(options, Users::single_admin(token), e.store);
@@ -302,6 +303,20 @@ TEST(Server, SubmitsAPatchThatTheNextCycleApplies) {
   auto p = c.Get("/api/v1/patches/1", s.auth());
   ASSERT_TRUE(p);
   EXPECT_NE(p->body.find("\"status\":\"applied\""), std::string::npos) << p->body;
+}
+
+TEST(Server, ListsPatchesFromTheJournalToo) {
+  LiveServer s;
+  runtime::testing::publish_rpl(s.e.tmp / "rpl", 1,
+                                runtime::testing::rpl({runtime::testing::add_visit("M")}));
+  s.e.cycle();
+  auto r = s.client().Get("/api/v1/patches", s.auth());
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  EXPECT_NE(r->body.find(R"("number":1,"status":"applied")"), std::string::npos) << r->body;
+  auto missing = s.client().Get("/api/v1/patches/7", s.auth());
+  ASSERT_TRUE(missing);
+  EXPECT_EQ(missing->status, 404);
 }
 
 TEST(Server, RefusesAPatchWhenReadOnlyAfterTheRun) {

@@ -197,7 +197,10 @@ std::optional<PatchEntry> SnapshotStore::patch(std::int64_t number) const {
 std::optional<std::vector<Event>> SnapshotStore::events_after(std::int64_t last_id) const {
   std::lock_guard lock(events_mutex_);
   std::vector<Event> out;
-  if (last_id + 1 >= next_event_id_) return out;
+  // An id this process never gave (from before a restart: ids start at 1 again) is as
+  // unknown as one that left the ring.
+  if (last_id >= next_event_id_) return std::nullopt;
+  if (last_id + 1 == next_event_id_) return out;
   if (events_.empty() || events_.front().id > last_id + 1) return std::nullopt;
   for (const Event& e : events_) {
     if (e.id > last_id) out.push_back(e);

@@ -94,7 +94,8 @@ class SnapshotStore final : public runtime::StateObserver {
   [[nodiscard]] std::vector<PatchEntry> patches() const;
   [[nodiscard]] std::optional<PatchEntry> patch(std::int64_t number) const;
 
-  // Events after `last_id`; nullopt when some of them have left the ring (send resync).
+  // Events after `last_id`; nullopt when some of them have left the ring, or `last_id`
+  // was never given (a client from before a restart): send resync.
   [[nodiscard]] std::optional<std::vector<Event>> events_after(std::int64_t last_id) const;
   // Waits until an event after `last_id` exists or `timeout_ms` passed.
   void wait_for_event(std::int64_t last_id, int timeout_ms) const;

@@ -253,6 +253,7 @@ TEST(SnapshotStore, ReplaysEventsAfterAnIdAndAsksForAResyncOnceTheyAreGone) {
   EXPECT_NE(recent->front().data.find("\"applied\""), std::string::npos);
   EXPECT_TRUE(e.store.events_after(6)->empty());
   EXPECT_FALSE(e.store.events_after(1)) << "events 2 left the ring: the client must resync";
+  EXPECT_FALSE(e.store.events_after(500)) << "an id from before a restart: resync";
 }
 
 // The API in-process, over the engine above.

@@ -26,6 +26,7 @@
 #include "runtime/engine/progress.h"
 #include "runtime/engine/recovery.h"
 #include "runtime/engine/rpl_folder.h"
+#include "runtime/engine/state_observer.h"
 #include "runtime/engine/timed_patches.h"
 #include "support/source.h"
 
@@ -61,6 +62,12 @@ struct EngineConfig {
   // Size limits of the initial controller, also when a restart reads it back from the
   // journal (cslrun --max-bytes, --max-elements, --max-tokens; docs/XML.md).
   frontend::ReadOptions input;
+  // Sees the state after start-up and after every cycle (state_observer.h; not owned,
+  // outlives the engine). None: nothing is published.
+  StateObserver* observer = nullptr;
+  // The author journaled with patch N (e.g. the operator who submitted it over the
+  // server); none, or an empty answer: no author.
+  std::function<std::string(std::int64_t number)> patch_author;
 };
 
 class Engine {
@@ -107,6 +114,7 @@ class Engine {
   bool commit(const CycleRecord& record, std::string& error);
   void count_events(const std::vector<TaskEventRecord>& events);
   void recount_tasks();
+  void notify(const CycleRecord* record, OutputChanges changes);
 
   EngineConfig config_;
   CcsPort& port_;

@@ -9,6 +9,7 @@
 #include "editor/format.h"
 #include "editor/text_edits.h"
 #include "frontend/load.h"
+#include "frontend/text/text_printer.h"
 
 namespace csl::editor {
 namespace {
@@ -106,17 +107,6 @@ bool valid_new_id(const std::string& id) {
   return i == id.size();
 }
 
-std::string_view kind_word(ir::ElementKind kind) {
-  switch (kind) {
-    case ir::ElementKind::Mission: return "mission";
-    case ir::ElementKind::Transition: return "transition";
-    case ir::ElementKind::InputArc: return "iarc";
-    case ir::ElementKind::OutputArc: return "oarc";
-    case ir::ElementKind::Token: return "token";
-    case ir::ElementKind::Task: return "task";
-  }
-  return "mission";
-}
 
 // LSP SymbolKind / CompletionItemKind / semantic token type for a declaration.
 int symbol_kind(const Declaration& d) {
@@ -279,7 +269,7 @@ json rename(const FeatureContext& ctx, const json& params) {
   if (const Declaration* clash = ctx.doc.index.declaration(o->space, new_id)) {
     const Occurrence& at = ctx.doc.index.occurrence(clash->occurrence);
     throw FeatureError(fmt::format("cannot rename {} to {}: {} {} already exists (line {})", o->id, new_id,
-                                   kind_word(clash->kind), new_id, at.location.line));
+                                   frontend::text_keyword(clash->kind), new_id, at.location.line));
   }
   json changes = json::object();
   for (const Occurrence* each : ctx.doc.index.occurrences(o->space, o->id)) {
@@ -308,7 +298,7 @@ json document_symbols(const FeatureContext& ctx) {
     json range = {{"start", position(ctx, start.file, start.line, start.column > 0 ? start.column - 1 : 0)},
                   {"end", selection["end"]}};
     if (start.line != o.location.line || start.column > o.location.column) range = selection;
-    nodes.push_back(std::make_unique<json>(json{{"name", fmt::format("{} {}", kind_word(d.kind), d.id)},
+    nodes.push_back(std::make_unique<json>(json{{"name", fmt::format("{} {}", frontend::text_keyword(d.kind), d.id)},
                                                 {"detail", detail},
                                                 {"kind", symbol_kind(d)},
                                                 {"range", range},
@@ -362,7 +352,7 @@ json completion(const FeatureContext& ctx) {
     if (!seen.insert({d.space, d.id}).second) continue;
     items.push_back({{"label", d.id},
                      {"kind", d.kind == ir::ElementKind::Mission ? 9 : d.kind == ir::ElementKind::Transition ? 23 : 6},
-                     {"detail", fmt::format("{} {}", kind_word(d.kind), d.id)}});
+                     {"detail", fmt::format("{} {}", frontend::text_keyword(d.kind), d.id)}});
   }
   return {{"isIncomplete", false}, {"items", items}};
 }

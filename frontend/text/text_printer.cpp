@@ -13,18 +13,6 @@ namespace {
 
 using detail::format_id;
 
-std::string_view keyword(ir::ElementKind kind) {
-  switch (kind) {
-    case ir::ElementKind::Mission: return "mission";
-    case ir::ElementKind::Transition: return "transition";
-    case ir::ElementKind::InputArc: return "iarc";
-    case ir::ElementKind::OutputArc: return "oarc";
-    case ir::ElementKind::Token: return "token";
-    case ir::ElementKind::Task: return "task";
-  }
-  return "mission";
-}
-
 std::string primitive(const ast::Primitive& p) {
   // The Table I name is "visit point" ... "patrol area"; the dimension picks the second word.
   std::string out = std::string(p.behavior == ir::Behavior::Travel ? (p.dimension == 2 ? "sweep" : "visit")
@@ -178,7 +166,7 @@ class Printer {
       element(add->element, 1);
     } else if (const auto* del = std::get_if<ast::DeleteCommand>(&c.action)) {
       out_ += "delete ";
-      if (del->kind) out_ += std::string(keyword(*del->kind)) + " ";
+      if (del->kind) out_ += std::string(text_keyword(*del->kind)) + " ";
       out_ += format_id(del->target.text) + ";";
       end_line(nullptr);
     } else {
@@ -203,6 +191,18 @@ std::string write_text(const ast::Document& document, const CommentLookup& comme
   if (const auto* mcl = std::get_if<ast::MclDocument>(&document.body)) printer.mcl(*mcl);
   else printer.rpl(std::get<ast::RplProgram>(document.body));
   return printer.take();
+}
+
+std::string_view text_keyword(ir::ElementKind kind) {
+  switch (kind) {
+    case ir::ElementKind::Mission: return "mission";
+    case ir::ElementKind::Transition: return "transition";
+    case ir::ElementKind::InputArc: return "iarc";
+    case ir::ElementKind::OutputArc: return "oarc";
+    case ir::ElementKind::Token: return "token";
+    case ir::ElementKind::Task: return "task";
+  }
+  return "mission";
 }
 
 }  // namespace csl::frontend

@@ -8,6 +8,7 @@
 // write_text(read_text(write_text(d))) == write_text(d).
 #include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "ir/ast.h"
@@ -30,5 +31,9 @@ struct PrintedComments {
 // moves with the element it is attached to.
 using CommentLookup = std::function<const PrintedComments*(const Location&)>;
 std::string write_text(const ast::Document& document, const CommentLookup& comments);
+
+// The text syntax's keyword for an element kind ("mission", "iarc", ...), as the printer
+// writes it.
+std::string_view text_keyword(ir::ElementKind kind);
 
 }  // namespace csl::frontend

@@ -15,15 +15,6 @@ std::string where(const Location& l, const SourceManager* sources) {
   return fmt::format("line {}", l.line);
 }
 
-std::string_view severity_name(Severity s) {
-  switch (s) {
-    case Severity::Note: return "note";
-    case Severity::Warning: return "warning";
-    case Severity::Error: return "error";
-  }
-  return "?";
-}
-
 nlohmann::json finding_json(const Finding& f, const SourceManager* sources) {
   nlohmann::json notes = nlohmann::json::array();
   for (const DiagnosticNote& n : f.notes) notes.push_back({{"location", where(n.location, sources)}, {"message", n.message}});

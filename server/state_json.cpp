@@ -76,15 +76,6 @@ json controller_json(const ir::Net& net) {
   return {{"missions", std::move(missions)}, {"transitions", std::move(transitions)}};
 }
 
-std::string_view severity_name(Severity s) {
-  switch (s) {
-    case Severity::Note: return "note";
-    case Severity::Warning: return "warning";
-    case Severity::Error: return "error";
-  }
-  return "error";
-}
-
 }  // namespace
 
 std::string state_json(const Snapshot& snapshot) {

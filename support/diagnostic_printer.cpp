@@ -10,15 +10,6 @@
 namespace csl {
 namespace {
 
-const char* severity_name(Severity s) {
-  switch (s) {
-    case Severity::Note: return "note";
-    case Severity::Warning: return "warning";
-    case Severity::Error: return "error";
-  }
-  return "error";
-}
-
 const char* severity_color(Severity s) {
   switch (s) {
     case Severity::Note: return "\033[1;36m";

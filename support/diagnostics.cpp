@@ -48,4 +48,13 @@ void Diagnostics::clear() {
   error_count_ = warning_count_ = dropped_errors_ = dropped_warnings_ = 0;
 }
 
+std::string_view severity_name(Severity severity) {
+  switch (severity) {
+    case Severity::Note: return "note";
+    case Severity::Warning: return "warning";
+    case Severity::Error: return "error";
+  }
+  return "error";
+}
+
 }  // namespace csl

@@ -3,6 +3,7 @@
 // and keeps going where it can, so one run shows as many problems as possible.
 #include <cstddef>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "support/source.h"
@@ -10,6 +11,9 @@
 namespace csl {
 
 enum class Severity { Note, Warning, Error };
+
+// "note", "warning", "error": the word diagnostics print and JSON carries.
+std::string_view severity_name(Severity severity);
 
 struct DiagnosticNote {
   Location location;

@@ -20,6 +20,7 @@
 #include "experiment/engine_run.h"
 #include "experiment/quality.h"
 #include "sim/fleet/task_executor.h"
+#include "tests/common/xml_query.h"
 
 namespace csl::experiment {
 namespace {
@@ -119,26 +120,10 @@ TEST(EngineRun, EveryMissionIsFlownToItsPointByTheVehicleThatDidIt) {
   }
 }
 
-struct DocDeleter {
-  void operator()(xmlDoc* d) const { xmlFreeDoc(d); }
-};
 struct Svg {
-  std::unique_ptr<xmlDoc, DocDeleter> doc;  // null when the text is not well-formed XML
+  test::XmlDoc doc;  // null when the text is not well-formed XML
 };
-Svg parse_svg(const std::string& text) {
-  return Svg{std::unique_ptr<xmlDoc, DocDeleter>(
-      xmlReadMemory(text.data(), static_cast<int>(text.size()), "figure.svg", nullptr,
-                    XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING))};
-}
-
-int count(xmlNode* node, const char* name) {
-  int n = 0;
-  for (xmlNode* c = node; c != nullptr; c = c->next) {
-    if (c->type == XML_ELEMENT_NODE && xmlStrcmp(c->name, reinterpret_cast<const xmlChar*>(name)) == 0) ++n;
-    n += count(c->children, name);
-  }
-  return n;
-}
+Svg parse_svg(const std::string& text) { return Svg{test::parse_xml(text, "figure.svg")}; }
 
 // The content of every <text> element, in document order.
 std::vector<std::string> texts(xmlNode* node) {
@@ -186,9 +171,9 @@ TEST(Experiment, WritesTheTableTheCsvAndTheFigures) {
   ASSERT_STREQ(reinterpret_cast<const char*>(root->name), "svg");
   ASSERT_NE(root->ns, nullptr);
   EXPECT_STREQ(reinterpret_cast<const char*>(root->ns->href), "http://www.w3.org/2000/svg");
-  EXPECT_EQ(count(root, "polyline"), 2 * o.workload.vehicles);
-  EXPECT_EQ(count(root, "polygon"), o.workload.vehicles);
-  EXPECT_GE(count(root, "circle"), 1);
+  EXPECT_EQ(test::count_elements(root, "polyline"), 2 * o.workload.vehicles);
+  EXPECT_EQ(test::count_elements(root, "polygon"), o.workload.vehicles);
+  EXPECT_GE(test::count_elements(root, "circle"), 1);
   const std::vector<std::string> labels = texts(root);
   for (const char* legend : {"uav1 flown (Dubins)", "uav2 point-mass optimum", "east (km)"}) {
     EXPECT_NE(std::find(labels.begin(), labels.end(), legend), labels.end()) << legend;
@@ -199,7 +184,7 @@ TEST(Experiment, WritesTheTableTheCsvAndTheFigures) {
   ASSERT_NE(breakdown.doc, nullptr);
   root = xmlDocGetRootElement(breakdown.doc.get());
   ASSERT_STREQ(reinterpret_cast<const char*>(root->name), "svg");
-  EXPECT_EQ(count(root, "rect"), 1 + 4 * 3 + 3);  // background, 4 bars, 3 legend keys
+  EXPECT_EQ(test::count_elements(root, "rect"), 1 + 4 * 3 + 3);  // background, 4 bars, 3 legend keys
   const std::vector<std::string> bars = texts(root);
   for (const char* label : {"paper (HIL, internet)", "this run, distributed", "this run, greedy",
                             "this run, improved"}) {

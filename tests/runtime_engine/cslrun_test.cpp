@@ -102,7 +102,9 @@ TEST(Cslrun, SecondEngineOnTheSameFoldersIsRefused) {
   Child first(CSLRUN_PATH, {"--rpl-dir", tmp / "rpl", "--out", tmp / "out", "--period", "0.05"},
               tmp / "first.log");
   // Wait until the first holds its locks (its output files appear after that).
-  for (int i = 0; i < 200 && !exists(tmp / "out/tasks.xml"); ++i) ::usleep(10000);
+  // Bounded at 10 s: a loaded CI machine can take seconds to start a process.
+  for (int i = 0; i < 1000 && !exists(tmp / "out/tasks.xml"); ++i) ::usleep(10000);
+  ASSERT_TRUE(exists(tmp / "out/tasks.xml")) << "the first engine did not start";
   std::string out;
   EXPECT_EQ(cslrun({"--rpl-dir", tmp / "rpl", "--out", tmp / "out2", "--clock", "simulated",
                     "--until", "1"},
@@ -117,7 +119,9 @@ TEST(Cslrun, DeletingAnEnginesFilesDoesNotLetASecondEngineIn) {
   TempDir tmp;
   Child first(CSLRUN_PATH, {"--rpl-dir", tmp / "rpl", "--out", tmp / "out", "--period", "0.05"},
               tmp / "first.log");
-  for (int i = 0; i < 200 && !exists(tmp / "out/tasks.xml"); ++i) ::usleep(10000);
+  // Bounded at 10 s: a loaded CI machine can take seconds to start a process.
+  for (int i = 0; i < 1000 && !exists(tmp / "out/tasks.xml"); ++i) ::usleep(10000);
+  ASSERT_TRUE(exists(tmp / "out/tasks.xml")) << "the first engine did not start";
   for (const auto& e : std::filesystem::directory_iterator(tmp / "out")) {
     std::filesystem::remove(e.path());
   }

@@ -8,28 +8,15 @@
 #include <string>
 
 #include "sim/fleet/fleet.h"
+#include "tests/common/xml_query.h"
 
 namespace csl::sim {
 namespace {
 
-struct DocDeleter {
-  void operator()(xmlDoc* d) const { xmlFreeDoc(d); }
-};
-using Doc = std::unique_ptr<xmlDoc, DocDeleter>;
+using test::count_elements;
+using Doc = test::XmlDoc;
 
-Doc parse(const std::string& text) {
-  return Doc(xmlReadMemory(text.data(), static_cast<int>(text.size()), "test.kml", nullptr,
-                           XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING));
-}
-
-int count(xmlNode* node, const char* name) {
-  int n = 0;
-  for (xmlNode* c = node; c != nullptr; c = c->next) {
-    if (c->type == XML_ELEMENT_NODE && xmlStrcmp(c->name, reinterpret_cast<const xmlChar*>(name)) == 0) ++n;
-    n += count(c->children, name);
-  }
-  return n;
-}
+Doc parse(const std::string& text) { return test::parse_xml(text, "test.kml"); }
 
 ir::TaskRecord record(std::string id, ir::TaskStatus status, ir::Behavior behavior, int dim, int points) {
   ir::TaskRecord r;
@@ -66,11 +53,11 @@ TEST(Kml, WellFormedWithTracksAndEveryPrimitive) {
   ASSERT_NE(doc, nullptr) << kml;
   xmlNode* root = xmlDocGetRootElement(doc.get());
   EXPECT_STREQ(reinterpret_cast<const char*>(root->name), "kml");
-  EXPECT_EQ(count(root, "Placemark"), 8);  // 2 tracks + 6 drawable tasks
-  EXPECT_EQ(count(root, "Point"), 2);
-  EXPECT_EQ(count(root, "LineString"), 4);
-  EXPECT_EQ(count(root, "Polygon"), 2);
-  EXPECT_EQ(count(root, "Style"), 5);
+  EXPECT_EQ(count_elements(root, "Placemark"), 8);  // 2 tracks + 6 drawable tasks
+  EXPECT_EQ(count_elements(root, "Point"), 2);
+  EXPECT_EQ(count_elements(root, "LineString"), 4);
+  EXPECT_EQ(count_elements(root, "Polygon"), 2);
+  EXPECT_EQ(count_elements(root, "Style"), 5);
   EXPECT_NE(kml.find("#task-done"), std::string::npos);
   EXPECT_NE(kml.find("uav&amp;1"), std::string::npos);
   EXPECT_EQ(kml.find("m<&>"), std::string::npos);

@@ -10,6 +10,7 @@
 #include "runtime/core/firing.h"
 #include "runtime/engine/core_records.h"
 #include "runtime/engine/patch_intake.h"
+#include "runtime/engine/report_codec.h"
 
 namespace csl::runtime {
 
@@ -60,6 +61,9 @@ bool Engine::run_cycle(std::string& error) {
   mark_ = state_.change_mark();
   first_publish_ = false;
   CcsReport report = port_.collect();
+  // A record with a NaN or an infinity is dropped before it is applied, so the journal
+  // (which cannot hold one) stores exactly what was applied.
+  drop_non_finite_records(report);
   if (!report.task_updates.empty() || report.resources) {
     CcsApplyResult applied = apply_ccs_report(state_, report, now);
     append_ccs_events(state_, applied, record.task_events);

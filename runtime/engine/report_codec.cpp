@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <vector>
 
 #include "ir/state_vocabulary.h"
 
@@ -117,33 +118,70 @@ std::string encode_report(const CcsReport& report) {
   return j.dump();
 }
 
-std::optional<std::string> non_finite_field(const CcsReport& report) {
-  auto bad = [](double v) { return !std::isfinite(v); };
-  auto bad_opt = [&](const std::optional<double>& v) { return v && bad(*v); };
-  for (const ir::TaskRecord& t : report.task_updates) {
-    for (auto [name, value] :
-         {std::pair{"creation_time", t.creation_time}, std::pair{"status_time", t.status_time},
-          std::pair{"cost", t.cost}}) {
-      if (bad(value)) return fmt::format("task {} {} = {}", t.id, name, value);
-    }
+namespace {
+
+bool non_finite(double v) { return !std::isfinite(v); }
+
+std::optional<std::string> non_finite_task_field(const ir::TaskRecord& t) {
+  for (auto [name, value] :
+       {std::pair{"creation_time", t.creation_time}, std::pair{"status_time", t.status_time},
+        std::pair{"cost", t.cost}}) {
+    if (non_finite(value)) return fmt::format("task {} {} = {}", t.id, name, value);
   }
-  if (!report.resources) return std::nullopt;
-  if (bad(report.resources->send_time)) {
-    return fmt::format("Resource_State send_time = {}", report.resources->send_time);
+  return std::nullopt;
+}
+
+std::optional<std::string> non_finite_resource_field(const ir::ResourceRecord& r) {
+  for (auto [name, value] : {std::pair{"status_time", r.status_time}, std::pair{"lat", r.lat},
+                             std::pair{"lon", r.lon}, std::pair{"alt", r.alt}}) {
+    if (non_finite(value)) return fmt::format("resource {} {} = {}", r.agent_id, name, value);
   }
-  for (const ir::ResourceRecord& r : report.resources->resources) {
-    for (auto [name, value] : {std::pair{"status_time", r.status_time}, std::pair{"lat", r.lat},
-                               std::pair{"lon", r.lon}, std::pair{"alt", r.alt}}) {
-      if (bad(value)) return fmt::format("resource {} {} = {}", r.agent_id, name, value);
-    }
-    for (auto [name, value] : {std::pair{"pitch", &r.pitch}, std::pair{"roll", &r.roll},
-                               std::pair{"yaw", &r.yaw}, std::pair{"velocity", &r.velocity},
-                               std::pair{"fuel_level", &r.fuel_level},
-                               std::pair{"battery_level", &r.battery_level}}) {
-      if (bad_opt(*value)) return fmt::format("resource {} {} = {}", r.agent_id, name, **value);
+  for (auto [name, value] : {std::pair{"pitch", &r.pitch}, std::pair{"roll", &r.roll},
+                             std::pair{"yaw", &r.yaw}, std::pair{"velocity", &r.velocity},
+                             std::pair{"fuel_level", &r.fuel_level},
+                             std::pair{"battery_level", &r.battery_level}}) {
+    if (*value && non_finite(**value)) {
+      return fmt::format("resource {} {} = {}", r.agent_id, name, **value);
     }
   }
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::string> non_finite_field(const CcsReport& report) {
+  for (const ir::TaskRecord& t : report.task_updates) {
+    if (auto field = non_finite_task_field(t)) return field;
+  }
+  if (!report.resources) return std::nullopt;
+  if (non_finite(report.resources->send_time)) {
+    return fmt::format("Resource_State send_time = {}", report.resources->send_time);
+  }
+  for (const ir::ResourceRecord& r : report.resources->resources) {
+    if (auto field = non_finite_resource_field(r)) return field;
+  }
+  return std::nullopt;
+}
+
+std::vector<std::string> drop_non_finite_records(CcsReport& report) {
+  std::vector<std::string> dropped;
+  std::erase_if(report.task_updates, [&](const ir::TaskRecord& t) {
+    auto field = non_finite_task_field(t);
+    if (field) dropped.push_back(std::move(*field));
+    return field.has_value();
+  });
+  if (report.resources) {
+    if (non_finite(report.resources->send_time)) {
+      dropped.push_back(fmt::format("Resource_State send_time = {}", report.resources->send_time));
+      report.resources->send_time = 0;
+    }
+    std::erase_if(report.resources->resources, [&](const ir::ResourceRecord& r) {
+      auto field = non_finite_resource_field(r);
+      if (field) dropped.push_back(std::move(*field));
+      return field.has_value();
+    });
+  }
+  return dropped;
 }
 
 std::optional<CcsReport> decode_report(const std::string& text, std::string& error) {

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <csignal>
 #include <filesystem>
+#include <limits>
 
 #include "runtime/engine/atomic_file.h"
 #include "runtime/engine/clock.h"
@@ -156,6 +157,36 @@ TEST(FolderLock, LocksTheFolderNotAFileInIt) {
 TEST(ContentHash, IsStableFnv1a) {
   EXPECT_EQ(content_hash(""), "cbf29ce484222325");
   EXPECT_NE(content_hash("<RPL/>"), content_hash("<RPL />"));
+}
+
+TEST(ReportCodec, RecordsWithANonFiniteNumberAreDroppedSoTheReportCanBeJournaled) {
+  CcsReport report;
+  ir::TaskRecord good;
+  good.id = "1";
+  good.cost = 10;
+  ir::TaskRecord bad = good;
+  bad.id = "2";
+  bad.cost = std::numeric_limits<double>::quiet_NaN();
+  report.task_updates = {good, bad};
+  ir::ResourceState resources;
+  resources.agent_id = "uav1";
+  ir::ResourceRecord here;
+  here.agent_id = "uav1";
+  here.lat = 35;
+  ir::ResourceRecord lost = here;
+  lost.agent_id = "uav2";
+  lost.lat = std::numeric_limits<double>::infinity();
+  resources.resources = {here, lost};
+  report.resources = resources;
+  ASSERT_TRUE(non_finite_field(report).has_value());
+
+  const std::vector<std::string> dropped = drop_non_finite_records(report);
+  EXPECT_EQ(dropped.size(), 2u);
+  EXPECT_FALSE(non_finite_field(report).has_value());
+  ASSERT_EQ(report.task_updates.size(), 1u);
+  EXPECT_EQ(report.task_updates[0].id, "1");
+  ASSERT_EQ(report.resources->resources.size(), 1u);
+  EXPECT_EQ(report.resources->resources[0].agent_id, "uav1");
 }
 
 TEST(ReportCodec, RoundTripsEveryField) {

@@ -195,17 +195,17 @@ TEST_F(JournalFixture, NeverJournalsANonFiniteNumber) {
     auto opened = open(nan);
     ASSERT_TRUE(opened.engine) << opened.error;
     publish_rpl(setup_.rpl_dir, 1, rpl({add_visit("A"), add_token("A", "a1")}));
+    // The engine drops the CCS's record with a NaN before applying it (report_codec.h),
+    // so the cycle commits and nothing non-finite reaches the journal.
     std::string error;
-    EXPECT_FALSE(opened.engine->run_cycle(error));
-    EXPECT_NE(error.find("refusing to record a number that is not finite in cycle 0 (CCS "
-                         "report: task a1 cost = nan)"),
-              std::string::npos)
-        << error;
+    EXPECT_TRUE(opened.engine->run_cycle(error)) << error;
+    EXPECT_EQ(opened.engine->state().task(opened.engine->state().find_task("a1")).status,
+              ir::TaskStatus::Todo);
   }
   EXPECT_EQ(journal_rows(setup_.out_dir, "SELECT count(*) FROM ccs_reports"),
             std::vector<std::string>{"0"});
   EXPECT_EQ(journal_rows(setup_.out_dir, "SELECT next_cycle FROM progress"),
-            std::vector<std::string>{"0"});
+            std::vector<std::string>{"1"});
   // The journal stays usable: a restart with a sane CCS takes the file again.
   runtime::NullCcs null;
   auto again = open(null);

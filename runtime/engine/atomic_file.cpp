@@ -113,14 +113,21 @@ std::string write_temporary(const std::string& dir, const std::string& base,
 WriteResult write_file_atomic(const std::string& path, std::string_view content,
                               SyncMode sync, mode_t mode) {
   const std::string dir = parent_of(path);
-  std::string error;
-  const std::string tmp = write_temporary(
-      dir, std::filesystem::path(path).filename().string(), content, sync, mode, error);
-  if (tmp.empty()) return {false, error};
-  if (::rename(tmp.c_str(), path.c_str()) != 0) {
-    int err = errno;
+  const std::string base = std::filesystem::path(path).filename().string();
+  // Anyone who can write the folder can delete our temporary between its creation and
+  // the rename (ENOENT). The content is still in memory: write it again, a few times,
+  // rather than stop the run for a file that is only a view of the journal.
+  constexpr int kAttempts = 4;
+  for (int attempt = 1;; ++attempt) {
+    std::string error;
+    const std::string tmp = write_temporary(dir, base, content, sync, mode, error);
+    if (tmp.empty()) return {false, error};
+    if (::rename(tmp.c_str(), path.c_str()) == 0) break;
+    const int err = errno;
     ::unlink(tmp.c_str());
-    return failure(path, "cannot rename temporary file", err);
+    if (err != ENOENT || attempt == kAttempts) {
+      return failure(path, "cannot rename temporary file", err);
+    }
   }
   if (sync == SyncMode::Full) sync_directory(dir);  // make the rename itself durable
   return {};

@@ -132,7 +132,7 @@ TEST(Cslrun, DeletingAnEnginesFilesDoesNotLetASecondEngineIn) {
             1);
   EXPECT_NE(out.find("locked by another engine"), std::string::npos) << out;
   first.kill(SIGTERM);
-  first.wait();
+  EXPECT_EQ(first.wait(), 0) << read_file(tmp / "first.log");
 }
 
 TEST(Cslrun, LinksPlantedInTheFoldersNeverChangeTheirTargets) {

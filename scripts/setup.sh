@@ -15,6 +15,7 @@ packages=(
   curl sqlite3
   libgtest-dev libgmock-dev librapidcheck-dev libbenchmark-dev
   graphviz spin gcc
+  chromium cyclonedds-dev cyclonedds-tools
 )
 
 missing=()

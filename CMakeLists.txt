@@ -1,9 +1,9 @@
 cmake_minimum_required(VERSION 3.25)
-project(csl VERSION 0.1.0 LANGUAGES CXX)
+project(csl VERSION 0.1.0 LANGUAGES C CXX)  # C: the DDS types idlc generates
 
 # The CSL toolchain: one library per phase, dependencies one way only:
-#   support <- ir <- frontend <- runtime (core <- engine) <- analysis <- sim <- experiment
-#   <- server <- driver <- tools
+#   support <- ir <- frontend <- runtime (core <- engine) <- analysis <- sim <- dds
+#   <- experiment <- server <- driver <- tools
 # The engine defines the interfaces the layers above plug into (the CCS port, the patch
 # reviewer); driver/ holds all command-line code, tools/ only the mains
 # (docs/ARCHITECTURE.md).
@@ -34,6 +34,7 @@ add_subdirectory(runtime)
 add_subdirectory(analysis)
 add_subdirectory(editor)
 add_subdirectory(sim)
+add_subdirectory(dds)
 add_subdirectory(experiment)
 add_subdirectory(server)
 add_subdirectory(driver)

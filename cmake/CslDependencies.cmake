@@ -18,6 +18,8 @@ pkg_check_modules(HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 # SHA-256 of user tokens (server/users.cpp); libssl-dev comes with libcpp-httplib-dev.
 find_package(OpenSSL REQUIRED COMPONENTS Crypto)
 find_program(ANTLR4_TOOL antlr4 REQUIRED)
+# DDS between processes (docs/DDS.md): the C API and idlc_generate() (cyclonedds-tools).
+find_package(CycloneDDS REQUIRED)
 if(CSL_BUILD_TESTS)
   find_package(GTest REQUIRED)
   find_package(rapidcheck CONFIG REQUIRED)

@@ -6,3 +6,5 @@ csl_library(csl_driver SOURCES command_line.cpp PUBLIC_DEPS CLI11::CLI11 csl_sup
 add_subdirectory(cslc)
 add_subdirectory(cslrun)
 add_subdirectory(cslexp)
+add_subdirectory(cslvehicle)
+add_subdirectory(cslfleet)

@@ -2,3 +2,5 @@
 add_subdirectory(cslc)
 add_subdirectory(cslrun)
 add_subdirectory(cslexp)
+add_subdirectory(cslvehicle)
+add_subdirectory(cslfleet)

@@ -1,9 +1,9 @@
 #pragma once
 // The hook through which a CCS implementation plugs into cslrun: each plugin adds its
 // options to the command line and, when they were given, builds the CcsPort the engine
-// runs against. There are two: the TestCcs (--test-ccs SCRIPT, test_ccs_plugin.h) and the
-// simulated fleet (--sim, sim_plugin.h); tools/cslrun/main.cpp lists them, and a DDS
-// transport would be one more. With no plugin selected the engine runs with a NullCcs.
+// runs against. There are three: the TestCcs (--test-ccs SCRIPT, test_ccs_plugin.h), the
+// simulated fleet (--sim, sim_plugin.h) and vehicle processes over DDS (--dds,
+// dds_plugin.h); tools/cslrun/main.cpp lists them. With no plugin selected the engine runs with a NullCcs.
 #include <iosfwd>
 #include <memory>
 #include <optional>

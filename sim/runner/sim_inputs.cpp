@@ -50,6 +50,8 @@ std::optional<double> parse_time(std::string_view text, std::string_view option,
   return t;
 }
 
+}  // namespace
+
 VehicleSpec make_vehicle(std::string id, sim::GeoPosition where, double yaw, double speed,
                          std::optional<double> turn_radius) {
   VehicleSpec v;
@@ -61,8 +63,6 @@ VehicleSpec make_vehicle(std::string id, sim::GeoPosition where, double yaw, dou
   v.params.altitude = where.alt;  // above the frame origin, whose altitude is 0
   return v;
 }
-
-}  // namespace
 
 double turn_radius_for_speed(double speed) { return speed * speed / (kGravity * kTanBank); }
 

@@ -31,6 +31,11 @@ struct VehicleSpec {
   sim::VehicleParams params;
 };
 
+// A vehicle at `where` (alt: absolute metres, the frame's origin at altitude 0) with yaw
+// degrees from north, speed m/s and the turn radius given or turn_radius_for_speed(speed).
+VehicleSpec make_vehicle(std::string id, sim::GeoPosition where, double yaw, double speed,
+                         std::optional<double> turn_radius);
+
 // A fleet file is a Resource_State document (the paper's DTD, unchanged): one RESOURCE per
 // vehicle with agent_id, lat, lon, alt, yaw (default 0 = north) and velocity (m/s,
 // default 20, in kFleetSpeedRange), every number in its range (frontend/xml/state_xml.h,

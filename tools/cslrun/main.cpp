@@ -5,6 +5,7 @@
 
 #include "driver/command_line.h"
 #include "driver/cslrun/cslrun.h"
+#include "driver/cslrun/dds_plugin.h"
 #include "driver/cslrun/sim_plugin.h"
 #include "driver/cslrun/test_ccs_plugin.h"
 
@@ -21,6 +22,7 @@ int main(int argc, char** argv) {
     std::vector<std::unique_ptr<csl::driver::CcsPlugin>> plugins;
     plugins.push_back(csl::driver::make_test_ccs_plugin());
     plugins.push_back(csl::driver::make_sim_plugin());  // --sim [--fleet FILE]
+    plugins.push_back(csl::driver::make_dds_plugin());  // --dds [--domain N]
     return csl::driver::run_cslrun(argc, argv, std::cout, std::cerr, std::move(plugins), &g_stop);
   });
 }

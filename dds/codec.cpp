@@ -1,0 +1,253 @@
+#include "dds/codec.h"
+
+#include <algorithm>
+#include <memory>
+
+#include "ir/state_vocabulary.h"
+#include "ir/vocabulary.h"
+
+namespace csl::dds {
+namespace {
+
+template <class Sequence>
+std::vector<std::string> strings(const Sequence& s) {
+  std::vector<std::string> out;
+  out.reserve(s._length);
+  for (std::uint32_t i = 0; i < s._length; ++i) out.push_back(str(s._buffer[i]));
+  return out;
+}
+
+template <class Sequence>
+void encode_strings(const std::vector<std::string>& in, Sequence& out) {
+  resize(out, in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) out._buffer[i] = dup(in[i]);
+}
+
+void encode(const ast::Primitive& p, csl_msgs_msg_dds__Primitive_& out) {
+  out.behavior = dup(std::string(ir::to_string(p.behavior)));
+  out.dimension = p.dimension;
+  out.reference = dup(p.reference);
+  out.has_radius = p.radius.has_value();
+  out.radius = p.radius.value_or(0);
+  out.has_width = p.width.has_value();
+  out.width = p.width.value_or(0);
+  resize(out.points, p.points.size());
+  for (std::size_t i = 0; i < p.points.size(); ++i) {
+    auto& q = out.points._buffer[i];
+    q.lat = p.points[i].lat;
+    q.lon = p.points[i].lon;
+    q.has_alt = p.points[i].alt.has_value();
+    q.alt = p.points[i].alt.value_or(0);
+  }
+}
+
+std::optional<ast::Primitive> decode(const csl_msgs_msg_dds__Primitive_& in) {
+  ast::Primitive p;
+  const std::string behavior = str(in.behavior);
+  if (behavior == ir::to_string(ir::Behavior::Travel)) {
+    p.behavior = ir::Behavior::Travel;
+  } else if (behavior == ir::to_string(ir::Behavior::Track)) {
+    p.behavior = ir::Behavior::Track;
+  } else {
+    return std::nullopt;
+  }
+  if (in.dimension < 0 || in.dimension > 2) return std::nullopt;
+  p.dimension = in.dimension;
+  p.reference = str(in.reference);
+  if (in.has_radius) p.radius = in.radius;
+  if (in.has_width) p.width = in.width;
+  for (std::uint32_t i = 0; i < in.points._length; ++i) {
+    const auto& q = in.points._buffer[i];
+    ast::Point point;
+    point.lat = q.lat;
+    point.lon = q.lon;
+    if (q.has_alt) point.alt = q.alt;
+    p.points.push_back(point);
+  }
+  if (p.points.size() < static_cast<std::size_t>(ir::min_points(p.dimension))) return std::nullopt;
+  return p;
+}
+
+}  // namespace
+
+void encode(const ir::TaskState& state, TaskStateMsg& out) {
+  out.agent_id = dup(state.agent_id);
+  out.send_time = state.send_time;
+  resize(out.tasks, state.tasks.size());
+  for (std::size_t i = 0; i < state.tasks.size(); ++i) {
+    const ir::TaskRecord& r = state.tasks[i];
+    auto& t = out.tasks._buffer[i];
+    t.id = dup(r.id);
+    t.mission = dup(r.mission);
+    t.creation_time = r.creation_time;
+    t.status = dup(std::string(ir::to_string(r.status)));
+    t.status_time = r.status_time;
+    t.agent_id = dup(r.agent_id);
+    t.step = r.step;
+    t.cost = r.cost;
+    resize(t.definition, r.definition ? 1 : 0);
+    if (r.definition) encode(*r.definition, t.definition._buffer[0]);
+  }
+}
+
+ir::TaskState decode(const TaskStateMsg& in) {
+  ir::TaskState state;
+  state.agent_id = str(in.agent_id);
+  state.send_time = in.send_time;
+  for (std::uint32_t i = 0; i < in.tasks._length; ++i) {
+    const auto& t = in.tasks._buffer[i];
+    ir::TaskRecord r;
+    r.id = str(t.id);
+    r.mission = str(t.mission);
+    r.creation_time = t.creation_time;
+    const auto status = ir::parse_task_status(str(t.status));
+    if (!status) continue;
+    r.status = *status;
+    r.status_time = t.status_time;
+    r.agent_id = str(t.agent_id);
+    r.step = t.step;
+    r.cost = t.cost;
+    if (t.definition._length == 1) r.definition = decode(t.definition._buffer[0]);
+    state.tasks.push_back(std::move(r));
+  }
+  return state;
+}
+
+// One RESOURCE per sample in practice (a vehicle's own), but the sequence carries any.
+void encode(const ir::ResourceState& state, ResourceStateMsg& out) {
+  out.agent_id = dup(state.agent_id);
+  out.send_time = state.send_time;
+  resize(out.resources, state.resources.size());
+  for (std::size_t i = 0; i < state.resources.size(); ++i) {
+    const ir::ResourceRecord& r = state.resources[i];
+    auto& o = out.resources._buffer[i];
+    o.agent_id = dup(r.agent_id);
+    o.task_id = dup(r.task_id.value_or(""));
+    o.status = dup(std::string(ir::to_string(r.status)));
+    o.status_time = r.status_time;
+    o.lat = r.lat;
+    o.lon = r.lon;
+    o.alt = r.alt;
+    o.pitch = r.pitch.value_or(0);
+    o.roll = r.roll.value_or(0);
+    o.yaw = r.yaw.value_or(0);
+    o.velocity = r.velocity.value_or(0);
+    o.battery_level = r.battery_level.value_or(100);
+    o.error_message = dup(r.error_message.value_or(""));
+  }
+}
+
+ir::ResourceState decode(const ResourceStateMsg& in) {
+  ir::ResourceState state;
+  state.agent_id = str(in.agent_id);
+  state.send_time = in.send_time;
+  for (std::uint32_t i = 0; i < in.resources._length; ++i) {
+    const auto& o = in.resources._buffer[i];
+    ir::ResourceRecord r;
+    r.agent_id = str(o.agent_id);
+    if (const std::string task = str(o.task_id); !task.empty()) r.task_id = task;
+    r.status = ir::parse_resource_status(str(o.status)).value_or(ir::ResourceStatus::Idle);
+    r.status_time = o.status_time;
+    r.lat = o.lat;
+    r.lon = o.lon;
+    r.alt = o.alt;
+    r.pitch = o.pitch;
+    r.roll = o.roll;
+    r.yaw = o.yaw;
+    r.velocity = o.velocity;
+    r.battery_level = o.battery_level;
+    if (const std::string e = str(o.error_message); !e.empty()) r.error_message = e;
+    state.resources.push_back(std::move(r));
+  }
+  return state;
+}
+
+void encode(const AgentWire& wire, AgentMessageMsg& out) {
+  const ccs::AgentMessage& m = wire.message;
+  out.sender = dup(m.sender);
+  out.send_time = m.send_time;
+  out.epoch_number = m.epoch->number;
+  encode_strings(m.epoch->members, out.epoch_members);
+  encode_strings(m.epoch->tasks, out.epoch_tasks);
+  resize(out.claims, m.claims.size());
+  for (std::size_t i = 0; i < m.claims.size(); ++i) {
+    auto& c = out.claims._buffer[i];
+    c.task = dup(m.claims[i].task);
+    c.agent = dup(m.claims[i].agent);
+    c.bid = m.claims[i].bid;
+    c.step = m.claims[i].step;
+  }
+  resize(out.bids, m.bids.size());
+  for (std::size_t i = 0; i < m.bids.size(); ++i) {
+    auto& b = out.bids._buffer[i];
+    b.agent = dup(m.bids[i].agent);
+    b.task = dup(m.bids[i].task);
+    b.bid = m.bids[i].bid;
+  }
+  out.lat = wire.lat;
+  out.lon = wire.lon;
+  out.yaw = wire.yaw_degrees;
+  out.current_task_seconds = m.current_task_seconds;
+  out.flying = dup(wire.flying);
+  encode_strings(wire.done, out.done);
+}
+
+AgentWire decode(const AgentMessageMsg& in) {
+  AgentWire wire;
+  ccs::AgentMessage& m = wire.message;
+  m.sender = str(in.sender);
+  m.send_time = in.send_time;
+  ccs::Epoch epoch{in.epoch_number, strings(in.epoch_members), strings(in.epoch_tasks)};
+  // The protocol compares sorted lists: a sender that did not sort is not trusted to.
+  std::sort(epoch.members.begin(), epoch.members.end());
+  std::sort(epoch.tasks.begin(), epoch.tasks.end());
+  m.epoch = std::make_shared<const ccs::Epoch>(std::move(epoch));
+  for (std::uint32_t i = 0; i < in.claims._length; ++i) {
+    const auto& c = in.claims._buffer[i];
+    m.claims.push_back(ccs::Claim{str(c.task), str(c.agent), c.bid, c.step});
+  }
+  for (std::uint32_t i = 0; i < in.bids._length; ++i) {
+    const auto& b = in.bids._buffer[i];
+    m.bids.push_back(ccs::Bid{str(b.agent), str(b.task), b.bid});
+  }
+  m.current_task_seconds = in.current_task_seconds;
+  wire.lat = in.lat;
+  wire.lon = in.lon;
+  wire.yaw_degrees = in.yaw;
+  wire.flying = str(in.flying);
+  wire.done = strings(in.done);
+  return wire;
+}
+
+void encode(const TaskReport& report, TaskReportMsg& out) {
+  out.vehicle_id = dup(report.vehicle);
+  out.send_time = report.send_time;
+  out.epoch_number = report.epoch;
+  out.settled = report.settled;
+  out.flying = dup(report.flying);
+  resize(out.plan, report.plan.size());
+  for (std::size_t i = 0; i < report.plan.size(); ++i) {
+    auto& s = out.plan._buffer[i];
+    s.task = dup(report.plan[i].task);
+    s.step = report.plan[i].step;
+    s.cost = report.plan[i].cost;
+  }
+  encode_strings(report.done, out.done);
+}
+
+TaskReport decode(const TaskReportMsg& in) {
+  TaskReport report;
+  report.vehicle = str(in.vehicle_id);
+  report.send_time = in.send_time;
+  report.epoch = in.epoch_number;
+  report.settled = in.settled;
+  report.flying = str(in.flying);
+  for (std::uint32_t i = 0; i < in.plan._length; ++i) {
+    const auto& s = in.plan._buffer[i];
+    report.plan.push_back(PlanStep{str(s.task), s.step, s.cost});
+  }
+  report.done = strings(in.done);
+  return report;
+}
+
+}  // namespace csl::dds

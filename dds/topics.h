@@ -1,0 +1,31 @@
+#pragma once
+// The CSL topics over DDS (docs/DDS.md), with ROS 2 names, and the QoS of each.
+#include <string>
+
+#include "dds/entity.h"
+
+namespace csl::dds {
+
+inline constexpr const char* kTaskStateTopic = "rt/csl/task_state";
+inline constexpr const char* kResourceStateTopic = "rt/csl/resource_state";
+inline constexpr const char* kAgentMessageTopic = "rt/csl/ccs/agent_message";
+inline constexpr const char* kTaskReportTopic = "rt/csl/ccs/task_report";
+
+// The default lease of a vehicle's liveliness (its heartbeat), wall seconds.
+inline constexpr double kDefaultLeaseSeconds = 1.5;
+
+// Task_State: RELIABLE, TRANSIENT_LOCAL, KEEP_LAST 1 (each sample is the whole Task_State),
+// with the durability service's history set to the same depth so that a late joiner gets
+// the latest sample (CycloneDDS keeps for late joiners what durability_service says).
+Qos task_state_qos();
+// Resource_State: BEST_EFFORT, VOLATILE, KEEP_LAST 1 per vehicle (keyed).
+Qos resource_state_qos();
+// Between vehicles: BEST_EFFORT, KEEP_LAST 1 per sender; the protocol tolerates loss.
+Qos agent_message_qos();
+// A vehicle's task report: RELIABLE, TRANSIENT_LOCAL (a restarted engine gets every
+// vehicle's latest at once), KEEP_LAST 1 per vehicle, liveliness MANUAL_BY_TOPIC with
+// `lease_seconds`: every report asserts it; a vehicle that stops reporting for a lease is
+// not alive, and its instance shows NOT_ALIVE_NO_WRITERS to the engine.
+Qos task_report_qos(double lease_seconds);
+
+}  // namespace csl::dds

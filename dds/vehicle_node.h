@@ -1,0 +1,110 @@
+#pragma once
+// One vehicle as its own process (cslvehicle; docs/DDS.md): the simulated airframe and
+// its primitives (sim/fleet), its agent of the distributed CCS protocol
+// (sim/ccs/protocol_agent.h, used through its interface), talking only over DDS. Each
+// round, every `round_seconds` of simulated time (wall time / speed):
+//   - reads the latest Task_State (rt/csl/task_state) and the other vehicles' protocol
+//     messages (rt/csl/ccs/agent_message), each sample dropped with probability `drop`
+//     (a test knob for message loss);
+//   - flies from its time to now;
+//   - gives its agent the open tasks (the Task_State's open tasks less those done or
+//     being flown by any vehicle it hears), its pose and the task it flies, the messages,
+//     and runs one protocol round; broadcasts its message;
+//   - flies the task it started, then its own agreed claims in order;
+//   - reports to the engine (rt/csl/ccs/task_report; its liveliness is the heartbeat)
+//     and, once per simulated second or on a change of task, its RESOURCE.
+// A peer not heard for the lease (plus half a second) has left, as the engine decides.
+#include <atomic>
+#include <chrono>
+#include <iosfwd>
+#include <map>
+#include <memory>
+#include <optional>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "dds/codec.h"
+#include "dds/endpoint.h"
+#include "dds/entity.h"
+#include "sim/ccs/dubins_cost_model.h"
+#include "sim/ccs/protocol_agent.h"
+#include "sim/fleet/fleet.h"
+#include "sim/runner/sim_inputs.h"
+
+namespace csl::dds {
+
+struct VehicleNodeOptions {
+  sim_runner::VehicleSpec vehicle;
+  int domain = 0;
+  std::string config_xml;
+  double speed = 1;            // simulated seconds per wall second
+  double drop = 0;             // probability that a received sample is dropped
+  double lease_seconds = 1.5;  // wall seconds
+  double round_seconds = 0.25; // simulated seconds per protocol round
+  std::uint64_t seed = 1;      // of the drops
+  std::ostream* log = nullptr; // a line per task started and done
+};
+
+// The shortest wall interval between rounds, whatever --speed: 100 rounds per second.
+inline constexpr double kMinRoundWallSeconds = 0.01;
+
+class VehicleNode {
+ public:
+  static std::unique_ptr<VehicleNode> open(VehicleNodeOptions options, std::string& error);
+  ~VehicleNode();
+
+  // Runs rounds until `stop` becomes true.
+  void run(const std::atomic<bool>& stop);
+  // One round now.
+  void round();
+
+  [[nodiscard]] const std::string& id() const { return options_.vehicle.id; }
+
+ private:
+  struct Endpoints;
+  VehicleNode(VehicleNodeOptions options, std::unique_ptr<Endpoints> endpoints);
+  [[nodiscard]] double now() const;
+  [[nodiscard]] bool dropped();
+  void read_tasks();
+  void fly(double now);
+  std::vector<AgentWire> read_messages(double now);
+  void bid(double now, const std::vector<AgentWire>& messages);
+  void assign_plan();
+  void report(double now);
+  [[nodiscard]] std::vector<std::string> open_view(double now) const;
+  [[nodiscard]] bool engine_open(const std::string& task) const;
+
+  VehicleNodeOptions options_;
+  std::unique_ptr<Endpoints> endpoints_;
+  std::chrono::steady_clock::time_point start_;
+  std::mt19937_64 rng_;
+  sim::Fleet fleet_;  // this one vehicle, in a frame at its start
+  ccs::DubinsCostModel model_;
+  ccs::TaskBook book_;  // definitions are added or replaced, never removed (the agent's)
+  std::map<std::string, ir::TaskRecord> tasks_;  // the latest Task_State
+  std::set<std::string> done_;  // done here, not yet done in the Task_State
+  struct Peer {
+    double heard = 0;
+    std::string flying;
+    std::vector<std::string> done;
+  };
+  std::map<std::string, Peer> peers_;
+  std::unique_ptr<ccs::ProtocolAgent> agent_;
+  struct Started {
+    std::string task;
+    double start = 0, seconds = 0;
+    sim::Pose end;
+    bool closed = false;
+  };
+  std::optional<Started> started_;
+  std::vector<std::string> open_;  // the agent's open tasks this round
+  std::vector<PlanStep> settled_plan_;
+  TaskReport last_report_;
+  std::chrono::steady_clock::time_point last_report_write_;
+  double next_resource_ = 0;
+  bool task_changed_ = true;
+};
+
+}  // namespace csl::dds

@@ -48,6 +48,16 @@ int Child::wait() {
   return -1;
 }
 
+std::optional<int> Child::poll() {
+  if (reaped_) return std::nullopt;
+  int status = 0;
+  if (::waitpid(pid_, &status, WNOHANG) != pid_) return std::nullopt;
+  reaped_ = true;
+  if (WIFEXITED(status)) return WEXITSTATUS(status);
+  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
+  return -1;
+}
+
 void Child::kill(int signal) {
   if (pid_ > 0 && !reaped_) ::kill(pid_, signal);
 }

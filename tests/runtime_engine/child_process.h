@@ -2,6 +2,7 @@
 // Running cslrun as a child process (posix_spawn), with its stderr captured in a file.
 #include <sys/types.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -18,6 +19,9 @@ class Child {
   int wait();
   void kill(int signal);
   [[nodiscard]] bool started() const { return pid_ > 0; }
+  [[nodiscard]] pid_t pid() const { return pid_; }
+  // The exit code (as wait()) if the child has ended, without blocking.
+  [[nodiscard]] std::optional<int> poll();
 
  private:
   pid_t pid_ = -1;

@@ -1,0 +1,343 @@
+// cslvehicle, cslfleet and cslrun --dds as separate processes over DDS (docs/DDS.md), on
+// the paper's figures. Every test has its own DDS domain (its index and the pid), runs at
+// --speed 40 so that a mission of minutes takes seconds, waits on conditions (never on
+// fixed sleeps) with generous bounds, and kills every process it started (Child's
+// destructor).
+#include <gtest/gtest.h>
+#include <fmt/format.h>
+#include <signal.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <map>
+#include <memory>
+#include <sstream>
+#include <thread>
+
+#include "runtime/engine/sqlite_db.h"
+#include "sim/runner/summary.h"
+#include "tests/runtime_engine/child_process.h"
+#include "tests/runtime_engine/engine_fixture.h"
+
+namespace csl::dds {
+namespace {
+
+using runtime::testing::Child;
+using runtime::testing::TempDir;
+using sim_runner::HistoryEvent;
+using Clock = std::chrono::steady_clock;
+
+constexpr double kSpeed = 40;
+constexpr double kWait = 90;  // seconds: the bound of every wait (a loaded 2-core machine)
+
+std::string example(const std::string& name) {
+  return std::string(CSL_SOURCE_DIR) + "/examples/" + name;
+}
+
+std::string read(const std::string& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+bool wait_until(const std::function<bool()>& condition, double seconds = kWait) {
+  const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
+  while (Clock::now() < deadline) {
+    if (condition()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  return condition();
+}
+
+struct VehicleAt {
+  std::string id;
+  double lat, lon, yaw;
+};
+// The two UAVs of examples/fleets/two-uavs.xml.
+const VehicleAt kUav1{"uav1", 35.6970, -120.7950, 90};
+const VehicleAt kUav2{"uav2", 35.6920, -120.7950, 90};
+
+class World {
+ public:
+  // `index`: the test's own number (0..10): domains of different tests never meet.
+  explicit World(int index) : domain_(1 + index * 20 + static_cast<int>(::getpid() % 20)) {}
+
+  Child& vehicle(const VehicleAt& v, std::vector<std::string> extra = {}) {
+    std::vector<std::string> args = {"--id", v.id, "--lat", fmt::format("{}", v.lat), "--lon",
+                                     fmt::format("{}", v.lon), "--yaw", fmt::format("{}", v.yaw),
+                                     "--domain", std::to_string(domain_), "--speed",
+                                     fmt::format("{}", kSpeed)};
+    args.insert(args.end(), extra.begin(), extra.end());
+    auto& child = vehicles_[v.id];
+    child = std::make_unique<Child>(CSLVEHICLE_PATH, args, log_of(v.id));
+    return *child;
+  }
+  Child& vehicle_process(const std::string& id) { return *vehicles_.at(id); }
+
+  Child& engine(const std::string& initial, const std::string& until = "done") {
+    std::vector<std::string> args = {"--dds", "--domain", std::to_string(domain_), "--out",
+                                     dir_ / "out", "--rpl-dir", dir_ / "rpl", "--until", until,
+                                     "--speed", fmt::format("{}", kSpeed), "--no-sync", "-q"};
+    if (!initial.empty()) {
+      args.push_back("--initial");
+      args.push_back(initial);
+    }
+    std::filesystem::create_directories(dir_.path() / "rpl");
+    engine_ = std::make_unique<Child>(CSLRUN_PATH, args, log_of("engine"));
+    return *engine_;
+  }
+  // The engine's exit code once it ends, within kWait.
+  int engine_end() {
+    std::optional<int> code;
+    wait_until([&] { return (code = engine_->poll()).has_value(); });
+    return code.value_or(-1);
+  }
+
+  [[nodiscard]] std::string log_of(const std::string& name) const { return dir_ / (name + ".log"); }
+  [[nodiscard]] std::string log(const std::string& name) const { return read(log_of(name)); }
+  [[nodiscard]] bool logged(const std::string& name, const std::string& text) const {
+    return log(name).find(text) != std::string::npos;
+  }
+  // Which vehicle logged "flying TASK" first, within kWait; empty if none.
+  std::string flier_of(const std::string& task) const {
+    std::string who;
+    wait_until([&] {
+      for (const auto& [id, child] : vehicles_) {
+        if (logged(id, fmt::format("{}: flying {}\n", id, task))) who = id;
+      }
+      return !who.empty();
+    });
+    return who;
+  }
+  // How many times any vehicle logged "done TASK".
+  int flown(const std::string& task) const {
+    int n = 0;
+    for (const auto& [id, child] : vehicles_) {
+      const std::string text = log(id), line = fmt::format("{}: done {}\n", id, task);
+      for (auto at = text.find(line); at != std::string::npos; at = text.find(line, at + 1)) ++n;
+    }
+    return n;
+  }
+
+  std::vector<HistoryEvent> history() const {
+    std::string error;
+    auto db = runtime::sql::Database::open(dir_ / "out/journal.sqlite", error,
+                                           runtime::sql::Database::Mode::Existing);
+    if (!db) return {};
+    return sim_runner::read_task_history(*db, error).value_or(std::vector<HistoryEvent>{});
+  }
+  std::string dir(const std::string& name) const { return dir_ / name; }
+  [[nodiscard]] int domain() const { return domain_; }
+
+ private:
+  int domain_;
+  TempDir dir_;
+  std::map<std::string, std::unique_ptr<Child>> vehicles_;
+  std::unique_ptr<Child> engine_;
+};
+
+// The events of one task, and what they say.
+struct TaskLog {
+  std::vector<HistoryEvent> events;
+  [[nodiscard]] int count(ir::TaskStatus s) const {
+    int n = 0;
+    for (const auto& e : events) n += e.to == s ? 1 : 0;
+    return n;
+  }
+  [[nodiscard]] std::string agent_of(ir::TaskStatus s) const {
+    for (const auto& e : events) {
+      if (e.to == s) return e.agent;
+    }
+    return "";
+  }
+  [[nodiscard]] std::optional<double> when(ir::TaskStatus s) const {
+    for (const auto& e : events) {
+      if (e.to == s) return e.time;
+    }
+    return std::nullopt;
+  }
+};
+TaskLog of(const std::vector<HistoryEvent>& history, const std::string& task) {
+  TaskLog t;
+  for (const auto& e : history) {
+    if (e.task == task) t.events.push_back(e);
+  }
+  return t;
+}
+
+using ir::TaskStatus;
+
+std::vector<pid_t> children_of(pid_t pid) {
+  std::istringstream in(read(fmt::format("/proc/{}/task/{}/children", pid, pid)));
+  std::vector<pid_t> out;
+  for (pid_t p = 0; in >> p;) out.push_back(p);
+  return out;
+}
+
+TEST(DdsProcesses, Fig5WithTwoVehicleProcessesFliesTasksOneAndTwoAtOnceThenMissionsTwoAndThree) {
+  World w(0);
+  Child fleet(CSLFLEET_PATH,
+              {"up", "--fleet", example("fleets/two-uavs.xml"), "--domain",
+               std::to_string(w.domain()), "--speed", fmt::format("{}", kSpeed)},
+              w.log_of("fleet"));
+  // cslfleet shows two cslvehicle children.
+  ASSERT_TRUE(wait_until([&] { return children_of(fleet.pid()).size() == 2; }));
+  for (pid_t child : children_of(fleet.pid())) {
+    std::string exe;
+    wait_until([&] {  // the child's exec may not have happened yet
+      exe = std::filesystem::read_symlink(fmt::format("/proc/{}/exe", child)).filename().string();
+      return exe == "cslvehicle";
+    });
+    EXPECT_EQ(exe, "cslvehicle");
+  }
+  w.engine(example("fig5-constrained-concurrency.xml"));
+  ASSERT_EQ(w.engine_end(), 0) << w.log("engine");
+  const auto h = w.history();
+  const TaskLog t1 = of(h, "1"), t2 = of(h, "2");
+  ASSERT_EQ(t1.count(TaskStatus::Done), 1) << w.log("engine");
+  ASSERT_EQ(t2.count(TaskStatus::Done), 1);
+  EXPECT_NE(t1.agent_of(TaskStatus::Done), t2.agent_of(TaskStatus::Done));
+  // At once: both assigned before either was done.
+  EXPECT_LT(std::max(*t1.when(TaskStatus::Assigned), *t2.when(TaskStatus::Assigned)),
+            std::min(*t1.when(TaskStatus::Done), *t2.when(TaskStatus::Done)));
+  // Then missions 2 and 3, after both border tasks.
+  for (const char* task : {"3", "4"}) {
+    const TaskLog t = of(h, task);
+    ASSERT_EQ(t.count(TaskStatus::Done), 1) << task;
+    EXPECT_GE(*t.when(TaskStatus::Done), *t2.when(TaskStatus::Done));
+  }
+  fleet.kill(SIGTERM);
+  EXPECT_EQ(fleet.wait(), 0);
+  EXPECT_NE(read(w.log_of("fleet")).find("cslfleet: stopping 2 vehicles"), std::string::npos);
+}
+
+// The vehicle flying task 1 fails (`signal`): within the lease and a cycle the engine has
+// it back to todo; the other vehicle does it, and it is done exactly once.
+void lose_the_vehicle_flying_task_1(int index, int signal) {
+  World w(index);
+  w.vehicle(kUav1);
+  w.vehicle(kUav2);
+  w.engine(example("fig5-constrained-concurrency.xml"));
+  const std::string flier = w.flier_of("1");
+  ASSERT_FALSE(flier.empty()) << w.log("engine");
+  const std::string other = flier == "uav1" ? "uav2" : "uav1";
+  const auto failed = Clock::now();
+  w.vehicle_process(flier).kill(signal);
+  ASSERT_TRUE(wait_until([&] { return w.logged("engine", "vehicle " + flier + " lost"); }));
+  const double noticed = std::chrono::duration<double>(Clock::now() - failed).count();
+  EXPECT_LT(noticed, 1.5 + 2.0) << "the lease is 1.5 s (and a loaded machine)";
+  ASSERT_EQ(w.engine_end(), 0) << w.log("engine");
+  const TaskLog t1 = of(w.history(), "1");
+  EXPECT_EQ(t1.count(TaskStatus::Done), 1);
+  EXPECT_EQ(t1.agent_of(TaskStatus::Done), other);
+  EXPECT_GE(t1.count(TaskStatus::Todo), 2);  // created, and back when its vehicle was lost
+  EXPECT_EQ(w.flown("1"), 1);
+  w.vehicle_process(flier).kill(SIGKILL);  // a stopped one, too
+}
+
+TEST(DdsProcesses, KilledVehicleItsTaskBackToTodoWithinTheLeaseAndDoneOnceByTheOther) {
+  lose_the_vehicle_flying_task_1(1, SIGKILL);
+}
+
+TEST(DdsProcesses, HungVehicleSigstopIsNoticedTheSameWay) {
+  lose_the_vehicle_flying_task_1(2, SIGSTOP);
+}
+
+TEST(DdsProcesses, AVehicleStartedLateJoinsAndGetsWork) {
+  World w(3);
+  w.vehicle(kUav1);
+  w.engine(example("fig5-constrained-concurrency.xml"));
+  ASSERT_FALSE(w.flier_of("1").empty() && w.flier_of("2").empty());
+  w.vehicle(kUav2);
+  ASSERT_EQ(w.engine_end(), 0) << w.log("engine");
+  const auto h = w.history();
+  int by_late = 0;
+  for (const char* task : {"1", "2", "3", "4"}) {
+    const TaskLog t = of(h, task);
+    EXPECT_EQ(t.count(TaskStatus::Done), 1) << task;
+    by_late += t.agent_of(TaskStatus::Done) == "uav2" ? 1 : 0;
+    EXPECT_EQ(w.flown(task), 1) << task;
+  }
+  EXPECT_GE(by_late, 1);
+}
+
+TEST(DdsProcesses, EngineKilledAndRestartedOnItsOutResumesAndTheVehiclesKeepTheirTasks) {
+  World w(4);
+  w.vehicle(kUav1);
+  w.vehicle(kUav2);
+  Child& first = w.engine(example("fig5-constrained-concurrency.xml"));
+  const std::string f1 = w.flier_of("1"), f2 = w.flier_of("2");
+  ASSERT_FALSE(f1.empty() || f2.empty()) << w.log("engine");
+  first.kill(SIGKILL);
+  EXPECT_EQ(first.wait(), 128 + SIGKILL);
+  w.engine(example("fig5-constrained-concurrency.xml"));
+  ASSERT_EQ(w.engine_end(), 0) << w.log("engine");
+  const auto h = w.history();
+  for (const auto& [task, flier] : {std::pair{"1", f1}, std::pair{"2", f2}}) {
+    const TaskLog t = of(h, task);
+    EXPECT_EQ(t.count(TaskStatus::Done), 1) << task;
+    EXPECT_EQ(t.agent_of(TaskStatus::Done), flier) << task;
+    EXPECT_EQ(t.count(TaskStatus::Assigned), 1) << task << ": kept, never re-assigned";
+    EXPECT_EQ(w.flown(task), 1) << task;
+  }
+  for (const char* task : {"3", "4"}) EXPECT_EQ(of(h, task).count(TaskStatus::Done), 1) << task;
+}
+
+TEST(DdsProcesses, TwentyVehicleProcessesOnOneMachine) {
+  World w(5);
+  for (int i = 0; i < 20; ++i) {
+    w.vehicle({fmt::format("uav{}", i + 1), 35.6920 + 0.002 * (i % 5), -120.7950 - 0.002 * (i / 5), 90},
+              {"--quiet"});
+  }
+  w.engine(example("fig5-constrained-concurrency.xml"));
+  ASSERT_TRUE(wait_until([&] {
+    const std::string log = w.log("engine");
+    int joined = 0;
+    for (auto at = log.find(" joined\n"); at != std::string::npos; at = log.find(" joined\n", at + 1)) {
+      ++joined;
+    }
+    return joined == 20;
+  })) << w.log("engine");
+  ASSERT_EQ(w.engine_end(), 0) << w.log("engine");
+  const auto h = w.history();
+  for (const char* task : {"1", "2", "3", "4"}) EXPECT_EQ(of(h, task).count(TaskStatus::Done), 1) << task;
+}
+
+TEST(DdsProcesses, ThirtyPercentLossOnTheVehiclesReceiveSideEveryTaskDoneExactlyOnce) {
+  World w(6);
+  w.vehicle(kUav1, {"--drop", "0.3", "--seed", "7"});
+  w.vehicle(kUav2, {"--drop", "0.3", "--seed", "8"});
+  w.engine(example("fig5-constrained-concurrency.xml"));
+  ASSERT_EQ(w.engine_end(), 0) << w.log("engine");
+  const auto h = w.history();
+  for (const char* task : {"1", "2", "3", "4"}) {
+    EXPECT_EQ(of(h, task).count(TaskStatus::Done), 1) << task;
+    EXPECT_EQ(w.flown(task), 1) << task;
+  }
+}
+
+TEST(DdsProcesses, Fig8PatchesThroughTheRplFolderWhileTheVehicleFlies) {
+  World w(7);
+  w.vehicle({"uav1", 35.6970, -120.7950, 90});
+  // Until 600 s: a run whose only task is a patrol (a track task) is done at once.
+  w.engine("", "600");
+  runtime::testing::publish_rpl(w.dir("rpl"), 1, read(example("fig8/1.xml")));
+  ASSERT_FALSE(w.flier_of("1").empty()) << w.log("engine");  // the patrol
+  runtime::testing::publish_rpl(w.dir("rpl"), 2, read(example("fig8/2.xml")));
+  ASSERT_FALSE(w.flier_of("2").empty()) << w.log("engine");  // the visit point
+  runtime::testing::publish_rpl(w.dir("rpl"), 3, read(example("fig8/3.xml")));
+  ASSERT_EQ(w.engine_end(), 0) << w.log("engine");
+  const auto h = w.history();
+  EXPECT_EQ(of(h, "1").count(TaskStatus::Cancelled), 1);
+  const TaskLog t2 = of(h, "2");
+  EXPECT_EQ(t2.count(TaskStatus::Done), 1);
+  EXPECT_EQ(t2.count(TaskStatus::Assigned), 1);
+  EXPECT_TRUE(of(h, "3").events.empty());  // the update created no task
+}
+
+}  // namespace
+}  // namespace csl::dds

@@ -59,7 +59,7 @@ VehicleNode::VehicleNode(VehicleNodeOptions options, std::unique_ptr<Endpoints> 
   // 1.5 x task time + 5 s: a process that dies is noticed in wall seconds.
   ccs::ProtocolOptions protocol;
   protocol.timeout_factor = 0;
-  protocol.timeout_margin_seconds = (options_.lease_seconds + 0.5) * options_.speed;
+  protocol.timeout_margin_seconds = agent_timeout();
   const sim::Vehicle& self = fleet_.vehicles().front();
   agent_ = std::make_unique<ccs::ProtocolAgent>(
       ccs::Agent{v.id, self.pose(), v.params.speed, v.params.turn_radius}, book_, model_, protocol,
@@ -72,6 +72,8 @@ double VehicleNode::now() const {
   return options_.speed *
          std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
+
+double VehicleNode::agent_timeout() const { return options_.lease_seconds * options_.speed; }
 
 bool VehicleNode::dropped() {
   if (options_.drop <= 0) return false;
@@ -151,7 +153,10 @@ std::vector<std::string> VehicleNode::open_view(double now) const {
   std::set<std::string> taken(done_.begin(), done_.end());
   const sim::Vehicle& self = fleet_.vehicles().front();
   if (const auto flying = self.current_task()) taken.insert(*flying);
-  const double timeout = (options_.lease_seconds + 0.5) * options_.speed;
+  // Two rounds after the agent's own timeout: the agent has dropped a dead peer from its
+  // epoch before that peer's task reopens here. (The other way round, the epoch the
+  // reopened task starts would grant the dead member another timeout's grace.)
+  const double timeout = agent_timeout() + 2 * options_.round_seconds;
   for (const auto& [peer, p] : peers_) {
     if (now - p.heard > timeout) continue;
     if (!p.flying.empty()) taken.insert(p.flying);

@@ -13,7 +13,7 @@
 //   - flies the task it started, then its own agreed claims in order;
 //   - reports to the engine (rt/csl/ccs/task_report; its liveliness is the heartbeat)
 //     and, once per simulated second or on a change of task, its RESOURCE.
-// A peer not heard for the lease (plus half a second) has left, as the engine decides.
+// A peer not heard for the lease has left, as the engine decides for vehicles.
 #include <atomic>
 #include <chrono>
 #include <iosfwd>
@@ -66,6 +66,8 @@ class VehicleNode {
   struct Endpoints;
   VehicleNode(VehicleNodeOptions options, std::unique_ptr<Endpoints> endpoints);
   [[nodiscard]] double now() const;
+  // Simulated seconds without a peer's message after which the agent drops it: the lease.
+  [[nodiscard]] double agent_timeout() const;
   [[nodiscard]] bool dropped();
   void read_tasks();
   void fly(double now);

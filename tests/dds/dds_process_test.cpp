@@ -154,6 +154,8 @@ struct TaskLog {
     }
     return "";
   }
+  // The agent of the last event (the one the task is assigned to now).
+  [[nodiscard]] std::string last_agent() const { return events.empty() ? "" : events.back().agent; }
   [[nodiscard]] std::optional<double> when(ir::TaskStatus s) const {
     for (const auto& e : events) {
       if (e.to == s) return e.time;
@@ -272,8 +274,14 @@ TEST(DdsProcesses, EngineKilledAndRestartedOnItsOutResumesAndTheVehiclesKeepThei
   Child& first = w.engine(example("fig5-constrained-concurrency.xml"));
   const std::string f1 = w.flier_of("1"), f2 = w.flier_of("2");
   ASSERT_FALSE(f1.empty() || f2.empty()) << w.log("engine");
+  // The flying vehicles' reports reach the journal within a few cycles.
+  ASSERT_TRUE(wait_until([&] {
+    const auto h = w.history();
+    return of(h, "1").last_agent() == f1 && of(h, "2").last_agent() == f2;
+  }));
   first.kill(SIGKILL);
   EXPECT_EQ(first.wait(), 128 + SIGKILL);
+  const auto before = w.history();
   w.engine(example("fig5-constrained-concurrency.xml"));
   ASSERT_EQ(w.engine_end(), 0) << w.log("engine");
   const auto h = w.history();
@@ -281,7 +289,9 @@ TEST(DdsProcesses, EngineKilledAndRestartedOnItsOutResumesAndTheVehiclesKeepThei
     const TaskLog t = of(h, task);
     EXPECT_EQ(t.count(TaskStatus::Done), 1) << task;
     EXPECT_EQ(t.agent_of(TaskStatus::Done), flier) << task;
-    EXPECT_EQ(t.count(TaskStatus::Assigned), 1) << task << ": kept, never re-assigned";
+    // Kept: no assignment and no return to todo after the restart.
+    EXPECT_EQ(t.count(TaskStatus::Assigned), of(before, task).count(TaskStatus::Assigned)) << task;
+    EXPECT_EQ(t.count(TaskStatus::Todo), of(before, task).count(TaskStatus::Todo)) << task;
     EXPECT_EQ(w.flown(task), 1) << task;
   }
   for (const char* task : {"3", "4"}) EXPECT_EQ(of(h, task).count(TaskStatus::Done), 1) << task;

@@ -1,0 +1,15 @@
+# csl_msgs/msg/AgentMessage on rt/csl/ccs/agent_message: a vehicle's protocol message of
+# one round. QoS: BEST_EFFORT, VOLATILE, KEEP_LAST 1 per sender (@key).
+string sender
+float64 send_time
+int32 epoch_number
+string[] epoch_members
+string[] epoch_tasks
+Claim[] claims
+Bid[] bids
+float64 lat
+float64 lon
+float64 yaw
+float64 current_task_seconds
+string flying       # the task it flies; empty: none
+string[] done       # done by it, not yet done in the Task_State

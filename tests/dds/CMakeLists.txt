@@ -1,7 +1,7 @@
 # The DDS transport as users run it: cslvehicle, cslfleet and cslrun --dds as processes
 # (docs/DDS.md). Each test has its own DDS domain; every process is killed at the end.
 csl_test(csl_dds_tests
-  SOURCES dds_process_test.cpp dds_codec_test.cpp ../runtime_engine/child_process.cpp
+  SOURCES dds_process_test.cpp dds_codec_test.cpp engine_port_test.cpp ../runtime_engine/child_process.cpp
           ../runtime_engine/engine_fixture.cpp
   DEPS csl_dds csl_sim_runner csl_runtime_engine fmt::fmt)
 target_compile_definitions(csl_dds_tests PRIVATE

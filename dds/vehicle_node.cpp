@@ -101,14 +101,7 @@ void VehicleNode::read_tasks() {
       sim::TaskGeometry geometry = sim::task_geometry(*r.definition, fleet_.frame());
       const bool updated = known != tasks_.end() && known->second.definition &&
                            book_.contains(r.id) &&
-                           (known->second.definition->points.size() != r.definition->points.size() ||
-                            known->second.definition->radius != r.definition->radius ||
-                            known->second.definition->width != r.definition->width ||
-                            !std::equal(r.definition->points.begin(), r.definition->points.end(),
-                                        known->second.definition->points.begin(),
-                                        [](const ast::Point& a, const ast::Point& b) {
-                                          return a.lat == b.lat && a.lon == b.lon && a.alt == b.alt;
-                                        }));
+                           !sim::same_flight(*known->second.definition, *r.definition);
       if (updated && self.replace_geometry(r.id, geometry) && started_ && started_->task == r.id) {
         started_.reset();  // a mission update: re-estimated from here
       }

@@ -12,4 +12,18 @@ TaskGeometry task_geometry(const ast::Primitive& primitive, const LocalFrame& fr
   return geometry;
 }
 
+bool same_flight(const ast::Primitive& a, const ast::Primitive& b) {
+  if (a.behavior != b.behavior || a.dimension != b.dimension || a.radius != b.radius ||
+      a.width != b.width || a.points.size() != b.points.size()) {
+    return false;
+  }
+  for (std::size_t i = 0; i < a.points.size(); ++i) {
+    if (a.points[i].lat != b.points[i].lat || a.points[i].lon != b.points[i].lon ||
+        a.points[i].alt != b.points[i].alt) {
+      return false;
+    }
+  }
+  return true;
+}
+
 }  // namespace csl::sim

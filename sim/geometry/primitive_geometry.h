@@ -8,4 +8,8 @@ namespace csl::sim {
 
 TaskGeometry task_geometry(const ast::Primitive& primitive, const LocalFrame& frame);
 
+// Whether two primitives fly the same (behaviour, dimension, radius, width, points; not
+// their locations in a file): a changed one is a mission update.
+[[nodiscard]] bool same_flight(const ast::Primitive& a, const ast::Primitive& b);
+
 }  // namespace csl::sim

@@ -9,24 +9,6 @@
 #include "sim/geometry/primitive_geometry.h"
 
 namespace csl::sim_runner {
-namespace {
-
-bool same_definition(const ast::Primitive& a, const ast::Primitive& b) {
-  if (a.behavior != b.behavior || a.dimension != b.dimension || a.radius != b.radius ||
-      a.width != b.width || a.points.size() != b.points.size()) {
-    return false;
-  }
-  for (std::size_t i = 0; i < a.points.size(); ++i) {
-    if (a.points[i].lat != b.points[i].lat || a.points[i].lon != b.points[i].lon ||
-        a.points[i].alt != b.points[i].alt) {
-      return false;
-    }
-  }
-  return true;
-}
-
-}  // namespace
-
 FleetPort::FleetPort(sim::LocalFrame frame, std::unique_ptr<Allocator> allocator,
                      FleetPortOptions options)
     : fleet_(std::move(frame)),
@@ -59,7 +41,7 @@ void FleetPort::publish(const ir::TaskState& changed) {
     }
     sim::TaskGeometry geometry = sim::task_geometry(*r.definition, fleet_.frame());
     const bool updated =
-        known != open_.end() && !same_definition(*known->second.record.definition, *r.definition);
+        known != open_.end() && !sim::same_flight(*known->second.record.definition, *r.definition);
     if (updated) {
       // A mission update: the vehicle holding the task re-plans it, and keeps it.
       for (sim::Vehicle& v : fleet_.vehicles()) {

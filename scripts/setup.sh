@@ -43,9 +43,14 @@ if ! command -v node >/dev/null || ! command -v npm >/dev/null; then
   "${as_root[@]}" apt-get update -qq
   DEBIAN_FRONTEND=noninteractive "${as_root[@]}" apt-get install -y -qq --no-install-recommends nodejs npm >/dev/null
 fi
-if [ ! -d tests/lsp/node_modules ]; then
-  (cd tests/lsp && npm ci --no-audit --no-fund)
-fi
+# The operator page's libraries (server/page: d3, @viz-js/viz, embedded into cslrun at
+# build time) and its browser tests' driver (tests/page: playwright-core, with Debian's
+# chromium above; it never downloads a browser).
+for dir in tests/lsp server/page tests/page; do
+  if [ ! -d "$dir/node_modules" ]; then
+    (cd "$dir" && npm ci --no-audit --no-fund)
+  fi
+done
 
 jobs=$(nproc 2>/dev/null || echo 2)
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCSL_WERROR=ON >/dev/null

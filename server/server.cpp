@@ -15,12 +15,15 @@
 
 #include "analysis/prepatch.h"
 #include "analysis/prepatch_render.h"
+#include "frontend/dot/dot_writer.h"
 #include "frontend/load.h"
 #include "frontend/xml/xml_writer.h"
 #include "ir/checker.h"
+#include "runtime/core/export.h"
 #include "runtime/engine/rpl_folder.h"
 #include "server/history.h"
 #include "server/kml_feed.h"
+#include "server/page_assets.h"
 #include "server/patch_scope.h"
 #include "server/state_json.h"
 #include "support/numbers.h"
@@ -34,14 +37,6 @@ constexpr const char* kCookie = "csl_session";
 constexpr int kStreamWaitMs = 200;
 // A comment line keeps idle streams (and proxies) alive.
 constexpr double kKeepAliveSeconds = 15;
-
-constexpr const char* kPlaceholderPage = R"(<!DOCTYPE html>
-<html lang="en"><head><meta charset="utf-8"><title>CSL operator server</title></head>
-<body><h1>CSL operator server</h1>
-<p>The operator page is not written yet. The API is under <code>/api/v1/</code>
-(<a href="/api/v1/state">state</a>, <a href="/api/v1/patches">patches</a>,
-<a href="/api/v1/events">events</a>); docs/SERVER.md describes it.</p></body></html>
-)";
 
 std::string cookie_value(const httplib::Request& req, std::string_view name) {
   const std::string cookies = req.get_header_value("Cookie");
@@ -80,6 +75,22 @@ void send_error(httplib::Response& res, int status, const std::string& message,
                 const Diagnostics* diagnostics = nullptr) {
   res.status = status;
   res.set_content(error_json(message, diagnostics), kJson);
+}
+
+void serve_page_asset(const std::string& path, httplib::Response& res) {
+  const PageAsset* asset = find_page_asset(path);
+  if (asset == nullptr) {
+    send_error(res, 404, fmt::format("no such resource: GET {}", path));
+    return;
+  }
+  res.set_header("Cache-Control", "no-cache");
+  // Sent as it is, from the binary: httplib would compress a body (brotli at its
+  // highest quality takes seconds over the 1.3 MB of viz-global.js), not a provider's.
+  const std::string_view body = asset->body;
+  res.set_content_provider(body.size(), std::string(asset->content_type),
+                           [body](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+                             return sink.write(body.data() + offset, length);
+                           });
 }
 
 std::string media_type(const httplib::Request& req) {
@@ -172,7 +183,30 @@ void Server::Impl::routes() {
       res.set_redirect("/", 303);
       return;
     }
-    res.set_content(kPlaceholderPage, "text/html; charset=utf-8");
+    serve_page_asset("/", res);
+  });
+
+  // The page's own files (docs/PAGE.md): embedded, public (they hold no run data).
+  http.Get(R"(/page/[A-Za-z0-9._/@-]{1,200})",
+           [this](const httplib::Request& req, httplib::Response& res) {
+             serve_page_asset(req.path, res);
+           });
+
+  http.Get("/api/v1/me", [this](const httplib::Request& req, httplib::Response& res) {
+    if (auto user = authenticate(req, res)) res.set_content(me_json(*user), kJson);
+  });
+
+  http.Get("/api/v1/controller.dot", [this](const httplib::Request& req, httplib::Response& res) {
+    if (!authenticate(req, res)) return;
+    if (auto s = snapshot(res)) {
+      res.set_content(frontend::write_dot(runtime::controller_document(*s->state)),
+                      "text/vnd.graphviz");
+    }
+  });
+
+  http.Get("/api/v1/tracks", [this](const httplib::Request& req, httplib::Response& res) {
+    if (!authenticate(req, res)) return;
+    res.set_content(tracks_json(store.tracks()), kJson);
   });
 
   http.Get("/api/v1/state", [this](const httplib::Request& req, httplib::Response& res) {

@@ -7,6 +7,7 @@
 
 #include <cerrno>
 #include <chrono>
+#include <cmath>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
@@ -20,6 +21,24 @@ namespace {
 double steady_seconds() {
   return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
       .count();
+}
+
+// Metres over the ground between two reports (a local flat approximation: reports are
+// a cycle apart, metres to a few hundred metres).
+double ground_distance(const TrackPoint& a, const TrackPoint& b) {
+  constexpr double kEarthRadius = 6371008.8;  // mean radius, metres
+  constexpr double kRadians = 3.14159265358979323846 / 180;
+  const double north = (b.lat - a.lat) * kRadians * kEarthRadius;
+  const double east =
+      (b.lon - a.lon) * kRadians * kEarthRadius * std::cos((a.lat + b.lat) / 2 * kRadians);
+  return std::hypot(north, east);
+}
+
+bool same_report(const ir::ResourceRecord& a, const ir::ResourceRecord& b) {
+  return a.task_id == b.task_id && a.status == b.status && a.status_time == b.status_time &&
+         a.lat == b.lat && a.lon == b.lon && a.alt == b.alt && a.yaw == b.yaw &&
+         a.velocity == b.velocity && a.fuel_level == b.fuel_level &&
+         a.battery_level == b.battery_level && a.error_message == b.error_message;
 }
 
 nlohmann::json cycle_event(const runtime::CycleView& view) {
@@ -77,7 +96,7 @@ void SnapshotStore::published(const runtime::CycleView& view) {
       push_event("cycle", cycle_event(view).dump());
     }
   }
-  if (view.resources_changed) record_positions(view.state.resources());
+  if (view.resources_changed) record_positions(view.state.resources(), view.time);
 }
 
 void SnapshotStore::record_patch(const runtime::PatchRecord& record) {
@@ -91,28 +110,44 @@ void SnapshotStore::record_patch(const runtime::PatchRecord& record) {
   entry.time = record.time;
 }
 
-void SnapshotStore::record_positions(const ir::ResourceState& resources) {
+void SnapshotStore::record_positions(const ir::ResourceState& resources, double time) {
   nlohmann::json vehicles = nlohmann::json::array();
   {
     std::lock_guard lock(events_mutex_);
     for (const ir::ResourceRecord& r : resources.resources) {
       Track& track = tracks_[r.agent_id];
+      const bool first = track.vehicle.empty();
       track.vehicle = r.agent_id;
-      track.points.push_back({r.lat, r.lon, r.alt});
+      // A report that changed nothing (the same record again) is no news of the vehicle:
+      // its age (the page's "last report") goes on growing.
+      const TrackPoint point{r.lat, r.lon, r.alt, time};
+      const bool moved = first || track.points.empty() || track.points.back().lat != r.lat ||
+                         track.points.back().lon != r.lon || track.points.back().alt != r.alt;
+      const bool changed = moved || !last_records_.contains(r.agent_id) ||
+                           !same_report(last_records_.at(r.agent_id), r);
+      if (changed) track.reported = time;
+      if (!first && moved && !track.points.empty()) {
+        track.distance += ground_distance(track.points.back(), point);
+      }
+      last_records_[r.agent_id] = r;
+      track.points.push_back(point);
       while (track.points.size() > limits_.track_points) track.points.pop_front();
       vehicles.push_back({{"id", r.agent_id},
                           {"lat", r.lat},
                           {"lon", r.lon},
                           {"alt", r.alt},
                           {"heading", r.yaw ? nlohmann::json(*r.yaw) : nlohmann::json()},
-                          {"task", r.task_id ? nlohmann::json(*r.task_id) : nlohmann::json()}});
+                          {"task", r.task_id ? nlohmann::json(*r.task_id) : nlohmann::json()},
+                          {"distance", track.distance},
+                          {"reported", track.reported}});
     }
   }
   if (vehicles.empty()) return;
   const double now = steady_seconds();
   if (now - last_vehicle_event_ < limits_.vehicle_event_seconds) return;
   last_vehicle_event_ = now;
-  push_event("vehicles", nlohmann::json{{"vehicles", std::move(vehicles)}}.dump());
+  push_event("vehicles",
+             nlohmann::json{{"time", time}, {"vehicles", std::move(vehicles)}}.dump());
 }
 
 void SnapshotStore::push_event(std::string type, std::string data) {

@@ -36,6 +36,7 @@ struct Snapshot {
 
 struct TrackPoint {
   double lat = 0, lon = 0, alt = 0;  // degrees, metres
+  double time = 0;                   // the run's time of the report
 };
 
 struct Event {
@@ -106,13 +107,15 @@ class SnapshotStore final : public runtime::StateObserver {
   struct Track {
     std::string vehicle;
     std::deque<TrackPoint> points;
+    double distance = 0;  // metres flown since the server first saw it (every report, not only the kept points)
+    double reported = 0;  // the run's time of its last report that changed its record
   };
   [[nodiscard]] std::vector<Track> tracks() const;
 
  private:
   void push_event(std::string type, std::string data);
   void record_patch(const runtime::PatchRecord& record);
-  void record_positions(const ir::ResourceState& resources);
+  void record_positions(const ir::ResourceState& resources, double time);
   void log_author(std::int64_t number, const std::string& author);
 
   StoreLimits limits_;
@@ -129,6 +132,7 @@ class SnapshotStore final : public runtime::StateObserver {
   std::deque<Event> events_;
   std::int64_t next_event_id_ = 1;
   std::map<std::string, Track> tracks_;
+  std::map<std::string, ir::ResourceRecord> last_records_;  // each vehicle's last report
   double last_vehicle_event_ = -1e300;  // steady-clock seconds
 };
 

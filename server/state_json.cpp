@@ -54,6 +54,16 @@ json tokens_json(const runtime::CslState& state) {
   return out;
 }
 
+// A primitive's points as [lat, lon, alt] (alt null when not written), for the page's map.
+json points_json(const ir::MissionNode& m) {
+  json points = json::array();
+  if (!m.primitive) return points;
+  for (const ast::Point& p : m.primitive->points) {
+    points.push_back({p.lat, p.lon, p.alt ? json(*p.alt) : json()});
+  }
+  return points;
+}
+
 json controller_json(const ir::Net& net) {
   json missions = json::array();
   for (std::size_t i = 0; i < net.mission_count(); ++i) {
@@ -63,7 +73,8 @@ json controller_json(const ir::Net& net) {
                         {"name", m.name ? json(*m.name) : json()},
                         {"parent", m.parent.valid() ? json(net.mission(m.parent).id) : json()},
                         {"primitive", m.primitive ? json(ir::to_string(m.primitive->kind()))
-                                                  : json()}});
+                                                  : json()},
+                        {"points", points_json(m)}});
   }
   json transitions = json::array();
   for (std::size_t i = 0; i < net.transition_count(); ++i) {
@@ -88,6 +99,23 @@ std::string state_json(const Snapshot& snapshot) {
          {"tokens", tokens_json(state)},
          {"controller", controller_json(state.net())}};
   return j.dump();
+}
+
+std::string me_json(const User& user) {
+  return json{{"name", user.name}, {"role", to_string(user.role)}, {"scope", user.scope}}.dump();
+}
+
+std::string tracks_json(const std::vector<SnapshotStore::Track>& tracks) {
+  json out = json::array();
+  for (const SnapshotStore::Track& t : tracks) {
+    json points = json::array();
+    for (const TrackPoint& p : t.points) points.push_back({p.time, p.lat, p.lon, p.alt});
+    out.push_back({{"vehicle", t.vehicle},
+                   {"distance", t.distance},
+                   {"reported", t.reported},
+                   {"points", std::move(points)}});
+  }
+  return json{{"tracks", std::move(out)}}.dump();
 }
 
 std::string error_json(const std::string& message, const Diagnostics* diagnostics) {

@@ -4,6 +4,7 @@
 #include <string>
 
 #include "server/snapshot_store.h"
+#include "server/users.h"
 #include "support/diagnostics.h"
 #include "support/source.h"
 
@@ -11,6 +12,10 @@ namespace csl::server {
 
 // GET /api/v1/state: {"time","cycle","next_rpl","tasks","resources","tokens","controller"}.
 std::string state_json(const Snapshot& snapshot);
+// GET /api/v1/me: {"name","role","scope"}, so the page shows what its user may do.
+std::string me_json(const User& user);
+// GET /api/v1/tracks: {"tracks":[{"vehicle","distance","reported","points":[[time,lat,lon,alt]]}]}.
+std::string tracks_json(const std::vector<SnapshotStore::Track>& tracks);
 // {"error": message, "diagnostics": [{"line","column","severity","message"}]}: the
 // diagnostics located in `sources` (the submitted text), line 0 when unlocated.
 std::string error_json(const std::string& message, const Diagnostics* diagnostics = nullptr);

@@ -1,0 +1,102 @@
+// The operator page: wires the model to the API, the event stream and the views. Each
+// view is a module of its own (map, net, tasks, editor, vehicles, timeline) that reads
+// the model and subscribes to its topics; window.cslPage exposes them for scripts, the
+// tests and a graphical editor (issue 17).
+import { api } from "./api.js";
+import { connectEvents, stats } from "./events.js";
+import { Model } from "./model.js";
+import { MapView } from "./map.js";
+import { NetView } from "./net.js";
+import { TasksView } from "./tasks.js";
+import { EditorView } from "./editor.js";
+import { VehiclesView } from "./vehicles.js";
+import { TimelineView } from "./timeline.js";
+
+const $ = (id) => document.getElementById(id);
+
+// Fetches again what an event said changed, at most one request of each kind at a time
+// (a burst of events costs one reload, not one each). Not a polling loop: only events
+// start it.
+function coalesced(load) {
+  let running = null, again = false;
+  const run = () => {
+    if (running) { again = true; return running; }
+    running = load().catch((e) => console.error(e)).finally(() => {
+      running = null;
+      if (again) { again = false; run(); }
+    });
+    return running;
+  };
+  return run;
+}
+
+async function start() {
+  const model = new Model();
+  const views = {
+    map: new MapView($("map"), model),
+    net: new NetView($("net"), model),
+    tasks: new TasksView($("tasks"), { status: $("task-filter-status"), vehicle: $("task-filter-vehicle"),
+                                       clear: $("task-filter-clear"), count: $("task-count") }, model),
+    vehicles: new VehiclesView($("vehicles").querySelector("tbody"), model),
+    editor: new EditorView({ editor: $("patch-editor"), highlight: $("patch-highlight"), gutter: $("patch-gutter"),
+                             check: $("patch-check"), applySlot: $("patch-apply-slot"), result: $("patch-result"),
+                             history: $("patch-history").querySelector("tbody"), roleNote: $("role-note") }, model),
+    timeline: new TimelineView({ svg: $("timeline"), scrub: $("timeline-scrub"), time: $("timeline-time"),
+                                 live: $("timeline-live"), mode: $("timeline-mode") }, model),
+  };
+  window.cslPage = { model, views, stats, api };
+
+  try {
+    model.me = await api.me();
+  } catch (e) {
+    if (e.status === 401) { $("login").hidden = false; $("layout").hidden = true; return; }
+    throw e;
+  }
+  $("user").textContent = `${model.me.name} (${model.me.role})`;
+  $("scope-note").textContent = model.me.role === "operator" && model.me.scope.length
+    ? `scope: ${model.me.scope.join(", ")} (outlined in the controller)` : "";
+  model.emit("me");
+
+  const reloadState = coalesced(async () => model.loadState(await api.state()));
+  const reloadPatches = coalesced(async () => model.loadPatches(await api.patches()));
+  const reloadAll = coalesced(async () => {
+    const [state, tracks, patches] = await Promise.all([api.state(), api.tracks(), api.patches()]);
+    model.loadState(state);
+    model.loadTracks(tracks);
+    model.loadPatches(patches);
+    model.loadHistory(await api.history(0, state.time));
+  });
+
+  connectEvents({
+    hello: () => reloadAll(),
+    resync: () => reloadAll(),
+    cycle: (e) => {
+      const again = model.applyCycle(e);
+      if (again.refetchState) reloadState();
+      if (again.refetchPatches) reloadPatches();
+    },
+    vehicles: (e) => model.applyVehicles(e),
+    open: () => { $("connection").textContent = "live"; $("connection").className = "conn-up"; },
+    error: () => { $("connection").textContent = "reconnecting"; $("connection").className = "conn-down"; },
+  });
+  model.on("time", () => { $("run-clock").textContent = `t = ${model.live.time.toFixed(2)} s, cycle ${model.live.cycle}`; });
+
+  $("map-fit").addEventListener("click", () => views.map.fit());
+  $("map-unfollow").addEventListener("click", () => model.follow(null));
+  model.on("follow", (id) => { $("map-unfollow").hidden = !id; if (id) $("map-unfollow").textContent = `Stop following ${id}`; });
+  const background = () => {
+    const file = $("map-bg-file").files[0];
+    const bounds = $("map-bg-bounds").value.split(",").map(Number);
+    if (!file || bounds.length !== 4 || bounds.some(Number.isNaN)) return;
+    views.map.setBackground(URL.createObjectURL(file), bounds);
+  };
+  $("map-bg-file").addEventListener("change", background);
+  $("map-bg-bounds").addEventListener("change", background);
+}
+
+start().catch((e) => {
+  const p = document.createElement("p");
+  p.className = "fatal";
+  p.textContent = `The page failed to start: ${e.message}`;
+  document.body.prepend(p);
+});

@@ -1,0 +1,85 @@
+// The controller (#net) as the paper draws it: the server's Graphviz text
+// (GET /api/v1/controller.dot: missions as places listing their tasks, a filled circle
+// per token, transitions as bars, input arcs labelled with condition and action,
+// composites as clusters) laid out by Graphviz in WebAssembly (@viz-js/viz). It is drawn
+// again, at most once per `kRedrawMs`, after a change to the controller or the tokens;
+// a transition that fired is highlighted for `kFiredMs`.
+import { api } from "./api.js";
+
+const kRedrawMs = 500;
+const kFiredMs = 2000;
+
+export class NetView {
+  constructor(element, model) {
+    this.element = element;
+    this.model = model;
+    this.viz = window.Viz ? window.Viz.instance() : Promise.reject(new Error("viz-js is missing"));
+    this.pending = false;
+    this.lastDraw = 0;
+    this.firedUntil = new Map();  // transition -> performance.now() deadline
+    model.on("controller", () => this.schedule());
+    model.on("fired", (ids) => this.fired(ids));
+    model.on("selection", () => this.mark());
+    model.on("me", () => this.mark());
+    element.addEventListener("click", (e) => {
+      const node = e.target.closest("[data-mission-id]");
+      if (node) this.model.select(node.getAttribute("data-mission-id"));
+    });
+  }
+
+  schedule() {
+    if (this.pending) return;
+    this.pending = true;
+    const wait = Math.max(0, this.lastDraw + kRedrawMs - performance.now());
+    setTimeout(() => this.draw().finally(() => { this.pending = false; }), wait);
+  }
+
+  async draw() {
+    this.lastDraw = performance.now();
+    try {
+      const [viz, dot] = await Promise.all([this.viz, api.controllerDot()]);
+      const svg = viz.renderSVGElement(dot);
+      svg.removeAttribute("width");
+      svg.removeAttribute("height");
+      this.element.replaceChildren(svg);
+      // Graphviz names each node by its DOT id: "m:ID" missions, "t:ID" transitions,
+      // "cluster_ID" composites.
+      for (const g of svg.querySelectorAll("g.node, g.cluster")) {
+        const title = g.querySelector("title")?.textContent || "";
+        if (title.startsWith("m:")) g.setAttribute("data-mission-id", title.slice(2));
+        else if (title.startsWith("t:")) g.setAttribute("data-transition-id", title.slice(2));
+        else if (title.startsWith("cluster_")) {
+          g.setAttribute("data-mission-id", title.slice(8));
+          g.setAttribute("data-composite", "");
+        }
+      }
+      this.mark();
+      this.element.dispatchEvent(new CustomEvent("net-drawn", { bubbles: true }));
+    } catch (e) {
+      this.element.textContent = `The controller cannot be drawn: ${e.message}`;
+    }
+  }
+
+  fired(ids) {
+    const until = performance.now() + kFiredMs;
+    for (const id of ids) this.firedUntil.set(id, until);
+    this.mark();
+    setTimeout(() => this.mark(), kFiredMs + 50);
+  }
+
+  // Selection, firing highlight and the user's scope, as classes on the drawn nodes.
+  mark() {
+    const now = performance.now();
+    const selected = this.model.selectedMission;
+    const scope = this.model.me && this.model.me.role === "operator" ? this.model.me.scope : [];
+    for (const g of this.element.querySelectorAll("[data-mission-id]")) {
+      const id = g.getAttribute("data-mission-id");
+      g.classList.toggle("selected", id === selected);
+      if (g.hasAttribute("data-composite")) g.classList.toggle("in-scope", scope.includes(id));
+    }
+    for (const g of this.element.querySelectorAll("[data-transition-id]")) {
+      const until = this.firedUntil.get(g.getAttribute("data-transition-id"));
+      g.classList.toggle("fired", until !== undefined && until > now);
+    }
+  }
+}

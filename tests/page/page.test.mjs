@@ -1,0 +1,145 @@
+// The operator page in a real browser (docs/PAGE.md): Debian's chromium driven by
+// playwright-core against cslrun --sim --serve on an ephemeral port, one server per test.
+//   CSLRUN=build/driver/cslrun/cslrun node --test tests/page/page.test.mjs
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { readdirSync } from "node:fs";
+import { launchBrowser, makeUsers, startServer, tempDir, source, join, rmSync } from "./harness.mjs";
+
+const cslrun = process.env.CSLRUN;
+assert.ok(cslrun, "set CSLRUN to the cslrun binary");
+
+const fig5 = ["--fleet", join(source, "examples/fleets/two-uavs.xml"),
+              "--initial", join(source, "examples/fig5-constrained-concurrency.xml"), "--speed", "5"];
+const zones = ["--fleet", join(source, "examples/fleets/two-uavs.xml"),
+               "--initial", join(source, "tests/server/data/zones.csl"), "--speed", "5"];
+const kWait = 15000;  // generous: the machine may be loaded
+
+let dir, browser, users;
+const servers = [];
+
+before(async () => {
+  dir = tempDir();
+  users = makeUsers(cslrun, dir, [["viewer", "viewer"], ["ann", "operator"], ["zed", "operator", "--scope", "Z"]]);
+  browser = await launchBrowser();
+});
+
+after(async () => {
+  for (const s of servers) await s.stop();
+  if (browser) await browser.close();
+  rmSync(dir, { recursive: true, force: true });
+});
+
+// A fresh server and a page logged in as `who` through /?token=.
+async function open(args, who) {
+  const server = await startServer(cslrun, dir, [...args, "--users", users.file]);
+  servers.push(server);
+  const page = await browser.context.newPage();
+  page.setDefaultTimeout(kWait);
+  const errors = [];
+  page.on("pageerror", (e) => errors.push(e.message));
+  await page.goto(`${server.base}/?token=${users.tokens[who]}`);
+  assert.equal(new URL(page.url()).search, "", "the token left the address");
+  return { server, page, errors };
+}
+
+async function finish({ server, page, errors }) {
+  await page.close();
+  await server.stop();
+  assert.deepEqual(errors, [], "the page threw");
+}
+
+async function typePatch(page, text) {
+  await page.fill("#patch-editor", text);
+}
+
+test("logging in through /?token= shows the two vehicles of Figure 5 moving, the tasks and the patch hooks", async () => {
+  const run = await open(fig5, "ann");
+  const { page } = run;
+  await page.waitForFunction(() => document.querySelectorAll("[data-vehicle-id]").length === 2);
+  await page.waitForFunction(() => document.querySelectorAll("[data-task-id]").length >= 2);
+  for (const hook of ["#patch-editor", "#patch-check", "#patch-apply", "#patch-result", "#map"]) {
+    assert.equal(await page.locator(hook).count(), 1, hook);
+  }
+  const positions = () => page.$$eval("[data-vehicle-id]", (rows) => rows.map((r) => `${r.dataset.lat},${r.dataset.lon}`));
+  const first = await positions();
+  await page.waitForFunction((before) => {
+    const now = [...document.querySelectorAll("[data-vehicle-id]")].map((r) => `${r.dataset.lat},${r.dataset.lon}`);
+    return now.every((p, i) => p !== before[i]);
+  }, first);
+  assert.equal(await page.locator("#map [data-map-vehicle-id]").count(), 2, "both vehicles are on the map");
+  await page.waitForSelector("#net [data-transition-id='T1']");
+  await finish(run);
+});
+
+test("a patch that adds a mission with a token shows its task in the table and its mission on the map", async () => {
+  const run = await open(fig5, "ann");
+  const { page } = run;
+  await page.waitForSelector("[data-task-id]");
+  page.on("dialog", (d) => d.accept());
+  await typePatch(page, "rpl {\n  add mission P = visit point (35.71, -120.77);\n  add token p1 in P;\n}\n");
+  await page.click("#patch-apply");
+  await page.waitForSelector("#patch-result [data-patch-number]");
+  await page.waitForSelector("#tasks [data-task-id='p1']");
+  await page.waitForSelector("#map [data-mission-id='P']");
+  await page.waitForSelector("#patch-history [data-patch-number='1'].patch-applied");
+  await page.waitForSelector("#patch-result.result-applied");
+  await finish(run);
+});
+
+test("a patch with an error shows the diagnostic at its line", async () => {
+  const run = await open(fig5, "ann");
+  const { page } = run;
+  await page.waitForSelector("[data-task-id]");
+  await typePatch(page, "rpl {\n  add mission P = visit point (35.71, -120.77);\n  add token p1 in NOPE;\n}\n");
+  await page.click("#patch-check");
+  await page.waitForSelector("#patch-result.result-refused");
+  await page.waitForSelector("#patch-gutter .diag-error[data-line='3']");
+  await page.waitForSelector("#patch-highlight .code-line.diag-error[data-line='3']");
+  const item = await page.textContent("#patch-result li[data-line='3']");
+  assert.match(item, /NOPE/);
+  assert.equal(await page.locator("#patch-gutter [data-line='2'].diag-error").count(), 0, "line 2 is not marked");
+  await finish(run);
+});
+
+test("a delete whose check warns asks for confirmation, and cancelling applies nothing", async () => {
+  const run = await open(fig5, "ann");
+  const { page, server } = run;
+  await page.waitForSelector("#tasks [data-task-id='1'][data-status='assigned']");
+  let asked = "";
+  page.on("dialog", (d) => { asked = d.message(); d.dismiss(); });
+  await typePatch(page, "rpl {\n  delete mission 1;\n}\n");
+  await page.click("#patch-apply");
+  await page.waitForSelector("#patch-result.result-cancelled");
+  assert.match(asked, /warned/);
+  assert.match(await page.textContent("#patch-result"), /cancelled tasks: .*1/);
+  const patches = await page.evaluate(async () => (await (await fetch("/api/v1/patches")).json()).patches);
+  assert.deepEqual(patches, [], "no patch was submitted");
+  assert.deepEqual(readdirSync(join(server.out, "rpl")).filter((f) => f.endsWith(".xml")), []);
+  await finish(run);
+});
+
+test("a viewer has no Apply", async () => {
+  const run = await open(fig5, "viewer");
+  const { page } = run;
+  await page.waitForFunction(() => document.querySelectorAll("[data-vehicle-id]").length === 2);
+  await page.waitForSelector("#role-note:has-text('viewer')");
+  assert.equal(await page.locator("#patch-apply").count(), 0);
+  assert.equal(await page.locator("#patch-check").isDisabled(), true);
+  await finish(run);
+});
+
+test("an operator sees its scope, and a patch outside it gets the server's refusal shown", async () => {
+  const run = await open(zones, "zed");
+  const { page } = run;
+  await page.waitForSelector("#net [data-composite][data-mission-id='Z'].in-scope");
+  assert.match(await page.textContent("#role-note"), /inside Z/);
+  await typePatch(page, "rpl {\n  add mission P = visit point (35.71, -120.77);\n}\n");
+  await page.click("#patch-apply");
+  await page.waitForSelector("#patch-result.result-refused");
+  assert.match(await page.textContent("#patch-result"), /Refused by the server: .*outside your scope \(Z\)/);
+  await page.waitForSelector("#patch-gutter .diag-error[data-line='2']");
+  const patches = await page.evaluate(async () => (await (await fetch("/api/v1/patches")).json()).patches);
+  assert.deepEqual(patches, []);
+  await finish(run);
+});

@@ -129,7 +129,7 @@ done
 code=$(curl -s -m 5 -D "$work/headers" -o /dev/null -w '%{http_code}' "$base/?token=$tok_ann")
 [[ $code == 303 ]] && grep -qi 'Set-Cookie: csl_session=.*HttpOnly; SameSite=Strict' "$work/headers" && grep -qi '^Location: /' "$work/headers" \
   && pass "/?token sets the session cookie and redirects" || fail "/?token: $code $(cat "$work/headers")"
-expect "the placeholder page" 200 "$base/"
+expect "the operator page" 200 "$base/"
 expect "cookie POST without Origin" 403 -H "Cookie: csl_session=$tok_ann" -H 'Content-Type: text/plain' --data-binary "$ok_patch" "$base/api/v1/patches?dry_run=1"
 expect "cookie POST from another origin" 403 -H "Cookie: csl_session=$tok_ann" -H 'Origin: http://evil.example' -H 'Content-Type: text/plain' --data-binary "$ok_patch" "$base/api/v1/patches?dry_run=1"
 expect "cookie POST from the same origin" 200 -H "Cookie: csl_session=$tok_ann" -H "Origin: $base" -H 'Content-Type: text/plain' --data-binary "$zone_patch" "$base/api/v1/patches?dry_run=1"

@@ -3,10 +3,13 @@
 // in-process to an httplib::Client.
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include <filesystem>
 #include <fstream>
 
 #include "frontend/load.h"
+#include "runtime/core/state_editor.h"
 #include "runtime/engine/engine.h"
 #include "runtime/engine/sqlite_db.h"
 #include "server/patch_scope.h"
@@ -256,6 +259,46 @@ TEST(SnapshotStore, ReplaysEventsAfterAnIdAndAsksForAResyncOnceTheyAreGone) {
   EXPECT_FALSE(e.store.events_after(500)) << "an id from before a restart: resync";
 }
 
+// What a vehicles event says of each vehicle: the page's distance flown and report age.
+void publish_positions(SnapshotStore& store, runtime::CslState& state, double time,
+                       std::vector<ir::ResourceRecord> records) {
+  runtime::StateEditor(state, nullptr).set_resources(ir::ResourceState{"fleet", time, std::move(records)});
+  const std::string none;
+  runtime::CycleView view{static_cast<std::int64_t>(time * 4), time, state, false, true, nullptr,
+                          runtime::DocumentTexts{none, none, none, none}, 1};
+  store.published(view);
+}
+
+ir::ResourceRecord at(double lat, double lon) {
+  ir::ResourceRecord r;
+  r.agent_id = "uav1";
+  r.lat = lat;
+  r.lon = lon;
+  r.alt = 100;
+  return r;
+}
+
+TEST(SnapshotStore, AddsUpTheDistanceEachVehicleFlewAndWhenItLastReportedSomethingNew) {
+  SnapshotStore store{StoreLimits{16, 2, 0}};  // two track points kept, every report an event
+  runtime::CslState state;
+  publish_positions(store, state, 0, {at(35.7, -120.8)});
+  publish_positions(store, state, 1, {at(35.701, -120.8)});   // 111.2 m north
+  publish_positions(store, state, 2, {at(35.701, -120.799)}); // 90.3 m east at 35.7 degrees
+  publish_positions(store, state, 3, {at(35.701, -120.799)}); // the same report again
+  auto tracks = store.tracks();
+  ASSERT_EQ(tracks.size(), 1u);
+  EXPECT_NEAR(tracks[0].distance, 111.2 + 90.3, 0.5) << "every report counts, not only the kept points";
+  EXPECT_EQ(tracks[0].points.size(), 2u);
+  EXPECT_EQ(tracks[0].reported, 2) << "a report that changed nothing is no news";
+  EXPECT_EQ(tracks[0].points.back().time, 3);
+  auto events = store.events_after(0);
+  ASSERT_TRUE(events);
+  const auto last = nlohmann::json::parse(events->back().data);
+  EXPECT_EQ(last["time"], 3);
+  EXPECT_NEAR(last["vehicles"][0]["distance"].get<double>(), 201.5, 0.5);
+  EXPECT_EQ(last["vehicles"][0]["reported"], 2);
+}
+
 // The API in-process, over the engine above.
 struct LiveServer {
   ObservedEngine e;
@@ -344,6 +387,69 @@ TEST(Server, KnowsLoopbackAddresses) {
   EXPECT_TRUE(is_loopback("localhost"));
   EXPECT_FALSE(is_loopback("0.0.0.0"));
   EXPECT_FALSE(is_loopback("192.168.1.4"));
+}
+
+}  // namespace
+}  // namespace csl::server
+
+namespace csl::server {
+namespace {
+
+TEST(Server, ServesTheOperatorPageAndItsLibrariesFromTheBinaryWithoutAToken) {
+  LiveServer s;
+  auto c = s.client();
+  auto page = c.Get("/");
+  ASSERT_TRUE(page);
+  EXPECT_EQ(page->status, 200);
+  EXPECT_EQ(page->get_header_value("Content-Type"), "text/html; charset=utf-8");
+  EXPECT_NE(page->body.find("id=\"patch-editor\""), std::string::npos);
+  for (const char* path : {"/page/js/main.js", "/page/js/map.js", "/page/page.css",
+                           "/page/lib/d3.min.js", "/page/lib/viz-global.js"}) {
+    auto r = c.Get(path);
+    ASSERT_TRUE(r) << path;
+    EXPECT_EQ(r->status, 200) << path;
+    EXPECT_FALSE(r->body.empty()) << path;
+  }
+  for (const char* path : {"/page/js/nope.js", "/page/../server.cpp", "/page/%2e%2e/server.h",
+                           "/page/index.html"}) {
+    auto r = c.Get(path);
+    ASSERT_TRUE(r) << path;
+    EXPECT_EQ(r->status, 404) << path;
+  }
+}
+
+TEST(Server, TellsAUserItsNameRoleAndScope) {
+  LiveServer s;
+  auto none = s.client().Get("/api/v1/me");
+  ASSERT_TRUE(none);
+  EXPECT_EQ(none->status, 401);
+  auto me = s.client().Get("/api/v1/me", s.auth());
+  ASSERT_TRUE(me);
+  EXPECT_EQ(me->body, R"({"name":"admin","role":"admin","scope":[]})");
+}
+
+TEST(Server, DrawsTheLiveControllerForGraphvizAndListsTheTracks) {
+  LiveServer s;
+  auto c = s.client();
+  auto r = c.Post("/api/v1/patches", s.auth(),
+                  "rpl {\n  add mission M = visit point (1, 2);\n  add token k in M;\n}\n",
+                  "text/plain");
+  ASSERT_TRUE(r);
+  ASSERT_EQ(r->status, 202) << r->body;
+  s.e.cycle();
+  auto dot = c.Get("/api/v1/controller.dot", s.auth());
+  ASSERT_TRUE(dot);
+  EXPECT_EQ(dot->status, 200);
+  EXPECT_EQ(dot->body.rfind("digraph csl {", 0), 0u) << dot->body;
+  EXPECT_NE(dot->body.find("\"m:M\""), std::string::npos) << dot->body;
+  EXPECT_NE(dot->body.find("&#9679; Task k"), std::string::npos) << "the token is drawn";
+  auto state = c.Get("/api/v1/state", s.auth());
+  ASSERT_TRUE(state);
+  EXPECT_NE(state->body.find(R"("points":[[1.0,2.0,null]])"), std::string::npos) << state->body;
+  auto tracks = c.Get("/api/v1/tracks", s.auth());
+  ASSERT_TRUE(tracks);
+  EXPECT_EQ(tracks->status, 200);
+  EXPECT_EQ(tracks->body, R"({"tracks":[]})") << "the engine here has no fleet";
 }
 
 }  // namespace

@@ -36,8 +36,8 @@ try {
     const q = (p) => s[Math.min(s.length - 1, Math.floor(p * s.length))];
     return s.length ? `n=${s.length} p50=${q(0.5).toFixed(2)} ms p95=${q(0.95).toFixed(2)} ms max=${s[s.length - 1].toFixed(2)} ms` : "n=0";
   };
-  console.log(`all events:      ${summary(durations)}`);
-  for (const type of ["cycle", "vehicles"]) {
+  console.log(`all events:      ${summary(durations.filter((_, i) => types[i] !== "reload"))}`);
+  for (const type of ["cycle", "vehicles", "reload"]) {
     console.log(`${type.padEnd(16)} ${summary(durations.filter((_, i) => types[i] === type))}`);
   }
   const tasks = await page.$$eval("[data-task-id]", (r) => r.length);

@@ -22,9 +22,9 @@ try {
   await page.click("#patch-apply");
   await page.waitForSelector("#tasks [data-task-id='4']");
   await page.waitForTimeout(6000);  // let the vehicles fly a little
-  await page.click("#map [data-mission-id='1']");
+  await page.locator("#map [data-mission-id='1']").dispatchEvent("click");
   await page.screenshot({ path: join(outDir, "page-live.png"), fullPage: true });
-  await page.click("#map [data-mission-id='1']");
+  await page.locator("#map [data-mission-id='1']").dispatchEvent("click");
   await page.fill("#patch-editor", "rpl {\n  delete mission 4;\n  add token 5 in NOPE;\n}\n");
   await page.click("#patch-check");
   await page.waitForSelector("#patch-result.result-refused");

@@ -6,6 +6,14 @@
 export const stats = { handled: 0, durations: [], types: [] };
 const kKeptDurations = 5000;
 
+// Records the time `work` took under `type` (also for the reloads events ask for).
+export function record(type, took) {
+  stats.handled += 1;
+  stats.durations.push(took);
+  stats.types.push(type);
+  if (stats.durations.length > kKeptDurations) { stats.durations.shift(); stats.types.shift(); }
+}
+
 function timed(type, handler) {
   return (message) => {
     const start = performance.now();
@@ -14,11 +22,7 @@ function timed(type, handler) {
     } catch (e) {
       console.error("event handler failed", e);
     }
-    const took = performance.now() - start;
-    stats.handled += 1;
-    stats.durations.push(took);
-    stats.types.push(type);
-    if (stats.durations.length > kKeptDurations) { stats.durations.shift(); stats.types.shift(); }
+    record(type, performance.now() - start);
   };
 }
 

@@ -3,7 +3,7 @@
 // the model and subscribes to its topics; window.cslPage exposes them for scripts, the
 // tests and a graphical editor (issue 17).
 import { api } from "./api.js";
-import { connectEvents, stats } from "./events.js";
+import { connectEvents, record, stats } from "./events.js";
 import { Model } from "./model.js";
 import { MapView } from "./map.js";
 import { NetView } from "./net.js";
@@ -57,7 +57,14 @@ async function start() {
     ? `scope: ${model.me.scope.join(", ")} (outlined in the controller)` : "";
   model.emit("me");
 
-  const reloadState = coalesced(async () => model.loadState(await api.state()));
+  // A reload an event asked for: the fetch is not the page's work, the update is (its
+  // time is recorded as "reload").
+  const reloadState = coalesced(async () => {
+    const state = await api.state();
+    const start = performance.now();
+    model.loadState(state);
+    record("reload", performance.now() - start);
+  });
   const reloadPatches = coalesced(async () => model.loadPatches(await api.patches()));
   const reloadAll = coalesced(async () => {
     const [state, tracks, patches] = await Promise.all([api.state(), api.tracks(), api.patches()]);

@@ -45,12 +45,19 @@ export class MapView {
     model.on("selection", () => this.drawGeometry());
     model.on("view", () => { this.drawGeometry(); this.drawMoving(); });
     model.on("follow", () => this.drawMoving());
-    new ResizeObserver(() => this.drawScreenLayers()).observe(svgElement);
+    // The size is kept from the observer: asking the element (getBoundingClientRect) in
+    // a redraw would force a layout of the whole page, 1,000 table rows included.
+    this.width = 600;
+    this.height = 400;
+    new ResizeObserver(([entry]) => {
+      this.width = entry.contentRect.width || 600;
+      this.height = entry.contentRect.height || 400;
+      this.drawScreenLayers();
+    }).observe(svgElement);
   }
 
   size() {
-    const r = this.svg.node().getBoundingClientRect();
-    return [r.width || 600, r.height || 400];
+    return [this.width, this.height];
   }
 
   // The origin is the first thing there is to draw (a vehicle or a mission point).
@@ -129,6 +136,12 @@ export class MapView {
     this.drawScreenLayers();
   }
 
+  // A track point as "x,y", projected once (a point keeps its text while it is kept).
+  projected(p) {
+    if (p.xy === undefined) p.xy = this.projection.project(p[1], p[2]).map((v) => v.toFixed(1)).join(",");
+    return p.xy;
+  }
+
   // Tracks and planned routes (zoomed group), then vehicles (screen space).
   drawMoving() {
     if (!this.projection) return;
@@ -137,7 +150,7 @@ export class MapView {
     const tracks = [];
     for (const [id, points] of this.model.tracks) {
       const shown = live ? points : points.filter((p) => p[0] <= run.time);
-      if (shown.length > 1) tracks.push({ id, d: "M" + shown.map((p) => this.projection.project(p[1], p[2]).join(",")).join("L") });
+      if (shown.length > 1) tracks.push({ id, d: "M" + shown.map((p) => this.projected(p)).join("L") });
     }
     this.trackLayer.selectAll("path").data(tracks, (t) => t.id).join("path").attr("class", "track").attr("d", (t) => t.d);
     // The CCS's plan: each vehicle's assigned tasks by step, from where it is.
@@ -174,20 +187,21 @@ export class MapView {
     if (!this.projection) return;
     const t = this.transform;
     const run = this.model.view();
-    const selected = this.model.selectedMission;
-    const points = (this.shapes || []).filter((s) => s.point);
-    this.pointLayer.selectAll("circle.mission").data(points, (s) => s.id).join("circle")
-      .attr("class", (s) => `mission status-${s.status}${s.id === selected ? " selected" : ""}`)
-      .attr("data-mission-id", (s) => s.id)
-      .attr("r", 7)
-      .attr("cx", (s) => t.applyX(s.xy[0][0])).attr("cy", (s) => t.applyY(s.xy[0][1]))
-      .on("click", (e, s) => { e.stopPropagation(); this.model.select(s.id); })
-      .selectAll("title").data((s) => [s]).join("title").text((s) => `Mission ${s.id} (${s.kind}): ${s.tasks} task(s), ${s.status}`);
+    // Points and the grid change only with the zoom, the size or the geometry: a
+    // vehicles event leaves them alone.
+    const key = `${t.x},${t.y},${t.k},${this.width},${this.height}`;
+    if (key !== this.drawnKey || this.shapes !== this.drawnShapes || this.model.selectedMission !== this.drawnSelection) {
+      this.drawnKey = key;
+      this.drawnShapes = this.shapes;
+      this.drawnSelection = this.model.selectedMission;
+      this.drawPoints();
+      this.drawGrid();
+    }
     const vehicles = [...run.vehicles.values()];
     const g = this.vehicleLayer.selectAll("g.vehicle").data(vehicles, (v) => v.id).join((enter) => {
       const e = enter.append("g").attr("class", "vehicle").attr("data-map-vehicle-id", (v) => v.id);
       e.append("path").attr("class", "icon").attr("d", "M0,-11L7,8L0,4L-7,8Z");
-      e.append("text").attr("class", "label").attr("x", 12).attr("y", 4);
+      e.append("text").attr("class", "label").attr("x", 10).attr("y", -8);
       e.on("click", (ev, v) => { ev.stopPropagation(); this.model.follow(v.id); });
       return e;
     });
@@ -197,7 +211,19 @@ export class MapView {
     }).classed("followed", (v) => v.id === this.model.followed);
     g.select("path.icon").attr("transform", (v) => `rotate(${v.heading ?? 0})`);
     g.select("text.label").text((v) => v.task ? `${v.id} → ${v.task}` : v.id);
-    this.drawGrid();
+  }
+
+  drawPoints() {
+    const t = this.transform;
+    const selected = this.model.selectedMission;
+    const points = (this.shapes || []).filter((s) => s.point);
+    this.pointLayer.selectAll("circle.mission").data(points, (s) => s.id).join((enter) => enter.append("circle")
+      .on("click", (e, s) => { e.stopPropagation(); this.model.select(s.id); }))
+      .attr("class", (s) => `mission status-${s.status}${s.id === selected ? " selected" : ""}`)
+      .attr("data-mission-id", (s) => s.id)
+      .attr("r", 7)
+      .attr("cx", (s) => t.applyX(s.xy[0][0])).attr("cy", (s) => t.applyY(s.xy[0][1]))
+      .selectAll("title").data((s) => [s]).join("title").text((s) => `Mission ${s.id} (${s.kind}): ${s.tasks} task(s), ${s.status}`);
   }
 
   // Grid lines every "nice" number of metres (about 100 px apart) and a scale bar.

@@ -11,11 +11,15 @@ export class VehiclesView {
   constructor(tbody, model) {
     this.tbody = d3.select(tbody);
     this.model = model;
-    for (const topic of ["vehicles", "time", "view", "follow"]) model.on(topic, () => this.draw());
+    this.drawnAt = null;
+    for (const topic of ["vehicles", "view", "follow"]) model.on(topic, () => this.draw());
+    // The ages grow with the run's time (a cycle event); a vehicles event drew already.
+    model.on("time", () => { if (this.model.view().time !== this.drawnAt) this.draw(); });
   }
 
   draw() {
     const run = this.model.view();
+    this.drawnAt = run.time;
     const vehicles = [...run.vehicles.values()].sort((a, b) => a.id.localeCompare(b.id));
     const rows = this.tbody.selectAll("tr").data(vehicles, (v) => v.id).join((enter) => {
       const tr = enter.append("tr").attr("data-vehicle-id", (v) => v.id);

@@ -72,7 +72,7 @@ test("logging in through /?token= shows the two vehicles of Figure 5 moving, the
   await finish(run);
 });
 
-test("a patch that adds a mission with a token shows its task in the table and its mission on the map", async () => {
+test("a patch that adds a mission with a token shows its task in the table and on the map, and not when scrubbed back before it", async () => {
   const run = await open(fig5, "ann");
   const { page } = run;
   await page.waitForSelector("[data-task-id]");
@@ -84,6 +84,13 @@ test("a patch that adds a mission with a token shows its task in the table and i
   await page.waitForSelector("#map [data-mission-id='P']");
   await page.waitForSelector("#patch-history [data-patch-number='1'].patch-applied");
   await page.waitForSelector("#patch-result.result-applied");
+  // Scrubbed back before the patch, the table shows the run as it was then.
+  await page.$eval("#timeline-scrub", (s) => { s.value = "0.5"; s.dispatchEvent(new Event("input")); });
+  await page.waitForSelector("#timeline-mode:has-text('scrubbed')");
+  await page.waitForSelector("#tasks [data-task-id='p1']", { state: "detached" });
+  await page.waitForSelector("#tasks [data-task-id='1']");
+  await page.click("#timeline-live");
+  await page.waitForSelector("#tasks [data-task-id='p1']");
   await finish(run);
 });
 

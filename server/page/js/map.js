@@ -33,14 +33,21 @@ export class MapView {
     this.pointLayer = this.svg.append("g").attr("class", "points");
     this.vehicleLayer = this.svg.append("g").attr("class", "vehicles");
     this.scaleBar = this.svg.append("g").attr("class", "scale-bar");
+    this.userMoved = false;  // until the user pans or zooms, the map fits what there is
     this.zoom = d3.zoom().scaleExtent([0.01, 200]).on("zoom", (e) => {
+      if (e.sourceEvent) this.userMoved = true;
       this.transform = e.transform;
       this.world.attr("transform", e.transform);
       this.drawScreenLayers();
     });
     this.svg.call(this.zoom).on("dblclick.zoom", null);
     model.on("tasks", () => this.drawGeometry());
-    model.on("controller", () => { this.ensureProjection(); this.drawGeometry(); });
+    // The first vehicles event may come before the controller: fit again when it does.
+    model.on("controller", () => {
+      this.ensureProjection();
+      if (!this.userMoved && !this.model.followed) this.fit();
+      this.drawGeometry();
+    });
     model.on("vehicles", () => { this.ensureProjection(); this.drawMoving(); });
     model.on("selection", () => this.drawGeometry());
     model.on("view", () => { this.drawGeometry(); this.drawMoving(); });

@@ -1,8 +1,10 @@
 // The page's event handling under load (docs/PERFORMANCE.md), a benchmark, not a timed
 // test: 20 simulated vehicles and 1,000 tasks (100 visit-point missions with 10 tokens
-// each), the page open in headless chromium for DURATION seconds; every SSE event's
-// handler time (performance.now() in the page: the model update and the synchronous
-// redraw of the map, tables and timeline) is collected and its p50, p95 and max printed.
+// each), the page open in headless chromium for DURATION seconds, a patch every 5 s;
+// every SSE event's handler time (performance.now() in the page: the model update and
+// the synchronous redraw of the map, tables and vehicles) is collected and its p50, p95
+// and max printed, and apart from them the reloads a patch asks for and the controller's
+// layout.
 //   CSLRUN=build/tools/cslrun/cslrun node tests/page/bench.mjs [DURATION=30]
 import { launchBrowser, startServer, tempDir, writeFileSync, rmSync, join } from "./harness.mjs";
 
@@ -29,15 +31,24 @@ try {
   await page.waitForFunction(() => document.querySelectorAll("[data-task-id]").length >= 1000, null, { timeout: 60000 });
   await page.waitForFunction(() => document.querySelectorAll("[data-vehicle-id]").length === 20);
   await page.evaluate(() => { window.cslPage.stats.durations.length = 0; window.cslPage.stats.types.length = 0; });
-  await page.waitForTimeout(duration * 1000);
+  // Every 5 s a patch adds a mission with a token: the page then reloads the state (1,000
+  // tasks) and lays the controller out again ("reload" and "net", off the handlers).
+  for (let waited = 0, n = 0; waited < duration; waited += 5, ++n) {
+    const status = await page.evaluate(async (k) => (await window.cslPage.api.postPatch(
+      `rpl {\n  add mission extra${k} = visit point (35.69, ${(-120.79 + 0.002 * k).toFixed(3)});\n  add token extra${k} in extra${k};\n}\n`,
+      { dryRun: false })).status, n);
+    if (status !== 202) throw new Error(`patch ${n}: HTTP ${status}`);
+    await page.waitForTimeout(Math.min(5, duration - waited) * 1000);
+  }
   const { durations, types } = await page.evaluate(() => ({ durations: [...window.cslPage.stats.durations], types: [...window.cslPage.stats.types] }));
   const summary = (list) => {
     const s = [...list].sort((a, b) => a - b);
     const q = (p) => s[Math.min(s.length - 1, Math.floor(p * s.length))];
     return s.length ? `n=${s.length} p50=${q(0.5).toFixed(2)} ms p95=${q(0.95).toFixed(2)} ms max=${s[s.length - 1].toFixed(2)} ms` : "n=0";
   };
-  console.log(`all events:      ${summary(durations.filter((_, i) => types[i] !== "reload"))}`);
-  for (const type of ["cycle", "vehicles", "reload"]) {
+  const handlers = durations.filter((_, i) => types[i] === "cycle" || types[i] === "vehicles" || types[i] === "hello" || types[i] === "resync");
+  console.log(`event handlers:  ${summary(handlers)}`);
+  for (const type of ["cycle", "vehicles", "reload", "net"]) {
     console.log(`${type.padEnd(16)} ${summary(durations.filter((_, i) => types[i] === type))}`);
   }
   const tasks = await page.$$eval("[data-task-id]", (r) => r.length);

@@ -5,6 +5,7 @@
 // again, at most once per `kRedrawMs`, after a change to the controller or the tokens;
 // a transition that fired is highlighted for `kFiredMs`.
 import { api } from "./api.js";
+import { record } from "./events.js";
 
 const kRedrawMs = 500;
 const kFiredMs = 2000;
@@ -38,6 +39,7 @@ export class NetView {
     this.lastDraw = performance.now();
     try {
       const [viz, dot] = await Promise.all([this.viz, api.controllerDot()]);
+      const start = performance.now();
       const svg = viz.renderSVGElement(dot);
       svg.removeAttribute("width");
       svg.removeAttribute("height");
@@ -54,6 +56,7 @@ export class NetView {
         }
       }
       this.mark();
+      record("net", performance.now() - start);  // the layout, off the event handlers
       this.element.dispatchEvent(new CustomEvent("net-drawn", { bubbles: true }));
     } catch (e) {
       this.element.textContent = `The controller cannot be drawn: ${e.message}`;

@@ -11,11 +11,15 @@ function cellText(t, key) {
   return typeof v === "number" ? v.toFixed(2) : String(v);
 }
 
+// One collator for every comparison: localeCompare with options builds one per call
+// (10,000 calls to sort 1,000 tasks).
+const kCollator = new Intl.Collator(undefined, { numeric: true });
+
 function compare(a, b) {
   if (typeof a === "number" && typeof b === "number") return a - b;
   if (a == null) return b == null ? 0 : 1;
   if (b == null) return -1;
-  return String(a).localeCompare(String(b), undefined, { numeric: true });
+  return kCollator.compare(String(a), String(b));
 }
 
 export class TasksView {
@@ -70,6 +74,10 @@ export class TasksView {
       tr.addEventListener("click", () => this.model.select(this.model.view().tasks.get(t.id)?.mission ?? null));
       this.rows.set(t.id, tr);
     }
+    // Rewritten only when something shown changed (reading 7,000 cells costs more).
+    const signature = kColumns.map((key) => t[key]).join("\u0000");
+    if (tr.csl_signature === signature) return tr;
+    tr.csl_signature = signature;
     tr.setAttribute("data-status", t.status);
     tr.className = `status-${t.status}`;
     kColumns.forEach((key, i) => {
@@ -86,7 +94,15 @@ export class TasksView {
     const shown = [...run.tasks.values()].filter((t) => this.visible(t));
     const key = this.sortKey, dir = this.sortDir;
     shown.sort((a, b) => dir * compare(a[key], b[key]) || compare(a.id, b.id));
-    this.tbody.replaceChildren(...shown.map((t) => this.row(t)));
+    // Only the rows out of place move (a new task, a changed order): rewriting 1,000 rows
+    // for one new task costs a layout of the whole table.
+    const rows = shown.map((t) => this.row(t));
+    const body = this.tbody;
+    rows.forEach((tr, i) => {
+      const here = body.children[i];
+      if (here !== tr) body.insertBefore(tr, here || null);
+    });
+    while (body.children.length > rows.length) body.lastElementChild.remove();
     for (const th of this.table.querySelectorAll("th[data-sort]")) {
       th.classList.toggle("sorted", th.getAttribute("data-sort") === key);
       th.classList.toggle("descending", th.getAttribute("data-sort") === key && dir < 0);

@@ -131,8 +131,12 @@ export class MapView {
         area: kind.endsWith("area"), point: kind.endsWith("point"),
       });
     }
-    this.shapes = shapes;
     const selected = this.model.selectedMission;
+    // Most task changes (a new agent, a new step) leave every mission's colour as it was.
+    const signature = `${selected}\u0000` + shapes.map((g) => `${g.id}\u0001${g.status}\u0001${g.tasks}\u0001${g.xy.join(" ")}`).join("\u0000");
+    if (signature === this.geometrySignature) return;
+    this.geometrySignature = signature;
+    this.shapes = shapes;
     this.geometryLayer.selectAll("path.mission").data(shapes.filter((s) => !s.point), (s) => s.id)
       .join("path")
       .attr("class", (s) => `mission status-${s.status}${s.id === selected ? " selected" : ""}${s.area ? " area" : ""}`)

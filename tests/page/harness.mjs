@@ -23,24 +23,23 @@ export function missingBrowser() {
   return null;
 }
 
+// Chromium with a fresh temporary profile (playwright's own, removed at close); each
+// context is a separate cookie jar, so tests logged in as different users can run at once.
 export async function launchBrowser() {
   const missing = missingBrowser();
   if (missing) throw new Error(missing);
   const { chromium } = await import("playwright-core");
-  const profile = mkdtempSync(join(tmpdir(), "csl-chromium-"));
-  const browser = await chromium.launchPersistentContext(profile, {
+  const browser = await chromium.launch({
     executablePath: chromiumPath,
     headless: true,
-    viewport: { width: 1400, height: 1000 },
     args: ["--no-sandbox", "--disable-gpu", "--disable-background-networking", "--disable-component-update",
            "--disable-sync", "--no-first-run"],
   });
+  const newContext = () => browser.newContext({ viewport: { width: 1400, height: 1000 } });
   return {
-    context: browser,
-    async close() {
-      await browser.close();
-      rmSync(profile, { recursive: true, force: true });
-    },
+    context: await newContext(),
+    newContext,
+    close: () => browser.close(),
   };
 }
 

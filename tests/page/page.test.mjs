@@ -1,7 +1,7 @@
 // The operator page in a real browser (docs/PAGE.md): Debian's chromium driven by
 // playwright-core against cslrun --sim --serve on an ephemeral port, one server per test.
 //   CSLRUN=build/driver/cslrun/cslrun node --test tests/page/page.test.mjs
-import { test, before, after } from "node:test";
+import { describe, test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { readdirSync } from "node:fs";
 import { launchBrowser, makeUsers, startServer, tempDir, source, join, rmSync } from "./harness.mjs";
@@ -34,17 +34,18 @@ after(async () => {
 async function open(args, who) {
   const server = await startServer(cslrun, dir, [...args, "--users", users.file]);
   servers.push(server);
-  const page = await browser.context.newPage();
+  const context = await browser.newContext();  // a cookie jar of its own
+  const page = await context.newPage();
   page.setDefaultTimeout(kWait);
   const errors = [];
   page.on("pageerror", (e) => errors.push(e.message));
   await page.goto(`${server.base}/?token=${users.tokens[who]}`);
   assert.equal(new URL(page.url()).search, "", "the token left the address");
-  return { server, page, errors };
+  return { server, page, errors, context };
 }
 
-async function finish({ server, page, errors }) {
-  await page.close();
+async function finish({ server, page, errors, context }) {
+  await context.close();
   await server.stop();
   assert.deepEqual(errors, [], "the page threw");
 }
@@ -53,6 +54,8 @@ async function typePatch(page, text) {
   await page.fill("#patch-editor", text);
 }
 
+// Two at a time: each has its own server and browser context.
+describe("the operator page", { concurrency: 2 }, () => {
 test("logging in through /?token= shows the two vehicles of Figure 5 moving, the tasks and the patch hooks", async () => {
   const run = await open(fig5, "ann");
   const { page } = run;
@@ -149,4 +152,5 @@ test("an operator sees its scope, and a patch outside it gets the server's refus
   const patches = await page.evaluate(async () => (await (await fetch("/api/v1/patches")).json()).patches);
   assert.deepEqual(patches, []);
   await finish(run);
+});
 });

@@ -2,7 +2,8 @@
 // (GET /api/v1/controller.dot: missions as places listing their tasks, a filled circle
 // per token, transitions as bars, input arcs labelled with condition and action,
 // composites as clusters) laid out by Graphviz in WebAssembly (@viz-js/viz). It is drawn
-// again, at most once per `kRedrawMs`, after a change to the controller or the tokens;
+// again after a change to the controller or the tokens, at most once per `kRedrawMs`
+// (or twice the time the last layout took);
 // a transition that fired is highlighted for `kFiredMs`.
 import { api } from "./api.js";
 import { record } from "./events.js";
@@ -17,6 +18,7 @@ export class NetView {
     this.viz = window.Viz ? window.Viz.instance() : Promise.reject(new Error("viz-js is missing"));
     this.pending = false;
     this.lastDraw = 0;
+    this.lastCost = 0;  // ms the last layout took
     this.firedUntil = new Map();  // transition -> performance.now() deadline
     model.on("controller", () => this.schedule());
     model.on("fired", (ids) => this.fired(ids));
@@ -31,7 +33,9 @@ export class NetView {
   schedule() {
     if (this.pending) return;
     this.pending = true;
-    const wait = Math.max(0, this.lastDraw + kRedrawMs - performance.now());
+    // A large controller takes long to lay out: wait at least twice that between
+    // layouts, so they never take more than a third of the page's time.
+    const wait = Math.max(0, this.lastDraw + Math.max(kRedrawMs, 2 * this.lastCost) - performance.now());
     setTimeout(() => this.draw().finally(() => { this.pending = false; }), wait);
   }
 
@@ -56,7 +60,8 @@ export class NetView {
         }
       }
       this.mark();
-      record("net", performance.now() - start);  // the layout, off the event handlers
+      this.lastCost = performance.now() - start;
+      record("net", this.lastCost);  // the layout, off the event handlers
       this.element.dispatchEvent(new CustomEvent("net-drawn", { bubbles: true }));
     } catch (e) {
       this.element.textContent = `The controller cannot be drawn: ${e.message}`;

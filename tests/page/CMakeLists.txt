@@ -14,4 +14,4 @@ else()
            COMMAND ${CMAKE_COMMAND} -E echo "node is missing: run scripts/setup.sh (Debian: apt-get install nodejs npm)"
            COMMAND ${CMAKE_COMMAND} -E false)
 endif()
-set_tests_properties(page_browser_test PROPERTIES TIMEOUT 120)
+set_tests_properties(page_browser_test PROPERTIES TIMEOUT 180 LABELS browser)

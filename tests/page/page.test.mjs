@@ -54,8 +54,9 @@ async function typePatch(page, text) {
   await page.fill("#patch-editor", text);
 }
 
-// Two at a time: each has its own server and browser context.
-describe("the operator page", { concurrency: 2 }, () => {
+// Two at a time: each has its own server and browser context. The suite's bound is the
+// six tests' (each is bounded by --test-timeout); alone they take 15-45 s here.
+describe("the operator page", { concurrency: 2, timeout: 150000 }, () => {
 test("logging in through /?token= shows the two vehicles of Figure 5 moving, the tasks and the patch hooks", async () => {
   const run = await open(fig5, "ann");
   const { page } = run;

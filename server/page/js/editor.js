@@ -118,7 +118,8 @@ export class EditorView {
 
   async applyPatch() {
     const text = this.text();
-    let checked = this.lastCheck && this.lastCheck.text === text ? this.lastCheck : await this.check();
+    // Checked again against the state now: an earlier check may be out of date.
+    const checked = await this.check();
     if (!checked.ok) return;  // the check's refusal is shown
     if (checked.warns && !window.confirm("The check warned (see the report). Apply this patch anyway?")) {
       this.result("cancelled", el("p", {}, "Not applied: cancelled after the check's warnings."), reportView(checked.report));

@@ -73,6 +73,10 @@ test("logging in through /?token= shows the two vehicles of Figure 5 moving, the
   }, first);
   assert.equal(await page.locator("#map [data-map-vehicle-id]").count(), 2, "both vehicles are on the map");
   await page.waitForSelector("#net [data-transition-id='T1']");
+  // Clicking a vehicle follows it.
+  await page.click("#vehicles [data-vehicle-id='uav2']");
+  await page.waitForSelector("#map [data-map-vehicle-id='uav2'].followed");
+  await page.waitForSelector("#map-unfollow:has-text('uav2')");
   await finish(run);
 });
 
@@ -88,6 +92,12 @@ test("a patch that adds a mission with a token shows its task in the table and o
   await page.waitForSelector("#map [data-mission-id='P']");
   await page.waitForSelector("#patch-history [data-patch-number='1'].patch-applied");
   await page.waitForSelector("#patch-result.result-applied");
+  // Clicking the mission in the controller selects it on the map and in the table.
+  await page.click("#net [data-mission-id='P']");
+  await page.waitForSelector("#map [data-mission-id='P'].selected");
+  await page.waitForFunction(() => [...document.querySelectorAll("#tasks [data-task-id]")].map((r) => r.dataset.taskId).join() === "p1");
+  await page.click("#task-filter-clear");
+  await page.waitForSelector("#tasks [data-task-id='1']");
   // Scrubbed back before the patch, the table shows the run as it was then.
   await page.$eval("#timeline-scrub", (s) => { s.value = "0.5"; s.dispatchEvent(new Event("input")); });
   await page.waitForSelector("#timeline-mode:has-text('scrubbed')");
@@ -137,6 +147,15 @@ test("a viewer has no Apply", async () => {
   await page.waitForSelector("#role-note:has-text('viewer')");
   assert.equal(await page.locator("#patch-apply").count(), 0);
   assert.equal(await page.locator("#patch-check").isDisabled(), true);
+  // A vehicle whose last report is more than 3 s of the run old is stale.
+  const stale = await page.evaluate(() => {
+    const { model } = window.cslPage;
+    const v = model.live.vehicles.get("uav1");
+    model.applyVehicles({ time: model.live.time + 4, vehicles: [{ ...v, reported: model.live.time }] });
+    const row = (id) => document.querySelector(`#vehicles [data-vehicle-id='${id}']`);
+    return [row("uav1").classList.contains("stale"), row("uav1").dataset.stale, row("uav2").dataset.stale];
+  });
+  assert.deepEqual(stale, [true, "true", "true"], "both are 4 s behind the run's time now");
   await finish(run);
 });
 

@@ -55,12 +55,22 @@ export function makeUsers(cslrun, dir, specs) {
   return { file, tokens };
 }
 
+// Every cslrun started here is killed when this process ends, however it ends (a
+// failed script, ctest's timeout), so none is left running.
+const started = new Set();
+process.on("exit", () => { for (const c of started) c.kill("SIGKILL"); });
+for (const signal of ["SIGINT", "SIGTERM"]) {
+  process.on(signal, () => { for (const c of started) c.kill("SIGKILL"); process.exit(1); });
+}
+
 // Starts `cslrun --sim ... --serve 127.0.0.1:0` and resolves once it printed its URL:
 // {base, pid, stop()}. `args` are cslrun's run arguments (fleet, initial, ...).
 export function startServer(cslrun, dir, args, { timeoutMs = 20000 } = {}) {
   const out = mkdtempSync(join(dir, "run-"));
   const child = spawn(cslrun, ["--sim", ...args, "--out", out, "--no-sync", "--serve", "127.0.0.1:0", "-q"],
                       { stdio: ["ignore", "pipe", "pipe"] });
+  started.add(child);
+  child.once("exit", () => started.delete(child));
   let stdout = "", stderr = "";
   child.stdout.on("data", (d) => { stdout += d; });
   child.stderr.on("data", (d) => { stderr += d; });

@@ -1,13 +1,13 @@
 # The operator page in a real browser (docs/PAGE.md): tests/page/page.test.mjs drives
 # Debian's chromium with playwright-core (tests/page/node_modules, from `npm ci` in
 # scripts/setup.sh). Not skipped when either is missing: the test fails and says how to
-# install them.
+# install them. Each wait in a test is bounded (15 s), the suite by its own timeout and
+# ctest's (node's --test-timeout would bound the whole file as one test).
 find_program(CSL_NODE node)
 if(CSL_NODE)
   add_test(NAME page_browser_test
            COMMAND ${CMAKE_COMMAND} -E env CSLRUN=$<TARGET_FILE:cslrun>
-                   ${CSL_NODE} --test --test-concurrency=1 --test-timeout=60000
-                   ${CMAKE_CURRENT_SOURCE_DIR}/page.test.mjs
+                   ${CSL_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/page.test.mjs
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 else()
   add_test(NAME page_browser_test

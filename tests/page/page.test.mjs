@@ -1,6 +1,6 @@
 // The operator page in a real browser (docs/PAGE.md): Debian's chromium driven by
 // playwright-core against cslrun --sim --serve on an ephemeral port, one server per test.
-//   CSLRUN=build/driver/cslrun/cslrun node --test tests/page/page.test.mjs
+//   CSLRUN=build/tools/cslrun/cslrun node --test tests/page/page.test.mjs
 import { describe, test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { readdirSync } from "node:fs";
@@ -54,10 +54,11 @@ async function typePatch(page, text) {
   await page.fill("#patch-editor", text);
 }
 
-// Two at a time: each has its own server and browser context. The suite's bound is the
-// six tests' (each is bounded by --test-timeout); alone they take 15-45 s here.
-describe("the operator page", { concurrency: 2, timeout: 150000 }, () => {
-test("logging in through /?token= shows the two vehicles of Figure 5 moving, the tasks and the patch hooks", async () => {
+// Two at a time: each has its own server and browser context. Each wait is bounded
+// (kWait), each test by kTestTimeout, the six by the suite's timeout.
+const kTestTimeout = 90000;
+describe("the operator page", { concurrency: 2, timeout: 170000 }, () => {
+test("logging in through /?token= shows the two vehicles of Figure 5 moving, the tasks and the patch hooks", { timeout: kTestTimeout }, async () => {
   const run = await open(fig5, "ann");
   const { page } = run;
   await page.waitForFunction(() => document.querySelectorAll("[data-vehicle-id]").length === 2);
@@ -80,7 +81,7 @@ test("logging in through /?token= shows the two vehicles of Figure 5 moving, the
   await finish(run);
 });
 
-test("a patch that adds a mission with a token shows its task in the table and on the map, and not when scrubbed back before it", async () => {
+test("a patch that adds a mission with a token shows its task in the table and on the map, and not when scrubbed back before it", { timeout: kTestTimeout }, async () => {
   const run = await open(fig5, "ann");
   const { page } = run;
   await page.waitForSelector("[data-task-id]");
@@ -108,7 +109,7 @@ test("a patch that adds a mission with a token shows its task in the table and o
   await finish(run);
 });
 
-test("a patch with an error shows the diagnostic at its line", async () => {
+test("a patch with an error shows the diagnostic at its line", { timeout: kTestTimeout }, async () => {
   const run = await open(fig5, "ann");
   const { page } = run;
   await page.waitForSelector("[data-task-id]");
@@ -123,7 +124,7 @@ test("a patch with an error shows the diagnostic at its line", async () => {
   await finish(run);
 });
 
-test("a delete whose check warns asks for confirmation, and cancelling applies nothing", async () => {
+test("a delete whose check warns asks for confirmation, and cancelling applies nothing", { timeout: kTestTimeout }, async () => {
   const run = await open(fig5, "ann");
   const { page, server } = run;
   await page.waitForSelector("#tasks [data-task-id='1'][data-status='assigned']");
@@ -140,7 +141,7 @@ test("a delete whose check warns asks for confirmation, and cancelling applies n
   await finish(run);
 });
 
-test("a viewer has no Apply", async () => {
+test("a viewer has no Apply", { timeout: kTestTimeout }, async () => {
   const run = await open(fig5, "viewer");
   const { page } = run;
   await page.waitForFunction(() => document.querySelectorAll("[data-vehicle-id]").length === 2);
@@ -159,7 +160,7 @@ test("a viewer has no Apply", async () => {
   await finish(run);
 });
 
-test("an operator sees its scope, and a patch outside it gets the server's refusal shown", async () => {
+test("an operator sees its scope, and a patch outside it gets the server's refusal shown", { timeout: kTestTimeout }, async () => {
   const run = await open(zones, "zed");
   const { page } = run;
   await page.waitForSelector("#net [data-composite][data-mission-id='Z'].in-scope");

@@ -55,7 +55,7 @@ async function typePatch(page, text) {
 }
 
 // Two at a time: each has its own server and browser context. Each wait is bounded
-// (kWait), each test by kTestTimeout, the six by the suite's timeout.
+// (kWait), each test by kTestTimeout, all of them by the suite's timeout.
 const kTestTimeout = 90000;
 describe("the operator page", { concurrency: 2, timeout: 170000 }, () => {
 test("logging in through /?token= shows the two vehicles of Figure 5 moving, the tasks and the patch hooks", { timeout: kTestTimeout }, async () => {
@@ -138,6 +138,22 @@ test("a delete whose check warns asks for confirmation, and cancelling applies n
   const patches = await page.evaluate(async () => (await (await fetch("/api/v1/patches")).json()).patches);
   assert.deepEqual(patches, [], "no patch was submitted");
   assert.deepEqual(readdirSync(join(server.out, "rpl")).filter((f) => f.endsWith(".xml")), []);
+  await finish(run);
+});
+
+test("a transition that fires is highlighted in the controller and marked on the timeline", { timeout: kTestTimeout }, async () => {
+  const run = await open(fig5, "ann");
+  const { page } = run;
+  await page.waitForSelector("[data-task-id]");
+  page.on("dialog", (d) => d.accept());
+  // X fires 20 s of the run (4 s here) after the patch: after the page drew it.
+  await typePatch(page, "rpl {\n  add mission Q = visit point (35.71, -120.77);\n  add transition X;\n" +
+                        "  add iarc a1: Q -> X when timer 20 remove one;\n  add token q in Q;\n}\n");
+  await page.click("#patch-apply");
+  await page.waitForSelector("#net [data-transition-id='X']");
+  const firingsBefore = await page.locator("#timeline line.firing").count();
+  await page.waitForSelector("#net [data-transition-id='X'].fired");
+  await page.waitForFunction((n) => document.querySelectorAll("#timeline line.firing").length > n, firingsBefore);
   await finish(run);
 });
 

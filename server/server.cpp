@@ -77,6 +77,17 @@ void send_error(httplib::Response& res, int status, const std::string& message,
   res.set_content(error_json(message, diagnostics), kJson);
 }
 
+// httplib compresses a body the client accepts compressed, with brotli at its highest
+// quality when the client takes it (browsers do): 0.8-1.5 s for the 168 KB state of
+// 1,000 tasks. A content provider of known length is sent as it is.
+void send_uncompressed(httplib::Response& res, std::string body, const char* type) {
+  auto text = std::make_shared<const std::string>(std::move(body));
+  res.set_content_provider(text->size(), type,
+                           [text](std::size_t offset, std::size_t length, httplib::DataSink& sink) {
+                             return sink.write(text->data() + offset, length);
+                           });
+}
+
 void serve_page_asset(const std::string& path, httplib::Response& res) {
   const PageAsset* asset = find_page_asset(path);
   if (asset == nullptr) {
@@ -211,7 +222,7 @@ void Server::Impl::routes() {
 
   http.Get("/api/v1/state", [this](const httplib::Request& req, httplib::Response& res) {
     if (!authenticate(req, res)) return;
-    if (auto s = snapshot(res)) res.set_content(state_json(*s), kJson);
+    if (auto s = snapshot(res)) send_uncompressed(res, state_json(*s), kJson);
   });
 
   http.Get(R"(/api/v1/documents/(controller|tasks|resources|tokens)\.xml)",
@@ -283,7 +294,7 @@ void Server::Impl::routes() {
       send_error(res, 500, "cannot read the journal: " + error);
       return;
     }
-    res.set_content(*answer, kJson);
+    send_uncompressed(res, std::move(*answer), kJson);
   });
 
   http.Get("/kml/live.kml", [this](const httplib::Request& req, httplib::Response& res) {

@@ -454,3 +454,22 @@ TEST(Server, DrawsTheLiveControllerForGraphvizAndListsTheTracks) {
 
 }  // namespace
 }  // namespace csl::server
+
+namespace csl::server {
+namespace {
+
+TEST(Server, SendsTheStateTheHistoryAndThePageUncompressedEvenToABrowserThatTakesBrotli) {
+  LiveServer s;
+  auto c = s.client();
+  httplib::Headers headers = s.auth();
+  headers.emplace("Accept-Encoding", "gzip, deflate, br");
+  for (const char* path : {"/api/v1/state", "/api/v1/history", "/page/lib/viz-global.js"}) {
+    auto r = c.Get(path, headers);
+    ASSERT_TRUE(r) << path;
+    EXPECT_EQ(r->status, 200) << path;
+    EXPECT_EQ(r->get_header_value("Content-Encoding"), "") << path << ": compressing takes seconds";
+  }
+}
+
+}  // namespace
+}  // namespace csl::server

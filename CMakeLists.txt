@@ -36,6 +36,7 @@ add_subdirectory(editor)
 add_subdirectory(sim)
 add_subdirectory(experiment)
 add_subdirectory(server)
+add_subdirectory(client)
 add_subdirectory(driver)
 add_subdirectory(tools)
 

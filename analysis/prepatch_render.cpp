@@ -23,20 +23,64 @@ nlohmann::json finding_json(const Finding& f, const SourceManager* sources) {
           {"notes", notes}};
 }
 
-void text_findings(std::string& out, std::string_view title, const std::vector<Finding>& findings,
-                   const SourceManager* sources) {
+// The text form is rendered from the JSON form, so that a client holding only the JSON
+// (cslc submit --dry-run, from the server) prints exactly what cslc analyze --patch prints.
+void text_findings(std::string& out, std::string_view title, const nlohmann::json& findings) {
   if (findings.empty()) return;
   out += fmt::format("{}:\n", title);
-  for (const Finding& f : findings) {
-    std::string at = where(f.location, sources);
-    out += fmt::format("  {}[{}] {}{}{}\n", severity_name(f.severity), f.code, f.message,
-                       f.approximate ? " (approximate)" : "", at.empty() ? "" : " at " + at);
-    for (const DiagnosticNote& n : f.notes) out += fmt::format("    note: {}\n", n.message);
+  for (const nlohmann::json& f : findings) {
+    const std::string at = f.at("location").get<std::string>();
+    out += fmt::format("  {}[{}] {}{}{}\n", f.at("severity").get<std::string>(),
+                       f.at("code").get<std::string>(), f.at("message").get<std::string>(),
+                       f.at("approximate").get<bool>() ? " (approximate)" : "",
+                       at.empty() ? "" : " at " + at);
+    for (const nlohmann::json& n : f.at("notes")) {
+      out += fmt::format("    note: {}\n", n.at("message").get<std::string>());
+    }
   }
 }
 
-std::string list(const std::vector<std::string>& items) {
-  return items.empty() ? "none" : fmt::format("{}", fmt::join(items, ", "));
+std::string list(const nlohmann::json& items) {
+  const auto strings = items.get<std::vector<std::string>>();
+  return strings.empty() ? "none" : fmt::format("{}", fmt::join(strings, ", "));
+}
+
+std::string text_from_json(const nlohmann::json& r) {
+  std::string out;
+  const nlohmann::json& diagnostics = r.at("apply_diagnostics");
+  const auto diagnostic_line = [](std::string_view prefix, const nlohmann::json& d) {
+    return fmt::format("{}{}: {}\n", prefix, d.at("severity").get<std::string>(),
+                       d.at("message").get<std::string>());
+  };
+  if (!r.at("applies").get<bool>()) {
+    out += "the patch does not apply: the state would stay exactly as it is\n";
+    for (const nlohmann::json& d : diagnostics) out += diagnostic_line("  ", d);
+    return out;
+  }
+  out += "changes:\n";
+  for (const nlohmann::json& c : r.at("changes")) {
+    out += fmt::format("  command {}: {} {} {}{}\n", c.at("command").get<std::size_t>(),
+                       c.at("change").get<std::string>(), c.at("kind").get<std::string>(),
+                       c.at("id").get<std::string>(), c.at("cascade").get<bool>() ? " (cascade)" : "");
+  }
+  if (r.at("changes").empty()) out += "  none\n";
+  out += fmt::format("cancelled tasks: {}\n", list(r.at("cancelled_tasks")));
+  std::vector<std::string> released;
+  for (const nlohmann::json& v : r.at("released")) {
+    released.push_back(fmt::format("{} (task {})", v.at("agent").get<std::string>(), v.at("task").get<std::string>()));
+  }
+  out += fmt::format("vehicles released: {}\n", list(nlohmann::json(released)));
+  out += fmt::format("arcs deleted by cascade: {}\n", list(r.at("cascade_arcs")));
+  out += fmt::format("transitions that become dead: {}\n", list(r.at("became_dead")));
+  out += fmt::format("transitions no longer dead: {}\n", list(r.at("no_longer_dead")));
+  out += fmt::format("transitions enabled at once: {}\n", list(r.at("enabled_now")));
+  text_findings(out, "new findings", r.at("new_findings"));
+  text_findings(out, "resolved findings", r.at("resolved_findings"));
+  out += fmt::format("analysis: {} component(s) touched, {}\n", r.at("components_analysed").get<std::size_t>(),
+                     r.at("approximate").get<bool>() ? "approximate in part (see the approximate notes)" : "exact");
+  out += fmt::format("timing: {}\n", r.at("timing").get<std::string>());
+  for (const nlohmann::json& d : diagnostics) out += diagnostic_line("apply ", d);
+  return out;
 }
 
 std::string timing(const PrePatchReport& r) {
@@ -48,33 +92,21 @@ std::string timing(const PrePatchReport& r) {
 }  // namespace
 
 std::string render_text(const PrePatchReport& r, const SourceManager* sources) {
-  std::string out;
-  if (!r.applies) {
-    out += "the patch does not apply: the state would stay exactly as it is\n";
-    for (const Diagnostic& d : r.patch_diagnostics.all()) out += fmt::format("  {}: {}\n", severity_name(d.severity), d.message);
-    return out;
+  return text_from_json(nlohmann::json::parse(render_json(r, sources)));
+}
+
+std::optional<std::string> render_text_from_json(std::string_view report, std::string& error) {
+  const nlohmann::json j = nlohmann::json::parse(report, nullptr, /*allow_exceptions=*/false);
+  if (j.is_discarded() || !j.is_object()) {
+    error = "the pre-patch report is not a JSON object";
+    return std::nullopt;
   }
-  out += "changes:\n";
-  for (const ElementChange& c : r.changes) {
-    out += fmt::format("  command {}: {} {} {}{}\n", c.command, to_string(c.kind), ir::to_string(c.element), c.id,
-                       c.cascade ? " (cascade)" : "");
+  try {
+    return text_from_json(j);
+  } catch (const nlohmann::json::exception& e) {
+    error = std::string("the pre-patch report lacks a field or has the wrong type: ") + e.what();
+    return std::nullopt;
   }
-  if (r.changes.empty()) out += "  none\n";
-  out += fmt::format("cancelled tasks: {}\n", list(r.cancelled_tasks));
-  std::vector<std::string> released;
-  for (const ReleasedVehicle& v : r.released) released.push_back(fmt::format("{} (task {})", v.agent, v.task));
-  out += fmt::format("vehicles released: {}\n", list(released));
-  out += fmt::format("arcs deleted by cascade: {}\n", list(r.cascade_arcs));
-  out += fmt::format("transitions that become dead: {}\n", list(r.became_dead));
-  out += fmt::format("transitions no longer dead: {}\n", list(r.no_longer_dead));
-  out += fmt::format("transitions enabled at once: {}\n", list(r.enabled_now));
-  text_findings(out, "new findings", r.new_findings, sources);
-  text_findings(out, "resolved findings", r.resolved_findings, sources);
-  out += fmt::format("analysis: {} component(s) touched, {}\n", r.components_analysed,
-                     r.approximate ? "approximate in part (see the approximate notes)" : "exact");
-  out += fmt::format("timing: {}\n", timing(r));
-  for (const Diagnostic& d : r.patch_diagnostics.all()) out += fmt::format("apply {}: {}\n", severity_name(d.severity), d.message);
-  return out;
 }
 
 std::string render_json(const PrePatchReport& r, const SourceManager* sources) {

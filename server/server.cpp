@@ -324,7 +324,10 @@ void Server::Impl::post_patch(const httplib::Request& req, httplib::Response& re
   // submitted text rather than as a rejected file later.
   SourceManager sources;
   Diagnostics diags;
-  const SourceId id = sources.add("patch", req.body);
+  // The dry run's report names the source as the client's file (cslc submit --dry-run
+  // prints what `cslc analyze --patch FILE` prints); the name is only echoed back.
+  const SourceId id =
+      sources.add(req.has_param("name") ? req.get_param_value("name") : "patch", req.body);
   std::optional<ast::Document> document = frontend::parse(sources, id, diags, syntax);
   const ast::RplProgram* parsed =
       document ? std::get_if<ast::RplProgram>(&document->body) : nullptr;

@@ -94,10 +94,17 @@ std::string error_json(const std::string& message, const Diagnostics* diagnostic
   json list = json::array();
   if (diagnostics != nullptr) {
     for (const Diagnostic& d : diagnostics->sorted()) {
+      json notes = json::array();
+      for (const DiagnosticNote& n : d.notes) {
+        notes.push_back(
+            {{"line", n.location.line}, {"column", n.location.column}, {"message", n.message}});
+      }
       list.push_back({{"line", d.location.line},
                       {"column", d.location.column},
                       {"severity", severity_name(d.severity)},
-                      {"message", d.message}});
+                      {"message", d.message},
+                      {"code", d.code},
+                      {"notes", std::move(notes)}});
     }
   }
   return json{{"error", message}, {"diagnostics", std::move(list)}}.dump();

@@ -11,8 +11,9 @@ namespace csl::server {
 
 // GET /api/v1/state: {"time","cycle","next_rpl","tasks","resources","tokens","controller"}.
 std::string state_json(const Snapshot& snapshot);
-// {"error": message, "diagnostics": [{"line","column","severity","message"}]}: the
-// diagnostics located in `sources` (the submitted text), line 0 when unlocated.
+// {"error": message, "diagnostics": [{"line","column","severity","message","code",
+// "notes":[{"line","column","message"}]}]}: the diagnostics located in the submitted
+// text, line 0 when unlocated (cslc submit prints them against its local file).
 std::string error_json(const std::string& message, const Diagnostics* diagnostics = nullptr);
 // One patch of GET /api/v1/patches.
 std::string patch_json(const PatchEntry& entry);

@@ -26,5 +26,10 @@ Command add_analyze_command(CLI::App& parent);     // driver/analyze_command.cpp
 Command add_to_promela_command(CLI::App& parent);  // driver/promela_command.cpp
 Command add_fmt_command(CLI::App& parent);         // driver/cslc/fmt_command.cpp
 Command add_lsp_command(CLI::App& parent);         // driver/cslc/lsp_command.cpp
+// The clients of a running engine's operator server (docs/CLIENT.md).
+Command add_submit_command(CLI::App& parent);      // driver/cslc/submit_command.cpp
+Command add_state_command(CLI::App& parent);       // driver/cslc/state_command.cpp
+Command add_history_command(CLI::App& parent);     // driver/cslc/state_command.cpp
+Command add_watch_command(CLI::App& parent);       // driver/cslc/watch_command.cpp
 
 }  // namespace csl::driver

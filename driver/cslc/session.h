@@ -1,6 +1,8 @@
 #pragma once
 // What one cslc subcommand works with: the sources it read, the diagnostics it
 // collected, where to print, and how.
+#include <atomic>
+#include <functional>
 #include <iosfwd>
 #include <optional>
 #include <string>
@@ -14,6 +16,13 @@
 
 namespace csl::driver {
 
+// How a subcommand that runs until stopped (cslc watch) learns of SIGINT or SIGTERM:
+// `arm` installs the main's handler, which sets `requested`. Empty when run in-process.
+struct Interrupt {
+  const std::atomic<bool>* requested = nullptr;
+  std::function<void()> arm;
+};
+
 struct Session {
   Session(std::ostream& out_stream, std::ostream& err_stream, std::size_t error_limit)
       : diagnostics(error_limit), out(out_stream), err(err_stream) {}
@@ -24,6 +33,7 @@ struct Session {
   std::ostream& err;
   PrintOptions print;
   frontend::ReadOptions read;  // --max-bytes, --max-elements, --max-tokens
+  Interrupt interrupt;
 
   // Reads, parses and checks one file (MCL: the structure rules; RPL: what can be
   // checked without a running controller). Nothing if it has errors.

@@ -64,6 +64,18 @@ std::vector<TaskSummary> summarise_tasks(const std::vector<HistoryEvent>& histor
   return tasks;
 }
 
+std::string format_task_table(const std::vector<TaskSummary>& tasks) {
+  std::string out = fmt::format("tasks\n{:<8} {:<14} {:>9} {:>9} {:<10} {:>9} {:<9} {}\n", "task",
+                                "mission", "created", "assigned", "agent", "ended", "status",
+                                "assignments");
+  for (const TaskSummary& t : tasks) {
+    out += fmt::format("{:<8} {:<14} {:>9.2f} {:>9} {:<10} {:>9} {:<9} {}\n", t.task, t.mission,
+                       t.created, seconds(t.assigned), t.agent.empty() ? "-" : t.agent,
+                       seconds(t.ended), ir::to_string(t.status), t.assignments);
+  }
+  return out;
+}
+
 std::string format_summary(const std::vector<TaskSummary>& tasks, const FleetPort& port,
                            const RunFacts& facts) {
   std::string out = fmt::format("simulated {:.2f} s in {:.2f} s of wall time ({:.0f}x)\n",
@@ -73,13 +85,7 @@ std::string format_summary(const std::vector<TaskSummary>& tasks, const FleetPor
   for (const runtime::SubmissionRecord& p : facts.patches) {
     out += fmt::format("patch {} submitted as {}.xml at t={:.2f}\n", p.source, p.number, p.time);
   }
-  out += fmt::format("\ntasks\n{:<8} {:<14} {:>9} {:>9} {:<10} {:>9} {:<9} {}\n", "task",
-                     "mission", "created", "assigned", "agent", "ended", "status", "assignments");
-  for (const TaskSummary& t : tasks) {
-    out += fmt::format("{:<8} {:<14} {:>9.2f} {:>9} {:<10} {:>9} {:<9} {}\n", t.task, t.mission,
-                       t.created, seconds(t.assigned), t.agent.empty() ? "-" : t.agent,
-                       seconds(t.ended), ir::to_string(t.status), t.assignments);
-  }
+  out += "\n" + format_task_table(tasks);
   out += fmt::format("\nvehicles\n{:<10} {:>9} {:>9} {:>12}  {}\n", "vehicle", "joined", "left",
                      "distance m", "tasks done");
   for (const auto& [id, log] : port.vehicle_logs()) {

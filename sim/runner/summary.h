@@ -42,6 +42,8 @@ struct TaskSummary {
   int assignments = 0;             // how often it was assigned (re-allocations count)
 };
 std::vector<TaskSummary> summarise_tasks(const std::vector<HistoryEvent>& history);
+// summary.txt's task table ("tasks", its header, one row per task); also `cslc state`'s.
+std::string format_task_table(const std::vector<TaskSummary>& tasks);
 
 struct RunFacts {
   double end_time = 0;

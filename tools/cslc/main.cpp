@@ -1,4 +1,7 @@
-// cslc: check, convert and draw CSL files. All the work is in driver/cslc.
+// cslc: check, convert and draw CSL files. All the work is in driver/cslc; this file
+// tunes the heap and owns the flag `cslc watch` stops on.
+#include <atomic>
+#include <csignal>
 #include <iostream>
 
 #include "driver/command_line.h"
@@ -42,9 +45,20 @@ void tune_heap() {}
 }  // namespace
 #endif
 
+namespace {
+// The one process-wide flag a signal handler may set; `cslc watch` ends on it (exit 0).
+// The handler is installed only by watch (arm), so Ctrl-C stops any other run at once.
+std::atomic<bool> g_stop{false};
+extern "C" void request_stop(int /*signal*/) { g_stop.store(true); }
+}  // namespace
+
 int main(int argc, char** argv) {
   tune_heap();
+  csl::driver::Interrupt interrupt{&g_stop, [] {
+                                     std::signal(SIGINT, request_stop);
+                                     std::signal(SIGTERM, request_stop);
+                                   }};
   return csl::driver::run_main("cslc", std::cerr, [&] {
-    return csl::driver::run_cslc(argc, argv, std::cout, std::cerr);
+    return csl::driver::run_cslc(argc, argv, std::cout, std::cerr, std::move(interrupt));
   });
 }

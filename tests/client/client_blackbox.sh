@@ -72,6 +72,8 @@ run "an unreachable server" 1 state --server http://127.0.0.1:1 "${root[@]}"
 run "a wrong token" 1 state --token-file wrong.token
 grep -q "the server at $base refused the token: the token is not valid (HTTP 401)" err \
   && pass "a wrong token is a clear error" || fail "a wrong token: $(cat err)"
+run "watch with a wrong token" 1 watch --token-file wrong.token
+grep -q "refused the event stream: the token is not valid (HTTP 401)" err || fail "watch, wrong token: $(cat err)"
 run "no token" 1 state
 grep -q "refused the token" err || fail "no token: $(cat err)"
 ln -s root.token link.token

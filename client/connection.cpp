@@ -75,8 +75,8 @@ std::optional<Reply> Connection::post(const std::string& path, const std::string
 }
 
 int Connection::stream(const std::string& path, const std::string& last_event_id,
-                       const std::function<bool(std::string_view)>& on_data,
-                       std::string& error) {
+                       const std::function<void()>& on_open,
+                       const std::function<bool(std::string_view)>& on_data, std::string& error) {
   httplib::Headers headers;
   if (!last_event_id.empty()) headers.emplace("Last-Event-ID", last_event_id);
   int status = 0;
@@ -85,6 +85,7 @@ int Connection::stream(const std::string& path, const std::string& last_event_id
       path, headers,
       [&](const httplib::Response& response) {
         status = response.status;
+        if (status == 200) on_open();
         return true;
       },
       [&](const char* data, std::size_t length) {
@@ -104,7 +105,7 @@ int Connection::stream(const std::string& path, const std::string& last_event_id
   }
   // The stream was open and has ended: on_data ended it (Canceled), or it broke or closed.
   if (!result && result.error() != httplib::Error::Canceled) {
-    error = impl_->failure(result.error());
+    error = fmt::format("the event stream from {} was cut: {}", url(), describe(result.error()));
   } else if (result) {
     error = fmt::format("the server at {} closed the event stream", url());
   }

@@ -42,11 +42,12 @@ class Connection {
   std::optional<Reply> post(const std::string& path, const std::string& body,
                             const std::string& content_type, std::string& error);
 
-  // A streamed GET (the event stream): `on_data` gets the body as it arrives and returns
-  // false to end it. `last_event_id` (when not empty) is sent as Last-Event-ID. Returns
+  // A streamed GET (the event stream): `on_open` is called when its 200 header came,
+  // `on_data` gets the body as it arrives and returns false to end it. `last_event_id`
+  // (when not empty) is sent as Last-Event-ID. Returns
   // 0 when no answer came, 200 when the stream was open and has ended (`error` says why
   // when it broke or the server closed it), or the error status (with `error`).
-  int stream(const std::string& path, const std::string& last_event_id,
+  int stream(const std::string& path, const std::string& last_event_id, const std::function<void()>& on_open,
              const std::function<bool(std::string_view)>& on_data, std::string& error);
 
   // Closes the socket of a request in flight (from another thread): it ends at once.

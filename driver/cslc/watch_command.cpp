@@ -60,12 +60,12 @@ int run(Session& session, const WatchOptions& options) {
     std::string error;
     const int status = connection->stream(
         "/api/v1/events", last_id,
+        [&] {
+          connected = true;
+          if (reported) session.err << "cslc: watch: reconnected to " << connection->url() << std::endl;
+          reported = false;
+        },
         [&](std::string_view bytes) {
-          if (!connected || reported) {
-            connected = true;
-            if (reported) session.err << "cslc: watch: reconnected to " << connection->url() << '\n';
-            reported = false;
-          }
           for (const client::StreamEvent& event : parser.feed(bytes)) {
             if (!event.id.empty()) last_id = event.id;
             for (const std::string& line : client::event_lines(event)) session.out << line << '\n';
@@ -93,8 +93,9 @@ int run(Session& session, const WatchOptions& options) {
       break;
     }
     if (!reported) {
-      session.err << fmt::format("cslc: watch: {}; reconnecting (after event {})\n", error,
-                                 last_id.empty() ? "none" : last_id);
+      session.err << fmt::format("cslc: watch: {}; reconnecting (after event {})", error,
+                                 last_id.empty() ? "none" : last_id)
+                  << std::endl;
       reported = true;
     }
     pause(session, options.retry);

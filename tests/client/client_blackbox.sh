@@ -119,6 +119,12 @@ ls run/rpl/*.xml > /dev/null 2>&1 && fail "a dry run wrote into the RPL folder"
 run "a warned patch without a terminal" 1 submit warned.csl "${root[@]}"
 grep -q "not a terminal.*--yes" err && pass "confirmation refused without a terminal" || fail "warned: $(cat err)"
 ls run/rpl/*.xml > /dev/null 2>&1 && fail "the refused patch was written"
+# On a terminal (script(1) gives it one) cslc asks; "n" sends nothing.
+printf 'n\n' | script -qec "'$cslc' submit warned.csl --token-file root.token" /dev/null > tty.out 2>&1
+code=$?
+[[ $code == 1 ]] && grep -q "Submit it? \[y/N\]" tty.out && grep -q "not submitted" tty.out \
+  && ! ls run/rpl/*.xml > /dev/null 2>&1 && pass "on a terminal cslc asks, and 'n' sends nothing" \
+  || fail "terminal confirmation: exit $code: $(cat tty.out)"
 run "a warned patch with --yes" 0 submit warned.csl --yes "${root[@]}"
 
 # A good patch with --wait: applied when it returns.
@@ -151,10 +157,10 @@ wait "$server_pid" 2> /dev/null
 serve engine --initial zones.csl --out eng --no-sync --serve 127.0.0.1:0
 port=${base##*:}
 export CSL_SERVER=$base
-"$cslc" watch --retry 0.1 "${root[@]}" > watch.out 2> watch.err &
+# --since 0: every event of this server, however late watch connects.
+"$cslc" watch --since 0 --retry 0.1 "${root[@]}" > watch.out 2> watch.err &
 watch_pid=$!
 pids+=($watch_pid)
-sleep 0.5  # the stream's hello; the task below is looked for in what follows
 cat > a.csl <<'PATCH'
 rpl {
   add mission A = visit point (35.71, -120.77);
@@ -170,10 +176,11 @@ kill -TERM "$server_pid"
 wait "$server_pid" 2> /dev/null
 until_true 20 grep -q "reconnecting" watch.err || fail "watch did not notice the server going: $(cat watch.err)"
 serve engine2 --initial zones.csl --out eng --no-sync --serve "127.0.0.1:$port"
+# Once the stream is open again, the next patch's events come on it.
+until_true 20 grep -q "reconnected to $base" watch.err || fail "watch does not say it reconnected: $(cat watch.err)"
 "$cslc" submit b.csl --wait "${root[@]}" > /dev/null 2> err || fail "submit b.csl after the restart: $(cat err)"
 until_true 20 grep -q "task b1 (B) created todo" watch.out && pass "watch survives the server's restart" \
   || fail "watch after the restart: $(cat watch.out watch.err)"
-grep -q "reconnected to $base" watch.err || fail "watch does not say it reconnected: $(cat watch.err)"
 kill -INT "$watch_pid"
 code=0
 wait "$watch_pid" || code=$?

@@ -119,7 +119,7 @@ int run_history(Session& session, const HistoryOptions& options) {
   std::string separator = "?";
   for (const auto& [name, value] : {std::pair{"from", options.from}, std::pair{"to", options.to}}) {
     if (!value) continue;
-    path += fmt::format("{}{}={}", separator, name, *value);
+    path += fmt::format("{}{}={}", separator, name, client::query_value(fmt::format("{}", *value)));
     separator = "&";
   }
   std::optional<std::string> answer = fetch(session, *connection, path);

@@ -34,6 +34,7 @@ run() {
 }
 
 cp "$src"/tests/client/data/*.csl "$src/tests/server/data/zones.csl" "$work/"
+cp "$src/tests/golden/check/fail_patch_structure.xml" "$work/broken.xml"
 cd "$work" || exit 1
 users=$work/users.json
 for spec in "root admin" "zed operator --scope Z" "viewer viewer"; do
@@ -90,6 +91,10 @@ cmp -s err check.err && pass "the broken patch's errors are printed exactly as c
   || fail "submit and check differ: $(diff err check.err)"
 grep -q "^broken.csl:4:" err && grep -q "^  add token q1 in Q$" err && grep -q '\^' err \
   && pass "the caret is on line 4 of the local file" || fail "broken: $(cat err)"
+"$cslc" check broken.xml > /dev/null 2> check.err
+run "submit a broken XML patch" 1 submit broken.xml "${root[@]}"
+cmp -s err check.err && grep -q "^broken.xml:3:15: error: command 1" err \
+  && pass "an XML patch's errors too are printed as cslc check prints them" || fail "XML: $(diff err check.err)"
 run "submit a patch that does not apply" 1 submit unknown.csl "${root[@]}"
 grep -q "^unknown.csl:4:" err && grep -q "Nowhere" err || fail "unknown: $(cat err)"
 
@@ -142,7 +147,7 @@ grep -q "^task     mission          created  assigned agent      " out && grep -
 run "state --vehicles --format json" 0 state --vehicles --format json "${root[@]}"
 grep -q '"resources"' out && ! grep -q '"tasks"' out || fail "state --vehicles json: $(head -c 300 out)"
 run "state --format xml --tasks" 0 state --format xml --tasks --token-file viewer.token
-grep -q "<TASK_STATE\|<Task_State\|<TASKS" out || grep -q "<?xml" out || fail "state xml: $(head -c 300 out)"
+grep -q "^<Task_State " out && grep -q '<TASK id="p1"' out || fail "state xml: $(head -c 300 out)"
 run "state --format xml with two parts" 2 state --format xml --tasks --vehicles "${root[@]}"
 run "history" 0 history --from 0 --to 100000 "${root[@]}"
 grep -q "patch [0-9]* applied .*root" out && grep -q "task p1 (P) created todo" out \

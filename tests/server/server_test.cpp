@@ -338,6 +338,21 @@ TEST(Server, ReportsParseErrorsAtLinesOfTheSubmittedText) {
   EXPECT_NE(r->body.find("\"line\":3"), std::string::npos) << r->body;
 }
 
+// cslc submit prints the server's diagnostics against its local file (docs/CLIENT.md).
+TEST(Server, GivesEachDiagnosticItsCodeAndNotesAndNamesADryRunsSourceAsAsked) {
+  LiveServer s;
+  auto bad = s.client().Post("/api/v1/patches", s.auth(), "rpl {\n  add token t in Nowhere;\n}\n", "text/x-csl");
+  ASSERT_TRUE(bad);
+  EXPECT_EQ(bad->status, 422);
+  EXPECT_NE(bad->body.find("\"code\":"), std::string::npos) << bad->body;
+  EXPECT_NE(bad->body.find("\"notes\":["), std::string::npos) << bad->body;
+  auto dry = s.client().Post("/api/v1/patches?dry_run=1&name=my%2Fpatch.csl", s.auth(),
+                             "rpl {\n  add transition TW;\n}\n", "text/x-csl");
+  ASSERT_TRUE(dry);
+  EXPECT_EQ(dry->status, 200);
+  EXPECT_NE(dry->body.find("my/patch.csl:2:"), std::string::npos) << dry->body;
+}
+
 TEST(Server, KnowsLoopbackAddresses) {
   EXPECT_TRUE(is_loopback("127.0.0.1"));
   EXPECT_TRUE(is_loopback("127.1.2.3"));

@@ -130,7 +130,12 @@ code=$?
 [[ $code == 1 ]] && grep -q "Submit it? \[y/N\]" tty.out && grep -q "not submitted" tty.out \
   && ! ls run/rpl/*.xml > /dev/null 2>&1 && pass "on a terminal cslc asks, and 'n' sends nothing" \
   || fail "terminal confirmation: exit $code: $(cat tty.out)"
-run "a warned patch with --yes" 0 submit warned.csl --yes "${root[@]}"
+printf 'y\n' | script -qec "'$cslc' submit warned.csl --token-file root.token" /dev/null > tty.out 2>&1
+code=$?
+[[ $code == 0 ]] && grep -q "warned.csl: submitted as patch" tty.out && pass "on a terminal 'y' submits it" \
+  || fail "terminal confirmation 'y': exit $code: $(cat tty.out)"
+sed 's/TW/TW2/' warned.csl > warned2.csl
+run "a warned patch with --yes" 0 submit warned2.csl --yes "${root[@]}"
 
 # A good patch with --wait: applied when it returns.
 run "submit --wait" 0 submit good.csl --wait "${root[@]}"

@@ -9,7 +9,9 @@ namespace {
 
 std::string where(const Location& l, const SourceManager* sources) {
   if (!l.known()) return {};
-  if (sources != nullptr && l.file.index < static_cast<std::int32_t>(sources->size())) {
+  // An unnamed source (the server's stand-ins for the engine's files) has no FILE.
+  if (sources != nullptr && l.file.index < static_cast<std::int32_t>(sources->size()) &&
+      !sources->file(l.file).path().empty()) {
     return fmt::format("{}:{}:{}", sources->file(l.file).path(), l.line, l.column);
   }
   return fmt::format("line {}", l.line);

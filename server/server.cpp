@@ -5,6 +5,7 @@
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -18,6 +19,8 @@
 #include "frontend/load.h"
 #include "frontend/xml/xml_writer.h"
 #include "ir/checker.h"
+#include "ir/net.h"
+#include "runtime/core/csl_state.h"
 #include "runtime/engine/rpl_folder.h"
 #include "server/history.h"
 #include "server/kml_feed.h"
@@ -77,9 +80,9 @@ Credential credential(const httplib::Request& req) {
 }
 
 void send_error(httplib::Response& res, int status, const std::string& message,
-                const Diagnostics* diagnostics = nullptr) {
+                const Diagnostics* diagnostics = nullptr, SourceId patch = {}) {
   res.status = status;
-  res.set_content(error_json(message, diagnostics), kJson);
+  res.set_content(error_json(message, diagnostics, patch), kJson);
 }
 
 std::string media_type(const httplib::Request& req) {
@@ -88,6 +91,32 @@ std::string media_type(const httplib::Request& req) {
   while (!type.empty() && type.back() == ' ') type.pop_back();
   for (char& c : type) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
   return type;
+}
+
+// One more than the highest source id a location of the running state uses (the
+// engine's own files: the initial controller, each patch it read). A request's patch is
+// given an id above them, so a location into the engine's files is told from one in the
+// patch (and sent unlocated, not as a line of the submitted text).
+std::int32_t sources_in_use(const runtime::CslState& state) {
+  std::int32_t n = 0;
+  const auto see = [&n](const Location& l) { n = std::max(n, l.file.index + 1); };
+  const ir::Net& net = state.net();
+  for (std::size_t i = 0; i < net.mission_count(); ++i) {
+    see(net.mission(ir::MissionId(static_cast<std::int32_t>(i))).location);
+  }
+  for (std::size_t i = 0; i < net.transition_count(); ++i) {
+    see(net.transition(ir::TransitionId(static_cast<std::int32_t>(i))).location);
+  }
+  for (std::size_t i = 0; i < net.input_arc_count(); ++i) {
+    see(net.input_arc(ir::InputArcId(static_cast<std::int32_t>(i))).location);
+  }
+  for (std::size_t i = 0; i < net.output_arc_count(); ++i) {
+    see(net.output_arc(ir::OutputArcId(static_cast<std::int32_t>(i))).location);
+  }
+  for (std::size_t i = 0; i < state.task_count(); ++i) {
+    see(state.task(ir::TaskId(static_cast<std::int32_t>(i))).location);
+  }
+  return n;
 }
 
 }  // namespace
@@ -324,6 +353,9 @@ void Server::Impl::post_patch(const httplib::Request& req, httplib::Response& re
   // submitted text rather than as a rejected file later.
   SourceManager sources;
   Diagnostics diags;
+  // Unnamed stand-ins for the engine's sources, so the patch's id is none of theirs
+  // (sources_in_use); reports print their locations as "line L".
+  for (std::int32_t i = sources_in_use(*snap->state); i > 0; --i) sources.add("", "");
   // The dry run's report names the source as the client's file (cslc submit --dry-run
   // prints what `cslc analyze --patch FILE` prints); the name is only echoed back.
   const SourceId id =
@@ -336,7 +368,7 @@ void Server::Impl::post_patch(const httplib::Request& req, httplib::Response& re
   }
   if (parsed != nullptr) ir::check_rpl_standalone(*parsed, diags);
   if (parsed == nullptr || diags.has_errors()) {
-    send_error(res, 422, "the patch does not parse or check", &diags);
+    send_error(res, 422, "the patch does not parse or check", &diags, id);
     return;
   }
   const ast::RplProgram& program = *parsed;
@@ -344,7 +376,7 @@ void Server::Impl::post_patch(const httplib::Request& req, httplib::Response& re
     if (auto violation = scope_violation(*snap->state, program, user->scope)) {
       Diagnostics scope_diags;
       scope_diags.error(violation->location, violation->message);
-      send_error(res, 403, violation->message, &scope_diags);
+      send_error(res, 403, violation->message, &scope_diags, id);
       return;
     }
   }
@@ -354,7 +386,7 @@ void Server::Impl::post_patch(const httplib::Request& req, httplib::Response& re
   const analysis::PrePatchReport report = analysis::check_patch(*snap->state, program, review);
   if (!report.applies) {
     send_error(res, 422, "the patch would not apply to the current state",
-               &report.patch_diagnostics);
+               &report.patch_diagnostics, id);
     return;
   }
   if (dry_run) {

@@ -90,17 +90,24 @@ std::string state_json(const Snapshot& snapshot) {
   return j.dump();
 }
 
-std::string error_json(const std::string& message, const Diagnostics* diagnostics) {
+std::string error_json(const std::string& message, const Diagnostics* diagnostics,
+                       SourceId patch) {
   json list = json::array();
+  // A line and column of the submitted text, or 0 and 0.
+  const auto place = [patch](const Location& l) {
+    const bool in_patch = !patch.valid() || l.file == patch;
+    return std::pair{in_patch ? l.line : 0U, in_patch ? l.column : 0U};
+  };
   if (diagnostics != nullptr) {
     for (const Diagnostic& d : diagnostics->sorted()) {
       json notes = json::array();
       for (const DiagnosticNote& n : d.notes) {
-        notes.push_back(
-            {{"line", n.location.line}, {"column", n.location.column}, {"message", n.message}});
+        const auto [line, column] = place(n.location);
+        notes.push_back({{"line", line}, {"column", column}, {"message", n.message}});
       }
-      list.push_back({{"line", d.location.line},
-                      {"column", d.location.column},
+      const auto [line, column] = place(d.location);
+      list.push_back({{"line", line},
+                      {"column", column},
                       {"severity", severity_name(d.severity)},
                       {"message", d.message},
                       {"code", d.code},

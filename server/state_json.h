@@ -13,8 +13,10 @@ namespace csl::server {
 std::string state_json(const Snapshot& snapshot);
 // {"error": message, "diagnostics": [{"line","column","severity","message","code",
 // "notes":[{"line","column","message"}]}]}: the diagnostics located in the submitted
-// text, line 0 when unlocated (cslc submit prints them against its local file).
-std::string error_json(const std::string& message, const Diagnostics* diagnostics = nullptr);
+// text, line 0 when unlocated (cslc submit prints them against its local file). With
+// `patch` valid, a location in another source (the engine's files) is sent as line 0.
+std::string error_json(const std::string& message, const Diagnostics* diagnostics = nullptr,
+                       SourceId patch = {});
 // One patch of GET /api/v1/patches.
 std::string patch_json(const PatchEntry& entry);
 std::string patches_json(const std::vector<PatchEntry>& entries);

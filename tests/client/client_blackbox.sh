@@ -135,7 +135,12 @@ code=$?
 [[ $code == 0 ]] && grep -q "warned.csl: submitted as patch" tty.out && pass "on a terminal 'y' submits it" \
   || fail "terminal confirmation 'y': exit $code: $(cat tty.out)"
 sed 's/TW/TW2/' warned.csl > warned2.csl
-run "a warned patch with --yes" 0 submit warned2.csl --yes "${root[@]}"
+run "a warned patch with --yes" 0 submit warned2.csl --yes --wait "${root[@]}"
+# A location the server has in the engine's own files is sent unlocated, never printed
+# against a line of the local file.
+run "a duplicate id" 1 submit warned2.csl --yes "${root[@]}"
+grep -q "^warned2.csl:3:[0-9]*: error: command 1 (line 3): duplicate id 'TW2'" err && grep -q "^note: 'TW2' declared here" err \
+  && pass "the note at the engine's file is unlocated" || fail "duplicate: $(cat err)"
 
 # A good patch with --wait: applied when it returns.
 run "submit --wait" 0 submit good.csl --wait "${root[@]}"

@@ -353,6 +353,20 @@ TEST(Server, GivesEachDiagnosticItsCodeAndNotesAndNamesADryRunsSourceAsAsked) {
   EXPECT_NE(dry->body.find("my/patch.csl:2:"), std::string::npos) << dry->body;
 }
 
+TEST(Server, SendsALocationInTheEnginesOwnFilesAsLineZeroNotAsALineOfThePatch) {
+  LiveServer s;
+  const std::string patch = "rpl {\n  add mission M = visit point (1, 2);\n}\n";
+  auto first = s.client().Post("/api/v1/patches", s.auth(), patch, "text/x-csl");
+  ASSERT_TRUE(first);
+  ASSERT_EQ(first->status, 202);
+  s.e.cycle();  // the engine reads 1.xml: M is declared in a file of its own
+  auto r = s.client().Post("/api/v1/patches", s.auth(), patch, "text/x-csl");
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 422);
+  EXPECT_NE(r->body.find("\"line\":2"), std::string::npos) << r->body;  // the command
+  EXPECT_NE(r->body.find(R"("notes":[{"column":0,"line":0,"message")"), std::string::npos) << r->body;
+}
+
 TEST(Server, KnowsLoopbackAddresses) {
   EXPECT_TRUE(is_loopback("127.0.0.1"));
   EXPECT_TRUE(is_loopback("127.1.2.3"));

@@ -37,6 +37,7 @@ add_subdirectory(sim)
 add_subdirectory(dds)
 add_subdirectory(experiment)
 add_subdirectory(server)
+add_subdirectory(client)
 add_subdirectory(driver)
 add_subdirectory(tools)
 

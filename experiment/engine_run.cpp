@@ -169,7 +169,8 @@ std::optional<EngineRun> run_engine_experiment(const Workload& workload,
     BatchRecord record;
     record.batch = batch.index;
     record.start = static_cast<double>(engine.next_cycle()) * options.period;
-    record.problem = BatchProblem{batch.index, problem_of(agents_now(port.fleet()), batch)};
+    record.problem =
+        BatchProblem{batch.index, problem_of(agents_now(port.fleet()), batch), workload.options.seed};
     std::size_t next = 0;
     const std::int64_t done_before = engine.status().count(ir::TaskStatus::Done);
     const auto batch_size = static_cast<std::int64_t>(batch.arrivals.size());

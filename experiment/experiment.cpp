@@ -145,10 +145,16 @@ std::optional<ExperimentResult> run_experiment(const ExperimentOptions& o, std::
                          std::max(1, o.seeds), o.workload.seed);
   }
   say(fmt::format("allocation quality: {} batches (exact solvers)...", problems.size()));
-  const std::vector<QualityRow> rows = run_quality(problems, QualityOptions{o.headings});
-  report += format_quality(summarise_quality(rows), o.headings, source);
+  QualityOptions quality;
+  quality.headings = o.headings;
+  quality.protocol = o.distributed.protocol;
+  quality.network = o.distributed.network;
+  const std::vector<QualityRow> rows = run_quality(problems, quality);
+  report += format_quality(summarise_quality(rows, quality), o.headings, source);
   if (!write_text(out / "report.txt", report, result, error) ||
-      !write_text(out / "quality.csv", quality_csv(rows), result, error)) {
+      !write_text(out / "quality.csv", quality_csv(rows), result, error) ||
+      !write_text(out / "points.csv", points_csv(problems, workload.frame()), result, error) ||
+      !write_text(out / "starts.csv", starts_csv(problems, workload.frame()), result, error)) {
     return std::nullopt;
   }
   if (!runs.empty()) {

@@ -7,7 +7,8 @@
 //   figure13-trajectories.svg  an example batch: flown tracks and point-mass optimal routes
 //   figure14-breakdown.svg     the time break-down, ours beside the paper's
 // Without the engine (quality only) the batches are chained_problems(workload), pooled over
-// `seeds` consecutive seeds, and only report.txt and quality.csv are written.
+// `seeds` consecutive seeds, and only report.txt, quality.csv, points.csv and starts.csv are
+// written.
 #include <functional>
 #include <optional>
 #include <string>

@@ -3,15 +3,18 @@
 // once to the vehicles at their poses when the batch starts, by the multi-step greedy
 // (the paper's allocator) and by the improved allocator (sim/ccs/local_search.h), each
 // costed with DubinsCostModel, i.e. what the vehicles fly; compared with
-//   - the fleet-model optimum (fleet_optimum.h: every assignment and order, costed as
+//   - the fleet-model optimum (sim/ccs/fleet_optimum.h: every assignment and order, costed as
 //     the vehicles fly them), which no allocator can beat;
 //   - the exact Dubins optimum (sim/ccs/exact_dubins.h: intermediate headings on a grid
 //     of H, the last free), and
 //   - the exact point-mass optimum (sim/ccs/exact.h: straight lines, the paper's
 //     "point-mass modelled optimal solution"), a lower bound no vehicle can fly.
+// and by the distributed protocol (sim/ccs/distributed.h) actually run over a simulated
+// network with the run's loss and latency, until every vehicle agrees;
 // "Completion time" is the makespan: when the batch's last task is done (seconds).
 // The equal-terms columns cost greedy and improved on the exact solver's own heading grid
 // (HeadingGridDubinsCostModel(H)), where the exact is provably never worse.
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
@@ -19,13 +22,16 @@
 
 #include "experiment/stats.h"
 #include "experiment/workload.h"
+#include "sim/ccs/network.h"
 #include "sim/ccs/problem.h"
+#include "sim/ccs/protocol_agent.h"
 
 namespace csl::experiment {
 
 struct BatchProblem {
   int batch = 0;
   ccs::Problem problem;
+  std::uint64_t seed = 0;  // of the workload it comes from
 };
 
 // The batches as allocation problems without the engine: the vehicles start a batch where
@@ -34,6 +40,12 @@ struct BatchProblem {
 
 struct QualityOptions {
   int headings = 16;  // of the exact Dubins solver and the equal-terms model
+  // The distributed protocol, run on each batch over a simulated network (the run's
+  // --loss and --latency; the seed is the network's seed + 1000 x the workload's seed +
+  // the batch index).
+  ccs::ProtocolOptions protocol;
+  ccs::NetworkOptions network;
+  int max_rounds = 400;  // a batch not converged by then counts as not converged
 };
 
 struct AllocatorOutcome {
@@ -43,11 +55,20 @@ struct AllocatorOutcome {
   double compute_ms = 0;   // wall clock, this allocation (Dubins model)
 };
 
+struct DistributedOutcome {
+  AllocatorOutcome allocation;    // the agreed plans, costed (grid: not computed, 0)
+  bool converged = false;
+  int rounds = 0;                 // protocol rounds until every agent agreed
+  std::size_t messages = 0;       // deliveries (one per message and recipient), lost included
+  std::size_t lost = 0;
+};
+
 struct QualityRow {
   int batch = 0;
   int tasks = 0;
   AllocatorOutcome greedy, improved;
-  std::optional<double> fleet_optimum;     // makespan, seconds (fleet_optimum.h)
+  DistributedOutcome distributed;
+  std::optional<double> fleet_optimum;     // makespan, seconds (sim/ccs/fleet_optimum.h)
   bool fleet_optimum_proven = false;
   double fleet_optimum_ms = 0;
   std::optional<double> exact_dubins;      // makespan, seconds
@@ -65,7 +86,11 @@ struct RatioSummary {
 };
 struct QualitySummary {
   int batches = 0;  // counted (with tasks and an exact value)
-  RatioSummary greedy, improved;
+  RatioSummary greedy, improved, distributed;
+  Summary distributed_rounds, distributed_messages;
+  int distributed_unconverged = 0;
+  double loss = 0;
+  int latency_rounds = 1;
   Summary exact_ms;
   Summary fleet_optimum_ms;
   int unproven = 0;  // batches whose fleet optimum search hit its evaluation budget
@@ -76,6 +101,7 @@ struct QualitySummary {
 [[nodiscard]] std::vector<QualityRow> run_quality(
     const std::vector<BatchProblem>& problems, const QualityOptions& options,
     const std::function<void(int, int)>& progress = {});
-[[nodiscard]] QualitySummary summarise_quality(const std::vector<QualityRow>& rows);
+[[nodiscard]] QualitySummary summarise_quality(const std::vector<QualityRow>& rows,
+                                               const QualityOptions& options = {});
 
 }  // namespace csl::experiment

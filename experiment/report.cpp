@@ -78,6 +78,8 @@ std::string format_quality(const QualitySummary& q, int headings, const std::str
   const std::string exact = fmt::format("exact Dubins (H={})", headings);
   s += ratio_line(("greedy   / " + exact).c_str(), q.greedy.to_exact);
   s += ratio_line(("improved / " + exact).c_str(), q.improved.to_exact);
+  s += ratio_line(("distributed / " + exact).c_str(), q.distributed.to_exact);
+  s += ratio_line("distributed / fleet-model optimum", q.distributed.to_fleet_optimum);
   s += ratio_line("greedy   / point-mass optimum", q.greedy.to_point_mass);
   s += ratio_line("improved / point-mass optimum", q.improved.to_point_mass);
   s += ratio_line(("greedy   / " + exact + ", equal terms").c_str(), q.greedy.equal_terms);
@@ -88,6 +90,11 @@ std::string format_quality(const QualitySummary& q, int headings, const std::str
       q.greedy.compute_ms.mean, q.greedy.compute_ms.max, q.improved.compute_ms.mean,
       q.improved.compute_ms.max, q.exact_ms.mean, q.exact_ms.max, q.fleet_optimum_ms.mean,
       q.fleet_optimum_ms.max);
+  s += fmt::format(
+      "  distributed protocol ({:.0f}% loss, latency {} rounds): rounds per batch mean {:.1f}, "
+      "max {:.0f}; messages per batch mean {:.0f}, max {:.0f}; not converged in {}\n",
+      100 * q.loss, q.latency_rounds, q.distributed_rounds.mean, q.distributed_rounds.max,
+      q.distributed_messages.mean, q.distributed_messages.max, q.distributed_unconverged);
   s += fmt::format("  improved better than greedy in {} of {} batches", q.improved_better,
                    q.batches);
   if (q.unproven > 0) s += fmt::format("; fleet optimum not proven in {}", q.unproven);
@@ -122,18 +129,51 @@ std::string batches_csv(const std::vector<EngineRun>& runs) {
   return s;
 }
 
+std::string points_csv(const std::vector<BatchProblem>& problems, const sim::LocalFrame& frame) {
+  std::string s = "seed,batch,task,lat,lon,x_m,y_m\n";
+  for (const BatchProblem& b : problems) {
+    for (const ccs::Task& t : b.problem.tasks) {
+      if (t.geometry.points.empty()) continue;
+      const sim::Vec2& p = t.geometry.points.front();
+      const sim::GeoPosition g = frame.to_geo(p);
+      s += fmt::format("{},{},{},{:.9f},{:.9f},{:.6f},{:.6f}\n", b.seed, b.batch + 1, t.id, g.lat, g.lon,
+                       p.x(), p.y());
+    }
+  }
+  return s;
+}
+
+std::string starts_csv(const std::vector<BatchProblem>& problems, const sim::LocalFrame& frame) {
+  std::string s =
+      "seed,batch,vehicle,lat,lon,x_m,y_m,heading_rad,yaw_deg,speed_m_s,turn_radius_m\n";
+  for (const BatchProblem& b : problems) {
+    for (const ccs::Agent& a : b.problem.agents) {
+      const sim::GeoPosition g = frame.to_geo(a.pose.position);
+      s += fmt::format("{},{},{},{:.9f},{:.9f},{:.6f},{:.6f},{:.9f},{:.6f},{},{}\n", b.seed, b.batch + 1,
+                       a.id, g.lat, g.lon, a.pose.position.x(), a.pose.position.y(),
+                       a.pose.heading, sim::yaw_degrees_from_heading(a.pose.heading), a.speed,
+                       a.turn_radius);
+    }
+  }
+  return s;
+}
+
 std::string quality_csv(const std::vector<QualityRow>& rows) {
   std::string s =
       "batch,tasks,greedy_s,improved_s,fleet_optimum_s,fleet_optimum_proven,exact_dubins_s,"
       "point_mass_s,greedy_grid_s,improved_grid_s,greedy_ms,improved_ms,exact_ms,"
-      "fleet_optimum_ms\n";
+      "fleet_optimum_ms,distributed_s,distributed_converged,distributed_rounds,"
+      "distributed_messages,distributed_lost\n";
   for (const QualityRow& r : rows) {
-    s += fmt::format("{},{},{:.3f},{:.3f},{},{},{},{},{:.3f},{:.3f},{:.4f},{:.4f},{:.3f},{:.3f}\n",
+    s += fmt::format("{},{},{:.3f},{:.3f},{},{},{},{},{:.3f},{:.3f},{:.4f},{:.4f},{:.3f},{:.3f},"
+                     "{:.3f},{},{},{},{}\n",
                      r.batch + 1, r.tasks, r.greedy.makespan, r.improved.makespan,
                      optional_seconds(r.fleet_optimum), r.fleet_optimum_proven ? 1 : 0,
                      optional_seconds(r.exact_dubins), optional_seconds(r.exact_point_mass),
                      r.greedy.grid_makespan, r.improved.grid_makespan, r.greedy.compute_ms,
-                     r.improved.compute_ms, r.exact_ms, r.fleet_optimum_ms);
+                     r.improved.compute_ms, r.exact_ms, r.fleet_optimum_ms,
+                     r.distributed.allocation.makespan, r.distributed.converged ? 1 : 0,
+                     r.distributed.rounds, r.distributed.messages, r.distributed.lost);
   }
   return s;
 }

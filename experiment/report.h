@@ -39,5 +39,13 @@ inline constexpr PaperRow kPaperTable2[] = {
 [[nodiscard]] std::string missions_csv(const std::vector<EngineRun>& runs);
 [[nodiscard]] std::string quality_csv(const std::vector<QualityRow>& rows);
 [[nodiscard]] std::string batches_csv(const std::vector<EngineRun>& runs);
+// What every ratio is computed from, to re-check it from outside: each batch's visit
+// points (points.csv: lat, lon and local x, y in metres) and each vehicle's start pose per
+// batch with its speed and turn radius (starts.csv; heading radians counter-clockwise
+// from east in the local frame, and yaw degrees clockwise from north).
+[[nodiscard]] std::string points_csv(const std::vector<BatchProblem>& problems,
+                                     const sim::LocalFrame& frame);
+[[nodiscard]] std::string starts_csv(const std::vector<BatchProblem>& problems,
+                                     const sim::LocalFrame& frame);
 
 }  // namespace csl::experiment

@@ -45,7 +45,11 @@ Workload generate_workload(const WorkloadOptions& options) {
   for (int v = 0; v < options.vehicles; ++v) {
     StartVehicle s;
     s.id = "uav" + std::to_string(v + 1);
-    s.pose.position = sim::Vec2(u.between(-half, half), u.between(-half, half));
+    // Named draws, x then y: the arguments of one call are evaluated in an unspecified
+    // order, so drawing inside the call would make the workload depend on the compiler.
+    const double x = u.between(-half, half);
+    const double y = u.between(-half, half);
+    s.pose.position = sim::Vec2(x, y);
     s.pose.heading = u.between(0, 2 * M_PI);
     w.vehicles.push_back(s);
   }
@@ -54,11 +58,13 @@ Workload generate_workload(const WorkloadOptions& options) {
     Batch batch;
     batch.index = b;
     for (int s = 0; s < seconds; ++s) {
-      // Three draws every second whether or not a mission comes, so a batch's missions
-      // do not shift the random stream of the seconds after it.
+      // Four draws every second, in this order, whether or not a mission comes, so a
+      // batch's missions do not shift the random stream of the seconds after it.
       const bool created = u.next() < options.probability;
       const double instant = u.next();
-      const sim::Vec2 point(u.between(-half, half), u.between(-half, half));
+      const double x = u.between(-half, half);
+      const double y = u.between(-half, half);
+      const sim::Vec2 point(x, y);
       if (!created) continue;
       Arrival a;
       const std::string name = "b" + two_digits(b + 1) + "-" + two_digits(static_cast<int>(batch.arrivals.size()) + 1);

@@ -42,7 +42,7 @@ int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostrea
   CLI::App* table = app.add_subcommand("table2", "Run the experiment through the engine");
   add_common(*table, o);
   table->add_option("--allocator", runs,
-                    "The CCS runs, side by side: distributed (the paper's protocol, greedy), "
+                    "The CCS runs, side by side: distributed (plan consensus, sim/ccs/protocol_agent.h), "
                     "greedy, improved (central); default all three")
       ->delimiter(',')
       ->check(CLI::IsMember({"distributed", "greedy", "improved"}));
@@ -66,6 +66,14 @@ int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostrea
   quality->add_option("--seeds", o.seeds, "Pool this many consecutive seeds")
       ->default_val(1)
       ->check(CLI::Range(1, 1000));
+  quality->add_option("--loss", o.distributed.network.loss,
+                      "The distributed protocol's network: probability that a message is lost")
+      ->default_val(0.0)
+      ->check(number_in(0, 0.95));
+  quality->add_option("--latency", o.distributed.network.latency_rounds,
+                      "The distributed protocol's network: message delay in rounds")
+      ->default_val(1)
+      ->check(CLI::Range(1, 100));
   quality->add_flag("--quiet,-q", quiet, "No progress lines");
   if (auto code = parse_command_line(app, argc, argv, out, err)) return *code;
   o.engine = table->parsed();

@@ -34,7 +34,7 @@ struct SimPlugin::Options {
   std::optional<int> vehicles;
   std::vector<std::string> patches, joins, leaves;
   std::string ccs = "distributed";
-  std::string allocator = "greedy";
+  std::string allocator;  // empty: improved (distributed) or greedy (centralised)
   double loss = 0;
   int latency = 1;
   std::uint64_t seed = 1;
@@ -74,10 +74,11 @@ void SimPlugin::add_options(CLI::App& app) {
       ->check(CLI::IsMember({"distributed", "centralised"}))
       ->default_val("distributed");
   sim->add_option("--allocator", o_->allocator,
-                  "Centralised CCS: greedy (the paper's multi-step greedy) or improved (greedy "
-                  "then local search, sim/ccs/local_search.h)")
-      ->check(CLI::IsMember({"greedy", "improved"}))
-      ->default_val("greedy");
+                  "greedy (the paper's multi-step greedy; distributed: a consensus on its "
+                  "steps) or improved (greedy, local search, exact where it fits; "
+                  "distributed: plan consensus). Default: improved with --ccs distributed, "
+                  "greedy with --ccs centralised")
+      ->check(CLI::IsMember({"greedy", "improved"}));
   sim->add_option("--loss", o_->loss, "Distributed CCS: probability a message is lost")
       ->check(number_in(0, 0.95))
       ->default_val(0);
@@ -197,6 +198,7 @@ std::unique_ptr<runtime::CcsPort> SimPlugin::make(const CcsContext& context,
     allocator = sim_runner::make_centralised_allocator(frame, ccs_options);
   } else {
     sim_runner::DistributedOptions d;
+    if (o_->allocator == "greedy") d.protocol.allocator = ccs::AllocatorKind::Greedy;
     d.network.loss = o_->loss;
     d.network.latency_rounds = o_->latency;
     d.network.seed = o_->seed;

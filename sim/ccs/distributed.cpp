@@ -36,7 +36,7 @@ void DistributedCcs::silence(const std::string& agent) {
 void DistributedCcs::run_round() {
   const double t = now();
   for (auto& a : agents_) {
-    for (const auto& m : network_.receive(a->id(), round_)) a->receive(*m, t);
+    network_.for_each_due(a->id(), round_, [&](const AgentMessage& m) { a->receive(m, t); });
     a->update(t);
   }
   for (auto& a : agents_) network_.broadcast(a->message(t), round_);
@@ -60,6 +60,7 @@ bool DistributedCcs::converged() const {
   if (first.epoch().members != live || !first.complete()) return false;
   for (const auto& a : agents_) {
     if (!same_epoch(a->shared_epoch(), first.shared_epoch()) || !a->complete()) return false;
+    if (a->decided() != nullptr && a->decided() == first.decided()) continue;  // one object
     if (a->claims().size() != first.claims().size()) return false;
     for (std::size_t i = 0; i < first.claims().size(); ++i) {
       if (a->claims()[i].task != first.claims()[i].task ||

@@ -5,6 +5,7 @@
 #include <random>
 #include <utility>
 
+#include "sim/ccs/fleet_optimum.h"
 #include "sim/ccs/greedy.h"
 
 namespace csl::ccs {
@@ -348,7 +349,7 @@ Allocation improve_allocation(const Problem& problem, const CostModel& model,
   search.descend();
   TaskOrders best = search.orders();
   Objective best_objective = search.current();
-  std::mt19937 rng(0x5eed);  // fixed: the search is deterministic
+  std::mt19937 rng(options.seed);  // fixed: the search is deterministic
   for (int k = 0; k < options.kicks && !search.exhausted(); ++k) {
     search.reset(best);
     if (!search.kick(rng, 1 + k % 3)) break;
@@ -380,13 +381,36 @@ Allocation improved_allocate(const Problem& problem, const CostModel& model,
   return improve_allocation(problem, model, greedy, pinned, options, stats);
 }
 
+Allocation best_allocate(const Problem& problem, const CostModel& model,
+                         const TaskOrders& prefixes, const ExactFitOptions& exact,
+                         const LocalSearchOptions& options) {
+  Allocation best = improved_allocate(problem, model, prefixes, options);
+  std::size_t pinned = 0;
+  for (const std::vector<int>& p : prefixes) pinned += p.size();
+  const std::size_t open = problem.tasks.size() - std::min(pinned, problem.tasks.size());
+  if (open == 0 || open > static_cast<std::size_t>(std::max(0, exact.max_tasks))) return best;
+  // The prefixes the greedy kept (it drops invalid or repeated entries): the pinned steps.
+  TaskOrders kept(problem.agents.size());
+  for (std::size_t a = 0; a < kept.size() && a < prefixes.size(); ++a) {
+    const std::vector<PlanStep>& steps = best.plans[a].steps;
+    for (int t : prefixes[a]) {
+      if (kept[a].size() < steps.size() && steps[kept[a].size()].task == t) kept[a].push_back(t);
+    }
+  }
+  const FleetOptimum optimum = fleet_optimum(problem, model, objective(best).makespan,
+                                             exact.max_evaluations, kept);
+  if (!optimum.orders) return best;
+  Allocation exact_allocation = cost_orders(problem, model, *optimum.orders);
+  return better(objective(exact_allocation), objective(best)) ? exact_allocation : best;
+}
+
 Allocation allocate(AllocatorKind kind, const Problem& problem, const CostModel& model,
                     const TaskOrders& prefixes) {
   switch (kind) {
     case AllocatorKind::Greedy:
       return greedy_allocate(problem, model, prefixes);
     case AllocatorKind::Improved:
-      return improved_allocate(problem, model, prefixes);
+      return best_allocate(problem, model, prefixes);
   }
   return greedy_allocate(problem, model, prefixes);
 }

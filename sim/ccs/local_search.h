@@ -34,6 +34,7 @@ struct LocalSearchOptions {
   int max_passes = 100;              // per descent
   std::int64_t max_evaluations = 2'000'000;  // CostModel::append calls, all descents
   int kicks = 30;                    // perturbations after the first descent
+  std::uint32_t seed = 0x5eed;       // of the perturbations' generator
 };
 
 struct LocalSearchStats {
@@ -58,7 +59,25 @@ struct LocalSearchStats {
                                            const LocalSearchOptions& options = {},
                                            LocalSearchStats* stats = nullptr);
 
-// Which allocator a caller (the Ccs facade, the experiment) uses.
+// "Exact where it fits" (docs/CCS.md): after the local search, a batch of at most
+// max_tasks open tasks (outside the prefixes) is searched exactly by fleet_optimum
+// (fleet_optimum.h), from the local search's makespan, within max_evaluations cost
+// evaluations; a better allocation it finds replaces the local search's (proven or not:
+// every allocation it returns is valid). The defaults keep the worst case within a few
+// ms of a 4 Hz cycle (measured in docs/CCS.md).
+struct ExactFitOptions {
+  int max_tasks = 10;
+  std::int64_t max_evaluations = 100'000;
+};
+
+// improved_allocate, then the exact search where it fits.
+[[nodiscard]] Allocation best_allocate(const Problem& problem, const CostModel& model,
+                                       const TaskOrders& prefixes = {},
+                                       const ExactFitOptions& exact = {},
+                                       const LocalSearchOptions& options = {});
+
+// Which allocator a caller (the Ccs facade, the protocol, the experiment) uses: Greedy
+// (the paper's multi-step greedy) or Improved (best_allocate).
 enum class AllocatorKind { Greedy, Improved };
 [[nodiscard]] Allocation allocate(AllocatorKind kind, const Problem& problem,
                                   const CostModel& model, const TaskOrders& prefixes = {});

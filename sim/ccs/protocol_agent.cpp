@@ -22,17 +22,62 @@ bool ProtocolAgent::is_member(const std::string& agent) const {
 }
 
 void ProtocolAgent::adopt(SharedEpoch epoch, double now) {
+  // What was heard from the old members goes back to the map, then the new members'
+  // entries come from it (with a grace period for members this agent had not heard).
+  if (epoch_) {
+    for (std::size_t i = 0; i < member_heard_.size() && i < epoch_->members.size(); ++i) {
+      Heard& h = heard_[epoch_->members[i]];
+      if (member_heard_[i].last >= h.last) h = member_heard_[i];
+    }
+  }
   epoch_ = std::move(epoch);
   claims_.clear();
   bids_.clear();
   all_empty_ = false;
   epoch_pose_ = self_.pose;
   epoch_started_ = started_;
-  for (const std::string& m : epoch_->members) {
-    double& heard = heard_[m].last;
-    heard = std::max(heard, now);  // a grace period for members this agent had not heard
+  member_heard_.assign(epoch_->members.size(), Heard{});
+  self_index_ = -1;
+  for (std::size_t i = 0; i < epoch_->members.size(); ++i) {
+    const std::string& m = epoch_->members[i];
+    if (m == self_.id) self_index_ = static_cast<int>(i);
+    if (const auto it = heard_.find(m); it != heard_.end()) {
+      member_heard_[i] = it->second;
+      heard_.erase(it);
+    }
+    member_heard_[i].last = std::max(member_heard_[i].last, now);
     joiners_.erase(m);
   }
+  states_.assign(epoch_->members.size(), StartState{});
+  state_known_.assign(epoch_->members.size(), false);
+  states_known_ = 0;
+  if (self_index_ >= 0) {
+    states_[self_index_] = own_start();
+    state_known_[self_index_] = true;
+    states_known_ = 1;
+  }
+  best_.reset();
+  seen_ = 0;
+  decided_ = false;
+}
+
+StartState ProtocolAgent::own_start() const {
+  StartState s;
+  s.pose = epoch_pose_;
+  s.speed = self_.speed;
+  s.turn_radius = self_.turn_radius;
+  if (epoch_started_) {
+    s.started = true;
+    s.started_end = epoch_started_->end;
+    s.busy_seconds = epoch_started_->busy_seconds;
+    s.closed = epoch_started_->closed;
+  }
+  return s;
+}
+
+int ProtocolAgent::proposers() const {
+  return std::min(std::clamp(options_.proposers, 1, kMaxProposers),
+                  static_cast<int>(epoch_->members.size()));
 }
 
 void ProtocolAgent::set_started(const sim::Pose& end, double busy_seconds, bool closed) {
@@ -48,14 +93,29 @@ void ProtocolAgent::set_tasks(std::vector<std::string> open_tasks, double now) {
 }
 
 void ProtocolAgent::receive(const AgentMessage& m, double now) {
-  heard_[m.sender] = Heard{now, m.current_task_seconds};
-  if (!is_member(m.sender)) joiners_.insert(m.sender);
+  const Heard heard{now, m.current_task_seconds};
+  if (m.epoch == epoch_ && m.member_index >= 0 &&
+      static_cast<std::size_t>(m.member_index) < member_heard_.size()) {
+    member_heard_[m.member_index] = heard;  // the common case: one array store
+  } else {
+    const auto it = std::lower_bound(epoch_->members.begin(), epoch_->members.end(), m.sender);
+    if (it != epoch_->members.end() && *it == m.sender) {
+      member_heard_[it - epoch_->members.begin()] = heard;
+    } else {
+      heard_[m.sender] = heard;
+      joiners_.insert(m.sender);
+    }
+  }
   if (m.epoch != epoch_) {
     if (*epoch_ < *m.epoch) adopt(m.epoch, now);
     if (!(*m.epoch == *epoch_)) return;
     // Equal epochs made by two agents: hold one of the two objects (the one at the lower
     // address, so that all agents end up sharing one), which only saves comparisons.
     if (std::less<>{}(m.epoch.get(), epoch_.get())) epoch_ = m.epoch;
+  }
+  if (options_.allocator == AllocatorKind::Improved) {
+    receive_plans(m);
+    return;
   }
   if (m.claims.size() > claims_.size()) {
     claims_ = m.claims;
@@ -70,28 +130,74 @@ void ProtocolAgent::receive(const AgentMessage& m, double now) {
   }
 }
 
-bool ProtocolAgent::timed_out(const std::string& agent, double now) const {
-  if (agent == self_.id) return false;
-  const auto heard = heard_.find(agent);
-  if (heard == heard_.end()) return true;
-  return now - heard->second.last >
-         options_.timeout_factor * heard->second.seconds + options_.timeout_margin_seconds;
+void ProtocolAgent::receive_plans(const AgentMessage& m) {
+  if (decided_) return;
+  const auto index = static_cast<std::size_t>(m.member_index);
+  if (self_index_ >= 0 && self_index_ < proposers() && m.member_index >= 0 &&
+      index < state_known_.size() && !state_known_[index] && epoch_->members[index] == m.sender) {
+    states_[index] = m.start;
+    state_known_[index] = true;
+    ++states_known_;
+  }
+  if (m.best == nullptr) return;
+  if (m.best != best_) {
+    if (!same_epoch(m.best->epoch, epoch_)) return;
+    if (best_ == nullptr || proposal_before(*m.best, *best_)) best_ = m.best;
+  }
+  seen_ |= m.proposals_seen;  // best_ is now the least of both sets
+}
+
+void ProtocolAgent::update_plans() {
+  if (decided_ || epoch_->tasks.empty()) return;
+  const int count = proposers();
+  const std::uint64_t own = self_index_ >= 0 && self_index_ < count ? 1ull << self_index_ : 0;
+  if (own != 0 && (seen_ & own) == 0 && states_known_ == epoch_->members.size()) {
+    auto mine = std::make_shared<const Proposal>(
+        propose(epoch_, states_, tasks_, model_, self_index_, options_.exact));
+    if (best_ == nullptr || proposal_before(*mine, *best_)) best_ = std::move(mine);
+    seen_ |= own;
+  }
+  const std::uint64_t all = count >= 64 ? ~0ull : (1ull << count) - 1;
+  decided_ = best_ != nullptr && (seen_ & all) == all;
+}
+
+bool ProtocolAgent::timed_out(const Heard& heard, double now) const {
+  return now - heard.last > options_.timeout_factor * heard.seconds + options_.timeout_margin_seconds;
 }
 
 void ProtocolAgent::update(double now) {
-  std::vector<std::string> view;
-  for (const std::string& m : epoch_->members) {
-    if (!timed_out(m, now)) view.push_back(m);
+  // Membership: rebuilt only when a member timed out or someone joins (an O(N) scan of
+  // numbers otherwise).
+  bool changed = self_index_ < 0;
+  for (std::size_t i = 0; i < member_heard_.size() && !changed; ++i) {
+    changed = static_cast<int>(i) != self_index_ && timed_out(member_heard_[i], now);
   }
-  for (const std::string& j : joiners_) {
-    if (!timed_out(j, now)) view.push_back(j);
+  for (auto j = joiners_.begin(); j != joiners_.end() && !changed; ++j) {
+    const auto h = heard_.find(*j);
+    changed = h != heard_.end() && !timed_out(h->second, now);
   }
-  if (!is_member(self_.id)) view.push_back(self_.id);
-  std::sort(view.begin(), view.end());
-  view.erase(std::unique(view.begin(), view.end()), view.end());
-  if (view != epoch_->members) {
-    adopt(std::make_shared<const Epoch>(Epoch{epoch_->number + 1, std::move(view), epoch_->tasks}),
-          now);
+  if (changed) {
+    std::vector<std::string> view;
+    for (std::size_t i = 0; i < epoch_->members.size(); ++i) {
+      if (static_cast<int>(i) == self_index_ || !timed_out(member_heard_[i], now)) {
+        view.push_back(epoch_->members[i]);
+      }
+    }
+    for (const std::string& j : joiners_) {
+      const auto h = heard_.find(j);
+      if (h != heard_.end() && !timed_out(h->second, now)) view.push_back(j);
+    }
+    if (self_index_ < 0) view.push_back(self_.id);
+    std::sort(view.begin(), view.end());
+    view.erase(std::unique(view.begin(), view.end()), view.end());
+    if (view != epoch_->members) {
+      adopt(std::make_shared<const Epoch>(Epoch{epoch_->number + 1, std::move(view), epoch_->tasks}),
+            now);
+    }
+  }
+  if (options_.allocator == AllocatorKind::Improved) {
+    update_plans();
+    return;
   }
 
   while (!complete()) {
@@ -151,6 +257,7 @@ Bid ProtocolAgent::own_bid() const {
 }
 
 bool ProtocolAgent::complete() const {
+  if (options_.allocator == AllocatorKind::Improved) return decided_ || epoch_->tasks.empty();
   return all_empty_ || claims_.size() >= epoch_->tasks.size() || open_tasks().empty();
 }
 
@@ -159,15 +266,22 @@ AgentMessage ProtocolAgent::message(double now) const {
   m.sender = self_.id;
   m.send_time = now;
   m.epoch = epoch_;
-  m.claims = claims_;
-  for (const auto& [agent, bid] : bids_) m.bids.push_back(bid);
+  m.member_index = self_index_;
+  if (options_.allocator == AllocatorKind::Improved) {
+    m.start = own_start();
+    m.best = best_;
+    m.proposals_seen = seen_;
+  } else {
+    m.claims = claims_;
+    for (const auto& [agent, bid] : bids_) m.bids.push_back(bid);
+  }
   m.pose = self_.pose;
   // The heartbeat's expected time to finish the first step: the started one, if any.
   if (epoch_started_) {
     m.current_task_seconds = epoch_started_->busy_seconds;
     return m;
   }
-  for (const Claim& c : claims_) {
+  for (const Claim& c : claims()) {
     if (c.agent == self_.id) {
       m.current_task_seconds = c.bid;
       break;

@@ -1,6 +1,20 @@
 #pragma once
-// One agent of the distributed CCS protocol (docs/CCS.md, "Distributed protocol"): a
-// consensus on the centralised greedy's steps. For stage k of an epoch every member
+// One agent of the distributed CCS protocol (docs/CCS.md, "Distributed protocol"), in one
+// of two modes (ProtocolOptions::allocator).
+//
+// Improved (the default): plan consensus. Every member broadcasts its start state (where
+// its plans start in the epoch). Each of the epoch's proposers (its first `proposers`
+// members by id), once it has heard the start state of every member, computes a complete
+// allocation (plan_consensus.h: the improved allocator, its search seeded by the
+// proposer's rank) and broadcasts it. Every agent keeps the best proposal it has heard
+// (proposal_before: least makespan, then total cost, then rank) with the set of proposers
+// that set covers, and relays both; once that set is every proposer, the agent has
+// decided: the claims are the best proposal's. Every agent that decides picks the same
+// proposal (the minimum over the same proposals), so the fleet agrees without a central
+// planner, at the improved allocator's quality, within a few rounds (no relaying of
+// start states: each is heard directly from its member; proposals are relayed).
+//
+// Greedy (the paper's): a consensus on the centralised greedy's steps. For stage k of an epoch every member
 // computes its own bid from the k agreed claims (its least completion time over the open
 // tasks), broadcasts it, and relays the bids it heard; once an agent holds the bids of
 // all members it decides stage k: the least bid wins, ties by agent id then task id.
@@ -20,6 +34,7 @@
 #include <vector>
 
 #include "sim/ccs/cost_model.h"
+#include "sim/ccs/plan_consensus.h"
 #include "sim/ccs/problem.h"
 #include "sim/ccs/protocol_messages.h"
 
@@ -28,10 +43,13 @@ namespace csl::ccs {
 struct ProtocolOptions {
   double timeout_factor = 1.5;
   double timeout_margin_seconds = 5.0;
+  AllocatorKind allocator = AllocatorKind::Improved;
+  // Plan consensus: how many members (the first by id) propose, in [1, 64]; more search
+  // more (their local searches are seeded differently) and compute more.
+  int proposers = 3;
+  ExactFitOptions exact;  // of each proposal
 };
-
-// The definitions of the tasks, by id, as the Task_State gives them to every agent.
-using TaskBook = std::map<std::string, sim::TaskGeometry>;
+inline constexpr int kMaxProposers = 64;
 
 class ProtocolAgent {
  public:
@@ -60,16 +78,26 @@ class ProtocolAgent {
   [[nodiscard]] const std::string& id() const { return self_.id; }
   [[nodiscard]] const Epoch& epoch() const { return *epoch_; }
   [[nodiscard]] const SharedEpoch& shared_epoch() const { return epoch_; }
-  [[nodiscard]] const std::vector<Claim>& claims() const { return claims_; }
-  // Every task of the epoch is claimed, or no member can take more.
+  // Greedy: the claims agreed so far. Improved: the decided proposal's (none before).
+  [[nodiscard]] const std::vector<Claim>& claims() const {
+    return decided_ ? best_->claims : claims_;
+  }
+  // Greedy: every task of the epoch is claimed, or no member can take more. Improved:
+  // decided (or the epoch has no task).
   [[nodiscard]] bool complete() const;
+  // Improved: the proposal this agent decided on, if it has (shared by every agent and
+  // message that holds it).
+  [[nodiscard]] const Proposal* decided() const { return decided_ ? best_.get() : nullptr; }
 
  private:
   void adopt(SharedEpoch epoch, double now);
+  void receive_plans(const AgentMessage& message);
+  void update_plans();
+  [[nodiscard]] StartState own_start() const;
+  [[nodiscard]] int proposers() const;
   [[nodiscard]] bool is_member(const std::string& agent) const;
   [[nodiscard]] Bid own_bid() const;
   [[nodiscard]] std::vector<std::string> open_tasks() const;
-  [[nodiscard]] bool timed_out(const std::string& agent, double now) const;
 
   Agent self_;
   struct Started {
@@ -90,8 +118,20 @@ class ProtocolAgent {
     double last = 0;     // when its last message arrived
     double seconds = 0;  // the current_task_seconds it reported
   };
-  std::map<std::string, Heard> heard_;
+  // Members are looked up by their index in the epoch (messages carry it) so that a round
+  // of N agents costs O(N^2) array accesses, not map look-ups; others by id.
+  std::vector<Heard> member_heard_;    // by index in epoch_->members
+  std::map<std::string, Heard> heard_;  // non-members, and members of earlier epochs
   std::set<std::string> joiners_;
+  [[nodiscard]] bool timed_out(const Heard& heard, double now) const;
+  // Plan consensus.
+  int self_index_ = -1;                     // in epoch_->members
+  std::vector<StartState> states_;          // by member index (proposers only)
+  std::vector<bool> state_known_;
+  std::size_t states_known_ = 0;
+  SharedProposal best_;
+  std::uint64_t seen_ = 0;                  // proposers whose proposals best_ covers
+  bool decided_ = false;
 };
 
 }  // namespace csl::ccs

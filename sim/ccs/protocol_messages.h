@@ -3,6 +3,7 @@
 // Every agent broadcasts one AgentMessage per round: the Task_State part (the epoch's
 // tasks and the claims agreed so far, with bids) and the Resource_State part (the
 // sender's heartbeat: pose and how long its current task should still take).
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,12 +52,51 @@ inline bool same_epoch(const SharedEpoch& a, const SharedEpoch& b) {
   return a == b || *a == *b;
 }
 
+// Where an agent's plans start in an epoch, as it broadcasts it (plan consensus, see
+// protocol_agent.h): its pose when the epoch began, and the step it is flying (which is
+// its own and not in the epoch's tasks) if any.
+struct StartState {
+  sim::Pose pose;
+  double speed = 20;
+  double turn_radius = 100;
+  bool started = false;
+  sim::Pose started_end;      // where the started step ends
+  double busy_seconds = 0;    // its remaining time
+  bool closed = false;        // the started step is a track task: it takes nothing more
+};
+
+// A complete allocation of an epoch, proposed by one of its proposers (plan consensus):
+// every claim of every member, by agent then step, bid = the step's completion time.
+struct Proposal {
+  SharedEpoch epoch;
+  int proposer = 0;        // rank among the epoch's proposers (the first members by id)
+  double makespan = 0;     // seconds
+  double total_cost = 0;   // metres
+  std::vector<Claim> claims;
+};
+using SharedProposal = std::shared_ptr<const Proposal>;
+
+// The order in which proposals win: least makespan, then least total cost (exactly, so
+// every agent picks the same), then the lower proposer rank.
+inline bool proposal_before(const Proposal& a, const Proposal& b) {
+  if (a.makespan != b.makespan) return a.makespan < b.makespan;
+  if (a.total_cost != b.total_cost) return a.total_cost < b.total_cost;
+  return a.proposer < b.proposer;
+}
+
 struct AgentMessage {
   std::string sender;
   double send_time = 0;  // seconds
   SharedEpoch epoch;     // never null
   std::vector<Claim> claims;  // the agreed stages 0 .. claims.size()-1
   std::vector<Bid> bids;      // bids the sender knows for stage claims.size() (relayed)
+  // Plan consensus: the sender's index in the epoch's members (-1: not a member), its
+  // start state, the best proposal it knows and which proposers' proposals that covers
+  // (bit k: proposer rank k).
+  int member_index = -1;
+  StartState start;
+  SharedProposal best;
+  std::uint64_t proposals_seen = 0;
   // Resource_State part.
   sim::Pose pose;
   double current_task_seconds = 0;  // expected time to finish its first step; 0: idle

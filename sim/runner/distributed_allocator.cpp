@@ -127,7 +127,8 @@ void DistributedAllocator::run_rounds(double now) {
   for (int r = options_.rounds_per_step - 1; r >= 0; --r) {
     const double t = now - r * dt;
     for (auto& [id, agent] : agents_) {
-      for (const auto& m : network_.receive(id, round_)) agent->receive(*m, t);
+      network_.for_each_due(id, round_,
+                            [&](const ccs::AgentMessage& m) { agent->receive(m, t); });
       agent->update(t);
     }
     for (auto& [id, agent] : agents_) network_.broadcast(agent->message(t), round_);

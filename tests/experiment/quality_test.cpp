@@ -6,7 +6,7 @@
 #include <functional>
 #include <numeric>
 
-#include "experiment/fleet_optimum.h"
+#include "sim/ccs/fleet_optimum.h"
 #include "sim/ccs/dubins_cost_model.h"
 #include "sim/ccs/local_search.h"
 
@@ -47,7 +47,7 @@ TEST(FleetOptimum, EqualsBruteForce) {
   for (const BatchProblem& bp : chained_problems(generate_workload(o))) {
     if (bp.problem.tasks.empty() || bp.problem.tasks.size() > 6) continue;
     const double greedy = ccs::objective(ccs::allocate(ccs::AllocatorKind::Greedy, bp.problem, model)).makespan;
-    const FleetOptimum best = fleet_optimum(bp.problem, model, greedy);
+    const ccs::FleetOptimum best = ccs::fleet_optimum(bp.problem, model, greedy);
     ASSERT_TRUE(best.proven);
     EXPECT_NEAR(best.makespan, brute_force(bp.problem, model), 1e-6) << "batch " << bp.batch;
     ++checked;
@@ -55,11 +55,18 @@ TEST(FleetOptimum, EqualsBruteForce) {
   EXPECT_GE(checked, 5);
 }
 
+QualityOptions headings(int h, double loss = 0) {
+  QualityOptions q;
+  q.headings = h;
+  q.network.loss = loss;
+  return q;
+}
+
 TEST(Quality, InvariantsOnEveryBatch) {
   WorkloadOptions o;
   o.seed = 3;
   o.batches = 10;
-  const std::vector<QualityRow> rows = run_quality(chained_problems(generate_workload(o)), {8});
+  const std::vector<QualityRow> rows = run_quality(chained_problems(generate_workload(o)), headings(8));
   ASSERT_EQ(rows.size(), 10u);
   int checked = 0;
   for (const QualityRow& r : rows) {
@@ -73,6 +80,8 @@ TEST(Quality, InvariantsOnEveryBatch) {
     EXPECT_LE(*r.exact_dubins, r.improved.grid_makespan + eps);
     EXPECT_LE(*r.exact_point_mass, *r.exact_dubins + eps);            // straight lines: a bound
     EXPECT_LE(*r.exact_point_mass, *r.fleet_optimum + eps);
+    EXPECT_TRUE(r.distributed.converged);
+    EXPECT_LE(*r.fleet_optimum, r.distributed.allocation.makespan + eps);
   }
   EXPECT_GE(checked, 5);  // the invariants were checked on batches that have tasks
   const QualitySummary s = summarise_quality(rows);
@@ -87,12 +96,31 @@ TEST(Quality, InvariantsOnEveryBatch) {
 TEST(Quality, ImprovedMeetsTheTargets) {
   WorkloadOptions o;
   o.seed = 1;
-  const QualitySummary s = summarise_quality(run_quality(chained_problems(generate_workload(o)), {16}));
+  const QualitySummary s =
+      summarise_quality(run_quality(chained_problems(generate_workload(o)), headings(16)));
   EXPECT_LE(s.improved.to_fleet_optimum.mean, 1.02);
   EXPECT_LE(s.improved.to_fleet_optimum.max, 1.10);
   EXPECT_LE(s.improved.to_exact.mean, 1.02);
   EXPECT_LE(s.improved.to_exact.max, 1.10);
   EXPECT_LT(s.improved.compute_ms.max, 50);  // generous: the machine may be loaded
+}
+
+// Issue 15's targets for the distributed protocol (plan consensus), with and without 30 %
+// message loss: within 2 % of the exact Dubins optimum on average and 10 % at worst,
+// converged within 40 rounds (10 s of 4 Hz cycles) in every batch.
+TEST(Quality, DistributedMeetsTheTargetsWithAndWithoutLoss) {
+  WorkloadOptions o;
+  o.seed = 2;
+  const std::vector<BatchProblem> problems = chained_problems(generate_workload(o));
+  for (double loss : {0.0, 0.3}) {
+    const QualityOptions q = headings(16, loss);
+    const QualitySummary s = summarise_quality(run_quality(problems, q), q);
+    EXPECT_EQ(s.distributed_unconverged, 0) << loss;
+    EXPECT_LE(s.distributed.to_exact.mean, 1.02) << loss;
+    EXPECT_LE(s.distributed.to_exact.max, 1.10) << loss;
+    EXPECT_LE(s.distributed_rounds.max, 40) << loss;
+    EXPECT_GT(s.distributed_messages.mean, 0) << loss;
+  }
 }
 
 }  // namespace

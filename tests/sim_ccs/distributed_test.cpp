@@ -7,7 +7,9 @@
 #include <set>
 
 #include "instances.h"
+#include "sim/ccs/fleet_optimum.h"
 #include "sim/ccs/greedy.h"
+#include "sim/ccs/local_search.h"
 #include "sim/ccs/network.h"
 #include "sim/ccs/protocol_agent.h"
 
@@ -31,6 +33,38 @@ std::map<std::string, std::vector<std::string>> greedy_plans(const Problem& p,
   return out;
 }
 
+// The paper's protocol: a consensus on the greedy's steps.
+ProtocolOptions greedy(double factor = 1.5, double margin = 5) {
+  ProtocolOptions o;
+  o.timeout_factor = factor;
+  o.timeout_margin_seconds = margin;
+  o.allocator = AllocatorKind::Greedy;
+  return o;
+}
+
+// The default protocol: plan consensus on the improved allocator.
+ProtocolOptions plans(double factor = 1.5, double margin = 5) {
+  ProtocolOptions o;
+  o.timeout_factor = factor;
+  o.timeout_margin_seconds = margin;
+  return o;
+}
+
+Objective objective_of(const DistributedCcs& run, const Problem& p, const CostModel& model) {
+  TaskOrders orders(p.agents.size());
+  const auto by_id = run.plans();
+  for (std::size_t a = 0; a < p.agents.size(); ++a) {
+    const auto it = by_id.find(p.agents[a].id);
+    if (it == by_id.end()) continue;
+    for (const std::string& id : it->second) {
+      for (std::size_t t = 0; t < p.tasks.size(); ++t) {
+        if (p.tasks[t].id == id) orders[a].push_back(static_cast<int>(t));
+      }
+    }
+  }
+  return objective(cost_orders(p, model, orders));
+}
+
 void expect_each_task_once(const DistributedCcs& run, std::size_t tasks) {
   std::multiset<std::string> seen;
   for (const auto& [agent, plan] : run.plans()) seen.insert(plan.begin(), plan.end());
@@ -42,7 +76,7 @@ TEST(Distributed, WithoutLossEqualsTheCentralisedGreedy) {
   const PointMassCostModel model;
   for (unsigned seed = 1; seed <= 10; ++seed) {
     const Problem p = testing::random_problem(2 + static_cast<int>(seed % 4), 15, seed);
-    DistributedCcs run(book_of(p), model, p.agents, {}, NetworkOptions{1, 0, 0.0, 0.25, seed});
+    DistributedCcs run(book_of(p), model, p.agents, greedy(), NetworkOptions{1, 0, 0.0, 0.25, seed});
     ASSERT_TRUE(run.run_until_converged(200)) << seed;
     EXPECT_EQ(run.plans(), greedy_plans(p, model)) << seed;
     EXPECT_LE(run.round(), 15 * 1 + 2);  // one stage per round-trip of latency 1
@@ -54,7 +88,7 @@ TEST(Distributed, ConvergesWithThirtyPercentLoss) {
   for (unsigned seed = 1; seed <= 10; ++seed) {
     const Problem p = testing::random_problem(4, 20, seed);
     // Long timeouts: nobody is declared gone because of lost messages.
-    DistributedCcs run(book_of(p), model, p.agents, ProtocolOptions{1.5, 60},
+    DistributedCcs run(book_of(p), model, p.agents, greedy(1.5, 60),
                        NetworkOptions{1, 2, 0.3, 0.25, seed});
     ASSERT_TRUE(run.run_until_converged(20 * 10)) << seed;  // bound: 10 rounds per task
     expect_each_task_once(run, 20);
@@ -68,7 +102,7 @@ TEST(Distributed, AJoiningAgentBids) {
   Problem p = testing::random_problem(3, 12, 3);
   const Agent late = p.agents.back();
   std::vector<Agent> first(p.agents.begin(), p.agents.end() - 1);
-  DistributedCcs run(book_of(p), model, first, ProtocolOptions{1.5, 5}, NetworkOptions{});
+  DistributedCcs run(book_of(p), model, first, greedy(1.5, 5), NetworkOptions{});
   ASSERT_TRUE(run.run_until_converged(100));
   run.join(late);
   ASSERT_TRUE(run.run_until_converged(200));
@@ -78,7 +112,7 @@ TEST(Distributed, AJoiningAgentBids) {
 TEST(Distributed, ASilentAgentLosesItsTasksAfterTheTimeout) {
   const PointMassCostModel model;
   const Problem p = testing::random_problem(3, 12, 4);
-  DistributedCcs run(book_of(p), model, p.agents, ProtocolOptions{0.01, 2}, NetworkOptions{});
+  DistributedCcs run(book_of(p), model, p.agents, greedy(0.01, 2), NetworkOptions{});
   ASSERT_TRUE(run.run_until_converged(100));
   const std::string gone = p.agents[0].id;
   ASSERT_FALSE(run.plans().at(gone).empty());
@@ -94,7 +128,7 @@ TEST(Distributed, ConvergesWithLossAndChurn) {
   const PointMassCostModel model;
   const Problem p = testing::random_problem(5, 25, 9);
   DistributedCcs run(book_of(p), model, {p.agents[0], p.agents[1], p.agents[2], p.agents[3]},
-                     ProtocolOptions{0.05, 10}, NetworkOptions{2, 1, 0.3, 0.25, 9});
+                     greedy(0.05, 10), NetworkOptions{2, 1, 0.3, 0.25, 9});
   for (int i = 0; i < 30; ++i) run.run_round();
   run.join(p.agents[4]);
   for (int i = 0; i < 30; ++i) run.run_round();
@@ -136,7 +170,7 @@ TEST(Distributed, AgentsThatAgreeOnAnEpochShareOneEpochObject) {
   std::vector<std::unique_ptr<ProtocolAgent>> agents;
   for (const Agent& a : p.agents) {  // each starts with its own copy of the epoch
     network.attach(a.id);
-    agents.push_back(std::make_unique<ProtocolAgent>(a, book, model, ProtocolOptions{}, epoch, 0.0));
+    agents.push_back(std::make_unique<ProtocolAgent>(a, book, model, greedy(), epoch, 0.0));
   }
   for (int round = 0; round < 30; ++round) {
     const double t = round * 0.25;
@@ -152,6 +186,149 @@ TEST(Distributed, AgentsThatAgreeOnAnEpochShareOneEpochObject) {
     EXPECT_EQ(a->claims().size(), 10u);
   }
   EXPECT_EQ(objects.size(), 1u);
+}
+
+// Plan consensus (the default protocol).
+
+TEST(PlanConsensus, WithoutLossAgreesWithinFourRoundsOnAnAllocationAsGoodAsTheImprovedOne) {
+  const PointMassCostModel model;
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    const Problem p = testing::random_problem(2 + static_cast<int>(seed % 4), 15, seed);
+    DistributedCcs run(book_of(p), model, p.agents, plans(), NetworkOptions{1, 0, 0.0, 0.25, seed});
+    ASSERT_TRUE(run.run_until_converged(4)) << seed;  // states, proposals, relay
+    expect_each_task_once(run, 15);
+    const Objective central = objective(best_allocate(p, model));
+    EXPECT_FALSE(better(central, objective_of(run, p, model))) << seed;
+  }
+}
+
+TEST(PlanConsensus, OnSmallInstancesFindsTheExactOptimum) {
+  const PointMassCostModel model;
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    const Problem p = testing::random_problem(3, 7, seed);
+    DistributedCcs run(book_of(p), model, p.agents, plans(), NetworkOptions{1, 0, 0.0, 0.25, seed});
+    ASSERT_TRUE(run.run_until_converged(10)) << seed;
+    const double greedy_makespan = objective(greedy_allocate(p, model)).makespan;
+    const FleetOptimum optimum = fleet_optimum(p, model, greedy_makespan);
+    ASSERT_TRUE(optimum.proven);
+    EXPECT_NEAR(objective_of(run, p, model).makespan, optimum.makespan, 1e-9 * optimum.makespan)
+        << seed;
+  }
+}
+
+TEST(PlanConsensus, ConvergesWithinFortyRoundsWithThirtyPercentLossAndJitter) {
+  const PointMassCostModel model;
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    const Problem p = testing::random_problem(4, 20, seed);
+    DistributedCcs lossless(book_of(p), model, p.agents, plans(1.5, 60),
+                            NetworkOptions{1, 0, 0.0, 0.25, seed});
+    DistributedCcs run(book_of(p), model, p.agents, plans(1.5, 60),
+                       NetworkOptions{1, 2, 0.3, 0.25, seed});
+    ASSERT_TRUE(lossless.run_until_converged(40)) << seed;
+    ASSERT_TRUE(run.run_until_converged(40)) << seed;
+    expect_each_task_once(run, 20);
+    EXPECT_EQ(run.plans(), lossless.plans()) << seed;  // loss delays, never changes, the plan
+    EXPECT_GT(run.network().lost(), 0u);
+  }
+}
+
+TEST(PlanConsensus, AJoiningAgentIsPlannedForInANewEpoch) {
+  const PointMassCostModel model;
+  Problem p = testing::random_problem(3, 12, 3);
+  const Agent late = p.agents.back();
+  std::vector<Agent> first(p.agents.begin(), p.agents.end() - 1);
+  DistributedCcs run(book_of(p), model, first, plans(), NetworkOptions{});
+  ASSERT_TRUE(run.run_until_converged(40));
+  EXPECT_FALSE(run.plans().contains(late.id));
+  run.join(late);
+  ASSERT_TRUE(run.run_until_converged(40));
+  ASSERT_TRUE(run.plans().contains(late.id));
+  expect_each_task_once(run, 12);
+  EXPECT_FALSE(better(objective(best_allocate(p, model)), objective_of(run, p, model)));
+}
+
+TEST(PlanConsensus, ASilentAgentsTasksAreReallocatedAfterTheTimeout) {
+  const PointMassCostModel model;
+  const Problem p = testing::random_problem(3, 12, 4);
+  DistributedCcs run(book_of(p), model, p.agents, plans(0.01, 2), NetworkOptions{});
+  ASSERT_TRUE(run.run_until_converged(40));
+  const std::string gone = p.agents[0].id;
+  ASSERT_FALSE(run.plans().at(gone).empty());
+  run.silence(gone);
+  ASSERT_TRUE(run.run_until_converged(400));
+  EXPECT_FALSE(run.plans().contains(gone));
+  expect_each_task_once(run, 12);
+}
+
+TEST(PlanConsensus, ConvergesWithLossAndChurn) {
+  const PointMassCostModel model;
+  const Problem p = testing::random_problem(5, 25, 9);
+  DistributedCcs run(book_of(p), model, {p.agents[0], p.agents[1], p.agents[2], p.agents[3]},
+                     plans(0.05, 10), NetworkOptions{2, 1, 0.3, 0.25, 9});
+  for (int i = 0; i < 30; ++i) run.run_round();
+  run.join(p.agents[4]);
+  for (int i = 0; i < 30; ++i) run.run_round();
+  run.silence(p.agents[1].id);
+  ASSERT_TRUE(run.run_until_converged(2000));
+  expect_each_task_once(run, 25);
+  EXPECT_FALSE(run.plans().contains(p.agents[1].id));
+}
+
+TEST(PlanConsensus, AStartedStepDelaysItsAgentsPlan) {
+  // Two agents at one place; one is busy for 1000 s: the other takes every task.
+  const PointMassCostModel model;
+  TaskBook book;
+  for (int i = 0; i < 4; ++i) book[testing::numbered('t', i)] = testing::visit(1000.0 * i, 0);
+  std::vector<std::string> tasks;
+  for (const auto& [id, g] : book) tasks.push_back(id);
+  const auto epoch = std::make_shared<const Epoch>(Epoch{0, {"a", "b"}, tasks});
+  ProtocolAgent a(Agent{"a", {}, 20, 100}, book, model, plans(), epoch, 0);
+  ProtocolAgent b(Agent{"b", {}, 20, 100}, book, model, plans(), epoch, 0);
+  a.set_started(sim::Pose{}, 1000, false);
+  a.set_tasks({}, 0);  // a new epoch, taken with the started step
+  b.set_tasks({}, 0);
+  a.set_tasks(tasks, 0);
+  b.set_tasks(tasks, 0);
+  for (int round = 0; round < 10 && !(a.complete() && b.complete()); ++round) {
+    const AgentMessage ma = a.message(round), mb = b.message(round);
+    a.receive(mb, round);
+    b.receive(ma, round);
+    a.update(round);
+    b.update(round);
+  }
+  ASSERT_TRUE(a.complete() && b.complete());
+  ASSERT_EQ(a.decided(), b.decided());  // one proposal object, relayed
+  for (const Claim& c : a.claims()) EXPECT_EQ(c.agent, "b") << c.task;
+  EXPECT_EQ(a.claims().size(), 4u);
+}
+
+TEST(SimNetwork, LosesTheSameDeliveriesWhateverOrderNodesReceiveIn) {
+  auto run = [](bool reversed) {
+    SimNetwork network(NetworkOptions{1, 2, 0.3, 0.25, 7});
+    const std::vector<std::string> nodes = {"a", "b", "c", "d", "e"};
+    for (const std::string& n : nodes) network.attach(n);
+    std::map<std::string, std::vector<std::string>> got;
+    for (int round = 0; round < 20; ++round) {
+      for (const std::string& n : nodes) {
+        AgentMessage m;
+        m.sender = n;
+        m.send_time = round;
+        m.epoch = std::make_shared<const Epoch>();
+        network.broadcast(m, round);
+      }
+      std::vector<std::string> order = nodes;
+      if (reversed) std::reverse(order.begin(), order.end());
+      for (const std::string& n : order) {
+        network.for_each_due(n, round, [&](const AgentMessage& m) {
+          got[n].push_back(m.sender + std::to_string(static_cast<int>(m.send_time)));
+        });
+      }
+    }
+    return std::pair{got, network.lost()};
+  };
+  const auto forward = run(false), backward = run(true);
+  EXPECT_EQ(forward, backward);
+  EXPECT_GT(forward.second, 0u);
 }
 
 }  // namespace

@@ -162,6 +162,18 @@ TEST(Experiment, WritesTheTableTheCsvAndTheFigures) {
   EXPECT_EQ(lines, 1 + 3 * generate_workload(o.workload).missions());  // three runs
   const std::string quality = read(fs::path(o.out_dir) / "quality.csv");
   EXPECT_EQ(std::count(quality.begin(), quality.end(), '\n'), 1 + 3);
+  EXPECT_NE(r->report.find("distributed / exact Dubins (H=8)"), std::string::npos);
+  // What re-checks every ratio from outside: one line per visit point and per vehicle and
+  // batch, with the speed and the turn radius.
+  const std::string points = read(fs::path(o.out_dir) / "points.csv");
+  EXPECT_EQ(points.substr(0, points.find('\n')), "seed,batch,task,lat,lon,x_m,y_m");
+  EXPECT_EQ(std::count(points.begin(), points.end(), '\n'),
+            1 + generate_workload(o.workload).missions());
+  const std::string starts = read(fs::path(o.out_dir) / "starts.csv");
+  EXPECT_EQ(starts.substr(0, starts.find('\n')),
+            "seed,batch,vehicle,lat,lon,x_m,y_m,heading_rad,yaw_deg,speed_m_s,turn_radius_m");
+  EXPECT_EQ(std::count(starts.begin(), starts.end(), '\n'), 1 + 3 * o.workload.vehicles);
+  EXPECT_NE(starts.find(",20,100\n"), std::string::npos);  // speed, turn radius
 
   // Figure 13: per vehicle its flown track and its optimal route (two polylines) and its
   // start (a triangle), one circle per visit point, a legend entry per vehicle.

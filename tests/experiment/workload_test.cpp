@@ -2,12 +2,24 @@
 
 #include <gtest/gtest.h>
 
+#include <cstdio>
 #include <set>
+#include <string>
 
 #include "experiment/stats.h"
 
 namespace csl::experiment {
 namespace {
+
+// id x y heading (vehicles), then task offset x y (the first batch's arrivals).
+const char* const PINNED = R"(uav1 -3661.233559874674 -3635.9296363380281 2.8350668542164517
+uav2 -4789.7577158327294 -1491.0188621708053 5.7262314962153757
+uav3 -292.47867509767639 -4255.7495992883332 3.5804552320631942
+b01-01 12.191902910510036 -4877.4859808622014 -4154.2332648890733
+b01-02 13.13416534604813 -2689.5915136737503 4112.6256307071981
+b01-03 26.101083959215813 -2678.2035854831811 2008.3142612935899
+b01-04 49.185523271887178 3363.3678895676585 905.85007526607842
+)";
 
 TEST(Workload, RepeatableAndWithinTheArea) {
   WorkloadOptions o;
@@ -38,6 +50,27 @@ TEST(Workload, RepeatableAndWithinTheArea) {
   EXPECT_LT(mean, 8);
   o.seed = 43;
   EXPECT_NE(generate_workload(o).vehicles[0].pose.position, a.vehicles[0].pose.position);
+}
+
+// The workload is the same whatever the compiler: every draw is a named statement in a
+// fixed order (x before y), not an argument of a call, whose evaluation order C++ leaves
+// unspecified. Pinned: the vehicles and the first batch of seed 1.
+TEST(Workload, FirstBatchOfSeedOneIsPinned) {
+  const Workload w = generate_workload({});
+  ASSERT_EQ(w.vehicles.size(), 3u);
+  std::string got;
+  char line[160];
+  for (const StartVehicle& v : w.vehicles) {
+    std::snprintf(line, sizeof line, "%s %.17g %.17g %.17g\n", v.id.c_str(), v.pose.position.x(),
+                  v.pose.position.y(), v.pose.heading);
+    got += line;
+  }
+  for (const Arrival& a : w.batches.at(0).arrivals) {
+    std::snprintf(line, sizeof line, "%s %.17g %.17g %.17g\n", a.task.c_str(), a.offset,
+                  a.point.x(), a.point.y());
+    got += line;
+  }
+  EXPECT_EQ(got, PINNED);
 }
 
 TEST(Workload, MissionPatchIsAnRplAddOfAVisitPointAndItsToken) {

@@ -4,14 +4,19 @@
 // fleet scale (100 to 1,000 vehicles x 100 tasks).
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
 #include <ctime>
+#include <map>
 #include <random>
 
 #include "sim/ccs/distributed.h"
 #include "sim/ccs/dubins_cost_model.h"
 #include "sim/ccs/exact.h"
 #include "sim/ccs/exact_dubins.h"
+#include "sim/ccs/fleet_optimum.h"
 #include "sim/ccs/greedy.h"
+#include "sim/ccs/local_search.h"
+#include "sim/ccs/lower_bound.h"
 #include "sim/ccs/replan.h"
 
 namespace {
@@ -71,6 +76,14 @@ void BM_ExactDubins(benchmark::State& state) {
 }
 BENCHMARK(BM_ExactDubins)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
 
+// The protocol of a benchmark argument: 0 the paper's greedy consensus, 1 plan consensus.
+ProtocolOptions protocol(int kind) {
+  ProtocolOptions o;
+  o.timeout_margin_seconds = 60;
+  o.allocator = kind == 0 ? AllocatorKind::Greedy : AllocatorKind::Improved;
+  return o;
+}
+
 void BM_DistributedLoss30(benchmark::State& state) {
   const Problem p = random_problem(5, 50, 3);
   TaskBook book;
@@ -78,21 +91,23 @@ void BM_DistributedLoss30(benchmark::State& state) {
   const DubinsCostModel model;
   int rounds = 0;
   for (auto _ : state) {
-    DistributedCcs run(book, model, p.agents, ProtocolOptions{1.5, 60},
+    DistributedCcs run(book, model, p.agents, protocol(static_cast<int>(state.range(0))),
                        NetworkOptions{1, 0, 0.3, 0.25, 7});
     run.run_until_converged(10000);
     rounds = run.round();
   }
   state.counters["rounds"] = rounds;
 }
-BENCHMARK(BM_DistributedLoss30)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_DistributedLoss30)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The distributed protocol at fleet scale: N vehicles x 100 tasks, no loss, from the
-// first round until every agent agrees. Counters: the rounds it took; the CPU time of
-// one round of the whole simulation (every vehicle's agent, and every delivery, in this
-// one process) and of one vehicle's share of it, which is what a vehicle computes per
-// cycle when each runs its own agent. Max RSS of one size:
-//   /usr/bin/time -v build/bench/sim/csl_bench_ccs --benchmark_filter=BM_DistributedFleet/200/
+// first round until every agent agrees, then 10 more rounds. Second argument: 0 the
+// paper's greedy consensus, 1 plan consensus. Counters: the rounds it took to agree; the
+// CPU time of one round of the whole simulation (every vehicle's agent, and every
+// delivery, in this process) averaged over those rounds (round_ms), and of a round once
+// agreed (steady_round_ms: what the fleet costs while nothing changes); the CPU time to
+// agree (converge_ms). Memory:
+//   /usr/bin/time -v build/bench/sim/csl_bench_ccs --benchmark_filter=BM_DistributedFleet/1000/1
 void BM_DistributedFleet(benchmark::State& state) {
   const int vehicles = static_cast<int>(state.range(0));
   const Problem p = random_problem(vehicles, 100, 4);
@@ -100,21 +115,115 @@ void BM_DistributedFleet(benchmark::State& state) {
   for (const Task& t : p.tasks) book[t.id] = t.geometry;
   const DubinsCostModel model;
   int rounds = 0;
-  double cpu_seconds = 0;
+  double converge = 0, steady = 0;
   for (auto _ : state) {
-    DistributedCcs run(book, model, p.agents, ProtocolOptions{1.5, 60},
+    DistributedCcs run(book, model, p.agents, protocol(static_cast<int>(state.range(1))),
                        NetworkOptions{1, 0, 0, 0.25, 7});
-    const std::clock_t start = std::clock();
+    std::clock_t start = std::clock();
     run.run_until_converged(10000);
-    cpu_seconds += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
+    converge += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
     rounds = run.round();
+    start = std::clock();
+    for (int i = 0; i < 10; ++i) run.run_round();
+    steady += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC / 10;
   }
-  const double round_ms = 1e3 * cpu_seconds / static_cast<double>(state.iterations()) / rounds;
+  const double n = static_cast<double>(state.iterations());
   state.counters["rounds"] = rounds;
-  state.counters["round_ms"] = round_ms;
-  state.counters["vehicle_round_ms"] = round_ms / vehicles;
+  state.counters["converge_ms"] = 1e3 * converge / n;
+  state.counters["round_ms"] = 1e3 * converge / n / rounds;
+  state.counters["steady_round_ms"] = 1e3 * steady / n;
+  state.counters["vehicle_round_ms"] = 1e3 * converge / n / rounds / vehicles;
 }
-BENCHMARK(BM_DistributedFleet)->Arg(100)->Arg(200)->Arg(1000)->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK(BM_DistributedFleet)
+    ->Args({100, 0})->Args({100, 1})->Args({200, 0})->Args({200, 1})->Args({1000, 0})
+    ->Args({1000, 1})->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The improved allocator at scale (issue 15, item 3): T tasks x A vehicles, Dubins; its
+// makespan against makespan_lower_bound (lower_bound.h) and against the greedy's.
+void BM_ImprovedScale(benchmark::State& state) {
+  const Problem p = random_problem(static_cast<int>(state.range(1)),
+                                   static_cast<int>(state.range(0)), 11);
+  const DubinsCostModel model;
+  double makespan = 0;
+  for (auto _ : state) {
+    const Allocation a = best_allocate(p, model);
+    makespan = objective(a).makespan;
+    benchmark::DoNotOptimize(makespan);
+  }
+  const double bound = makespan_lower_bound(p);
+  state.counters["makespan_s"] = makespan;
+  state.counters["lower_bound_s"] = bound;
+  state.counters["to_bound"] = makespan / bound;
+  state.counters["greedy_to_bound"] = objective(greedy_allocate(p, model)).makespan / bound;
+}
+BENCHMARK(BM_ImprovedScale)->Args({100, 10})->Args({1000, 100})->Unit(benchmark::kMillisecond);
+
+// Plan consensus at 100 tasks x 10 vehicles, with and without 30 % loss: rounds to agree,
+// and the agreed makespan against the central improved allocator's and the lower bound.
+void BM_DistributedScale(benchmark::State& state) {
+  const Problem p = random_problem(10, 100, 11);
+  TaskBook book;
+  for (const Task& t : p.tasks) book[t.id] = t.geometry;
+  const DubinsCostModel model;
+  const double loss = static_cast<double>(state.range(0)) / 100;
+  int rounds = 0;
+  std::map<std::string, std::vector<std::string>> plans;
+  std::size_t messages = 0;
+  for (auto _ : state) {
+    DistributedCcs run(book, model, p.agents, protocol(1), NetworkOptions{1, 0, loss, 0.25, 7});
+    run.run_until_converged(1000);
+    rounds = run.round();
+    plans = run.plans();
+    messages = run.network().sent();
+  }
+  TaskOrders orders(p.agents.size());
+  for (std::size_t a = 0; a < p.agents.size(); ++a) {
+    for (const std::string& id : plans[p.agents[a].id]) {
+      for (std::size_t t = 0; t < p.tasks.size(); ++t) {
+        if (p.tasks[t].id == id) orders[a].push_back(static_cast<int>(t));
+      }
+    }
+  }
+  const double makespan = objective(cost_orders(p, model, orders)).makespan;
+  state.counters["rounds"] = rounds;
+  state.counters["messages"] = static_cast<double>(messages);
+  state.counters["to_central"] = makespan / objective(best_allocate(p, model)).makespan;
+  state.counters["to_bound"] = makespan / makespan_lower_bound(p);
+}
+BENCHMARK(BM_DistributedScale)->Arg(0)->Arg(30)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// Exact where it fits (docs/CCS.md): the fleet-model optimum's branch and bound, from the
+// improved allocator's makespan, without a budget, on T tasks x A vehicles of the paper's
+// area: the CPU time, the Dubins evaluations and how much it gains over improved.
+void BM_FleetOptimum(benchmark::State& state) {
+  const DubinsCostModel model;
+  std::vector<Problem> problems;
+  std::vector<double> improved;
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    problems.push_back(random_problem(static_cast<int>(state.range(1)),
+                                      static_cast<int>(state.range(0)), seed));
+    improved.push_back(objective(improved_allocate(problems.back(), model)).makespan);
+  }
+  std::int64_t evaluations = 0, most = 0;
+  double gain = 0;
+  for (auto _ : state) {
+    evaluations = 0;
+    most = 0;
+    gain = 0;
+    for (std::size_t i = 0; i < problems.size(); ++i) {
+      const FleetOptimum r = fleet_optimum(problems[i], model, improved[i], 1'000'000'000);
+      evaluations += r.evaluations;
+      most = std::max(most, r.evaluations);
+      gain = std::max(gain, 1 - r.makespan / improved[i]);
+    }
+  }
+  state.counters["evaluations_mean"] = static_cast<double>(evaluations) / 5;
+  state.counters["evaluations_max"] = static_cast<double>(most);
+  state.counters["best_gain"] = gain;
+}
+BENCHMARK(BM_FleetOptimum)
+    ->Args({6, 3})->Args({8, 3})->Args({10, 3})->Args({12, 3})->Args({10, 5})->Args({10, 10})
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

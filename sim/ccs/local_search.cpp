@@ -1,6 +1,7 @@
 #include "sim/ccs/local_search.h"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <random>
 #include <utility>
@@ -60,7 +61,10 @@ class Search {
   }
 
   [[nodiscard]] const TaskOrders& orders() const { return orders_; }
-  [[nodiscard]] Objective current() const { return objective_of(values_, -1, {}, -1, {}); }
+  [[nodiscard]] Objective current() const {
+    refresh();
+    return cached_;
+  }
   [[nodiscard]] bool exhausted() const {
     return stats_.evaluations >= options_.max_evaluations;
   }
@@ -116,7 +120,32 @@ class Search {
   [[nodiscard]] int size(int a) const { return static_cast<int>(orders_[a].size()); }
   [[nodiscard]] int movable(int a) const { return size(a) - pinned_[a]; }
 
+  // The objective and the three longest plans, recomputed (O(A)) only after a plan
+  // changed, so that a candidate is judged in O(1) plus its own plans, whatever the fleet.
+  void refresh() const {
+    if (!dirty_) return;
+    cached_ = objective_of(values_, -1, {}, -1, {});
+    longest_.fill({-1, 0.0});
+    for (int i = 0; i < agents_; ++i) {
+      std::pair<int, double> entry{i, values_[i].time};
+      for (auto& slot : longest_) {
+        if (slot.first < 0 || entry.second > slot.second) std::swap(slot, entry);
+        if (entry.first < 0) break;
+      }
+    }
+    dirty_ = false;
+  }
+  // The makespan of the plans other than a and b (0 if none).
+  [[nodiscard]] double longest_other(int a, int b) const {
+    refresh();
+    for (const auto& [i, time] : longest_) {
+      if (i >= 0 && i != a && i != b) return time;
+    }
+    return 0;
+  }
+
   void rebuild(int a) {
+    dirty_ = true;
     const Agent& agent = problem_.agents[a];
     poses_[a].assign(1, agent.pose);
     cumulative_[a].assign(1, 0.0);
@@ -179,10 +208,7 @@ class Search {
              int first_b) {
     const Objective now = current();
     const double limit = now.makespan * (1 + kObjectiveEpsilon);
-    double others = 0;  // makespan of the plans the move leaves alone
-    for (int i = 0; i < agents_; ++i) {
-      if (i != a && i != b) others = std::max(others, values_[i].time);
-    }
+    const double others = longest_other(a, b);  // makespan of the plans the move leaves alone
     const double lb_a = cost_bound(a, order_a, first_a);
     const double lb_b = b >= 0 ? cost_bound(b, order_b, first_b) : 0;
     const double lb_time = std::max({others, lb_a / problem_.agents[a].speed,
@@ -201,7 +227,9 @@ class Search {
       vb = cost_from(b, order_b, first_b);
       if (!vb.valid || vb.time > limit) return false;
     }
-    if (!better(objective_of(values_, a, va, b, vb), now)) return false;
+    const Objective candidate{std::max({others, va.time, b >= 0 ? vb.time : 0.0}),
+                              rest + va.cost + (b >= 0 ? vb.cost : 0.0)};
+    if (!better(candidate, now)) return false;
     orders_[a].swap(order_a);
     rebuild(a);
     if (b >= 0) {
@@ -328,6 +356,9 @@ class Search {
   int tasks_ = 0;
   std::vector<double> lines_;  // [i * tasks + j]: straight line i -> j (visit points only)
   std::vector<int> pinned_;
+  mutable bool dirty_ = true;
+  mutable Objective cached_;
+  mutable std::array<std::pair<int, double>, 3> longest_{};  // (agent, time), longest first
   std::vector<int> segment_, rest_, candidate_a_, candidate_b_;  // reused buffers
   TaskOrders orders_;
   std::vector<PlanValue> values_;

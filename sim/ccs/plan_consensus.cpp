@@ -39,7 +39,7 @@ std::string started_id(const std::string& agent) { return std::string(1, '\x01')
 
 Proposal propose(const SharedEpoch& epoch, const std::vector<StartState>& states,
                  const TaskBook& book, const CostModel& model, int rank,
-                 const ExactFitOptions& exact) {
+                 const ExactFitOptions& exact, const LocalSearchOptions& options) {
   Proposal out;
   out.epoch = epoch;
   out.proposer = rank;
@@ -75,7 +75,7 @@ Proposal propose(const SharedEpoch& epoch, const std::vector<StartState>& states
     prefixes[a] = {static_cast<int>(k)};
     is_started[k] = true;
   }
-  LocalSearchOptions search;
+  LocalSearchOptions search = options;
   search.seed += static_cast<std::uint32_t>(rank);
   const Allocation allocation = best_allocate(problem, costs, prefixes, exact, search);
   const Objective o = objective(allocation);

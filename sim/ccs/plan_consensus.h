@@ -25,6 +25,7 @@ using TaskBook = std::map<std::string, sim::TaskGeometry>;
 // in `book` are left out.
 [[nodiscard]] Proposal propose(const SharedEpoch& epoch, const std::vector<StartState>& states,
                                const TaskBook& book, const CostModel& model, int rank,
-                               const ExactFitOptions& exact = {});
+                               const ExactFitOptions& exact = {},
+                               const LocalSearchOptions& search = {});
 
 }  // namespace csl::ccs

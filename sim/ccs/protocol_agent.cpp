@@ -153,7 +153,7 @@ void ProtocolAgent::update_plans() {
   const std::uint64_t own = self_index_ >= 0 && self_index_ < count ? 1ull << self_index_ : 0;
   if (own != 0 && (seen_ & own) == 0 && states_known_ == epoch_->members.size()) {
     auto mine = std::make_shared<const Proposal>(
-        propose(epoch_, states_, tasks_, model_, self_index_, options_.exact));
+        propose(epoch_, states_, tasks_, model_, self_index_, options_.exact, options_.search));
     if (best_ == nullptr || proposal_before(*mine, *best_)) best_ = std::move(mine);
     seen_ |= own;
   }

@@ -48,6 +48,9 @@ struct ProtocolOptions {
   // more (their local searches are seeded differently) and compute more.
   int proposers = 3;
   ExactFitOptions exact;  // of each proposal
+  // Of each proposal's local search: a bounded budget, since a proposer computes its
+  // proposal within one round (about 0.1 s at 100 tasks x 10 vehicles; docs/CCS.md).
+  LocalSearchOptions search = {.max_evaluations = 100'000};
 };
 inline constexpr int kMaxProposers = 64;
 

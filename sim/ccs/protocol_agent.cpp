@@ -48,10 +48,13 @@ void ProtocolAgent::adopt(SharedEpoch epoch, double now) {
     member_heard_[i].last = std::max(member_heard_[i].last, now);
     joiners_.erase(m);
   }
-  states_.assign(epoch_->members.size(), StartState{});
-  state_known_.assign(epoch_->members.size(), false);
+  // Only proposers collect start states (N of them each: kept to a few agents, so the
+  // fleet's memory stays linear in N).
+  const bool proposer = self_index_ >= 0 && self_index_ < proposers();
+  states_.assign(proposer ? epoch_->members.size() : 0, StartState{});
+  state_known_.assign(proposer ? epoch_->members.size() : 0, false);
   states_known_ = 0;
-  if (self_index_ >= 0) {
+  if (proposer) {
     states_[self_index_] = own_start();
     state_known_[self_index_] = true;
     states_known_ = 1;

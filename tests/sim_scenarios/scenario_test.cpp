@@ -112,9 +112,15 @@ TEST(SimScenario, Fig8PatchCancelsThePatrolAndTheUpdatedVisitKeepsItsTaskAndVehi
 }
 
 TEST(SimScenario, VehicleRemovedMidFlightItsTaskReturnsToTodoAndAnotherVehicleDoesIt) {
-  for (const char* ccs : {"distributed", "centralised"}) {
-    ScenarioRun run = run_sim_scenario("leave", fig5({"--until", "done", "--ccs", ccs,
-                                              "--vehicle-leaves", "60:uav2"}));
+  // Plan consensus (the default), the paper's greedy consensus, the central CCS.
+  for (const std::string ccs : {"distributed", "distributed --allocator greedy", "centralised"}) {
+    std::vector<std::string> args = {"--until", "done", "--vehicle-leaves", "60:uav2", "--ccs",
+                                     ccs.substr(0, ccs.find(' '))};
+    if (ccs.find("greedy") != std::string::npos) {
+      args.push_back("--allocator");
+      args.push_back("greedy");
+    }
+    ScenarioRun run = run_sim_scenario("leave", fig5(args));
     ASSERT_EQ(run.code, 0) << run.err;
     // uav2's border task went back to todo after 60 s, then uav1 did it.
     const std::string lost = run.agent_of("1", TaskStatus::Assigned) == "uav1" ? "2" : "1";

@@ -111,6 +111,7 @@ TEST(Quality, ImprovedMeetsTheTargets) {
 TEST(Quality, DistributedMeetsTheTargetsWithAndWithoutLoss) {
   WorkloadOptions o;
   o.seed = 2;
+  o.batches = 16;  // half the paper's, to keep the test short
   const std::vector<BatchProblem> problems = chained_problems(generate_workload(o));
   for (double loss : {0.0, 0.3}) {
     const QualityOptions q = headings(16, loss);

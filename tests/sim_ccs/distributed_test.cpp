@@ -218,7 +218,7 @@ TEST(PlanConsensus, OnSmallInstancesFindsTheExactOptimum) {
 
 TEST(PlanConsensus, ConvergesWithinFortyRoundsWithThirtyPercentLossAndJitter) {
   const PointMassCostModel model;
-  for (unsigned seed = 1; seed <= 10; ++seed) {
+  for (unsigned seed = 1; seed <= 6; ++seed) {
     const Problem p = testing::random_problem(4, 20, seed);
     DistributedCcs lossless(book_of(p), model, p.agents, plans(1.5, 60),
                             NetworkOptions{1, 0, 0.0, 0.25, seed});

@@ -45,10 +45,11 @@ struct AgentStatus {
 
 struct CcsOptions {
   HysteresisOptions hysteresis;
-  // How the re-plan's challenger is built. Improved: the greedy then the local search
-  // (local_search.h), run when the open tasks or the agents changed since its last run;
-  // the steps in between use the greedy challenger (the incumbent keeps the improved
-  // orders, re-costed), so a cycle costs what the greedy costs.
+  // How the re-plan's challenger is built. Improved: the greedy, the local search, then
+  // the exact search on up to 10 open tasks (best_allocate, local_search.h), run when
+  // the open tasks or the agents changed since its last run; the steps in between use
+  // the greedy challenger (the incumbent keeps the improved orders, re-costed), so a
+  // cycle costs what the greedy costs.
   AllocatorKind allocator = AllocatorKind::Greedy;
   double timeout_factor = 1.5;
   double timeout_margin_seconds = 10;

@@ -10,7 +10,9 @@
 #include "sim/ccs/dubins_cost_model.h"
 #include "sim/ccs/exact.h"
 #include "sim/ccs/exact_dubins.h"
+#include "sim/ccs/fleet_optimum.h"
 #include "sim/ccs/greedy.h"
+#include "sim/ccs/lower_bound.h"
 
 namespace csl::ccs {
 namespace {
@@ -174,6 +176,56 @@ TEST(LocalSearch, CcsFacadeOption) {
     return worst;
   };
   EXPECT_LE(makespan(AllocatorKind::Improved), makespan(AllocatorKind::Greedy) * (1 + 1e-9));
+}
+
+// Exact where it fits (docs/CCS.md): up to ExactFitOptions::max_tasks open tasks the
+// improved allocator's makespan is the fleet-model optimum; beyond, the local search's.
+TEST(BestAllocate, OnBatchesOfUpToTenTasksReachesTheFleetModelOptimum) {
+  const DubinsCostModel model;
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const Problem p = random_problem(3, 6 + static_cast<int>(seed % 5), seed);
+    const double best = objective(best_allocate(p, model)).makespan;
+    const FleetOptimum optimum =
+        fleet_optimum(p, model, objective(greedy_allocate(p, model)).makespan, 1'000'000'000);
+    ASSERT_TRUE(optimum.proven);
+    EXPECT_NEAR(best, optimum.makespan, 1e-9 * best) << seed;
+  }
+}
+
+TEST(BestAllocate, AboveTheCutOverIsTheLocalSearch) {
+  const DubinsCostModel model;
+  const Problem p = random_problem(3, 11, 2);
+  EXPECT_EQ(task_orders(best_allocate(p, model)), task_orders(improved_allocate(p, model)));
+}
+
+TEST(BestAllocate, KeepsPinnedStepsFirst) {
+  const DubinsCostModel model;
+  const Problem p = random_problem(3, 8, 5);
+  const TaskOrders prefixes = {{7}, {}, {3}};
+  const Allocation a = best_allocate(p, model, prefixes);
+  ASSERT_FALSE(a.plans[0].steps.empty());
+  ASSERT_FALSE(a.plans[2].steps.empty());
+  EXPECT_EQ(a.plans[0].steps.front().task, 7);
+  EXPECT_EQ(a.plans[2].steps.front().task, 3);
+  std::set<int> seen;
+  for (const AgentPlan& plan : a.plans) {
+    for (const PlanStep& step : plan.steps) EXPECT_TRUE(seen.insert(step.task).second);
+  }
+  EXPECT_EQ(seen.size(), 8u);
+}
+
+TEST(LowerBound, NeverAboveTheFleetModelOptimumNorTheImprovedAllocation) {
+  const DubinsCostModel model;
+  for (unsigned seed = 1; seed <= 6; ++seed) {
+    const Problem small = random_problem(3, 7, seed);
+    const FleetOptimum optimum = fleet_optimum(
+        small, model, objective(greedy_allocate(small, model)).makespan, 1'000'000'000);
+    ASSERT_TRUE(optimum.proven);
+    EXPECT_LE(makespan_lower_bound(small), optimum.makespan) << seed;
+    EXPECT_GT(makespan_lower_bound(small), 0) << seed;
+    const Problem large = random_problem(4, 30, seed);
+    EXPECT_LE(makespan_lower_bound(large), objective(best_allocate(large, model)).makespan);
+  }
 }
 
 }  // namespace

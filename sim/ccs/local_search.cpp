@@ -41,6 +41,21 @@ class Search {
           lines_[static_cast<std::size_t>(i) * tasks_ + j] = d * (1 - 1e-9);
         }
       }
+      if (tasks_ > options.candidate_list_above && options.neighbours > 0) {
+        near_.assign(static_cast<std::size_t>(tasks_) * tasks_, 0);
+        std::vector<int> order(tasks_);
+        for (int i = 0; i < tasks_; ++i) {
+          for (int j = 0; j < tasks_; ++j) order[j] = j;
+          const int k = std::min(options.neighbours + 1, tasks_);
+          std::partial_sort(order.begin(), order.begin() + k, order.end(), [&](int x, int y) {
+            return leg_bound(i, x) < leg_bound(i, y);
+          });
+          for (int m = 0; m < k; ++m) {
+            near_[static_cast<std::size_t>(i) * tasks_ + order[m]] = 1;
+            near_[static_cast<std::size_t>(order[m]) * tasks_ + i] = 1;  // symmetric
+          }
+        }
+      }
     }
     pinned_.assign(agents_, 0);
     for (int a = 0; a < agents_ && a < static_cast<int>(pinned.size()); ++a) {
@@ -198,6 +213,17 @@ class Search {
     return bound;
   }
 
+  // Without candidate lists every pair is near.
+  [[nodiscard]] bool near(int a, int b) const {
+    return near_.empty() || near_[static_cast<std::size_t>(a) * tasks_ + b] != 0;
+  }
+  // Position j of plan b is worth a segment from `first` to `last`: next to a near task.
+  [[nodiscard]] bool near_position(int b, int j, int first, int last) const {
+    if (near_.empty() || orders_[b].empty()) return true;
+    return (j > 0 && near(orders_[b][j - 1], first)) ||
+           (j < size(b) && near(orders_[b][j], last));
+  }
+
   [[nodiscard]] double leg_bound(int from, int to) const {
     return lines_.empty() ? 0 : lines_[static_cast<std::size_t>(from) * tasks_ + to];
   }
@@ -269,18 +295,28 @@ class Search {
       if (b == a) {
         for (int j = pinned_[a]; j <= rest_size; ++j) {
           if (j == i && !reversed) continue;
+          if (!near_empty_position(rest_, j)) continue;
           spliced(candidate_a_, rest_, j);
           if (offer(a, candidate_a_, std::min(i, j), -1, candidate_b_, 0)) return true;
         }
         continue;
       }
       for (int j = pinned_[b]; j <= size(b); ++j) {
+        if (!near_position(b, j, segment_.front(), segment_.back())) continue;
         candidate_a_ = rest_;
         spliced(candidate_b_, orders_[b], j);
         if (offer(a, candidate_a_, i, b, candidate_b_, j)) return true;
       }
     }
     return false;
+  }
+
+  // The same test against `base` (a plan with the segment taken out).
+  [[nodiscard]] bool near_empty_position(const std::vector<int>& base, int j) const {
+    if (near_.empty() || base.empty()) return true;
+    const int n = static_cast<int>(base.size());
+    return (j > 0 && near(base[j - 1], segment_.front())) ||
+           (j < n && near(base[j], segment_.back()));
   }
 
   // out = base with segment_ inserted before position j.
@@ -296,6 +332,7 @@ class Search {
       for (int i = pinned_[a]; i < size(a); ++i) {
         for (int b = a; b < agents_; ++b) {
           for (int j = b == a ? i + 1 : pinned_[b]; j < size(b) && i < size(a); ++j) {
+            if (!near(orders_[a][i], orders_[b][j])) continue;
             if (b == a) {
               candidate_a_ = orders_[a];
               std::swap(candidate_a_[i], candidate_a_[j]);
@@ -355,6 +392,7 @@ class Search {
   int agents_;
   int tasks_ = 0;
   std::vector<double> lines_;  // [i * tasks + j]: straight line i -> j (visit points only)
+  std::vector<std::uint8_t> near_;  // [i * tasks + j]: j among i's nearest (candidate lists)
   std::vector<int> pinned_;
   mutable bool dirty_ = true;
   mutable Objective cached_;

@@ -35,6 +35,11 @@ struct LocalSearchOptions {
   std::int64_t max_evaluations = 2'000'000;  // CostModel::append calls, all descents
   int kicks = 30;                    // perturbations after the first descent
   std::uint32_t seed = 0x5eed;       // of the perturbations' generator
+  // Above this many tasks (visit points), a segment is inserted, and a step swapped, only
+  // next to one of its `neighbours` nearest tasks (straight line): candidate lists, so
+  // a pass is O(T (k + A)) costed candidates instead of O(T (T + A)).
+  int candidate_list_above = 40;
+  int neighbours = 10;
 };
 
 struct LocalSearchStats {

@@ -1,10 +1,12 @@
 #include "sim/ccs/local_search.h"
 
 #include <algorithm>
+#include <array>
 #include <limits>
 #include <random>
 #include <utility>
 
+#include "sim/ccs/fleet_optimum.h"
 #include "sim/ccs/greedy.h"
 
 namespace csl::ccs {
@@ -39,6 +41,21 @@ class Search {
           lines_[static_cast<std::size_t>(i) * tasks_ + j] = d * (1 - 1e-9);
         }
       }
+      if (tasks_ > options.candidate_list_above && options.neighbours > 0) {
+        near_.assign(static_cast<std::size_t>(tasks_) * tasks_, 0);
+        std::vector<int> order(tasks_);
+        for (int i = 0; i < tasks_; ++i) {
+          for (int j = 0; j < tasks_; ++j) order[j] = j;
+          const int k = std::min(options.neighbours + 1, tasks_);
+          std::partial_sort(order.begin(), order.begin() + k, order.end(), [&](int x, int y) {
+            return leg_bound(i, x) < leg_bound(i, y);
+          });
+          for (int m = 0; m < k; ++m) {
+            near_[static_cast<std::size_t>(i) * tasks_ + order[m]] = 1;
+            near_[static_cast<std::size_t>(order[m]) * tasks_ + i] = 1;  // symmetric
+          }
+        }
+      }
     }
     pinned_.assign(agents_, 0);
     for (int a = 0; a < agents_ && a < static_cast<int>(pinned.size()); ++a) {
@@ -59,7 +76,10 @@ class Search {
   }
 
   [[nodiscard]] const TaskOrders& orders() const { return orders_; }
-  [[nodiscard]] Objective current() const { return objective_of(values_, -1, {}, -1, {}); }
+  [[nodiscard]] Objective current() const {
+    refresh();
+    return cached_;
+  }
   [[nodiscard]] bool exhausted() const {
     return stats_.evaluations >= options_.max_evaluations;
   }
@@ -115,7 +135,32 @@ class Search {
   [[nodiscard]] int size(int a) const { return static_cast<int>(orders_[a].size()); }
   [[nodiscard]] int movable(int a) const { return size(a) - pinned_[a]; }
 
+  // The objective and the three longest plans, recomputed (O(A)) only after a plan
+  // changed, so that a candidate is judged in O(1) plus its own plans, whatever the fleet.
+  void refresh() const {
+    if (!dirty_) return;
+    cached_ = objective_of(values_, -1, {}, -1, {});
+    longest_.fill({-1, 0.0});
+    for (int i = 0; i < agents_; ++i) {
+      std::pair<int, double> entry{i, values_[i].time};
+      for (auto& slot : longest_) {
+        if (slot.first < 0 || entry.second > slot.second) std::swap(slot, entry);
+        if (entry.first < 0) break;
+      }
+    }
+    dirty_ = false;
+  }
+  // The makespan of the plans other than a and b (0 if none).
+  [[nodiscard]] double longest_other(int a, int b) const {
+    refresh();
+    for (const auto& [i, time] : longest_) {
+      if (i >= 0 && i != a && i != b) return time;
+    }
+    return 0;
+  }
+
   void rebuild(int a) {
+    dirty_ = true;
     const Agent& agent = problem_.agents[a];
     poses_[a].assign(1, agent.pose);
     cumulative_[a].assign(1, 0.0);
@@ -168,6 +213,17 @@ class Search {
     return bound;
   }
 
+  // Without candidate lists every pair is near.
+  [[nodiscard]] bool near(int a, int b) const {
+    return near_.empty() || near_[static_cast<std::size_t>(a) * tasks_ + b] != 0;
+  }
+  // Position j of plan b is worth a segment from `first` to `last`: next to a near task.
+  [[nodiscard]] bool near_position(int b, int j, int first, int last) const {
+    if (near_.empty() || orders_[b].empty()) return true;
+    return (j > 0 && near(orders_[b][j - 1], first)) ||
+           (j < size(b) && near(orders_[b][j], last));
+  }
+
   [[nodiscard]] double leg_bound(int from, int to) const {
     return lines_.empty() ? 0 : lines_[static_cast<std::size_t>(from) * tasks_ + to];
   }
@@ -178,10 +234,7 @@ class Search {
              int first_b) {
     const Objective now = current();
     const double limit = now.makespan * (1 + kObjectiveEpsilon);
-    double others = 0;  // makespan of the plans the move leaves alone
-    for (int i = 0; i < agents_; ++i) {
-      if (i != a && i != b) others = std::max(others, values_[i].time);
-    }
+    const double others = longest_other(a, b);  // makespan of the plans the move leaves alone
     const double lb_a = cost_bound(a, order_a, first_a);
     const double lb_b = b >= 0 ? cost_bound(b, order_b, first_b) : 0;
     const double lb_time = std::max({others, lb_a / problem_.agents[a].speed,
@@ -200,7 +253,9 @@ class Search {
       vb = cost_from(b, order_b, first_b);
       if (!vb.valid || vb.time > limit) return false;
     }
-    if (!better(objective_of(values_, a, va, b, vb), now)) return false;
+    const Objective candidate{std::max({others, va.time, b >= 0 ? vb.time : 0.0}),
+                              rest + va.cost + (b >= 0 ? vb.cost : 0.0)};
+    if (!better(candidate, now)) return false;
     orders_[a].swap(order_a);
     rebuild(a);
     if (b >= 0) {
@@ -240,18 +295,28 @@ class Search {
       if (b == a) {
         for (int j = pinned_[a]; j <= rest_size; ++j) {
           if (j == i && !reversed) continue;
+          if (!near_empty_position(rest_, j)) continue;
           spliced(candidate_a_, rest_, j);
           if (offer(a, candidate_a_, std::min(i, j), -1, candidate_b_, 0)) return true;
         }
         continue;
       }
       for (int j = pinned_[b]; j <= size(b); ++j) {
+        if (!near_position(b, j, segment_.front(), segment_.back())) continue;
         candidate_a_ = rest_;
         spliced(candidate_b_, orders_[b], j);
         if (offer(a, candidate_a_, i, b, candidate_b_, j)) return true;
       }
     }
     return false;
+  }
+
+  // The same test against `base` (a plan with the segment taken out).
+  [[nodiscard]] bool near_empty_position(const std::vector<int>& base, int j) const {
+    if (near_.empty() || base.empty()) return true;
+    const int n = static_cast<int>(base.size());
+    return (j > 0 && near(base[j - 1], segment_.front())) ||
+           (j < n && near(base[j], segment_.back()));
   }
 
   // out = base with segment_ inserted before position j.
@@ -267,6 +332,7 @@ class Search {
       for (int i = pinned_[a]; i < size(a); ++i) {
         for (int b = a; b < agents_; ++b) {
           for (int j = b == a ? i + 1 : pinned_[b]; j < size(b) && i < size(a); ++j) {
+            if (!near(orders_[a][i], orders_[b][j])) continue;
             if (b == a) {
               candidate_a_ = orders_[a];
               std::swap(candidate_a_[i], candidate_a_[j]);
@@ -326,7 +392,11 @@ class Search {
   int agents_;
   int tasks_ = 0;
   std::vector<double> lines_;  // [i * tasks + j]: straight line i -> j (visit points only)
+  std::vector<std::uint8_t> near_;  // [i * tasks + j]: j among i's nearest (candidate lists)
   std::vector<int> pinned_;
+  mutable bool dirty_ = true;
+  mutable Objective cached_;
+  mutable std::array<std::pair<int, double>, 3> longest_{};  // (agent, time), longest first
   std::vector<int> segment_, rest_, candidate_a_, candidate_b_;  // reused buffers
   TaskOrders orders_;
   std::vector<PlanValue> values_;
@@ -348,7 +418,7 @@ Allocation improve_allocation(const Problem& problem, const CostModel& model,
   search.descend();
   TaskOrders best = search.orders();
   Objective best_objective = search.current();
-  std::mt19937 rng(0x5eed);  // fixed: the search is deterministic
+  std::mt19937 rng(options.seed);  // fixed: the search is deterministic
   for (int k = 0; k < options.kicks && !search.exhausted(); ++k) {
     search.reset(best);
     if (!search.kick(rng, 1 + k % 3)) break;
@@ -380,13 +450,36 @@ Allocation improved_allocate(const Problem& problem, const CostModel& model,
   return improve_allocation(problem, model, greedy, pinned, options, stats);
 }
 
+Allocation best_allocate(const Problem& problem, const CostModel& model,
+                         const TaskOrders& prefixes, const ExactFitOptions& exact,
+                         const LocalSearchOptions& options) {
+  Allocation best = improved_allocate(problem, model, prefixes, options);
+  std::size_t pinned = 0;
+  for (const std::vector<int>& p : prefixes) pinned += p.size();
+  const std::size_t open = problem.tasks.size() - std::min(pinned, problem.tasks.size());
+  if (open == 0 || open > static_cast<std::size_t>(std::max(0, exact.max_tasks))) return best;
+  // The prefixes the greedy kept (it drops invalid or repeated entries): the pinned steps.
+  TaskOrders kept(problem.agents.size());
+  for (std::size_t a = 0; a < kept.size() && a < prefixes.size(); ++a) {
+    const std::vector<PlanStep>& steps = best.plans[a].steps;
+    for (int t : prefixes[a]) {
+      if (kept[a].size() < steps.size() && steps[kept[a].size()].task == t) kept[a].push_back(t);
+    }
+  }
+  const FleetOptimum optimum = fleet_optimum(problem, model, objective(best).makespan,
+                                             exact.max_evaluations, kept);
+  if (!optimum.orders) return best;
+  Allocation exact_allocation = cost_orders(problem, model, *optimum.orders);
+  return better(objective(exact_allocation), objective(best)) ? exact_allocation : best;
+}
+
 Allocation allocate(AllocatorKind kind, const Problem& problem, const CostModel& model,
                     const TaskOrders& prefixes) {
   switch (kind) {
     case AllocatorKind::Greedy:
       return greedy_allocate(problem, model, prefixes);
     case AllocatorKind::Improved:
-      return improved_allocate(problem, model, prefixes);
+      return best_allocate(problem, model, prefixes);
   }
   return greedy_allocate(problem, model, prefixes);
 }

@@ -58,6 +58,10 @@ VehicleNode::VehicleNode(VehicleNodeOptions options, std::unique_ptr<Endpoints> 
   // Peers are judged by the lease, as the engine judges vehicles, not by the simulator's
   // 1.5 x task time + 5 s: a process that dies is noticed in wall seconds.
   ccs::ProtocolOptions protocol;
+  // The agent message over DDS (csl_msgs.idl) carries the greedy protocol's bids and
+  // claims; plan consensus needs its proposals and start states on the wire too, which
+  // the IDL does not have yet (docs/DDS.md).
+  protocol.allocator = ccs::AllocatorKind::Greedy;
   protocol.timeout_factor = 0;
   protocol.timeout_margin_seconds = agent_timeout();
   const sim::Vehicle& self = fleet_.vehicles().front();

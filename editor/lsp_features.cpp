@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <set>
+#include <utility>
 
 #include "editor/format.h"
 #include "editor/text_edits.h"
@@ -17,11 +18,11 @@ namespace {
 using nlohmann::json;
 
 // The text syntax's reserved words (docs/SYNTAX.md, "Words").
-constexpr std::array<std::string_view, 34> kKeywords = {
+constexpr std::array<std::string_view, 37> kKeywords = {
     "mcl",    "rpl",    "mission", "transition", "iarc",   "oarc",  "token",    "task",  "visit",
     "sweep",  "loiter", "patrol",  "point",      "line",   "area",  "alt",      "radius", "width",
     "reference", "when", "scope",  "timer",      "remove", "one",   "all",      "todo",  "assigned",
-    "done",   "cancelled", "in",   "add",        "into",   "delete", "update"};
+    "done",   "cancelled", "in",   "add",        "into",   "delete", "update", "signal", "at", "clear"};
 
 bool is_keyword(std::string_view word) {
   return std::find(kKeywords.begin(), kKeywords.end(), word) != kKeywords.end();
@@ -378,6 +379,7 @@ json semantic_tokens(const FeatureContext& ctx, std::uint32_t first_line, std::u
     previous_start = start;
   };
   bool in_block = false;  // inside a /* */ comment that began on an earlier line
+  bool previous_signal = false;  // the last word scanned was the keyword `signal`
   for (std::uint32_t l = 1; l <= file.line_count() && l - 1 <= last_line; ++l) {
     const std::string_view line = file.line(l);
     // Lines before the range are scanned only for the comment that may span into it.
@@ -404,6 +406,7 @@ json semantic_tokens(const FeatureContext& ctx, std::uint32_t first_line, std::u
           continue;
         }
         const std::string_view word = line.substr(i, length);
+        const bool after_signal = std::exchange(previous_signal, word == "signal");
         const Occurrence* o = ctx.doc.index.occurrence_at(ctx.doc.file, l, static_cast<std::uint32_t>(i + 1));
         if (o != nullptr && o->location.column == i + 1) {
           const Declaration* d = ctx.doc.index.declaration(o->space, o->id);
@@ -413,6 +416,8 @@ json semantic_tokens(const FeatureContext& ctx, std::uint32_t first_line, std::u
           emit(l - 1, static_cast<std::uint32_t>(i), length, kString, 0);
         } else if (is_keyword(word)) {
           emit(l - 1, static_cast<std::uint32_t>(i), length, kKeyword, 0);
+        } else if (after_signal) {  // `when signal NAME`, `at signal NAME`: a signal's name
+          emit(l - 1, static_cast<std::uint32_t>(i), length, kVariable, 0);
         } else if (std::isalpha(static_cast<unsigned char>(c)) == 0 && c != '_') {
           emit(l - 1, static_cast<std::uint32_t>(i), length, kNumber, 0);
         }

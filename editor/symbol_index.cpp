@@ -26,7 +26,8 @@ std::string primitive_words(const ast::Primitive& p) {
 std::string describe_primitive(const ast::Primitive& p) {
   std::string text = fmt::format("**{}** ({} DIMENSION={})", primitive_words(p),
                                  p.behavior == ir::Behavior::Travel ? "TRAVEL" : "TRACK", p.dimension);
-  text += fmt::format("\n\n{} point{}:", p.points.size(), p.points.size() == 1 ? "" : "s");
+  if (p.at_signal) text += "\n\nat signal " + p.at_signal->text + " (its last point when a task is created)";
+  else text += fmt::format("\n\n{} point{}:", p.points.size(), p.points.size() == 1 ? "" : "s");
   for (const ast::Point& pt : p.points) {
     text += fmt::format(" ({}, {}{})", format_number(pt.lat), format_number(pt.lon),
                         pt.alt ? " alt " + format_number(*pt.alt) : std::string());
@@ -41,10 +42,12 @@ std::string describe_condition(const ast::InputArc& a) {
   std::string when;
   if (const auto* s = std::get_if<ast::StatusCondition>(&a.condition.test)) {
     when = fmt::format("{} scope {}", ir::to_string(s->status), ir::to_string(s->scope));
+  } else if (const auto* t = std::get_if<ast::TimerCondition>(&a.condition.test)) {
+    when = "timer " + format_number(t->seconds);
   } else {
-    when = "timer " + format_number(std::get<ast::TimerCondition>(a.condition.test).seconds);
+    when = "signal " + std::get<ast::SignalCondition>(a.condition.test).name.text;
   }
-  return fmt::format("when {} remove {}", when, ir::to_string(a.action));
+  return fmt::format("when {} remove {}{}", when, ir::to_string(a.action), a.clear_signal ? " clear" : "");
 }
 
 }  // namespace

@@ -29,7 +29,8 @@ missionBody : '=' primitive ';'                     // primitive
 
 // <TRAVEL>/<TRACK DIMENSION REFERENCE RADIUS WIDTH> with its <POINT>s. The keyword pair
 // is the paper's Table I name; options may come in any order, each at most once.
-primitive       : primitiveKind point+ primitiveOption* ;
+// `at signal NAME` instead of points: placed at a signal's last point (SIGNAL attribute).
+primitive       : primitiveKind (point+ | K_AT K_SIGNAL id) primitiveOption* ;
 primitiveKind   : K_VISIT (K_POINT | K_LINE)           // TRAVEL 0, TRAVEL 1
                 | K_SWEEP K_AREA                       // TRAVEL 2
                 | K_LOITER K_POINT                     // TRACK 0
@@ -43,10 +44,11 @@ primitiveOption : K_RADIUS number                      // RADIUS (m)
 
 transition : K_TRANSITION id ';' ;                                  // <TRANSITION id>
 // <IARC id mission transition><CONDITION/><ACTION/></IARC>
-iarc       : K_IARC id ':' id '->' id K_WHEN condition removeAction? ';' ;
+iarc       : K_IARC id ':' id '->' id K_WHEN condition removeAction? K_CLEAR? ';' ;
 // A scope after a timer is parsed so that the builder can say it has no meaning there.
 condition  : taskStatus (K_SCOPE scope)?                            // onStatus, scope
            | K_TIMER number (K_SCOPE scope)?                        // timer (s)
+           | K_SIGNAL id (K_SCOPE scope)?                           // signal
            ;
 taskStatus   : K_TODO | K_ASSIGNED | K_DONE | K_CANCELLED ;
 scope        : K_TASK | K_MISSION ;
@@ -105,6 +107,9 @@ K_ADD        : 'add' ;
 K_INTO       : 'into' ;
 K_DELETE     : 'delete' ;
 K_UPDATE     : 'update' ;
+K_SIGNAL     : 'signal' ;
+K_AT         : 'at' ;
+K_CLEAR      : 'clear' ;
 
 LBRACE : '{' ;
 RBRACE : '}' ;

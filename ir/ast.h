@@ -40,6 +40,9 @@ struct Primitive {
   std::optional<double> radius;       // loiter radius, metres
   std::optional<double> width;        // sweep lane spacing, metres
   std::vector<Point> points;
+  // `at signal NAME` (docs/SEMANTICS.md section 10): no points; each task of the mission
+  // takes the signal's last point when it is created. Points and a signal exclude each other.
+  std::optional<Ref> at_signal;
   Location location;
   [[nodiscard]] ir::PrimitiveKind kind() const { return ir::primitive_kind(behavior, dimension); }
 };
@@ -51,8 +54,12 @@ struct StatusCondition {
 struct TimerCondition {
   double seconds = 0;
 };
+// A named external signal (docs/SEMANTICS.md section 10): holds while the signal is set.
+struct SignalCondition {
+  Ref name;
+};
 struct Condition {
-  std::variant<StatusCondition, TimerCondition> test;
+  std::variant<StatusCondition, TimerCondition, SignalCondition> test;
   Location location;
 };
 
@@ -81,6 +88,8 @@ struct InputArc {
   Condition condition;
   ir::RemoveAction action = ir::RemoveAction::One;
   bool action_written = false;  // an explicit ACTION element (canonical output writes it always)
+  // ACTION clear: firing clears the arc's signal (signal conditions only; section 10).
+  bool clear_signal = false;
   Location location;
 };
 

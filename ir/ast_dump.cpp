@@ -23,6 +23,7 @@ class Dumper {
                                    p.dimension, ir::to_string(p.kind()), p.reference);
     if (p.radius) text += " radius=" + format_number(*p.radius);
     if (p.width) text += " width=" + format_number(*p.width);
+    if (p.at_signal) text += " at_signal=" + p.at_signal->text;
     line(depth, text, p.location);
     for (const Point& pt : p.points) {
       std::string t = fmt::format("POINT lat={} lon={}", format_number(pt.lat), format_number(pt.lon));
@@ -35,9 +36,11 @@ class Dumper {
     if (const auto* s = std::get_if<StatusCondition>(&c.test)) {
       line(depth, fmt::format("CONDITION onStatus={} scope={}", ir::to_string(s->status),
                               ir::to_string(s->scope)), c.location);
+    } else if (const auto* t = std::get_if<TimerCondition>(&c.test)) {
+      line(depth, fmt::format("CONDITION timer={}", format_number(t->seconds)), c.location);
     } else {
-      line(depth, fmt::format("CONDITION timer={}",
-                              format_number(std::get<TimerCondition>(c.test).seconds)), c.location);
+      line(depth, fmt::format("CONDITION signal={}", std::get<SignalCondition>(c.test).name.text),
+           c.location);
     }
   }
 
@@ -57,8 +60,9 @@ class Dumper {
         d.line(depth, fmt::format("TRANSITION id={}", t.id.text), t.location);
       }
       void operator()(const InputArc& a) const {
-        d.line(depth, fmt::format("IARC id={} mission={} transition={} remove={}", a.id.text,
-                                  a.mission.text, a.transition.text, ir::to_string(a.action)),
+        d.line(depth, fmt::format("IARC id={} mission={} transition={} remove={}{}", a.id.text,
+                                  a.mission.text, a.transition.text, ir::to_string(a.action),
+                                  a.clear_signal ? " clear" : ""),
                a.location);
         d.condition(depth + 1, a.condition);
       }

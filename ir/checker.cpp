@@ -8,6 +8,7 @@
 #include "ir/checker_messages.h"
 #include "ir/net_builder.h"
 #include "ir/primitive_check.h"
+#include "ir/signal_names.h"
 
 namespace csl::ir {
 namespace {
@@ -127,6 +128,7 @@ std::optional<LoadedController> check_mcl(const ast::MclDocument& document, Diag
   missions.reserve(count_missions(document.elements));
   collect_missions(document.elements, missions);
   check_initial_tasks(document, missions, diagnostics);
+  check_signal_uses(declarations, diagnostics, document.syntax);
 
   LoadedController loaded;
   bool added =
@@ -149,6 +151,7 @@ std::optional<LoadedController> check_mcl(const ast::MclDocument& document, Diag
 bool check_rpl_standalone(const ast::RplProgram& program, Diagnostics& diagnostics) {
   std::size_t errors_before = diagnostics.error_count();
   const Words words(program.syntax);
+  check_signal_uses(program, diagnostics);
   AddedDepths depths;
   for (std::size_t i = 0; i < program.commands.size(); ++i) {
     const ast::Command& command = program.commands[i];

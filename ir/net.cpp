@@ -38,7 +38,7 @@ TransitionId Net::add_transition(MissionId scope, std::string id, Location locat
 InputArcId Net::add_input_arc(MissionId scope, std::string id, MissionId mission,
                               TransitionId transition, ast::Condition condition,
                               RemoveAction action, bool action_written, Location location,
-                              double since) {
+                              double since, bool clear_signal) {
   InputArcId aid(static_cast<std::int32_t>(input_arcs_.size()));
   InputArcNode node;
   node.id = std::move(id);
@@ -48,6 +48,7 @@ InputArcId Net::add_input_arc(MissionId scope, std::string id, MissionId mission
   node.condition = std::move(condition);
   node.action = action;
   node.action_written = action_written;
+  node.clear_signal = clear_signal;
   node.since = since;
   node.location = location;
   node.added_seq = next_seq_++;
@@ -158,10 +159,12 @@ ast::Primitive Net::replace_primitive(MissionId mission, ast::Primitive primitiv
 
 Net::ArcRule Net::replace_arc_condition(InputArcId arc, ArcRule rule) {
   InputArcNode& node = input_arcs_[arc.slot()];
-  ArcRule old{std::move(node.condition), node.action, node.action_written, node.since};
+  ArcRule old{std::move(node.condition), node.action, node.action_written, node.since,
+              node.clear_signal};
   node.condition = std::move(rule.condition);
   node.action = rule.action;
   node.action_written = rule.action_written;
+  node.clear_signal = rule.clear_signal;
   node.since = rule.since;
   return old;
 }

@@ -70,6 +70,7 @@ struct InputArcNode {
   ast::Condition condition;
   RemoveAction action = RemoveAction::One;
   bool action_written = false;
+  bool clear_signal = false;  // ACTION clear (docs/SEMANTICS.md section 10)
   double since = 0;  // runtime: time the arc was added or last updated (timer reference)
   Location location;
   std::uint64_t added_seq = 0;
@@ -116,7 +117,7 @@ class Net {
   InputArcId add_input_arc(MissionId scope, std::string id, MissionId mission,
                            TransitionId transition, ast::Condition condition,
                            RemoveAction action, bool action_written, Location location,
-                           double since = 0);
+                           double since = 0, bool clear_signal = false);
   OutputArcId add_output_arc(MissionId scope, std::string id, TransitionId transition,
                              MissionId mission, Location location);
   // Room for that many more of each kind, ahead of a large batch of adds (growth stays
@@ -142,6 +143,7 @@ class Net {
     RemoveAction action = RemoveAction::One;
     bool action_written = false;
     double since = 0;
+    bool clear_signal = false;
   };
   ArcRule replace_arc_condition(InputArcId arc, ArcRule rule);
   std::optional<std::string> rename_mission(MissionId mission, std::optional<std::string> name);

@@ -122,7 +122,8 @@ class Builder {
       const auto& a = std::get<ast::InputArc>(d.element->node);
       InputArcId id = net_.add_input_arc(scope_of(d), a.id.text, MissionId(index_of(d.mission)),
                                          TransitionId(index_of(d.transition)), a.condition,
-                                         a.action, a.action_written, a.location, since);
+                                         a.action, a.action_written, a.location, since,
+                                         a.clear_signal);
       d.added = id.index;
       out.input_arcs.push_back(id);
       out.order.push_back(ElementKind::InputArc);

@@ -34,6 +34,7 @@ void write_scope(const Net& net, const ScopeMembers& scope, std::vector<ast::Ele
     arc.condition = a.condition;
     arc.action = a.action;
     arc.action_written = true;
+    arc.clear_signal = a.clear_signal;
     arc.location = a.location;
     out.push_back(ast::Element{std::move(arc)});
   }

@@ -191,7 +191,10 @@ bool check_primitive(const ast::Primitive& prim, std::string_view owner, Diagnos
   // XML: "a visit line (DIMENSION 1) needs at least 2 POINTs"; text: "a visit line needs
   // at least 2 points" (the text names the primitive by its kind only).
   const std::string dimension = words.text() ? "" : " (DIMENSION " + std::to_string(prim.dimension) + ")";
-  if (prim.dimension == 0 && n != 1) {
+  if (prim.at_signal) {
+    // Placed at a signal (ir/signal_names.h checks its name, dimension and points).
+    count_ok = prim.dimension == 0 && n == 0;
+  } else if (prim.dimension == 0 && n != 1) {
     count_ok = false;
     diags.error(prim.location, where + ": a " + kind + dimension + " has exactly 1 " +
                                    words.either("POINT", "point") + ", not " + std::to_string(n));

@@ -35,11 +35,13 @@ std::string condition_label(const ast::InputArc& arc) {
   std::string condition;
   if (const auto* s = std::get_if<ast::StatusCondition>(&arc.condition.test)) {
     condition = fmt::format("onStatus={} ({})", ir::to_string(s->status), ir::to_string(s->scope));
+  } else if (const auto* t = std::get_if<ast::TimerCondition>(&arc.condition.test)) {
+    condition = fmt::format("timer {} s", format_number(t->seconds));
   } else {
-    condition = fmt::format("timer {} s",
-                            format_number(std::get<ast::TimerCondition>(arc.condition.test).seconds));
+    condition = "signal " + std::get<ast::SignalCondition>(arc.condition.test).name.text;
   }
-  return fmt::format("{}\\nremove({})", condition, ir::to_string(arc.action));
+  return fmt::format("{}\\nremove({}){}", condition, ir::to_string(arc.action),
+                     arc.clear_signal ? " clear" : "");
 }
 
 struct TaskMark {

@@ -18,6 +18,7 @@ std::string primitive(const ast::Primitive& p) {
   std::string out = std::string(p.behavior == ir::Behavior::Travel ? (p.dimension == 2 ? "sweep" : "visit")
                                                                    : (p.dimension == 0 ? "loiter" : "patrol"));
   out += p.dimension == 0 ? " point" : p.dimension == 1 ? " line" : " area";
+  if (p.at_signal) out += " at signal " + format_id(p.at_signal->text);
   for (const ast::Point& pt : p.points) {
     out += fmt::format(" ({}, {}", format_number(pt.lat), format_number(pt.lon));
     if (pt.alt) out += " alt " + format_number(*pt.alt);
@@ -33,7 +34,10 @@ std::string condition(const ast::Condition& c) {
   if (const auto* s = std::get_if<ast::StatusCondition>(&c.test)) {
     return fmt::format("{} scope {}", ir::to_string(s->status), ir::to_string(s->scope));
   }
-  return "timer " + format_number(std::get<ast::TimerCondition>(c.test).seconds);
+  if (const auto* t = std::get_if<ast::TimerCondition>(&c.test)) {
+    return "timer " + format_number(t->seconds);
+  }
+  return "signal " + format_id(std::get<ast::SignalCondition>(c.test).name.text);
 }
 
 class Printer {
@@ -132,9 +136,9 @@ class Printer {
         p.end_line(t.location);
       }
       void operator()(const ast::InputArc& a) const {
-        p.out_ += fmt::format("iarc {}: {} -> {} when {} remove {};", format_id(a.id.text),
+        p.out_ += fmt::format("iarc {}: {} -> {} when {} remove {}{};", format_id(a.id.text),
                               format_id(a.mission.text), format_id(a.transition.text), condition(a.condition),
-                              ir::to_string(a.action));
+                              ir::to_string(a.action), a.clear_signal ? " clear" : "");
         p.end_line(a.location);
       }
       void operator()(const ast::OutputArc& a) const {

@@ -26,6 +26,7 @@ csl_library(csl_frontend_xml
     primitive_xml.cpp
     mcl_reader.cpp
     rpl_reader.cpp
+    signal_xml.cpp
     xml_reader.cpp
     xml_emitter.cpp
     xml_writer.cpp

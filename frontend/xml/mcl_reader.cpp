@@ -15,16 +15,25 @@ ast::Condition read_condition(ReadContext& context, const xmlNode* node) {
   ast::Condition condition;
   condition.location = context.where(node);
   AttributeReader attributes(context, node,
-                             {{"onStatus", false}, {"scope", false}, {"timer", false}});
+                             {{"onStatus", false}, {"scope", false}, {"timer", false},
+                              {"signal", false}});
   bool on_status = attributes.has("onStatus");
   bool timer = attributes.has("timer");
-  if (on_status && timer) {
-    context.error(node, "<CONDITION> must have exactly one of onStatus and timer, not both");
-  } else if (!on_status && !timer) {
-    context.error(node, "<CONDITION> must have exactly one of onStatus (a task status) and "
-                        "timer (seconds)");
+  bool signal = attributes.has("signal");
+  if (int{on_status} + int{timer} + int{signal} > 1) {
+    context.error(node, "<CONDITION> must have exactly one of onStatus, timer and signal, not "
+                        "several");
+  } else if (!on_status && !timer && !signal) {
+    context.error(node, "<CONDITION> must have exactly one of onStatus (a task status), "
+                        "timer (seconds) and signal (a signal name)");
   }
-  if (timer) {
+  if (signal && !timer) {
+    if (attributes.has("scope")) {
+      context.error(node, attributes.location("scope"),
+                    "scope applies only to onStatus conditions, not to signal");
+    }
+    condition.test = ast::SignalCondition{attributes.ref("signal")};
+  } else if (timer) {
     if (attributes.has("scope")) {
       context.error(node, attributes.location("scope"),
                     "scope applies only to onStatus conditions, not to timer");
@@ -50,11 +59,21 @@ ast::Condition read_condition(ReadContext& context, const xmlNode* node) {
 }
 
 void read_action(ReadContext& context, const xmlNode* node, ast::InputArc& arc) {
-  AttributeReader attributes(context, node, {{"remove", false}});
+  AttributeReader attributes(context, node, {{"remove", false}, {"clear", false}});
   arc.action = attributes
                    .choice<ir::RemoveAction>("remove", ir::parse_remove_action, "a remove action",
                                              "one of one, all")
                    .value_or(ir::RemoveAction::One);
+  arc.clear_signal =
+      attributes
+          .choice<bool>("clear",
+                        [](std::string_view v) -> std::optional<bool> {
+                          if (v == "true") return true;
+                          if (v == "false") return false;
+                          return std::nullopt;
+                        },
+                        "a clear flag", "one of true, false")
+          .value_or(false);
   arc.action_written = true;
   for (const xmlNode* child : context.children(node)) {
     context.unexpected_child(node, child, "nothing (ACTION is empty)");

@@ -45,7 +45,7 @@ ast::Primitive read_primitive(ReadContext& context, const xmlNode* node) {
   primitive.behavior = element_name(node) == "TRACK" ? ir::Behavior::Track : ir::Behavior::Travel;
   AttributeReader attributes(context, node,
                              {{"DIMENSION", true}, {"REFERENCE", true}, {"RADIUS", false},
-                              {"WIDTH", false}});
+                              {"WIDTH", false}, {"SIGNAL", false}});
   primitive.dimension =
       attributes.choice<int>("DIMENSION", parse_dimension, "a dimension", "one of 0, 1, 2")
           .value_or(0);
@@ -53,6 +53,7 @@ ast::Primitive read_primitive(ReadContext& context, const xmlNode* node) {
                                       "INERTIAL");
   primitive.radius = attributes.number("RADIUS");
   primitive.width = attributes.number("WIDTH");
+  primitive.at_signal = attributes.optional_ref("SIGNAL");
   for (const xmlNode* child : context.children(node)) {
     if (element_name(child) == "POINT") {
       primitive.points.push_back(read_point(context, child));
@@ -60,8 +61,8 @@ ast::Primitive read_primitive(ReadContext& context, const xmlNode* node) {
       context.unexpected_child(node, child, "POINT");
     }
   }
-  if (primitive.points.empty()) {
-    context.error(node, fmt::format("{} has no POINT; it needs at least one", tag(node)));
+  if (primitive.points.empty() && !primitive.at_signal) {
+    context.error(node, fmt::format("{} has no POINT; it needs at least one (or SIGNAL, docs/SEMANTICS.md section 10)", tag(node)));
   }
   return primitive;
 }
@@ -71,6 +72,7 @@ void write_primitive(XmlEmitter& out, const ast::Primitive& primitive) {
                            {"REFERENCE", primitive.reference}};
   if (primitive.radius) attributes.emplace_back("RADIUS", format_number(*primitive.radius));
   if (primitive.width) attributes.emplace_back("WIDTH", format_number(*primitive.width));
+  if (primitive.at_signal) attributes.emplace_back("SIGNAL", primitive.at_signal->text);
   std::string_view name = ir::to_string(primitive.behavior);
   if (primitive.points.empty()) {
     out.empty(name, attributes);

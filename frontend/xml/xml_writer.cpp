@@ -30,11 +30,14 @@ void write_input_arc(XmlEmitter& out, const ast::InputArc& arc) {
   if (const auto* status = std::get_if<ast::StatusCondition>(&arc.condition.test)) {
     out.empty("CONDITION", {{"onStatus", std::string(ir::to_string(status->status))},
                             {"scope", std::string(ir::to_string(status->scope))}});
+  } else if (const auto* timer = std::get_if<ast::TimerCondition>(&arc.condition.test)) {
+    out.empty("CONDITION", {{"timer", format_number(timer->seconds)}});
   } else {
-    const auto& timer = std::get<ast::TimerCondition>(arc.condition.test);
-    out.empty("CONDITION", {{"timer", format_number(timer.seconds)}});
+    out.empty("CONDITION", {{"signal", std::get<ast::SignalCondition>(arc.condition.test).name.text}});
   }
-  out.empty("ACTION", {{"remove", std::string(ir::to_string(arc.action))}});
+  XmlAttributes action{{"remove", std::string(ir::to_string(arc.action))}};
+  if (arc.clear_signal) action.emplace_back("clear", "true");
+  out.empty("ACTION", action);
   out.close("IARC");
 }
 

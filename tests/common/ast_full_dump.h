@@ -26,6 +26,7 @@ inline void dump(const ast::Element& e, std::string& out) {
       const ast::Primitive& p = *m->primitive;
       out += fmt::format(" PRIM {} {} {} {} {} {}\n", static_cast<int>(p.behavior), p.dimension, p.reference,
                          p.radius ? num(*p.radius) : "-", p.width ? num(*p.width) : "-", loc(p.location));
+      if (p.at_signal) out += " AT_SIGNAL " + ref(*p.at_signal) + "\n";
       for (const ast::Point& pt : p.points) {
         out += fmt::format("  PT {} {} {} {}\n", num(pt.lat), num(pt.lon), pt.alt ? num(*pt.alt) : "-", loc(pt.location));
       }
@@ -39,10 +40,13 @@ inline void dump(const ast::Element& e, std::string& out) {
     out += "IARC " + ref(a->id) + ref(a->mission) + ref(a->transition) + loc(a->location);
     if (const auto* s = std::get_if<ast::StatusCondition>(&a->condition.test)) {
       out += fmt::format(" status {} {}", static_cast<int>(s->status), static_cast<int>(s->scope));
+    } else if (const auto* t = std::get_if<ast::TimerCondition>(&a->condition.test)) {
+      out += " timer " + num(t->seconds);
     } else {
-      out += " timer " + num(std::get<ast::TimerCondition>(a->condition.test).seconds);
+      out += " signal " + ref(std::get<ast::SignalCondition>(a->condition.test).name);
     }
-    out += loc(a->condition.location) + fmt::format(" {} {}\n", static_cast<int>(a->action), a->action_written);
+    out += loc(a->condition.location) +
+           fmt::format(" {} {} {}\n", static_cast<int>(a->action), a->action_written, a->clear_signal);
   } else if (const auto* o = std::get_if<ast::OutputArc>(&e.node)) {
     out += "OARC " + ref(o->id) + ref(o->transition) + ref(o->mission) + loc(o->location) + "\n";
   } else if (const auto* k = std::get_if<ast::Token>(&e.node)) {

@@ -68,6 +68,8 @@ TEST(FastPath, TakesEveryLexicalFormOfValidInput) {
       "mcl { mission m = visit point (1.5e3,2E-2); mission n = visit point (1e5 , 2.25); }",
       "mcl { mission \"\xc3\xa9t\xc3\xa9\" = visit point (1, 2); }",
       "mcl { mission m = visit point (1,2); } ",
+      "mcl { mission m = visit point at signal s radius 3; mission n = loiter point at signal \"x\"; "
+      "iarc i: m -> t when signal s remove one clear; iarc j: m -> t when signal s clear; }",
   };
   for (const char* text : valid) {
     SCOPED_TRACE(text);

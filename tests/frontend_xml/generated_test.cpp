@@ -40,6 +40,10 @@ class Generator {
     p.dimension = below(3);
     if (chance(0.3)) p.radius = number();
     if (chance(0.3)) p.width = number();
+    if (chance(0.1)) {  // `at signal`: no points
+      p.at_signal = ref();
+      return p;
+    }
     int n = 1 + below(4);
     for (int i = 0; i < n; ++i) {
       ast::Point point{number(), number(), std::nullopt, {}};
@@ -63,12 +67,15 @@ class Generator {
   }
 
   ast::InputArc input_arc() {
-    ast::InputArc arc{ref(), ref(), ref(), {}, {}, false, {}};
+    ast::InputArc arc{ref(), ref(), ref(), {}, {}, false, false, {}};
     if (chance(0.5)) {
       arc.condition.test = ast::StatusCondition{static_cast<ir::TaskStatus>(below(4)),
                                                 static_cast<ir::Scope>(below(2))};
-    } else {
+    } else if (chance(0.6)) {
       arc.condition.test = ast::TimerCondition{number()};
+    } else {
+      arc.condition.test = ast::SignalCondition{ref()};
+      arc.clear_signal = chance(0.5);
     }
     arc.action = static_cast<ir::RemoveAction>(below(2));
     arc.action_written = true;

@@ -162,6 +162,11 @@ class Builder {
     p.behavior = (first == P::K_VISIT || first == P::K_SWEEP) ? ir::Behavior::Travel : ir::Behavior::Track;
     p.dimension = second == P::K_POINT ? 0 : second == P::K_LINE ? 1 : 2;
     bool ok = true;
+    if (c->K_AT() != nullptr) {
+      auto name = id(c->id());
+      if (!name) return std::nullopt;
+      p.at_signal = std::move(*name);
+    }
     for (auto* pc : c->point()) {
       auto pt = point(pc);
       if (pt) p.points.push_back(*pt);
@@ -242,6 +247,7 @@ class Builder {
       a.action = action->K_ALL() != nullptr ? ir::RemoveAction::All : ir::RemoveAction::One;
       a.action_written = true;
     }
+    a.clear_signal = c->K_CLEAR() != nullptr;
     return a;
   }
 
@@ -257,6 +263,17 @@ class Builder {
       }
       if (!seconds) return std::nullopt;
       condition.test = ast::TimerCondition{*seconds};
+      return condition;
+    }
+    if (c->K_SIGNAL() != nullptr) {
+      auto name = id(c->id());
+      if (c->K_SCOPE() != nullptr) {
+        sink_.error(at(c->K_SCOPE()->getSymbol()),
+                    "a signal condition has no scope: scope applies to status conditions only");
+        return std::nullopt;
+      }
+      if (!name) return std::nullopt;
+      condition.test = ast::SignalCondition{std::move(*name)};
       return condition;
     }
     P::TaskStatusContext* status = c->taskStatus();

@@ -20,13 +20,14 @@ enum class T : std::uint8_t {
   Mcl, Rpl, Mission, Transition, Iarc, Oarc, Token, Task, Visit, Sweep, Loiter, Patrol,
   Point, Line, Area, Alt, Radius, Width, Reference, When, Scope, Timer, Remove, One, All,
   Todo, Assigned, Done, Cancelled, In, Add, Into, Delete, Update,
+  Signal, At, Clear,
 };
 
 struct Keyword {
   std::string_view word;
   T type;
 };
-constexpr std::array<Keyword, 34> kKeywords = {{
+constexpr std::array<Keyword, 37> kKeywords = {{
     {"mcl", T::Mcl}, {"rpl", T::Rpl}, {"mission", T::Mission}, {"transition", T::Transition},
     {"iarc", T::Iarc}, {"oarc", T::Oarc}, {"token", T::Token}, {"task", T::Task},
     {"visit", T::Visit}, {"sweep", T::Sweep}, {"loiter", T::Loiter}, {"patrol", T::Patrol},
@@ -35,7 +36,8 @@ constexpr std::array<Keyword, 34> kKeywords = {{
     {"scope", T::Scope}, {"timer", T::Timer}, {"remove", T::Remove}, {"one", T::One},
     {"all", T::All}, {"todo", T::Todo}, {"assigned", T::Assigned}, {"done", T::Done},
     {"cancelled", T::Cancelled}, {"in", T::In}, {"add", T::Add}, {"into", T::Into},
-    {"delete", T::Delete}, {"update", T::Update},
+    {"delete", T::Delete}, {"update", T::Update}, {"signal", T::Signal}, {"at", T::At},
+    {"clear", T::Clear},
 }};
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
@@ -316,7 +318,7 @@ class Parser {
     return m;
   }
 
-  // primitive : primitiveKind point+ primitiveOption* ;
+  // primitive : primitiveKind (point+ | K_AT K_SIGNAL id) primitiveOption* ;
   ast::Primitive primitive() {
     ast::Primitive p;
     Tok first = take();
@@ -331,8 +333,13 @@ class Parser {
     }
     p.behavior = (first.type == T::Visit || first.type == T::Sweep) ? ir::Behavior::Travel : ir::Behavior::Track;
     p.dimension = second == T::Point ? 0 : second == T::Line ? 1 : 2;
-    if (look_.type != T::LParen) throw GiveUp{};
-    while (look_.type == T::LParen) p.points.push_back(point());
+    if (accept(T::At)) {
+      expect(T::Signal);
+      p.at_signal = id();
+    } else {
+      if (look_.type != T::LParen) throw GiveUp{};
+      while (look_.type == T::LParen) p.points.push_back(point());
+    }
     bool reference = false;
     for (;;) {
       if (accept(T::Radius)) {
@@ -363,7 +370,7 @@ class Parser {
     return pt;
   }
 
-  // iarc : K_IARC id ':' id '->' id K_WHEN condition removeAction? ';' ;
+  // iarc : K_IARC id ':' id '->' id K_WHEN condition removeAction? K_CLEAR? ';' ;
   ast::InputArc iarc() {
     ast::InputArc a;
     a.location = at(take());
@@ -377,6 +384,9 @@ class Parser {
     if (accept(T::Timer)) {
       a.condition.test = ast::TimerCondition{number()};
       if (look_.type == T::Scope) throw GiveUp{};  // the builder's "no scope" error
+    } else if (accept(T::Signal)) {
+      a.condition.test = ast::SignalCondition{id()};
+      if (look_.type == T::Scope) throw GiveUp{};
     } else {
       ast::StatusCondition test{ir::TaskStatus::Done, ir::Scope::Task};
       switch (take().type) {
@@ -399,6 +409,7 @@ class Parser {
       a.action = action == T::All ? ir::RemoveAction::All : ir::RemoveAction::One;
       a.action_written = true;
     }
+    if (accept(T::Clear)) a.clear_signal = true;
     expect(T::Semi);
     return a;
   }

@@ -9,12 +9,12 @@
 namespace csl::frontend::detail {
 namespace {
 
-constexpr std::array<std::string_view, 34> kKeywords = {
+constexpr std::array<std::string_view, 37> kKeywords = {
     "mcl",    "rpl",    "mission", "transition", "iarc",     "oarc",   "token",
     "task",   "visit",  "sweep",   "loiter",     "patrol",   "point",  "line",
     "area",   "alt",    "radius",  "width",      "reference", "when",  "scope",
     "timer",  "remove", "one",     "all",        "todo",     "assigned", "done",
-    "cancelled", "in",  "add",     "into",       "delete",   "update"};
+    "cancelled", "in",  "add",     "into",       "delete",   "update", "signal", "at", "clear"};
 
 bool is_digit(char c) { return c >= '0' && c <= '9'; }
 bool is_ident_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }

@@ -28,6 +28,16 @@ TaskId CslState::find_task(std::string_view id) const {
   return it == task_ids_.end() ? TaskId::none() : it->second;
 }
 
+const SignalValue* CslState::signal(std::string_view name) const {
+  auto it = signals_.find(name);
+  return it == signals_.end() ? nullptr : &it->second;
+}
+
+bool CslState::signal_set(std::string_view name) const {
+  const SignalValue* s = signal(name);
+  return s != nullptr && s->set;
+}
+
 const MissionTokens& CslState::tokens(MissionId mission) const {
   static const MissionTokens kEmpty;  // immutable: not mutable global state
   if (!mission.valid() || mission.slot() >= mission_tokens_.size()) return kEmpty;

@@ -9,6 +9,7 @@
 // decimal numbers from a counter starting at 1 that skips every id in use (tasks are
 // never removed, so "in use" is "ever used"); see docs/SEMANTICS.md.
 #include <array>
+#include <map>
 #include <cstddef>
 #include <cstdint>
 #include <optional>
@@ -23,6 +24,7 @@
 #include "ir/net.h"
 #include "ir/state_documents.h"
 #include "ir/vocabulary.h"
+#include "runtime/core/signals.h"
 #include "support/diagnostics.h"
 
 namespace csl::runtime {
@@ -45,6 +47,9 @@ struct TaskEntry {
   bool token = false;
   std::size_t last_change = 0;  // 1 + its last position in the change log
   Location location;            // the TOKEN/TASK that created it; unknown for firings
+  // A task of an `at signal` mission: the signal's point when the task was created
+  // (docs/SEMANTICS.md section 10); it keeps it.
+  std::optional<GeoPoint> placed_at;
 };
 
 // The tokened tasks of one mission, by status, each set ordered by TaskId (= age).
@@ -93,6 +98,10 @@ class CslState {
   [[nodiscard]] const std::vector<TaskId>& tasks_of(MissionId mission) const;
 
   [[nodiscard]] const ir::ResourceState& resources() const { return resources_; }
+  // The signal of that name; null when no source ever set it (it is then false).
+  [[nodiscard]] const SignalValue* signal(std::string_view name) const;
+  [[nodiscard]] bool signal_set(std::string_view name) const;
+  [[nodiscard]] const std::map<std::string, SignalValue, std::less<>>& signals() const { return signals_; }
   [[nodiscard]] TaskChangeMark change_mark() const { return TaskChangeMark{change_log_.size()}; }
   [[nodiscard]] const std::vector<TaskId>& change_log() const { return change_log_; }
   [[nodiscard]] std::uint64_t fresh_counter() const { return next_fresh_; }
@@ -113,6 +122,7 @@ class CslState {
   std::vector<std::vector<TaskId>> mission_tasks_;  // indexed by MissionId, creation order
   std::size_t token_count_ = 0;
   ir::ResourceState resources_;
+  std::map<std::string, SignalValue, std::less<>> signals_;
   std::vector<TaskId> change_log_;  // tasks created or changed, in order
   std::uint64_t next_fresh_ = 1;
   std::int32_t rr_start_ = 0;

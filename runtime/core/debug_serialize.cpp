@@ -14,6 +14,7 @@ std::string opt(const std::optional<double>& v) { return v ? format_number(*v) :
 
 std::string condition(const ast::Condition& c) {
   if (const auto* t = std::get_if<ast::TimerCondition>(&c.test)) return "timer=" + num(t->seconds);
+  if (const auto* g = std::get_if<ast::SignalCondition>(&c.test)) return "signal=" + g->name.text;
   const auto& s = std::get<ast::StatusCondition>(c.test);
   return "onStatus=" + std::string(ir::to_string(s.status)) + " scope=" + std::string(ir::to_string(s.scope));
 }
@@ -23,6 +24,7 @@ std::string primitive(const std::optional<ast::Primitive>& p) {
   std::string out = std::string(ir::to_string(p->behavior)) + " dim=" + std::to_string(p->dimension) +
                     " ref=" + p->reference + " radius=" + opt(p->radius) + " width=" + opt(p->width) + " pts=";
   for (const ast::Point& pt : p->points) out += "(" + num(pt.lat) + "," + num(pt.lon) + "," + opt(pt.alt) + ")";
+  if (p->at_signal) out += " at_signal=" + p->at_signal->text;
   return out;
 }
 
@@ -55,7 +57,7 @@ void net_part(const ir::Net& net, std::string& out) {
     out += "iarc " + std::to_string(i) + " '" + a.id + "' alive=" + std::to_string(a.alive) + " m=" +
            std::to_string(a.mission.index) + " t=" + std::to_string(a.transition.index) + " scope=" +
            std::to_string(a.scope.index) + " seq=" + std::to_string(a.added_seq) + " " + condition(a.condition) +
-           " remove=" + std::string(ir::to_string(a.action)) + " written=" + std::to_string(a.action_written) +
+           " remove=" + std::string(ir::to_string(a.action)) + " written=" + std::to_string(a.action_written) + " clear=" + std::to_string(a.clear_signal) +
            " since=" + num(a.since) + "\n";
   }
   for (std::size_t i = 0; i < net.output_arc_count(); ++i) {
@@ -90,7 +92,8 @@ std::string debug_serialize(const CslState& state) {
            t.mission_id + " created=" + num(t.creation_time) + " " + std::string(ir::to_string(t.status)) +
            "@" + num(t.status_time) + " agent=" + t.agent + " step=" + std::to_string(t.step) +
            " cost=" + num(t.cost) + " token=" + std::to_string(t.token) + " change=" +
-           std::to_string(t.last_change) + " lookup=" + std::to_string(state.find_task(t.id).index) + "\n";
+           std::to_string(t.last_change) + " lookup=" + std::to_string(state.find_task(t.id).index) +
+           (t.placed_at ? " at=" + num(t.placed_at->lat) + "," + num(t.placed_at->lon) : std::string()) + "\n";
   }
   for (std::size_t m = 0; m < state.net().mission_count(); ++m) {
     MissionId mid(static_cast<std::int32_t>(m));
@@ -111,6 +114,11 @@ std::string debug_serialize(const CslState& state) {
            ":" + num(r.lat) + "," + num(r.lon) + "," + num(r.alt);
   }
   out += "\n";
+  for (const auto& [name, s] : state.signals()) {
+    out += "signal " + name + " set=" + std::to_string(s.set) + " point=" +
+           (s.point ? num(s.point->lat) + "," + num(s.point->lon) : std::string("-")) + " source=" + s.source +
+           " time=" + num(s.time) + "\n";
+  }
   return out;
 }
 

@@ -17,6 +17,19 @@ ir::TaskRecord record_of(const CslState& state, const TaskEntry& task) {
   r.cost = task.cost;
   const ir::MissionNode& mission = state.net().mission(task.mission);
   if (!ir::is_terminal(task.status) && mission.alive) r.definition = mission.primitive;
+  // An `at signal` task flies its own point (docs/SEMANTICS.md section 10).
+  if (r.definition && r.definition->at_signal) {
+    r.definition->at_signal.reset();
+    r.definition->points.clear();
+    if (task.placed_at) {
+      ast::Point point;
+      point.lat = task.placed_at->lat;
+      point.lon = task.placed_at->lon;
+      r.definition->points.push_back(point);
+    } else {
+      r.definition.reset();  // not placed (its mission was updated to `at signal` later)
+    }
+  }
   return r;
 }
 

@@ -39,7 +39,7 @@ void remove_token(StateEditor& editor, std::int32_t index, Firing& firing) {
 Firing fire_one(StateEditor& editor, TransitionId tid, double now) {
   const ir::Net& net = editor.net();
   const ir::TransitionNode& transition = net.transition(tid);
-  Firing firing{tid, transition.id, now, {}, {}};
+  Firing firing{tid, transition.id, now, {}, {}, {}};
   for (ir::InputArcId aid : transition.input_arcs) {
     const ir::InputArcNode& arc = net.input_arc(aid);
     if (!arc.alive) continue;
@@ -53,13 +53,19 @@ Firing fire_one(StateEditor& editor, TransitionId tid, double now) {
     } else if (std::int32_t index = token_to_remove(tokens, arc.condition); index >= 0) {
       remove_token(editor, index, firing);
     }
+    if (arc.clear_signal) {
+      if (const auto* s = std::get_if<ast::SignalCondition>(&arc.condition.test)) {
+        firing.cleared.push_back(s->name.text);
+      }
+    }
   }
   for (ir::OutputArcId aid : transition.output_arcs) {
     const ir::OutputArcNode& arc = net.output_arc(aid);
     if (!arc.alive) continue;
-    TaskId id = editor.create_task(editor.fresh_task_id(), arc.mission, now, true, Location{});
+    TaskId id = editor.create_task(editor.fresh_task_id(), arc.mission, now, true, Location{},
+                                   placement(editor.state(), arc.mission));
     const TaskEntry& task = editor.state().task(id);
-    firing.created.push_back(CreatedTask{id, task.id, task.mission_id});
+    firing.created.push_back(CreatedTask{id, task.id, task.mission_id, task.placed_at});
   }
   editor.set_last_fired(tid, now);
   return firing;
@@ -67,9 +73,25 @@ Firing fire_one(StateEditor& editor, TransitionId tid, double now) {
 
 }  // namespace
 
+std::optional<GeoPoint> placement(const CslState& state, ir::MissionId mission) {
+  const ir::MissionNode& node = state.net().mission(mission);
+  if (!node.primitive || !node.primitive->at_signal) return std::nullopt;
+  const SignalValue* signal = state.signal(node.primitive->at_signal->text);
+  return signal != nullptr ? signal->point : std::nullopt;
+}
+
+bool can_place(const CslState& state, ir::MissionId mission) {
+  const ir::MissionNode& node = state.net().mission(mission);
+  if (!node.primitive || !node.primitive->at_signal) return true;
+  return placement(state, mission).has_value();
+}
+
 bool arc_holds(const CslState& state, ir::InputArcId id, double now) {
   const ir::Net& net = state.net();
   const ir::InputArcNode& arc = net.input_arc(id);
+  if (const auto* signal = std::get_if<ast::SignalCondition>(&arc.condition.test)) {
+    return state.signal_set(signal->name.text);
+  }
   if (const auto* timer = std::get_if<ast::TimerCondition>(&arc.condition.test)) {
     double ref = arc.since;
     if (const auto& fired = net.transition(arc.transition).last_fired) ref = std::max(ref, *fired);
@@ -92,10 +114,16 @@ bool is_enabled(const CslState& state, TransitionId id, double now) {
     if (!arc_holds(state, arc, now)) return false;
     any = true;
   }
-  return any;
+  if (!any) return false;
+  for (ir::OutputArcId arc : transition.output_arcs) {
+    const ir::OutputArcNode& out = net.output_arc(arc);
+    if (out.alive && !can_place(state, out.mission)) return false;
+  }
+  return true;
 }
 
-std::vector<Firing> fire(CslState& state, double now, int max_firings) {
+std::vector<Firing> fire(CslState& state, double now, int max_firings,
+                         std::vector<SignalChange>* signal_changes) {
   std::vector<Firing> out;
   auto count = static_cast<std::int32_t>(state.net().transition_count());
   if (count == 0 || max_firings <= 0) return out;
@@ -108,6 +136,17 @@ std::vector<Firing> fire(CslState& state, double now, int max_firings) {
     out.push_back(fire_one(editor, id, now));
     editor.set_round_robin((id.index + 1) % count);
     if (static_cast<int>(out.size()) >= max_firings) break;
+  }
+  // The clears, after every firing of the step: each firing saw the signals as they were
+  // at the step's start (docs/SEMANTICS.md section 10).
+  for (const Firing& firing : out) {
+    for (const std::string& name : firing.cleared) {
+      SignalUpdate clear{name, false, std::nullopt, "firing " + firing.transition_id, {}};
+      if (auto change = apply_signal(state, clear, now)) {
+        change->by_firing = true;
+        if (signal_changes != nullptr) signal_changes->push_back(std::move(*change));
+      }
+    }
   }
   return out;
 }

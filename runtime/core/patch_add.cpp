@@ -1,5 +1,6 @@
 // ADD_ACTION (docs/SEMANTICS.md section 5).
 #include "ir/checker_messages.h"
+#include "runtime/core/firing.h"
 #include "runtime/core/patch_commands.h"
 
 namespace csl::runtime {
@@ -67,7 +68,8 @@ bool add_token(CommandContext& ctx, const ast::Token& token) {
   const CslState& state = ctx.editor.state();
   TaskId existing = state.find_task(token.task.text);
   if (!existing.valid()) {
-    TaskId t = ctx.editor.create_task(token.task.text, mission, ctx.now, true, token.location);
+    TaskId t = ctx.editor.create_task(token.task.text, mission, ctx.now, true, token.location,
+                                      placement(ctx.editor.state(), mission));
     ctx.effect(PatchEffect::Kind::CreatedTask, state.task(t).id, token.mission.text);
     return true;
   }
@@ -100,7 +102,8 @@ bool add_task(CommandContext& ctx, const ast::Task& task) {
                                                   old.mission_id + "'; task ids are never reused");
     return false;
   }
-  TaskId t = ctx.editor.create_task(task.task.text, mission, ctx.now, false, task.location);
+  TaskId t = ctx.editor.create_task(task.task.text, mission, ctx.now, false, task.location,
+                                    placement(ctx.editor.state(), mission));
   ctx.effect(PatchEffect::Kind::CreatedTask, state.task(t).id, task.mission.text);
   return true;
 }

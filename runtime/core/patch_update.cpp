@@ -44,7 +44,8 @@ bool update_arc(CommandContext& ctx, ir::InputArcId id, const ast::InputArc& rep
   }
   if (!ok) return false;
   ctx.editor.replace_arc_rule(id, ir::Net::ArcRule{replacement.condition, replacement.action,
-                                                   replacement.action_written, ctx.now});
+                                                   replacement.action_written, ctx.now,
+                                                   replacement.clear_signal});
   return true;
 }
 

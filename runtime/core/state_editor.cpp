@@ -1,5 +1,7 @@
 #include "runtime/core/state_editor.h"
 
+#include <utility>
+
 namespace csl::runtime {
 
 void UndoLog::rollback() {
@@ -73,7 +75,7 @@ void StateEditor::link_token(const TaskEntry& t, TaskId id, bool on) {
 }
 
 TaskId StateEditor::create_task(std::string id, MissionId mission, double now, bool token,
-                                Location location) {
+                                Location location, std::optional<GeoPoint> placed_at) {
   TaskId tid(static_cast<std::int32_t>(s_.tasks_.size()));
   TaskEntry entry;
   entry.id = std::move(id);
@@ -83,6 +85,7 @@ TaskId StateEditor::create_task(std::string id, MissionId mission, double now, b
   entry.status = ir::TaskStatus::Todo;
   entry.status_time = now;
   entry.location = location;
+  entry.placed_at = placed_at;
   s_.task_ids_.emplace(entry.id, tid);
   s_.tasks_.push_back(std::move(entry));
   s_.mission_tasks_[mission.slot()].push_back(tid);
@@ -166,6 +169,17 @@ void StateEditor::set_resources(ir::ResourceState resources) {
   ir::ResourceState old = std::move(s_.resources_);
   s_.resources_ = std::move(resources);
   if (undo_ != nullptr) record([this, old = std::move(old)] { s_.resources_ = old; });
+}
+
+void StateEditor::set_signal(const std::string& name, SignalValue value) {
+  auto it = s_.signals_.find(name);
+  if (it == s_.signals_.end()) {
+    s_.signals_.emplace(name, std::move(value));
+    record([this, name] { s_.signals_.erase(name); });
+    return;
+  }
+  SignalValue old = std::exchange(it->second, std::move(value));
+  record([this, name, old = std::move(old)] { s_.signals_[name] = old; });
 }
 
 }  // namespace csl::runtime

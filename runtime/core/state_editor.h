@@ -43,7 +43,8 @@ class StateEditor {
   void set_round_robin(std::int32_t start);
 
   // --- tasks ---
-  TaskId create_task(std::string id, MissionId mission, double now, bool token, Location location);
+  TaskId create_task(std::string id, MissionId mission, double now, bool token, Location location,
+                     std::optional<GeoPoint> placed_at = std::nullopt);
   std::string fresh_task_id();
   void set_token(TaskId task, bool token);
   void set_status(TaskId task, ir::TaskStatus status, double time);
@@ -51,6 +52,7 @@ class StateEditor {
   void mark_changed(TaskId task);
 
   void set_resources(ir::ResourceState resources);
+  void set_signal(const std::string& name, SignalValue value);
 
  private:
   TaskEntry& task(TaskId id) { return s_.tasks_[id.slot()]; }

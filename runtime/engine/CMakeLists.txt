@@ -18,6 +18,8 @@ csl_library(csl_runtime_engine
     recovery.cpp
     report_codec.cpp
     rpl_folder.cpp
+    signal_folder.cpp
+    signal_json.cpp
     sqlite_db.cpp
     test_ccs.cpp
     test_ccs_script.cpp

@@ -5,8 +5,8 @@ namespace csl::runtime {
 FiringRecord firing_record(const Firing& firing) {
   FiringRecord r;
   r.transition = firing.transition_id;
-  for (const RemovedToken& t : firing.removed) r.removed.push_back({t.task_id, t.mission_id});
-  for (const CreatedTask& t : firing.created) r.created.push_back({t.task_id, t.mission_id});
+  for (const RemovedToken& t : firing.removed) r.removed.push_back({t.task_id, t.mission_id, std::nullopt});
+  for (const CreatedTask& t : firing.created) r.created.push_back({t.task_id, t.mission_id, t.placed_at});
   return r;
 }
 

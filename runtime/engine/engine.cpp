@@ -23,6 +23,9 @@ bool Engine::run_cycle(std::string& error) {
   OutputChanges changes;
   status_.event.clear();
 
+  // (0) Signals: every source's updates, so that the firing step sees them.
+  take_signals(now, record);
+
   // (1) The next expected RPL file, at most one per cycle.
   RplPoll poll = folder_.poll(next_rpl_);
   next_file_absent_ = poll.status == RplPoll::Status::Absent;
@@ -47,7 +50,7 @@ bool Engine::run_cycle(std::string& error) {
   }
 
   // (2) At most max_firings enabled transitions.
-  for (const Firing& firing : fire(state_, now, config_.max_firings)) {
+  for (const Firing& firing : fire(state_, now, config_.max_firings, &record.signals)) {
     record.firings.push_back(firing_record(firing));
     append_firing_events(firing, now, record.task_events);
     changes.state = true;
@@ -82,8 +85,8 @@ bool Engine::run_cycle(std::string& error) {
   status_.time = now;
   status_.next_rpl = next_rpl_;
 
-  const bool eventful =
-      record.patch || !record.firings.empty() || record.report || !record.submissions.empty();
+  const bool eventful = record.patch || !record.firings.empty() || record.report ||
+                        !record.submissions.empty() || !record.signals.empty();
   const auto since_commit = std::chrono::steady_clock::now() - last_commit_;
   if (eventful || std::chrono::duration<double>(since_commit).count() >=
                       config_.idle_commit_seconds) {
@@ -96,6 +99,32 @@ bool Engine::run_cycle(std::string& error) {
   if (!outputs_.refresh(state_, now, changes, error)) return false;
   notify(&record, changes);
   return true;
+}
+
+void Engine::take_signals(double now, CycleRecord& record) {
+  for (SignalSource* source : config_.signal_sources) {
+    for (SignalUpdate& update : source->poll(now)) {
+      if (auto bad = signal_update_error(update)) {
+        status_.event = fmt::format("refused a signal from {}: {}", source->name(), *bad);
+        continue;
+      }
+      if (auto change = apply_signal(state_, update, now)) {
+        status_.event = fmt::format("signal {} {} ({})", change->name,
+                                    change->value ? "set" : "cleared", change->source);
+        record.signals.push_back(std::move(*change));
+      } else {  // changed nothing: journaled for its key only
+        SignalChange same;
+        same.name = update.name;
+        same.value = update.value;
+        same.source = update.source;
+        same.key = update.key;
+        same.time = now;
+        same.changed = false;
+        if (const SignalValue* s = state_.signal(update.name)) same.point = s->point;
+        record.signals.push_back(std::move(same));
+      }
+    }
+  }
 }
 
 void Engine::notify(const CycleRecord* record, OutputChanges changes) {

@@ -26,6 +26,7 @@
 #include "runtime/engine/progress.h"
 #include "runtime/engine/recovery.h"
 #include "runtime/engine/rpl_folder.h"
+#include "runtime/engine/signal_source.h"
 #include "runtime/engine/state_observer.h"
 #include "runtime/engine/timed_patches.h"
 #include "support/source.h"
@@ -68,6 +69,9 @@ struct EngineConfig {
   // The author journaled with patch N (e.g. the operator who submitted it over the
   // server); none, or an empty answer: no author.
   std::function<std::string(std::int64_t number)> patch_author;
+  // Where signals come from (signal_source.h; not owned, outlive the engine), polled in
+  // this order at the start of every cycle (docs/ENGINE.md, "Signals").
+  std::vector<SignalSource*> signal_sources;
 };
 
 class Engine {
@@ -115,6 +119,7 @@ class Engine {
   void count_events(const std::vector<TaskEventRecord>& events);
   void recount_tasks();
   void notify(const CycleRecord* record, OutputChanges changes);
+  void take_signals(double now, CycleRecord& record);
 
   EngineConfig config_;
   CcsPort& port_;

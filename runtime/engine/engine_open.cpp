@@ -170,6 +170,15 @@ bool Engine::start(std::string& error) {
     if (!timed_.write(unread, folder_, config_.sync ? SyncMode::Full : SyncMode::None, error)) {
       return false;
     }
+    // Each signal source learns what it delivered before, so it does not deliver it again.
+    for (SignalSource* source : config_.signal_sources) {
+      auto keys = journal_->last_signal_keys(source->name(), error);
+      if (!keys) {
+        error = journal_path + ": " + error;
+        return false;
+      }
+      source->resume(*keys);
+    }
     Journal::Totals totals = journal_->totals();
     status_.applied = totals.applied;
     status_.rejected = totals.rejected;

@@ -19,6 +19,25 @@
 namespace csl::runtime {
 namespace {
 
+// The signals table (docs/ENGINE.md, "Signals"). Journals of version 2 written before
+// signals existed get it when they are opened (created empty); nothing else differs, so
+// the schema version stays 2.
+constexpr const char* kSignalsTable = R"sql(
+CREATE TABLE IF NOT EXISTS signals(
+  seq     INTEGER PRIMARY KEY AUTOINCREMENT,
+  cycle   INTEGER NOT NULL,
+  time    REAL NOT NULL,
+  name    TEXT NOT NULL,
+  value   INTEGER NOT NULL CHECK (value IN (0, 1)),
+  lat     REAL,
+  lon     REAL,
+  source  TEXT NOT NULL,
+  key     TEXT NOT NULL DEFAULT '',
+  cause   TEXT NOT NULL CHECK (cause IN ('input', 'firing')),
+  changed INTEGER NOT NULL DEFAULT 1 CHECK (changed IN (0, 1)));
+CREATE INDEX IF NOT EXISTS signals_cycle ON signals(cycle);
+)sql";
+
 constexpr const char* kSchema = R"sql(
 CREATE TABLE IF NOT EXISTS meta(
   key   TEXT PRIMARY KEY,
@@ -81,7 +100,14 @@ bool add_author_column(sql::Database& db) {
 
 std::string refs_json(const std::vector<TaskRef>& refs) {
   nlohmann::json j = nlohmann::json::array();
-  for (const TaskRef& r : refs) j.push_back({{"task", r.task}, {"mission", r.mission}});
+  for (const TaskRef& r : refs) {
+    nlohmann::json ref{{"task", r.task}, {"mission", r.mission}};
+    if (r.point) {
+      ref["lat"] = r.point->lat;
+      ref["lon"] = r.point->lon;
+    }
+    j.push_back(std::move(ref));
+  }
   return j.dump();
 }
 
@@ -145,6 +171,12 @@ std::optional<std::string> non_finite(const CycleRecord& c) {
   }
   if (c.report) {
     if (auto field = non_finite_field(*c.report)) return "CCS report: " + *field;
+  }
+  for (const SignalChange& s : c.signals) {
+    if (!std::isfinite(s.time) || (s.point && (!std::isfinite(s.point->lat) ||
+                                               !std::isfinite(s.point->lon)))) {
+      return fmt::format("signal {}", s.name);
+    }
   }
   return std::nullopt;
 }
@@ -264,6 +296,10 @@ std::optional<Journal> Journal::open(const std::string& path, bool sync, std::st
   }
   if (!add_author_column(*db)) {
     error = path + ": cannot add the patches.author column: " + db->error();
+    return std::nullopt;
+  }
+  if (!db->exec(kSignalsTable)) {
+    error = path + ": cannot add the signals table: " + db->error();
     return std::nullopt;
   }
   return Journal(std::move(*db));
@@ -447,6 +483,27 @@ bool Journal::commit_cycle(const CycleRecord& c, std::string& error) {
       if (!stmt->run()) return fail(db_, error, "cannot record timed patch " + s.source);
     }
   }
+  if (!c.signals.empty()) {
+    auto stmt = sql::Statement::prepare(
+        db_,
+        "INSERT INTO signals(cycle, time, name, value, lat, lon, source, key, cause, changed)"
+        " VALUES(?, ?, ?, ?, ?, ?, ?, ?, ?, ?)");
+    if (!stmt) return fail(db_, error, "prepare signals");
+    for (const SignalChange& s : c.signals) {
+      stmt->bind(1, c.cycle).bind(2, s.time).bind(3, std::string_view(s.name));
+      stmt->bind(4, std::int64_t{s.value ? 1 : 0});
+      if (s.point) {
+        stmt->bind(5, s.point->lat).bind(6, s.point->lon);
+      } else {
+        stmt->bind_null(5);
+        stmt->bind_null(6);
+      }
+      stmt->bind(7, std::string_view(s.source)).bind(8, std::string_view(s.key));
+      stmt->bind(9, std::string_view(s.by_firing ? "firing" : "input"));
+      stmt->bind(10, std::int64_t{s.changed ? 1 : 0});
+      if (!stmt->run()) return fail(db_, error, "cannot record signal " + s.name);
+    }
+  }
   if (!insert_task_events(c.task_events, c.cycle, error)) return false;
   auto stmt = sql::Statement::prepare(
       db_, "UPDATE progress SET next_cycle = ?, next_rpl = ? WHERE id = 1");
@@ -460,14 +517,19 @@ bool Journal::commit_cycle(const CycleRecord& c, std::string& error) {
 bool Journal::replay(const std::function<bool(const ReplayStep&)>& step, std::string& error) {
   // The three inputs merged in cycle order; within a cycle: patch, firings, report (the
   // order of the Publisher cycle).
+  // Signal updates come first in a cycle (the cycle's start, docs/ENGINE.md "Signals"),
+  // one step each in journal order; the clears made by firings are made again by them.
   auto stmt = sql::Statement::prepare(db_, R"sql(
-      SELECT cycle, 0 AS phase, time, file, text, outcome, number FROM patches
+      SELECT cycle, 0 AS phase, time, name, source, value, NULL, lat, lon, seq
+        FROM signals WHERE cause = 'input'
       UNION ALL
-      SELECT cycle, 1, MIN(time), NULL, NULL, json_group_array(transition), NULL
+      SELECT cycle, 1, time, file, text, outcome, number, NULL, NULL, 0 FROM patches
+      UNION ALL
+      SELECT cycle, 2, MIN(time), NULL, NULL, json_group_array(transition), NULL, NULL, NULL, 0
         FROM (SELECT * FROM firings ORDER BY seq) GROUP BY cycle
       UNION ALL
-      SELECT cycle, 2, time, NULL, report, NULL, NULL FROM ccs_reports
-      ORDER BY 1, 2)sql");
+      SELECT cycle, 3, time, NULL, report, NULL, NULL, NULL, NULL, 0 FROM ccs_reports
+      ORDER BY 1, 2, 10)sql");
   if (!stmt) return fail(db_, error, "prepare replay");
   while (true) {
     auto s = stmt->step();
@@ -482,6 +544,21 @@ bool Journal::replay(const std::function<bool(const ReplayStep&)>& step, std::st
     }
     switch (phase) {
       case 0: {
+        r.kind = ReplayStep::Kind::Signal;
+        r.signal.name = stmt->column_text(3);
+        r.signal.source = stmt->column_text(4);
+        r.signal.value = stmt->column_int(5) != 0;
+        if (!stmt->column_is_null(7) || !stmt->column_is_null(8)) {
+          r.signal.point = GeoPoint{stmt->column_double(7), stmt->column_double(8)};
+        }
+        if (auto bad = signal_update_error(r.signal)) {
+          error = fmt::format("journal: a signal of cycle {}: {} (the journal is damaged)", r.cycle,
+                              *bad);
+          return false;
+        }
+        break;
+      }
+      case 1: {
         r.kind = ReplayStep::Kind::Patch;
         if (!read_int(*stmt, 6, 1, "patches.number", r.number, error)) return false;
         r.file = stmt->column_text(3);
@@ -498,7 +575,7 @@ bool Journal::replay(const std::function<bool(const ReplayStep&)>& step, std::st
         r.applied = stmt->column_text(5) == "applied";
         break;
       }
-      case 1: {
+      case 2: {
         r.kind = ReplayStep::Kind::Firings;
         auto list = nlohmann::json::parse(stmt->column_text(5), nullptr, false);
         if (list.is_discarded() || !list.is_array()) {
@@ -541,6 +618,28 @@ Journal::Totals Journal::totals() {
     t.firings = stmt->column_int(2);
   }
   return t;
+}
+
+std::optional<std::map<std::string, std::string>> Journal::last_signal_keys(
+    const std::string& source, std::string& error) {
+  auto stmt = sql::Statement::prepare(
+      db_, "SELECT name, key FROM signals WHERE seq IN (SELECT MAX(seq) FROM signals WHERE "
+           "cause = 'input' AND (source = ?1 OR source LIKE ?1 || ':%') GROUP BY name)");
+  if (!stmt) {
+    fail(db_, error, "prepare signal keys");
+    return std::nullopt;
+  }
+  stmt->bind(1, std::string_view(source));
+  std::map<std::string, std::string> out;
+  while (true) {
+    auto s = stmt->step();
+    if (s == sql::Statement::Step::Done) return out;
+    if (s == sql::Statement::Step::Error) {
+      fail(db_, error, "signal keys");
+      return std::nullopt;
+    }
+    out[stmt->column_text(0)] = stmt->column_text(1);
+  }
 }
 
 }  // namespace csl::runtime

@@ -10,6 +10,7 @@
 // the progress row (next cycle, next RPL number); a crash loses at most the cycle in
 // flight, which the restarted engine does again. Schema: docs/ENGINE.md.
 #include <functional>
+#include <map>
 #include <optional>
 #include <string>
 #include <vector>
@@ -21,7 +22,7 @@ namespace csl::runtime {
 
 // One replayable step, in journal order (cycle, then patch, firings, report).
 struct ReplayStep {
-  enum class Kind { Patch, Firings, Report };
+  enum class Kind { Signal, Patch, Firings, Report };
   Kind kind = Kind::Patch;
   std::int64_t cycle = 0;
   double time = 0;
@@ -34,6 +35,7 @@ struct ReplayStep {
   bool applied = false;
   std::vector<std::string> transitions;
   CcsReport report;  // Report
+  SignalUpdate signal;  // Signal: an update a source delivered (clears by firings are not replayed)
 };
 
 // Every value read back is checked (types, ranges, finite numbers, file names): a damaged
@@ -82,6 +84,11 @@ class Journal {
     std::int64_t firings = 0;
   };
   [[nodiscard]] Totals totals();
+
+  // The key of the last update of each signal that `source` delivered (name -> key),
+  // for SignalSource::resume; nullopt with `error` on a damaged journal.
+  [[nodiscard]] std::optional<std::map<std::string, std::string>> last_signal_keys(
+      const std::string& source, std::string& error);
 
   [[nodiscard]] sql::Database& database() { return db_; }
 

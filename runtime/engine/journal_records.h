@@ -7,6 +7,7 @@
 
 #include "ir/vocabulary.h"
 #include "runtime/core/ccs_report.h"
+#include "runtime/core/signals.h"
 
 namespace csl::runtime {
 
@@ -40,6 +41,7 @@ struct PatchRecord {
 struct TaskRef {
   std::string task;
   std::string mission;
+  std::optional<GeoPoint> point;  // a created task placed at a signal (journaled as lat, lon)
 };
 
 struct FiringRecord {
@@ -78,6 +80,8 @@ struct CycleRecord {
   std::optional<CcsReport> report;  // journaled when it carried anything
   std::vector<TaskEventRecord> task_events;
   std::vector<SubmissionRecord> submissions;
+  // Signal updates taken in at the cycle's start, then the clears of its firings.
+  std::vector<SignalChange> signals;
   std::int64_t next_rpl = 1;  // after this cycle
 };
 

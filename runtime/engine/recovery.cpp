@@ -62,6 +62,10 @@ bool replay_journal(Journal& journal, CslState& state, SourceManager& sources,
         stats.firings += static_cast<std::int64_t>(firings.size());
         return true;
       }
+      case ReplayStep::Kind::Signal:
+        apply_signal(state, s.signal, s.time);
+        ++stats.signals;
+        return true;
       case ReplayStep::Kind::Report:
         apply_ccs_report(state, s.report, s.time);
         ++stats.reports;

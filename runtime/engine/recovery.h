@@ -25,6 +25,7 @@ struct RecoveryStats {
   std::int64_t patches = 0;
   std::int64_t firings = 0;
   std::int64_t reports = 0;
+  std::int64_t signals = 0;
 };
 
 // Replays the journal into `state` (freshly loaded by load_initial). On failure `error`

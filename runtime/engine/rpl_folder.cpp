@@ -21,7 +21,7 @@ static_assert(RplFolderLimits{}.max_patch_bytes <= frontend::XmlLimits{}.max_byt
               "the RPL folder's default limit is within the XML reader's");
 
 std::string too_large(std::size_t limit) {
-  return fmt::format("file too large (more than {} bytes, the RPL folder's limit)", limit);
+  return fmt::format("file too large (more than {} bytes, the folder's limit)", limit);
 }
 
 bool read_at_most(int fd, std::size_t limit, std::string& out, std::string& error) {
@@ -76,8 +76,17 @@ RplPoll RplFolder::poll(std::int64_t number) const {
   result.number = number;
   result.name = file_name(number);
   result.path = path_of(number);
+  FolderFile file = read_folder_file(result.path, limits_.max_patch_bytes);
+  result.status = file.status;
+  result.text = std::move(file.text);
+  result.error = std::move(file.error);
+  return result;
+}
+
+FolderFile read_folder_file(const std::string& path, std::size_t max_bytes) {
+  FolderFile result;
   struct stat lst {};
-  if (::lstat(result.path.c_str(), &lst) != 0) {
+  if (::lstat(path.c_str(), &lst) != 0) {
     if (errno == ENOENT) return result;  // Absent
     result.status = RplPoll::Status::Unreadable;
     result.error = std::string("cannot examine file: ") + std::strerror(errno);
@@ -89,7 +98,7 @@ RplPoll RplFolder::poll(std::int64_t number) const {
     result.error = kind_of(lst.st_mode);
     return result;
   }
-  int fd = ::open(result.path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
+  int fd = ::open(path.c_str(), O_RDONLY | O_NOFOLLOW | O_NONBLOCK | O_CLOEXEC);
   if (fd < 0) {
     result.error = errno == ELOOP ? kind_of(S_IFLNK)
                                   : std::string("cannot open: ") + std::strerror(errno);
@@ -103,15 +112,19 @@ RplPoll RplFolder::poll(std::int64_t number) const {
     result.error = std::string("cannot examine file: ") + std::strerror(errno);
   } else if (!S_ISREG(st.st_mode)) {
     result.error = kind_of(st.st_mode);
-  } else if (static_cast<std::uintmax_t>(st.st_size) > limits_.max_patch_bytes) {
-    result.error = too_large(limits_.max_patch_bytes);
+  } else if (static_cast<std::uintmax_t>(st.st_size) > max_bytes) {
+    result.error = too_large(max_bytes);
   } else {
-    ok = read_at_most(fd, limits_.max_patch_bytes, text, result.error);
+    ok = read_at_most(fd, max_bytes, text, result.error);
   }
   ::close(fd);
   if (!ok) return result;
   result.status = RplPoll::Status::Ready;
   result.text = std::move(text);
+  result.identity = fmt::format("{}:{}:{}.{:09}", static_cast<std::uintmax_t>(st.st_ino),
+                                static_cast<std::intmax_t>(st.st_size),
+                                static_cast<std::intmax_t>(st.st_mtim.tv_sec),
+                                static_cast<long>(st.st_mtim.tv_nsec));
   return result;
 }
 

@@ -52,6 +52,18 @@ struct RplFolderLimits {
   std::size_t max_rejection_bytes = std::size_t{256} << 10;
 };
 
+// The safe read of one file of a folder that writers fill by rename (the RPL folder, the
+// signals folder): only a regular file is read (a symbolic link, directory, FIFO or
+// device is refused unread), whole, within `max_bytes`. `identity` names the file read
+// (inode, size, modification time), so that a reader can tell a file written again.
+struct FolderFile {
+  RplPoll::Status status = RplPoll::Status::Absent;
+  std::string text;
+  std::string error;
+  std::string identity;
+};
+FolderFile read_folder_file(const std::string& path, std::size_t max_bytes);
+
 class RplFolder {
  public:
   explicit RplFolder(std::string dir, RplFolderLimits limits = {})

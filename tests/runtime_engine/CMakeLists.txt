@@ -12,6 +12,7 @@ csl_test(csl_runtime_engine_tests
     journal_test.cpp
     folder_safety_test.cpp
     timed_patches_test.cpp
+    signals_test.cpp
     child_process.cpp
   DEPS csl_runtime_engine csl_driver_cslrun csl_runtime_core csl_analysis fmt::fmt)
 target_compile_definitions(csl_runtime_engine_tests PRIVATE CSLRUN_PATH="$<TARGET_FILE:cslrun>")

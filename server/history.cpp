@@ -52,7 +52,8 @@ std::optional<std::string> History::between(double from, double to, std::string&
   if (!open(error)) return std::nullopt;
   const auto limit = static_cast<std::int64_t>(max_rows_);
   bool truncated = false;
-  json patches = json::array(), firings = json::array(), tasks = json::array();
+  json patches = json::array(), firings = json::array(), tasks = json::array(),
+       signals = json::array();
   auto query = [&](const char* sql, auto&& row) {
     auto stmt = Statement::prepare(*db_, sql);
     if (!stmt) {
@@ -100,10 +101,26 @@ std::optional<std::string> History::between(double from, double to, std::string&
                                {"agent", s.column_text(6)},
                                {"cause", s.column_text(7)}});
             });
-  if (!ok) return std::nullopt;
+  // Signal changes (docs/ENGINE.md, "Signals"): updates that changed nothing are left out.
+  const bool signals_ok =
+      ok && query("SELECT cycle, time, name, value, lat, lon, source, cause FROM signals "
+                  "WHERE changed = 1 AND time >= ? AND time <= ? ORDER BY seq LIMIT ?",
+                  [&](const Statement& s) {
+                    json point = s.column_is_null(4)
+                                     ? json()
+                                     : json{{"lat", s.column_double(4)}, {"lon", s.column_double(5)}};
+                    signals.push_back({{"cycle", s.column_int(0)},
+                                       {"time", s.column_double(1)},
+                                       {"signal", s.column_text(2)},
+                                       {"value", s.column_int(3) != 0},
+                                       {"point", std::move(point)},
+                                       {"source", s.column_text(6)},
+                                       {"cause", s.column_text(7)}});
+                  });
+  if (!signals_ok) return std::nullopt;
   return json{{"from", from},         {"to", to},           {"patches", std::move(patches)},
               {"firings", std::move(firings)}, {"task_events", std::move(tasks)},
-              {"truncated", truncated}}
+              {"signals", std::move(signals)}, {"truncated", truncated}}
       .dump();
 }
 

@@ -1,6 +1,6 @@
 #pragma once
 // GET /api/v1/history?from=S&to=S: what the journal holds between two run times
-// (patches with their authors, firings, task changes), read through a connection of
+// (patches with their authors, firings, task changes, signal changes), read through a connection of
 // the server's own (the journal is in WAL mode: readers never block the engine's commits).
 #include <cstddef>
 #include <mutex>

@@ -22,6 +22,7 @@
 #include "server/history.h"
 #include "server/kml_feed.h"
 #include "server/patch_scope.h"
+#include "server/signal_route.h"
 #include "server/state_json.h"
 #include "support/numbers.h"
 
@@ -159,6 +160,7 @@ struct Server::Impl {
 
   void routes();
   void post_patch(const httplib::Request& req, httplib::Response& res);
+  void post_signal(const httplib::Request& req, httplib::Response& res);
   void events(const httplib::Request& req, httplib::Response& res);
 };
 
@@ -197,6 +199,8 @@ void Server::Impl::routes() {
   http.Post("/api/v1/patches", [this](const httplib::Request& req, httplib::Response& res) {
     post_patch(req, res);
   });
+  http.Post(R"(/api/v1/signals/([^/]{1,256}))",
+            [this](const httplib::Request& req, httplib::Response& res) { post_signal(req, res); });
 
   http.Get("/api/v1/patches", [this](const httplib::Request& req, httplib::Response& res) {
     if (!authenticate(req, res)) return;
@@ -278,6 +282,32 @@ void Server::Impl::routes() {
                             : fmt::format("HTTP {}", res.status);
     res.set_content(error_json(message), kJson);
   });
+}
+
+// POST /api/v1/signals/NAME (server/signal_route.h).
+void Server::Impl::post_signal(const httplib::Request& req, httplib::Response& res) {
+  Via via = Via::None;
+  std::optional<User> user = authenticate(req, res, &via);
+  if (!user) return;
+  const std::string origin = req.get_header_value("Origin");
+  if (via == Via::Cookie && (origin.empty() || origin != "http://" + req.get_header_value("Host"))) {
+    send_error(res, 403, "a request authenticated by cookie must come from this server's origin");
+    return;
+  }
+  if (read_only.load()) {
+    send_error(res, 409, "the run has ended: the server answers read-only");
+    return;
+  }
+  auto snap = snapshot(res);
+  if (!snap) return;
+  SignalAnswer answer =
+      server::post_signal(*user, *snap->state, req.matches[1].str(), req.body, options.signals);
+  if (answer.status >= 400) {
+    send_error(res, answer.status, answer.message);
+    return;
+  }
+  res.status = answer.status;
+  res.set_content(nlohmann::json{{"accepted", true}, {"message", answer.message}}.dump(), kJson);
 }
 
 void Server::Impl::post_patch(const httplib::Request& req, httplib::Response& res) {

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "runtime/engine/atomic_file.h"
+#include "runtime/engine/signal_queue.h"
 #include "server/snapshot_store.h"
 #include "server/users.h"
 
@@ -29,6 +30,7 @@ struct ServerOptions {
   bool users_file = false;                        // tokens come from --users (not the one admin)
   std::string journal_path;                       // OUT/journal.sqlite, for the history
   std::size_t history_rows = 10000;               // per table in one history answer
+  runtime::SignalQueue* signals = nullptr;        // POST /api/v1/signals/NAME; none: 503
 };
 
 // Loopback addresses are served to anyone holding a token; others only with --users.

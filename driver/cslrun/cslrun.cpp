@@ -10,6 +10,8 @@
 #include "driver/cslrun/serve.h"
 #include "frontend/read_limit_options.h"
 #include "runtime/engine/engine.h"
+#include "runtime/engine/signal_folder.h"
+#include "runtime/engine/signal_queue.h"
 #include "support/numbers.h"
 
 namespace csl::driver {
@@ -27,6 +29,8 @@ struct Options {
   bool pre_patch_check = true;
   analysis::PrePatchReviewerOptions review;
   ServeOptions serve;
+  std::string signals_dir;
+  std::size_t max_signal_bytes = 64 * 1024;
 };
 
 void add_options(CLI::App& app, Options& o) {
@@ -41,6 +45,13 @@ void add_options(CLI::App& app, Options& o) {
   app.add_option("--rpl-dir", o.engine.rpl_dir,
                  "The RPL folder: patches 1.xml, 2.xml, ... (write N.xml.tmp, then rename); "
                  "default: OUT/rpl");
+  app.add_option("--signals-dir", o.signals_dir,
+                 "The signals folder: NAME.json or NAME.xml per signal, written like a patch "
+                 "(docs/ENGINE.md, \"Signals\"); default: the RPL folder's sibling RPL.signals");
+  app.add_option("--max-signal-bytes", o.max_signal_bytes,
+                 "A signal file larger than this is refused unread")
+      ->default_val(64 * 1024)
+      ->check(CLI::Range(std::size_t{16}, std::size_t{16} << 20));
   app.add_option("--out", o.engine.out_dir,
                  "Output folder: controller.xml tasks.xml resources.xml tokens.xml and the "
                  "journal (journal.sqlite); a restart on the same folder resumes the run. "
@@ -222,6 +233,15 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
   if (o.pre_patch_check) o.engine.reviewer = &reviewer;
   runtime::PosixFileWriter writer(o.engine.sync ? runtime::SyncMode::Full
                                                 : runtime::SyncMode::None);
+  // Signals: the folder, the plugin's (configure() added them), the server's queue.
+  if (o.signals_dir.empty()) o.signals_dir = runtime::default_signals_dir(o.engine.rpl_dir);
+  runtime::SignalFolder signal_folder(o.signals_dir, writer, o.max_signal_bytes);
+  runtime::SignalQueue server_signals("server");
+  o.engine.signal_sources.insert(o.engine.signal_sources.begin(), &signal_folder);
+  if (serving) {
+    o.engine.signal_sources.push_back(&server_signals);
+    o.serve.signals = &server_signals;
+  }
   auto opened = runtime::Engine::open(o.engine, *port, writer);
   if (!opened.engine) {
     err << "cslrun: " << opened.error << '\n';

@@ -97,6 +97,7 @@ RunningServer start_server(const ServeOptions& o, server::SnapshotStore& store,
   options.threads = o.threads;
   options.max_body_bytes = o.max_body_bytes;
   options.rpl_dir = engine.rpl_dir;
+  options.signals = o.signals;
   options.sync = engine.sync ? runtime::SyncMode::Full : runtime::SyncMode::None;
   options.period = engine.period;
   options.users_file = !o.users_file.empty();

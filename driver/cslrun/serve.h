@@ -9,6 +9,7 @@
 #include <CLI/CLI.hpp>
 
 #include "runtime/engine/engine.h"
+#include "runtime/engine/signal_queue.h"
 #include "server/server.h"
 #include "server/snapshot_store.h"
 
@@ -21,6 +22,8 @@ struct ServeOptions {
   std::size_t threads = 64;
   std::size_t max_body_bytes = std::size_t{1} << 20;
   std::size_t history_rows = 10000;
+  // Where POST /api/v1/signals/NAME puts its updates (set by cslrun; not owned).
+  runtime::SignalQueue* signals = nullptr;
   // From `serve`, by check_serve_options.
   std::string host = "127.0.0.1";
   int port = 0;

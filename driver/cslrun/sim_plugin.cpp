@@ -8,6 +8,7 @@
 #include <limits>
 #include <ostream>
 #include <sstream>
+#include <utility>
 
 #include "driver/command_line.h"
 #include "frontend/load.h"
@@ -15,6 +16,7 @@
 #include "runtime/engine/atomic_file.h"
 #include "runtime/engine/engine.h"
 #include "sim/fleet/kml.h"
+#include "sim/fleet/targets.h"
 #include "sim/runner/default_fleet.h"
 #include "sim/runner/fleet_port.h"
 #include "sim/runner/stop_predicate.h"
@@ -41,6 +43,36 @@ struct SimPlugin::Options {
   bool realtime = false;
   std::optional<double> turn_radius;
   double resource_period = 1.0;
+  std::vector<std::string> targets;
+  double sensor_radius = sim::kDefaultSensorRadius;
+};
+
+// The targets as a signal source (runtime/engine/signal_source.h): the sensor looks where
+// the vehicles are after every cycle (done()) and when the engine polls, so a target seen
+// in the last step of a run is still delivered before the run can end.
+class SimPlugin::FleetSignals final : public runtime::SignalSource {
+ public:
+  FleetSignals(std::vector<sim::Target> targets, double radius) : sensor_(std::move(targets), radius) {}
+  [[nodiscard]] std::string name() const override { return "fleet"; }
+  void look(const sim::Fleet& fleet) {
+    for (sim::Sighting& s : sensor_.look(fleet)) {
+      pending_.push_back(runtime::SignalUpdate{s.target, true,
+                                               runtime::GeoPoint{s.position.lat, s.position.lon},
+                                               "fleet:" + s.vehicle, {}});
+    }
+  }
+  std::vector<runtime::SignalUpdate> poll(double now) override {
+    (void)now;
+    if (port_ != nullptr) look(port_->fleet());
+    return std::exchange(pending_, {});
+  }
+  [[nodiscard]] bool pending() const { return !pending_.empty(); }
+  void attach(const FleetPort* port) { port_ = port; }
+
+ private:
+  sim::TargetSensor sensor_;
+  const FleetPort* port_ = nullptr;
+  std::vector<runtime::SignalUpdate> pending_;
 };
 
 SimPlugin::SimPlugin() : o_(std::make_unique<Options>()) {}
@@ -102,6 +134,13 @@ void SimPlugin::add_options(CLI::App& app) {
                   "Seconds between Resource_State reports to the engine")
       ->check(number_in(kMinPeriod, kMaxSeconds))
       ->default_val(1.0);
+  sim->add_option("--target", o_->targets,
+                  "NAME:LAT:LON: a target the vehicles can see: the first vehicle within "
+                  "--sensor-radius of it raises signal NAME at its position (repeatable)");
+  sim->add_option("--sensor-radius", o_->sensor_radius,
+                  "How near a vehicle must come to see a target, metres")
+      ->check(number_in(1, 100000))
+      ->default_val(sim::kDefaultSensorRadius);
 }
 
 namespace {
@@ -203,8 +242,22 @@ std::unique_ptr<runtime::CcsPort> SimPlugin::make(const CcsContext& context,
     d.network.round_seconds = context.period;
     allocator = sim_runner::make_distributed_allocator(d);
   }
+  std::vector<sim::Target> targets;
+  for (const std::string& t : o_->targets) {
+    auto target = sim::parse_target(t, error);
+    if (!target) {
+      error = "cslrun: " + error;
+      return nullptr;
+    }
+    targets.push_back(std::move(*target));
+  }
   auto port = std::make_unique<FleetPort>(std::move(frame), std::move(allocator), std::move(options));
   port_ = port.get();
+  signals_.reset();
+  if (!targets.empty()) {
+    signals_ = std::make_unique<FleetSignals>(std::move(targets), o_->sensor_radius);
+    signals_->attach(port_);
+  }
   out_dir_ = context.out_dir;
   period_ = context.period;
   started_ = std::chrono::steady_clock::now();
@@ -214,6 +267,10 @@ std::unique_ptr<runtime::CcsPort> SimPlugin::make(const CcsContext& context,
 bool SimPlugin::done(const runtime::Engine& engine) {
   if (port_ == nullptr) return false;
   if (port_->pending() || engine.timed_patches().pending()) return false;
+  if (signals_) {  // a target seen now is taken in by the next cycle
+    signals_->look(port_->fleet());
+    if (signals_->pending()) return false;
+  }
   // A patch a user has put in the folder, not yet read, keeps the run going.
   std::error_code ec;  // an unreadable folder counts as empty: the engine reports it
   if (std::filesystem::exists(std::filesystem::path(rpl_dir_) /
@@ -261,6 +318,7 @@ bool SimPlugin::after_run(runtime::Engine& engine, std::ostream& out, std::strin
 
 void SimPlugin::configure(runtime::EngineConfig& config) const {
   config.timed_patches = timed_patches_;
+  if (signals_) config.signal_sources.push_back(signals_.get());
   // Neither the vehicles nor the allocator are in the journal.
   config.port_cannot_resume = "the simulated fleet would start again from its file";
 }

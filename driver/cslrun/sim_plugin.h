@@ -1,7 +1,8 @@
 #pragma once
 // The simulated fleet's cslrun plugin (ccs_plugin.h): `--sim [--fleet FILE | --vehicles N]
 // [--patch T:FILE]... [--ccs centralised|distributed] [--loss P] [--latency N] [--seed N]
-// [--realtime] [--vehicle-joins ...] [--vehicle-leaves ...]`. It builds the FleetPort
+// [--realtime] [--vehicle-joins ...] [--vehicle-leaves ...] [--target NAME:LAT:LON]...
+// [--sensor-radius M]`. It builds the FleetPort
 // (sim/runner/fleet_port.h; without --fleet, the default fleet of sim/runner/default_fleet.h
 // near the initial controller), says when a run is done (--until done), and after the run
 // writes tracks.kml and summary.txt into --out and prints the summary. docs/SIMULATOR.md.
@@ -57,7 +58,10 @@ class SimPlugin final : public CcsPlugin {
   std::optional<std::vector<sim_runner::VehicleSpec>> vehicles(const CcsContext& context,
                                                                std::string& error) const;
 
+  class FleetSignals;
+
   std::unique_ptr<Options> o_;
+  std::unique_ptr<FleetSignals> signals_;  // --target: the targets the vehicles can see
   sim_runner::FleetPort* port_ = nullptr;  // alive from make() until the caller drops the port
   std::vector<runtime::TimedPatch> timed_patches_;
   std::string out_dir_, rpl_dir_;

@@ -5,7 +5,7 @@
 namespace csl::analysis::codes {
 
 std::span<const CodeInfo> all() {
-  static constexpr std::array<CodeInfo, 14> kCodes = {{
+  static constexpr std::array<CodeInfo, 15> kCodes = {{
       {kDeadTransition, "a transition can never fire"},
       {kNeverToken, "a mission can never hold a token"},
       {kDeadlock, "a reachable state leaves tokens that no transition can ever take"},
@@ -16,6 +16,7 @@ std::span<const CodeInfo> all() {
       {kTimerBelowPeriod, "a timer is shorter than the Publisher period"},
       {kRemovesNothing, "an input arc's remove action can never remove a token"},
       {kApproximate, "a part of the controller was analysed approximately"},
+      {kSignalEnabled, "a transition can fire only when an external signal is set"},
       {kPatchRejected, "the patch does not apply"},
       {kPatchCancels, "the patch cancels tasks and releases their vehicles"},
       {kPatchCascade, "the patch deletes arcs through a cascade"},

@@ -16,6 +16,7 @@ inline constexpr std::string_view kCancelledNeedsRpl = "cancelled-needs-rpl";
 inline constexpr std::string_view kTimerBelowPeriod = "timer-below-period";
 inline constexpr std::string_view kRemovesNothing = "removes-nothing";
 inline constexpr std::string_view kApproximate = "approximate";
+inline constexpr std::string_view kSignalEnabled = "signal-enabled";
 // Pre-patch check only.
 inline constexpr std::string_view kPatchRejected = "patch-rejected";
 inline constexpr std::string_view kPatchCancels = "patch-cancels-tasks";

@@ -1,5 +1,6 @@
 // Turning one component's analysis into findings (docs/ANALYSIS.md, "Warnings").
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <set>
@@ -21,6 +22,7 @@ class Emitter {
 
   void run() {
     timers();
+    signals();
     cancelled_conditions();
     dead_transitions();
     never_token();
@@ -47,6 +49,9 @@ class Emitter {
 
   std::string condition(int a) const {
     const ModelArc& ma = model_arc(a);
+    if (ma.signal) {
+      return fmt::format("signal=\"{}\"", std::get<ast::SignalCondition>(arc(a).condition.test).name.text);
+    }
     if (ma.timer) return fmt::format("timer=\"{}\"", ma.timer_seconds);
     return fmt::format("onStatus=\"{}\" scope=\"{}\"", ir::to_string(ma.status), ir::to_string(ma.scope));
   }
@@ -75,11 +80,29 @@ class Emitter {
   void timers() {
     for (int a = 0; a < arc_count(); ++a) {
       const ModelArc& ma = model_arc(a);
-      if (!ma.timer || ma.timer_seconds >= options_.period) continue;
+      if (!ma.timer || ma.signal || ma.timer_seconds >= options_.period) continue;
       add(codes::kTimerBelowPeriod, Severity::Warning, arc(a).condition.location, arc(a).id,
           fmt::format("timer of {} s on arc {} is shorter than the Publisher period ({} s): conditions are "
                       "evaluated once per cycle, so it acts as a timer of at least one period",
                       ma.timer_seconds, arc(a).id, options_.period));
+    }
+  }
+
+  // A transition with a signal arc waits for the environment: said once per transition.
+  void signals() {
+    for (std::size_t t = 0; t < comp_.transitions.size(); ++t) {
+      std::vector<std::string> names;
+      for (int a : comp_.transitions[t].input_arcs) {
+        if (model_arc(a).signal) names.push_back(std::get<ast::SignalCondition>(arc(a).condition.test).name.text);
+      }
+      if (names.empty()) continue;
+      const ir::TransitionNode& node = transition(static_cast<int>(t));
+      add(codes::kSignalEnabled, Severity::Note, node.location, node.id,
+          fmt::format("transition {} can fire only when signal{} {} {} set from outside the controller (a "
+                      "signals folder, the server, the fleet): the analysis assumes a signal may be set at any "
+                      "moment",
+                      node.id, names.size() == 1 ? "" : "s", fmt::format("'{}'", fmt::join(names, "', '")),
+                      names.size() == 1 ? "is" : "are"));
     }
   }
 

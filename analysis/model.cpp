@@ -150,6 +150,10 @@ std::vector<Component> build_components(const ir::Net& net, const Marking& marki
         ma.timer = true;
         ma.timer_seconds = timer->seconds;
         ma.timer_slot = comp.timer_count++;
+      } else if (std::holds_alternative<ast::SignalCondition>(arc.condition.test)) {
+        ma.timer = true;  // set by the environment at any moment (ModelArc::signal)
+        ma.signal = true;
+        ma.timer_slot = comp.timer_count++;
       } else {
         const auto& status = std::get<ast::StatusCondition>(arc.condition.test);
         ma.status = status.status;

@@ -3,7 +3,7 @@
 // into connected components (missions and transitions joined by arcs): tokens never flow
 // between components, so each is analysed alone. In a component, a marking holds, per
 // primitive mission, the number of tokened tasks in each status (todo, assigned, done,
-// cancelled) and, per timer arc, one bit "elapsed". Task identities, ages, agents and
+// cancelled) and, per timer or signal arc, one bit "elapsed" / "set". Task identities, ages, agents and
 // time are abstracted away; tokenless tasks are ignored (conditions never look at them).
 #include <array>
 #include <cstdint>
@@ -49,6 +49,10 @@ struct ModelArc {
   ir::Scope scope = ir::Scope::Task;
   ir::RemoveAction action = ir::RemoveAction::One;
   int timer_slot = -1;  // index of its bit in the marking (timer arcs)
+  // A signal condition (docs/SEMANTICS.md section 10) is modelled as a timer arc: its bit
+  // may be set by the environment at any moment and is reset when the transition fires
+  // (timer = true as well). No "can never" claim then rests on a signal never being set.
+  bool signal = false;
 };
 
 struct ModelMission {

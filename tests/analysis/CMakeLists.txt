@@ -5,6 +5,7 @@ csl_target_warnings(csl_analysis_test_support)
 
 csl_test(analysis_tests
   SOURCES analyze_test.cpp prepatch_test.cpp random_test.cpp dense_patch_test.cpp
+          signal_analysis_test.cpp
   DEPS csl_analysis_test_support csl_analysis csl_frontend rapidcheck rapidcheck_gtest fmt::fmt
        nlohmann_json::nlohmann_json)
 csl_test(analysis_spin_tests

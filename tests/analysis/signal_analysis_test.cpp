@@ -28,8 +28,10 @@ std::size_t warnings(const AnalysisResult& r) {
 }
 
 TEST(SignalAnalysis, AControllerWhoseOnlyWayForwardIsASignalGetsANoteNotADeadWarning) {
-  // A loiter (never done) can only move on when `intruder` is set.
+  // A loiter (never done) being flown moves on only when `intruder` is set (once: the
+  // firing takes its one token).
   const std::string body = "<TRANSITION id=\"T\"/>" + signal_arc("A", "Watch", "T", "intruder") +
+                           testing::iarc("B", "Watch", "T", "assigned") +
                            oarc("O", "T", "Chase") + mission("Watch", true) + mission("Chase") +
                            "<TOKEN mid=\"Watch\" id=\"1\"/>";
   AnalysisResult r = analyze(state_from(body), AnalysisOptions{});

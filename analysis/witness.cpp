@@ -10,9 +10,13 @@ std::string describe(const ir::Net& net, const Component& comp, const Move& move
     case MoveKind::Assign: return fmt::format("a task of mission {} is assigned", mission(move.index));
     case MoveKind::Unassign: return fmt::format("a task of mission {} returns to todo", mission(move.index));
     case MoveKind::Complete: return fmt::format("a task of mission {} is done", mission(move.index));
-    case MoveKind::Elapse:
-      return fmt::format("the timer of arc {} elapses",
-                         net.input_arc(comp.arcs[static_cast<std::size_t>(move.index)].id).id);
+    case MoveKind::Elapse: {
+      const ir::InputArcNode& arc = net.input_arc(comp.arcs[static_cast<std::size_t>(move.index)].id);
+      if (const auto* signal = std::get_if<ast::SignalCondition>(&arc.condition.test)) {
+        return fmt::format("signal '{}' of arc {} is set", signal->name.text, arc.id);
+      }
+      return fmt::format("the timer of arc {} elapses", arc.id);
+    }
     case MoveKind::Fire:
       return fmt::format("{} fires", net.transition(comp.transitions[static_cast<std::size_t>(move.index)].id).id);
   }

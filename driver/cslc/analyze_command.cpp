@@ -86,7 +86,10 @@ std::optional<runtime::CslState> load_state(Session& session, const AnalyzeOptio
   }
   std::optional<ast::MclDocument> mcl = load_mcl(session, controller);
   if (!mcl) return std::nullopt;
-  std::optional<runtime::CslState> state = runtime::CslState::load(*mcl, 0, session.diagnostics);
+  // load_checked has reported what the checker says; loading checks again, silently.
+  Diagnostics again;
+  std::optional<runtime::CslState> state = runtime::CslState::load(*mcl, 0, again);
+  if (!state) session.diagnostics.append(again);
   if (!state || options.state_dir.empty()) return state;
 
   if (!exists(dir / "tasks.xml")) {

@@ -21,24 +21,17 @@ std::string signal_arc(const std::string& id, const std::string& m, const std::s
          signal + "\"/><ACTION remove=\"one\"" + (clear ? " clear=\"true\"" : "") + "/></IARC>";
 }
 
-std::size_t warnings(const AnalysisResult& r) {
-  std::size_t n = 0;
-  for (const Finding& f : r.findings) n += f.severity == Severity::Warning ? 1 : 0;
-  return n;
-}
-
 TEST(SignalAnalysis, AControllerWhoseOnlyWayForwardIsASignalGetsANoteNotADeadWarning) {
-  // A loiter (never done) being flown moves on only when `intruder` is set (once: the
-  // firing takes its one token).
+  // A loiter (never done) moves on only when `intruder` is set. (Each time it is set
+  // again T fires again, a signal arc needing no token: Chase may grow, a true warning.)
   const std::string body = "<TRANSITION id=\"T\"/>" + signal_arc("A", "Watch", "T", "intruder") +
-                           testing::iarc("B", "Watch", "T", "assigned") +
                            oarc("O", "T", "Chase") + mission("Watch", true) + mission("Chase") +
                            "<TOKEN mid=\"Watch\" id=\"1\"/>";
   AnalysisResult r = analyze(state_from(body), AnalysisOptions{});
   EXPECT_TRUE(ids(r, codes::kDeadTransition).empty());
   EXPECT_TRUE(ids(r, codes::kNeverToken).empty());
   EXPECT_TRUE(ids(r, codes::kDeadlock).empty());
-  EXPECT_EQ(warnings(r), 0u);
+  EXPECT_TRUE(ids(r, codes::kConditionNeverHolds).empty());
   ASSERT_EQ(ids(r, codes::kSignalEnabled), (V{"T"}));
   for (const Finding& f : r.findings) {
     if (f.code != codes::kSignalEnabled) continue;

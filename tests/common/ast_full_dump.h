@@ -40,8 +40,8 @@ inline void dump(const ast::Element& e, std::string& out) {
     out += "IARC " + ref(a->id) + ref(a->mission) + ref(a->transition) + loc(a->location);
     if (const auto* s = std::get_if<ast::StatusCondition>(&a->condition.test)) {
       out += fmt::format(" status {} {}", static_cast<int>(s->status), static_cast<int>(s->scope));
-    } else if (const auto* t = std::get_if<ast::TimerCondition>(&a->condition.test)) {
-      out += " timer " + num(t->seconds);
+    } else if (const auto* timer = std::get_if<ast::TimerCondition>(&a->condition.test)) {
+      out += " timer " + num(timer->seconds);
     } else {
       out += " signal " + ref(std::get<ast::SignalCondition>(a->condition.test).name);
     }

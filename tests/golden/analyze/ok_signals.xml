@@ -1,5 +1,7 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<!-- A loiter that moves on only when a signal is set: a note, no dead transition. -->
+<!-- A loiter that moves on only when a signal is set: a note, no dead transition. Each
+     time the signal is set again T fires again (a signal arc needs no token), so Chase
+     can grow without bound: a true warning. -->
 <MCL>
   <TRANSITION id="T"/>
   <IARC id="A" mission="Watch" transition="T">

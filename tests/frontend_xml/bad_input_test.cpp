@@ -83,7 +83,7 @@ TEST(BadXml, AllProblemsInOnePass) {
                 "3:13: error: DIMENSION=\"3\" is not a dimension; expected one of 0, 1, 2",
                 "3:27: error: REFERENCE=\"GPS\" is not a reference frame; expected INERTIAL",
                 "4:14: error: LAT=\"north\" on <POINT> is not a number",
-                "8:5: error: <CONDITION> must have exactly one of onStatus and timer, not both",
+                "8:5: error: <CONDITION> must have exactly one of onStatus, timer and signal, not several",
                 "9:13: error: remove=\"some\" is not a remove action; expected one of one, all",
                 "11:3: error: <OARC> is missing required attribute 'mission'",
                 "12:3: error: unknown element <WAYPOINT> in <MCL>; allowed: MISSION, "
@@ -94,8 +94,9 @@ TEST(BadXml, AllProblemsInOnePass) {
 
 TEST(BadXml, ConditionNeedsExactlyOneTest) {
   ReadResult none = read_text("<MCL><IARC id='a' mission='m' transition='t'><CONDITION/></IARC></MCL>");
-  expect_error(none, "<CONDITION> must have exactly one of onStatus (a task status) and timer", 1,
-               46);
+  expect_error(none,
+               "<CONDITION> must have exactly one of onStatus (a task status), timer (seconds) and signal",
+               1, 46);
   ReadResult scope = read_text(
       "<MCL><IARC id='a' mission='m' transition='t'><CONDITION timer='5' scope='task'/></IARC></MCL>");
   expect_error(scope, "scope applies only to onStatus conditions", 1, 67);

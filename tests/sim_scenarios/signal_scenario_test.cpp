@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "runtime/engine/sqlite_db.h"
+#include "sim/fleet/targets.h"
 #include "tests/runtime_engine/child_process.h"
 #include "tests/sim_scenarios/scenario_fixture.h"
 
@@ -91,6 +92,34 @@ TEST(SearchAndRevisit, TheTruckSeenOnTheSweepIsVisitedByTheOtherVehicleAndTheRun
   const auto seen_at = rows(journal, "SELECT time FROM firings");
   EXPECT_LT(std::stod(seen_at[0]), std::stod(sweep_done[0]));  // seen while the sweep went on
   fs::remove_all(dir);
+}
+
+TEST(Targets, ATargetIsNameLatLonWithASignalNameAndCoordinatesInRange) {
+  std::string error;
+  auto t = sim::parse_target("truck_seen:35.708:-120.78", error);
+  ASSERT_TRUE(t) << error;
+  EXPECT_EQ(t->name, "truck_seen");
+  EXPECT_DOUBLE_EQ(t->position.lon, -120.78);
+  for (const char* bad : {"truck", "truck:1", "truck:1:2:3", "9truck:1:2", "a b:1:2", "t:91:0",
+                          "t:0:-181", "t:nan:0", "t:1e999:0", "t:x:0"}) {
+    SCOPED_TRACE(bad);
+    EXPECT_FALSE(sim::parse_target(bad, error));
+  }
+}
+
+TEST(Targets, ATargetIsSeenOnceByTheFirstVehicleWithinTheSensorRadius) {
+  sim::Fleet fleet(sim::LocalFrame(35.7, -120.7));
+  // 0.001 degrees of latitude is about 111 m.
+  fleet.join_at("near", sim::GeoPosition{35.701, -120.7, 100}, 90);
+  fleet.join_at("far", sim::GeoPosition{35.71, -120.7, 100}, 90);
+  sim::TargetSensor sensor({sim::Target{"t", sim::GeoPosition{35.7, -120.7, 0}},
+                            sim::Target{"u", sim::GeoPosition{35.73, -120.7, 0}}},
+                           150);
+  auto seen = sensor.look(fleet);
+  ASSERT_EQ(seen.size(), 1u);
+  EXPECT_EQ(seen[0].target, "t");
+  EXPECT_EQ(seen[0].vehicle, "near");
+  EXPECT_TRUE(sensor.look(fleet).empty()) << "a target is seen once per run";
 }
 
 }  // namespace

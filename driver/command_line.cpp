@@ -4,6 +4,8 @@
 #include <fmt/format.h>
 
 #include <charconv>
+#include <cmath>
+#include <cstdlib>
 #include <csignal>
 #include <exception>
 #include <ostream>
@@ -13,8 +15,43 @@
 
 namespace csl::driver {
 
+namespace {
+
+// Text that strtod reads as a NaN or an infinity ("nan", "-inf", "infinity", "1e400"):
+// CLI11 converts it to a double as it is, and its own checks (PositiveNumber, Range)
+// let a NaN through.
+bool is_non_finite_number(const std::string& text) {
+  if (text.empty()) return false;
+  char* end = nullptr;
+  const double value = std::strtod(text.c_str(), &end);
+  return end == text.c_str() + text.size() && !std::isfinite(value);
+}
+
+// Every numeric option of `app` and of its subcommands and groups (CLI11's types FLOAT,
+// INT and UINT) refuses a NaN or an infinity: a usage error, exit 2.
+void refuse_non_finite_numbers(CLI::App& app) {
+  for (CLI::Option* option : app.get_options()) {
+    const std::string type = option->get_type_name();
+    if (type.rfind("FLOAT", 0) != 0 && type.rfind("INT", 0) != 0 && type.rfind("UINT", 0) != 0) {
+      continue;
+    }
+    option->check(CLI::Validator(
+        [](std::string& text) -> std::string {
+          if (!is_non_finite_number(text)) return {};
+          return fmt::format("'{}' is not a finite number", text);
+        },
+        ""));
+  }
+  for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) {
+    refuse_non_finite_numbers(*sub);
+  }
+}
+
+}  // namespace
+
 std::optional<int> parse_command_line(CLI::App& app, int argc, const char* const* argv,
                                       std::ostream& out, std::ostream& err) {
+  refuse_non_finite_numbers(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -17,7 +17,8 @@ enum ExitCode : int { kExitOk = 0, kExitErrors = 1, kExitUsage = 2 };
 
 // Parses the command line into `app`. nullopt: parsed, go on. Otherwise the run ends with
 // the code returned: --help prints on `out` and gives kExitOk; a parse error is printed
-// on `err` (with CLI11's "Run with --help") and gives kExitUsage.
+// on `err` (with CLI11's "Run with --help") and gives kExitUsage. Every numeric option
+// (of the app, its subcommands and option groups) refuses a NaN or an infinity first.
 std::optional<int> parse_command_line(CLI::App& app, int argc, const char* const* argv,
                                       std::ostream& out, std::ostream& err);
 

@@ -45,12 +45,13 @@ std::optional<ast::Document> parse(const SourceManager& sources, SourceId id,
   Syntax chosen = syntax ? *syntax : detect_syntax(file.path(), file.text());
   if (chosen == Syntax::Xml) {
     XmlReadOptions xml;
-    xml.limits = XmlLimits{options.max_bytes, options.max_elements};
+    xml.limits = XmlLimits{options.max_bytes, options.max_elements, options.element_depth()};
     return read_xml(sources, id, diagnostics, xml);
   }
   TextLimits text;
   text.max_bytes = options.max_bytes;
   text.max_tokens = options.max_tokens;
+  text.max_depth = options.element_depth();
   return read_text(sources, id, diagnostics, text);
 }
 

@@ -9,6 +9,7 @@
 #include "frontend/text/text_reader.h"
 #include "frontend/xml/limits.h"
 #include "ir/ast.h"
+#include "ir/net_limits.h"
 #include "support/diagnostics.h"
 #include "support/source.h"
 
@@ -30,6 +31,12 @@ struct ReadOptions {
   std::size_t max_elements = XmlLimits{}.max_elements;
   // Tokens of one text document (bounds the full reader's token list and parse tree).
   std::size_t max_tokens = TextLimits{}.max_tokens;
+  // How deep missions may nest (--max-depth, ir/net_limits.h). The readers' nesting
+  // limits (XML elements, text braces) follow it: element_depth().
+  std::size_t max_depth = ir::kDefaultMaxMissionDepth;
+  // The deepest mission in XML is an element under <RPL><ADD_ACTION>, with a TRAVEL and a
+  // POINT below it: max_depth + 4 levels; 6 leaves room (the default: libxml2's 256).
+  [[nodiscard]] std::size_t element_depth() const { return max_depth + 6; }
   // Off: a symbolic link is refused (files in folders others can write).
   bool follow_symlinks = true;
 };

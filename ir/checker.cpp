@@ -86,7 +86,7 @@ void check_initial_tasks(const ast::MclDocument& doc, const MissionMap& missions
 
 // How deep the composites a program adds nest at least, by id: an ADD into one of them
 // is at least one deeper, so that a patch of flat ADDs, each one level under the last,
-// is refused for nesting deeper than kMaxMissionDepth without seeing the controller.
+// is refused for nesting deeper than the limit without seeing the controller.
 class AddedDepths {
  public:
   // The least depth of an ADD's target scope: 0 at the top level; a parent the program
@@ -116,8 +116,12 @@ class AddedDepths {
 
 }  // namespace
 
-std::optional<LoadedController> check_mcl(const ast::MclDocument& document, Diagnostics& diagnostics) {
-  std::size_t errors_before = diagnostics.error_count();
+namespace {
+
+// The top-level declarations (every element but TOKEN and TASK), after the checks of
+// the TOKENs and TASKs.
+std::vector<const ast::Element*> check_tasks_and_declarations(const ast::MclDocument& document,
+                                                              Diagnostics& diagnostics) {
   std::vector<const ast::Element*> declarations;
   declarations.reserve(document.elements.size());
   for (const ast::Element& e : document.elements) {
@@ -127,8 +131,18 @@ std::optional<LoadedController> check_mcl(const ast::MclDocument& document, Diag
   missions.reserve(count_missions(document.elements));
   collect_missions(document.elements, missions);
   check_initial_tasks(document, missions, diagnostics);
+  return declarations;
+}
+
+}  // namespace
+
+std::optional<LoadedController> check_mcl(const ast::MclDocument& document, Diagnostics& diagnostics,
+                                          std::size_t max_depth) {
+  std::size_t errors_before = diagnostics.error_count();
+  std::vector<const ast::Element*> declarations = check_tasks_and_declarations(document, diagnostics);
 
   LoadedController loaded;
+  loaded.net.set_max_depth(max_depth);
   bool added =
       add_elements(loaded.net, MissionId::none(), declarations, 0.0, diagnostics, document.syntax).has_value();
   if (!added || diagnostics.error_count() != errors_before) return std::nullopt;
@@ -146,7 +160,16 @@ std::optional<LoadedController> check_mcl(const ast::MclDocument& document, Diag
   return loaded;
 }
 
-bool check_rpl_standalone(const ast::RplProgram& program, Diagnostics& diagnostics) {
+bool validate_mcl(const ast::MclDocument& document, Diagnostics& diagnostics,
+                  std::size_t max_depth) {
+  std::size_t errors_before = diagnostics.error_count();
+  std::vector<const ast::Element*> declarations = check_tasks_and_declarations(document, diagnostics);
+  return check_elements(declarations, diagnostics, document.syntax, max_depth) &&
+         diagnostics.error_count() == errors_before;
+}
+
+bool check_rpl_standalone(const ast::RplProgram& program, Diagnostics& diagnostics,
+                          std::size_t max_depth) {
   std::size_t errors_before = diagnostics.error_count();
   const Words words(program.syntax);
   AddedDepths depths;
@@ -170,7 +193,7 @@ bool check_rpl_standalone(const ast::RplProgram& program, Diagnostics& diagnosti
         const ast::Element* element = &add->element;
         std::size_t scope_depth = depths.scope_depth(add->parent);
         check_elements_standalone(std::span<const ast::Element* const>(&element, 1), local,
-                                  program.syntax, scope_depth);
+                                  program.syntax, scope_depth, max_depth);
         depths.add(add->element, scope_depth);
       }
     } else if (const auto* del = std::get_if<ast::DeleteCommand>(&command.action)) {

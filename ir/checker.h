@@ -14,6 +14,7 @@
 #include "ir/ast.h"
 #include "ir/ids.h"
 #include "ir/net.h"
+#include "ir/net_limits.h"
 #include "support/diagnostics.h"
 
 namespace csl::ir {
@@ -31,11 +32,19 @@ struct LoadedController {
   std::vector<InitialTask> tasks;  // creation order: TOKENs, then TASKs, each in document order
 };
 
-std::optional<LoadedController> check_mcl(const ast::MclDocument& document, Diagnostics& diagnostics);
+// max_depth: how deep missions may nest (cslc/cslrun --max-depth); the Net keeps it.
+std::optional<LoadedController> check_mcl(const ast::MclDocument& document, Diagnostics& diagnostics,
+                                          std::size_t max_depth = kDefaultMaxMissionDepth);
+
+// check_mcl's checks and diagnostics without building the Net (`cslc check`): true
+// exactly when check_mcl would give a controller.
+bool validate_mcl(const ast::MclDocument& document, Diagnostics& diagnostics,
+                  std::size_t max_depth = kDefaultMaxMissionDepth);
 
 // What can be checked without the running controller: primitives well formed, timers
 // positive, ids and references inside each added subtree consistent, UPDATE id equal to
 // the child's mid/id, UPDATE of a MISSION carries a primitive.
-bool check_rpl_standalone(const ast::RplProgram& program, Diagnostics& diagnostics);
+bool check_rpl_standalone(const ast::RplProgram& program, Diagnostics& diagnostics,
+                          std::size_t max_depth = kDefaultMaxMissionDepth);
 
 }  // namespace csl::ir

@@ -23,6 +23,7 @@
 
 #include "ir/ast.h"
 #include "ir/ids.h"
+#include "ir/net_limits.h"
 #include "ir/vocabulary.h"
 #include "support/source.h"
 
@@ -107,6 +108,11 @@ struct Removed {
 
 class Net {
  public:
+  // How deep this controller's missions may nest (ir/net_limits.h): the checks of every
+  // batch added to it (add_elements, RPL patches) refuse a deeper mission.
+  [[nodiscard]] std::size_t max_depth() const { return max_depth_; }
+  void set_max_depth(std::size_t depth) { max_depth_ = depth; }
+
   // --- adding (the caller has checked ids are free and references valid) ---
   // parent: a live composite mission or none (top level). primitive empty: composite.
   MissionId add_mission(MissionId parent, std::string id, std::optional<std::string> name,
@@ -191,6 +197,7 @@ class Net {
   };
   std::unordered_map<std::string, ElementRef, StringHash, std::equal_to<>> symbols_;
   std::uint64_t next_seq_ = 0;
+  std::size_t max_depth_ = kDefaultMaxMissionDepth;
 };
 
 // The live controller as a document, in canonical order: at each scope transitions,
@@ -199,7 +206,7 @@ class Net {
 ast::MclDocument to_document(const Net& net);
 
 // How deeply a mission nests: 1 at the top level, its parent's depth + 1 below (0 for
-// none, the top-level scope). Walks the parents (at most ir::kMaxMissionDepth of them).
+// none, the top-level scope). Walks the parents (at most net.max_depth() of them).
 std::size_t mission_depth(const Net& net, MissionId mission);
 
 // Natural order for ids: digit runs compare as numbers ("2" < "10"), the rest bytewise.

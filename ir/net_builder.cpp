@@ -3,9 +3,10 @@
 #include "support/numbers.h"
 
 #include <algorithm>
+#include <bit>
 #include <string>
 #include <string_view>
-#include <unordered_map>
+#include <utility>
 
 #include "ir/checker_messages.h"
 #include "ir/net_limits.h"
@@ -21,6 +22,92 @@ struct Target {
   std::int32_t index = -1;  // net
   bool primitive = false;
   bool found = false;
+};
+
+// The batch's declared ids -> their declaration: open addressing over pointers to the
+// ids in the AST (which outlives the Builder), so an entry is 16 bytes in one array, not
+// a node with a copy of the string (a 100,000-mission controller declares 400,000 ids).
+class DeclIndex {
+ public:
+  void reserve(std::size_t n) {
+    if (n * 2 > slots_.size()) rehash(std::bit_ceil(std::max<std::size_t>(16, n * 2)));
+  }
+  // The declaration already holding `id`, or -1 after recording `index` for it.
+  std::int32_t try_emplace(const std::string& id, std::int32_t index) {
+    if ((used_ + 1) * 2 > slots_.size()) rehash(std::max<std::size_t>(16, slots_.size() * 2));
+    const std::uint32_t hash = hash_of(id);
+    std::size_t tombstone = kNone;
+    for (std::size_t i = hash & mask_;; i = (i + 1) & mask_) {
+      Slot& slot = slots_[i];
+      if (slot.index == kEmpty) {
+        Slot& target = tombstone != kNone ? slots_[tombstone] : slot;
+        if (tombstone == kNone) ++used_;
+        target = Slot{&id, hash, index};
+        return -1;
+      }
+      if (slot.index == kErased) {
+        if (tombstone == kNone) tombstone = i;
+      } else if (slot.hash == hash && *slot.id == id) {
+        return slot.index;
+      }
+    }
+  }
+  [[nodiscard]] std::int32_t find(std::string_view id) const {
+    if (slots_.empty()) return -1;
+    const std::uint32_t hash = hash_of(id);
+    for (std::size_t i = hash & mask_;; i = (i + 1) & mask_) {
+      const Slot& slot = slots_[i];
+      if (slot.index == kEmpty) return -1;
+      if (slot.index != kErased && slot.hash == hash && *slot.id == id) return slot.index;
+    }
+  }
+  void erase(std::string_view id) {
+    if (slots_.empty()) return;
+    const std::uint32_t hash = hash_of(id);
+    for (std::size_t i = hash & mask_;; i = (i + 1) & mask_) {
+      Slot& slot = slots_[i];
+      if (slot.index == kEmpty) return;
+      if (slot.index != kErased && slot.hash == hash && *slot.id == id) {
+        slot.index = kErased;
+        return;
+      }
+    }
+  }
+  // Calls f(id, index) for every entry (in no particular order).
+  template <class F>
+  void for_each(F&& f) const {
+    for (const Slot& slot : slots_) {
+      if (slot.index >= 0) f(*slot.id, slot.index);
+    }
+  }
+
+ private:
+  static constexpr std::int32_t kEmpty = -1;
+  static constexpr std::int32_t kErased = -2;
+  static constexpr std::size_t kNone = static_cast<std::size_t>(-1);
+  struct Slot {
+    const std::string* id = nullptr;
+    std::uint32_t hash = 0;
+    std::int32_t index = kEmpty;
+  };
+  static std::uint32_t hash_of(std::string_view id) {
+    return static_cast<std::uint32_t>(std::hash<std::string_view>{}(id));
+  }
+  void rehash(std::size_t size) {
+    std::vector<Slot> old = std::exchange(slots_, std::vector<Slot>(size));
+    mask_ = size - 1;
+    used_ = 0;
+    for (const Slot& slot : old) {
+      if (slot.index < 0) continue;
+      std::size_t i = slot.hash & mask_;
+      while (slots_[i].index != kEmpty) i = (i + 1) & mask_;
+      slots_[i] = slot;
+      ++used_;
+    }
+  }
+  std::vector<Slot> slots_;
+  std::size_t mask_ = 0;
+  std::size_t used_ = 0;  // slots not empty (entries and tombstones)
 };
 
 // One declaration of the batch, in canonical order.
@@ -42,9 +129,9 @@ class Builder {
   // syntax: the words of the messages (checker_messages.h). scope_depth: the
   // mission_depth of the scope the batch is added to (a lower bound when allow_unknown).
   Builder(Net& net, Diagnostics& diags, ast::Syntax syntax, std::size_t scope_depth,
-          bool allow_unknown = false)
+          std::size_t max_depth, bool allow_unknown = false)
       : net_(net), diags_(diags), syntax_(syntax), words_(syntax), allow_unknown_(allow_unknown),
-        scope_depth_(scope_depth) {}
+        scope_depth_(scope_depth), max_depth_(max_depth) {}
 
   // Sizes the tables for a batch (one allocation each instead of growing).
   void reserve(std::span<const ast::Element* const> elements) {
@@ -159,13 +246,13 @@ class Builder {
     decls_.push_back(Decl{e.kind(), &e, scope, -1, depth, {}, {}});
     std::int32_t self = static_cast<std::int32_t>(decls_.size() - 1);
     if (const auto* m = std::get_if<ast::Mission>(&e.node)) {
-      if (depth > kMaxMissionDepth) {
+      if (depth > max_depth_) {
         // Once per batch: what is below the first too-deep mission is deeper still.
         if (!too_deep_reported_) {
           diags_.error(m->location, "MISSION '" + m->mid.text + "' would be nested " +
                                         (allow_unknown_ ? "at least " : "") + std::to_string(depth) +
                                         " levels deep; missions nest at most " +
-                                        std::to_string(kMaxMissionDepth) + " levels");
+                                        std::to_string(max_depth_) + " levels (--max-depth)");
           too_deep_reported_ = true;
         }
         return;
@@ -201,10 +288,10 @@ class Builder {
   // Registers the id for the declaration `index`; false when it is already taken
   // (reported). One probe of the table: the common case is a fresh id.
   bool claim_id(const ast::Element& e, const ast::Ref& id, std::int32_t index) {
-    auto [it, fresh] = by_id_.try_emplace(id.text, index);
-    if (!fresh) {
+    const std::int32_t taken = by_id_.try_emplace(id.text, index);
+    if (taken >= 0) {
       // Declarations are visited in canonical order; report at the later one in the text.
-      const ast::Element* first = decls_[it->second].element;
+      const ast::Element* first = decls_[taken].element;
       const ast::Element* second = &e;
       if (location_less(second->location(), first->location())) std::swap(first, second);
       const ast::Ref& at = second->id();
@@ -215,7 +302,7 @@ class Builder {
       return false;
     }
     if (auto ref = net_empty_ ? std::nullopt : net_.find(id.text)) {
-      by_id_.erase(it);
+      by_id_.erase(id.text);
       Location first = entity_location(*ref);
       Diagnostic& d = diags_.error(id.location.known() ? id.location : e.location(),
                                    "duplicate id '" + id.text + "': already used by " +
@@ -241,10 +328,10 @@ class Builder {
 
   Target lookup(const std::string& id) const {
     Target t;
-    if (auto it = by_id_.find(id); it != by_id_.end()) {
-      const Decl& d = decls_[it->second];
+    if (const std::int32_t found = by_id_.find(id); found >= 0) {
+      const Decl& d = decls_[found];
       t.kind = d.kind;
-      t.decl = it->second;
+      t.decl = found;
       t.found = true;
       if (d.kind == ElementKind::Mission) t.primitive = std::get<ast::Mission>(d.element->node).is_primitive();
       return t;
@@ -263,12 +350,12 @@ class Builder {
 
   std::vector<std::string> candidates(ElementKind kind, bool primitive_only) const {
     std::vector<std::string> out;
-    for (const auto& [id, ref] : by_id_) {
-      const Decl& d = decls_[ref];
-      if (d.kind != kind) continue;
-      if (primitive_only && !std::get<ast::Mission>(d.element->node).is_primitive()) continue;
+    by_id_.for_each([&](const std::string& id, std::int32_t index) {
+      const Decl& d = decls_[index];
+      if (d.kind != kind) return;
+      if (primitive_only && !std::get<ast::Mission>(d.element->node).is_primitive()) return;
       out.emplace_back(id);
-    }
+    });
     for (std::string& id : net_.ids_of(kind)) {
       if (primitive_only && !net_.mission(net_.find_mission(id)).is_primitive()) continue;
       out.push_back(std::move(id));
@@ -322,13 +409,13 @@ class Builder {
   Words words_;
   bool allow_unknown_;
   std::size_t scope_depth_;
+  std::size_t max_depth_;
   bool too_deep_reported_ = false;
   // Loading a controller adds into an empty Net: no id can collide with it.
   bool net_empty_ = net_.mission_count() + net_.transition_count() + net_.input_arc_count() +
                         net_.output_arc_count() == 0;
   std::vector<Decl> decls_;
-  // Keys are copies: short ids live inside the node (SSO), so a probe touches no AST.
-  std::unordered_map<std::string, std::int32_t> by_id_;
+  DeclIndex by_id_;
 };
 
 }  // namespace
@@ -337,7 +424,7 @@ std::optional<AddedEntities> add_elements(Net& net, MissionId scope,
                                           std::span<const ast::Element* const> elements,
                                           double since, Diagnostics& diagnostics, ast::Syntax syntax) {
   std::size_t errors_before = diagnostics.error_count();
-  Builder builder(net, diagnostics, syntax, mission_depth(net, scope));
+  Builder builder(net, diagnostics, syntax, mission_depth(net, scope), net.max_depth());
   builder.reserve(elements);
   builder.collect(elements, -1, nullptr);
   builder.resolve();
@@ -345,12 +432,23 @@ std::optional<AddedEntities> add_elements(Net& net, MissionId scope,
   return builder.add(scope, since);
 }
 
-bool check_elements_standalone(std::span<const ast::Element* const> elements,
-                               Diagnostics& diagnostics, ast::Syntax syntax,
-                               std::size_t scope_depth) {
+bool check_elements(std::span<const ast::Element* const> elements, Diagnostics& diagnostics,
+                    ast::Syntax syntax, std::size_t max_depth) {
   std::size_t errors_before = diagnostics.error_count();
   Net empty;
-  Builder builder(empty, diagnostics, syntax, scope_depth, /*allow_unknown=*/true);
+  Builder builder(empty, diagnostics, syntax, 0, max_depth);
+  builder.reserve(elements);
+  builder.collect(elements, -1, nullptr);
+  builder.resolve();
+  return diagnostics.error_count() == errors_before;
+}
+
+bool check_elements_standalone(std::span<const ast::Element* const> elements,
+                               Diagnostics& diagnostics, ast::Syntax syntax,
+                               std::size_t scope_depth, std::size_t max_depth) {
+  std::size_t errors_before = diagnostics.error_count();
+  Net empty;
+  Builder builder(empty, diagnostics, syntax, scope_depth, max_depth, /*allow_unknown=*/true);
   builder.reserve(elements);
   builder.collect(elements, -1, nullptr);
   builder.resolve();

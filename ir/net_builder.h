@@ -26,19 +26,27 @@ struct AddedEntities {
 // elements: MISSION, TRANSITION, IARC, OARC (TOKEN/TASK are reported as misplaced).
 // since: the time stamp of new input arcs (their timer reference). syntax: the one the
 // elements were written in; the messages use its words (checker_messages.h). A mission
-// that would nest deeper than ir::kMaxMissionDepth in the resulting Net is an error.
+// that would nest deeper than net.max_depth() in the resulting Net is an error.
 std::optional<AddedEntities> add_elements(Net& net, MissionId scope,
                                           std::span<const ast::Element* const> elements,
                                           double since, Diagnostics& diagnostics,
                                           ast::Syntax syntax = ast::Syntax::Xml);
 
+// add_elements' checks of a batch added to the top level of an empty Net, without
+// building it: true exactly when add_elements would succeed there, with the same
+// diagnostics (what `cslc check` needs, without the Net's time and memory).
+bool check_elements(std::span<const ast::Element* const> elements, Diagnostics& diagnostics,
+                    ast::Syntax syntax = ast::Syntax::Xml,
+                    std::size_t max_depth = kDefaultMaxMissionDepth);
+
 // The same checks without a controller: ids unique within the batch, primitives and
 // timers well formed, references that name batch elements of the right kind; references
 // to elements outside the batch are not errors (the controller may hold them).
 // scope_depth: how deep the target scope is known to be at least (mission_depth), so
-// that a mission deeper than ir::kMaxMissionDepth is reported without the controller.
+// that a mission deeper than max_depth is reported without the controller.
 bool check_elements_standalone(std::span<const ast::Element* const> elements,
                                Diagnostics& diagnostics, ast::Syntax syntax = ast::Syntax::Xml,
-                               std::size_t scope_depth = 0);
+                               std::size_t scope_depth = 0,
+                               std::size_t max_depth = kDefaultMaxMissionDepth);
 
 }  // namespace csl::ir

@@ -20,6 +20,8 @@ ast::Mission write_mission(const Net& net, MissionId id) {
 }
 
 void write_scope(const Net& net, const ScopeMembers& scope, std::vector<ast::Element>& out) {
+  out.reserve(out.size() + scope.transitions.size() + scope.input_arcs.size() +
+              scope.output_arcs.size() + scope.missions.size());
   for (TransitionId id : scope.transitions) {
     const TransitionNode& t = net.transition(id);
     if (t.alive) out.push_back(ast::Element{ast::Transition{ast::Ref{t.id, t.location}, t.location}});

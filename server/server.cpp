@@ -1,6 +1,8 @@
 #include "server/server.h"
 
 #include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
 #include <fmt/format.h>
 #include <httplib.h>
 #include <nlohmann/json.hpp>
@@ -180,6 +182,21 @@ void Server::Impl::routes() {
     if (auto s = snapshot(res)) res.set_content(state_json(*s), kJson);
   });
 
+  http.Get("/api/v1/metrics", [this](const httplib::Request& req, httplib::Response& res) {
+    if (!authenticate(req, res)) return;
+    auto s = snapshot(res);
+    if (!s) return;
+    const runtime::CycleTimes& t = s->cycle_times;
+    const nlohmann::json body{{"cycle", s->cycle},
+                              {"cycle_seconds",
+                               {{"count", t.count},
+                                {"p50", t.p50},
+                                {"p99", t.p99},
+                                {"max", t.max},
+                                {"total", t.total}}}};
+    res.set_content(body.dump(), kJson);
+  });
+
   http.Get(R"(/api/v1/documents/(controller|tasks|resources|tokens)\.xml)",
            [this](const httplib::Request& req, httplib::Response& res) {
              if (!authenticate(req, res)) return;
@@ -325,13 +342,15 @@ void Server::Impl::post_patch(const httplib::Request& req, httplib::Response& re
   SourceManager sources;
   Diagnostics diags;
   const SourceId id = sources.add("patch", req.body);
-  std::optional<ast::Document> document = frontend::parse(sources, id, diags, syntax);
+  frontend::ReadOptions read;
+  read.max_depth = options.max_depth;
+  std::optional<ast::Document> document = frontend::parse(sources, id, diags, syntax, read);
   const ast::RplProgram* parsed =
       document ? std::get_if<ast::RplProgram>(&document->body) : nullptr;
   if (document && parsed == nullptr) {
     diags.error(document->location(), "expected an RPL program; this is an MCL controller");
   }
-  if (parsed != nullptr) ir::check_rpl_standalone(*parsed, diags);
+  if (parsed != nullptr) ir::check_rpl_standalone(*parsed, diags, options.max_depth);
   if (parsed == nullptr || diags.has_errors()) {
     send_error(res, 422, "the patch does not parse or check", &diags);
     return;
@@ -430,6 +449,36 @@ void Server::Impl::events(const httplib::Request& req, httplib::Response& res) {
       });
 }
 
+namespace {
+
+// Debian's cpp-httplib is a compiled library (0.11.4) whose listen backlog is fixed at 5:
+// 500 clients connecting at once overflow it and then wait on their SYN retries (1, 3,
+// 7, 15 s ...). Linux takes a second listen() on a listening socket as a new backlog, so
+// the socket bound to `port` is found among this process's descriptors and given
+// SOMAXCONN.
+void raise_listen_backlog(int port) {
+  constexpr int kDescriptorsScanned = 4096;
+  for (int fd = 0; fd < kDescriptorsScanned; ++fd) {
+    int listening = 0;
+    socklen_t size = sizeof listening;
+    if (::getsockopt(fd, SOL_SOCKET, SO_ACCEPTCONN, &listening, &size) != 0 || listening == 0) {
+      continue;
+    }
+    sockaddr_storage address{};
+    socklen_t length = sizeof address;
+    if (::getsockname(fd, reinterpret_cast<sockaddr*>(&address), &length) != 0) continue;
+    int bound = -1;
+    if (address.ss_family == AF_INET) {
+      bound = ntohs(reinterpret_cast<const sockaddr_in*>(&address)->sin_port);
+    } else if (address.ss_family == AF_INET6) {
+      bound = ntohs(reinterpret_cast<const sockaddr_in6*>(&address)->sin6_port);
+    }
+    if (bound == port) ::listen(fd, SOMAXCONN);
+  }
+}
+
+}  // namespace
+
 Server::Server(ServerOptions options, Users users, SnapshotStore& store)
     : impl_(std::make_unique<Impl>(std::move(options), std::move(users), store, read_only_)) {}
 
@@ -460,6 +509,7 @@ bool Server::start(std::string& error) {
     return false;
   }
   s.options.port = port_;
+  raise_listen_backlog(port_);
   s.thread = std::thread([&s] { s.http.listen_after_bind(); });
   // 0.11 has no wait_until_ready(): the listener is bound already; wait for the loop.
   for (int i = 0; i < 200 && !s.http.is_running(); ++i) {

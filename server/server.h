@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "ir/net_limits.h"
 #include "runtime/engine/atomic_file.h"
 #include "server/snapshot_store.h"
 #include "server/users.h"
@@ -29,6 +30,7 @@ struct ServerOptions {
   bool users_file = false;                        // tokens come from --users (not the one admin)
   std::string journal_path;                       // OUT/journal.sqlite, for the history
   std::size_t history_rows = 10000;               // per table in one history answer
+  std::size_t max_depth = ir::kDefaultMaxMissionDepth;  // the run's --max-depth
 };
 
 // Loopback addresses are served to anyone holding a token; others only with --users.

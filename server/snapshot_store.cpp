@@ -53,6 +53,7 @@ void SnapshotStore::published(const runtime::CycleView& view) {
   next->cycle = view.cycle;
   next->time = view.time;
   next->next_rpl = view.next_rpl;
+  next->cycle_times = view.cycle_times;
   {
     std::lock_guard lock(snapshot_mutex_);
     if (snapshot_) {

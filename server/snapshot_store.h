@@ -32,6 +32,7 @@ struct Snapshot {
   std::int64_t next_rpl = 1;
   std::shared_ptr<const runtime::CslState> state;  // shared while nothing changes
   std::shared_ptr<const Documents> documents;
+  runtime::CycleTimes cycle_times;  // the engine's cycles so far (GET /api/v1/metrics)
 };
 
 struct TrackPoint {

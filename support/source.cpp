@@ -1,6 +1,7 @@
 #include "support/source.h"
 
 #include <algorithm>
+#include <cstring>
 #include <tuple>
 
 namespace csl {
@@ -12,8 +13,11 @@ bool location_less(const Location& a, const Location& b) {
 SourceFile::SourceFile(std::string path, std::string text)
     : path_(std::move(path)), text_(std::move(text)) {
   line_starts_.push_back(0);
-  for (std::size_t i = 0; i < text_.size(); ++i) {
-    if (text_[i] == '\n') line_starts_.push_back(i + 1);
+  const char* begin = text_.data();
+  const char* end = begin + text_.size();
+  for (const char* p = begin; (p = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)))) != nullptr;) {
+    ++p;
+    line_starts_.push_back(static_cast<std::size_t>(p - begin));
   }
 }
 
@@ -29,6 +33,19 @@ std::string_view SourceFile::line(std::uint32_t line) const {
 Location SourceFile::locate(SourceId self, std::size_t offset) const {
   auto it = std::upper_bound(line_starts_.begin(), line_starts_.end(), offset);
   auto line_index = static_cast<std::size_t>(it - line_starts_.begin());  // 1-based line
+  std::size_t column = offset - line_starts_[line_index - 1] + 1;
+  return Location{self, static_cast<std::uint32_t>(line_index), static_cast<std::uint32_t>(column)};
+}
+
+Location SourceFile::locate_after(SourceId self, std::size_t offset, Location near) const {
+  std::size_t line_index = near.line;  // 1-based
+  if (line_index == 0 || line_index > line_starts_.size() || line_starts_[line_index - 1] > offset) {
+    return locate(self, offset);
+  }
+  // A few lines on at most, else the binary search.
+  for (int steps = 0; line_index < line_starts_.size() && line_starts_[line_index] <= offset; ++line_index) {
+    if (++steps > 8) return locate(self, offset);
+  }
   std::size_t column = offset - line_starts_[line_index - 1] + 1;
   return Location{self, static_cast<std::uint32_t>(line_index), static_cast<std::uint32_t>(column)};
 }

@@ -39,6 +39,9 @@ class SourceFile {
   }
   // Line/column (1-based) of a byte offset.
   [[nodiscard]] Location locate(SourceId self, std::size_t offset) const;
+  // The same, searching forward from `near` (a location earlier in this file) first: a
+  // reader that locates offsets in increasing order pays a step, not a binary search.
+  [[nodiscard]] Location locate_after(SourceId self, std::size_t offset, Location near) const;
 
  private:
   std::string path_;

@@ -1,1 +1,10 @@
-csl_bench(csl_bench_frontend SOURCES frontend_bench.cpp DEPS csl_frontend csl_ir)
+add_library(csl_bench_generated_controller STATIC generated_controller.cpp)
+target_link_libraries(csl_bench_generated_controller PUBLIC csl_frontend csl_ir)
+csl_target_warnings(csl_bench_generated_controller)
+
+csl_bench(csl_bench_frontend SOURCES frontend_bench.cpp
+          DEPS csl_bench_generated_controller csl_frontend csl_ir)
+
+add_executable(csl_generate_controller generate_controller_main.cpp)
+target_link_libraries(csl_generate_controller PRIVATE csl_bench_generated_controller)
+csl_target_warnings(csl_generate_controller)

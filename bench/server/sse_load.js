@@ -2,8 +2,8 @@
 // A load run against a live `cslrun --serve` (docs/SERVER.md, docs/PERFORMANCE.md): N SSE
 // clients stay connected while patches are submitted at R per second for S seconds; then
 // it reports how many clients got events, every patch's outcome and order, the run
-// time from submission to application (p50/p99, in the engine's cycle times) and the
-// server's RSS and threads. Not a test: figures go into docs/PERFORMANCE.md.
+// time from submission to application (p50/p99, in the engine's cycle times), the
+// server's RSS and threads, and the engine's own cycle times (GET /api/v1/metrics). Not a test: figures go into docs/PERFORMANCE.md.
 //   node bench/server/sse_load.js BASE_URL TOKEN PID [CLIENTS=200] [RATE=20] [SECONDS=60]
 'use strict';
 const http = require('http');
@@ -88,11 +88,13 @@ function status() {
   for (const p of history.patches) journaled.set(p.number, (journaled.get(p.number) || 0) + 1);
   const once = accepted.every((n) => journaled.get(n) === 1);
   const silent = received.filter((n) => n === 0).length;
+  const metrics = JSON.parse((await request('GET', '/api/v1/metrics')).body);
   console.log(JSON.stringify({
     clients, rate, seconds, submitted: total, accepted: accepted.length, refused, applied,
     applied_in_submission_order: ordered, journaled_exactly_once: once,
     submit_to_applied_run_seconds: { p50: q(0.5), p99: q(0.99), max: latencies[latencies.length - 1] },
     clients_without_events: silent, server_during_load: during,
+    engine_cycle_seconds: metrics.cycle_seconds,
   }, null, 2));
   for (const s of streams) s.destroy();
   agent.destroy();

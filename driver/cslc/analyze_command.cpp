@@ -86,7 +86,7 @@ std::optional<runtime::CslState> load_state(Session& session, const AnalyzeOptio
   }
   std::optional<ast::MclDocument> mcl = load_mcl(session, controller);
   if (!mcl) return std::nullopt;
-  std::optional<runtime::CslState> state = runtime::CslState::load(*mcl, 0, session.diagnostics);
+  std::optional<runtime::CslState> state = runtime::CslState::load(*mcl, 0, session.diagnostics, session.read.max_depth);
   if (!state || options.state_dir.empty()) return state;
 
   if (!exists(dir / "tasks.xml")) {

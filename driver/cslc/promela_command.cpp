@@ -32,7 +32,7 @@ Command add_to_promela_command(CLI::App& parent) {
               session.diagnostics.error(document->location(), "'to-promela' exports an MCL controller; this is an RPL program");
             } else if (document) {
               Diagnostics local;
-              std::optional<ir::LoadedController> loaded = ir::check_mcl(std::get<ast::MclDocument>(document->body), local);
+              std::optional<ir::LoadedController> loaded = ir::check_mcl(std::get<ast::MclDocument>(document->body), local, session.read.max_depth);
               if (loaded) {
                 analysis::PromelaOptions promela_options;
                 promela_options.bound = options->bound;

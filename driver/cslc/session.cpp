@@ -17,9 +17,9 @@ std::optional<ast::Document> Session::load_checked(const std::string& path) {
   std::optional<ast::Document> document = frontend::load(sources, path, diagnostics, read);
   if (!document) return std::nullopt;
   if (const auto* mcl = std::get_if<ast::MclDocument>(&document->body)) {
-    ir::check_mcl(*mcl, diagnostics);
+    ir::validate_mcl(*mcl, diagnostics, read.max_depth);
   } else {
-    ir::check_rpl_standalone(std::get<ast::RplProgram>(document->body), diagnostics);
+    ir::check_rpl_standalone(std::get<ast::RplProgram>(document->body), diagnostics, read.max_depth);
   }
   if (diagnostics.error_count() > errors_before) return std::nullopt;
   return document;

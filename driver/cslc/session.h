@@ -23,7 +23,7 @@ struct Session {
   std::ostream& out;
   std::ostream& err;
   PrintOptions print;
-  frontend::ReadOptions read;  // --max-bytes, --max-elements, --max-tokens
+  frontend::ReadOptions read;  // --max-bytes, --max-elements, --max-tokens, --max-depth
 
   // Reads, parses and checks one file (MCL: the structure rules; RPL: what can be
   // checked without a running controller). Nothing if it has errors.

@@ -205,7 +205,7 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
     drop_if_empty();
     return kExitUsage;
   }
-  server::SnapshotStore store;
+  server::SnapshotStore store(o.serve.store);
   if (serving) {
     std::string error;
     if (!store.keep_authors_in((fs::path(o.engine.out_dir) / "authors.jsonl").string(), error)) {
@@ -274,7 +274,10 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
     err << "cslrun: " << error << '\n';
     return kExitErrors;
   }
-  if (!o.quiet) err << "cslrun: stopped: " << runtime::format_status(engine.status()) << '\n';
+  if (!o.quiet) {
+    err << "cslrun: stopped: " << runtime::format_status(engine.status()) << '\n'
+        << "cslrun: " << runtime::format_cycle_times(engine.cycle_times()) << '\n';
+  }
   if (served) serve_until_stopped(*served, stop, err);
   if (plugin != nullptr && !plugin->after_run(engine, out, error)) {
     err << "cslrun: " << error << '\n';

@@ -19,6 +19,9 @@ constexpr double kMaxSpeed = 1000;
 constexpr std::uint64_t kMaxServeThreads = 4096;
 constexpr std::uint64_t kMaxBodyBytes = std::uint64_t{64} << 20;
 constexpr std::uint64_t kMaxHistoryRows = 10000000;
+constexpr std::uint64_t kMinEvents = 16;
+constexpr std::uint64_t kMaxEvents = 1000000;
+constexpr std::uint64_t kMaxTrackPoints = 100000;
 
 void add_serve_options(CLI::App& app, ServeOptions& o) {
   app.add_option("--serve", o.serve,
@@ -43,6 +46,15 @@ void add_serve_options(CLI::App& app, ServeOptions& o) {
                  "The most patches, firings and task changes (each) in one history answer")
       ->default_val(10000)
       ->check(CLI::Range(std::uint64_t{1}, kMaxHistoryRows));
+  app.add_option("--serve-events", o.store.events,
+                 "Events the server keeps for a client that reconnects with Last-Event-ID "
+                 "(older ones: resync)")
+      ->capture_default_str()
+      ->check(whole_number_in(kMinEvents, kMaxEvents));
+  app.add_option("--serve-track-points", o.store.track_points,
+                 "Positions kept per vehicle for the track in fleet.kml")
+      ->capture_default_str()
+      ->check(whole_number_in(1, kMaxTrackPoints));
 }
 
 bool check_serve_options(ServeOptions& o, std::ostream& err) {
@@ -102,6 +114,7 @@ RunningServer start_server(const ServeOptions& o, server::SnapshotStore& store,
   options.users_file = !o.users_file.empty();
   options.journal_path = (std::filesystem::path(engine.out_dir) / "journal.sqlite").string();
   options.history_rows = o.history_rows;
+  options.max_depth = engine.input.max_depth;
   RunningServer running{std::make_unique<server::Server>(options, std::move(*users), store)};
   if (!running.server->start(error)) {
     err << "cslrun: " << error << '\n';

@@ -21,6 +21,7 @@ struct ServeOptions {
   std::size_t threads = 64;
   std::size_t max_body_bytes = std::size_t{1} << 20;
   std::size_t history_rows = 10000;
+  server::StoreLimits store;  // --serve-events, --serve-track-points
   // From `serve`, by check_serve_options.
   std::string host = "127.0.0.1";
   int port = 0;

@@ -63,8 +63,11 @@ class Reader {
     ctxt->_private = this;
     ErrorHandlerGuard guard(this, on_error);
     doc_.elements.reserve(root_children);
+    // Deeper than libxml2's own limit: HUGE, and on_start stops at the limit (limits.h).
+    const int huge = limits_.max_depth > static_cast<std::size_t>(kMaxXmlNesting) ? XML_PARSE_HUGE : 0;
     DocPtr doc(xmlCtxtReadMemory(ctxt.get(), text.data(), static_cast<int>(text.size()),
-                                 source_.path().c_str(), nullptr, XML_PARSE_NONET | XML_PARSE_BIG_LINES));
+                                 source_.path().c_str(), nullptr,
+                                 XML_PARSE_NONET | XML_PARSE_BIG_LINES | huge));
     if (failed_ || doc || !ctxt->wellFormed || ctxt->standalone == 1 || !stack_.empty() || !seen_root_ ||
         next_tag_ != tags_.size()) {
       return std::nullopt;
@@ -89,6 +92,10 @@ class Reader {
     if (r.failed_) return;
     try {
       if (prefix != nullptr || uri != nullptr || nb_namespaces > 0 || nb_defaulted > 0) throw GiveUp{};
+      // Too deep: the full path says so (nameNr: the open ancestors).
+      if (static_cast<std::size_t>(static_cast<xmlParserCtxtPtr>(ctx)->nameNr) + 1 > r.limits_.max_depth) {
+        throw GiveUp{};
+      }
       r.start(view(localname), nb_attributes, attributes);
     } catch (const GiveUp&) {
       r.give_up();
@@ -127,8 +134,12 @@ class Reader {
 
   // ---- positions ----------------------------------------------------------------------
 
-  Location at(std::size_t offset) const { return source_.locate(file_, offset); }
-  Location attribute_at(std::string_view name) const {
+  // Tags and attributes come in document order: each is searched for from the last.
+  Location at(std::size_t offset) {
+    last_ = source_.locate_after(file_, offset, last_);
+    return last_;
+  }
+  Location attribute_at(std::string_view name) {
     for (std::uint32_t i = tag_->first; i < tag_->first + tag_->count; ++i) {
       if (attributes_[i].name(source_.text()) == name) return at(attributes_[i].offset);
     }
@@ -159,7 +170,7 @@ class Reader {
     }
     return std::nullopt;
   }
-  ast::Ref ref(std::string_view name) const { return ast::Ref{std::string(*value(name)), attribute_at(name)}; }
+  ast::Ref ref(std::string_view name) { return ast::Ref{std::string(*value(name)), attribute_at(name)}; }
   std::optional<double> number(std::string_view name) const {
     std::optional<std::string_view> text = value(name);
     if (!text) return std::nullopt;
@@ -250,7 +261,7 @@ class Reader {
   }
 
   void mission(int count, const xmlChar** attributes) {
-    if (missions_.size() + 1 > static_cast<std::size_t>(kMaxXmlNesting)) throw GiveUp{};
+    if (missions_.size() + 1 > limits_.max_depth) throw GiveUp{};
     read_attributes(count, attributes, {{"mid", true}, {"name", false}});
     ast::Mission m;
     m.location = here_;
@@ -352,6 +363,7 @@ class Reader {
   std::size_t next_tag_ = 0;
   const SourcePositions::Tag* tag_ = nullptr;
   Location here_;
+  Location last_;  // the last location found (at())
   std::array<std::pair<std::string_view, std::string_view>, 8> values_{};
   std::size_t count_ = 0;
 

@@ -141,9 +141,9 @@ ast::Mission read_mission(ReadContext& context, const xmlNode* node, int depth) 
   AttributeReader attributes(context, node, {{"mid", true}, {"name", false}});
   mission.mid = attributes.ref("mid");
   mission.name = attributes.text("name");
-  if (depth > kMaxXmlNesting) {
+  if (depth > kMaxXmlNestingOption) {
     context.error(node, fmt::format("missions are nested too deeply (more than {} levels)",
-                                    kMaxXmlNesting));
+                                    kMaxXmlNestingOption));
     return mission;
   }
   const xmlNode* primitive = nullptr;

@@ -55,7 +55,8 @@ std::string trimmed(const char* message) {
 std::string user_message(const xmlError& error) {
   std::string text = trimmed(error.message);
   if (text.find("Excessive depth in document") != std::string::npos) {
-    return fmt::format("elements are nested too deeply (more than {} levels)", kMaxXmlNesting);
+    return fmt::format("elements are nested too deeply (more than {} levels); see --max-depth",
+                       kMaxXmlNesting);
   }
   return text;
 }
@@ -140,6 +141,16 @@ void on_start_element(void* ctx, const xmlChar* localname, const xmlChar* prefix
     xmlStopParser(ctxt);
     return;
   }
+  // nameNr: the open ancestors of this element.
+  if (static_cast<std::size_t>(ctxt->nameNr) + 1 > sink->limits.max_depth) {
+    sink->diagnostics->error(here(ctxt, *sink),
+                             fmt::format("elements are nested too deeply (more than {} levels); "
+                                         "see --max-depth",
+                                         sink->limits.max_depth));
+    sink->stopped = true;
+    xmlStopParser(ctxt);
+    return;
+  }
   xmlSAX2StartElementNs(ctx, localname, prefix, uri, nb_namespaces, namespaces, nb_attributes,
                         nb_defaulted, attributes);
 }
@@ -157,11 +168,13 @@ DocPtr parse(const SourceFile& source, ErrorSink& sink) {
   ctxt->sax->unparsedEntityDecl = on_unparsed_entity_decl;
   ctxt->sax->startElementNs = on_start_element;
   ctxt->_private = &sink;
-  // No XML_PARSE_NOENT (entity substitution), DTDLOAD, DTDATTR, DTDVALID, XINCLUDE or
-  // HUGE (which lifts the depth and size limits).
+  // No XML_PARSE_NOENT (entity substitution), DTDLOAD, DTDATTR, DTDVALID or XINCLUDE;
+  // HUGE (which lifts the depth and size limits) only for a depth limit beyond libxml2's
+  // own, which on_start_element then enforces (limits.h).
   // COMPACT keeps short text (most attribute values) inside its node: one allocation
   // less per attribute, the same tree to read.
-  const int options = XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_COMPACT;
+  const int huge = sink.limits.max_depth > static_cast<std::size_t>(kMaxXmlNesting) ? XML_PARSE_HUGE : 0;
+  const int options = XML_PARSE_NONET | XML_PARSE_BIG_LINES | XML_PARSE_COMPACT | huge;
   std::string_view text = source.text();
   // No document URL: nothing is resolved against it (no external entity or DTD is ever
   // loaded), messages are located by SourceId, and libxml2 raises each error on a node of

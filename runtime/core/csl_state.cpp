@@ -6,8 +6,8 @@
 namespace csl::runtime {
 
 std::optional<CslState> CslState::load(const ast::MclDocument& document, double now,
-                                       Diagnostics& diagnostics) {
-  std::optional<ir::LoadedController> loaded = ir::check_mcl(document, diagnostics);
+                                       Diagnostics& diagnostics, std::size_t max_depth) {
+  std::optional<ir::LoadedController> loaded = ir::check_mcl(document, diagnostics, max_depth);
   if (!loaded) return std::nullopt;
   CslState state;
   state.net_ = std::move(loaded->net);

@@ -75,10 +75,18 @@ class CslState {
  public:
   // The Null controller: nothing at all.
   CslState() = default;
+  // The same, with the depth limit of the run's patches (ir/net_limits.h).
+  static CslState null_controller(std::size_t max_depth) {
+    CslState state;
+    state.net_.set_max_depth(max_depth);
+    return state;
+  }
   // Checks and loads a controller document; its elements count as added at `now`
-  // (0 for the initial controller, section 4 "the clock"). Empty on error.
+  // (0 for the initial controller, section 4 "the clock"). Empty on error. max_depth:
+  // how deep missions may nest, now and after every patch (ir/net_limits.h).
   static std::optional<CslState> load(const ast::MclDocument& document, double now,
-                                      Diagnostics& diagnostics);
+                                      Diagnostics& diagnostics,
+                                      std::size_t max_depth = ir::kDefaultMaxMissionDepth);
 
   [[nodiscard]] const ir::Net& net() const { return net_; }
 

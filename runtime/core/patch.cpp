@@ -22,7 +22,9 @@ std::string_view to_string(PatchEffect::Kind kind) {
 
 PatchResult apply_patch(CslState& state, const ast::RplProgram& program, double now) {
   PatchResult result;
-  if (!ir::check_rpl_standalone(program, result.diagnostics)) return result;
+  if (!ir::check_rpl_standalone(program, result.diagnostics, state.net().max_depth())) {
+    return result;
+  }
   UndoLog undo;
   StateEditor editor(state, &undo);
   Diagnostics warnings;

@@ -7,6 +7,7 @@ csl_library(csl_runtime_engine
     clock.cpp
     content_hash.cpp
     core_records.cpp
+    cycle_timer.cpp
     document_source.cpp
     engine.cpp
     engine_open.cpp

@@ -5,9 +5,12 @@
 namespace csl::runtime {
 
 std::optional<ast::RplProgram> parse_rpl(SourceManager& sources, std::string name,
-                                         std::string text, Diagnostics& diags) {
+                                         std::string text, Diagnostics& diags,
+                                         std::size_t max_depth) {
   SourceId id = sources.add(std::move(name), std::move(text));
-  auto document = frontend::parse(sources, id, diags, frontend::Syntax::Xml);
+  frontend::ReadOptions read;
+  read.max_depth = max_depth;
+  auto document = frontend::parse(sources, id, diags, frontend::Syntax::Xml, read);
   if (!document || diags.has_errors()) return std::nullopt;
   if (document->is_mcl()) {
     diags.error(document->location(),
@@ -32,21 +35,6 @@ std::optional<ast::MclDocument> parse_mcl(SourceManager& sources, std::string na
     return std::nullopt;
   }
   return std::get<ast::MclDocument>(std::move(document->body));
-}
-
-std::optional<LoadedMcl> load_mcl_file(SourceManager& sources, const std::string& path,
-                                       Diagnostics& diags, const frontend::ReadOptions& limits) {
-  auto id = frontend::read_source(sources, path, diags, limits);
-  if (!id) return std::nullopt;
-  std::string text(sources.file(*id).text());
-  auto document = frontend::parse(sources, *id, diags, std::nullopt, limits);
-  if (!document || diags.has_errors()) return std::nullopt;
-  if (!document->is_mcl()) {
-    diags.error(document->location(),
-                "expected a controller (<MCL>), found an RPL program (<RPL>)");
-    return std::nullopt;
-  }
-  return LoadedMcl{std::get<ast::MclDocument>(std::move(document->body)), std::move(text)};
 }
 
 }  // namespace csl::runtime

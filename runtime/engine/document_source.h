@@ -13,22 +13,15 @@
 namespace csl::runtime {
 
 // Adds `text` to `sources` as `name` and parses it as an RPL program (XML). Errors, also
-// "this is an MCL document, not an RPL program", go to `diags`.
+// "this is an MCL document, not an RPL program", go to `diags`. max_depth: the run's
+// mission depth limit (the reader's nesting limit follows it, frontend/load.h).
 std::optional<ast::RplProgram> parse_rpl(SourceManager& sources, std::string name,
-                                         std::string text, Diagnostics& diags);
+                                         std::string text, Diagnostics& diags,
+                                         std::size_t max_depth = ir::kDefaultMaxMissionDepth);
 
 // Adds `text` to `sources` as `name` and parses it as an MCL controller.
 std::optional<ast::MclDocument> parse_mcl(SourceManager& sources, std::string name,
                                           std::string text, Diagnostics& diags,
                                           const frontend::ReadOptions& limits = {});
-
-// Reads and parses the --initial controller file. `text` is its whole text, which the
-// journal keeps so that recovery does not depend on the file staying as it was.
-struct LoadedMcl {
-  ast::MclDocument document;
-  std::string text;
-};
-std::optional<LoadedMcl> load_mcl_file(SourceManager& sources, const std::string& path,
-                                       Diagnostics& diags, const frontend::ReadOptions& limits = {});
 
 }  // namespace csl::runtime

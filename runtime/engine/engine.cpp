@@ -15,6 +15,7 @@
 namespace csl::runtime {
 
 bool Engine::run_cycle(std::string& error) {
+  const auto started = std::chrono::steady_clock::now();
   const std::int64_t k = next_cycle_;
   const double now = cycle_time(k, config_.period);
   CycleRecord record;
@@ -95,6 +96,7 @@ bool Engine::run_cycle(std::string& error) {
   }
   if (!outputs_.refresh(state_, now, changes, error)) return false;
   notify(&record, changes);
+  cycle_timer_.record(std::chrono::steady_clock::now() - started);
   return true;
 }
 
@@ -108,7 +110,8 @@ void Engine::notify(const CycleRecord* record, OutputChanges changes) {
                  record,
                  {outputs_.controller_text(), outputs_.tasks_text(), outputs_.resources_text(),
                   outputs_.tokens_text()},
-                 next_rpl_};
+                 next_rpl_,
+                 cycle_timer_.summary()};
   config_.observer->published(view);
 }
 

@@ -19,6 +19,7 @@
 #include "runtime/engine/atomic_file.h"
 #include "runtime/engine/ccs_port.h"
 #include "runtime/engine/clock.h"
+#include "runtime/engine/cycle_timer.h"
 #include "runtime/engine/file_lock.h"
 #include "runtime/engine/journal.h"
 #include "runtime/engine/outputs.h"
@@ -107,6 +108,9 @@ class Engine {
   [[nodiscard]] EngineStatus status();
   [[nodiscard]] Journal& journal() { return *journal_; }
   [[nodiscard]] const TimedPatches& timed_patches() const { return timed_; }
+  // How long this process's cycles took, each from its start to after the observer
+  // returned (cycle_timer.h).
+  [[nodiscard]] CycleTimes cycle_times() const { return cycle_timer_.summary(); }
 
  private:
   Engine(const EngineConfig& config, CcsPort& port, FileWriter& writer);
@@ -138,6 +142,7 @@ class Engine {
 
   EngineStatus status_;
   bool next_file_absent_ = false;
+  CycleTimer cycle_timer_;
 };
 
 }  // namespace csl::runtime

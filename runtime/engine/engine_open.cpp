@@ -87,15 +87,18 @@ bool Engine::start(std::string& error) {
   given.period = config_.period;
   given.rpl_dir = absolute_dir(config_.rpl_dir);
   if (config_.initial_path) {
+    // Only read here: the text is parsed and checked once, by load_initial below (a
+    // fresh run), or compared with the journaled one (a restart).
     SourceManager scratch;
     Diagnostics diags;
-    auto loaded = load_mcl_file(scratch, *config_.initial_path, diags, config_.input);
-    if (!loaded) {
+    std::optional<SourceId> read =
+        frontend::read_source(scratch, *config_.initial_path, diags, config_.input);
+    if (!read) {
       error = render(scratch, diags) + "cslrun: the initial controller cannot be read";
       return false;
     }
     given.initial_name = *config_.initial_path;
-    given.initial_text = std::move(loaded->text);
+    given.initial_text = std::string(scratch.file(*read).text());
   }
 
   std::optional<JournalSetup> journaled = journal_->setup(error);

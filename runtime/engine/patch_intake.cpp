@@ -69,7 +69,7 @@ PatchIntake take_patch(CslState& state, SourceManager& sources, const RplPoll& p
   r.text = poll.text;
 
   Diagnostics diags;
-  auto program = parse_rpl(sources, poll.path, poll.text, diags);
+  auto program = parse_rpl(sources, poll.path, poll.text, diags, state.net().max_depth());
   if (!program) {
     r.diagnostics = render(sources, diags);
     out.rejection_text = rejection_header(r) + r.diagnostics;

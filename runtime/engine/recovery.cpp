@@ -13,10 +13,10 @@
 namespace csl::runtime {
 std::optional<CslState> load_initial(SourceManager& sources, const JournalSetup& setup,
                                      Diagnostics& diags, const frontend::ReadOptions& limits) {
-  if (setup.initial_name.empty()) return CslState();
+  if (setup.initial_name.empty()) return CslState::null_controller(limits.max_depth);
   auto document = parse_mcl(sources, setup.initial_name, setup.initial_text, diags, limits);
   if (!document) return std::nullopt;
-  return CslState::load(*document, 0.0, diags);
+  return CslState::load(*document, 0.0, diags, limits.max_depth);
 }
 
 bool replay_journal(Journal& journal, CslState& state, SourceManager& sources,
@@ -31,7 +31,7 @@ bool replay_journal(Journal& journal, CslState& state, SourceManager& sources,
           return true;
         }
         Diagnostics diags;
-        auto program = parse_rpl(sources, std::move(name), s.text, diags);
+        auto program = parse_rpl(sources, std::move(name), s.text, diags, state.net().max_depth());
         if (!program) {
           std::ostringstream text;
           print_diagnostics(text, sources, diags);

@@ -8,6 +8,7 @@
 #include <string>
 
 #include "runtime/core/csl_state.h"
+#include "runtime/engine/cycle_timer.h"
 #include "runtime/engine/journal_records.h"
 
 namespace csl::runtime {
@@ -29,6 +30,7 @@ struct CycleView {
   const CycleRecord* record = nullptr;  // what the cycle did; null at start-up
   DocumentTexts documents;
   std::int64_t next_rpl = 1;
+  CycleTimes cycle_times;  // the cycles before this one (cycle_timer.h)
 };
 
 class StateObserver {

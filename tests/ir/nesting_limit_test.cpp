@@ -20,16 +20,28 @@ ast::MclDocument nested(std::size_t levels) {
 
 TEST(MissionNesting, AControllerNestingMissionsDeeperThanTheLimitIsAnError) {
   Diagnostics d;
-  EXPECT_FALSE(check_mcl(nested(kMaxMissionDepth + 1), d));
+  EXPECT_FALSE(check_mcl(nested(kDefaultMaxMissionDepth + 1), d));
   EXPECT_EQ(d.error_count(), 1u) << messages(d);
   EXPECT_THAT(messages(d), HasSubstr("MISSION 'n250' would be nested 251 levels deep; missions nest at most 250 levels"));
 }
 
 TEST(MissionNesting, AControllerAtExactlyTheLimitIsAccepted) {
   Diagnostics d;
-  std::optional<LoadedController> loaded = check_mcl(nested(kMaxMissionDepth), d);
+  std::optional<LoadedController> loaded = check_mcl(nested(kDefaultMaxMissionDepth), d);
   ASSERT_TRUE(loaded) << messages(d);
-  EXPECT_EQ(mission_depth(loaded->net, loaded->net.find_mission("n249")), kMaxMissionDepth);
+  EXPECT_EQ(mission_depth(loaded->net, loaded->net.find_mission("n249")), kDefaultMaxMissionDepth);
+}
+
+TEST(MissionNesting, TheLimitIsAnOptionOfTheCheckAndTheLoadedControllerKeepsIt) {
+  Diagnostics tight;
+  EXPECT_FALSE(check_mcl(nested(101), tight, 100));
+  EXPECT_FALSE(validate_mcl(nested(101), tight, 100));
+  EXPECT_THAT(messages(tight), HasSubstr("MISSION 'n100' would be nested 101 levels deep; missions nest at most 100 levels"));
+  Diagnostics wide;
+  std::optional<LoadedController> loaded = check_mcl(nested(400), wide, 400);
+  ASSERT_TRUE(loaded) << messages(wide);
+  EXPECT_TRUE(validate_mcl(nested(400), wide, 400)) << messages(wide);
+  EXPECT_EQ(loaded->net.max_depth(), 400u);
 }
 
 }  // namespace

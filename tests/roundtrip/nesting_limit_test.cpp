@@ -47,21 +47,24 @@ ast::MclDocument nested(std::size_t levels) {
   return doc;
 }
 
-// Checks the document, writes its controller in the syntax and reads and checks it back.
-void expect_round_trip(frontend::Syntax syntax) {
+// Checks the document, writes its controller in the syntax and reads and checks it back,
+// all with the depth limit `max_depth` (--max-depth).
+void expect_round_trip(frontend::Syntax syntax, std::size_t max_depth = ir::kDefaultMaxMissionDepth) {
   Diagnostics diagnostics;
-  std::optional<ir::LoadedController> loaded = ir::check_mcl(nested(ir::kMaxMissionDepth), diagnostics);
+  std::optional<ir::LoadedController> loaded = ir::check_mcl(nested(max_depth), diagnostics, max_depth);
   ASSERT_TRUE(loaded);
   ast::Document written{ir::to_document(loaded->net)};
   std::string text = syntax == frontend::Syntax::Xml ? frontend::write_xml(written) : frontend::write_text(written);
   SourceManager sources;
   SourceId id = sources.add("deep", std::move(text));
-  std::optional<ast::Document> read = frontend::parse(sources, id, diagnostics, syntax);
+  frontend::ReadOptions options;
+  options.max_depth = max_depth;
+  std::optional<ast::Document> read = frontend::parse(sources, id, diagnostics, syntax, options);
   std::ostringstream shown;
   print_diagnostics(shown, sources, diagnostics);
   ASSERT_TRUE(read) << shown.str();
   const auto& mcl = std::get<ast::MclDocument>(read->body);
-  ASSERT_TRUE(ir::check_mcl(mcl, diagnostics)) << shown.str();
+  ASSERT_TRUE(ir::check_mcl(mcl, diagnostics, max_depth)) << shown.str();
   EXPECT_EQ(ast::dump(*read, false), ast::dump(written, false));
 }
 
@@ -71,6 +74,35 @@ TEST(MissionNesting, AControllerAtExactlyTheLimitRoundTripsThroughTheXmlWriterAn
 
 TEST(MissionNesting, AControllerAtExactlyTheLimitRoundTripsThroughTheTextWriterAndReader) {
   expect_round_trip(frontend::Syntax::Text);
+}
+
+// --max-depth 1000 (the option's maximum): the readers' nesting limits follow it, past
+// libxml2's own 256 levels, and no writer or reader runs out of stack.
+TEST(MissionNesting, AControllerAtTheLargestDepthOptionRoundTripsInBothSyntaxes) {
+  expect_round_trip(frontend::Syntax::Xml, ir::kMaxMissionDepthOption);
+  expect_round_trip(frontend::Syntax::Text, ir::kMaxMissionDepthOption);
+}
+
+TEST(MissionNesting, TheReadersRefuseNestingPastTheDepthOptionWithALocatedError) {
+  Diagnostics diagnostics;
+  std::optional<ir::LoadedController> loaded = ir::check_mcl(nested(300), diagnostics, 300);
+  ASSERT_TRUE(loaded);
+  const std::string xml = frontend::write_xml(ast::Document{ir::to_document(loaded->net)});
+  for (std::size_t limit : {std::size_t{250}, std::size_t{280}}) {
+    SourceManager sources;
+    Diagnostics read_errors;
+    frontend::ReadOptions options;
+    options.max_depth = limit;
+    EXPECT_FALSE(frontend::parse(sources, sources.add("deep.xml", xml), read_errors, frontend::Syntax::Xml, options));
+    std::ostringstream shown;
+    print_diagnostics(shown, sources, read_errors);
+    EXPECT_NE(shown.str().find("elements are nested too deeply (more than " + std::to_string(limit + 6) + " levels)"),
+              std::string::npos)
+        << shown.str();
+    // Located at the element (a line), not at the file.
+    EXPECT_NE(shown.str().find("deep.xml:"), std::string::npos) << shown.str();
+    EXPECT_EQ(shown.str().find("deep.xml:0:"), std::string::npos) << shown.str();
+  }
 }
 
 }  // namespace

@@ -59,9 +59,9 @@ TEST(MissionNesting, APatchIsCheckedAgainstTheDepthOfTheControllerItAddsInto) {
 
 TEST(MissionNesting, APatchReachingExactlyTheLimitApplies) {
   CslState state;
-  PatchResult result = apply_patch(state, flat_chain(ir::kMaxMissionDepth), 0);
+  PatchResult result = apply_patch(state, flat_chain(ir::kDefaultMaxMissionDepth), 0);
   ASSERT_TRUE(result.applied) << messages(result.diagnostics);
-  EXPECT_EQ(ir::mission_depth(state.net(), state.net().find_mission("c249")), ir::kMaxMissionDepth);
+  EXPECT_EQ(ir::mission_depth(state.net(), state.net().find_mission("c249")), ir::kDefaultMaxMissionDepth);
 }
 
 TEST(MissionNesting, TheStandaloneCheckOfAPatchCountsTheLevelsItAdds) {
@@ -70,7 +70,17 @@ TEST(MissionNesting, TheStandaloneCheckOfAPatchCountsTheLevelsItAdds) {
   EXPECT_THAT(messages(diagnostics), HasSubstr("command 251 (line 251): MISSION 'c250' would be nested at least "
                                                "251 levels deep"));
   Diagnostics fine;
-  EXPECT_TRUE(ir::check_rpl_standalone(flat_chain(ir::kMaxMissionDepth), fine)) << messages(fine);
+  EXPECT_TRUE(ir::check_rpl_standalone(flat_chain(ir::kDefaultMaxMissionDepth), fine)) << messages(fine);
+}
+
+TEST(MissionNesting, PatchesAreCheckedAgainstTheLimitTheRunWasStartedWith) {
+  CslState state = CslState::null_controller(300);
+  ASSERT_TRUE(apply_patch(state, flat_chain(300), 0).applied);
+  EXPECT_EQ(ir::mission_depth(state.net(), state.net().find_mission("c299")), 300u);
+  CslState tight = CslState::null_controller(300);
+  PatchResult result = apply_patch(tight, flat_chain(301), 0);
+  EXPECT_FALSE(result.applied);
+  EXPECT_THAT(messages(result.diagnostics), HasSubstr("missions nest at most 300 levels (--max-depth)"));
 }
 
 }  // namespace

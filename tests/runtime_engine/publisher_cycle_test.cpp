@@ -46,6 +46,17 @@ TEST_F(PublisherCycle, FilesAreTakenInFolderOrder) {
   EXPECT_EQ(engine_->state().task_count(), 3u);
 }
 
+TEST_F(PublisherCycle, EveryCycleIsTimed) {
+  open();
+  EXPECT_EQ(engine_->cycle_times().count, 0);
+  cycles(5);
+  const CycleTimes t = engine_->cycle_times();
+  EXPECT_EQ(t.count, 5);
+  EXPECT_GT(t.max, 0);
+  EXPECT_LE(t.p50, t.max);
+  EXPECT_LE(t.p99, t.max);
+}
+
 TEST_F(PublisherCycle, AtMostOneFilePerCycle) {
   open();
   publish_rpl(rpl_dir(), 1, rpl({add_visit("A")}));

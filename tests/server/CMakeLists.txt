@@ -5,4 +5,8 @@ add_test(NAME ServerBlackBox.AuthPatchesKmlEventsAndBadInput
 set_tests_properties(ServerBlackBox.AuthPatchesKmlEventsAndBadInput PROPERTIES TIMEOUT 120)
 csl_test(csl_server_tests
   SOURCES server_test.cpp ${PROJECT_SOURCE_DIR}/tests/runtime_engine/engine_fixture.cpp
-  DEPS csl_server csl_runtime_engine csl_frontend PkgConfig::HTTPLIB fmt::fmt)
+  DEPS csl_server csl_runtime_engine csl_frontend PkgConfig::HTTPLIB nlohmann_json::nlohmann_json fmt::fmt)
+add_test(NAME ServerManyConnections.FiveHundredAtOnceAreServedOrRefusedWithoutDelayingTheCycle
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/many_connections.sh $<TARGET_FILE:cslrun>)
+set_tests_properties(ServerManyConnections.FiveHundredAtOnceAreServedOrRefusedWithoutDelayingTheCycle
+  PROPERTIES TIMEOUT 120)

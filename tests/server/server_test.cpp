@@ -16,6 +16,7 @@
 #include "tests/runtime_engine/engine_fixture.h"
 // After the project's headers: <resolv.h>, which it pulls in, defines a macro `_res`.
 #include <httplib.h>
+#include <nlohmann/json.hpp>
 
 namespace csl::server {
 namespace {
@@ -290,6 +291,23 @@ TEST(Server, AnswersStateToABearerTokenOnly) {
   ASSERT_TRUE(ok);
   EXPECT_EQ(ok->status, 200);
   EXPECT_NE(ok->body.find("\"cycle\":-1"), std::string::npos) << ok->body;
+}
+
+TEST(Server, ServesTheEnginesCycleTimes) {
+  LiveServer s;
+  s.e.cycle();
+  s.e.cycle();
+  s.e.cycle();  // the snapshot of a cycle carries the cycles before it
+  auto c = s.client();
+  auto r = c.Get("/api/v1/metrics", s.auth());
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  const nlohmann::json body = nlohmann::json::parse(r->body);
+  EXPECT_EQ(body["cycle"], 2);
+  EXPECT_EQ(body["cycle_seconds"]["count"], 2);
+  EXPECT_GT(body["cycle_seconds"]["max"].get<double>(), 0);
+  EXPECT_LE(body["cycle_seconds"]["p99"].get<double>(), body["cycle_seconds"]["max"].get<double>());
+  EXPECT_EQ(c.Get("/api/v1/metrics")->status, 401);
 }
 
 TEST(Server, SubmitsAPatchThatTheNextCycleApplies) {

@@ -11,6 +11,7 @@
 #include <memory>
 #include <string>
 
+#include "ir/net_limits.h"
 #include "runtime/engine/atomic_file.h"
 #include "runtime/engine/signal_queue.h"
 #include "server/snapshot_store.h"
@@ -31,6 +32,7 @@ struct ServerOptions {
   std::string journal_path;                       // OUT/journal.sqlite, for the history
   std::size_t history_rows = 10000;               // per table in one history answer
   runtime::SignalQueue* signals = nullptr;        // POST /api/v1/signals/NAME; none: 503
+  std::size_t max_depth = ir::kDefaultMaxMissionDepth;  // the run's --max-depth
 };
 
 // Loopback addresses are served to anyone holding a token; others only with --users.

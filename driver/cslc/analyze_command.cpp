@@ -88,7 +88,7 @@ std::optional<runtime::CslState> load_state(Session& session, const AnalyzeOptio
   if (!mcl) return std::nullopt;
   // load_checked has reported what the checker says; loading checks again, silently.
   Diagnostics again;
-  std::optional<runtime::CslState> state = runtime::CslState::load(*mcl, 0, again);
+  std::optional<runtime::CslState> state = runtime::CslState::load(*mcl, 0, again, session.read.max_depth);
   if (!state) session.diagnostics.append(again);
   if (!state || options.state_dir.empty()) return state;
 

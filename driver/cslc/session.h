@@ -32,7 +32,7 @@ struct Session {
   std::ostream& out;
   std::ostream& err;
   PrintOptions print;
-  frontend::ReadOptions read;  // --max-bytes, --max-elements, --max-tokens
+  frontend::ReadOptions read;  // --max-bytes, --max-elements, --max-tokens, --max-depth
   Interrupt interrupt;
 
   // Reads, parses and checks one file (MCL: the structure rules; RPL: what can be

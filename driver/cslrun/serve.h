@@ -24,6 +24,7 @@ struct ServeOptions {
   std::size_t history_rows = 10000;
   // Where POST /api/v1/signals/NAME puts its updates (set by cslrun; not owned).
   runtime::SignalQueue* signals = nullptr;
+  server::StoreLimits store;  // --serve-events, --serve-track-points
   // From `serve`, by check_serve_options.
   std::string host = "127.0.0.1";
   int port = 0;

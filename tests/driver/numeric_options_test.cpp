@@ -114,7 +114,8 @@ std::string example(const std::string& name) {
 TEST(NumericOptions, CslcAnalyzePeriodAndBudgetRefuseNaNAsAUsageError) {
   for (const char* option : {"--period", "--budget"}) {
     Outcome o = run_tool("cslc", {"analyze", example("fig5-constrained-concurrency.xml"), option, "nan"},
-                         driver::run_cslc);
+                         [](int argc, const char* const* argv, std::ostream& out,
+                            std::ostream& err) { return driver::run_cslc(argc, argv, out, err); });
     EXPECT_EQ(o.code, driver::kExitUsage) << option << o.err;
     EXPECT_THAT(o.err, HasSubstr(option)) << o.err;
   }

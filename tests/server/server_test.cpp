@@ -266,7 +266,7 @@ void publish_positions(SnapshotStore& store, runtime::CslState& state, double ti
   runtime::StateEditor(state, nullptr).set_resources(ir::ResourceState{"fleet", time, std::move(records)});
   const std::string none;
   runtime::CycleView view{static_cast<std::int64_t>(time * 4), time, state, false, true, nullptr,
-                          runtime::DocumentTexts{none, none, none, none}, 1};
+                          runtime::DocumentTexts{none, none, none, none}, 1, {}};
   store.published(view);
 }
 

@@ -144,31 +144,6 @@ void EnginePort::decide(double now) {
   }
 }
 
-// As the simulated fleet's (sim/runner/fleet_port.cpp): a task moving between vehicles
-// goes through todo, and a change of cost alone is sent only when it is large.
-std::vector<ir::TaskRecord> EnginePort::hand_overs(std::vector<ir::TaskRecord> updates) {
-  std::vector<ir::TaskRecord> out;
-  for (ir::TaskRecord& u : updates) {
-    const auto last = forwarded_.find(u.id);
-    if (last != forwarded_.end()) {
-      const ir::TaskRecord& l = last->second;
-      if (l.status == u.status && l.agent_id == u.agent_id && l.step == u.step &&
-          std::abs(l.cost - u.cost) <= std::max(50.0, 0.1 * l.cost)) {
-        continue;
-      }
-      if (l.status == ir::TaskStatus::Assigned && u.status == ir::TaskStatus::Assigned &&
-          l.agent_id != u.agent_id) {
-        ir::TaskRecord back = u;
-        ir::set_todo(back);
-        out.push_back(std::move(back));
-      }
-    }
-    forwarded_[u.id] = u;
-    out.push_back(std::move(u));
-  }
-  return out;
-}
-
 runtime::CcsReport EnginePort::collect() {
   const double now = now_;
   const auto wall = std::chrono::steady_clock::now();
@@ -178,7 +153,7 @@ runtime::CcsReport EnginePort::collect() {
   read_reports();
   decide(now);
   runtime::CcsReport report;
-  report.task_updates = hand_overs(updates_.take());
+  report.task_updates = forwarded_.forward(updates_.take());
 
   resource_reader_.take([&](const ResourceStateMsg& msg, const dds_sample_info_t& info) {
     if (!info.valid_data) return;

@@ -64,7 +64,6 @@ class EnginePort final : public runtime::CcsPort {
   void write_tasks();
   void read_reports();
   void decide(double now);
-  std::vector<ir::TaskRecord> hand_overs(std::vector<ir::TaskRecord> updates);
   [[nodiscard]] bool may_be_alive(const std::string& vehicle) const;
 
   EnginePortOptions options_;
@@ -85,7 +84,7 @@ class EnginePort final : public runtime::CcsPort {
   double next_resources_ = 0;
   bool resources_changed_ = false;
   ccs::TaskUpdates updates_;
-  std::map<std::string, ir::TaskRecord> forwarded_;
+  ccs::ForwardedUpdates forwarded_;
   std::vector<VehicleLoss> losses_;
 };
 

@@ -1,5 +1,8 @@
 #include "sim/ccs/task_updates.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "ir/state_vocabulary.h"
 
 namespace csl::ccs {
@@ -35,6 +38,29 @@ const ir::TaskRecord* TaskUpdates::last(const std::string& task) const {
 std::vector<ir::TaskRecord> TaskUpdates::take() {
   std::vector<ir::TaskRecord> out;
   out.swap(updates_);
+  return out;
+}
+
+std::vector<ir::TaskRecord> ForwardedUpdates::forward(std::vector<ir::TaskRecord> updates) {
+  std::vector<ir::TaskRecord> out;
+  for (ir::TaskRecord& u : updates) {
+    const auto last = forwarded_.find(u.id);
+    if (last != forwarded_.end()) {
+      const ir::TaskRecord& l = last->second;
+      if (l.status == u.status && l.agent_id == u.agent_id && l.step == u.step &&
+          std::abs(l.cost - u.cost) <= std::max(50.0, 0.1 * l.cost)) {
+        continue;
+      }
+      if (l.status == ir::TaskStatus::Assigned && u.status == ir::TaskStatus::Assigned &&
+          l.agent_id != u.agent_id) {
+        ir::TaskRecord back = u;
+        ir::set_todo(back);
+        out.push_back(std::move(back));
+      }
+    }
+    forwarded_[u.id] = u;
+    out.push_back(std::move(u));
+  }
   return out;
 }
 

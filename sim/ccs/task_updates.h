@@ -29,4 +29,17 @@ class TaskUpdates {
   std::vector<ir::TaskRecord> updates_;
 };
 
+// What a CCS port passes on to the engine of the updates its CCS reports, for the
+// simulated fleet (sim/runner/fleet_port.h) and the DDS port (dds/engine_port.h) alike: a
+// task moving from one vehicle to another goes through todo (the paper's hand-over), and
+// a change of cost alone (as vehicles move) only when it is large, so that idle cycles
+// stay idle in the journal.
+class ForwardedUpdates {
+ public:
+  [[nodiscard]] std::vector<ir::TaskRecord> forward(std::vector<ir::TaskRecord> updates);
+
+ private:
+  std::map<std::string, ir::TaskRecord> forwarded_;  // the last update passed on per task
+};
+
 }  // namespace csl::ccs

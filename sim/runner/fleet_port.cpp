@@ -123,33 +123,6 @@ void FleetPort::assign_plans() {
   }
 }
 
-// Updates for the engine: a task that moves from one agent to another goes through todo
-// (docs/SEMANTICS.md section 3: assigned -> todo when the CCS reallocates), and a change of
-// cost alone (as vehicles move) is sent only when it is large, so that idle cycles stay
-// idle in the journal.
-std::vector<ir::TaskRecord> FleetPort::filter(std::vector<ir::TaskRecord> updates) {
-  std::vector<ir::TaskRecord> out;
-  for (ir::TaskRecord& u : updates) {
-    auto last = forwarded_.find(u.id);
-    if (last != forwarded_.end()) {
-      const ir::TaskRecord& l = last->second;
-      if (l.status == u.status && l.agent_id == u.agent_id && l.step == u.step &&
-          std::abs(l.cost - u.cost) <= std::max(50.0, 0.1 * l.cost)) {
-        continue;
-      }
-      if (l.status == ir::TaskStatus::Assigned && u.status == ir::TaskStatus::Assigned &&
-          l.agent_id != u.agent_id) {
-        ir::TaskRecord back = u;
-        ir::set_todo(back);
-        out.push_back(std::move(back));
-      }
-    }
-    forwarded_[u.id] = u;
-    out.push_back(std::move(u));
-  }
-  return out;
-}
-
 runtime::CcsReport FleetPort::collect() {
   const double now = now_;
   apply_fleet_events(now);
@@ -161,7 +134,7 @@ runtime::CcsReport FleetPort::collect() {
   assign_plans();
 
   runtime::CcsReport report;
-  report.task_updates = filter(allocator_->take_task_updates());
+  report.task_updates = forwarded_.forward(allocator_->take_task_updates());
   if (now + 1e-9 >= next_resources_ || vehicle_task_changed_) {
     report.resources = fleet_.resource_state("fleet");
     report.resources->send_time = now;

@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "runtime/engine/ccs_port.h"
+#include "sim/ccs/task_updates.h"
 #include "sim/fleet/fleet.h"
 #include "sim/fleet/kml.h"
 #include "sim/runner/allocator.h"
@@ -75,14 +76,13 @@ class FleetPort final : public runtime::CcsPort {
   void fly(double now);
   VehicleStatus status_of(const sim::Vehicle& vehicle, double now);
   void assign_plans();
-  std::vector<ir::TaskRecord> filter(std::vector<ir::TaskRecord> updates);
 
   sim::Fleet fleet_;
   std::unique_ptr<Allocator> allocator_;
   FleetPortOptions options_;
   std::size_t next_event_ = 0;
   OpenTasks open_;
-  std::map<std::string, ir::TaskRecord> forwarded_;  // last update sent per task
+  ccs::ForwardedUpdates forwarded_;
   std::map<std::string, Started> started_;           // by vehicle
   std::map<std::string, VehicleLog> logs_;
   std::vector<sim::KmlTrack> departed_tracks_;

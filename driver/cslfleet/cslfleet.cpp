@@ -55,6 +55,7 @@ std::vector<std::string> vehicle_args(const Options& o, const sim_runner::Vehicl
     args.push_back(*o.config);
   }
   if (o.quiet) args.push_back("--quiet");
+  args.push_back("--exit-with-parent");
   return args;
 }
 

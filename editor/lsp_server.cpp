@@ -336,6 +336,10 @@ class Server {
 }  // namespace
 
 int run_language_server(std::istream& in, std::ostream& out, const ServerOptions& options) {
+  // The reader thread must not touch `out`: a tied input stream (std::cin is tied to
+  // std::cout) flushes its tie before each read, which from the reader thread races with
+  // the loop's writes and can lose a response.
+  in.tie(nullptr);
   auto inbox = std::make_shared<Inbox>();
   std::thread reader([inbox, &in] {
     while (std::optional<std::string> body = read_message(in)) {

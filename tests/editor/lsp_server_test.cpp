@@ -2,7 +2,10 @@
 // real binary with a real client).
 #include <gtest/gtest.h>
 
+#include <mutex>
+#include <set>
 #include <sstream>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -77,6 +80,46 @@ TEST(LanguageServer, ExitsWithOneWhenTheInputEndsWithoutShutdown) {
   int code = -1;
   run({request(1, "initialize", {{"capabilities", json::object()}})}, &code);
   EXPECT_EQ(code, 1);
+}
+
+// Records the threads that write to or flush the output.
+class ThreadRecordingBuffer : public std::stringbuf {
+ public:
+  std::set<std::thread::id> writers;
+ protected:
+  int sync() override {
+    record();
+    return std::stringbuf::sync();
+  }
+  std::streamsize xsputn(const char* s, std::streamsize n) override {
+    record();
+    return std::stringbuf::xsputn(s, n);
+  }
+  int_type overflow(int_type c) override {
+    record();
+    return std::stringbuf::overflow(c);
+  }
+ private:
+  void record() {
+    std::lock_guard lock(mutex_);
+    writers.insert(std::this_thread::get_id());
+  }
+  std::mutex mutex_;
+};
+
+TEST(LanguageServer, OnlyItsLoopTouchesTheOutputEvenWhenTheInputIsTiedToIt) {
+  // As std::cin is tied to std::cout: a tied stream flushes its tie before each read,
+  // which from the reader thread would race with the loop's writes.
+  std::string input = frame(request(1, "initialize", {{"capabilities", json::object()}}));
+  input += frame(notification("textDocument/didOpen",
+                              {{"textDocument", {{"uri", "file:///tmp/t.csl"}, {"version", 1}, {"text", "mcl {\n}\n"}}}}));
+  input += frame(request(2, "shutdown", nullptr)) + frame(notification("exit", nullptr));
+  std::istringstream in(input);
+  ThreadRecordingBuffer buffer;
+  std::ostream out(&buffer);
+  in.tie(&out);
+  EXPECT_EQ(run_language_server(in, out, ServerOptions{}), 0);
+  EXPECT_EQ(buffer.writers, std::set<std::thread::id>{std::this_thread::get_id()});
 }
 
 TEST(ContentChange, ReplacesTheRangeCountedInUtf16Units) {

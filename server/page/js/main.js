@@ -1,7 +1,8 @@
 // The operator page: wires the model to the API, the event stream and the views. Each
 // view is a module of its own (map, net, tasks, editor, vehicles, timeline) that reads
 // the model and subscribes to its topics; window.cslPage exposes them for scripts, the
-// tests and a graphical editor (issue 17).
+// tests; the graphical editor (tools.js, draft.js) draws into the map and the
+// controller and writes the draft into the patch editor.
 import { api } from "./api.js";
 import { connectEvents, record, stats } from "./events.js";
 import { Model } from "./model.js";
@@ -11,6 +12,8 @@ import { TasksView } from "./tasks.js";
 import { EditorView } from "./editor.js";
 import { VehiclesView } from "./vehicles.js";
 import { TimelineView } from "./timeline.js";
+import { Draft } from "./draft.js";
+import { Tools } from "./tools.js";
 
 const $ = (id) => document.getElementById(id);
 
@@ -44,7 +47,17 @@ async function start() {
     timeline: new TimelineView({ svg: $("timeline"), scrub: $("timeline-scrub"), time: $("timeline-time"),
                                  live: $("timeline-live"), mode: $("timeline-mode") }, model),
   };
-  window.cslPage = { model, views, stats, api };
+  const draft = new Draft(views.editor, model);
+  const toolNames = ["visit-point", "visit-line", "sweep-area", "loiter-point", "patrol-line", "patrol-area",
+                     "transition", "iarc", "oarc", "token", "delete"];
+  views.tools = new Tools({
+    buttons: Object.fromEntries(toolNames.map((n) => [n, $(`tool-${n}`)])),
+    id: $("draw-id"), name: $("draw-name"), radius: $("draw-radius"), width: $("draw-width"), into: $("draw-into"),
+    arcWhen: $("arc-when"), arcScope: $("arc-scope"), arcTimer: $("arc-timer"), arcRemove: $("arc-remove"),
+    status: $("draw-status"),
+  }, { model, map: views.map, net: views.net, editor: views.editor, draft });
+  window.cslPage = { model, views, stats, api, draft };
+  wireDraftButtons(draft, views.tools);
 
   try {
     model.me = await api.me();
@@ -99,6 +112,31 @@ async function start() {
   };
   $("map-bg-file").addEventListener("change", background);
   $("map-bg-bounds").addEventListener("change", background);
+}
+
+// Undo/redo, a new draft, saving it (a download) and loading a .csl file into it.
+function wireDraftButtons(draft, tools) {
+  const enable = () => { $("draft-undo").disabled = !draft.canUndo(); $("draft-redo").disabled = !draft.canRedo(); };
+  draft.model.on("draft", enable);
+  $("draft-undo").addEventListener("click", () => draft.undo());
+  $("draft-redo").addEventListener("click", () => draft.redo());
+  $("draft-new").addEventListener("click", () => draft.set("rpl {}\n"));
+  const download = (name, text) => {
+    const a = Object.assign(document.createElement("a"), { href: URL.createObjectURL(new Blob([text], { type: "text/plain" })), download: name });
+    a.click();
+    setTimeout(() => URL.revokeObjectURL(a.href), 1000);
+  };
+  $("draft-save-rpl").addEventListener("click", () => download("patch.csl", draft.text()));
+  $("draft-save-mcl").addEventListener("click", () => {
+    const made = tools.asController();
+    if (made.error) tools.status("refused", `Not saved: ${made.error}.`);
+    else { download("controller.csl", made.text); tools.status("added", "Saved the draft as controller.csl."); }
+  });
+  $("draft-load").addEventListener("change", async () => {
+    const file = $("draft-load").files[0];
+    if (file) tools.loadText(await file.text());
+    $("draft-load").value = "";
+  });
 }
 
 start().catch((e) => {

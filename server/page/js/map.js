@@ -3,7 +3,9 @@
 // the status of its tasks, each vehicle's recent track, its planned route from the CCS
 // (dashed: through its assigned tasks in step order), and the vehicles as icons turned
 // to their heading. Drag pans, the wheel zooms; clicking a vehicle follows it, clicking
-// a mission selects it everywhere.
+// a mission selects it everywhere. The graphical editor (tools.js) draws the draft into
+// `draftLayer` (zoomed) and `draftScreen` (screen space) and gets the map's clicks,
+// mission clicks and point drags through `hooks`.
 import { LocalProjection, niceBelow, formatMetres } from "./projection.js";
 
 const d3 = window.d3;
@@ -30,7 +32,13 @@ export class MapView {
     this.geometryLayer = this.world.append("g").attr("class", "geometry");
     this.trackLayer = this.world.append("g").attr("class", "tracks");
     this.routeLayer = this.world.append("g").attr("class", "routes");
+    this.draftLayer = this.world.append("g").attr("class", "draft");
     this.pointLayer = this.svg.append("g").attr("class", "points");
+    this.draftScreen = this.svg.append("g").attr("class", "draft-screen");
+    // click(lat, lon, event), dblclick(lat, lon, event), mission(id) -> true when taken,
+    // drag(missionId, pointIndex, [lat, lon]) at the end of a drag, screen() after each
+    // redraw of the screen layers.
+    this.hooks = { click: null, dblclick: null, mission: null, drag: null, screen: null };
     this.vehicleLayer = this.svg.append("g").attr("class", "vehicles");
     this.scaleBar = this.svg.append("g").attr("class", "scale-bar");
     this.userMoved = false;  // until the user pans or zooms, the map fits what there is
@@ -41,6 +49,8 @@ export class MapView {
       this.drawScreenLayers();
     });
     this.svg.call(this.zoom).on("dblclick.zoom", null);
+    this.svg.on("click.edit", (e) => { if (this.projection && this.hooks.click) this.hooks.click(...this.latLonOf(e), e); });
+    this.svg.on("dblclick.edit", (e) => { if (this.projection && this.hooks.dblclick) this.hooks.dblclick(...this.latLonOf(e), e); });
     model.on("tasks", () => this.drawGeometry());
     // The first vehicles event may come before the controller: fit again when it does.
     model.on("controller", () => {
@@ -61,6 +71,43 @@ export class MapView {
       this.height = entry.contentRect.height || 400;
       this.drawScreenLayers();
     }).observe(svgElement);
+  }
+
+  // [lat, lon] under a mouse event, and the screen position of a point.
+  latLonOf(event) {
+    const [x, y] = d3.pointer(event, this.svg.node());
+    return this.projection.unproject(this.transform.invertX(x), this.transform.invertY(y));
+  }
+  toScreen(lat, lon) {
+    const [x, y] = this.projection.project(lat, lon);
+    return [this.transform.applyX(x), this.transform.applyY(y)];
+  }
+
+  // A mission clicked: the editor's tool takes it first, else it selects.
+  missionClicked(e, id) {
+    e.stopPropagation();
+    if (this.hooks.mission && this.hooks.mission(id)) return;
+    this.model.select(id);
+  }
+
+  // d3.drag for a point of a mission; the editor gets the new place at the end. A drag
+  // shorter than 4 px is a click.
+  pointDrag(index) {
+    let moved = false;
+    const map = this;
+    return d3.drag().clickDistance(4).subject((e) => ({ x: e.x, y: e.y }))
+      .on("start", () => { moved = false; })
+      .on("drag", function (e) {
+        moved = true;
+        d3.select(this).attr("cx", e.x).attr("cy", e.y).classed("dragging", true);
+      })
+      .on("end", function (e, s) {
+        const [x, y] = s.xy[typeof index === "function" ? index(s) : index];
+        d3.select(this).attr("cx", map.transform.applyX(x)).attr("cy", map.transform.applyY(y)).classed("dragging", false);
+        if (!moved || !map.hooks.drag) return;
+        const ll = map.projection.unproject(map.transform.invertX(e.x), map.transform.invertY(e.y));
+        map.hooks.drag(s.id, typeof index === "function" ? index(s) : index, ll);
+      });
   }
 
   size() {
@@ -142,7 +189,7 @@ export class MapView {
       .attr("class", (s) => `mission status-${s.status}${s.id === selected ? " selected" : ""}${s.area ? " area" : ""}`)
       .attr("data-mission-id", (s) => s.id)
       .attr("d", (s) => "M" + s.xy.map((p) => p.join(",")).join("L") + (s.area ? "Z" : ""))
-      .on("click", (e, s) => { e.stopPropagation(); this.model.select(s.id); })
+      .on("click", (e, s) => this.missionClicked(e, s.id))
       .selectAll("title").data((s) => [s]).join("title").text((s) => `Mission ${s.id} (${s.kind}): ${s.tasks} task(s), ${s.status}`);
     this.drawScreenLayers();
   }
@@ -207,6 +254,7 @@ export class MapView {
       this.drawnSelection = this.model.selectedMission;
       this.drawPoints();
       this.drawGrid();
+      if (this.hooks.screen) this.hooks.screen();
     }
     const vehicles = [...run.vehicles.values()];
     const g = this.vehicleLayer.selectAll("g.vehicle").data(vehicles, (v) => v.id).join((enter) => {
@@ -229,7 +277,7 @@ export class MapView {
     const selected = this.model.selectedMission;
     const points = (this.shapes || []).filter((s) => s.point);
     this.pointLayer.selectAll("circle.mission").data(points, (s) => s.id).join((enter) => enter.append("circle")
-      .on("click", (e, s) => { e.stopPropagation(); this.model.select(s.id); }))
+      .on("click", (e, s) => this.missionClicked(e, s.id)).call(this.pointDrag(0)))
       .attr("class", (s) => `mission status-${s.status}${s.id === selected ? " selected" : ""}`)
       .attr("data-mission-id", (s) => s.id)
       .attr("r", 7)

@@ -4,7 +4,8 @@
 // composites as clusters) laid out by Graphviz in WebAssembly (@viz-js/viz). It is drawn
 // again after a change to the controller or the tokens, at most once per `kRedrawMs`
 // (or twice the time the last layout took);
-// a transition that fired is highlighted for `kFiredMs`.
+// a transition that fired is highlighted for `kFiredMs`. The graphical editor adds the
+// draft to the drawing (`extraDot`, dashed) and takes clicks first (`pick`).
 import { api } from "./api.js";
 import { record } from "./events.js";
 
@@ -20,29 +21,53 @@ export class NetView {
     this.lastDraw = 0;
     this.lastCost = 0;  // ms the last layout took
     this.firedUntil = new Map();  // transition -> performance.now() deadline
+    this.extraDot = null;  // () -> DOT statements added before the closing brace
+    this.pick = null;      // ({kind, id}) -> true when the editor took the click
+    this.drawnDot = null;  // the controller's DOT, kept for a redraw of the draft alone
     model.on("controller", () => this.schedule());
     model.on("fired", (ids) => this.fired(ids));
     model.on("selection", () => this.mark());
     model.on("me", () => this.mark());
     element.addEventListener("click", (e) => {
+      const hit = this.elementAt(e.target);
+      if (hit && this.pick && this.pick(hit)) return;
       const node = e.target.closest("[data-mission-id]");
       if (node) this.model.select(node.getAttribute("data-mission-id"));
     });
   }
 
-  schedule() {
+  schedule(fromServer = true) {
+    if (fromServer) this.stale = true;
     if (this.pending) return;
     this.pending = true;
     // A large controller takes long to lay out: wait at least twice that between
     // layouts, so they never take more than a third of the page's time.
     const wait = Math.max(0, this.lastDraw + Math.max(kRedrawMs, 2 * this.lastCost) - performance.now());
-    setTimeout(() => this.draw().finally(() => { this.pending = false; }), wait);
+    setTimeout(() => {
+      const fetch = this.stale;
+      this.stale = false;
+      this.draw(fetch).finally(() => { this.pending = false; });
+    }, wait);
   }
 
-  async draw() {
+  // What a click in the drawing is: {kind: mission|transition, id} or {kind: edge, arc:
+  // iarc|oarc, from, to}.
+  elementAt(target) {
+    const g = target.closest("[data-mission-id], [data-transition-id], [data-edge]");
+    if (!g) return null;
+    if (g.hasAttribute("data-transition-id")) return { kind: "transition", id: g.getAttribute("data-transition-id") };
+    if (g.hasAttribute("data-mission-id")) return { kind: "mission", id: g.getAttribute("data-mission-id") };
+    return { kind: "edge", arc: g.getAttribute("data-edge"), from: g.getAttribute("data-from"), to: g.getAttribute("data-to") };
+  }
+
+  // `fromServer` false: only the draft changed, the controller's DOT is drawn again.
+  async draw(fromServer = true) {
     this.lastDraw = performance.now();
     try {
-      const [viz, dot] = await Promise.all([this.viz, api.controllerDot()]);
+      const [viz, fetched] = await Promise.all([this.viz, fromServer || this.drawnDot == null ? api.controllerDot() : this.drawnDot]);
+      this.drawnDot = fetched;
+      const extra = this.extraDot ? this.extraDot() : "";
+      const dot = extra ? fetched.replace(/}\s*$/, `${extra}}\n`) : fetched;
       const start = performance.now();
       const svg = viz.renderSVGElement(dot);
       svg.removeAttribute("width");
@@ -54,10 +79,19 @@ export class NetView {
         const title = g.querySelector("title")?.textContent || "";
         if (title.startsWith("m:")) g.setAttribute("data-mission-id", title.slice(2));
         else if (title.startsWith("t:")) g.setAttribute("data-transition-id", title.slice(2));
+        else if (title.startsWith("d:")) g.setAttribute("data-draft-mark", title.slice(2));
         else if (title.startsWith("cluster_")) {
           g.setAttribute("data-mission-id", title.slice(8));
           g.setAttribute("data-composite", "");
         }
+      }
+      // Edges are titled "m:1->t:T1": an arc is found by its two ends.
+      for (const g of svg.querySelectorAll("g.edge")) {
+        const m = /^([mt]):(.*)->([mt]):(.*)$/.exec(g.querySelector("title")?.textContent || "");
+        if (!m) continue;
+        g.setAttribute("data-edge", m[1] === "m" ? "iarc" : "oarc");
+        g.setAttribute("data-from", m[2]);
+        g.setAttribute("data-to", m[4]);
       }
       this.mark();
       this.lastCost = performance.now() - start;

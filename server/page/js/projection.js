@@ -13,6 +13,10 @@ export class LocalProjection {
   project(lat, lon) {
     return [(lon - this.lon0) * kRad * kEarthRadius * this.cos0, -(lat - this.lat0) * kRad * kEarthRadius];
   }
+  // The inverse: [lat, lon] of a point [x, y] in metres.
+  unproject(x, y) {
+    return [this.lat0 - y / (kRad * kEarthRadius), this.lon0 + x / (kRad * kEarthRadius * this.cos0)];
+  }
 }
 
 // The largest 1, 2 or 5 times a power of ten that is at most `value`.

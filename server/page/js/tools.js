@@ -1,0 +1,333 @@
+// The graphical editor's gestures (docs/PAGE.md, "Drawing a patch"): the tool buttons
+// (#tool-*), the small form (id, name, radius, width, into; an input arc's condition and
+// action), clicks on the map and in the controller, point drags. Each gesture becomes
+// one command in the draft (draft.js), after the operator's scope is checked
+// (scope.js); nothing reaches the engine before Check and Apply.
+import { getText } from "./api.js";
+import { readControllerXml, emptyController } from "./controller-doc.js";
+import { pointsNeeded, readDocument, elementText } from "./rpl-text.js";
+import { scopeRefusal, scopeOf } from "./scope.js";
+import { draftDot, drawDraftOnMap } from "./draft-view.js";
+
+// Each tool: what it makes and the prefix of the ids it proposes.
+const kMissionTools = {
+  "visit-point": { kind: "visit point", prefix: "visit" },
+  "visit-line": { kind: "visit line", prefix: "line" },
+  "sweep-area": { kind: "sweep area", prefix: "sweep" },
+  "loiter-point": { kind: "loiter point", prefix: "loiter" },
+  "patrol-line": { kind: "patrol line", prefix: "patrol" },
+  "patrol-area": { kind: "patrol area", prefix: "zone" },
+};
+const kPrefix = { transition: "t", iarc: "a", oarc: "o", token: "k" };
+const kRadiusKinds = new Set(["loiter point", "patrol line", "patrol area"]);
+const kWidthKinds = new Set(["sweep area", "patrol area"]);
+const kDoubleClickPx = 6;   // a point this close to the one before ends a line (the double-click's clicks)
+const kDegreesDecimals = 7;  // about 1 cm: what a click can mean
+
+const round = (v) => Number(v.toFixed(kDegreesDecimals));
+
+export class Tools {
+  constructor(parts, { model, map, net, editor, draft }) {
+    this.p = parts;  // {buttons: {name: element}, form fields..., status}
+    this.model = model;
+    this.map = map;
+    this.net = net;
+    this.editor = editor;
+    this.draft = draft;
+    this.controller = emptyController();
+    this.tool = null;
+    this.progress = [];   // the points of the line or area being drawn
+    this.first = null;    // an arc's first end: {kind, id}
+    for (const [name, button] of Object.entries(parts.buttons)) {
+      button.addEventListener("click", () => this.choose(name));
+    }
+    map.hooks.click = (lat, lon, e) => this.mapClick(lat, lon, e);
+    map.hooks.dblclick = () => this.finishShape();
+    map.hooks.mission = (id) => this.pickElement({ kind: "mission", id });
+    map.hooks.drag = (id, index, ll) => this.dragPoint(id, index, ll);
+    map.hooks.screen = () => this.drawMap();
+    net.extraDot = () => draftDot(this.draft.commands());
+    net.pick = (hit) => this.pickElement(hit);
+    document.addEventListener("keydown", (e) => {
+      if (e.target === this.editor.p.editor || e.target.tagName === "INPUT") return;
+      if (e.key === "Escape") this.cancel("cancelled");
+      else if (e.key === "Enter" && this.progress.length) this.finishShape();
+    });
+    parts.arcWhen.addEventListener("change", () => this.showArcFields());
+    model.on("controller", () => this.loadController());
+    model.on("draft", () => { this.drawMap(); this.net.schedule(false); this.propose(); });
+    model.on("selection", () => this.drawMap());
+    model.on("me", () => this.roles());
+    this.showArcFields();
+  }
+
+  async loadController() {
+    try {
+      this.controller = readControllerXml(await getText("/api/v1/documents/controller.xml"));
+    } catch (e) {
+      console.error(e);
+    }
+    this.fillInto();
+    this.propose();
+  }
+
+  roles() {
+    const me = this.model.me;
+    const viewer = !me || me.role === "viewer";
+    for (const b of Object.values(this.p.buttons)) b.disabled = viewer;
+    if (viewer) this.status("hint", "Drawing needs the operator or admin role.");
+    this.fillInto();
+  }
+
+  // The "into" choices: the top level (not for a scoped operator) and every composite.
+  fillInto() {
+    const scope = scopeOf(this.model.me);
+    const keep = this.p.into.value;
+    const composites = [...this.controller.missions.values()].filter((m) => !m.primitive).map((m) => m.id);
+    for (const c of this.draft.commands()) if (c.op === "add" && c.element.type === "mission" && !c.element.primitive) composites.push(String(c.element.id));
+    const options = [["", "top level"], ...composites.map((id) => [id, id])];
+    this.p.into.replaceChildren(...options.map(([v, label]) => Object.assign(document.createElement("option"), { value: v, textContent: label })));
+    this.p.into.value = options.some(([v]) => v === keep) && !(scope && keep === "") ? keep : (scope ? scope[0] : "");
+  }
+
+  showArcFields() {
+    const timer = this.p.arcWhen.value === "timer";
+    this.p.arcScope.hidden = timer;
+    this.p.arcTimer.hidden = !timer;
+  }
+
+  status(state, text) {
+    this.p.status.setAttribute("data-state", state);
+    this.p.status.className = `draw-${state}`;
+    this.p.status.textContent = text;
+  }
+
+  choose(name) {
+    this.cancel(null);
+    if (name === "transition") { this.addTransition(); return; }
+    this.tool = this.tool === name ? null : name;
+    for (const [n, b] of Object.entries(this.p.buttons)) b.classList.toggle("active", n === this.tool);
+    this.map.svg.classed("drawing", this.tool != null);
+    this.status("hint", this.hint());
+    this.propose();
+  }
+
+  hint() {
+    const m = kMissionTools[this.tool];
+    if (m) return m.kind.endsWith("point") ? `Click in the map to place the ${m.kind}.`
+      : `Click the points of the ${m.kind}; double-click (or Enter) ends it, Esc cancels.`;
+    return {
+      iarc: this.first ? `Now click a transition in the controller.` : "Input arc: click a mission (map or controller), then a transition.",
+      oarc: this.first ? `Now click a mission (map or controller).` : "Output arc: click a transition in the controller, then a mission.",
+      token: "Click a mission to put a token (a new task) on it.",
+      delete: "Click a mission, transition or arc to delete it.",
+    }[this.tool] || "Choose a tool, or drag a point of a mission to move it.";
+  }
+
+  cancel(why) {
+    this.progress = [];
+    this.first = null;
+    if (why) this.status("hint", `Drawing ${why}. ${this.hint()}`);
+    this.drawMap();
+  }
+
+  // The id the next gesture gets: the form's, else a proposal (shown as the placeholder).
+  proposalPrefix() {
+    if (kMissionTools[this.tool]) return kMissionTools[this.tool].prefix;
+    return kPrefix[this.tool] || "visit";
+  }
+  propose() {
+    this.p.id.placeholder = this.draft.proposeId(this.proposalPrefix(), this.controller);
+  }
+  takeId(prefix) {
+    const typed = this.p.id.value.trim();
+    this.p.id.value = "";
+    return typed || this.draft.proposeId(prefix, this.controller);
+  }
+  into() { return this.p.into.value === "" ? null : this.p.into.value; }
+
+  // Adds one command to the draft, unless the draft does not read or the operator's
+  // scope refuses it: then the page says why and the draft stays as it was.
+  commit(command, done) {
+    const unreadable = this.draft.unreadable();
+    if (unreadable) { this.status("refused", `Not added: ${unreadable}.`); return false; }
+    const refusal = scopeRefusal(command, this.model.me, this.controller, this.draft.commands());
+    if (refusal) { this.status("refused", `Refused: ${refusal}.`); return false; }
+    if (command.replace) this.draft.replace(command.replace, { ...command, replace: undefined });
+    else this.draft.append(command);
+    this.status("added", done);
+    if (command.op === "add" && command.element.type === "mission" && !command.element.primitive) this.fillInto();
+    return true;
+  }
+
+  missionElement(kind, points) {
+    const e = { type: "mission", id: this.takeId(kMissionTools[this.tool].prefix), name: this.p.name.value.trim() || null,
+                primitive: { kind, points } };
+    const radius = Number(this.p.radius.value), width = Number(this.p.width.value);
+    if (kRadiusKinds.has(kind) && this.p.radius.value !== "" && Number.isFinite(radius)) e.primitive.radius = radius;
+    if (kWidthKinds.has(kind) && this.p.width.value !== "" && Number.isFinite(width)) e.primitive.width = width;
+    this.p.name.value = "";
+    return e;
+  }
+
+  mapClick(lat, lon) {
+    const m = kMissionTools[this.tool];
+    if (!m) return;
+    const point = [round(lat), round(lon)];
+    if (m.kind.endsWith("point")) {
+      const e = this.missionElement(m.kind, [point]);
+      this.commit({ op: "add", into: this.into(), element: e }, `Added mission ${e.id} (${m.kind}).`);
+      return;
+    }
+    this.progress.push(point);
+    this.status("hint", `${this.progress.length} point(s): double-click (or Enter) ends the ${m.kind}, Esc cancels.`);
+    this.drawMap();
+  }
+
+  // Ends the line or area: the double-click's own clicks add the last point twice, so
+  // points within kDoubleClickPx of the one before are dropped.
+  finishShape() {
+    const m = kMissionTools[this.tool];
+    if (!m || m.kind.endsWith("point")) return;
+    const points = [];
+    for (const p of this.progress) {
+      const last = points[points.length - 1];
+      if (last) {
+        const [x0, y0] = this.map.toScreen(last[0], last[1]), [x1, y1] = this.map.toScreen(p[0], p[1]);
+        if (Math.hypot(x1 - x0, y1 - y0) < kDoubleClickPx) continue;
+      }
+      points.push(p);
+    }
+    if (points.length < pointsNeeded(m.kind)) {
+      this.progress = points;
+      this.status("hint", `A ${m.kind} needs at least ${pointsNeeded(m.kind)} points: ${points.length} so far.`);
+      this.drawMap();
+      return;
+    }
+    this.progress = [];
+    const e = this.missionElement(m.kind, points);
+    this.commit({ op: "add", into: this.into(), element: e }, `Added mission ${e.id} (${m.kind}, ${points.length} points).`);
+    this.drawMap();
+  }
+
+  addTransition() {
+    const id = this.takeId(kPrefix.transition);
+    this.commit({ op: "add", into: this.into(), element: { type: "transition", id } },
+                `Added transition ${id}: connect it with the input and output arc tools.`);
+  }
+
+  // A mission, transition or arc clicked (map or controller) while a tool wants one;
+  // true when the tool took it.
+  pickElement(hit) {
+    switch (this.tool) {
+      case "iarc": return this.arcEnd(hit, "mission", "transition");
+      case "oarc": return this.arcEnd(hit, "transition", "mission");
+      case "token": {
+        if (hit.kind !== "mission") return false;
+        const id = this.takeId(kPrefix.token);
+        this.commit({ op: "add", into: null, element: { type: "token", id, mission: hit.id } }, `Added token ${id} in mission ${hit.id}.`);
+        return true;
+      }
+      case "delete": this.deleteElement(hit); return true;
+      default: return false;
+    }
+  }
+
+  arcEnd(hit, firstKind, secondKind) {
+    if (!this.first) {
+      if (hit.kind !== firstKind) { this.status("hint", `First click a ${firstKind}.`); return true; }
+      this.first = hit;
+      this.status("hint", this.hint());
+      return true;
+    }
+    if (hit.kind !== secondKind) { this.status("hint", `Now click a ${secondKind}.`); return true; }
+    const [mission, transition] = firstKind === "mission" ? [this.first.id, hit.id] : [hit.id, this.first.id];
+    this.first = null;
+    if (this.tool === "iarc") {
+      const when = this.p.arcWhen.value;
+      const condition = when === "timer" ? { timer: Number(this.p.arcTimer.value) || 0 }
+        : { status: when, scope: this.p.arcScope.value };
+      const id = this.takeId(kPrefix.iarc);
+      this.commit({ op: "add", into: this.into(), element: { type: "iarc", id, mission, transition, condition, remove: this.p.arcRemove.value, clear: false } },
+                  `Added input arc ${id}: ${mission} -> ${transition}.`);
+    } else {
+      const id = this.takeId(kPrefix.oarc);
+      this.commit({ op: "add", into: this.into(), element: { type: "oarc", id, transition, mission } },
+                  `Added output arc ${id}: ${transition} -> ${mission}.`);
+    }
+    return true;
+  }
+
+  // Deleting what the draft adds takes its command out of the draft; deleting a live
+  // element adds `delete KIND ID` (Check then shows the cascade and the cancelled tasks).
+  deleteElement(hit) {
+    let kind = hit.kind, id = hit.id;
+    if (kind === "edge") {
+      const [arcKind, mission, transition] = hit.arc === "iarc" ? ["iarc", hit.from, hit.to] : ["oarc", hit.to, hit.from];
+      const inDraft = this.draft.commands().find((c) => c.op === "add" && c.element.type === arcKind && String(c.element.mission) === mission && String(c.element.transition) === transition);
+      if (inDraft) { this.draft.replace(inDraft, null); this.status("added", `Took ${arcKind} ${inDraft.element.id} out of the draft.`); return; }
+      const live = [...this.controller[arcKind + "s"].values()].find((a) => a.mission === mission && a.transition === transition);
+      if (!live) { this.status("hint", "That arc is not in the controller."); return; }
+      kind = arcKind; id = live.id;
+    }
+    const added = this.draft.commands().find((c) => c.op === "add" && c.element.type === kind && String(c.element.id) === id);
+    if (added) { this.draft.replace(added, null); this.status("added", `Took ${kind} ${id} out of the draft.`); return; }
+    this.commit({ op: "delete", kind, id }, `Added delete ${kind} ${id}: Check shows what it cancels.`);
+  }
+
+  // A point of a mission dragged: a mission the draft adds or updates gets its command
+  // changed; a live one gets one `update mission` (the whole primitive, that point moved).
+  dragPoint(id, index, [lat, lon]) {
+    const point = [round(lat), round(lon)];
+    const existing = this.draft.commands().find((c) => c.element && c.element.type === "mission" && String(c.element.id) === id && c.element.primitive && (c.op === "add" || c.op === "update"));
+    let element;
+    if (existing) element = structuredClone(existing.element);
+    else {
+      const live = this.controller.missions.get(id);
+      if (!live || !live.primitive) { this.status("refused", `Mission ${id} is not a primitive mission of the controller.`); return; }
+      if (live.primitive.signal != null) { this.status("refused", `Mission ${id} is placed at a signal: it has no point to move.`); return; }
+      element = { type: "mission", id, name: live.name, primitive: structuredClone(live.primitive) };
+    }
+    const old = element.primitive.points[index];
+    element.primitive.points[index] = old && old.length > 2 ? [...point, old[2]] : point;
+    const command = existing ? { op: existing.op, into: existing.into, element, replace: existing } : { op: "update", element };
+    this.commit(command, `${existing ? "Changed" : "Added update of"} mission ${id}: point ${index + 1} moved.`);
+  }
+
+  drawMap() {
+    drawDraftOnMap(this.map, this.draft.commands(), this.progress);
+  }
+
+  // --- files ---
+
+  // The draft as a new controller: allowed when it only adds (at the top level, or into
+  // composites it adds itself). Returns {text} or {error}.
+  asController() {
+    const commands = this.draft.commands();
+    const unreadable = this.draft.unreadable();
+    if (unreadable) return { error: unreadable };
+    const roots = [];
+    const composites = new Map();
+    for (const c of commands) {
+      if (c.op !== "add") return { error: `the draft ${c.op}s ${c.kind || c.element?.type || ""} ${c.id ?? c.element.id}: a controller can only be made of adds (save the patch instead)` };
+      const e = structuredClone(c.element);
+      if (e.type === "mission" && !e.primitive) composites.set(String(e.id), e);
+      if (c.into == null) roots.push(e);
+      else if (composites.has(String(c.into))) composites.get(String(c.into)).children.push(e);
+      else return { error: `the draft adds into '${c.into}', a composite of the live controller: save the patch instead` };
+    }
+    const order = ["transition", "iarc", "oarc", "mission", "token", "task"];
+    roots.sort((a, b) => order.indexOf(a.type) - order.indexOf(b.type));
+    return { text: roots.length ? `mcl {\n${roots.map((e) => `  ${elementText(e, "  ")}`).join("\n")}\n}\n` : "mcl {}\n" };
+  }
+
+  // A .csl file into the draft: a patch as it is; a controller as one add per element.
+  loadText(text) {
+    const doc = readDocument(text);
+    if (!doc.ok) { this.status("refused", `Not loaded: line ${doc.line}: ${doc.error}.`); return; }
+    if (doc.kind === "rpl") this.draft.set(text);
+    else this.draft.set(doc.items.length ? `rpl {\n${doc.items.map((e) => `  add ${elementText(e, "  ")}`).join("\n")}\n}\n` : "rpl {}\n");
+    this.fillInto();
+    this.status("added", doc.kind === "rpl" ? "Loaded the patch into the draft." : `Loaded the controller into the draft: ${doc.items.length} add(s).`);
+  }
+}

@@ -6,7 +6,7 @@
 find_program(CSL_NODE node)
 if(CSL_NODE)
   add_test(NAME page_browser_test
-           COMMAND ${CMAKE_COMMAND} -E env CSLRUN=$<TARGET_FILE:cslrun>
+           COMMAND ${CMAKE_COMMAND} -E env CSLRUN=$<TARGET_FILE:cslrun> CSLC=$<TARGET_FILE:cslc>
                    ${CSL_NODE} --test ${CMAKE_CURRENT_SOURCE_DIR}/page.test.mjs
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 else()

@@ -3,11 +3,14 @@
 //   CSLRUN=build/tools/cslrun/cslrun node --test tests/page/page.test.mjs
 import { describe, test, before, after } from "node:test";
 import assert from "node:assert/strict";
-import { readdirSync } from "node:fs";
-import { launchBrowser, makeUsers, startServer, tempDir, source, join, rmSync } from "./harness.mjs";
+import { readdirSync, readFileSync } from "node:fs";
+import { spawnSync } from "node:child_process";
+import { launchBrowser, makeUsers, startServer, tempDir, source, join, rmSync, writeFileSync } from "./harness.mjs";
 
 const cslrun = process.env.CSLRUN;
 assert.ok(cslrun, "set CSLRUN to the cslrun binary");
+const cslc = process.env.CSLC;
+assert.ok(cslc, "set CSLC to the cslc binary");
 
 const fig5 = ["--fleet", join(source, "examples/fleets/two-uavs.xml"),
               "--initial", join(source, "examples/fig5-constrained-concurrency.xml"), "--speed", "5"];
@@ -20,7 +23,7 @@ const servers = [];
 
 before(async () => {
   dir = tempDir();
-  users = makeUsers(cslrun, dir, [["viewer", "viewer"], ["ann", "operator"], ["zed", "operator", "--scope", "Z"]]);
+  users = makeUsers(cslrun, dir, [["viewer", "viewer"], ["ann", "operator"], ["zed", "operator", "--scope", "Z"], ["ada", "admin"]]);
   browser = await launchBrowser();
 });
 
@@ -53,6 +56,39 @@ async function finish({ server, page, errors, context }) {
 async function typePatch(page, text) {
   await page.fill("#patch-editor", text);
 }
+
+// --- the graphical editor ---
+
+// A click at a fraction of #map's width and height.
+async function clickMap(page, fx, fy, { double = false } = {}) {
+  const box = await page.locator("#map").boundingBox();
+  const x = box.x + box.width * fx, y = box.y + box.height * fy;
+  if (double) await page.mouse.dblclick(x, y);
+  else await page.mouse.click(x, y);
+}
+
+// Check, and what it said: {state, errors: [diagnostic texts], text}.
+async function checkDraft(page) {
+  await page.click("#patch-check");
+  await page.waitForSelector("#patch-result:is(.result-checked, .result-warned, .result-refused)");
+  return page.evaluate(() => ({
+    state: document.querySelector("#patch-result").dataset.state,
+    errors: [...document.querySelectorAll("#patch-result li.diag-error")].map((li) => li.textContent),
+    text: document.querySelector("#patch-result").textContent,
+  }));
+}
+
+// What `cslc to-text` prints for a text.
+function cslcToText(text) {
+  const file = join(dir, `draft-${process.pid}-${Math.random().toString(36).slice(2)}.csl`);
+  writeFileSync(file, text);
+  const r = spawnSync(cslc, ["to-text", file], { encoding: "utf8" });
+  assert.equal(r.status, 0, r.stderr);
+  return r.stdout;
+}
+
+const controllerXml = (page) => page.evaluate(async () => (await fetch("/api/v1/documents/controller.xml")).text());
+const idsOf = (xml) => [...xml.matchAll(/<(MISSION mid|TRANSITION id|IARC id|OARC id|TOKEN mid="[^"]*" id)="([^"]*)"/g)].map((m) => `${m[1].split(" ")[0]}:${m[2]}`).sort();
 
 // Two at a time: each has its own server and browser context. Each wait is bounded
 // (kWait), each test by kTestTimeout, all of them by the suite's timeout.
@@ -188,6 +224,75 @@ test("an operator sees its scope, and a patch outside it gets the server's refus
   await page.waitForSelector("#patch-gutter .diag-error[data-line='2']");
   const patches = await page.evaluate(async () => (await (await fetch("/api/v1/patches")).json()).patches);
   assert.deepEqual(patches, []);
+  await finish(run);
+});
+
+test("as an admin: the visit point tool and a click in the map put an add mission command in the draft, and Check shows no error", { timeout: kTestTimeout }, async () => {
+  const run = await open(fig5, "ada");
+  const { page } = run;
+  await page.waitForSelector("#map [data-mission-id='1']", { state: "attached" });
+  await page.click("#tool-visit-point");
+  await clickMap(page, 0.5, 0.5);
+  const draft = await page.inputValue("#patch-editor");
+  assert.match(draft, /^rpl \{\n  add mission visit1 = visit point \(-?\d+(\.\d+)?, -?\d+(\.\d+)?\);\n\}\n$/);
+  const checked = await checkDraft(page);
+  assert.notEqual(checked.state, "refused", checked.text);
+  assert.deepEqual(checked.errors, []);
+  assert.match(checked.text, /added MISSION visit1/);
+  await finish(run);
+});
+
+test("a visit line of three clicks, a transition and two arcs that start it after a visit point is done: the draft is what cslc to-text prints, Check does not warn, Apply makes exactly those elements", { timeout: kTestTimeout }, async () => {
+  const run = await open(fig5, "ann");
+  const { page } = run;
+  await page.waitForSelector("#map [data-mission-id='1']", { state: "attached" });
+  const before = idsOf(await controllerXml(page));
+  await page.click("#tool-visit-point");
+  await clickMap(page, 0.3, 0.3);
+  await page.click("#tool-visit-line");
+  await clickMap(page, 0.6, 0.2);
+  await clickMap(page, 0.7, 0.3);
+  await clickMap(page, 0.8, 0.2, { double: true });
+  await page.click("#tool-transition");
+  await page.waitForSelector("#net [data-transition-id='t1']");
+  // The input arc: the draft's visit point on the map, then the transition in the net.
+  await page.selectOption("#arc-when", "done");
+  await page.click("#tool-iarc");
+  await page.click("#map circle.draft-handle[data-draft-mission-id='visit1']");
+  await page.locator("#net [data-transition-id='t1']").dispatchEvent("click");
+  await page.click("#tool-oarc");
+  await page.locator("#net [data-transition-id='t1']").dispatchEvent("click");
+  await page.locator("#map path.draft-mission[data-draft-mission-id='line1']").dispatchEvent("click");
+  await page.click("#tool-token");
+  await page.locator("#net [data-mission-id='visit1']").dispatchEvent("click");
+  const draft = await page.inputValue("#patch-editor");
+  const lines = draft.split("\n");
+  assert.match(lines[1], /^  add mission visit1 = visit point \([^)]*\);$/);
+  assert.match(lines[2], /^  add mission line1 = visit line \([^)]*\) \([^)]*\) \([^)]*\);$/, "three points");
+  assert.deepEqual(lines.slice(3), ["  add transition t1;", "  add iarc a1: visit1 -> t1 when done scope task remove one;",
+                                    "  add oarc o1: t1 -> line1;", "  add token k1 in visit1;", "}", ""]);
+  assert.equal(cslcToText(draft), draft, "the draft is in the canonical text syntax");
+  const checked = await checkDraft(page);
+  assert.equal(checked.state, "checked", checked.text);
+  // Undo takes the token out, redo puts it back.
+  await page.click("#draft-undo");
+  assert.doesNotMatch(await page.inputValue("#patch-editor"), /token/);
+  await page.click("#draft-redo");
+  assert.equal(await page.inputValue("#patch-editor"), draft);
+  // Saved as a new controller (the draft only adds): cslc reads it back unchanged.
+  const [download] = await Promise.all([page.waitForEvent("download"), page.click("#draft-save-mcl")]);
+  const saved = readFileSync(await download.path(), "utf8");
+  assert.match(saved, /^mcl \{\n  transition t1;\n/);
+  assert.equal(cslcToText(saved), saved);
+  await page.click("#patch-apply");
+  await page.waitForSelector("#patch-result.result-applied");
+  const after = idsOf(await controllerXml(page));
+  assert.deepEqual(after, [...before, "IARC:a1", "MISSION:line1", "MISSION:visit1", "OARC:o1", "TOKEN:k1", "TRANSITION:t1"].sort());
+  // The fleet flies them: the token's task is given to a vehicle.
+  await page.waitForSelector("#tasks [data-task-id='k1']:is([data-status='assigned'], [data-status='done'])");
+  // Loaded from the file, the controller comes back as one add per element.
+  await page.setInputFiles("#draft-load", await download.path());
+  assert.match(await page.inputValue("#patch-editor"), /^rpl \{\n  add transition t1;\n  add iarc a1: visit1 -> t1/);
   await finish(run);
 });
 });

@@ -212,7 +212,7 @@ test("a viewer has no Apply", { timeout: kTestTimeout }, async () => {
   await finish(run);
 });
 
-test("an operator sees its scope, and a patch outside it gets the server's refusal shown", { timeout: kTestTimeout }, async () => {
+test("an operator sees its scope, a patch outside it gets the server's refusal shown, and a gesture outside it is refused on the page", { timeout: kTestTimeout }, async () => {
   const run = await open(zones, "zed");
   const { page } = run;
   await page.waitForSelector("#net [data-composite][data-mission-id='Z'].in-scope");
@@ -224,6 +224,23 @@ test("an operator sees its scope, and a patch outside it gets the server's refus
   await page.waitForSelector("#patch-gutter .diag-error[data-line='2']");
   const patches = await page.evaluate(async () => (await (await fetch("/api/v1/patches")).json()).patches);
   assert.deepEqual(patches, []);
+  // Drawing: into Z (proposed) is inside the scope; the top level and mission 7 are not,
+  // and the page refuses those gestures with the reason, the draft unchanged.
+  await page.click("#draft-new");
+  assert.equal(await page.inputValue("#draw-into"), "Z");
+  await page.click("#tool-visit-point");
+  await clickMap(page, 0.4, 0.4);
+  const draft = await page.inputValue("#patch-editor");
+  assert.match(draft, /^rpl \{\n  add into Z: mission visit1 = visit point \([^)]*\);\n\}\n$/);
+  assert.notEqual((await checkDraft(page)).state, "refused");
+  await page.selectOption("#draw-into", "");
+  await clickMap(page, 0.6, 0.4);
+  await page.waitForSelector("#draw-status[data-state='refused']");
+  assert.match(await page.textContent("#draw-status"), /added at the top level, outside your scope \(Z\)/);
+  await page.click("#tool-delete");
+  await page.click("#map circle.mission[data-mission-id='7']");
+  assert.match(await page.textContent("#draw-status"), /mission '7' is outside your scope \(Z\)/);
+  assert.equal(await page.inputValue("#patch-editor"), draft, "nothing refused reached the draft");
   await finish(run);
 });
 
@@ -293,6 +310,57 @@ test("a visit line of three clicks, a transition and two arcs that start it afte
   // Loaded from the file, the controller comes back as one add per element.
   await page.setInputFiles("#draft-load", await download.path());
   assert.match(await page.inputValue("#patch-editor"), /^rpl \{\n  add transition t1;\n  add iarc a1: visit1 -> t1/);
+  await finish(run);
+});
+
+test("dragging the point of a running visit point puts one update in the draft, and Apply keeps its task and vehicle; deleting a mission that feeds an arc shows the cascade and the cancelled tasks at Check", { timeout: kTestTimeout }, async () => {
+  const run = await open(fig5, "ann");
+  const { page } = run;
+  await page.waitForSelector("[data-task-id]");
+  page.on("dialog", (d) => d.accept());
+  await typePatch(page, "rpl {\n  add mission P = visit point (35.71, -120.77);\n  add token p1 in P;\n}\n");
+  await page.click("#patch-apply");
+  await page.waitForSelector("#tasks [data-task-id='p1'][data-status='assigned']");
+  const taskOf = (id) => page.evaluate(async (id) => (await (await fetch("/api/v1/state")).json()).tasks.find((t) => t.id === id), id);
+  const agent = (await taskOf("p1")).agent;
+  assert.ok(agent);
+  await page.click("#draft-new");
+  // Dragged twice: still one update, with the last place.
+  const drag = async (dx, dy) => {
+    const box = await page.locator("#map circle.mission[data-mission-id='P']").boundingBox();
+    const x = box.x + box.width / 2, y = box.y + box.height / 2;
+    await page.mouse.move(x, y);
+    await page.mouse.down();
+    await page.mouse.move(x + dx / 2, y + dy / 2, { steps: 3 });
+    await page.mouse.move(x + dx, y + dy, { steps: 3 });
+    await page.mouse.up();
+  };
+  await drag(40, -30);
+  const first = await page.inputValue("#patch-editor");
+  await drag(60, -30);
+  const draft = await page.inputValue("#patch-editor");
+  assert.notEqual(draft, first);
+  assert.match(draft, /^rpl \{\n  update mission P = visit point \(-?[\d.]+, -?[\d.]+\);\n\}\n$/);
+  assert.equal(cslcToText(draft), draft);
+  const [, lat, lon] = /\(([-\d.]+), ([-\d.]+)\)/.exec(draft).map(Number);
+  assert.ok(lat > 35.71 && lon > -120.77, `moved north-east: ${lat}, ${lon}`);
+  await page.click("#patch-apply");
+  await page.waitForSelector("#patch-result.result-applied");
+  const moved = await page.evaluate(async () => (await (await fetch("/api/v1/state")).json()).controller.missions.find((m) => m.id === "P"));
+  assert.deepEqual(moved.points[0].slice(0, 2), [lat, lon]);
+  const task = await taskOf("p1");
+  assert.equal(task.mission, "P", "the task is kept");
+  assert.equal(task.agent, agent, "and so is its vehicle");
+  // Deleting mission 1 (it feeds T1's input arc): the report shows the cascade and the
+  // tasks it cancels before anything is applied.
+  await page.click("#draft-new");
+  await page.click("#tool-delete");
+  await page.locator("#map path.mission[data-mission-id='1']").dispatchEvent("click");
+  assert.equal(await page.inputValue("#patch-editor"), "rpl {\n  delete mission 1;\n}\n");
+  const checked = await checkDraft(page);
+  assert.equal(checked.state, "warned", checked.text);
+  assert.match(checked.text, /IARC A1 \(cascade\)/);
+  assert.match(checked.text, /cancelled tasks: 1, 2/);
   await finish(run);
 });
 });

@@ -67,6 +67,20 @@ async function clickMap(page, fx, fy, { double = false } = {}) {
   else await page.mouse.click(x, y);
 }
 
+// A click on an element of the controller's drawing. The drawing is replaced when the run
+// changes (every 0.5 s at most): a click on a node just replaced is lost, so it is
+// clicked again until the editor's status says it was taken.
+async function clickNet(page, selector) {
+  for (let attempt = 0; attempt < 5; ++attempt) {
+    const before = await page.textContent("#draw-status");
+    await page.locator(`#net ${selector}`).dispatchEvent("click");
+    const taken = await page.waitForFunction((b) => document.querySelector("#draw-status").textContent !== b, before, { timeout: 2000 })
+      .then(() => true, () => false);
+    if (taken) return;
+  }
+  assert.fail(`the click on ${selector} was never taken`);
+}
+
 // Check, and what it said: {state, errors: [diagnostic texts], text}.
 async function checkDraft(page) {
   await page.click("#patch-check");
@@ -244,7 +258,7 @@ test("an operator sees its scope, a patch outside it gets the server's refusal s
   await finish(run);
 });
 
-test("as an admin: the visit point tool and a click in the map put an add mission command in the draft, and Check shows no error", { timeout: kTestTimeout }, async () => {
+test("as an admin: the visit point tool and a click in the map put an add mission command in the draft, and Check shows no error; a mission typed into the draft is drawn", { timeout: kTestTimeout }, async () => {
   const run = await open(fig5, "ada");
   const { page } = run;
   await page.waitForSelector("#map [data-mission-id='1']", { state: "attached" });
@@ -256,6 +270,11 @@ test("as an admin: the visit point tool and a click in the map put an add missio
   assert.notEqual(checked.state, "refused", checked.text);
   assert.deepEqual(checked.errors, []);
   assert.match(checked.text, /added MISSION visit1/);
+  // The drawing follows the text: a mission typed into the draft is drawn, and the next
+  // proposed id skips it.
+  await typePatch(page, draft.replace("}\n", "  add mission visit2 = visit point (35.71, -120.77);\n}\n"));
+  await page.waitForSelector("#map circle.draft-handle[data-draft-mission-id='visit2']");
+  assert.equal(await page.getAttribute("#draw-id", "placeholder"), "visit3");
   await finish(run);
 });
 
@@ -276,12 +295,12 @@ test("a visit line of three clicks, a transition and two arcs that start it afte
   await page.selectOption("#arc-when", "done");
   await page.click("#tool-iarc");
   await page.click("#map circle.draft-handle[data-draft-mission-id='visit1']");
-  await page.locator("#net [data-transition-id='t1']").dispatchEvent("click");
+  await clickNet(page, "[data-transition-id='t1']");
   await page.click("#tool-oarc");
-  await page.locator("#net [data-transition-id='t1']").dispatchEvent("click");
+  await clickNet(page, "[data-transition-id='t1']");
   await page.locator("#map path.draft-mission[data-draft-mission-id='line1']").dispatchEvent("click");
   await page.click("#tool-token");
-  await page.locator("#net [data-mission-id='visit1']").dispatchEvent("click");
+  await clickNet(page, "[data-mission-id='visit1']");
   const draft = await page.inputValue("#patch-editor");
   const lines = draft.split("\n");
   assert.match(lines[1], /^  add mission visit1 = visit point \([^)]*\);$/);

@@ -35,10 +35,11 @@ export class MapView {
     this.draftLayer = this.world.append("g").attr("class", "draft");
     this.pointLayer = this.svg.append("g").attr("class", "points");
     this.draftScreen = this.svg.append("g").attr("class", "draft-screen");
-    // click(lat, lon, event), dblclick(lat, lon, event), mission(id) -> true when taken,
+    // click(lat, lon, event), dblclick(lat, lon, event), mission(id, event) and
+    // vehicle(event) -> true when taken,
     // drag(missionId, pointIndex, [lat, lon]) at the end of a drag, screen() after each
     // redraw of the screen layers.
-    this.hooks = { click: null, dblclick: null, mission: null, drag: null, screen: null };
+    this.hooks = { click: null, dblclick: null, mission: null, vehicle: null, drag: null, screen: null };
     this.vehicleLayer = this.svg.append("g").attr("class", "vehicles");
     this.scaleBar = this.svg.append("g").attr("class", "scale-bar");
     this.userMoved = false;  // until the user pans or zooms, the map fits what there is
@@ -86,7 +87,7 @@ export class MapView {
   // A mission clicked: the editor's tool takes it first, else it selects.
   missionClicked(e, id) {
     e.stopPropagation();
-    if (this.hooks.mission && this.hooks.mission(id)) return;
+    if (this.hooks.mission && this.hooks.mission(id, e)) return;
     this.model.select(id);
   }
 
@@ -261,7 +262,10 @@ export class MapView {
       const e = enter.append("g").attr("class", "vehicle").attr("data-map-vehicle-id", (v) => v.id);
       e.append("path").attr("class", "icon").attr("d", "M0,-11L7,8L0,4L-7,8Z");
       e.append("text").attr("class", "label").attr("x", 10).attr("y", -8);
-      e.on("click", (ev, v) => { ev.stopPropagation(); this.model.follow(v.id); });
+      e.on("click", (ev, v) => {
+        ev.stopPropagation();
+        if (!(this.hooks.vehicle && this.hooks.vehicle(ev))) this.model.follow(v.id);
+      });
       return e;
     });
     g.attr("transform", (v) => {

@@ -43,7 +43,10 @@ export class Tools {
     }
     map.hooks.click = (lat, lon, e) => this.mapClick(lat, lon, e);
     map.hooks.dblclick = () => this.finishShape();
-    map.hooks.mission = (id) => this.pickElement({ kind: "mission", id });
+    // While a mission is being drawn, a click on a mission or a vehicle is a click in
+    // the map (a point placed there).
+    map.hooks.mission = (id, e) => (this.drawsMission() ? (this.mapClick(...map.latLonOf(e)), true) : this.pickElement({ kind: "mission", id }));
+    map.hooks.vehicle = (e) => (this.drawsMission() ? (this.mapClick(...map.latLonOf(e)), true) : false);
     map.hooks.drag = (id, index, ll) => this.dragPoint(id, index, ll);
     map.hooks.screen = () => this.drawMap();
     net.extraDot = () => draftDot(this.draft.commands());
@@ -108,9 +111,13 @@ export class Tools {
     this.tool = this.tool === name ? null : name;
     for (const [n, b] of Object.entries(this.p.buttons)) b.classList.toggle("active", n === this.tool);
     this.map.svg.classed("drawing", this.tool != null);
+    // The map stops fitting itself to the run: it must not move under a drawing.
+    if (this.tool) this.map.userMoved = true;
     this.status("hint", this.hint());
     this.propose();
   }
+
+  drawsMission() { return kMissionTools[this.tool] != null; }
 
   hint() {
     const m = kMissionTools[this.tool];

@@ -1,5 +1,7 @@
 // Takes the screenshots of the operator page in docs/ (README.md shows them): Figure 5
-// on two simulated UAVs, a patch applied, a delete checked (its report warns).
+// on two simulated UAVs, a patch applied, a delete checked (its report warns), a patch
+// drawn with the tools (a visit point, a visit line, a transition and its arcs), a point
+// dragged (one update).
 //   CSLRUN=build/driver/cslrun/cslrun node tests/page/screenshots.mjs [OUT_DIR]   (default docs)
 import { launchBrowser, makeUsers, startServer, tempDir, source, join, rmSync } from "./harness.mjs";
 
@@ -33,6 +35,50 @@ try {
   await page.click("#patch-check");
   await page.waitForSelector("#patch-result.result-warned, #patch-result.result-checked");
   await page.locator("#editor-panel").screenshot({ path: join(outDir, "page-patch-check.png") });
+  // Drawing: the draft on the map and in the controller, dashed.
+  await page.click("#draft-new");
+  await page.click("#tool-visit-point");
+  // Measured after the tool's button was clicked (clicking it may scroll the page).
+  const box = await page.locator("#map").boundingBox();
+  const at = (fx, fy) => [box.x + box.width * fx, box.y + box.height * fy];
+  await page.mouse.click(...at(0.25, 0.55));
+  await page.click("#tool-visit-line");
+  await page.mouse.click(...at(0.45, 0.45));
+  await page.mouse.click(...at(0.6, 0.55));
+  await page.mouse.dblclick(...at(0.75, 0.45));
+  await page.click("#tool-transition");
+  await page.waitForSelector("#net [data-transition-id='t1']");
+  await page.click("#tool-iarc");
+  await page.click("#map circle.draft-handle[data-draft-mission-id='visit1']");
+  const clickNet = async (selector) => {
+    for (let i = 0; i < 5; ++i) {
+      const before = await page.textContent("#draw-status");
+      await page.locator(`#net ${selector}`).dispatchEvent("click");
+      if (await page.waitForFunction((b) => document.querySelector("#draw-status").textContent !== b, before, { timeout: 2000 }).then(() => true, () => false)) return;
+    }
+  };
+  await clickNet("[data-transition-id='t1']");
+  await page.click("#tool-oarc");
+  await clickNet("[data-transition-id='t1']");
+  await page.locator("#map path.draft-mission[data-draft-mission-id='line1']").dispatchEvent("click");
+  await page.click("#patch-check");
+  await page.waitForSelector("#patch-result.result-warned, #patch-result.result-checked");
+  await page.waitForTimeout(1200);  // the controller drawn with the whole draft
+  await page.locator("#layout").screenshot({ path: join(outDir, "page-draw.png") });
+  // A point dragged: one update of mission 4 in the draft.
+  await page.click("#draft-new");
+  await page.click("#tool-visit-point");
+  await page.click("#tool-visit-point");  // no tool: a click selects, a drag moves
+  const point = await page.locator("#map circle.mission[data-mission-id='4']").boundingBox();
+  const [x, y] = [point.x + point.width / 2, point.y + point.height / 2];
+  await page.mouse.move(x, y);
+  await page.mouse.down();
+  await page.mouse.move(x + 40, y + 30, { steps: 5 });
+  await page.mouse.up();
+  await page.click("#patch-check");
+  await page.waitForSelector("#patch-result.result-warned, #patch-result.result-checked");
+  await page.waitForTimeout(1200);
+  await page.locator("#layout").screenshot({ path: join(outDir, "page-draw-drag.png") });
   console.log(`screenshots in ${outDir}`);
 } finally {
   await browser.close();

@@ -258,33 +258,29 @@ test("an operator sees its scope, a patch outside it gets the server's refusal s
   await finish(run);
 });
 
-test("as an admin: the visit point tool and a click in the map put an add mission command in the draft, and Check shows no error; a mission typed into the draft is drawn", { timeout: kTestTimeout }, async () => {
+// The issue's "Checked by" first, then a whole net drawn in the same page (one server).
+test("as an admin: the visit point tool and a click in the middle of the map put an add mission command in the draft and Check shows no error; a mission typed into the text is drawn; " +
+     "a visit line of three clicks, a transition and two arcs that start it after the visit point is done are what cslc to-text prints, Check does not warn, Apply makes exactly those elements", { timeout: kTestTimeout }, async () => {
   const run = await open(fig5, "ada");
-  const { page } = run;
-  await page.waitForSelector("#map [data-mission-id='1']", { state: "attached" });
-  await page.click("#tool-visit-point");
-  await clickMap(page, 0.5, 0.5);
-  const draft = await page.inputValue("#patch-editor");
-  assert.match(draft, /^rpl \{\n  add mission visit1 = visit point \(-?\d+(\.\d+)?, -?\d+(\.\d+)?\);\n\}\n$/);
-  const checked = await checkDraft(page);
-  assert.notEqual(checked.state, "refused", checked.text);
-  assert.deepEqual(checked.errors, []);
-  assert.match(checked.text, /added MISSION visit1/);
-  // The drawing follows the text: a mission typed into the draft is drawn, and the next
-  // proposed id skips it.
-  await typePatch(page, draft.replace("}\n", "  add mission visit2 = visit point (35.71, -120.77);\n}\n"));
-  await page.waitForSelector("#map circle.draft-handle[data-draft-mission-id='visit2']");
-  assert.equal(await page.getAttribute("#draw-id", "placeholder"), "visit3");
-  await finish(run);
-});
-
-test("a visit line of three clicks, a transition and two arcs that start it after a visit point is done: the draft is what cslc to-text prints, Check does not warn, Apply makes exactly those elements", { timeout: kTestTimeout }, async () => {
-  const run = await open(fig5, "ann");
   const { page } = run;
   await page.waitForSelector("#map [data-mission-id='1']", { state: "attached" });
   const before = idsOf(await controllerXml(page));
   await page.click("#tool-visit-point");
-  await clickMap(page, 0.3, 0.3);
+  await clickMap(page, 0.5, 0.5);
+  const point = await page.inputValue("#patch-editor");
+  assert.match(point, /^rpl \{\n  add mission visit1 = visit point \(-?\d+(\.\d+)?, -?\d+(\.\d+)?\);\n\}\n$/);
+  const pointCheck = await checkDraft(page);
+  assert.notEqual(pointCheck.state, "refused", pointCheck.text);
+  assert.deepEqual(pointCheck.errors, []);
+  assert.match(pointCheck.text, /added MISSION visit1/);
+  // The drawing follows the text: a mission typed into the draft is drawn, and the next
+  // proposed id skips it.
+  await typePatch(page, point.replace("}\n", "  add mission visit2 = visit point (35.71, -120.77);\n}\n"));
+  await page.waitForSelector("#map circle.draft-handle[data-draft-mission-id='visit2']");
+  assert.equal(await page.getAttribute("#draw-id", "placeholder"), "visit3");
+  // Undone back to the visit point alone, the drawing goes on from there.
+  await page.click("#draft-undo");
+  assert.equal(await page.inputValue("#patch-editor"), point);
   await page.click("#tool-visit-line");
   await clickMap(page, 0.6, 0.2);
   await clickMap(page, 0.7, 0.3);

@@ -15,3 +15,12 @@ else()
            COMMAND ${CMAKE_COMMAND} -E false)
 endif()
 set_tests_properties(page_browser_test PROPERTIES TIMEOUT 180 LABELS browser)
+
+# The page's text syntax writer and reader against cslc's (no browser, a second or two).
+if(CSL_NODE)
+  add_test(NAME page_rpl_text_test
+           COMMAND ${CMAKE_COMMAND} -E env CSLC=$<TARGET_FILE:cslc>
+                   ${CSL_NODE} --no-warnings --test ${CMAKE_CURRENT_SOURCE_DIR}/rpl-text.test.mjs
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(page_rpl_text_test PROPERTIES TIMEOUT 60)
+endif()

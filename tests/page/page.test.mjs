@@ -320,29 +320,29 @@ test("as an admin: the visit point tool and a click in the middle of the map put
   await page.waitForSelector("#patch-result.result-applied");
   const after = idsOf(await controllerXml(page));
   assert.deepEqual(after, [...before, "IARC:a1", "MISSION:line1", "MISSION:visit1", "OARC:o1", "TOKEN:k1", "TRANSITION:t1"].sort());
-  // The fleet flies them: the token's task is given to a vehicle.
-  await page.waitForSelector("#tasks [data-task-id='k1']:is([data-status='assigned'], [data-status='done'])");
+  // The engine made the token's task (given to a vehicle by the CCS when one is free).
+  await page.waitForSelector("#tasks [data-task-id='k1']");
   // Loaded from the file, the controller comes back as one add per element.
   await page.setInputFiles("#draft-load", await download.path());
-  assert.match(await page.inputValue("#patch-editor"), /^rpl \{\n  add transition t1;\n  add iarc a1: visit1 -> t1/);
+  await page.waitForFunction(() => document.querySelector("#patch-editor").value.startsWith("rpl {\n  add transition t1;\n  add iarc a1: visit1 -> t1"));
   await finish(run);
 });
 
-test("dragging the point of a running visit point puts one update in the draft, and Apply keeps its task and vehicle; deleting a mission that feeds an arc shows the cascade and the cancelled tasks at Check", { timeout: kTestTimeout }, async () => {
+test("dragging a point of a running mission puts one update in the draft, and Apply keeps its tasks and their vehicles; deleting a mission that feeds an arc shows the cascade and the cancelled tasks at Check", { timeout: kTestTimeout }, async () => {
   const run = await open(fig5, "ann");
   const { page } = run;
-  await page.waitForSelector("[data-task-id]");
-  page.on("dialog", (d) => d.accept());
-  await typePatch(page, "rpl {\n  add mission P = visit point (35.71, -120.77);\n  add token p1 in P;\n}\n");
-  await page.click("#patch-apply");
-  await page.waitForSelector("#tasks [data-task-id='p1'][data-status='assigned']");
-  const taskOf = (id) => page.evaluate(async (id) => (await (await fetch("/api/v1/state")).json()).tasks.find((t) => t.id === id), id);
-  const agent = (await taskOf("p1")).agent;
-  assert.ok(agent);
-  await page.click("#draft-new");
-  // Dragged twice: still one update, with the last place.
+  // Mission 1, Figure 5's border (a visit line): tasks 1 and 2, flown from the start.
+  await page.waitForSelector("#tasks [data-task-id='2'][data-status='assigned']");
+  const tasks = () => page.evaluate(async () => (await (await fetch("/api/v1/state")).json()).tasks
+    .filter((t) => t.mission === "1").map((t) => `${t.id}:${t.agent}`).sort());
+  const before = await tasks();
+  assert.equal(before.length, 2);
+  // Selected, its points get handles; the first one dragged twice: still one update,
+  // with the last place.
+  await page.locator("#map path.mission[data-mission-id='1']").dispatchEvent("click");
+  const handle = "#map circle.draft-handle[data-handle='1:0']";
   const drag = async (dx, dy) => {
-    const box = await page.locator("#map circle.mission[data-mission-id='P']").boundingBox();
+    const box = await page.locator(handle).boundingBox();
     const x = box.x + box.width / 2, y = box.y + box.height / 2;
     await page.mouse.move(x, y);
     await page.mouse.down();
@@ -352,20 +352,19 @@ test("dragging the point of a running visit point puts one update in the draft, 
   };
   await drag(40, -30);
   const first = await page.inputValue("#patch-editor");
-  await drag(60, -30);
+  await drag(20, -10);
   const draft = await page.inputValue("#patch-editor");
   assert.notEqual(draft, first);
-  assert.match(draft, /^rpl \{\n  update mission P = visit point \(-?[\d.]+, -?[\d.]+\);\n\}\n$/);
+  assert.match(draft, /^rpl \{\n  update mission 1 "Border" = visit line \(-?[\d.]+, -?[\d.]+\) \(35\.7, -120\.75\);\n\}\n$/);
   assert.equal(cslcToText(draft), draft);
   const [, lat, lon] = /\(([-\d.]+), ([-\d.]+)\)/.exec(draft).map(Number);
-  assert.ok(lat > 35.71 && lon > -120.77, `moved north-east: ${lat}, ${lon}`);
+  assert.ok(lat > 35.7 && lon > -120.79, `moved north-east: ${lat}, ${lon}`);
+  page.on("dialog", (d) => d.accept());
   await page.click("#patch-apply");
   await page.waitForSelector("#patch-result.result-applied");
-  const moved = await page.evaluate(async () => (await (await fetch("/api/v1/state")).json()).controller.missions.find((m) => m.id === "P"));
+  const moved = await page.evaluate(async () => (await (await fetch("/api/v1/state")).json()).controller.missions.find((m) => m.id === "1"));
   assert.deepEqual(moved.points[0].slice(0, 2), [lat, lon]);
-  const task = await taskOf("p1");
-  assert.equal(task.mission, "P", "the task is kept");
-  assert.equal(task.agent, agent, "and so is its vehicle");
+  assert.deepEqual(await tasks(), before, "the tasks are kept, each with its vehicle");
   // Deleting mission 1 (it feeds T1's input arc): the report shows the cascade and the
   // tasks it cancels before anything is applied.
   await page.click("#draft-new");

@@ -28,6 +28,7 @@ export class EditorView {
     this.diagnostics = [];   // [{line, severity, message}]
     this.lastCheck = null;   // {text, ok, warns}
     this.apply = null;       // the Apply button, when the user may apply
+    this.onApplied = null;   // (text) -> void, when a patch submitted from here was applied
     this.p.editor.addEventListener("input", () => this.render());
     this.p.editor.addEventListener("scroll", () => this.syncScroll());
     this.p.check.addEventListener("click", () => this.check());
@@ -132,6 +133,7 @@ export class EditorView {
       return;
     }
     this.pendingNumber = body.number;
+    this.pendingText = text;
     this.model.patches.set(body.number, { number: body.number, author: this.model.me?.name || "", status: "pending", submitted: this.model.live.time });
     this.model.emit("patches");
     this.result("submitted", el("p", { "data-patch-number": body.number }, `Submitted as patch ${body.number}: pending until the engine applies it.`));
@@ -146,6 +148,7 @@ export class EditorView {
          el("td", {}, p.time != null ? p.time.toFixed(2) : ""))));
     const mine = this.pendingNumber != null ? this.model.patches.get(this.pendingNumber) : null;
     if (mine && mine.status !== "pending") {
+      if (mine.status === "applied" && this.onApplied) this.onApplied(this.pendingText);
       this.result(mine.status, el("p", { "data-patch-number": mine.number },
         `Patch ${mine.number} ${mine.status}${mine.time != null ? ` at ${mine.time.toFixed(2)} s` : ""}.`),
         mine.diagnostics ? el("pre", {}, mine.diagnostics) : "");

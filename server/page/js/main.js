@@ -58,6 +58,8 @@ async function start() {
   }, { model, map: views.map, net: views.net, editor: views.editor, draft });
   window.cslPage = { model, views, stats, api, draft };
   wireDraftButtons(draft, views.tools);
+  // An applied draft is done: the next gesture starts a new one (Undo brings it back).
+  views.editor.onApplied = (text) => { if (draft.text() === text) draft.set("rpl {}\n"); };
 
   try {
     model.me = await api.me();

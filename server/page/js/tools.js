@@ -52,9 +52,12 @@ export class Tools {
     net.extraDot = () => draftDot(this.draft.commands());
     net.pick = (hit) => this.pickElement(hit);
     document.addEventListener("keydown", (e) => {
-      if (e.target === this.editor.p.editor || e.target.tagName === "INPUT") return;
+      if (["INPUT", "SELECT", "TEXTAREA"].includes(e.target.tagName)) return;
       if (e.key === "Escape") this.cancel("cancelled");
-      else if (e.key === "Enter" && this.progress.length) this.finishShape();
+      else if (e.key === "Enter" && this.progress.length) {
+        e.preventDefault();  // not also a click on the focused tool button
+        this.finishShape();
+      }
     });
     parts.arcWhen.addEventListener("change", () => this.showArcFields());
     model.on("controller", () => this.loadController());

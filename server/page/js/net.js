@@ -69,7 +69,15 @@ export class NetView {
       const extra = this.extraDot ? this.extraDot() : "";
       const dot = extra ? fetched.replace(/}\s*$/, `${extra}}\n`) : fetched;
       const start = performance.now();
-      const svg = viz.renderSVGElement(dot);
+      let svg;
+      try {
+        svg = viz.renderSVGElement(dot);
+      } catch (e) {
+        // A draft Graphviz cannot draw (the text is the operator's) leaves the live
+        // controller drawn.
+        if (dot === fetched) throw e;
+        svg = viz.renderSVGElement(fetched);
+      }
       svg.removeAttribute("width");
       svg.removeAttribute("height");
       this.element.replaceChildren(svg);

@@ -159,6 +159,7 @@ export class Tools {
   // Adds one command to the draft, unless the draft does not read or the operator's
   // scope refuses it: then the page says why and the draft stays as it was.
   commit(command, done) {
+    if (!this.model.me || this.model.me.role === "viewer") { this.status("refused", "Refused: drawing needs the operator or admin role."); return false; }
     const unreadable = this.draft.unreadable();
     if (unreadable) { this.status("refused", `Not added: ${unreadable}.`); return false; }
     const refusal = scopeRefusal(command, this.model.me, this.controller, this.draft.commands());

@@ -2,8 +2,8 @@
 // backdrop); Check (#patch-check) runs the server's dry run and shows the diagnostics at
 // their lines and the pre-patch report; Apply (#patch-apply, operators and admins only)
 // submits, asking for confirmation when the check warned; the result goes into
-// #patch-result, the history below it. A graphical editor (issue 17) can fill the text
-// with setText() and call check()/apply() like the buttons do.
+// #patch-result, the history below it. Its text is the draft the graphical editor
+// (draft.js, tools.js) writes into with setText().
 import { api } from "./api.js";
 import { highlightLines } from "./highlight.js";
 

@@ -1,7 +1,7 @@
 // What the page knows of the run, fed by the API and the event stream, and what the
 // operator has chosen (the selected mission, the followed vehicle, the time viewed).
 // Views subscribe to topics: "tasks", "vehicles", "controller", "patches", "selection",
-// "follow", "time", "view", "me". A graphical editor (issue 17) can subscribe the same way.
+// "follow", "time", "view", "me", and "draft" (the draft patch's text changed: draft.js).
 
 export const kStaleSeconds = 3;  // a vehicle whose last report is older is stale
 

@@ -247,6 +247,14 @@ test("an operator sees its scope, a patch outside it gets the server's refusal s
   const draft = await page.inputValue("#patch-editor");
   assert.match(draft, /^rpl \{\n  add into Z: mission visit1 = visit point \([^)]*\);\n\}\n$/);
   assert.notEqual((await checkDraft(page)).state, "refused");
+  // A composite added into Z groups what is drawn next.
+  await page.click("#tool-composite");
+  assert.equal(await page.inputValue("#draw-into"), "c1");
+  await clickMap(page, 0.5, 0.4);  // the visit point tool is still chosen
+  const grouped = await page.inputValue("#patch-editor");
+  assert.match(grouped, /\n  add into Z: mission c1 \{\}\n  add into c1: mission visit2 = visit point \([^)]*\);\n\}\n$/);
+  assert.equal(cslcToText(grouped), grouped);
+  assert.notEqual((await checkDraft(page)).state, "refused", "inside Z for the server too");
   await page.selectOption("#draw-into", "");
   await clickMap(page, 0.6, 0.4);
   await page.waitForSelector("#draw-status[data-state='refused']");
@@ -254,7 +262,7 @@ test("an operator sees its scope, a patch outside it gets the server's refusal s
   await page.click("#tool-delete");
   await page.click("#map circle.mission[data-mission-id='7']");
   assert.match(await page.textContent("#draw-status"), /mission '7' is outside your scope \(Z\)/);
-  assert.equal(await page.inputValue("#patch-editor"), draft, "nothing refused reached the draft");
+  assert.equal(await page.inputValue("#patch-editor"), grouped, "nothing refused reached the draft");
   await finish(run);
 });
 

@@ -49,7 +49,7 @@ async function start() {
   };
   const draft = new Draft(views.editor, model);
   const toolNames = ["visit-point", "visit-line", "sweep-area", "loiter-point", "patrol-line", "patrol-area",
-                     "transition", "iarc", "oarc", "token", "delete"];
+                     "transition", "iarc", "oarc", "token", "delete", "composite"];
   views.tools = new Tools({
     buttons: Object.fromEntries(toolNames.map((n) => [n, $(`tool-${n}`)])),
     id: $("draw-id"), name: $("draw-name"), radius: $("draw-radius"), width: $("draw-width"), into: $("draw-into"),

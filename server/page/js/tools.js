@@ -18,7 +18,7 @@ const kMissionTools = {
   "patrol-line": { kind: "patrol line", prefix: "patrol" },
   "patrol-area": { kind: "patrol area", prefix: "zone" },
 };
-const kPrefix = { transition: "t", iarc: "a", oarc: "o", token: "k" };
+const kPrefix = { transition: "t", iarc: "a", oarc: "o", token: "k", composite: "c" };
 const kRadiusKinds = new Set(["loiter point", "patrol line", "patrol area"]);
 const kWidthKinds = new Set(["sweep area", "patrol area"]);
 const kDoubleClickPx = 6;   // a point this close to the one before ends a line (the double-click's clicks)
@@ -111,6 +111,7 @@ export class Tools {
   choose(name) {
     this.cancel(null);
     if (name === "transition") { this.addTransition(); return; }
+    if (name === "composite") { this.addComposite(); return; }
     this.tool = this.tool === name ? null : name;
     for (const [n, b] of Object.entries(this.p.buttons)) b.classList.toggle("active", n === this.tool);
     this.map.svg.classed("drawing", this.tool != null);
@@ -225,6 +226,18 @@ export class Tools {
     const id = this.takeId(kPrefix.transition);
     this.commit({ op: "add", into: this.into(), element: { type: "transition", id } },
                 `Added transition ${id}: connect it with the input and output arc tools.`);
+  }
+
+  // A composite mission (empty) into the chosen one; "into" then chooses it, so what is
+  // drawn next is grouped in it.
+  addComposite() {
+    const id = this.takeId(kPrefix.composite);
+    const name = this.p.name.value.trim() || null;
+    this.p.name.value = "";
+    if (this.commit({ op: "add", into: this.into(), element: { type: "mission", id, name, children: [] } },
+                    `Added composite ${id}: what is drawn next goes into it ("into").`)) {
+      this.p.into.value = id;
+    }
   }
 
   // A mission, transition or arc clicked (map or controller) while a tool wants one;

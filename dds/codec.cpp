@@ -250,4 +250,24 @@ TaskReport decode(const TaskReportMsg& in) {
   return report;
 }
 
+void encode(const SignalWire& signal, SignalMsg& out) {
+  out.name = dup(signal.name);
+  out.value = signal.value;
+  out.has_point = signal.point.has_value();
+  out.lat = signal.point ? signal.point->lat : 0;
+  out.lon = signal.point ? signal.point->lon : 0;
+  out.source = dup(signal.source);
+  out.send_time = signal.send_time;
+}
+
+SignalWire decode(const SignalMsg& in) {
+  SignalWire signal;
+  signal.name = str(in.name);
+  signal.value = in.value;
+  if (in.has_point) signal.point = runtime::GeoPoint{in.lat, in.lon};
+  signal.source = str(in.source);
+  signal.send_time = in.send_time;
+  return signal;
+}
+
 }  // namespace csl::dds

@@ -23,19 +23,22 @@ std::unique_ptr<EnginePort> EnginePort::open(EnginePortOptions options, std::str
   auto resources = Reader<ResourceStateMsg>::open(*participant, kResourceStateType,
                                                   kResourceStateTopic, resource_state_qos(), error);
   if (!resources) return nullptr;
+  auto signals = SignalReader::open(*participant, options.log, error);
+  if (!signals) return nullptr;
   return std::unique_ptr<EnginePort>(new EnginePort(std::move(options), std::move(*participant),
                                                     std::move(*tasks), std::move(*reports),
-                                                    std::move(*resources)));
+                                                    std::move(*resources), std::move(signals)));
 }
 
 EnginePort::EnginePort(EnginePortOptions options, Participant participant,
                        Writer<TaskStateMsg> tasks, Reader<TaskReportMsg> reports,
-                       Reader<ResourceStateMsg> resources)
+                       Reader<ResourceStateMsg> resources, std::unique_ptr<SignalReader> signals)
     : options_(std::move(options)),
       participant_(std::move(participant)),
       task_writer_(std::move(tasks)),
       report_reader_(std::move(reports)),
       resource_reader_(std::move(resources)),
+      signals_(std::move(signals)),
       opened_(std::chrono::steady_clock::now()) {}
 
 void EnginePort::publish(const ir::TaskState& changed) {

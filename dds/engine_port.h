@@ -14,6 +14,8 @@
 //                     update) or no longer plans it. A hand-over goes assigned -> todo ->
 //                     assigned (docs/SEMANTICS.md section 3). The vehicles' Resource_State
 //                     (rt/csl/resource_state) is reported once per resource_period.
+// The port also owns the engine's reader of external signals (rt/csl/signal,
+// signal_reader.h), in its participant: signals() is one more signal source of the run.
 #include <chrono>
 #include <iosfwd>
 #include <map>
@@ -26,6 +28,7 @@
 #include "dds/codec.h"
 #include "dds/endpoint.h"
 #include "dds/entity.h"
+#include "dds/signal_reader.h"
 #include "runtime/engine/ccs_port.h"
 #include "sim/ccs/task_updates.h"
 
@@ -57,10 +60,13 @@ class EnginePort final : public runtime::CcsPort {
   // Vehicles alive now (their liveliness holds).
   [[nodiscard]] std::vector<std::string> live_vehicles() const;
   [[nodiscard]] const std::vector<VehicleLoss>& losses() const { return losses_; }
+  // The signals read on rt/csl/signal; it lives as long as the port.
+  [[nodiscard]] SignalReader& signals() { return *signals_; }
 
  private:
   EnginePort(EnginePortOptions options, Participant participant, Writer<TaskStateMsg> tasks,
-             Reader<TaskReportMsg> reports, Reader<ResourceStateMsg> resources);
+             Reader<TaskReportMsg> reports, Reader<ResourceStateMsg> resources,
+             std::unique_ptr<SignalReader> signals);
   void write_tasks();
   void read_reports();
   void decide(double now);
@@ -71,6 +77,7 @@ class EnginePort final : public runtime::CcsPort {
   Writer<TaskStateMsg> task_writer_;
   Reader<TaskReportMsg> report_reader_;
   Reader<ResourceStateMsg> resource_reader_;
+  std::unique_ptr<SignalReader> signals_;  // deleted before the participant
   std::chrono::steady_clock::time_point opened_, last_write_;
   std::map<std::string, ir::TaskRecord> tasks_;  // the whole Task_State, by id
   double now_ = 0;

@@ -10,6 +10,7 @@ inline constexpr const char* kTaskStateTopic = "rt/csl/task_state";
 inline constexpr const char* kResourceStateTopic = "rt/csl/resource_state";
 inline constexpr const char* kAgentMessageTopic = "rt/csl/ccs/agent_message";
 inline constexpr const char* kTaskReportTopic = "rt/csl/ccs/task_report";
+inline constexpr const char* kSignalTopic = "rt/csl/signal";
 
 // The default lease of a vehicle's liveliness (its heartbeat), wall seconds.
 inline constexpr double kDefaultLeaseSeconds = 1.5;
@@ -27,5 +28,11 @@ Qos agent_message_qos();
 // `lease_seconds`: every report asserts it; a vehicle that stops reporting for a lease is
 // not alive, and its instance shows NOT_ALIVE_NO_WRITERS to the engine.
 Qos task_report_qos(double lease_seconds);
+// External signals (docs/DDS.md, "Signals"): RELIABLE (a change must not be lost: it may
+// be the one sighting), TRANSIENT_LOCAL with KEEP_LAST 1 per name and the durability
+// service at the same depth, so that an engine started or restarted while a detector is
+// running reads the latest change of each signal it raised (a restarted engine skips
+// those it journaled before: dds/signal_reader.h).
+Qos signal_qos();
 
 }  // namespace csl::dds

@@ -18,6 +18,7 @@
 #include "dds/config.h"
 #include "dds/topics.h"
 #include "driver/command_line.h"
+#include "driver/cslfleet/signal_command.h"
 #include "sim/runner/sim_inputs.h"
 
 extern char** environ;
@@ -83,7 +84,8 @@ std::string describe_exit(int status) {
 
 int run_cslfleet(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
                  const std::atomic<bool>& stop, const std::string& vehicle_program) {
-  CLI::App app{"cslfleet: start and watch one cslvehicle process per vehicle of a fleet"};
+  CLI::App app{"cslfleet: start and watch one cslvehicle process per vehicle of a fleet; "
+               "publish external signals"};
   app.require_subcommand(1);
   Options o;
   o.vehicle_program = vehicle_program;
@@ -112,7 +114,10 @@ int run_cslfleet(int argc, const char* const* argv, std::ostream& out, std::ostr
   up->add_option("--cslvehicle", o.vehicle_program, "The cslvehicle program to start")
       ->check(CLI::ExistingFile);
   up->add_flag("--quiet,-q", o.quiet, "Vehicles print no status lines");
+  SignalCommand signal_command;
+  signal_command.add_to(app);
   if (auto code = parse_command_line(app, argc, argv, out, err)) return *code;
+  if (signal_command.chosen()) return signal_command.run(out, err);
 
   std::string error;
   auto fleet = sim_runner::read_fleet_file(o.fleet, o.turn_radius, error);

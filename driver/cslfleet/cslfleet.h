@@ -6,6 +6,8 @@
 // that dies (it is not restarted), and on `stop` (SIGINT, SIGTERM) stops them all
 // (SIGTERM, then SIGKILL after 5 s). Exit 0 when stopped; 1 when every vehicle died or
 // one could not be started. docs/DDS.md.
+// cslfleet signal NAME ...: publishes one change of an external signal over DDS
+// (signal_command.h).
 #include <atomic>
 #include <iosfwd>
 #include <string>

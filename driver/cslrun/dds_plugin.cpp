@@ -71,6 +71,10 @@ std::unique_ptr<runtime::CcsPort> DdsPlugin::make(const CcsContext& context, std
   return port;
 }
 
+void DdsPlugin::configure(runtime::EngineConfig& config) const {
+  if (port_ != nullptr) config.signal_sources.push_back(&port_->signals());
+}
+
 bool DdsPlugin::done(const runtime::Engine& engine) {
   if (port_ == nullptr || engine.timed_patches().pending()) return false;
   std::error_code ec;

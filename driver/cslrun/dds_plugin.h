@@ -4,7 +4,9 @@
 // per vehicle (cslvehicle, cslfleet), found by DDS discovery in domain N. The run is
 // paced by the wall clock (--speed X: X simulated seconds per wall second, as the
 // vehicles' --speed); it can end with --until done, and a restart on the same --out
-// resumes (the vehicles keep flying). After the run: summary.txt in --out. docs/DDS.md.
+// resumes (the vehicles keep flying). After the run: summary.txt in --out. External
+// signals on rt/csl/signal (the port's SignalReader) are one more signal source of the
+// run. docs/DDS.md.
 #include <memory>
 #include <optional>
 #include <string>
@@ -30,6 +32,7 @@ class DdsPlugin final : public CcsPlugin {
   }
   [[nodiscard]] bool can_end_run() const override { return true; }
   bool done(const runtime::Engine& engine) override;
+  void configure(runtime::EngineConfig& config) const override;
   bool after_run(runtime::Engine& engine, std::ostream& out, std::string& error) override;
   [[nodiscard]] const dds::EnginePort* port() const { return port_; }
 

@@ -1,11 +1,15 @@
 // The codecs between the CSL records and the DDS messages, and the shipped configuration.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "dds/codec.h"
 #include "dds/config.h"
+#include "dds/signal_message.h"
+#include "dds/signal_reader.h"
 #include "ir/vocabulary.h"
 
 namespace csl::dds {
@@ -76,6 +80,73 @@ TEST(DdsCodec, AgentMessageCarriesTheEpochClaimsBidsAndWhatTheSenderFlies) {
 TEST(DdsCodec, TypesHaveRos2Names) {
   EXPECT_STREQ(kTaskStateType.m_typename, "csl_msgs::msg::dds_::TaskState_");
   EXPECT_STREQ(kResourceStateType.m_typename, "csl_msgs::msg::dds_::ResourceState_");
+  EXPECT_STREQ(kSignalType.m_typename, "csl_msgs::msg::dds_::Signal_");
+}
+
+TEST(DdsCodec, SignalRoundTripsWithAndWithoutAPoint) {
+  for (const SignalWire& in :
+       {SignalWire{"truck_seen", true, runtime::GeoPoint{35.708, -120.78}, "uav1", 12.5},
+        SignalWire{"truck_seen", false, std::nullopt, "", 3}}) {
+    OwnedSample<SignalMsg> sample(kSignalType);
+    encode(in, *sample);
+    const SignalWire back = decode(sample.value());
+    EXPECT_EQ(back.name, in.name);
+    EXPECT_EQ(back.value, in.value);
+    EXPECT_EQ(back.point, in.point);
+    EXPECT_EQ(back.source, in.source);
+    EXPECT_EQ(back.send_time, in.send_time);
+  }
+}
+
+TEST(DdsSignal, ASampleBecomesAnUpdateFromDdsOrDdsColonSource) {
+  const SignalWire seen{"truck_seen", true, runtime::GeoPoint{35.708, -120.78}, "uav1", 0};
+  EXPECT_EQ(signal_wire_error(seen), std::nullopt);
+  const runtime::SignalUpdate update = signal_update_of(seen);
+  EXPECT_EQ(update.name, "truck_seen");
+  EXPECT_TRUE(update.value);
+  EXPECT_EQ(update.point, seen.point);
+  EXPECT_EQ(update.source, "dds:uav1");
+  EXPECT_EQ(signal_update_of({"truck_seen", false, std::nullopt, "", 0}).source, "dds");
+}
+
+TEST(DdsSignal, RefusesWhatTheFolderAndTheServerRefuseAndOverlongStrings) {
+  const double nan = std::nan(""), inf = std::numeric_limits<double>::infinity();
+  const auto error = [](SignalWire w) { return signal_wire_error(w).value_or("accepted"); };
+  EXPECT_EQ(error({"truck_seen", true, runtime::GeoPoint{nan, 0}, "", 0}),
+            "signal 'truck_seen': lat nan is not a latitude in [-90, 90]");
+  EXPECT_EQ(error({"truck_seen", true, runtime::GeoPoint{0, inf}, "", 0}),
+            "signal 'truck_seen': lon inf is not a longitude in [-180, 180]");
+  EXPECT_EQ(error({"truck_seen", true, runtime::GeoPoint{90.5, 0}, "", 0}),
+            "signal 'truck_seen': lat 90.5 is not a latitude in [-90, 90]");
+  EXPECT_EQ(error({"truck seen", true, std::nullopt, "", 0}),
+            "'truck seen' is not a signal name (a letter or '_', then letters, digits and '_')");
+  EXPECT_EQ(error({std::string(kMaxSignalNameBytes + 1, 'a'), true, std::nullopt, "", 0}),
+            "the name '" + std::string(40, 'a') + "...' is longer than 256 bytes");
+  EXPECT_EQ(error({"truck_seen", true, std::nullopt, "uav 1\n", 0}),
+            "signal 'truck_seen': the source 'uav 1?' is not at most 64 letters, digits, '_', "
+            "'-' and '.'");
+  EXPECT_NE(error({"truck_seen", true, std::nullopt, std::string(kMaxSignalSourceBytes + 1, 'u'), 0}),
+            "accepted");
+  EXPECT_EQ(error({"truck_seen", true, std::nullopt, std::string(kMaxSignalSourceBytes, 'u'), 0}),
+            "accepted");
+  // Without has_point the coordinates are not read.
+  OwnedSample<SignalMsg> sample(kSignalType);
+  encode(SignalWire{"truck_seen", true, std::nullopt, "", 0}, *sample);
+  sample->lat = nan;
+  EXPECT_EQ(signal_wire_error(decode(sample.value())), std::nullopt);
+}
+
+TEST(DdsSignal, TheJournalKeyListsTheLastSampleOfEachWriterAndReadsBack) {
+  const std::vector<SignalReader::Taken> taken = {{"0a1b", 17}, {"h2f", -3}};
+  const std::string key = SignalReader::key_of(taken);
+  EXPECT_EQ(key, "0a1b=17;h2f=-3");
+  const auto back = SignalReader::taken_of(key);
+  ASSERT_EQ(back.size(), 2u);
+  EXPECT_EQ(back[1].writer, "h2f");
+  EXPECT_EQ(back[1].stamp, -3);
+  // A key that is not one (another source's, damaged) gives nothing to skip.
+  EXPECT_TRUE(SignalReader::taken_of("truck.json@12:3:4").empty());
+  EXPECT_EQ(SignalReader::taken_of("x=1;=2;y=z;w=3").size(), 2u);
 }
 
 TEST(DdsConfig, TheEmbeddedConfigurationIsTheShippedFile) {

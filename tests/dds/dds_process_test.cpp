@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -17,6 +18,10 @@
 #include <sstream>
 #include <thread>
 
+#include "dds/codec.h"
+#include "dds/config.h"
+#include "dds/endpoint.h"
+#include "dds/topics.h"
 #include "runtime/engine/sqlite_db.h"
 #include "sim/runner/summary.h"
 #include "tests/runtime_engine/child_process.h"
@@ -61,10 +66,17 @@ struct VehicleAt {
 const VehicleAt kUav1{"uav1", 35.6970, -120.7950, 90};
 const VehicleAt kUav2{"uav2", 35.6920, -120.7950, 90};
 
+// The signal tests' own domains: 200 + 16 x their index + pid mod 16, above those of the
+// indexed tests (1..160) and of DdsEnginePort (170..189).
+struct SignalDomain {
+  int index;
+};
+
 class World {
  public:
-  // `index`: the test's own number (0..10): domains of different tests never meet.
+  // `index`: the test's own number (0..7): domains of different tests never meet.
   explicit World(int index) : domain_(1 + index * 20 + static_cast<int>(::getpid() % 20)) {}
+  explicit World(SignalDomain d) : domain_(200 + d.index * 16 + static_cast<int>(::getpid() % 16)) {}
 
   Child& vehicle(const VehicleAt& v, std::vector<std::string> extra = {}) {
     std::vector<std::string> args = {"--id", v.id, "--lat", fmt::format("{}", v.lat), "--lon",
@@ -90,6 +102,7 @@ class World {
     engine_ = std::make_unique<Child>(CSLRUN_PATH, args, log_of("engine"));
     return *engine_;
   }
+  Child& engine_process() { return *engine_; }
   // The engine's exit code once it ends, within kWait.
   int engine_end() {
     std::optional<int> code;
@@ -129,6 +142,23 @@ class World {
                                            runtime::sql::Database::Mode::Existing);
     if (!db) return {};
     return sim_runner::read_task_history(*db, error).value_or(std::vector<HistoryEvent>{});
+  }
+  // The rows of a query on the journal, every column as text; empty while it cannot be
+  // read (not yet written, or locked by the engine for a moment).
+  std::vector<std::vector<std::string>> journal(const std::string& query) const {
+    std::string error;
+    auto db = runtime::sql::Database::open(dir_ / "out/journal.sqlite", error,
+                                           runtime::sql::Database::Mode::Existing);
+    std::vector<std::vector<std::string>> rows;
+    if (!db) return rows;
+    auto stmt = runtime::sql::Statement::prepare(*db, query);
+    if (!stmt) return rows;
+    while (stmt->step() == runtime::sql::Statement::Step::Row) {
+      std::vector<std::string> row;
+      for (int i = 0; i < stmt->column_count(); ++i) row.push_back(stmt->column_text(i));
+      rows.push_back(std::move(row));
+    }
+    return rows;
   }
   std::string dir(const std::string& name) const { return dir_ / name; }
   [[nodiscard]] int domain() const { return domain_; }
@@ -347,6 +377,103 @@ TEST(DdsProcesses, Fig8PatchesThroughTheRplFolderWhileTheVehicleFlies) {
   EXPECT_EQ(t2.count(TaskStatus::Done), 1);
   EXPECT_EQ(t2.count(TaskStatus::Assigned), 1);
   EXPECT_TRUE(of(h, "3").events.empty());  // the update created no task
+}
+
+// A detector in the test's process: a writer of rt/csl/signal that stays alive (its
+// samples are durable while it lives), and can write what no tool would send.
+class Detector {
+ public:
+  explicit Detector(int domain) {
+    std::string error;
+    participant_ = Participant::open(domain, localhost_config(), error);
+    EXPECT_TRUE(participant_) << error;
+    if (participant_) {
+      writer_ = Writer<SignalMsg>::open(*participant_, kSignalType, kSignalTopic, signal_qos(),
+                                        error);
+    }
+    EXPECT_TRUE(writer_) << error;
+  }
+  // Waits for the engine's reader (within kWait), then writes.
+  bool raise(const SignalWire& signal) {
+    if (!writer_ || !wait_until([&] { return writer_->matched() > 0; })) return false;
+    OwnedSample<SignalMsg> sample(kSignalType);
+    encode(signal, *sample);
+    return writer_->write(sample.value());
+  }
+
+ private:
+  std::optional<Participant> participant_;
+  std::optional<Writer<SignalMsg>> writer_;
+};
+
+const char* const kTruckSignals =
+    "SELECT value, lat, lon, source FROM signals WHERE name = 'truck_seen' AND cause = 'input'";
+
+// Waits (within kWait) until the journal's signals table has a row for `name` from an input.
+bool journaled(const World& w, const std::string& name) {
+  return wait_until([&] {
+    return !w.journal(fmt::format("SELECT 1 FROM signals WHERE name = '{}' AND cause = 'input'",
+                                  name))
+                .empty();
+  });
+}
+
+TEST(DdsProcesses, ASignalOverDdsFiresItsTransitionAndIsJournaledWithTheSourceDdsAfterANanIsRefused) {
+  World w(SignalDomain{0});
+  w.engine(example("search-revisit/search-revisit.csl"), "600");
+  // A sighting with a NaN latitude: refused with its reason, the engine runs on.
+  Detector detector(w.domain());
+  ASSERT_TRUE(detector.raise({"truck_seen", true, runtime::GeoPoint{std::nan(""), -120.78}, "cam1", 0}));
+  ASSERT_TRUE(wait_until([&] { return w.logged("engine", "refused a signal over DDS"); }))
+      << w.log("engine");
+  EXPECT_TRUE(w.logged("engine", "signal 'truck_seen': lat nan is not a latitude in [-90, 90]"))
+      << w.log("engine");
+  // The tool, as a user or a vehicle's detector runs it.
+  std::string output;
+  ASSERT_EQ(runtime::testing::run_program(
+                CSLFLEET_PATH,
+                {"signal", "truck_seen", "--lat", "35.708", "--lon", "-120.78", "--source", "uav1",
+                 "--domain", std::to_string(w.domain()), "--wait", fmt::format("{}", kWait)},
+                output),
+            0)
+      << output;
+  EXPECT_NE(output.find("signal truck_seen set at 35.708, -120.78"), std::string::npos) << output;
+  // The transition fired once and placed the visit at the signal's point.
+  ASSERT_TRUE(wait_until([&] { return !w.journal("SELECT 1 FROM firings").empty(); }))
+      << w.log("engine");
+  w.engine_process().kill(SIGTERM);
+  EXPECT_EQ(w.engine_end(), 0) << w.log("engine");
+  const auto signals = w.journal(kTruckSignals);
+  ASSERT_EQ(signals.size(), 1u);  // the NaN one never reached the state
+  EXPECT_EQ(signals[0], (std::vector<std::string>{"1", "35.708", "-120.78", "dds:uav1"}));
+  const auto firings = w.journal("SELECT transition, tasks_created FROM firings");
+  ASSERT_EQ(firings.size(), 1u);
+  EXPECT_EQ(firings[0][0], "seen");
+  EXPECT_NE(firings[0][1].find(R"("lat":35.708,"lon":-120.78,"mission":"Look")"), std::string::npos)
+      << firings[0][1];
+}
+
+TEST(DdsProcesses, ARestartedEngineDoesNotTakeAgainASignalItJournaledThatItsWriterStillOffers) {
+  World w(SignalDomain{1});
+  w.engine(example("search-revisit/search-revisit.csl"), "600");
+  Detector detector(w.domain());
+  ASSERT_TRUE(detector.raise({"truck_seen", true, runtime::GeoPoint{35.708, -120.78}, "cam1", 0}));
+  ASSERT_TRUE(wait_until([&] { return !w.journal("SELECT 1 FROM firings").empty(); }))
+      << w.log("engine");
+  w.engine_process().kill(SIGKILL);
+  w.engine_end();
+  // The firing cleared truck_seen; the detector's writer still offers its sample (durable).
+  w.engine(example("search-revisit/search-revisit.csl"), "600");
+  // A later sample of the same writer arrives after the old one (one writer's samples
+  // arrive in order): once it is journaled, the old one was seen and skipped.
+  ASSERT_TRUE(detector.raise({"other_seen", true, std::nullopt, "cam1", 0}));
+  ASSERT_TRUE(journaled(w, "other_seen")) << w.log("engine");
+  w.engine_process().kill(SIGTERM);
+  EXPECT_EQ(w.engine_end(), 0) << w.log("engine");
+  EXPECT_EQ(w.journal(kTruckSignals).size(), 1u);
+  EXPECT_EQ(w.journal("SELECT 1 FROM firings").size(), 1u) << w.log("engine");
+  EXPECT_EQ(w.journal("SELECT source FROM signals WHERE name = 'other_seen'"),
+            (std::vector<std::vector<std::string>>{{"dds:cam1"}}));
 }
 
 }  // namespace

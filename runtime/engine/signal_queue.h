@@ -1,6 +1,7 @@
 #pragma once
-// A signal source other threads push into (the server's POST /api/v1/signals/NAME; a DDS
-// reader could use it too): push() from any thread, poll() from the engine's.
+// A signal source other threads push into (the server's POST /api/v1/signals/NAME):
+// push() from any thread, poll() from the engine's. (The DDS reader, dds/signal_reader.h,
+// needs no queue of its own: its DDS reader's history is one.)
 #include <cstddef>
 #include <mutex>
 #include <string>

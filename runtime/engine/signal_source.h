@@ -1,9 +1,10 @@
 #pragma once
 // Where external signals come from (docs/SEMANTICS.md section 10, docs/ENGINE.md
 // "Signals"): the signals folder (signal_folder.h), the server and anything that runs on
-// another thread (signal_queue.h), the simulated fleet (sim_plugin), and later a DDS
-// reader. The engine polls every source at the start of each cycle, on its own thread,
-// checks each update (signal_update_error), applies it and journals it with its source.
+// another thread (signal_queue.h), the simulated fleet (sim_plugin), and the DDS reader of
+// rt/csl/signal (dds/signal_reader.h). The engine polls every source at the start of each
+// cycle, on its own thread, checks each update (signal_update_error), applies it and
+// journals it with its source.
 #include <map>
 #include <string>
 #include <vector>

@@ -66,13 +66,11 @@ std::string SignalReader::writer_of(dds_instance_handle_t publication) {
 
 std::vector<runtime::SignalUpdate> SignalReader::poll(double now) {
   (void)now;
-  refused_.clear();
   std::vector<runtime::SignalUpdate> out;
   reader_.take([&](const SignalMsg& sample, const dds_sample_info_t& info) {
     if (!info.valid_data) return;  // a writer that left: its signals stay as they are
     const SignalWire signal = decode(sample);
     if (auto bad = signal_wire_error(signal)) {
-      refused_.push_back(*bad);
       if (log_ != nullptr) {
         *log_ << fmt::format("cslrun: refused a signal over DDS: {}\n", *bad) << std::flush;
       }

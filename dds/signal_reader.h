@@ -38,9 +38,6 @@ class SignalReader final : public runtime::SignalSource {
   [[nodiscard]] std::string name() const override { return "dds"; }
   void resume(const std::map<std::string, std::string>& last_keys) override;
   std::vector<runtime::SignalUpdate> poll(double now) override;
-  // What the last poll refused ("signal 'x': lat nan is not a latitude in [-90, 90]").
-  [[nodiscard]] const std::vector<std::string>& refused() const { return refused_; }
-
   // The last sample of a signal taken from one writer.
   struct Taken {
     std::string writer;      // the writer's GUID, in hex
@@ -60,7 +57,6 @@ class SignalReader final : public runtime::SignalSource {
   std::ostream* log_;
   std::map<dds_instance_handle_t, std::string> writers_;  // publication handle -> GUID
   std::map<std::string, std::vector<Taken>> taken_;       // signal -> the latest per writer
-  std::vector<std::string> refused_;
 };
 
 }  // namespace csl::dds

@@ -66,8 +66,8 @@ struct VehicleAt {
 const VehicleAt kUav1{"uav1", 35.6970, -120.7950, 90};
 const VehicleAt kUav2{"uav2", 35.6920, -120.7950, 90};
 
-// The signal tests' own domains: 200 + 16 x their index + pid mod 16, above those of the
-// indexed tests (1..160) and of DdsEnginePort (170..189).
+// The signal tests' own domains (index 0..2): 190 + 14 x their index + pid mod 14, above
+// those of the indexed tests (1..160) and of DdsEnginePort (170..189), at most 231.
 struct SignalDomain {
   int index;
 };
@@ -76,7 +76,7 @@ class World {
  public:
   // `index`: the test's own number (0..7): domains of different tests never meet.
   explicit World(int index) : domain_(1 + index * 20 + static_cast<int>(::getpid() % 20)) {}
-  explicit World(SignalDomain d) : domain_(200 + d.index * 16 + static_cast<int>(::getpid() % 16)) {}
+  explicit World(SignalDomain d) : domain_(190 + d.index * 14 + static_cast<int>(::getpid() % 14)) {}
 
   Child& vehicle(const VehicleAt& v, std::vector<std::string> extra = {}) {
     std::vector<std::string> args = {"--id", v.id, "--lat", fmt::format("{}", v.lat), "--lon",
@@ -474,6 +474,29 @@ TEST(DdsProcesses, ARestartedEngineDoesNotTakeAgainASignalItJournaledThatItsWrit
   EXPECT_EQ(w.journal("SELECT 1 FROM firings").size(), 1u) << w.log("engine");
   EXPECT_EQ(w.journal("SELECT source FROM signals WHERE name = 'other_seen'"),
             (std::vector<std::vector<std::string>>{{"dds:cam1"}}));
+}
+
+TEST(DdsProcesses, TheSignalToolSendsNothingWithoutAReaderNorWhatTheEngineWouldRefuse) {
+  World w(SignalDomain{2});  // no engine in this domain
+  std::string output;
+  EXPECT_EQ(runtime::testing::run_program(
+                CSLFLEET_PATH, {"signal", "truck_seen", "--domain", std::to_string(w.domain()),
+                                "--wait", "0.2"},
+                output),
+            1);
+  EXPECT_NE(output.find("no engine reads rt/csl/signal in domain"), std::string::npos) << output;
+  EXPECT_NE(output.find("nothing was sent"), std::string::npos) << output;
+  EXPECT_EQ(runtime::testing::run_program(
+                CSLFLEET_PATH, {"signal", "truck_seen", "--source", "uav 1", "--domain",
+                                std::to_string(w.domain())},
+                output),
+            2);
+  EXPECT_NE(output.find("the source 'uav 1' is not"), std::string::npos) << output;
+  EXPECT_EQ(runtime::testing::run_program(CSLFLEET_PATH,
+                                          {"signal", "truck_seen", "--lat", "35.7", "--domain",
+                                           std::to_string(w.domain())},
+                                          output),
+            2);  // --lat needs --lon
 }
 
 }  // namespace

@@ -52,6 +52,10 @@ void add_options(CLI::App& app, Options& o) {
                  "A signal file larger than this is refused unread")
       ->default_val(64 * 1024)
       ->check(CLI::Range(std::size_t{16}, std::size_t{16} << 20));
+  app.add_option("--max-signals", o.engine.max_signals,
+                 "At most this many distinct signals: an update naming a new one past it is refused")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1}, std::size_t{1000000}));
   app.add_option("--out", o.engine.out_dir,
                  "Output folder: controller.xml tasks.xml resources.xml tokens.xml and the "
                  "journal (journal.sqlite); a restart on the same folder resumes the run. "

@@ -110,6 +110,12 @@ void Engine::take_signals(double now, CycleRecord& record) {
         status_.event = fmt::format("refused a signal from {}: {}", source->name(), *bad);
         continue;
       }
+      if (state_.signal(update.name) == nullptr && state_.signals().size() >= config_.max_signals) {
+        status_.event = fmt::format("refused a signal from {}: '{}' would be signal {}, past --max-signals {}",
+                                    source->name(), update.name, state_.signals().size() + 1,
+                                    config_.max_signals);
+        continue;
+      }
       if (auto change = apply_signal(state_, update, now)) {
         status_.event = fmt::format("signal {} {} ({})", change->name,
                                     change->value ? "set" : "cleared", change->source);

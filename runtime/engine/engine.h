@@ -73,6 +73,9 @@ struct EngineConfig {
   // Where signals come from (signal_source.h; not owned, outlive the engine), polled in
   // this order at the start of every cycle (docs/ENGINE.md, "Signals").
   std::vector<SignalSource*> signal_sources;
+  // At most this many distinct signals in the state (cslrun --max-signals): an update
+  // naming a new signal past it is refused, so no source can grow the state without end.
+  std::size_t max_signals = 1000;
 };
 
 class Engine {

@@ -1,5 +1,6 @@
 // External signals through the engine (docs/SEMANTICS.md section 10, docs/ENGINE.md
 // "Signals"): the signals folder, the journal, recovery.
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <unistd.h>
@@ -51,6 +52,7 @@ class Signals : public ::testing::Test {
       config.initial_path = tmp_ / "controller.csl";
     }
     config.signal_sources = {folder_.get()};
+    config.max_signals = max_signals_;
     auto opened = Engine::open(config, null_, writer_);
     EXPECT_TRUE(opened.engine) << opened.error;
     engine_ = std::move(opened.engine);
@@ -68,6 +70,7 @@ class Signals : public ::testing::Test {
                         "cause, changed FROM signals ORDER BY seq");
   }
 
+  std::size_t max_signals_ = EngineConfig{}.max_signals;
   TempDir tmp_;
   EngineSetup setup_;
   NullCcs null_;
@@ -123,6 +126,22 @@ TEST_F(Signals, ASignalSetTwiceKeepsTheLastPointAndEachChangeIsJournaled) {
   EXPECT_EQ(s->source, "folder");
   EXPECT_EQ(signal_rows(), (std::vector<std::string>{"0|truck|1|35.7|-120.7|folder|input|1",
                                                      "1|truck|1|35.71|-120.71|folder|input|1"}));
+}
+
+TEST_F(Signals, ANewSignalPastTheMaxSignalsOptionIsRefusedAndTheKnownOnesStillChange) {
+  max_signals_ = 2;
+  open();
+  signal_file("a.json", R"({"value": true})");
+  signal_file("b.json", R"({"value": true})");
+  signal_file("c.json", R"({"value": true})");
+  cycles(1);
+  EXPECT_EQ(engine_->state().signals().size(), 2u);
+  EXPECT_THAT(engine_->status().event, ::testing::HasSubstr("past --max-signals 2"));
+  const std::string known = engine_->state().signals().begin()->first;
+  signal_file(known + ".json", R"({"value": false})");
+  cycles(1);
+  EXPECT_FALSE(engine_->state().signal(known)->set);
+  EXPECT_EQ(engine_->state().signals().size(), 2u);
 }
 
 TEST_F(Signals, ClearingASignalKeepsItsPointAndAnXmlFileWorksLikeJson) {

@@ -253,9 +253,11 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
     if (engine.recovered()) {
       const auto& r = engine.recovery_stats();
       err << fmt::format(
-          "cslrun: resumed from the journal: replayed {} patches, {} firings, {} CCS reports; "
+          "cslrun: resumed from the journal: replayed {} patches, {} firings, {} CCS reports{}; "
           "next cycle {}, next file {}.xml\n",
-          r.patches, r.firings, r.reports, engine.next_cycle(), engine.next_rpl());
+          r.patches, r.firings, r.reports,
+          r.port_cycles > 0 ? fmt::format(", {} cycles of the CCS", r.port_cycles) : "",
+          engine.next_cycle(), engine.next_rpl());
     } else {
       err << fmt::format("cslrun: started with {} ({} tasks); waiting for {}.xml in {}\n",
                          o.initial.empty() ? "the Null controller" : o.initial,
@@ -265,6 +267,11 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
 
   std::optional<std::int64_t> last_cycle;
   if (until) last_cycle = runtime::last_cycle_until(*until, o.engine.period);
+  // A resumed run that had already come to its end (--until done) runs no more cycles:
+  // the same command run again ends where it ended.
+  if (until_done && engine.recovered() && engine.next_cycle() > 0 && plugin->done(engine)) {
+    last_cycle = engine.next_cycle() - 1;
+  }
   std::optional<RunningServer> served;
   if (serving) {
     served = start_server(o.serve, store, o.engine, out, err);

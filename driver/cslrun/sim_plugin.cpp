@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <chrono>
 #include <filesystem>
@@ -22,6 +23,7 @@
 #include "sim/runner/stop_predicate.h"
 #include "sim/runner/summary.h"
 #include "support/diagnostic_printer.h"
+#include "support/numbers.h"
 
 namespace csl::driver {
 
@@ -48,18 +50,37 @@ struct SimPlugin::Options {
 };
 
 // The targets as a signal source (runtime/engine/signal_source.h): the sensor looks where
-// the vehicles are after every cycle (done()) and when the engine polls, so a target seen
-// in the last step of a run is still delivered before the run can end.
+// the vehicles are after every cycle (FleetPort::on_flown) and when the engine polls.
+// Each sighting's key is the target as given (NAME:LAT:LON): on a restart the replayed
+// fleet sees the targets again, and resume() drops the sightings already delivered.
 class SimPlugin::FleetSignals final : public runtime::SignalSource {
  public:
   FleetSignals(std::vector<sim::Target> targets, double radius) : sensor_(std::move(targets), radius) {}
   [[nodiscard]] std::string name() const override { return "fleet"; }
   void look(const sim::Fleet& fleet) {
     for (sim::Sighting& s : sensor_.look(fleet)) {
-      pending_.push_back(runtime::SignalUpdate{s.target, true,
-                                               runtime::GeoPoint{s.position.lat, s.position.lon},
-                                               "fleet:" + s.vehicle, {}});
+      pending_.push_back(runtime::SignalUpdate{
+          s.target, true, runtime::GeoPoint{s.position.lat, s.position.lon}, "fleet:" + s.vehicle,
+          fmt::format("{}:{}:{}", s.target, format_number(s.position.lat),
+                      format_number(s.position.lon))});
     }
+  }
+  // Sightings are delivered in order, so for each signal every pending one up to the
+  // last delivered (its key) was delivered before the restart.
+  void resume(const std::map<std::string, std::string>& last_keys) override {
+    std::map<std::string, std::size_t> delivered;  // signal -> pending ones delivered
+    for (std::size_t i = 0; i < pending_.size(); ++i) {
+      const auto key = last_keys.find(pending_[i].name);
+      if (key != last_keys.end() && key->second == pending_[i].key) {
+        delivered[pending_[i].name] = i + 1;
+      }
+    }
+    std::vector<runtime::SignalUpdate> left;
+    for (std::size_t i = 0; i < pending_.size(); ++i) {
+      const auto d = delivered.find(pending_[i].name);
+      if (d == delivered.end() || i >= d->second) left.push_back(std::move(pending_[i]));
+    }
+    pending_ = std::move(left);
   }
   std::vector<runtime::SignalUpdate> poll(double now) override {
     (void)now;
@@ -74,6 +95,18 @@ class SimPlugin::FleetSignals final : public runtime::SignalSource {
   const FleetPort* port_ = nullptr;
   std::vector<runtime::SignalUpdate> pending_;
 };
+
+namespace {
+
+// A vehicle as the journal's setup keeps it: every number that decides how it flies.
+std::string describe(const VehicleSpec& v) {
+  return fmt::format("{} {} {} {} {} {} {}", v.id, format_number(v.position.lat),
+                     format_number(v.position.lon), format_number(v.position.alt),
+                     format_number(v.yaw_degrees), format_number(v.params.speed),
+                     format_number(v.params.turn_radius));
+}
+
+}  // namespace
 
 SimPlugin::SimPlugin() : o_(std::make_unique<Options>()) {}
 SimPlugin::~SimPlugin() = default;
@@ -221,6 +254,32 @@ std::unique_ptr<runtime::CcsPort> SimPlugin::make(const CcsContext& context,
   for (TimedPatch& p : patches) {
     timed_patches_.push_back(runtime::TimedPatch{p.time, p.path, std::move(p.text)});
   }
+  // What decides how the fleet flies: a restart with anything else is refused.
+  setup_.clear();
+  {
+    std::vector<std::string> fleet, joins, leaves;
+    for (const VehicleSpec& v : *vehicles) fleet.push_back(describe(v));
+    for (const FleetEvent& e : options.events) {
+      if (e.kind == FleetEvent::Kind::Join) {
+        joins.push_back(format_number(e.time) + " " + describe(e.vehicle));
+      } else {
+        leaves.push_back(format_number(e.time) + " " + e.vehicle.id);
+      }
+    }
+    setup_["the fleet (--fleet, --vehicles, --turn-radius)"] = fmt::format("{}", fmt::join(fleet, "; "));
+    setup_["--vehicle-joins"] = fmt::format("{}", fmt::join(joins, "; "));
+    setup_["--vehicle-leaves"] = fmt::format("{}", fmt::join(leaves, "; "));
+    setup_["--ccs"] = o_->ccs;
+    setup_["--allocator"] = !o_->allocator.empty() ? o_->allocator
+                            : o_->ccs == "centralised" ? "greedy"
+                                                       : "improved";
+    setup_["--loss"] = format_number(o_->loss);
+    setup_["--latency"] = std::to_string(o_->latency);
+    setup_["--seed"] = std::to_string(o_->seed);
+    setup_["--resource-period"] = format_number(o_->resource_period);
+    setup_["--target"] = fmt::format("{}", fmt::join(o_->targets, " "));
+    setup_["--sensor-radius"] = format_number(o_->sensor_radius);
+  }
   options.vehicles = std::move(*vehicles);
   rpl_dir_ = context.rpl_dir;
   options.resource_period = o_->resource_period;
@@ -259,6 +318,7 @@ std::unique_ptr<runtime::CcsPort> SimPlugin::make(const CcsContext& context,
   if (!targets.empty()) {
     signals_ = std::make_unique<FleetSignals>(std::move(targets), o_->sensor_radius);
     signals_->attach(port_);
+    port_->on_flown([signals = signals_.get()](const sim::Fleet& fleet) { signals->look(fleet); });
   }
   out_dir_ = context.out_dir;
   period_ = context.period;
@@ -269,10 +329,8 @@ std::unique_ptr<runtime::CcsPort> SimPlugin::make(const CcsContext& context,
 bool SimPlugin::done(const runtime::Engine& engine) {
   if (port_ == nullptr) return false;
   if (port_->pending() || engine.timed_patches().pending()) return false;
-  if (signals_) {  // a target seen now is taken in by the next cycle
-    signals_->look(port_->fleet());
-    if (signals_->pending()) return false;
-  }
+  // A target seen in the last cycle (FleetPort::on_flown) is taken in by the next one.
+  if (signals_ && signals_->pending()) return false;
   // A patch a user has put in the folder, not yet read, keeps the run going.
   std::error_code ec;  // an unreadable folder counts as empty: the engine reports it
   if (std::filesystem::exists(std::filesystem::path(rpl_dir_) /
@@ -321,8 +379,9 @@ bool SimPlugin::after_run(runtime::Engine& engine, std::ostream& out, std::strin
 void SimPlugin::configure(runtime::EngineConfig& config) const {
   config.timed_patches = timed_patches_;
   if (signals_) config.signal_sources.push_back(signals_.get());
-  // Neither the vehicles nor the allocator are in the journal.
-  config.port_cannot_resume = "the simulated fleet would start again from its file";
+  // The fleet resumes by replaying the journaled run (FleetPort::resumes_by_replay), so
+  // it must be the same fleet with the same options.
+  config.port_setup = setup_;
 }
 
 std::unique_ptr<CcsPlugin> make_sim_plugin() { return std::make_unique<SimPlugin>(); }

@@ -8,6 +8,7 @@
 // writes tracks.kml and summary.txt into --out and prints the summary. docs/SIMULATOR.md.
 #include <chrono>
 #include <iosfwd>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -46,7 +47,8 @@ class SimPlugin final : public CcsPlugin {
   [[nodiscard]] bool failed() const override;
   // after the run: tracks.kml and summary.txt in --out, the summary on `out`.
   bool after_run(runtime::Engine& engine, std::ostream& out, std::string& error) override;
-  // the timed patches (--patch), and that the fleet cannot resume a journaled run.
+  // the timed patches (--patch), the targets as a signal source, and the fleet's setup
+  // (a restart with another is refused; with the same one the fleet resumes by replay).
   void configure(runtime::EngineConfig& config) const override;
   // The port made by make() (owned by the caller), for tests.
   [[nodiscard]] const sim_runner::FleetPort* port() const { return port_; }
@@ -64,6 +66,7 @@ class SimPlugin final : public CcsPlugin {
   std::unique_ptr<FleetSignals> signals_;  // --target: the targets the vehicles can see
   sim_runner::FleetPort* port_ = nullptr;  // alive from make() until the caller drops the port
   std::vector<runtime::TimedPatch> timed_patches_;
+  std::map<std::string, std::string> setup_;  // EngineConfig::port_setup
   std::string out_dir_, rpl_dir_;
   double period_ = 0;
   std::chrono::steady_clock::time_point started_;

@@ -21,6 +21,13 @@ class CcsPort {
   // Non-terminal tasks carry their definition (TaskRecord::definition).
   virtual void publish(const ir::TaskState& changed) = 0;
   virtual CcsReport collect() = 0;
+  // true: the port is deterministic in what it is published (the simulated fleet and its
+  // allocator), and a restart resumes it by replaying the journaled run through it:
+  // publish() and collect() for every committed cycle, each report compared with the
+  // journaled one (recovery.h, PortReplay). false (the default): the port keeps no state
+  // the run depends on, or keeps it itself; after a restart it is published the whole
+  // Task_State first and goes on from there (TestCcs, DDS).
+  [[nodiscard]] virtual bool resumes_by_replay() const { return false; }
 };
 
 // A port that publishes to nobody and reports nothing: tasks stay todo (cslrun without a

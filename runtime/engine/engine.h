@@ -11,6 +11,7 @@
 #include <chrono>
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <string>
@@ -61,6 +62,11 @@ struct EngineConfig {
   // fleet would start again from its file"); a journal with committed cycles is then
   // refused with this reason.
   std::string port_cannot_resume;
+  // What the CCS port was set up with, as option -> value (the simulated fleet: its
+  // vehicles, --ccs, --allocator, --seed, ...). Journaled at the start of a run; a restart
+  // whose setup differs is refused, naming the first option that differs, before anything
+  // is read, written or submitted. Empty: nothing to compare.
+  std::map<std::string, std::string> port_setup;
   // Size limits of the initial controller, also when a restart reads it back from the
   // journal (cslrun --max-bytes, --max-elements, --max-tokens; docs/XML.md).
   frontend::ReadOptions input;

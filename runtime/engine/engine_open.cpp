@@ -1,6 +1,8 @@
 // Engine start-up: folders, locks, the journal, and the first state (loaded or recovered).
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
+
 #include <cmath>
 #include <filesystem>
 #include <sstream>
@@ -39,6 +41,36 @@ std::string render(const SourceManager& sources, const Diagnostics& diags) {
   std::ostringstream out;
   print_diagnostics(out, sources, diags);
   return out.str();
+}
+
+// The port's setup as the journal keeps it: a JSON object, option -> value.
+std::string encode_port_setup(const std::map<std::string, std::string>& setup) {
+  if (setup.empty()) return {};
+  return nlohmann::json(setup).dump();
+}
+
+// The first option whose value differs between the journaled setup and the given one
+// ("--seed"), or nullopt when they agree. A journal from before the setup was kept has
+// none: every option differs.
+std::optional<std::string> first_difference(const std::string& journaled,
+                                            const std::map<std::string, std::string>& given) {
+  std::map<std::string, std::string> was;
+  if (!journaled.empty()) {
+    auto parsed = nlohmann::json::parse(journaled, nullptr, false);
+    if (!parsed.is_object()) return std::string("the journal's record of it is damaged");
+    for (const auto& [key, value] : parsed.items()) {
+      if (!value.is_string()) return std::string("the journal's record of it is damaged");
+      was[key] = value.get<std::string>();
+    }
+  }
+  for (const auto& [key, value] : given) {
+    const auto it = was.find(key);
+    if (it == was.end() || it->second != value) return key;
+  }
+  for (const auto& [key, value] : was) {
+    if (given.find(key) == given.end()) return key;
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -86,6 +118,7 @@ bool Engine::start(std::string& error) {
   JournalSetup given;
   given.period = config_.period;
   given.rpl_dir = absolute_dir(config_.rpl_dir);
+  given.ccs_setup = encode_port_setup(config_.port_setup);
   if (config_.initial_path) {
     // Only read here: the text is parsed and checked once, by load_initial below (a
     // fresh run), or compared with the journaled one (a restart).
@@ -123,6 +156,12 @@ bool Engine::start(std::string& error) {
                           config_.port_cannot_resume);
       return false;
     }
+    if (auto differs = first_difference(journaled->ccs_setup, config_.port_setup)) {
+      error = fmt::format("{}: this run's CCS was set up otherwise ({} differs); restart it with "
+                          "the options it was started with, or use a fresh --out",
+                          where, *differs);
+      return false;
+    }
     if (std::abs(journaled->period - given.period) > 1e-12 * given.period) {
       error = fmt::format("{}: this run was started with --period {}; restart it with the same "
                           "period, or use a fresh --out",
@@ -152,9 +191,20 @@ bool Engine::start(std::string& error) {
   state_ = std::move(*initial);
 
   if (journaled) {
-    if (!replay_journal(*journal_, state_, sources_, folder_, recovery_, error)) {
+    // A port that resumes by replay is driven through the journaled run too (recovery.h).
+    std::optional<PortReplay> port_replay;
+    if (port_.resumes_by_replay()) {
+      port_replay.emplace(PortReplay{port_, progress->next_cycle, config_.period, {}});
+    }
+    if (!replay_journal(*journal_, state_, sources_, folder_, recovery_, error,
+                        port_replay ? &*port_replay : nullptr)) {
       error = journal_path + ": " + error;
       return false;
+    }
+    if (port_replay && progress->next_cycle > 0) {
+      // The port has seen every committed cycle: publishing goes on from the last one.
+      mark_ = port_replay->mark;
+      first_publish_ = false;
     }
     next_cycle_ = progress->next_cycle;
     next_rpl_ = progress->next_rpl;

@@ -328,6 +328,7 @@ std::optional<JournalSetup> Journal::setup(std::string& error) {
   s.initial_name = std::move(*initial_name);
   s.initial_text = std::move(*initial_text);
   s.rpl_dir = std::move(*rpl_dir);
+  if (auto ccs_setup = meta_value(db_, "ccs_setup")) s.ccs_setup = std::move(*ccs_setup);
   return s;
 }
 
@@ -346,7 +347,8 @@ bool Journal::initialize(const JournalSetup& setup,
     return stmt->bind(1, key).bind(2, std::string_view(value)).run();
   };
   if (!put("period", format_number(setup.period)) || !put("initial_name", setup.initial_name) ||
-      !put("initial_text", setup.initial_text) || !put("rpl_dir", setup.rpl_dir)) {
+      !put("initial_text", setup.initial_text) || !put("rpl_dir", setup.rpl_dir) ||
+      !put("ccs_setup", setup.ccs_setup)) {
     return fail(db_, error, "cannot record setup");
   }
   if (!db_.exec("INSERT OR REPLACE INTO progress(id, next_cycle, next_rpl) VALUES(1, 0, 1)")) {

@@ -17,6 +17,9 @@ struct JournalSetup {
   std::string initial_text;  // its whole text (replayed on recovery)
   double period = 0;
   std::string rpl_dir;  // absolute
+  // The CCS port's setup (EngineConfig::port_setup): a restart with another is refused.
+  // Empty for a port without one, and in a journal from before it.
+  std::string ccs_setup;
 };
 
 struct JournalProgress {

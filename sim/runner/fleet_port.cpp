@@ -141,6 +141,7 @@ runtime::CcsReport FleetPort::collect() {
     next_resources_ = now + options_.resource_period;
     vehicle_task_changed_ = false;
   }
+  if (on_flown_) on_flown_(fleet_);
   return report;
 }
 

@@ -10,6 +10,7 @@
 //                     first step is flown); returns the task updates and, at most once per
 //                     resource_period (and whenever a vehicle's task changes), the
 //                     fleet's Resource_State.
+#include <functional>
 #include <map>
 #include <memory>
 #include <optional>
@@ -51,6 +52,13 @@ class FleetPort final : public runtime::CcsPort {
 
   void publish(const ir::TaskState& changed) override;
   runtime::CcsReport collect() override;
+  // The fleet and its allocator are deterministic: a restart replays the journaled run
+  // through the port (runtime/engine/recovery.h), which brings the vehicles, their plans
+  // and the allocator to where the interrupted run left them.
+  [[nodiscard]] bool resumes_by_replay() const override { return true; }
+  // Called at the end of every collect() with the fleet as it has flown (the targets'
+  // sensor looks then, also while a restart replays the run).
+  void on_flown(std::function<void(const sim::Fleet&)> look) { on_flown_ = std::move(look); }
 
   [[nodiscard]] const sim::Fleet& fleet() const { return fleet_; }
   [[nodiscard]] const Allocator& allocator() const { return *allocator_; }
@@ -92,6 +100,7 @@ class FleetPort final : public runtime::CcsPort {
   bool tasks_changed_ = false;
   bool vehicle_task_changed_ = false;
   std::string error_;
+  std::function<void(const sim::Fleet&)> on_flown_;
 };
 
 }  // namespace csl::sim_runner

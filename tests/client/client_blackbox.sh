@@ -168,7 +168,7 @@ kill -TERM "$server_pid"
 wait "$server_pid" 2> /dev/null
 
 # watch: sees a submitted patch's task appear, survives a restart of the server, and
-# ends with exit 0 on SIGINT. The engine alone (a simulated fleet cannot resume).
+# ends with exit 0 on SIGINT. The engine alone.
 serve engine --initial zones.csl --out eng --no-sync --serve 127.0.0.1:0
 port=${base##*:}
 export CSL_SERVER=$base

@@ -183,7 +183,7 @@ sqlite3 "$work/out/journal.sqlite" "SELECT author FROM patches WHERE number = $n
 
 # kill -9 during submissions loses no patch that got a 202; a restart with --serve
 # resumes and serves the same history.
-start_engine() {  # the engine alone (a simulated fleet cannot resume), one admin token
+start_engine() {  # the engine alone, one admin token
   "$cslrun" --initial "$src/tests/server/data/zones.csl" --out "$work/crash" --serve 127.0.0.1:0 \
     -q > "$work/crash.stdout" 2> "$work/crash.stderr" &
   pids+=($!)

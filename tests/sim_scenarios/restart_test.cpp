@@ -1,12 +1,15 @@
-// Restarting a --sim run on the same --out (docs/ENGINE.md, "Timed patches and restarts"):
-// a timed patch is submitted once however often the command runs, and since the simulated
-// fleet cannot continue from the journal, a run that has committed cycles is refused with
-// a clear message rather than flown again from the fleet file.
+// Restarting a --sim run on the same --out (docs/ENGINE.md, "Timed patches and restarts";
+// docs/SIMULATOR.md, "Restarts"): a timed patch is submitted once however often the
+// command runs, and the simulated fleet resumes by replaying the journaled run, so a run
+// killed (kill -9, SIGTERM) and started again ends where the uninterrupted run ends, with
+// the same task history. A restart with another fleet is refused.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "runtime/engine/sqlite_db.h"
 #include "tests/runtime_engine/child_process.h"
@@ -50,17 +53,77 @@ std::int64_t journal_count(const std::filesystem::path& out, const char* sql_tex
   return stmt->column_int(0);
 }
 
-TEST(SimRestart, ThreeRunsOfOneCommandApplyEachTimedPatchOnce) {
+// The task history as rows of text, for comparing two runs.
+std::vector<std::string> task_history(const std::filesystem::path& out) {
+  std::vector<std::string> rows;
+  std::string error;
+  auto db = runtime::sql::Database::open((out / "journal.sqlite").string(), error,
+                                         runtime::sql::Database::Mode::Existing);
+  if (!db) return rows;
+  auto stmt = runtime::sql::Statement::prepare(
+      *db, "SELECT cycle, task, coalesce(from_status, '-'), to_status, coalesce(agent, '-'), "
+           "cause FROM task_events ORDER BY seq");
+  while (stmt && stmt->step() == runtime::sql::Statement::Step::Row) {
+    std::string row;
+    for (int c = 0; c < 6; ++c) row += stmt->column_text(c) + " ";
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string read_text(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The uninterrupted run of fig8 at `period`: its last cycle and task history.
+struct Reference {
+  std::int64_t next_cycle = 0;
+  std::vector<std::string> history;
+};
+Reference uninterrupted(const std::string& name, const std::string& period) {
+  const auto dir = fresh_dir(name);
+  ScenarioRun run = run_sim_in(dir, fig8({"--until", "done", "--period", period}));
+  EXPECT_EQ(run.code, 0) << run.err;
+  Reference r{journal_count(dir / "out", "SELECT next_cycle FROM progress"),
+              task_history(dir / "out")};
+  std::filesystem::remove_all(dir);
+  return r;
+}
+
+std::vector<std::string> binary_args(const std::filesystem::path& dir,
+                                     std::vector<std::string> extra) {
+  std::vector<std::string> args = {"--sim", "--rpl-dir", (dir / "rpl").string(), "--out",
+                                   (dir / "out").string(), "--no-sync"};
+  for (const std::string& a : fig8(std::move(extra))) args.push_back(a);
+  return args;
+}
+
+// Waits (bounded) until the second timed patch (at 120 s) is journaled as submitted.
+bool wait_for_second_patch(const std::filesystem::path& out, runtime::testing::Child& child) {
+  for (int i = 0; i < 3000; ++i) {
+    if (journal_count(out, "SELECT count(*) FROM submissions") >= 2) return true;
+    if (child.poll()) return false;
+    ::usleep(10000);
+  }
+  return false;
+}
+
+TEST(SimRestart, ThreeRunsOfOneCommandApplyEachTimedPatchOnceAndEndWhereTheFirstEnded) {
   const auto dir = fresh_dir("three-runs");
   const auto args = fig8({"--until", "done"});
   ScenarioRun first = run_sim_in(dir, args);
   ASSERT_EQ(first.code, 0) << first.err;
+  const std::int64_t end = journal_count(dir / "out", "SELECT next_cycle FROM progress");
+  const std::vector<std::string> history = task_history(dir / "out");
   for (int again = 0; again < 2; ++again) {
     ScenarioRun run = run_sim_in(dir, args);
-    EXPECT_EQ(run.code, 1) << run.err;
-    EXPECT_NE(run.err.find("its CCS cannot resume from the journal"), std::string::npos)
-        << run.err;
+    EXPECT_EQ(run.code, 0) << run.err;
+    EXPECT_EQ(journal_count(dir / "out", "SELECT next_cycle FROM progress"), end);
   }
+  EXPECT_EQ(task_history(dir / "out"), history);
   EXPECT_EQ(files_in(dir / "rpl"), (std::vector<std::string>{"1.xml", "2.xml", "3.xml"}));
   EXPECT_EQ(journal_count(dir / "out", "SELECT count(*) FROM patches WHERE outcome = 'applied'"),
             3);
@@ -68,30 +131,82 @@ TEST(SimRestart, ThreeRunsOfOneCommandApplyEachTimedPatchOnce) {
   std::filesystem::remove_all(dir);
 }
 
-TEST(SimRestart, RestartAfterKill9IsRefusedAndNothingIsSubmittedAgain) {
+TEST(SimRestart, ARunKilledWithSigkillResumesAndEndsWhereTheUninterruptedRunEnds) {
+  const Reference reference = uninterrupted("kill-ref", "0.25");
+  ASSERT_GT(reference.next_cycle, 0);
   const auto dir = fresh_dir("kill");
-  std::vector<std::string> args = {"--sim", "--rpl-dir", (dir / "rpl").string(), "--out",
-                                   (dir / "out").string(), "--no-sync", "-q"};
-  for (const std::string& a : fig8({"--until", "done", "--realtime", "--period", "0.05"})) {
-    args.push_back(a);
-  }
   std::filesystem::create_directories(dir);
   {
-    runtime::testing::Child child(CSLRUN_PATH, args, (dir / "run.log").string());
-    // Killed once a few cycles are committed (the first patch is submitted at 0 s).
-    for (int i = 0; i < 500 && journal_count(dir / "out", "SELECT next_cycle FROM progress") < 5;
-         ++i) {
-      ::usleep(10000);
-    }
+    // Paced (--speed) so that it is killed mid-run: after the second timed patch.
+    runtime::testing::Child child(CSLRUN_PATH, binary_args(dir, {"--until", "done", "--speed", "400", "-q"}),
+                                  (dir / "run.log").string());
+    ASSERT_TRUE(wait_for_second_patch(dir / "out", child)) << read_text(dir / "run.log");
     child.kill(SIGKILL);
     EXPECT_EQ(child.wait(), 128 + SIGKILL);
   }
+  ASSERT_LT(journal_count(dir / "out", "SELECT next_cycle FROM progress"), reference.next_cycle);
+  // The same command again, unpaced (pacing is not part of the run).
   std::string output;
-  EXPECT_EQ(runtime::testing::run_program(CSLRUN_PATH, args, output), 1) << output;
-  EXPECT_NE(output.find("this run already ran to"), std::string::npos) << output;
-  EXPECT_NE(output.find("the simulated fleet would start again from its file"), std::string::npos)
+  EXPECT_EQ(runtime::testing::run_program(CSLRUN_PATH, binary_args(dir, {"--until", "done"}), output), 0)
       << output;
-  EXPECT_EQ(files_in(dir / "rpl"), std::vector<std::string>{"1.xml"});
+  EXPECT_NE(output.find("cycles of the CCS"), std::string::npos) << output;
+  EXPECT_EQ(journal_count(dir / "out", "SELECT next_cycle FROM progress"), reference.next_cycle);
+  EXPECT_EQ(task_history(dir / "out"), reference.history);
+  EXPECT_EQ(files_in(dir / "rpl"), (std::vector<std::string>{"1.xml", "2.xml", "3.xml"}));
+  EXPECT_EQ(journal_count(dir / "out", "SELECT count(*) FROM patches WHERE outcome = 'applied'"),
+            3);
+  EXPECT_EQ(journal_count(dir / "out", "SELECT count(*) FROM submissions"), 3);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SimRestart, AServedRunStoppedWithSigtermResumesWithServeAndEndsWhereTheUninterruptedRunEnds) {
+  const Reference reference = uninterrupted("term-ref", "0.25");
+  const auto dir = fresh_dir("term");
+  std::filesystem::create_directories(dir);
+  const auto served = binary_args(dir, {"--until", "done", "--serve", "127.0.0.1:0", "--speed", "400"});
+  {
+    runtime::testing::Child child(CSLRUN_PATH, served, (dir / "first.log").string());
+    ASSERT_TRUE(wait_for_second_patch(dir / "out", child)) << read_text(dir / "first.log");
+    child.kill(SIGTERM);
+    EXPECT_EQ(child.wait(), 0) << read_text(dir / "first.log");
+  }
+  ASSERT_LT(journal_count(dir / "out", "SELECT next_cycle FROM progress"), reference.next_cycle);
+  {
+    // With --serve the run, once done, serves until stopped.
+    runtime::testing::Child child(CSLRUN_PATH, served, (dir / "second.log").string());
+    bool stopped = false;
+    for (int i = 0; i < 3000 && !stopped && !child.poll(); ++i) {
+      stopped = read_text(dir / "second.log").find("cslrun: stopped:") != std::string::npos;
+      if (!stopped) ::usleep(10000);
+    }
+    ASSERT_TRUE(stopped) << read_text(dir / "second.log");
+    EXPECT_NE(read_text(dir / "second.log").find("resumed from the journal"), std::string::npos);
+    child.kill(SIGTERM);
+    EXPECT_EQ(child.wait(), 0) << read_text(dir / "second.log");
+  }
+  EXPECT_EQ(journal_count(dir / "out", "SELECT next_cycle FROM progress"), reference.next_cycle);
+  EXPECT_EQ(task_history(dir / "out"), reference.history);
+  EXPECT_EQ(files_in(dir / "rpl"), (std::vector<std::string>{"1.xml", "2.xml", "3.xml"}));
+  EXPECT_EQ(journal_count(dir / "out", "SELECT count(*) FROM submissions"), 3);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SimRestart, ARestartWithAnotherFleetIsRefusedBeforeAnythingIsSubmitted) {
+  const auto dir = fresh_dir("other-fleet");
+  ScenarioRun first = run_sim_in(dir, fig8({"--until", "130"}));
+  ASSERT_EQ(first.code, 0) << first.err;
+  std::vector<std::string> args = fig8({"--until", "done"});
+  args[1] = example("fleets/two-uavs.xml");
+  ScenarioRun again = run_sim_in(dir, args);
+  EXPECT_EQ(again.code, 1);
+  EXPECT_NE(again.err.find("this run's CCS was set up otherwise (the fleet (--fleet, --vehicles, "
+                           "--turn-radius) differs)"),
+            std::string::npos)
+      << again.err;
+  ScenarioRun seed = run_sim_in(dir, fig8({"--until", "done", "--seed", "7"}));
+  EXPECT_EQ(seed.code, 1);
+  EXPECT_NE(seed.err.find("(--seed differs)"), std::string::npos) << seed.err;
+  EXPECT_EQ(files_in(dir / "rpl"), (std::vector<std::string>{"1.xml", "2.xml"}));
   std::filesystem::remove_all(dir);
 }
 

@@ -1,15 +1,18 @@
 #!/usr/bin/env bash
 # The engine's cycle time with and without the operator server's load (docs/PERFORMANCE.md,
-# issue 12): two runs of the same `cslrun --sim --serve` for S seconds each, one idle and
-# one with N SSE clients and R patch submissions per second (bench/server/sse_load.js);
-# each prints the engine's cycle p50/p99/max from GET /api/v1/metrics. Not a test.
-#   bench/server/cycle_load.sh CSLRUN [SECONDS=60] [CLIENTS=200] [RATE=20] [PERIOD=0.25]
+# issue 12): three runs of the same `cslrun --sim --serve` for S seconds each: idle; with
+# N SSE clients and P polling clients (GET /api/v1/state once a second each) and no
+# patches; and with those clients and R patch submissions per second
+# (bench/server/sse_load.js). Each prints the engine's cycle p50/p99/max from GET
+# /api/v1/metrics. Not a test.
+#   bench/server/cycle_load.sh CSLRUN [SECONDS=60] [CLIENTS=200] [RATE=20] [PERIOD=0.25] [POLLERS=20]
 set -euo pipefail
 cslrun=$1
 seconds=${2:-60}
 clients=${3:-200}
 rate=${4:-20}
 period=${5:-0.25}
+pollers=${6:-20}
 src=$(cd "$(dirname "$0")/../.." && pwd)
 work=$(mktemp -d "${TMPDIR:-/tmp}/csl-cycle-load.XXXXXX")
 pid=
@@ -21,7 +24,7 @@ trap cleanup EXIT
 
 start_server() {  # start_server NAME: sets pid, base, token
   "$cslrun" --sim --fleet "$src/examples/fleets/two-uavs.xml" --initial "$src/examples/paper-example.xml" \
-    --out "$work/$1" --serve 127.0.0.1:0 --serve-threads $((clients + 56)) --period "$period" \
+    --out "$work/$1" --serve 127.0.0.1:0 --serve-threads $((clients + pollers + 56)) --period "$period" \
     --no-sync -q > "$work/$1.stdout" 2> "$work/$1.stderr" &
   pid=$!
   for _ in $(seq 200); do grep -q "serving on" "$work/$1.stdout" && break; sleep 0.05; done
@@ -41,9 +44,16 @@ sleep "$seconds"
 echo "without load ($seconds s, period $period s): $(curl -s -H "Authorization: Bearer $token" "$base/api/v1/metrics")"
 stop_server
 
-start_server loaded
-node "$src/bench/server/sse_load.js" "$base" "$token" "$pid" "$clients" "$rate" "$seconds" > "$work/load.json"
-echo "with $clients SSE clients and $rate patches/s ($seconds s): $(curl -s -H "Authorization: Bearer $token" "$base/api/v1/metrics")"
-grep -E '"(accepted|applied|applied_in_submission_order|journaled_exactly_once)"' "$work/load.json" | tr -d ' \n'
-echo
-stop_server
+metrics() { curl -s -H "Authorization: Bearer $token" "$base/api/v1/metrics"; }
+load() {  # load NAME RATE
+  start_server "$1"
+  node "$src/bench/server/sse_load.js" "$base" "$token" "$pid" "$clients" "$2" "$seconds" "$pollers" \
+    > "$work/$1.json"
+  echo "with $clients SSE clients, $pollers polling clients and $2 patches/s ($seconds s): $(metrics)"
+  grep -E '"(accepted|applied|applied_in_submission_order|journaled_exactly_once|clients_without_events|polls_answered|polls_failed|rss_kib|threads)"' \
+    "$work/$1.json" | tr -d ' \n'
+  echo
+  stop_server
+}
+load clients 0
+load loaded "$rate"

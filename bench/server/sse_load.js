@@ -1,10 +1,13 @@
 #!/usr/bin/env node
 // A load run against a live `cslrun --serve` (docs/SERVER.md, docs/PERFORMANCE.md): N SSE
-// clients stay connected while patches are submitted at R per second for S seconds; then
-// it reports how many clients got events, every patch's outcome and order, the run
-// time from submission to application (p50/p99, in the engine's cycle times), the
-// server's RSS and threads, and the engine's own cycle times (GET /api/v1/metrics). Not a test: figures go into docs/PERFORMANCE.md.
-//   node bench/server/sse_load.js BASE_URL TOKEN PID [CLIENTS=200] [RATE=20] [SECONDS=60]
+// clients stay connected and P polling clients each GET /api/v1/state once a second,
+// while patches are submitted at R per second, for S seconds (R = 0: the clients alone,
+// held for the S seconds); then it reports how many clients got events, every patch's
+// outcome and order, the run time from submission to application (p50/p99, in the
+// engine's cycle times), the polls answered, the server's RSS and threads, and the
+// engine's own cycle times (GET /api/v1/metrics). Not a test: figures go into
+// docs/PERFORMANCE.md.
+//   node bench/server/sse_load.js BASE_URL TOKEN PID [CLIENTS=200] [RATE=20] [SECONDS=60] [POLLERS=0]
 'use strict';
 const http = require('http');
 const fs = require('fs');
@@ -12,9 +15,10 @@ const [base, token, pid] = process.argv.slice(2, 5);
 const clients = Number(process.argv[5] || 200);
 const rate = Number(process.argv[6] || 20);
 const seconds = Number(process.argv[7] || 60);
+const pollers = Number(process.argv[8] || 0);
 const url = new URL(base);
 const auth = { Authorization: `Bearer ${token}` };
-const agent = new http.Agent({ keepAlive: true, maxSockets: clients + 16 });
+const agent = new http.Agent({ keepAlive: true, maxSockets: pollers + 16 });
 
 function request(method, path, body, type) {
   return new Promise((resolve, reject) => {
@@ -47,12 +51,32 @@ function status() {
   return { rss_kib: Number(get('VmRSS')), threads: Number(get('Threads')) };
 }
 
+// Each polling client reads the state once a second, the clients spread over the second.
+let polls = 0, pollsFailed = 0, polling = true;
+async function poll(i) {
+  await new Promise((r) => setTimeout(r, (1000 * i) / Math.max(1, pollers)));
+  while (polling) {
+    const due = Date.now() + 1000;
+    try {
+      const r = await request('GET', '/api/v1/state');
+      if (r.status === 200) ++polls; else ++pollsFailed;
+    } catch (e) {
+      ++pollsFailed;
+    }
+    const wait = due - Date.now();
+    if (wait > 0) await new Promise((r) => setTimeout(r, wait));
+  }
+}
+
 (async () => {
   await new Promise((r) => setTimeout(r, 1000));
+  const pollersDone = Array.from({ length: pollers }, (_, i) => poll(i));
   const accepted = [];
   let refused = 0;
   const total = Math.round(rate * seconds);
   const start = Date.now();
+  // Without patches the clients are held for the whole time.
+  if (total === 0) await new Promise((r) => setTimeout(r, seconds * 1000));
   for (let i = 0; i < total; ++i) {
     const due = start + (i * 1000) / rate;
     const wait = due - Date.now();
@@ -63,6 +87,8 @@ function status() {
     else ++refused;
   }
   const during = status();
+  polling = false;
+  await Promise.all(pollersDone);
   // The engine reads one patch a cycle: wait (at most 120 s) until the queue has drained.
   let list = [];
   for (let waited = 0; waited < 120000; waited += 500) {
@@ -93,7 +119,8 @@ function status() {
     clients, rate, seconds, submitted: total, accepted: accepted.length, refused, applied,
     applied_in_submission_order: ordered, journaled_exactly_once: once,
     submit_to_applied_run_seconds: { p50: q(0.5), p99: q(0.99), max: latencies[latencies.length - 1] },
-    clients_without_events: silent, server_during_load: during,
+    clients_without_events: silent, pollers, polls_answered: polls, polls_failed: pollsFailed,
+    server_during_load: during,
     engine_cycle_seconds: metrics.cycle_seconds,
   }, null, 2));
   for (const s of streams) s.destroy();

@@ -13,6 +13,7 @@ csl_test(csl_runtime_engine_tests
     journal_test.cpp
     folder_safety_test.cpp
     timed_patches_test.cpp
+    port_replay_test.cpp
     signals_test.cpp
     child_process.cpp
   DEPS csl_runtime_engine csl_driver_cslrun csl_runtime_core csl_analysis fmt::fmt)

@@ -161,7 +161,10 @@ void SnapshotStore::push_event(std::string type, std::string data) {
 }
 
 std::string SnapshotStore::author_of(std::int64_t number) {
-  std::lock_guard lock(ledger_mutex_);
+  std::unique_lock lock(ledger_mutex_);
+  // N.xml may be the file a submission is linking now: its author is recorded when the
+  // write returns.
+  written_.wait(lock, [&] { return !writing_ || patches_.contains(number); });
   auto it = patches_.find(number);
   if (it != patches_.end() && !it->second.author.empty()) return it->second.author;
   auto logged = logged_authors_.find(number);
@@ -169,6 +172,7 @@ std::string SnapshotStore::author_of(std::int64_t number) {
 }
 
 bool SnapshotStore::keep_authors_in(const std::string& path, std::string& error) {
+  std::lock_guard submitting(submit_mutex_);  // log_author reads the path under it
   std::lock_guard lock(ledger_mutex_);
   authors_path_ = path;
   std::ifstream in(path, std::ios::binary);

@@ -78,19 +78,32 @@ class SnapshotStore final : public runtime::StateObserver {
   // the lines already there; false with `error` if the file cannot be read.
   bool keep_authors_in(const std::string& path, std::string& error);
 
-  // Patches. Submission runs `write` (which returns the number it wrote, or nullopt) while
-  // holding the ledger, so the engine cannot read N.xml before N's author is known.
+  // Patches. Submission runs `write` (which returns the number it wrote, or nullopt), one
+  // submission at a time, and records N's author before the engine can ask for it: while
+  // `write` runs, author_of() of a number with no author yet waits for it to return (the
+  // file may be the one being linked). The engine's thread never waits for the author
+  // line's fsync, nor for a write the number it asks about is not part of unless that
+  // write is in flight (docs/SERVER.md).
   template <class Write>
   std::optional<std::int64_t> submit(const std::string& author, double now, Write&& write) {
-    std::lock_guard lock(ledger_mutex_);
-    std::optional<std::int64_t> number = write();
-    if (number) {
-      PatchEntry& entry = patches_[*number];
-      entry.number = *number;
-      entry.author = author;
-      entry.submitted = now;
-      log_author(*number, author);
+    std::lock_guard submitting(submit_mutex_);
+    {
+      std::lock_guard lock(ledger_mutex_);
+      writing_ = true;
     }
+    std::optional<std::int64_t> number = write();
+    {
+      std::lock_guard lock(ledger_mutex_);
+      writing_ = false;
+      if (number) {
+        PatchEntry& entry = patches_[*number];
+        entry.number = *number;
+        entry.author = author;
+        entry.submitted = now;
+      }
+    }
+    written_.notify_all();
+    if (number) log_author(*number, author);
     return number;
   }
   [[nodiscard]] std::vector<PatchEntry> patches() const;
@@ -123,7 +136,10 @@ class SnapshotStore final : public runtime::StateObserver {
   mutable std::mutex snapshot_mutex_;
   std::shared_ptr<const Snapshot> snapshot_;
 
-  mutable std::mutex ledger_mutex_;
+  std::mutex submit_mutex_;  // one submission at a time (held across its write and fsync)
+  mutable std::mutex ledger_mutex_;  // the ledger below; never held across a write or fsync
+  std::condition_variable written_;  // a submission's write returned
+  bool writing_ = false;
   std::map<std::int64_t, PatchEntry> patches_;
   std::string authors_path_;
   std::map<std::int64_t, std::string> logged_authors_;  // from earlier runs

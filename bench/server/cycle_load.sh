@@ -4,7 +4,8 @@
 # N SSE clients and P polling clients (GET /api/v1/state once a second each) and no
 # patches; and with those clients and R patch submissions per second
 # (bench/server/sse_load.js). Each prints the engine's cycle p50/p99/max from GET
-# /api/v1/metrics. Not a test.
+# /api/v1/metrics. Not a test. The environment variable CSLRUN_EXTRA is added to each
+# cslrun command line (e.g. CSLRUN_EXTRA=--no-pre-patch-check).
 #   bench/server/cycle_load.sh CSLRUN [SECONDS=60] [CLIENTS=200] [RATE=20] [PERIOD=0.25] [POLLERS=20]
 set -euo pipefail
 cslrun=$1
@@ -25,7 +26,7 @@ trap cleanup EXIT
 start_server() {  # start_server NAME: sets pid, base, token
   "$cslrun" --sim --fleet "$src/examples/fleets/two-uavs.xml" --initial "$src/examples/paper-example.xml" \
     --out "$work/$1" --serve 127.0.0.1:0 --serve-threads $((clients + pollers + 56)) --period "$period" \
-    --no-sync -q > "$work/$1.stdout" 2> "$work/$1.stderr" &
+    --no-sync -q ${CSLRUN_EXTRA:-} > "$work/$1.stdout" 2> "$work/$1.stderr" &
   pid=$!
   for _ in $(seq 200); do grep -q "serving on" "$work/$1.stdout" && break; sleep 0.05; done
   local url
@@ -56,4 +57,4 @@ load() {  # load NAME RATE
   stop_server
 }
 load clients 0
-load loaded "$rate"
+if (( $(awk "BEGIN{print ($rate > 0)}") )); then load loaded "$rate"; fi  # RATE 0: the first two runs only

@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <future>
 
 #include "frontend/load.h"
 #include "runtime/core/state_editor.h"
@@ -195,6 +196,38 @@ TEST(SnapshotStore, JournalsThePatchAuthorAndReportsTheOutcome) {
   ASSERT_EQ(stmt->step(), runtime::sql::Statement::Step::Row);
   EXPECT_EQ(stmt->column_text(0), "ann");
   EXPECT_TRUE(e.store.latest()->state->net().find_mission("M").valid());
+}
+
+// The engine asks for the author of each patch it reads (EngineConfig::patch_author): a
+// submission still writing (a slow disk, a long fsync) must not hold up that lookup for a
+// patch submitted before it, and a lookup of the number being written waits for it.
+TEST(SnapshotStore, AnAuthorLookupWaitsOnlyForTheSubmissionThatMayBeWritingThatNumber) {
+  SnapshotStore store;
+  store.submit("ann", 0, [] { return std::optional<std::int64_t>(1); });
+  std::promise<void> release;
+  std::promise<void> writing;
+  auto second = std::async(std::launch::async, [&] {
+    return store.submit("bob", 0, [&] {
+      writing.set_value();
+      release.get_future().wait();
+      return std::optional<std::int64_t>(2);
+    });
+  });
+  writing.get_future().wait();
+  auto earlier = std::async(std::launch::async, [&] { return store.author_of(1); });
+  if (earlier.wait_for(std::chrono::seconds(10)) != std::future_status::ready) {
+    release.set_value();  // so that the threads end
+    second.get();
+    earlier.get();
+    FAIL() << "the lookup of patch 1 waited for the submission of patch 2";
+  }
+  EXPECT_EQ(earlier.get(), "ann");
+  auto linking = std::async(std::launch::async, [&] { return store.author_of(2); });
+  EXPECT_EQ(linking.wait_for(std::chrono::milliseconds(50)), std::future_status::timeout)
+      << "patch 2 may be the file being linked: its author is known when the write returns";
+  release.set_value();
+  EXPECT_EQ(second.get(), std::optional<std::int64_t>(2));
+  EXPECT_EQ(linking.get(), "bob");
 }
 
 TEST(SnapshotStore, KnowsTheAuthorsOfAnEarlierRunAndSkipsALineCutByACrash) {

@@ -266,7 +266,8 @@ std::unique_ptr<runtime::CcsPort> SimPlugin::make(const CcsContext& context,
         leaves.push_back(format_number(e.time) + " " + e.vehicle.id);
       }
     }
-    setup_["the fleet (--fleet, --vehicles, --turn-radius)"] = fmt::format("{}", fmt::join(fleet, "; "));
+    setup_["the fleet (--fleet, --vehicles, --turn-radius)"] =
+        fmt::format("{}", fmt::join(fleet, "; "));
     setup_["--vehicle-joins"] = fmt::format("{}", fmt::join(joins, "; "));
     setup_["--vehicle-leaves"] = fmt::format("{}", fmt::join(leaves, "; "));
     setup_["--ccs"] = o_->ccs;

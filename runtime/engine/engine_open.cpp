@@ -49,9 +49,9 @@ std::string encode_port_setup(const std::map<std::string, std::string>& setup) {
   return nlohmann::json(setup).dump();
 }
 
-// The first option whose value differs between the journaled setup and the given one
-// ("--seed"), or nullopt when they agree. A journal from before the setup was kept has
-// none: every option differs.
+// What differs between the journaled setup and the given one ("--seed differs": the first
+// option whose value differs), or nullopt when they agree. A journal from before the
+// setup was kept has none: every option differs.
 std::optional<std::string> first_difference(const std::string& journaled,
                                             const std::map<std::string, std::string>& given) {
   std::map<std::string, std::string> was;
@@ -65,10 +65,10 @@ std::optional<std::string> first_difference(const std::string& journaled,
   }
   for (const auto& [key, value] : given) {
     const auto it = was.find(key);
-    if (it == was.end() || it->second != value) return key;
+    if (it == was.end() || it->second != value) return key + " differs";
   }
   for (const auto& [key, value] : was) {
-    if (given.find(key) == given.end()) return key;
+    if (given.find(key) == given.end()) return key + " differs";
   }
   return std::nullopt;
 }
@@ -157,7 +157,7 @@ bool Engine::start(std::string& error) {
       return false;
     }
     if (auto differs = first_difference(journaled->ccs_setup, config_.port_setup)) {
-      error = fmt::format("{}: this run's CCS was set up otherwise ({} differs); restart it with "
+      error = fmt::format("{}: this run's CCS was set up otherwise ({}); restart it with "
                           "the options it was started with, or use a fresh --out",
                           where, *differs);
       return false;

@@ -57,9 +57,10 @@ class PortReplayer {
     CcsReport report = replay_.port.collect();
     drop_non_finite_records(report);
     ++stats_.port_cycles;
-    const bool same = journaled == nullptr
-                          ? empty_report(report)
-                          : !empty_report(report) && encode_report(report) == encode_report(*journaled);
+    const bool same =
+        journaled == nullptr
+            ? empty_report(report)
+            : !empty_report(report) && encode_report(report) == encode_report(*journaled);
     if (same) return true;
     error = fmt::format(
         "recovery: the CCS, replayed, reported {} in cycle {} ({} s) where the journal has {}: "

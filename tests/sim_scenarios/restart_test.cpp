@@ -138,7 +138,8 @@ TEST(SimRestart, ARunKilledWithSigkillResumesAndEndsWhereTheUninterruptedRunEnds
   std::filesystem::create_directories(dir);
   {
     // Paced (--speed) so that it is killed mid-run: after the second timed patch.
-    runtime::testing::Child child(CSLRUN_PATH, binary_args(dir, {"--until", "done", "--speed", "400", "-q"}),
+    runtime::testing::Child child(CSLRUN_PATH,
+                                  binary_args(dir, {"--until", "done", "--speed", "400", "-q"}),
                                   (dir / "run.log").string());
     ASSERT_TRUE(wait_for_second_patch(dir / "out", child)) << read_text(dir / "run.log");
     child.kill(SIGKILL);
@@ -147,7 +148,8 @@ TEST(SimRestart, ARunKilledWithSigkillResumesAndEndsWhereTheUninterruptedRunEnds
   ASSERT_LT(journal_count(dir / "out", "SELECT next_cycle FROM progress"), reference.next_cycle);
   // The same command again, unpaced (pacing is not part of the run).
   std::string output;
-  EXPECT_EQ(runtime::testing::run_program(CSLRUN_PATH, binary_args(dir, {"--until", "done"}), output), 0)
+  EXPECT_EQ(
+      runtime::testing::run_program(CSLRUN_PATH, binary_args(dir, {"--until", "done"}), output), 0)
       << output;
   EXPECT_NE(output.find("cycles of the CCS"), std::string::npos) << output;
   EXPECT_EQ(journal_count(dir / "out", "SELECT next_cycle FROM progress"), reference.next_cycle);
@@ -163,7 +165,8 @@ TEST(SimRestart, AServedRunStoppedWithSigtermResumesWithServeAndEndsWhereTheUnin
   const Reference reference = uninterrupted("term-ref", "0.25");
   const auto dir = fresh_dir("term");
   std::filesystem::create_directories(dir);
-  const auto served = binary_args(dir, {"--until", "done", "--serve", "127.0.0.1:0", "--speed", "400"});
+  const auto served =
+      binary_args(dir, {"--until", "done", "--serve", "127.0.0.1:0", "--speed", "400"});
   {
     runtime::testing::Child child(CSLRUN_PATH, served, (dir / "first.log").string());
     ASSERT_TRUE(wait_for_second_patch(dir / "out", child)) << read_text(dir / "first.log");
@@ -188,6 +191,49 @@ TEST(SimRestart, AServedRunStoppedWithSigtermResumesWithServeAndEndsWhereTheUnin
   EXPECT_EQ(task_history(dir / "out"), reference.history);
   EXPECT_EQ(files_in(dir / "rpl"), (std::vector<std::string>{"1.xml", "2.xml", "3.xml"}));
   EXPECT_EQ(journal_count(dir / "out", "SELECT count(*) FROM submissions"), 3);
+  std::filesystem::remove_all(dir);
+}
+
+// A target the fleet saw before the kill is not raised again by the replayed fleet.
+TEST(SimRestart, ATargetSeenBeforeAKillIsNotRaisedAgainAfterTheRestart) {
+  const auto search = [](const std::filesystem::path& dir, std::vector<std::string> extra) {
+    std::vector<std::string> args = {"--sim", "--initial",
+                                     example("search-revisit/search-revisit.csl"), "--fleet",
+                                     example("fleets/two-uavs.xml"), "--target",
+                                     "truck_seen:35.708:-120.78", "--rpl-dir",
+                                     (dir / "rpl").string(), "--out", (dir / "out").string(),
+                                     "--no-sync", "-q", "--until", "done"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  const auto ref = fresh_dir("target-ref");
+  std::string output;
+  ASSERT_EQ(runtime::testing::run_program(CSLRUN_PATH, search(ref, {}), output), 0) << output;
+  const std::int64_t end = journal_count(ref / "out", "SELECT next_cycle FROM progress");
+  const std::vector<std::string> history = task_history(ref / "out");
+  const char* raised = "SELECT count(*) FROM signals WHERE cause = 'input'";
+  ASSERT_EQ(journal_count(ref / "out", raised), 1);
+  std::filesystem::remove_all(ref);
+
+  const auto dir = fresh_dir("target");
+  std::filesystem::create_directories(dir);
+  {
+    runtime::testing::Child child(CSLRUN_PATH, search(dir, {"--speed", "400"}),
+                                  (dir / "run.log").string());
+    bool seen = false;
+    for (int i = 0; i < 3000 && !seen && !child.poll(); ++i) {
+      seen = journal_count(dir / "out", raised) >= 1;
+      if (!seen) ::usleep(10000);
+    }
+    ASSERT_TRUE(seen) << read_text(dir / "run.log");
+    child.kill(SIGKILL);
+    child.wait();
+  }
+  ASSERT_LT(journal_count(dir / "out", "SELECT next_cycle FROM progress"), end);
+  EXPECT_EQ(runtime::testing::run_program(CSLRUN_PATH, search(dir, {}), output), 0) << output;
+  EXPECT_EQ(journal_count(dir / "out", raised), 1);
+  EXPECT_EQ(journal_count(dir / "out", "SELECT next_cycle FROM progress"), end);
+  EXPECT_EQ(task_history(dir / "out"), history);
   std::filesystem::remove_all(dir);
 }
 

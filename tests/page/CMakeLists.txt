@@ -24,3 +24,12 @@ if(CSL_NODE)
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
   set_tests_properties(page_rpl_text_test PROPERTIES TIMEOUT 60)
 endif()
+
+# The page's model fed a state answer and the event stream in the orders a busy server
+# delivers them (no browser, no server, well under a second).
+if(CSL_NODE)
+  add_test(NAME page_model_test
+           COMMAND ${CSL_NODE} --no-warnings --test ${CMAKE_CURRENT_SOURCE_DIR}/model.test.mjs
+           WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+  set_tests_properties(page_model_test PROPERTIES TIMEOUT 60)
+endif()

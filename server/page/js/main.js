@@ -77,21 +77,21 @@ async function start() {
   const reloadState = coalesced(async () => {
     const state = await api.state();
     const start = performance.now();
-    model.loadState(state);
+    if (!model.loadState(state)) reloadState();  // overtaken by the events: again
     record("reload", performance.now() - start);
   });
   const reloadPatches = coalesced(async () => model.loadPatches(await api.patches()));
   const reloadAll = coalesced(async () => {
     const [state, tracks, patches] = await Promise.all([api.state(), api.tracks(), api.patches()]);
-    model.loadState(state);
+    if (!model.loadState(state)) reloadState();
     model.loadTracks(tracks);
     model.loadPatches(patches);
     model.loadHistory(await api.history(0, state.time));
   });
 
   connectEvents({
-    hello: () => reloadAll(),
-    resync: () => reloadAll(),
+    hello: () => { model.restartStream(); reloadAll(); },
+    resync: () => { model.restartStream(); reloadAll(); },
     cycle: (e) => {
       const again = model.applyCycle(e);
       if (again.refetchState) reloadState();

@@ -29,6 +29,11 @@ export class Model {
     this.followed = null;
     this.listeners = new Map();
     this.trackLimit = 600;
+    // How fresh the live run is, so that a state answer and the event stream, which travel
+    // on separate connections, never undo each other: the cycle of the last state loaded
+    // (events up to it are in it) and the latest cycle an event told of.
+    this.stateCycle = -1;
+    this.eventCycle = -1;
   }
 
   on(topic, fn) {
@@ -45,7 +50,21 @@ export class Model {
 
   // --- loading (GET /api/v1/state, /tracks, /patches, /history) ---
 
+  // A new event stream (hello) or events lost (resync): the next state is loaded whatever
+  // its cycle (a restarted engine numbers its cycles on from its journal, maybe below the
+  // last one seen).
+  restartStream() {
+    this.stateCycle = -1;
+    this.eventCycle = -1;
+  }
+
+  // Returns false, loading nothing, when the state is older than a state or an event
+  // already taken in: its answer was overtaken (a busy server answers late, and the
+  // events of the cycles after it can arrive first). Fetch it again: the server updates
+  // its state before it sends a cycle's event, so an answer asked for now is as new.
   loadState(s) {
+    if (s.cycle < Math.max(this.stateCycle, this.eventCycle)) return false;
+    this.stateCycle = s.cycle;
     const run = this.live;
     const old = run.tasks;
     run.time = s.time;
@@ -77,6 +96,7 @@ export class Model {
     this.emit("tasks", null);
     this.emit("vehicles");
     this.emit("time");
+    return true;
   }
 
   loadTracks(answer) {
@@ -119,10 +139,12 @@ export class Model {
   applyCycle(e) {
     const run = this.live;
     run.time = Math.max(run.time, e.time);
-    run.cycle = e.cycle;
+    run.cycle = Math.max(run.cycle, e.cycle);
+    this.eventCycle = Math.max(this.eventCycle, e.cycle);
     const changed = [];
     let unknownTask = false;
-    for (const c of e.tasks) {
+    // The state loaded already holds the task changes of its cycle and those before.
+    for (const c of e.cycle <= this.stateCycle ? [] : e.tasks) {
       let t = run.tasks.get(c.task);
       if (!t) {
         t = { id: c.task, mission: c.mission, status: c.to, agent: c.agent, step: -1,

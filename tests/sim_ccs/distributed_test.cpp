@@ -302,6 +302,46 @@ TEST(PlanConsensus, AStartedStepDelaysItsAgentsPlan) {
   EXPECT_EQ(a.claims().size(), 4u);
 }
 
+TEST(PlanConsensus, ATaskAddedWhileEveryMemberFliesATrackTaskStaysUnclaimedUntilOneIsFree) {
+  // A track task (loiter, patrol) never ends and is not pre-empted: its agent takes
+  // nothing more (docs/CCS.md). Both agree on no claim; once b is free, b takes it.
+  const PointMassCostModel model;
+  TaskBook book;
+  book["t"] = testing::visit(1000, 0);
+  const auto epoch = std::make_shared<const Epoch>(Epoch{0, {"a", "b"}, {}});
+  ProtocolAgent a(Agent{"a", {}, 20, 100}, book, model, plans(), epoch, 0);
+  ProtocolAgent b(Agent{"b", {}, 20, 100}, book, model, plans(), epoch, 0);
+  a.set_started(sim::Pose{}, 0, true);
+  b.set_started(sim::Pose{}, 0, true);
+  a.set_tasks({"t"}, 0);
+  b.set_tasks({"t"}, 0);
+  int round = 0;
+  const auto agree = [&] {
+    for (int k = 0; k < 10 && !(a.complete() && b.complete()); ++k, ++round) {
+      const AgentMessage ma = a.message(round), mb = b.message(round);
+      a.receive(mb, round);
+      b.receive(ma, round);
+      a.update(round);
+      b.update(round);
+    }
+  };
+  agree();
+  ASSERT_TRUE(a.complete() && b.complete());
+  EXPECT_TRUE(a.claims().empty());
+  EXPECT_TRUE(b.claims().empty());
+  // b's track task ended (RPL): a new epoch of the same task, b starting free.
+  b.clear_started();
+  a.set_tasks({}, round);
+  b.set_tasks({}, round);
+  a.set_tasks({"t"}, round);
+  b.set_tasks({"t"}, round);
+  agree();
+  ASSERT_TRUE(a.complete() && b.complete());
+  ASSERT_EQ(a.claims().size(), 1u);
+  EXPECT_EQ(a.claims()[0].agent, "b");
+  EXPECT_EQ(b.claims().size(), 1u);
+}
+
 TEST(SimNetwork, LosesTheSameDeliveriesWhateverOrderNodesReceiveIn) {
   auto run = [](bool reversed) {
     SimNetwork network(NetworkOptions{1, 2, 0.3, 0.25, 7});

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <limits>
+#include <optional>
 #include <random>
 #include <utility>
 
@@ -11,6 +13,16 @@
 
 namespace csl::ccs {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+
+// When the search must stop (time_budget_seconds after `start`), or none.
+std::optional<Clock::time_point> deadline_of(const LocalSearchOptions& options,
+                                             Clock::time_point start) {
+  if (!(options.time_budget_seconds > 0)) return std::nullopt;
+  return start + std::chrono::duration_cast<Clock::duration>(
+                     std::chrono::duration<double>(options.time_budget_seconds));
+}
 
 struct PlanValue {
   double time = 0;  // seconds
@@ -23,9 +35,10 @@ struct PlanValue {
 class Search {
  public:
   Search(const Problem& problem, const CostModel& model, const std::vector<int>& pinned,
-         const LocalSearchOptions& options, LocalSearchStats& stats)
+         const LocalSearchOptions& options, std::optional<Clock::time_point> deadline,
+         LocalSearchStats& stats)
       : problem_(problem), model_(model), options_(options), stats_(stats),
-        agents_(static_cast<int>(problem.agents.size())) {
+        agents_(static_cast<int>(problem.agents.size())), deadline_(deadline) {
     tasks_ = static_cast<int>(problem.tasks.size());
     bool all_points = true;
     for (const Task& t : problem.tasks) {
@@ -80,8 +93,20 @@ class Search {
     refresh();
     return cached_;
   }
+  // Out of evaluations (checked between passes and kicks, so a pass that started within
+  // the budget ends), or out of time.
   [[nodiscard]] bool exhausted() const {
-    return stats_.evaluations >= options_.max_evaluations;
+    return stats_.evaluations >= options_.max_evaluations || out_of_time();
+  }
+  // Past the deadline, reading the clock at most every kTimeCheckEvaluations evaluations;
+  // also checked inside the passes, so the search stops within a few checks of it.
+  [[nodiscard]] bool out_of_time() const {
+    if (stats_.out_of_time || !deadline_) return stats_.out_of_time;
+    if (stats_.evaluations >= next_clock_check_) {
+      next_clock_check_ = stats_.evaluations + kTimeCheckEvaluations;
+      stats_.out_of_time = Clock::now() >= *deadline_;
+    }
+    return stats_.out_of_time;
   }
 
   // Repeats passes over every neighbourhood until none improves.
@@ -272,7 +297,7 @@ class Search {
   bool segment_moves() {
     bool any = false;
     for (int a = 0; a < agents_; ++a) {
-      for (int i = pinned_[a]; i < size(a); ++i) {
+      for (int i = pinned_[a]; i < size(a) && !out_of_time(); ++i) {
         for (int length = 1; length <= options_.max_segment && i + length <= size(a); ++length) {
           for (int reversed = 0; reversed < (length > 1 ? 2 : 1); ++reversed) {
             if (move_segment(a, i, length, reversed == 1)) any = true;
@@ -329,7 +354,7 @@ class Search {
   bool swaps() {
     bool any = false;
     for (int a = 0; a < agents_; ++a) {
-      for (int i = pinned_[a]; i < size(a); ++i) {
+      for (int i = pinned_[a]; i < size(a) && !out_of_time(); ++i) {
         for (int b = a; b < agents_; ++b) {
           for (int j = b == a ? i + 1 : pinned_[b]; j < size(b) && i < size(a); ++j) {
             if (!near(orders_[a][i], orders_[b][j])) continue;
@@ -353,7 +378,7 @@ class Search {
   bool two_opt() {
     bool any = false;
     for (int a = 0; a < agents_; ++a) {
-      for (int i = pinned_[a]; i < size(a); ++i) {
+      for (int i = pinned_[a]; i < size(a) && !out_of_time(); ++i) {
         for (int j = i + 2; j < size(a); ++j) {  // runs of 2 are swaps
           candidate_a_ = orders_[a];
           std::reverse(candidate_a_.begin() + i, candidate_a_.begin() + j + 1);
@@ -367,7 +392,7 @@ class Search {
   bool tail_exchanges() {
     bool any = false;
     for (int a = 0; a < agents_; ++a) {
-      for (int b = a + 1; b < agents_; ++b) {
+      for (int b = a + 1; b < agents_ && !out_of_time(); ++b) {
         for (int i = pinned_[a]; i <= size(a); ++i) {
           for (int j = pinned_[b]; j <= size(b) && i <= size(a); ++j) {
             if (i == size(a) && j == size(b)) continue;
@@ -390,6 +415,8 @@ class Search {
   const LocalSearchOptions& options_;
   LocalSearchStats& stats_;
   int agents_;
+  std::optional<Clock::time_point> deadline_;
+  mutable std::int64_t next_clock_check_ = 0;
   int tasks_ = 0;
   std::vector<double> lines_;  // [i * tasks + j]: straight line i -> j (visit points only)
   std::vector<std::uint8_t> near_;  // [i * tasks + j]: j among i's nearest (candidate lists)
@@ -406,14 +433,17 @@ class Search {
 
 }  // namespace
 
-Allocation improve_allocation(const Problem& problem, const CostModel& model,
-                              const Allocation& start, const std::vector<int>& pinned,
-                              const LocalSearchOptions& options, LocalSearchStats* stats) {
+namespace {
+
+Allocation improve_until(const Problem& problem, const CostModel& model,
+                         const Allocation& start, const std::vector<int>& pinned,
+                         const LocalSearchOptions& options,
+                         std::optional<Clock::time_point> deadline, LocalSearchStats* stats) {
   LocalSearchStats local;
   LocalSearchStats& s = stats ? *stats : local;
   Allocation baseline = cost_orders(problem, model, task_orders(start));
   if (problem.agents.empty()) return baseline;
-  Search search(problem, model, pinned, options, s);
+  Search search(problem, model, pinned, options, deadline, s);
   search.reset(task_orders(start));
   search.descend();
   TaskOrders best = search.orders();
@@ -433,9 +463,19 @@ Allocation improve_allocation(const Problem& problem, const CostModel& model,
   return better(objective(result), objective(baseline)) ? result : baseline;
 }
 
+}  // namespace
+
+Allocation improve_allocation(const Problem& problem, const CostModel& model,
+                              const Allocation& start, const std::vector<int>& pinned,
+                              const LocalSearchOptions& options, LocalSearchStats* stats) {
+  return improve_until(problem, model, start, pinned, options,
+                       deadline_of(options, Clock::now()), stats);
+}
+
 Allocation improved_allocate(const Problem& problem, const CostModel& model,
                              const TaskOrders& prefixes, const LocalSearchOptions& options,
                              LocalSearchStats* stats) {
+  const std::optional<Clock::time_point> deadline = deadline_of(options, Clock::now());
   const Allocation greedy = greedy_allocate(problem, model, prefixes);
   // The pinned steps are the prefix tasks the greedy kept (valid, not duplicated).
   std::vector<int> pinned(problem.agents.size(), 0);
@@ -447,7 +487,7 @@ Allocation improved_allocate(const Problem& problem, const CostModel& model,
     }
     pinned[a] = k;
   }
-  return improve_allocation(problem, model, greedy, pinned, options, stats);
+  return improve_until(problem, model, greedy, pinned, options, deadline, stats);
 }
 
 Allocation best_allocate(const Problem& problem, const CostModel& model,

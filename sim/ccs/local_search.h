@@ -17,6 +17,11 @@
 // the first from the longest plan, by a generator with a fixed seed, so the result is
 // deterministic) and searched again; the best is kept.
 //
+// Budgets: max_evaluations (deterministic: the same inputs give the same result on every
+// machine) and, optionally, time_budget_seconds of wall clock (anytime: the search stops
+// at the first check past it and returns the best allocation found so far, so the result
+// then depends on the machine's speed and load). Either one ends the descents and kicks.
+//
 // Pinned steps (the first pinned[a] steps of agent a, e.g. the task it is flying) never
 // move and nothing is put before them. A track task (never ends) may only be last in its
 // plan. The result is never worse than the start (it is the start if nothing improves).
@@ -40,13 +45,21 @@ struct LocalSearchOptions {
   // a pass is O(T (k + A)) costed candidates instead of O(T (T + A)).
   int candidate_list_above = 40;
   int neighbours = 10;
+  // Wall-clock seconds for the whole improved_allocate (greedy included) or
+  // improve_allocation call; 0 = none (the default, so that runs are reproducible). Checked
+  // every kTimeCheckEvaluations cost evaluations and between moves.
+  double time_budget_seconds = 0;
 };
+
+// How often (in CostModel::append calls) the local search reads the clock.
+inline constexpr std::int64_t kTimeCheckEvaluations = 256;
 
 struct LocalSearchStats {
   int passes = 0;
   int moves = 0;                // improving moves taken
   int kicks_improved = 0;       // perturbations that led to a better allocation
   std::int64_t evaluations = 0; // CostModel::append calls
+  bool out_of_time = false;     // stopped by time_budget_seconds
 };
 
 // Improves `start` (whose plans hold indices into problem.tasks); pinned[a] steps of

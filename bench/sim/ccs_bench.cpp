@@ -138,25 +138,69 @@ BENCHMARK(BM_DistributedFleet)
     ->Args({100, 0})->Args({100, 1})->Args({200, 0})->Args({200, 1})->Args({1000, 0})
     ->Args({1000, 1})->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// The improved allocator at scale (issue 15, item 3): T tasks x A vehicles, Dubins; its
-// makespan against makespan_lower_bound (lower_bound.h) and against the greedy's.
+// The improved allocator at scale (issue 15, item 3): T tasks x A vehicles, Dubins, the
+// third argument its time budget in ms (0: best_allocate's defaults, a budget of 2,000,000
+// evaluations and no time budget; else LocalSearchOptions::time_budget_seconds with the
+// evaluations and kicks unbounded: the anytime search), the fourth 1 to count it in CPU
+// time (time_budget_cpu: what the search can do with that much of a core, whatever the
+// machine's load), 0 in wall-clock time. Counters: its makespan against the
+// lower bound (lower_bound.h, every part) and against the spanning tree with straight lines
+// alone (the bound before the path forest), the greedy's, and what stopped the search.
 void BM_ImprovedScale(benchmark::State& state) {
   const Problem p = random_problem(static_cast<int>(state.range(1)),
                                    static_cast<int>(state.range(0)), 11);
   const DubinsCostModel model;
-  double makespan = 0;
+  LocalSearchOptions options;
+  if (state.range(2) > 0) {
+    options.time_budget_seconds = static_cast<double>(state.range(2)) / 1000;
+    options.max_evaluations = std::int64_t{1} << 60;
+    options.kicks = 1'000'000'000;
+    options.time_budget_cpu = state.range(3) != 0;
+  }
+  double makespan = 0, mean_metres = 0;
+  LocalSearchStats stats;
   for (auto _ : state) {
-    const Allocation a = best_allocate(p, model);
+    stats = {};
+    const Allocation a = state.range(2) > 0 ? improved_allocate(p, model, {}, options, &stats)
+                                            : best_allocate(p, model);
     makespan = objective(a).makespan;
+    mean_metres = objective(a).total_cost / static_cast<double>(p.agents.size());
     benchmark::DoNotOptimize(makespan);
   }
-  const double bound = makespan_lower_bound(p);
+  const LowerBoundParts parts = makespan_lower_bound_parts(p);
+  const double bound = parts.makespan();
   state.counters["makespan_s"] = makespan;
+  state.counters["mean_plan_s"] = mean_metres / p.agents.front().speed;
   state.counters["lower_bound_s"] = bound;
+  state.counters["bound_visit_s"] = parts.nearest_visit;
+  state.counters["bound_tree_s"] = parts.spanning_tree;
+  state.counters["bound_forest_s"] = parts.path_forest;
   state.counters["to_bound"] = makespan / bound;
+  state.counters["to_tree_bound"] =
+      makespan / makespan_lower_bound(p, {.turns = false, .forest_iterations = 0});
   state.counters["greedy_to_bound"] = objective(greedy_allocate(p, model)).makespan / bound;
+  state.counters["kicks_improved"] = stats.kicks_improved;
 }
-BENCHMARK(BM_ImprovedScale)->Args({100, 10})->Args({1000, 100})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_ImprovedScale)
+    ->Args({100, 10, 0, 0})->Args({1000, 100, 0, 0})
+    ->Args({100, 10, 50, 0})->Args({100, 10, 50, 1})->Args({100, 10, 1000, 1})
+    ->Args({1000, 100, 1000, 0})->Args({1000, 100, 1000, 1})
+    ->Unit(benchmark::kMillisecond);
+// The same searches run long (Iterations(1); 100 x 10: 30 s, 1000 x 100: 60 s of CPU): the
+// best plans found, to tell how much of the gap to the bound the allocator could still
+// close (scripts/alloc-scale.sh runs it).
+BENCHMARK(BM_ImprovedScale)
+    ->Name("BM_LongSearchReference")
+    ->Args({100, 10, 30'000, 1})->Args({1000, 100, 60'000, 1})
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The lower bound's own cost (lower_bound.h): the path forest's 100 subgradient steps.
+void BM_LowerBound(benchmark::State& state) {
+  const Problem p = random_problem(static_cast<int>(state.range(1)),
+                                   static_cast<int>(state.range(0)), 11);
+  for (auto _ : state) benchmark::DoNotOptimize(makespan_lower_bound(p));
+}
+BENCHMARK(BM_LowerBound)->Args({100, 10})->Args({1000, 100})->Unit(benchmark::kMillisecond);
 
 // Plan consensus at 100 tasks x 10 vehicles, with and without 30 % loss: rounds to agree,
 // and the agreed makespan against the central improved allocator's and the lower bound.

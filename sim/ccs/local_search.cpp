@@ -3,8 +3,8 @@
 #include <algorithm>
 #include <array>
 #include <chrono>
+#include <ctime>
 #include <limits>
-#include <optional>
 #include <random>
 #include <utility>
 
@@ -14,15 +14,30 @@
 namespace csl::ccs {
 namespace {
 
-using Clock = std::chrono::steady_clock;
+// The time budget (LocalSearchOptions::time_budget_seconds): when it started and on which
+// clock, the wall clock (steady) or this thread's CPU time.
+class Deadline {
+ public:
+  explicit Deadline(const LocalSearchOptions& options)
+      : cpu_(options.time_budget_cpu),
+        end_(options.time_budget_seconds > 0 ? now() + options.time_budget_seconds
+                                             : std::numeric_limits<double>::infinity()) {}
+  [[nodiscard]] bool set() const { return end_ < std::numeric_limits<double>::infinity(); }
+  [[nodiscard]] bool passed() const { return set() && now() >= end_; }
 
-// When the search must stop (time_budget_seconds after `start`), or none.
-std::optional<Clock::time_point> deadline_of(const LocalSearchOptions& options,
-                                             Clock::time_point start) {
-  if (!(options.time_budget_seconds > 0)) return std::nullopt;
-  return start + std::chrono::duration_cast<Clock::duration>(
-                     std::chrono::duration<double>(options.time_budget_seconds));
-}
+ private:
+  [[nodiscard]] double now() const {
+    if (cpu_) {
+      timespec t{};
+      clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+      return static_cast<double>(t.tv_sec) + 1e-9 * static_cast<double>(t.tv_nsec);
+    }
+    return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+        .count();
+  }
+  bool cpu_;
+  double end_;
+};
 
 struct PlanValue {
   double time = 0;  // seconds
@@ -35,7 +50,7 @@ struct PlanValue {
 class Search {
  public:
   Search(const Problem& problem, const CostModel& model, const std::vector<int>& pinned,
-         const LocalSearchOptions& options, std::optional<Clock::time_point> deadline,
+         const LocalSearchOptions& options, const Deadline& deadline,
          LocalSearchStats& stats)
       : problem_(problem), model_(model), options_(options), stats_(stats),
         agents_(static_cast<int>(problem.agents.size())), deadline_(deadline) {
@@ -101,19 +116,22 @@ class Search {
   // Past the deadline, reading the clock at most every kTimeCheckEvaluations evaluations;
   // also checked inside the passes, so the search stops within a few checks of it.
   [[nodiscard]] bool out_of_time() const {
-    if (stats_.out_of_time || !deadline_) return stats_.out_of_time;
+    if (stats_.out_of_time || !deadline_.set()) return stats_.out_of_time;
     if (stats_.evaluations >= next_clock_check_) {
       next_clock_check_ = stats_.evaluations + kTimeCheckEvaluations;
-      stats_.out_of_time = Clock::now() >= *deadline_;
+      stats_.out_of_time = deadline_.passed();
     }
     return stats_.out_of_time;
   }
 
-  // Repeats passes over every neighbourhood until none improves.
+  // Repeats passes over every neighbourhood until none improves. Above
+  // candidate_list_above tasks, each pass starts with the moves of the longest plan.
   void descend() {
+    const bool large = tasks_ > options_.candidate_list_above;
     for (int pass = 0; pass < options_.max_passes && !exhausted(); ++pass) {
       ++stats_.passes;
-      bool improved = segment_moves();
+      bool improved = large && longest_plan_moves();
+      improved = segment_moves() || improved;
       improved = swaps() || improved;
       improved = two_opt() || improved;
       improved = tail_exchanges() || improved;
@@ -291,6 +309,68 @@ class Search {
     return true;
   }
 
+  // Moves that can shorten the longest plan, tried first on large instances: with many
+  // vehicles only a move that touches the longest plan lowers the makespan, and a full
+  // pass (tail exchanges alone are O(A^2 L^2) candidates) costs far more than these.
+  // Repeated while one helps (the longest plan may then be another).
+  bool longest_plan_moves() {
+    bool any = false;
+    while (!exhausted()) {
+      refresh();
+      const int a = longest_[0].first;
+      if (a < 0 || !improve_plan(a)) break;
+      any = true;
+    }
+    return any;
+  }
+
+  // The first improving move of plan a's: a segment of it moved (next to a near task,
+  // as in segment_moves), a run of it reversed, a step swapped with a near step of another plan, its tail exchanged.
+  bool improve_plan(int a) {
+    for (int i = pinned_[a]; i < size(a) && !out_of_time(); ++i) {
+      for (int length = 1; length <= options_.max_segment && i + length <= size(a); ++length) {
+        for (int reversed = 0; reversed < (length > 1 ? 2 : 1); ++reversed) {
+          if (move_segment(a, i, length, reversed == 1)) return true;
+        }
+      }
+      for (int j = i + 2; j < size(a); ++j) {
+        candidate_a_ = orders_[a];
+        std::reverse(candidate_a_.begin() + i, candidate_a_.begin() + j + 1);
+        if (offer(a, candidate_a_, i, -1, candidate_b_, 0)) return true;
+      }
+    }
+    for (int b = 0; b < agents_ && !out_of_time(); ++b) {
+      if (b == a) continue;
+      for (int i = pinned_[a]; i < size(a); ++i) {
+        for (int j = pinned_[b]; j < size(b); ++j) {
+          if (!near(orders_[a][i], orders_[b][j])) continue;
+          candidate_a_ = orders_[a];
+          candidate_b_ = orders_[b];
+          std::swap(candidate_a_[i], candidate_b_[j]);
+          if (offer(a, candidate_a_, i, b, candidate_b_, j)) return true;
+        }
+      }
+      for (int i = pinned_[a]; i <= size(a); ++i) {
+        for (int j = pinned_[b]; j <= size(b); ++j) {
+          if (i == size(a) && j == size(b)) continue;
+          if (exchange_tails(a, i, b, j)) return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  // Plan a after step i takes plan b's tail after step j, and b takes a's.
+  bool exchange_tails(int a, int i, int b, int j) {
+    const std::vector<int>& oa = orders_[a];
+    const std::vector<int>& ob = orders_[b];
+    candidate_a_.assign(oa.begin(), oa.begin() + i);
+    candidate_a_.insert(candidate_a_.end(), ob.begin() + j, ob.end());
+    candidate_b_.assign(ob.begin(), ob.begin() + j);
+    candidate_b_.insert(candidate_b_.end(), oa.begin() + i, oa.end());
+    return offer(a, candidate_a_, i, b, candidate_b_, j);
+  }
+
   // Each neighbourhood scans all its moves once, taking every improving one as it goes
   // (the loop bounds are re-read, so a move that changes a plan's length is safe); it
   // returns whether it took any. Candidates are built in reused buffers.
@@ -396,13 +476,7 @@ class Search {
         for (int i = pinned_[a]; i <= size(a); ++i) {
           for (int j = pinned_[b]; j <= size(b) && i <= size(a); ++j) {
             if (i == size(a) && j == size(b)) continue;
-            const std::vector<int>& oa = orders_[a];
-            const std::vector<int>& ob = orders_[b];
-            candidate_a_.assign(oa.begin(), oa.begin() + i);
-            candidate_a_.insert(candidate_a_.end(), ob.begin() + j, ob.end());
-            candidate_b_.assign(ob.begin(), ob.begin() + j);
-            candidate_b_.insert(candidate_b_.end(), oa.begin() + i, oa.end());
-            if (offer(a, candidate_a_, i, b, candidate_b_, j)) any = true;
+            if (exchange_tails(a, i, b, j)) any = true;
           }
         }
       }
@@ -415,7 +489,7 @@ class Search {
   const LocalSearchOptions& options_;
   LocalSearchStats& stats_;
   int agents_;
-  std::optional<Clock::time_point> deadline_;
+  const Deadline& deadline_;
   mutable std::int64_t next_clock_check_ = 0;
   int tasks_ = 0;
   std::vector<double> lines_;  // [i * tasks + j]: straight line i -> j (visit points only)
@@ -438,7 +512,7 @@ namespace {
 Allocation improve_until(const Problem& problem, const CostModel& model,
                          const Allocation& start, const std::vector<int>& pinned,
                          const LocalSearchOptions& options,
-                         std::optional<Clock::time_point> deadline, LocalSearchStats* stats) {
+                         const Deadline& deadline, LocalSearchStats* stats) {
   LocalSearchStats local;
   LocalSearchStats& s = stats ? *stats : local;
   Allocation baseline = cost_orders(problem, model, task_orders(start));
@@ -468,14 +542,13 @@ Allocation improve_until(const Problem& problem, const CostModel& model,
 Allocation improve_allocation(const Problem& problem, const CostModel& model,
                               const Allocation& start, const std::vector<int>& pinned,
                               const LocalSearchOptions& options, LocalSearchStats* stats) {
-  return improve_until(problem, model, start, pinned, options,
-                       deadline_of(options, Clock::now()), stats);
+  return improve_until(problem, model, start, pinned, options, Deadline(options), stats);
 }
 
 Allocation improved_allocate(const Problem& problem, const CostModel& model,
                              const TaskOrders& prefixes, const LocalSearchOptions& options,
                              LocalSearchStats* stats) {
-  const std::optional<Clock::time_point> deadline = deadline_of(options, Clock::now());
+  const Deadline deadline(options);
   const Allocation greedy = greedy_allocate(problem, model, prefixes);
   // The pinned steps are the prefix tasks the greedy kept (valid, not duplicated).
   std::vector<int> pinned(problem.agents.size(), 0);

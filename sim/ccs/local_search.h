@@ -10,7 +10,10 @@
 //   2-opt         a run of steps of one plan reversed;
 //   tail exchange the tails of two plans after any two cut points exchanged (2-opt*).
 // A move is taken as soon as it is strictly better (first improvement); passes repeat
-// until one finds nothing or max_passes / max_evaluations is reached. Candidates are
+// until one finds nothing or max_passes / max_evaluations is reached. Above
+// candidate_list_above tasks, each pass starts with the moves of the longest plan (its
+// segments, runs, swaps and tails), repeated while they shorten it: with many vehicles
+// only those lower the makespan, and they cost a fraction of a full pass. Candidates are
 // bounded before they are costed (the model's lower_bound for the first changed step,
 // straight lines between visit points after it), so most cost no Dubins evaluation.
 // Then, `kicks` times, the best allocation is perturbed (1 to 3 runs of steps moved,
@@ -42,13 +45,17 @@ struct LocalSearchOptions {
   std::uint32_t seed = 0x5eed;       // of the perturbations' generator
   // Above this many tasks (visit points), a segment is inserted, and a step swapped, only
   // next to one of its `neighbours` nearest tasks (straight line): candidate lists, so
-  // a pass is O(T (k + A)) costed candidates instead of O(T (T + A)).
+  // a pass is O(T (k + A)) costed candidates instead of O(T (T + A)); and each pass
+  // starts with the longest plan's moves (above).
   int candidate_list_above = 40;
   int neighbours = 10;
   // Wall-clock seconds for the whole improved_allocate (greedy included) or
   // improve_allocation call; 0 = none (the default, so that runs are reproducible). Checked
   // every kTimeCheckEvaluations cost evaluations and between moves.
   double time_budget_seconds = 0;
+  // Count the budget in this thread's CPU time instead of the wall clock: for measuring
+  // the search on a shared machine (the wall clock is what a cycle has).
+  bool time_budget_cpu = false;
 };
 
 // How often (in CostModel::append calls) the local search reads the clock.

@@ -62,22 +62,26 @@ TEST(LocalSearchAtScale, AssignsEveryTaskOnceAtItsDubinsCostWhateverStopsIt) {
   }
 }
 
-TEST(LocalSearchAtScale, StopsAtItsTimeBudget) {
+TEST(LocalSearchAtScale, StopsAtItsTimeBudgetOnEitherClock) {
   const DubinsCostModel model;
   const Problem p = random_problem(20, 200, 6);
-  LocalSearchOptions options;
-  options.max_evaluations = std::int64_t{1} << 60;
-  options.kicks = 1'000'000;  // only the clock ends this search
-  options.time_budget_seconds = 0.02;
-  LocalSearchStats stats;
-  const auto start = std::chrono::steady_clock::now();
-  const Allocation a = improved_allocate(p, model, {}, options, &stats);
-  const double seconds =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  EXPECT_TRUE(stats.out_of_time);
-  // Generous for a loaded machine: the clock is read every 256 evaluations, ~0.1 ms of work.
-  EXPECT_LT(seconds, 0.02 + 1.0);
-  expect_a_flyable_allocation(p, a);
+  for (const bool cpu : {false, true}) {
+    LocalSearchOptions options;
+    options.max_evaluations = std::int64_t{1} << 60;
+    options.kicks = 1'000'000;  // only the clock ends this search
+    options.time_budget_seconds = 0.02;
+    options.time_budget_cpu = cpu;
+    LocalSearchStats stats;
+    const auto start = std::chrono::steady_clock::now();
+    const Allocation a = improved_allocate(p, model, {}, options, &stats);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    EXPECT_TRUE(stats.out_of_time) << cpu;
+    // Generous for a loaded machine (the clock is read every 256 evaluations, ~0.1 ms of
+    // work); without the budget this search runs for minutes.
+    EXPECT_LT(seconds, 0.02 + 2.0) << cpu;
+    expect_a_flyable_allocation(p, a);
+  }
 }
 
 TEST(LocalSearchAtScale, AnExpiredBudgetReturnsTheGreedyUnsearched) {

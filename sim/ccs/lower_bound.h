@@ -10,16 +10,17 @@
 //     first leg from any start), and the makespan at least those metres over the sum of
 //     the speeds;
 //   - the path forest: that forest is made of paths, one per agent at most, so every point
-//     has at most 2 edges and the root at most one per agent. Lagrangian relaxation of
-//     those degree limits (the Held-Karp bound of the TSP, here for open paths from the
+//     has at most 2 edges and every start at most one (the starts are kept apart, each
+//     joined to the root at cost 0: at most 2 edges with that one). Lagrangian relaxation
+//     of those degree limits (the Held-Karp bound of the TSP, here for open paths from the
 //     starts): for any penalties pi >= 0, the spanning tree under the edge costs
-//     c(u, v) + pi(u) + pi(v), less 2 pi(point) for every point and A pi(root), is below
-//     every forest of paths; the penalties are improved by subgradient steps and the best
-//     value is kept. Over the sum of the speeds, like the tree.
+//     c(u, v) + pi(u) + pi(v), less 2 pi(v) for every point and start, is below every
+//     forest of paths; the penalties are improved by subgradient steps and the best value
+//     is kept. Over the sum of the speeds, like the tree.
 // Legs between points are priced as straight lines (a flown path is never shorter); the
 // first leg of a route (from the agent's pose, heading fixed) as the shortest
 // curvature-bounded path with free final heading (sim::dubins_to_point), when `turns`.
-// O(T A + iterations T^2) time, O(T^2) memory.
+// O(iterations T (T + A)) time, O(T A) memory.
 #include "sim/ccs/problem.h"
 
 namespace csl::ccs {
@@ -31,7 +32,7 @@ struct LowerBoundOptions {
   // at least the straight line (PointMassCostModel too).
   bool turns = true;
   // Subgradient steps of the path forest (0: no path forest, the tree alone). Each is one
-  // spanning tree, O(T^2); 100 take ~0.1 s at 1,000 points.
+  // spanning tree, O(T (T + A)); 100 take ~0.3 s of CPU at 1,000 points x 100 agents.
   int forest_iterations = 100;
 };
 

@@ -153,6 +153,19 @@ TEST(LowerBound, PathForestKnowsARouteIsAPathNotATree) {
   EXPECT_EQ(makespan_lower_bound_parts(p, {.forest_iterations = 0}).path_forest, 0);
 }
 
+TEST(LowerBound, PathForestGivesEachStartOneRoute) {
+  // Two points 1 km either side of vehicle a; vehicle b 100 km away. Merged into one root
+  // with two routes, the starts would send a both spokes (2 km); a has one route: 1 km out
+  // and 2 km across (b's first leg alone is 100 km).
+  const Problem p = make_problem({Agent{"a", sim::Pose{sim::Vec2(0, 0), 0}, 20, 150},
+                                  Agent{"b", sim::Pose{sim::Vec2(0, 100000), 0}, 20, 150}},
+                                 {Task{"e", visit(1000, 0)}, Task{"w", visit(-1000, 0)}});
+  const LowerBoundParts parts = makespan_lower_bound_parts(p, {.turns = false,
+                                                               .forest_iterations = 500});
+  EXPECT_NEAR(parts.spanning_tree * 40, 2000, 1e-3);
+  EXPECT_GT(parts.path_forest * 40, 0.99 * 3000);
+}
+
 TEST(LowerBound, ZeroWithoutAgentsOrVisitPoints) {
   EXPECT_EQ(makespan_lower_bound(make_problem({}, {Task{"t", visit(1, 1)}})), 0);
   EXPECT_EQ(makespan_lower_bound(

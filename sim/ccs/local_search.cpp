@@ -324,8 +324,9 @@ class Search {
     return any;
   }
 
-  // The first improving move of plan a's: a segment of it moved (next to a near task,
-  // as in segment_moves), a run of it reversed, a step swapped with a near step of another plan, its tail exchanged.
+  // The first improving move of plan a's: a segment of it moved (next to a near task, as
+  // in segment_moves), a run of it reversed, a step of it swapped with a near step of
+  // another plan, its tail exchanged with another plan's.
   bool improve_plan(int a) {
     for (int i = pinned_[a]; i < size(a) && !out_of_time(); ++i) {
       for (int length = 1; length <= options_.max_segment && i + length <= size(a); ++length) {

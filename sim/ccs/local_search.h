@@ -10,12 +10,20 @@
 //   2-opt         a run of steps of one plan reversed;
 //   tail exchange the tails of two plans after any two cut points exchanged (2-opt*).
 // A move is taken as soon as it is strictly better (first improvement); passes repeat
-// until one finds nothing or max_passes / max_evaluations is reached. Candidates are
+// until one finds nothing or max_passes / max_evaluations is reached. Above
+// candidate_list_above tasks, each pass starts with the moves of the longest plan (its
+// segments, runs, swaps and tails), repeated while they shorten it: with many vehicles
+// only those lower the makespan, and they cost a fraction of a full pass. Candidates are
 // bounded before they are costed (the model's lower_bound for the first changed step,
 // straight lines between visit points after it), so most cost no Dubins evaluation.
 // Then, `kicks` times, the best allocation is perturbed (1 to 3 runs of steps moved,
 // the first from the longest plan, by a generator with a fixed seed, so the result is
 // deterministic) and searched again; the best is kept.
+//
+// Budgets: max_evaluations (deterministic: the same inputs give the same result on every
+// machine) and, optionally, time_budget_seconds of wall clock (anytime: the search stops
+// at the first check past it and returns the best allocation found so far, so the result
+// then depends on the machine's speed and load). Either one ends the descents and kicks.
 //
 // Pinned steps (the first pinned[a] steps of agent a, e.g. the task it is flying) never
 // move and nothing is put before them. A track task (never ends) may only be last in its
@@ -37,16 +45,28 @@ struct LocalSearchOptions {
   std::uint32_t seed = 0x5eed;       // of the perturbations' generator
   // Above this many tasks (visit points), a segment is inserted, and a step swapped, only
   // next to one of its `neighbours` nearest tasks (straight line): candidate lists, so
-  // a pass is O(T (k + A)) costed candidates instead of O(T (T + A)).
+  // a pass is O(T (k + A)) costed candidates instead of O(T (T + A)); and each pass
+  // starts with the longest plan's moves (above).
   int candidate_list_above = 40;
   int neighbours = 10;
+  // Wall-clock seconds for the whole improved_allocate (greedy included) or
+  // improve_allocation call; 0 = none (the default, so that runs are reproducible). Checked
+  // every kTimeCheckEvaluations cost evaluations and between moves.
+  double time_budget_seconds = 0;
+  // Count the budget in this thread's CPU time instead of the wall clock: for measuring
+  // the search on a shared machine (the wall clock is what a cycle has).
+  bool time_budget_cpu = false;
 };
+
+// How often (in CostModel::append calls) the local search reads the clock.
+inline constexpr std::int64_t kTimeCheckEvaluations = 256;
 
 struct LocalSearchStats {
   int passes = 0;
   int moves = 0;                // improving moves taken
   int kicks_improved = 0;       // perturbations that led to a better allocation
   std::int64_t evaluations = 0; // CostModel::append calls
+  bool out_of_time = false;     // stopped by time_budget_seconds
 };
 
 // Improves `start` (whose plans hold indices into problem.tasks); pinned[a] steps of

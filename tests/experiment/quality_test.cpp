@@ -92,7 +92,8 @@ TEST(Quality, InvariantsOnEveryBatch) {
 }
 
 // The issue's targets on the paper's workload: improved within 2 % of the exact optimum on
-// average and 10 % at worst, in under 10 ms per batch.
+// average and 10 % at worst. The time per batch (target 10 ms) is a benchmark figure
+// (`cslexp quality`, docs/PERFORMANCE.md), not asserted here: a loaded machine would fail it.
 TEST(Quality, ImprovedMeetsTheTargets) {
   WorkloadOptions o;
   o.seed = 1;
@@ -102,7 +103,6 @@ TEST(Quality, ImprovedMeetsTheTargets) {
   EXPECT_LE(s.improved.to_fleet_optimum.max, 1.10);
   EXPECT_LE(s.improved.to_exact.mean, 1.02);
   EXPECT_LE(s.improved.to_exact.max, 1.10);
-  EXPECT_LT(s.improved.compute_ms.max, 50);  // generous: the machine may be loaded
 }
 
 // Issue 15's targets for the distributed protocol (plan consensus), with and without 30 %

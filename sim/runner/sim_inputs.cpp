@@ -4,14 +4,13 @@
 
 #include <charconv>
 #include <cmath>
-#include <filesystem>
-#include <fstream>
 #include <numbers>
 #include <sstream>
 
 #include "frontend/load.h"
 #include "frontend/xml/state_xml.h"
 #include "support/diagnostic_printer.h"
+#include "support/file_reader.h"
 
 namespace csl::sim_runner {
 namespace {
@@ -106,18 +105,14 @@ std::optional<TimedPatch> parse_timed_patch(std::string_view argument, std::stri
   auto time = parse_time(argument.substr(0, colon), "--patch", argument, error);
   if (!time) return std::nullopt;
   TimedPatch patch{*time, std::string(argument.substr(colon + 1)), {}};
-  // A folder opens as a stream and reads as empty: it would be submitted as an empty file.
-  std::error_code ec;
-  std::ifstream in;
-  if (std::filesystem::is_regular_file(patch.path, ec)) in.open(patch.path, std::ios::binary);
-  std::ostringstream text;
-  if (in.is_open()) text << in.rdbuf();
-  if (!in.is_open() || in.bad()) {
-    error = fmt::format("--patch {}: cannot read '{}': {}", argument, patch.path,
-                        in.is_open() ? "read error" : "not a readable file");
+  // The one reader of user files: a folder, a device or a read error (/proc/self/mem) is
+  // an error here, never an empty patch submitted later.
+  FileContents contents = read_file(patch.path);
+  if (contents.error) {
+    error = fmt::format("--patch {}: {}", argument, *contents.error);
     return std::nullopt;
   }
-  patch.text = text.str();
+  patch.text = std::move(contents.text);
   return patch;
 }
 

@@ -121,7 +121,7 @@ TEST(CslrunCommand, UnreadablePatchFileIsAnErrorAtStartAndNothingIsSubmitted) {
                             "--until", "done", "--patch", "5:a-folder"},
                       output),
             1);
-  EXPECT_NE(output.find("--patch 5:a-folder: cannot read 'a-folder'"), std::string::npos)
+  EXPECT_NE(output.find("--patch 5:a-folder: 'a-folder' is not a regular file"), std::string::npos)
       << output;
   EXPECT_FALSE(fs::exists(dir / "run/rpl/1.xml"));
   EXPECT_EQ(cslrun_in(dir, {"--sim", "--fleet", kTwoUavs, "--initial", kFig5, "--out", "run",

@@ -112,7 +112,7 @@ TEST(SimInputs, BadPatchAndEventArgumentsSayWhatWasExpected) {
   EXPECT_FALSE(parse_timed_patch("-3:" + example("fig8/1.xml"), error));
   EXPECT_NE(error.find("not a number of seconds"), std::string::npos) << error;
   EXPECT_FALSE(parse_timed_patch("10:/nonexistent.xml", error));
-  EXPECT_NE(error.find("cannot read '/nonexistent.xml'"), std::string::npos) << error;
+  EXPECT_NE(error.find("cannot open '/nonexistent.xml'"), std::string::npos) << error;
   auto ok = parse_timed_patch("12.5:" + example("fig8/2.xml"), error);
   ASSERT_TRUE(ok) << error;
   EXPECT_EQ(ok->time, 12.5);
@@ -122,6 +122,15 @@ TEST(SimInputs, BadPatchAndEventArgumentsSayWhatWasExpected) {
   auto join = parse_vehicle_joins("60:uav3:35.7:-120.7:90:25", std::nullopt, error);
   ASSERT_TRUE(join) << error;
   EXPECT_EQ(join->vehicle.params.speed, 25);
+}
+
+TEST(SimInputs, ATimedPatchFileThatCannotBeReadIsAnErrorNotAnEmptyPatch) {
+  std::string error;
+  // /proc/self/mem opens as a regular file and fails at its first read (EIO).
+  EXPECT_FALSE(parse_timed_patch("1:/proc/self/mem", error));
+  EXPECT_NE(error.find("--patch 1:/proc/self/mem: cannot read '/proc/self/mem'"), std::string::npos) << error;
+  EXPECT_FALSE(parse_timed_patch("1:/", error));
+  EXPECT_NE(error.find("'/' is not a regular file"), std::string::npos) << error;
 }
 
 TEST(SimInputs, CommandLineErrorsExitWithUsageOrRuntimeCodes) {

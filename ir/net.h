@@ -204,8 +204,10 @@ class Net {
 
 // The live controller as a document, in canonical order: at each scope transitions,
 // input arcs, output arcs, then missions (recursively). No TOKEN/TASK (the runtime adds
-// them). Every ACTION is written.
-ast::MclDocument to_document(const Net& net);
+// them). Every ACTION is written. `extra_capacity` top-level elements more are reserved
+// for what the caller appends (the runtime's TOKEN/TASK elements), so that appending
+// does not move the whole document.
+ast::MclDocument to_document(const Net& net, std::size_t extra_capacity = 0);
 
 // How deeply a mission nests: 1 at the top level, its parent's depth + 1 below (0 for
 // none, the top-level scope). Walks the parents (at most net.max_depth() of them).

@@ -57,9 +57,12 @@ void write_scope(const Net& net, const ScopeMembers& scope, std::vector<ast::Ele
 
 }  // namespace
 
-ast::MclDocument to_document(const Net& net) {
+ast::MclDocument to_document(const Net& net, std::size_t extra_capacity) {
   ast::MclDocument doc;
-  write_scope(net, net.root(), doc.elements);
+  const ScopeMembers& root = net.root();
+  doc.elements.reserve(root.transitions.size() + root.input_arcs.size() + root.output_arcs.size() +
+                       root.missions.size() + extra_capacity);
+  write_scope(net, root, doc.elements);
   return doc;
 }
 

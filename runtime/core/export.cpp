@@ -76,8 +76,7 @@ ir::TokenState token_state(const CslState& state) {
 }
 
 ast::MclDocument controller_document(const CslState& state) {
-  ast::MclDocument doc = ir::to_document(state.net());
-  doc.elements.reserve(doc.elements.size() + state.task_count());
+  ast::MclDocument doc = ir::to_document(state.net(), state.task_count());
   for (int pass = 0; pass < 2; ++pass) {
     for (std::size_t i = 0; i < state.task_count(); ++i) {
       const TaskEntry& task = state.task(TaskId(static_cast<std::int32_t>(i)));

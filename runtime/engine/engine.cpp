@@ -166,8 +166,10 @@ bool Engine::finish(std::string& error) {
     idle.next_rpl = next_rpl_;
     if (!commit(idle, error)) return false;
   }
-  const double now = cycle_time(std::max<std::int64_t>(next_cycle_ - 1, 0), config_.period);
-  return outputs_.write_all(state_, now, error);
+  // The outputs are already up to date: start-up wrote all four and every cycle rewrote
+  // those whose inputs changed (rendering a 100,000-mission controller again here took a
+  // fifth of a short run's time, to write the same text).
+  return true;
 }
 
 bool Engine::run(Clock& clock, std::optional<std::int64_t> last_cycle,

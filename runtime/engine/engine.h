@@ -100,7 +100,7 @@ class Engine {
   bool run_while(Clock& clock, std::optional<std::int64_t> last_cycle,
                  const std::atomic<bool>* stop,
                  const std::function<bool(const EngineStatus&)>& keep_going, std::string& error);
-  // Commits the progress of idle cycles and rewrites the output documents.
+  // Commits the progress of idle cycles (the outputs are up to date after every cycle).
   bool finish(std::string& error);
 
   [[nodiscard]] const CslState& state() const { return state_; }

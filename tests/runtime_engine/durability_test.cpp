@@ -167,6 +167,26 @@ TEST(Durability, FullDiskIsAClearErrorAndNothingIsHalfWritten) {
   EXPECT_NE(read_file(setup.out_dir + "/tasks.xml").find("a1"), std::string::npos);
 }
 
+TEST(Durability, TheEndOfARunWritesNoOutputAgainSinceEveryCycleLeftThemUpToDate) {
+  TempDir tmp;
+  EngineSetup setup{tmp / "rpl", tmp / "out"};
+  NullCcs null;
+  FullDiskWriter writer;
+  auto opened = Engine::open(setup.config(), null, writer);
+  ASSERT_TRUE(opened.engine) << opened.error;
+  publish_rpl(setup.rpl_dir, 1, rpl({add_visit("A"), add_token("A", "a1")}));
+  std::string error;
+  for (int i = 0; i < 4; ++i) ASSERT_TRUE(opened.engine->run_cycle(error)) << error;
+  const std::string tasks = read_file(setup.out_dir + "/tasks.xml");
+  EXPECT_NE(tasks.find("a1"), std::string::npos);
+  // Any write now fails: the idle cycles' tasks.xml (a later send_time, the same tasks)
+  // is not rendered and written again by finish().
+  writer.victim = "";
+  writer.full = true;
+  EXPECT_TRUE(opened.engine->finish(error)) << error;
+  EXPECT_EQ(read_file(setup.out_dir + "/tasks.xml"), tasks);
+}
+
 TEST(Durability, RestartWithAnotherInitialControllerOrPeriodIsRefused) {
   TempDir tmp;
   write_file(tmp / "a.xml", "<MCL><MISSION mid=\"A\"><TRAVEL DIMENSION=\"0\" "

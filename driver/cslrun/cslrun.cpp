@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
+#include <malloc.h>
 
 #include <filesystem>
 #include <ostream>
@@ -249,6 +250,9 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
     return kExitErrors;
   }
   runtime::Engine& engine = *opened.engine;
+  // What start-up freed goes back to the system (the main of cslrun keeps large blocks in
+  // the heap, tools/cslrun/main.cpp).
+  malloc_trim(0);
   if (!o.quiet) {
     if (engine.recovered()) {
       const auto& r = engine.recovery_stats();

@@ -1,5 +1,7 @@
 // cslrun: the CSL execution engine. All the work is in driver/cslrun; this file installs
 // the signal handlers and lists the CCS plugins.
+#include <malloc.h>
+
 #include <csignal>
 #include <iostream>
 
@@ -16,6 +18,13 @@ extern "C" void request_stop(int /*signal*/) { g_stop.store(true); }
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Large blocks come from the heap rather than each from a mapping of its own: start-up
+  // builds and frees several things of the controller's size (its text, the parsed
+  // document, the Net, the rendered outputs), and every fresh mapping is paid again in
+  // page faults, where a freed heap block is reused as it is. A third less CPU for a
+  // 100,000-mission controller (docs/PERFORMANCE.md); run_cslrun gives the free memory
+  // back to the system once the engine has started (malloc_trim).
+  mallopt(M_MMAP_MAX, 0);
   std::signal(SIGINT, request_stop);
   std::signal(SIGTERM, request_stop);
   return csl::driver::run_main("cslrun", std::cerr, [&] {

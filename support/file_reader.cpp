@@ -69,7 +69,9 @@ FileContents read_file(const std::string& path, const FileReadOptions& options) 
   }
   std::string text;
   // One read of the size fstat gave (files in /proc say 0), then whatever else there is.
-  text.resize(expected > 0 ? expected : std::min<std::size_t>(64 * 1024, options.max_bytes + 1));
+  // One byte more than that size, so that the read which finds the end has room and the
+  // buffer is not doubled (a copy and a clear of the whole file) just to learn it.
+  text.resize(expected > 0 ? expected + 1 : std::min<std::size_t>(64 * 1024, options.max_bytes + 1));
   std::size_t used = 0;
   for (;;) {
     if (used == text.size()) {

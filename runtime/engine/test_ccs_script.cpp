@@ -1,7 +1,10 @@
 #include "runtime/engine/test_ccs_script.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
+#include <limits>
+#include <string>
 
 #include "support/numbers.h"
 
@@ -97,6 +100,12 @@ class LineParser {
         if (words_[next].text == "step") {
           auto step = number(next + 1, "a step");
           if (!step) return false;
+          // A plan position is an int: a larger or fractional number cannot be converted.
+          if (*step > std::numeric_limits<int>::max() || *step != std::floor(*step)) {
+            return fail(next + 1, "expected a step (a whole number from 0 to " +
+                                      std::to_string(std::numeric_limits<int>::max()) + "), found '" +
+                                      std::string(words_[next + 1].text) + "'");
+          }
           event.step = static_cast<int>(*step);
         } else if (words_[next].text == "cost") {
           auto cost = number(next + 1, "a cost");

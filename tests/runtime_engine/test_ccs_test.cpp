@@ -67,6 +67,22 @@ TEST(TestCcsScript, ErrorsHaveLineAndColumn) {
   EXPECT_EQ(diags.error_count(), 3u);
 }
 
+TEST(TestCcsScript, AStepThatIsNotAnIntIsRefusedAtItsLocation) {
+  SourceManager sources;
+  Diagnostics diags;
+  SourceId id = sources.add("s.txt",
+                            "at 1 assign 3 uav1 step 99999999999999999999\nat 1 assign 3 uav1 step 1.5\n"
+                            "at 1 assign 3 uav1 step 2147483647\n");
+  EXPECT_FALSE(parse_test_ccs_script(sources, id, diags).has_value());
+  std::ostringstream out;
+  print_diagnostics(out, sources, diags);
+  EXPECT_NE(out.str().find("s.txt:1:25: error: expected a step (a whole number from 0 to 2147483647), "
+                           "found '99999999999999999999'"),
+            std::string::npos)
+      << out.str();
+  EXPECT_NE(out.str().find("s.txt:2:25: error: expected a step"), std::string::npos) << out.str();
+  EXPECT_EQ(diags.error_count(), 2u) << out.str();
+}
 TEST(TestCcs, ScriptedEventIsDueInTheFirstCycleAtOrAfterItsTime) {
   auto ccs = testing::make_test_ccs("at 0.6 assign a uav1\n");
   ccs->publish(tasks_at(0.5, {todo("a", 0)}));

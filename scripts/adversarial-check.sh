@@ -260,6 +260,15 @@ progress.next_rpl 'abc'|UPDATE progress SET next_rpl = 'abc'
 patches.time 'nan'|UPDATE patches SET time = 'nan' WHERE number = 1
 an applied patch's text 'garbage'|UPDATE patches SET text = 'garbage' WHERE number = 1
 EOF
+  # A CCS report in the journal nested 200,000 levels deep: a clear error, not a crash.
+  fresh deep-report
+  printf 'rule assign uav1 after 0.5\n' >"$W/assign.txt"
+  engine 30 2 --test-ccs "$W/assign.txt"
+  awk 'BEGIN { printf "UPDATE ccs_reports SET report = \047"; for (i = 0; i < 200000; i++) printf "[";
+               for (i = 0; i < 200000; i++) printf "]"; print "\047 WHERE cycle = (SELECT MIN(cycle) FROM ccs_reports);" }' |
+    sqlite3 "$O/journal.sqlite"
+  engine 30 4 --test-ccs "$W/assign.txt"
+  expect_exit "exceptions: a journaled CCS report nested 200,000 levels deep is refused" 1 "CCS report"
   for journal in empty foreign text; do
     fresh "journal-$journal"
     case $journal in
@@ -382,6 +391,24 @@ if wanted read-links; then
      [[ $(journal_count "SELECT outcome FROM patches WHERE number = 1") == rejected ]]; then
     pass "read-links: a 17 MB patch (past the folder's 16 MiB) is rejected, not journaled" "journal $size bytes"
   else fail "read-links: a 17 MB patch (past the folder's 16 MiB) is rejected, not journaled" "exit $rc, journal $size bytes"; fi
+fi
+
+# Signal files (the signals folder beside the RPL folder) are numbers that enter the state.
+if wanted numbers; then
+  fresh signals
+  S=$R.signals
+  mkdir -p "$S"
+  printf '{"value": true, "lat": 91, "lon": 0}' >"$S/a.json"
+  printf '{"value": true, "lat": 1e400, "lon": 0}' >"$S/b.json"
+  printf '{"value": true, "lat": NaN, "lon": 0}' >"$S/c.json"
+  printf '<SIGNAL value="true" lat="nan" lon="0"/>' >"$S/d.xml"
+  awk 'BEGIN { printf "{\"value\": "; for (i = 0; i < 30000; i++) printf "["; for (i = 0; i < 30000; i++) printf "]"; print "}" }' >"$S/e.json"
+  engine 20 1
+  rejected=$(find "$S" -name '*.rejected.txt' | wc -l)
+  if [[ $rc -eq 0 ]] && clean_error && [[ $rejected -eq 5 ]] &&
+     [[ $(journal_count "SELECT COUNT(*) FROM signals") -eq 0 ]]; then
+    pass "numbers: signal files with lat 91, 1e400, NaN, nan, 30,000-deep JSON are refused" "5 rejection files"
+  else fail "numbers: signal files with lat 91, 1e400, NaN, nan, 30,000-deep JSON are refused" "exit $rc, $rejected rejection files"; fi
 fi
 
 # --- 7. Restarts -----------------------------------------------------------------------

@@ -53,6 +53,14 @@ void add_options(CLI::App& app, Options& o) {
                  "A signal file larger than this is refused unread")
       ->default_val(64 * 1024)
       ->check(CLI::Range(std::size_t{16}, std::size_t{16} << 20));
+  app.add_option("--max-patch-bytes", o.engine.rpl_limits.max_patch_bytes,
+                 "A patch file in the RPL folder larger than this is rejected unread (and not journaled)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1} << 10, std::size_t{256} << 20));
+  app.add_option("--max-rejection-bytes", o.engine.rpl_limits.max_rejection_bytes,
+                 "A rejection file N.xml.rejected.txt is cut at this size (the journal keeps it whole)")
+      ->capture_default_str()
+      ->check(CLI::Range(std::size_t{1} << 10, std::size_t{64} << 20));
   app.add_option("--max-signals", o.engine.max_signals,
                  "At most this many distinct signals: an update naming a new one past it is refused")
       ->capture_default_str()

@@ -5,6 +5,8 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <fstream>
 #include <unistd.h>
 
 #include <CLI/CLI.hpp>
@@ -156,6 +158,46 @@ TEST(ServeOptions, TheEventRingAndTheTrackLengthAreOptionsRefusedOutsideTheirRan
     EXPECT_EQ(o.code, driver::kExitUsage) << option << " " << value << ": " << o.err;
     EXPECT_THAT(o.err, HasSubstr(option)) << o.err;
   }
+  fs::remove_all(dir);
+}
+
+TEST(EngineLimits, ThePatchAndRejectionSizesAndTheSignalCountAreOptionsRefusedOutsideTheirRanges) {
+  const fs::path dir = fs::temp_directory_path() / ("csl-engine-limits-" + std::to_string(::getpid()));
+  for (auto [option, value] : std::vector<std::pair<std::string, std::string>>{
+           {"--max-patch-bytes", "1023"}, {"--max-patch-bytes", "268435457"},
+           {"--max-rejection-bytes", "10"}, {"--max-signals", "0"}, {"--max-signals", "-1"}}) {
+    auto run = [](int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+      return driver::run_cslrun(argc, argv, out, err, {});
+    };
+    Outcome o = run_tool("cslrun",
+                         {"--rpl-dir", (dir / "rpl").string(), "--out", (dir / "out").string(), "--no-sync",
+                          "-q", "--clock", "simulated", "--until", "1", option, value},
+                         run);
+    EXPECT_EQ(o.code, driver::kExitUsage) << option << " " << value << ": " << o.err;
+    EXPECT_THAT(o.err, HasSubstr(option)) << o.err;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(EngineLimits, APatchLargerThanMaxPatchBytesIsRejectedUnread) {
+  const fs::path dir = fs::temp_directory_path() / ("csl-engine-patch-limit-" + std::to_string(::getpid()));
+  fs::create_directories(dir / "rpl");
+  {
+    std::ofstream patch(dir / "rpl" / "1.xml");
+    patch << "<RPL>" << std::string(2000, ' ') << "</RPL>\n";
+  }
+  auto run = [](int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+    return driver::run_cslrun(argc, argv, out, err, {});
+  };
+  Outcome o = run_tool("cslrun",
+                       {"--rpl-dir", (dir / "rpl").string(), "--out", (dir / "out").string(), "--no-sync",
+                        "-q", "--clock", "simulated", "--until", "1", "--max-patch-bytes", "1024"},
+                       run);
+  EXPECT_EQ(o.code, 0) << o.err;
+  std::ifstream rejection(dir / "rpl" / "1.xml.rejected.txt");
+  ASSERT_TRUE(rejection) << "no rejection file";
+  const std::string text((std::istreambuf_iterator<char>(rejection)), std::istreambuf_iterator<char>());
+  EXPECT_THAT(text, HasSubstr("1024")) << text;
   fs::remove_all(dir);
 }
 

@@ -5,6 +5,7 @@
 
 #include "ir/state_vocabulary.h"
 #include "ir/vocabulary.h"
+#include "sim/geometry/pose.h"
 
 namespace csl::dds {
 namespace {
@@ -66,6 +67,69 @@ std::optional<ast::Primitive> decode(const csl_msgs_msg_dds__Primitive_& in) {
   }
   if (p.points.size() < static_cast<std::size_t>(ir::min_points(p.dimension))) return std::nullopt;
   return p;
+}
+
+struct GeoPose {
+  double lat = 0, lon = 0, yaw = 0;
+};
+
+GeoPose to_geo(const sim::Pose& pose, const sim::LocalFrame& frame) {
+  const sim::GeoPosition g = frame.to_geo(pose.position);
+  return GeoPose{g.lat, g.lon, sim::yaw_degrees_from_heading(pose.heading)};
+}
+
+sim::Pose from_geo(double lat, double lon, double yaw, const sim::LocalFrame& frame) {
+  return sim::Pose{frame.to_local(lat, lon), sim::heading_from_yaw_degrees(yaw)};
+}
+
+void encode(const std::vector<ccs::Claim>& in, dds_sequence_csl_msgs_msg_dds__Claim_& out) {
+  resize(out, in.size());
+  for (std::size_t i = 0; i < in.size(); ++i) {
+    auto& c = out._buffer[i];
+    c.task = dup(in[i].task);
+    c.agent = dup(in[i].agent);
+    c.bid = in[i].bid;
+    c.step = in[i].step;
+  }
+}
+
+std::vector<ccs::Claim> decode(const dds_sequence_csl_msgs_msg_dds__Claim_& in) {
+  std::vector<ccs::Claim> out;
+  out.reserve(in._length);
+  for (std::uint32_t i = 0; i < in._length; ++i) {
+    const auto& c = in._buffer[i];
+    out.push_back(ccs::Claim{str(c.task), str(c.agent), c.bid, c.step});
+  }
+  return out;
+}
+
+void encode(const ccs::StartState& s, const sim::LocalFrame& frame,
+            csl_msgs_msg_dds__StartState_& out) {
+  const GeoPose pose = to_geo(s.pose, frame);
+  out.lat = pose.lat;
+  out.lon = pose.lon;
+  out.yaw = pose.yaw;
+  out.speed = s.speed;
+  out.turn_radius = s.turn_radius;
+  out.started = s.started;
+  const GeoPose end = s.started ? to_geo(s.started_end, frame) : pose;
+  out.started_end_lat = end.lat;
+  out.started_end_lon = end.lon;
+  out.started_end_yaw = end.yaw;
+  out.busy_seconds = s.busy_seconds;
+  out.closed = s.closed;
+}
+
+ccs::StartState decode(const csl_msgs_msg_dds__StartState_& in, const sim::LocalFrame& frame) {
+  ccs::StartState s;
+  s.pose = from_geo(in.lat, in.lon, in.yaw, frame);
+  s.speed = in.speed;
+  s.turn_radius = in.turn_radius;
+  s.started = in.started;
+  if (s.started) s.started_end = from_geo(in.started_end_lat, in.started_end_lon, in.started_end_yaw, frame);
+  s.busy_seconds = in.busy_seconds;
+  s.closed = in.closed;
+  return s;
 }
 
 }  // namespace
@@ -162,21 +226,14 @@ ir::ResourceState decode(const ResourceStateMsg& in) {
   return state;
 }
 
-void encode(const AgentWire& wire, AgentMessageMsg& out) {
+void encode(const AgentWire& wire, const sim::LocalFrame& frame, AgentMessageMsg& out) {
   const ccs::AgentMessage& m = wire.message;
   out.sender = dup(m.sender);
   out.send_time = m.send_time;
   out.epoch_number = m.epoch->number;
   encode_strings(m.epoch->members, out.epoch_members);
   encode_strings(m.epoch->tasks, out.epoch_tasks);
-  resize(out.claims, m.claims.size());
-  for (std::size_t i = 0; i < m.claims.size(); ++i) {
-    auto& c = out.claims._buffer[i];
-    c.task = dup(m.claims[i].task);
-    c.agent = dup(m.claims[i].agent);
-    c.bid = m.claims[i].bid;
-    c.step = m.claims[i].step;
-  }
+  encode(m.claims, out.claims);
   resize(out.bids, m.bids.size());
   for (std::size_t i = 0; i < m.bids.size(); ++i) {
     auto& b = out.bids._buffer[i];
@@ -190,9 +247,20 @@ void encode(const AgentWire& wire, AgentMessageMsg& out) {
   out.current_task_seconds = m.current_task_seconds;
   out.flying = dup(wire.flying);
   encode_strings(wire.done, out.done);
+  out.member_index = m.member_index;
+  encode(m.start, frame, out.start);
+  resize(out.best, m.best ? 1 : 0);
+  if (m.best) {
+    auto& p = out.best._buffer[0];
+    p.proposer = m.best->proposer;
+    p.makespan = m.best->makespan;
+    p.total_cost = m.best->total_cost;
+    encode(m.best->claims, p.claims);
+  }
+  out.proposals_seen = m.proposals_seen;
 }
 
-AgentWire decode(const AgentMessageMsg& in) {
+AgentWire decode(const AgentMessageMsg& in, const sim::LocalFrame& frame) {
   AgentWire wire;
   ccs::AgentMessage& m = wire.message;
   m.sender = str(in.sender);
@@ -202,10 +270,7 @@ AgentWire decode(const AgentMessageMsg& in) {
   std::sort(epoch.members.begin(), epoch.members.end());
   std::sort(epoch.tasks.begin(), epoch.tasks.end());
   m.epoch = std::make_shared<const ccs::Epoch>(std::move(epoch));
-  for (std::uint32_t i = 0; i < in.claims._length; ++i) {
-    const auto& c = in.claims._buffer[i];
-    m.claims.push_back(ccs::Claim{str(c.task), str(c.agent), c.bid, c.step});
-  }
+  m.claims = decode(in.claims);
   for (std::uint32_t i = 0; i < in.bids._length; ++i) {
     const auto& b = in.bids._buffer[i];
     m.bids.push_back(ccs::Bid{str(b.agent), str(b.task), b.bid});
@@ -214,8 +279,24 @@ AgentWire decode(const AgentMessageMsg& in) {
   wire.lat = in.lat;
   wire.lon = in.lon;
   wire.yaw_degrees = in.yaw;
+  m.pose = from_geo(in.lat, in.lon, in.yaw, frame);
   wire.flying = str(in.flying);
   wire.done = strings(in.done);
+  // An index the members do not have at the sender's name is not trusted: the agent then
+  // looks the sender up by name.
+  const auto index = static_cast<std::size_t>(in.member_index);
+  m.member_index = in.member_index >= 0 && index < m.epoch->members.size() &&
+                           m.epoch->members[index] == m.sender
+                       ? in.member_index
+                       : -1;
+  m.start = decode(in.start, frame);
+  if (in.best._length == 1) {
+    const auto& p = in.best._buffer[0];
+    m.best = std::make_shared<const ccs::Proposal>(ccs::Proposal{
+        m.epoch, p.proposer, p.makespan, p.total_cost,
+        decode(p.claims)});
+  }
+  m.proposals_seen = in.proposals_seen;
   return wire;
 }
 

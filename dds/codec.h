@@ -8,6 +8,7 @@
 #include "dds/endpoint.h"
 #include "ir/state_documents.h"
 #include "sim/ccs/protocol_messages.h"
+#include "sim/geometry/local_frame.h"
 
 namespace csl::dds {
 
@@ -21,11 +22,14 @@ inline const dds_topic_descriptor_t& kResourceStateType = csl_msgs_msg_dds__Reso
 inline const dds_topic_descriptor_t& kAgentMessageType = csl_msgs_msg_dds__AgentMessage__desc;
 inline const dds_topic_descriptor_t& kTaskReportType = csl_msgs_msg_dds__TaskReport__desc;
 
-// A protocol message as it travels between vehicles: the agent's message (its pose as
+// A protocol message as it travels between vehicles: the agent's message (its poses as
 // lat/lon/yaw: every vehicle has its own local frame), the task the sender flies and the
 // tasks it has done that the engine has not yet published as done.
 struct AgentWire {
-  ccs::AgentMessage message;  // message.pose is not sent
+  // message.pose is sent as lat/lon/yaw below; the start state's poses are converted by
+  // the codec (the sender's frame to geographic, geographic to the receiver's); a
+  // proposal is of the message's epoch (an agent keeps no other), so its epoch is not sent.
+  ccs::AgentMessage message;
   double lat = 0, lon = 0, yaw_degrees = 0;
   std::string flying;
   std::vector<std::string> done;
@@ -55,8 +59,9 @@ ir::TaskState decode(const TaskStateMsg& in);
 void encode(const ir::ResourceState& state, ResourceStateMsg& out);
 ir::ResourceState decode(const ResourceStateMsg& in);
 
-void encode(const AgentWire& wire, AgentMessageMsg& out);
-AgentWire decode(const AgentMessageMsg& in);
+// `frame`: the local frame of the sender (encode) or of the receiver (decode).
+void encode(const AgentWire& wire, const sim::LocalFrame& frame, AgentMessageMsg& out);
+AgentWire decode(const AgentMessageMsg& in, const sim::LocalFrame& frame);
 
 void encode(const TaskReport& report, TaskReportMsg& out);
 TaskReport decode(const TaskReportMsg& in);

@@ -58,10 +58,7 @@ VehicleNode::VehicleNode(VehicleNodeOptions options, std::unique_ptr<Endpoints> 
   // Peers are judged by the lease, as the engine judges vehicles, not by the simulator's
   // 1.5 x task time + 5 s: a process that dies is noticed in wall seconds.
   ccs::ProtocolOptions protocol;
-  // The agent message over DDS (csl_msgs.idl) carries the greedy protocol's bids and
-  // claims; plan consensus needs its proposals and start states on the wire too, which
-  // the IDL does not have yet (docs/DDS.md).
-  protocol.allocator = ccs::AllocatorKind::Greedy;
+  protocol.allocator = options_.allocator;
   protocol.timeout_factor = 0;
   protocol.timeout_margin_seconds = agent_timeout();
   const sim::Vehicle& self = fleet_.vehicles().front();
@@ -136,7 +133,7 @@ std::vector<AgentWire> VehicleNode::read_messages(double now) {
   std::vector<AgentWire> messages;
   endpoints_->messages_in.take([&](const AgentMessageMsg& msg, const dds_sample_info_t& info) {
     if (!info.valid_data || dropped()) return;
-    AgentWire wire = decode(msg);
+    AgentWire wire = decode(msg, fleet_.frame());
     if (wire.message.sender == id()) return;
     peers_[wire.message.sender] = Peer{now, wire.flying, wire.done};
     messages.push_back(std::move(wire));
@@ -197,7 +194,7 @@ void VehicleNode::bid(double now, const std::vector<AgentWire>& messages) {
   wire.flying = flying.value_or("");
   wire.done.assign(done_.begin(), done_.end());
   OwnedSample<AgentMessageMsg> sample(kAgentMessageType);
-  encode(wire, *sample);
+  encode(wire, fleet_.frame(), *sample);
   endpoints_->messages_out.write(sample.value());
 }
 

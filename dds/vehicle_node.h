@@ -44,6 +44,9 @@ struct VehicleNodeOptions {
   double lease_seconds = 1.5;  // wall seconds
   double round_seconds = 0.25; // simulated seconds per protocol round
   std::uint64_t seed = 1;      // of the drops
+  // The distributed protocol (docs/CCS.md): plan consensus (the default, as in-process)
+  // or the paper's greedy consensus.
+  ccs::AllocatorKind allocator = ccs::AllocatorKind::Improved;
   std::ostream* log = nullptr; // a line per task started and done
 };
 

@@ -13,3 +13,8 @@ float64 yaw
 float64 current_task_seconds
 string flying       # the task it flies; empty: none
 string[] done       # done by it, not yet done in the Task_State
+# Plan consensus (empty in the greedy consensus but member_index):
+int32 member_index      # the sender's index in epoch_members; -1: none
+StartState start
+Proposal[<=1] best      # the best proposal it knows; empty: none
+uint64 proposals_seen   # the proposers that proposal covers (bit k: rank k)

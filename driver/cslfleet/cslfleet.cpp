@@ -34,6 +34,7 @@ struct Options {
   std::optional<double> turn_radius;
   std::optional<std::string> config;
   std::string vehicle_program;
+  std::string allocator = "improved";
   bool quiet = false;
 };
 
@@ -49,7 +50,8 @@ std::vector<std::string> vehicle_args(const Options& o, const sim_runner::Vehicl
       "--domain",             std::to_string(o.domain),
       "--speed",              fmt::format("{:.12g}", o.speed),
       "--drop",               fmt::format("{:.12g}", o.drop),
-      "--lease",              fmt::format("{:.12g}", o.lease)};
+      "--lease",              fmt::format("{:.12g}", o.lease),
+      "--allocator",          o.allocator};
   if (o.config) {
     args.push_back("--dds-config");
     args.push_back(*o.config);
@@ -111,6 +113,10 @@ int run_cslfleet(int argc, const char* const* argv, std::ostream& out, std::ostr
       ->check(CLI::ExistingFile);
   up->add_option("--cslvehicle", o.vehicle_program, "The cslvehicle program to start")
       ->check(CLI::ExistingFile);
+  up->add_option("--allocator", o.allocator,
+                 "The vehicles' distributed protocol: improved (plan consensus) or greedy")
+      ->check(CLI::IsMember({"greedy", "improved"}))
+      ->default_val("improved");
   up->add_flag("--quiet,-q", o.quiet, "Vehicles print no status lines");
   if (auto code = parse_command_line(app, argc, argv, out, err)) return *code;
 

@@ -68,6 +68,12 @@ int run_cslvehicle(int argc, const char* const* argv, std::ostream& out, std::os
       ->default_val(0.25)
       ->check(number_in(0.01, 60));
   app.add_option("--seed", o.seed, "Seed of --drop")->default_val(1);
+  std::string allocator = "improved";
+  app.add_option("--allocator", allocator,
+                 "The distributed protocol: improved (plan consensus) or greedy (the paper's "
+                 "consensus on the greedy's steps), docs/CCS.md")
+      ->check(CLI::IsMember({"greedy", "improved"}))
+      ->default_val("improved");
   app.add_option("--dds-config", config,
                  "CycloneDDS XML configuration (default: CYCLONEDDS_URI if set, else the "
                  "one-machine configuration)")
@@ -94,6 +100,7 @@ int run_cslvehicle(int argc, const char* const* argv, std::ostream& out, std::os
     return kExitErrors;
   }
   o.config_xml = std::move(*xml);
+  o.allocator = allocator == "greedy" ? ccs::AllocatorKind::Greedy : ccs::AllocatorKind::Improved;
   o.vehicle = sim_runner::make_vehicle(id, {lat, lon, alt}, yaw, velocity, turn_radius);
   if (!quiet) o.log = &out;
   const int domain = o.domain;

@@ -3,7 +3,7 @@
 csl_test(csl_dds_tests
   SOURCES dds_process_test.cpp dds_codec_test.cpp engine_port_test.cpp ../runtime_engine/child_process.cpp
           ../runtime_engine/engine_fixture.cpp
-  DEPS csl_dds csl_sim_runner csl_runtime_engine fmt::fmt)
+  DEPS csl_dds csl_sim_runner csl_runtime_engine csl_frontend fmt::fmt)
 target_compile_definitions(csl_dds_tests PRIVATE
   CSLRUN_PATH="$<TARGET_FILE:cslrun>" CSLVEHICLE_PATH="$<TARGET_FILE:cslvehicle>"
   CSLFLEET_PATH="$<TARGET_FILE:cslfleet>")

@@ -17,7 +17,9 @@
 #include <sstream>
 #include <thread>
 
+#include "frontend/load.h"
 #include "runtime/engine/sqlite_db.h"
+#include "sim/runner/default_fleet.h"
 #include "sim/runner/summary.h"
 #include "tests/runtime_engine/child_process.h"
 #include "tests/runtime_engine/engine_fixture.h"
@@ -347,6 +349,55 @@ TEST(DdsProcesses, Fig8PatchesThroughTheRplFolderWhileTheVehicleFlies) {
   EXPECT_EQ(t2.count(TaskStatus::Done), 1);
   EXPECT_EQ(t2.count(TaskStatus::Assigned), 1);
   EXPECT_TRUE(of(h, "3").events.empty());  // the update created no task
+}
+
+// Plan consensus over DDS allocates as in-process: on Figure 5 with cslrun --sim's
+// default fleet, the in-process run (plan consensus) gives missions 2 and 3 to other
+// vehicles than the paper's greedy does (the greedy: task 3 to uav1, 4 to uav2), and the
+// vehicle processes, started where that fleet starts, must make the in-process choice
+// for every task.
+TEST(DdsProcesses, PlanConsensusOverDdsAllocatesFig5AsTheInProcessRunDoes) {
+  World w(8);
+  std::string output;
+  const std::string in_process = w.dir("in-process");
+  std::filesystem::create_directories(in_process + "/rpl");
+  ASSERT_EQ(runtime::testing::run_program(
+                CSLRUN_PATH,
+                {"--sim", "--initial",
+                 example("fig5-constrained-concurrency.xml"), "--out", in_process + "/out",
+                 "--rpl-dir", in_process + "/rpl", "--until", "done", "--no-sync", "-q"},
+                output),
+            0)
+      << output;
+  std::string error;
+  auto db = runtime::sql::Database::open(in_process + "/out/journal.sqlite", error,
+                                         runtime::sql::Database::Mode::Existing);
+  ASSERT_TRUE(db) << error;
+  const auto expected = sim_runner::read_task_history(*db, error);
+  ASSERT_TRUE(expected) << error;
+  ASSERT_EQ(of(*expected, "3").agent_of(TaskStatus::Done), "uav2") << output;
+  ASSERT_EQ(of(*expected, "4").agent_of(TaskStatus::Done), "uav1") << output;
+
+  SourceManager sources;
+  Diagnostics diags;
+  const auto document = frontend::load(sources, example("fig5-constrained-concurrency.xml"), diags);
+  ASSERT_TRUE(document);
+  const auto centre =
+      sim_runner::centre_of_points(std::get<ast::MclDocument>(document->body));
+  ASSERT_TRUE(centre);
+  for (const sim_runner::VehicleSpec& v : sim_runner::default_fleet(*centre, 2, std::nullopt)) {
+    w.vehicle({v.id, v.position.lat, v.position.lon, v.yaw_degrees},
+              {"--alt", fmt::format("{}", v.position.alt)});
+  }
+  w.engine(example("fig5-constrained-concurrency.xml"));
+  ASSERT_EQ(w.engine_end(), 0) << w.log("engine");
+  const auto h = w.history();
+  for (const char* task : {"1", "2", "3", "4"}) {
+    const TaskLog t = of(h, task);
+    ASSERT_EQ(t.count(TaskStatus::Done), 1) << task;
+    EXPECT_EQ(t.agent_of(TaskStatus::Done), of(*expected, task).agent_of(TaskStatus::Done))
+        << "task " << task << "\n" << w.log("engine");
+  }
 }
 
 }  // namespace

@@ -1,7 +1,7 @@
 # The command-line code of every program, as libraries so tests run it in-process;
 # tools/ holds only the mains. csl_driver is what the programs share (exit codes, parse
 # errors, the last line of defence of a main); one library per program below it.
-csl_library(csl_driver SOURCES command_line.cpp PUBLIC_DEPS CLI11::CLI11 csl_support
+csl_library(csl_driver SOURCES command_line.cpp child_process.cpp PUBLIC_DEPS CLI11::CLI11 csl_support
   PRIVATE_DEPS fmt::fmt)
 add_subdirectory(cslc)
 add_subdirectory(cslrun)

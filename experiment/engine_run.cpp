@@ -4,6 +4,7 @@
 #include <filesystem>
 #include <map>
 #include <system_error>
+#include <thread>
 
 #include "analysis/prepatch_reviewer.h"
 #include "runtime/engine/rpl_folder.h"
@@ -11,6 +12,7 @@
 #include "sim/runner/allocator.h"
 #include "sim/runner/fleet_port.h"
 #include "sim/runner/summary.h"
+#include "sim/geometry/pose.h"
 
 namespace csl::experiment {
 namespace {
@@ -35,6 +37,23 @@ std::vector<sim_runner::VehicleSpec> vehicle_specs(const Workload& w) {
     specs.push_back(s);
   }
   return specs;
+}
+
+// An external fleet's vehicles where the engine's Resource_State has them (their start
+// where it has none yet).
+std::vector<ccs::Agent> agents_reported(const runtime::Engine& engine, const Workload& w) {
+  const sim::LocalFrame frame = w.frame();
+  std::vector<ccs::Agent> agents;
+  for (const StartVehicle& v : w.vehicles) {
+    ccs::Agent a{v.id, v.pose, w.options.speed, w.options.turn_radius};
+    for (const ir::ResourceRecord& r : engine.state().resources().resources) {
+      if (r.agent_id != v.id) continue;
+      a.pose = sim::Pose{frame.to_local(r.lat, r.lon),
+                         sim::heading_from_yaw_degrees(r.yaw.value_or(0))};
+    }
+    agents.push_back(std::move(a));
+  }
+  return agents;
 }
 
 std::vector<ccs::Agent> agents_now(const sim::Fleet& fleet) {
@@ -138,12 +157,25 @@ std::optional<EngineRun> run_engine_experiment(const Workload& workload,
     return std::nullopt;
   }
   const sim::LocalFrame frame = workload.frame();
-  sim_runner::FleetPortOptions port_options;
-  port_options.vehicles = vehicle_specs(workload);
-  // The Resource_State goes out whenever a vehicle's task changes; the periodic report
-  // only feeds resources.xml, which nothing here reads.
-  port_options.resource_period = 1e9;
-  sim_runner::FleetPort port(frame, make_allocator(options, frame), port_options);
+  std::unique_ptr<sim_runner::FleetPort> fleet_port;
+  std::unique_ptr<ExternalFleet> external;
+  if (options.external) {
+    external = options.external(vehicle_specs(workload), dir.string(), error);
+    if (!external) return std::nullopt;
+  } else {
+    sim_runner::FleetPortOptions port_options;
+    port_options.vehicles = vehicle_specs(workload);
+    // The Resource_State goes out whenever a vehicle's task changes; the periodic report
+    // only feeds resources.xml, which nothing here reads.
+    port_options.resource_period = 1e9;
+    fleet_port = std::make_unique<sim_runner::FleetPort>(frame, make_allocator(options, frame),
+                                                         port_options);
+  }
+  runtime::CcsPort& port = external ? external->port() : *fleet_port;
+  // The external fleet's clock: cycle k at k x period / speed wall seconds from here.
+  const WallClock::time_point paced_from = WallClock::now();
+  std::map<std::string, VehicleTrack> reported_tracks;  // an external fleet's, one a second
+  double next_track_sample = 0;
   runtime::PosixFileWriter writer(runtime::SyncMode::None);
   runtime::EngineConfig config;
   config.rpl_dir = rpl.string();
@@ -160,7 +192,7 @@ std::optional<EngineRun> run_engine_experiment(const Workload& workload,
   runtime::Engine& engine = *opened.engine;
 
   EngineRun run;
-  run.allocator = run_name(options.kind);
+  run.allocator = external ? options.external_name : run_name(options.kind);
   const runtime::RplFolder folder(rpl.string());
   int submitted = 0;
   double idle_seconds = 0;
@@ -169,8 +201,11 @@ std::optional<EngineRun> run_engine_experiment(const Workload& workload,
     BatchRecord record;
     record.batch = batch.index;
     record.start = static_cast<double>(engine.next_cycle()) * options.period;
-    record.problem =
-        BatchProblem{batch.index, problem_of(agents_now(port.fleet()), batch), workload.options.seed};
+    record.problem = BatchProblem{
+        batch.index,
+        problem_of(external ? agents_reported(engine, workload) : agents_now(fleet_port->fleet()),
+                   batch),
+        workload.options.seed};
     std::size_t next = 0;
     const std::int64_t done_before = engine.status().count(ir::TaskStatus::Done);
     const auto batch_size = static_cast<std::int64_t>(batch.arrivals.size());
@@ -194,13 +229,27 @@ std::optional<EngineRun> run_engine_experiment(const Workload& workload,
         ++submitted;
         run.missions.push_back(m);
       }
+      if (external) {
+        std::this_thread::sleep_until(
+            paced_from + std::chrono::duration_cast<WallClock::duration>(
+                             std::chrono::duration<double>(now / external->speed())));
+      }
       const std::int64_t applied_before = engine.status().applied;
       const WallClock::time_point cycle_start = WallClock::now();
       if (!engine.run_cycle(error)) return std::nullopt;
       const double cycle_seconds = seconds_since(cycle_start);
-      if (!port.error().empty()) {
-        error = port.error();
+      const std::string port_error = external ? external->error() : fleet_port->error();
+      if (!port_error.empty()) {
+        error = port_error;
         return std::nullopt;
+      }
+      if (external && now >= next_track_sample) {
+        for (const ir::ResourceRecord& r : engine.state().resources().resources) {
+          VehicleTrack& t = reported_tracks[r.agent_id];
+          t.vehicle = r.agent_id;
+          t.samples.push_back(TrackSample{now, frame.to_local(r.lat, r.lon)});
+        }
+        next_track_sample = now + 1.0;
       }
       const runtime::EngineStatus status = engine.status();
       if (status.rejected > 0) {
@@ -232,10 +281,14 @@ std::optional<EngineRun> run_engine_experiment(const Workload& workload,
   }
   if (!engine.finish(error)) return std::nullopt;
   if (!read_times(engine, run.missions, error)) return std::nullopt;
-  for (const sim::Vehicle& v : port.fleet().vehicles()) {
-    VehicleTrack t{v.id(), {}};
-    for (const sim::TrackPoint& p : v.track()) t.samples.push_back(TrackSample{p.time, p.position});
-    run.tracks.push_back(std::move(t));
+  if (external) {
+    for (auto& [id, t] : reported_tracks) run.tracks.push_back(std::move(t));
+  } else {
+    for (const sim::Vehicle& v : fleet_port->fleet().vehicles()) {
+      VehicleTrack t{v.id(), {}};
+      for (const sim::TrackPoint& p : v.track()) t.samples.push_back(TrackSample{p.time, p.position});
+      run.tracks.push_back(std::move(t));
+    }
   }
   run.cycles = engine.next_cycle();
   run.simulated_seconds = static_cast<double>(engine.next_cycle()) * options.period;

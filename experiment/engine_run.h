@@ -12,14 +12,17 @@
 // first cycle after every mission of the previous one is done; the vehicles stay where
 // they are.
 #include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "experiment/quality.h"
 #include "experiment/workload.h"
+#include "runtime/engine/ccs_port.h"
 #include "sim/ccs/local_search.h"
 #include "sim/runner/allocator.h"
+#include "sim/runner/sim_inputs.h"
 
 namespace csl::experiment {
 
@@ -76,8 +79,31 @@ struct EngineRun {
   double idle_cycle_us = 0;  // mean wall clock of a cycle that applied no patch
 };
 
+// A fleet outside the engine's process (cslexp table2 --transport dds, docs/EXPERIMENTS.md):
+// vehicle processes that run the distributed CCS themselves, and the engine's CCS port
+// to them. The run is then paced by the wall clock: cycle k runs at k x period / speed
+// wall seconds from the start, and the batches' vehicle poses and the tracks are the
+// fleet's Resource_State as the engine has it.
+class ExternalFleet {
+ public:
+  virtual ~ExternalFleet() = default;
+  [[nodiscard]] virtual runtime::CcsPort& port() = 0;
+  [[nodiscard]] virtual double speed() const = 0;  // simulated seconds per wall second
+  // Why the run cannot go on (a vehicle process ended or was lost), or empty.
+  [[nodiscard]] virtual std::string error() = 0;
+};
+// Starts the fleet of these vehicles and returns once every vehicle has joined; nullptr
+// and `error` when it cannot. `dir`: the run's folder (for the fleet's files and logs).
+using ExternalFleetFactory = std::function<std::unique_ptr<ExternalFleet>(
+    const std::vector<sim_runner::VehicleSpec>& vehicles, const std::string& dir,
+    std::string& error)>;
+
 struct EngineRunOptions {
   RunKind kind = RunKind::Greedy;
+  // Set: the fleet is external (its CCS is the vehicles' own protocol; `kind` and
+  // `distributed` are not used) and the run is named `external_name`.
+  ExternalFleetFactory external;
+  std::string external_name = "distributed-dds";
   sim_runner::DistributedOptions distributed;  // for RunKind::Distributed
   std::string dir;           // the run's folders: DIR/rpl, DIR/engine (emptied first)
   double period = 0.25;

@@ -121,11 +121,15 @@ std::optional<ExperimentResult> run_experiment(const ExperimentOptions& o, std::
         if (!dir.empty()) fs::remove_all(dir, ignored);
       }
     } cleanup{scratch ? work : fs::path()};
-    for (RunKind kind : o.runs) {
+    const std::vector<RunKind> kinds =
+        o.external ? std::vector<RunKind>{RunKind::Distributed} : o.runs;
+    for (RunKind kind : kinds) {
       EngineRunOptions e;
       e.kind = kind;
       e.distributed = o.distributed;
-      e.dir = (work / ("run-" + run_name(kind))).string();
+      e.external = o.external;
+      e.external_name = o.external_name;
+      e.dir = (work / ("run-" + (o.external ? o.external_name : run_name(kind)))).string();
       e.progress = o.progress;
       std::optional<EngineRun> run = run_engine_experiment(workload, e, error);
       if (!run) return std::nullopt;

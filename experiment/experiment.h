@@ -23,6 +23,10 @@ struct ExperimentOptions {
   WorkloadOptions workload;
   std::vector<RunKind> runs = {RunKind::Distributed, RunKind::Greedy, RunKind::Improved};
   sim_runner::DistributedOptions distributed;  // network of the distributed run
+  // Set: one engine run instead of `runs`, with the fleet outside the process
+  // (cslexp table2 --transport dds; engine_run.h), named `external_name`.
+  ExternalFleetFactory external;
+  std::string external_name = "distributed-dds";
   std::string out_dir;
   // The engine runs' folders (DIR/run-NAME/rpl, DIR/run-NAME/engine), kept; empty: a
   // scratch folder in /dev/shm (else the temp folder), removed at the end.

@@ -1,5 +1,5 @@
 # csl_driver_cslexp: the cslexp command line (table2, quality) over csl_experiment.
 csl_library(csl_driver_cslexp
-  SOURCES cslexp.cpp
-  PUBLIC_DEPS csl_driver
-  PRIVATE_DEPS csl_experiment CLI11::CLI11)
+  SOURCES cslexp.cpp dds_fleet.cpp
+  PUBLIC_DEPS csl_driver csl_experiment csl_dds
+  PRIVATE_DEPS csl_frontend_xml CLI11::CLI11 fmt::fmt)

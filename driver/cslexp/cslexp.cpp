@@ -6,7 +6,9 @@
 #include <limits>
 #include <ostream>
 
+#include "dds/config.h"
 #include "driver/command_line.h"
+#include "driver/cslexp/dds_fleet.h"
 #include "experiment/experiment.h"
 
 namespace csl::driver {
@@ -32,7 +34,8 @@ void add_common(CLI::App& command, ExperimentOptions& o) {
 
 }  // namespace
 
-int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
+int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
+               const std::string& fleet_program) {
   CLI::App app{"cslexp: the CSL paper's experiment (section V, Table II, Figures 13-14)"};
   app.require_subcommand(1);
   ExperimentOptions o;
@@ -61,6 +64,25 @@ int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostrea
                     "The batch drawn in figure 13 (1-based; default: the largest)")
       ->check(CLI::PositiveNumber);
   table->add_flag("--quiet,-q", quiet, "No progress lines");
+  std::string transport = "inprocess";
+  DdsFleetOptions dds;
+  dds.cslfleet = fleet_program;
+  table->add_option("--transport", transport,
+                    "inprocess (the simulated fleet in this process) or dds (one cslvehicle "
+                    "process per vehicle, started by cslfleet; docs/DDS.md)")
+      ->check(CLI::IsMember({"inprocess", "dds"}))
+      ->default_val("inprocess");
+  table->add_option("--speed", dds.speed,
+                    "dds: simulated seconds per wall second (the vehicles' and the engine's)")
+      ->default_val(20)
+      ->check(number_in(0.1, 100));
+  table->add_option("--domain", dds.domain, "dds: DDS domain id")
+      ->default_val(0)
+      ->check(CLI::Range(0, dds::kMaxDomainId));
+  table->add_option("--dds-config", dds.config,
+                    "dds: CycloneDDS XML configuration (default: CYCLONEDDS_URI if set, else "
+                    "the one-machine configuration)")
+      ->check(CLI::ExistingFile);
   CLI::App* quality = app.add_subcommand("quality", "Only the allocation-quality study");
   add_common(*quality, o);
   quality->add_option("--seeds", o.seeds, "Pool this many consecutive seeds")
@@ -86,6 +108,30 @@ int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostrea
     }
   }
   o.distributed.network.seed = o.workload.seed;
+  if (transport == "dds") {
+    // The vehicles run the distributed protocol themselves, over a real network.
+    for (const std::string& r : runs) {
+      if (r != "distributed") {
+        err << "cslexp: --transport dds: the vehicles run the distributed CCS; --allocator "
+            << r << " is an in-process run\n";
+        return kExitUsage;
+      }
+    }
+    if (table->count("--latency") > 0) {
+      err << "cslexp: --transport dds: --latency is the simulated network's (DDS has its own)\n";
+      return kExitUsage;
+    }
+    dds.drop = o.distributed.network.loss;  // --loss: each vehicle's --drop
+    o.external = dds_fleet(dds);
+    o.external_name = "distributed-dds";
+  } else {
+    for (const char* option : {"--speed", "--domain", "--dds-config"}) {
+      if (table->count(option) > 0) {
+        err << "cslexp: " << option << " needs --transport dds\n";
+        return kExitUsage;
+      }
+    }
+  }
   if (example > 0) o.example_batch = example;
   const auto started = std::chrono::steady_clock::now();
   if (!quiet) {

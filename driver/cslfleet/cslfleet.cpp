@@ -2,14 +2,11 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <chrono>
 #include <csignal>
-#include <cstring>
 #include <map>
 #include <ostream>
 #include <thread>
@@ -17,10 +14,9 @@
 
 #include "dds/config.h"
 #include "dds/topics.h"
+#include "driver/child_process.h"
 #include "driver/command_line.h"
 #include "sim/runner/sim_inputs.h"
-
-extern char** environ;
 
 namespace csl::driver {
 namespace {
@@ -61,26 +57,6 @@ std::vector<std::string> vehicle_args(const Options& o, const sim_runner::Vehicl
   return args;
 }
 
-pid_t spawn(const std::vector<std::string>& args, std::string& error) {
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  // posix_spawnp: a bare name is looked up on PATH.
-  const int rc = posix_spawnp(&pid, args[0].c_str(), nullptr, nullptr, argv.data(), environ);
-  if (rc != 0) {
-    error = fmt::format("cannot start {}: {}", args[0], std::strerror(rc));
-    return -1;
-  }
-  return pid;
-}
-
-std::string describe_exit(int status) {
-  if (WIFEXITED(status)) return fmt::format("exited with code {}", WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) return fmt::format("was killed by signal {}", WTERMSIG(status));
-  return "stopped";
-}
-
 }  // namespace
 
 int run_cslfleet(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
@@ -118,7 +94,15 @@ int run_cslfleet(int argc, const char* const* argv, std::ostream& out, std::ostr
       ->check(CLI::IsMember({"greedy", "improved"}))
       ->default_val("improved");
   up->add_flag("--quiet,-q", o.quiet, "Vehicles print no status lines");
+  bool with_parent = false;
+  up->add_flag("--exit-with-parent", with_parent,
+               "Stop (as on SIGTERM) when the process that started this one ends (cslexp "
+               "passes it)");
   if (auto code = parse_command_line(app, argc, argv, out, err)) return *code;
+  if (with_parent && !exit_with_parent()) {
+    err << "cslfleet: the process that started it has ended\n";
+    return kExitErrors;
+  }
 
   std::string error;
   auto fleet = sim_runner::read_fleet_file(o.fleet, o.turn_radius, error);
@@ -131,7 +115,7 @@ int run_cslfleet(int argc, const char* const* argv, std::ostream& out, std::ostr
     for (const auto& [pid, id] : running) ::kill(pid, signal);
   };
   for (const sim_runner::VehicleSpec& v : *fleet) {
-    const pid_t pid = spawn(vehicle_args(o, v), error);
+    const pid_t pid = spawn_program(vehicle_args(o, v), "", error);
     if (pid < 0) {
       err << "cslfleet: " << v.id << ": " << error << '\n';
       stop_all(SIGTERM);

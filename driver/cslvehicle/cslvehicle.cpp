@@ -1,9 +1,5 @@
 #include "driver/cslvehicle/cslvehicle.h"
 
-#include <sys/prctl.h>
-#include <csignal>
-#include <unistd.h>
-
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
@@ -12,6 +8,7 @@
 #include "dds/config.h"
 #include "dds/topics.h"
 #include "dds/vehicle_node.h"
+#include "driver/child_process.h"
 #include "driver/command_line.h"
 #include "ir/state_vocabulary.h"
 #include "sim/runner/sim_inputs.h"
@@ -83,14 +80,9 @@ int run_cslvehicle(int argc, const char* const* argv, std::ostream& out, std::os
   app.add_flag("--exit-with-parent", with_parent,
                "Stop (SIGTERM) when the process that started this one ends (cslfleet passes it)");
   if (auto code = parse_command_line(app, argc, argv, out, err)) return *code;
-  if (with_parent) {
-    // A cslfleet killed with SIGKILL cannot stop its vehicles: the kernel does. A parent
-    // already gone before the call (we were re-parented) is the same end.
-    const pid_t parent = ::getppid();
-    if (::prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || ::getppid() != parent || parent == 1) {
-      err << "cslvehicle: the process that started it has ended\n";
-      return kExitErrors;
-    }
+  if (with_parent && !exit_with_parent()) {
+    err << "cslvehicle: the process that started it has ended\n";
+    return kExitErrors;
   }
 
   std::string error;

@@ -1,0 +1,92 @@
+// cslexp table2 --transport dds (docs/EXPERIMENTS.md): the paper's experiment with the
+// vehicles as cslvehicle processes over DDS, on a small workload (one batch of 20 s over
+// 2 km x 2 km) at --speed 40 so that it takes seconds; its own DDS domain; every process
+// is stopped when the run ends (the fleet's destructor), even when the run fails.
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include "driver/cslexp/cslexp.h"
+#include "driver/cslexp/dds_fleet.h"
+#include "experiment/experiment.h"
+#include "experiment/report.h"
+#include "tests/runtime_engine/engine_fixture.h"
+
+namespace csl::experiment {
+namespace {
+
+std::string read(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+// The DDS process tests' domains are 1 + 20 x index + pid mod 20 for index 0..8: this is
+// index 9.
+int own_domain() { return 1 + 9 * 20 + static_cast<int>(::getpid() % 20); }
+
+WorkloadOptions small_workload() {
+  WorkloadOptions w;
+  w.seed = 3;
+  w.batches = 1;
+  w.side = 2000;
+  w.batch_seconds = 20;
+  w.probability = 0.25;
+  return w;
+}
+
+TEST(CslexpDds, Table2WithVehicleProcessesOverDdsDoesEveryMissionAndReportsTheThreeTimes) {
+  runtime::testing::TempDir dir;
+  driver::DdsFleetOptions fleet;
+  fleet.cslfleet = CSLFLEET_PATH;
+  fleet.domain = own_domain();
+  fleet.speed = 40;
+  EngineRunOptions o;
+  o.external = driver::dds_fleet(fleet);
+  o.dir = dir / "run";
+  o.max_batch_seconds = 3600;
+  const Workload workload = generate_workload(small_workload());
+  ASSERT_GE(workload.missions(), 2);
+  std::string error;
+  const std::optional<EngineRun> run = run_engine_experiment(workload, o, error);
+  ASSERT_TRUE(run) << error << "\n" << read(dir / "run/fleet.log");
+  EXPECT_EQ(run->allocator, "distributed-dds");
+  ASSERT_EQ(static_cast<int>(run->missions.size()), workload.missions());
+  for (const MissionRecord& m : run->missions) {
+    EXPECT_EQ(m.assignments, 1) << m.task;  // no re-allocation without a failure
+    EXPECT_FALSE(m.agent.empty()) << m.task;
+    // Over DDS the vehicles agree in rounds of real messages: never in the cycle that
+    // published the task, and within seconds.
+    EXPECT_GT(m.allocation_seconds(), 0) << m.task;
+    EXPECT_LT(m.allocation_seconds(), 20) << m.task;
+    EXPECT_GT(m.flying_seconds(), 0) << m.task;
+  }
+  ASSERT_EQ(run->tracks.size(), 3u);  // from the Resource_State the vehicles report
+  EXPECT_GT(run->tracks.front().samples.size(), 10u);
+  const std::string table = format_table2(*run, table2(*run));
+  EXPECT_NE(table.find("allocator distributed-dds"), std::string::npos) << table;
+  EXPECT_NE(table.find("TSP (2)"), std::string::npos) << table;
+}
+
+TEST(CslexpDds, TransportDdsRefusesTheInProcessRunsAndTheSimulatedNetworksLatency) {
+  std::ostringstream out, err;
+  const char* greedy[] = {"cslexp", "table2", "--transport", "dds", "--allocator", "greedy",
+                          "--out", "never-written"};
+  EXPECT_EQ(driver::run_cslexp(8, greedy, out, err, CSLFLEET_PATH), 2);
+  EXPECT_NE(err.str().find("--allocator greedy is an in-process run"), std::string::npos)
+      << err.str();
+  const char* latency[] = {"cslexp", "table2", "--transport", "dds", "--latency", "3",
+                           "--out", "never-written"};
+  EXPECT_EQ(driver::run_cslexp(8, latency, out, err, CSLFLEET_PATH), 2);
+  const char* speed[] = {"cslexp", "table2", "--speed", "10", "--out", "never-written"};
+  EXPECT_EQ(driver::run_cslexp(6, speed, out, err, CSLFLEET_PATH), 2);
+  EXPECT_NE(err.str().find("--speed needs --transport dds"), std::string::npos) << err.str();
+  EXPECT_FALSE(std::filesystem::exists("never-written"));
+}
+
+}  // namespace
+}  // namespace csl::experiment

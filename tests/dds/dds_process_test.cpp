@@ -21,6 +21,7 @@
 #include "runtime/engine/sqlite_db.h"
 #include "sim/runner/default_fleet.h"
 #include "sim/runner/summary.h"
+#include "tests/dds/test_domain.h"
 #include "tests/runtime_engine/child_process.h"
 #include "tests/runtime_engine/engine_fixture.h"
 
@@ -65,8 +66,8 @@ const VehicleAt kUav2{"uav2", 35.6920, -120.7950, 90};
 
 class World {
  public:
-  // `index`: the test's own number (0..10): domains of different tests never meet.
-  explicit World(int index) : domain_(1 + index * 20 + static_cast<int>(::getpid() % 20)) {}
+  // `index`: the test's own number (0..9): domains of different tests never meet.
+  explicit World(int index) : domain_(testing::test_domain(index)) {}
 
   Child& vehicle(const VehicleAt& v, std::vector<std::string> extra = {}) {
     std::vector<std::string> args = {"--id", v.id, "--lat", fmt::format("{}", v.lat), "--lon",

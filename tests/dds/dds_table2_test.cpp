@@ -3,7 +3,6 @@
 // 2 km x 2 km) at --speed 40 so that it takes seconds; its own DDS domain; every process
 // is stopped when the run ends (the fleet's destructor), even when the run fails.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -13,6 +12,7 @@
 #include "driver/cslexp/dds_fleet.h"
 #include "experiment/experiment.h"
 #include "experiment/report.h"
+#include "tests/dds/test_domain.h"
 #include "tests/runtime_engine/engine_fixture.h"
 
 namespace csl::experiment {
@@ -25,9 +25,6 @@ std::string read(const std::filesystem::path& path) {
   return text.str();
 }
 
-// The DDS process tests' domains are 1 + 20 x index + pid mod 20 for index 0..8: this is
-// index 9.
-int own_domain() { return 1 + 9 * 20 + static_cast<int>(::getpid() % 20); }
 
 WorkloadOptions small_workload() {
   WorkloadOptions w;
@@ -43,7 +40,7 @@ TEST(CslexpDds, Table2WithVehicleProcessesOverDdsDoesEveryMissionAndReportsTheTh
   runtime::testing::TempDir dir;
   driver::DdsFleetOptions fleet;
   fleet.cslfleet = CSLFLEET_PATH;
-  fleet.domain = own_domain();
+  fleet.domain = dds::testing::test_domain(9);
   fleet.speed = 40;
   EngineRunOptions o;
   o.external = driver::dds_fleet(fleet);

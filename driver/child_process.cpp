@@ -8,6 +8,7 @@
 #include <unistd.h>
 
 #include <csignal>
+#include <filesystem>
 
 #include <cstring>
 
@@ -43,6 +44,17 @@ pid_t spawn_program(const std::vector<std::string>& args, const std::string& log
 bool exit_with_parent() {
   const pid_t parent = ::getppid();
   return ::prctl(PR_SET_PDEATHSIG, SIGTERM) == 0 && ::getppid() == parent && parent != 1;
+}
+
+std::string sibling_program(const std::string& name) {
+  std::error_code ec;
+  const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return name;
+  for (const std::string& relative : {name, "../" + name + "/" + name}) {
+    const std::filesystem::path candidate = self.parent_path() / relative;
+    if (std::filesystem::exists(candidate, ec)) return candidate.lexically_normal().string();
+  }
+  return name;
 }
 
 std::string describe_exit(int status) {

@@ -19,6 +19,10 @@ pid_t spawn_program(const std::vector<std::string>& args, const std::string& log
 // has already ended (this process was re-parented).
 bool exit_with_parent();
 
+// The program `name` beside this one (installed), or in the build tree's tools/NAME/
+// (beside tools/THIS/), else `name` itself (posix_spawnp looks it up on PATH).
+std::string sibling_program(const std::string& name);
+
 // "exited with code N", "was killed by signal N", for a waitpid status.
 std::string describe_exit(int status);
 

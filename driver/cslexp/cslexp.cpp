@@ -7,6 +7,7 @@
 #include <ostream>
 
 #include "dds/config.h"
+#include "driver/child_process.h"
 #include "driver/command_line.h"
 #include "driver/cslexp/dds_fleet.h"
 #include "experiment/experiment.h"
@@ -34,8 +35,7 @@ void add_common(CLI::App& command, ExperimentOptions& o) {
 
 }  // namespace
 
-int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostream& err,
-               const std::string& fleet_program) {
+int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
   CLI::App app{"cslexp: the CSL paper's experiment (section V, Table II, Figures 13-14)"};
   app.require_subcommand(1);
   ExperimentOptions o;
@@ -66,7 +66,7 @@ int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostrea
   table->add_flag("--quiet,-q", quiet, "No progress lines");
   std::string transport = "inprocess";
   DdsFleetOptions dds;
-  dds.cslfleet = fleet_program;
+  dds.cslfleet = sibling_program("cslfleet");
   table->add_option("--transport", transport,
                     "inprocess (the simulated fleet in this process) or dds (one cslvehicle "
                     "process per vehicle, started by cslfleet; docs/DDS.md)")
@@ -83,6 +83,9 @@ int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostrea
                     "dds: CycloneDDS XML configuration (default: CYCLONEDDS_URI if set, else "
                     "the one-machine configuration)")
       ->check(CLI::ExistingFile);
+  table->add_option("--cslfleet", dds.cslfleet,
+                    "dds: the cslfleet program to start (default: the one beside cslexp, or "
+                    "in the build tree, else on PATH)");
   CLI::App* quality = app.add_subcommand("quality", "Only the allocation-quality study");
   add_common(*quality, o);
   quality->add_option("--seeds", o.seeds, "Pool this many consecutive seeds")
@@ -125,7 +128,7 @@ int run_cslexp(int argc, const char* const* argv, std::ostream& out, std::ostrea
     o.external = dds_fleet(dds);
     o.external_name = "distributed-dds";
   } else {
-    for (const char* option : {"--speed", "--domain", "--dds-config"}) {
+    for (const char* option : {"--speed", "--domain", "--dds-config", "--cslfleet"}) {
       if (table->count(option) > 0) {
         err << "cslexp: " << option << " needs --transport dds\n";
         return kExitUsage;

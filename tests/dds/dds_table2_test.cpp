@@ -73,14 +73,14 @@ TEST(CslexpDds, TransportDdsRefusesTheInProcessRunsAndTheSimulatedNetworksLatenc
   std::ostringstream out, err;
   const char* greedy[] = {"cslexp", "table2", "--transport", "dds", "--allocator", "greedy",
                           "--out", "never-written"};
-  EXPECT_EQ(driver::run_cslexp(8, greedy, out, err, CSLFLEET_PATH), 2);
+  EXPECT_EQ(driver::run_cslexp(8, greedy, out, err), 2);
   EXPECT_NE(err.str().find("--allocator greedy is an in-process run"), std::string::npos)
       << err.str();
   const char* latency[] = {"cslexp", "table2", "--transport", "dds", "--latency", "3",
                            "--out", "never-written"};
-  EXPECT_EQ(driver::run_cslexp(8, latency, out, err, CSLFLEET_PATH), 2);
+  EXPECT_EQ(driver::run_cslexp(8, latency, out, err), 2);
   const char* speed[] = {"cslexp", "table2", "--speed", "10", "--out", "never-written"};
-  EXPECT_EQ(driver::run_cslexp(6, speed, out, err, CSLFLEET_PATH), 2);
+  EXPECT_EQ(driver::run_cslexp(6, speed, out, err), 2);
   EXPECT_NE(err.str().find("--speed needs --transport dds"), std::string::npos) << err.str();
   EXPECT_FALSE(std::filesystem::exists("never-written"));
 }

@@ -12,6 +12,7 @@
 
 #include "dds/config.h"
 #include "dds/engine_port.h"
+#include "dds/epoch_watch.h"
 #include "driver/child_process.h"
 #include "frontend/xml/state_xml.h"
 
@@ -64,10 +65,15 @@ class DdsFleet final : public experiment::ExternalFleet {
 
   bool open(const dds::EnginePortOptions& options, std::string& error) {
     port_ = dds::EnginePort::open(options, error);
-    return port_ != nullptr;
+    if (port_ == nullptr) return false;
+    // No configuration: the domain exists in this process already (the port's), and
+    // CycloneDDS refuses to configure it again.
+    watch_ = dds::EpochWatch::open(options.domain, "", error);
+    return watch_ != nullptr;
   }
 
-  // Waits until every vehicle's heartbeat has arrived.
+  // Waits until every vehicle's heartbeat has arrived and the vehicles have heard each
+  // other (else the first to hear a task would plan it alone: docs/DDS.md, "Start-up").
   bool join(std::vector<std::string> ids, double seconds, std::string& error) {
     std::sort(ids.begin(), ids.end());
     const auto deadline = Clock::now() + std::chrono::duration<double>(seconds);
@@ -75,11 +81,15 @@ class DdsFleet final : public experiment::ExternalFleet {
       (void)port_->collect();  // reads the heartbeats (no task is published yet)
       std::vector<std::string> live = port_->live_vehicles();
       std::sort(live.begin(), live.end());
-      if (std::includes(live.begin(), live.end(), ids.begin(), ids.end())) return true;
+      const bool together = watch_->share_an_epoch(ids);
+      if (std::includes(live.begin(), live.end(), ids.begin(), ids.end()) && together) {
+        watch_.reset();
+        return true;
+      }
       if (error = this->error(); !error.empty()) return false;
       if (Clock::now() >= deadline) {
-        error = fmt::format("{} of {} vehicles joined within {:g} s (see {})", live.size(),
-                            ids.size(), seconds, log_);
+        error = fmt::format("{} of {} vehicles joined{} within {:g} s (see {})", live.size(),
+                            ids.size(), together ? "" : ", not all in one epoch", seconds, log_);
         return false;
       }
       std::this_thread::sleep_for(std::chrono::milliseconds(50));
@@ -109,6 +119,7 @@ class DdsFleet final : public experiment::ExternalFleet {
   bool ended_ = false;
   std::string ended_how_;
   std::unique_ptr<dds::EnginePort> port_;
+  std::unique_ptr<dds::EpochWatch> watch_;  // until the fleet has joined
 };
 
 }  // namespace

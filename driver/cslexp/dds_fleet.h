@@ -3,7 +3,8 @@
 // cslvehicle processes, started by one `cslfleet up` (docs/DDS.md) on a fleet file
 // written into the run's folder (fleet.xml; its output goes to fleet.log there), and the
 // engine's CCS port to them (dds::EnginePort). The fleet is ready when every vehicle's
-// heartbeat has reached the port; it ends (SIGTERM to cslfleet, which stops its vehicles;
+// heartbeat has reached the port and the vehicles share an epoch (dds/epoch_watch.h);
+// it ends (SIGTERM to cslfleet, which stops its vehicles;
 // SIGKILL after kStopSeconds) when the run drops it.
 #include <optional>
 #include <string>

@@ -17,6 +17,8 @@
 #include <sstream>
 #include <thread>
 
+#include "dds/config.h"
+#include "dds/epoch_watch.h"
 #include "frontend/load.h"
 #include "runtime/engine/sqlite_db.h"
 #include "sim/runner/default_fleet.h"
@@ -325,8 +327,13 @@ TEST(DdsProcesses, ThirtyPercentLossOnTheVehiclesReceiveSideEveryTaskDoneExactly
   w.vehicle(kUav1, {"--drop", "0.3", "--seed", "7"});
   w.vehicle(kUav2, {"--drop", "0.3", "--seed", "8"});
   w.engine(example("fig5-constrained-concurrency.xml"));
-  ASSERT_EQ(w.engine_end(), 0) << w.log("engine");
+  const int code = w.engine_end();
   const auto h = w.history();
+  std::string events;
+  for (const auto& e : h) {
+    events += fmt::format("{} {} -> {} {}\n", e.time, e.task, ir::to_string(e.to), e.agent);
+  }
+  ASSERT_EQ(code, 0) << w.log("engine") << w.log("uav1") << w.log("uav2") << events;
   for (const char* task : {"1", "2", "3", "4"}) {
     EXPECT_EQ(of(h, task).count(TaskStatus::Done), 1) << task;
     EXPECT_EQ(w.flown(task), 1) << task;
@@ -356,7 +363,9 @@ TEST(DdsProcesses, Fig8PatchesThroughTheRplFolderWhileTheVehicleFlies) {
 // default fleet, the in-process run (plan consensus) gives missions 2 and 3 to other
 // vehicles than the paper's greedy does (the greedy: task 3 to uav1, 4 to uav2), and the
 // vehicle processes, started where that fleet starts, must make the in-process choice
-// for every task.
+// for every task. In-process the agents start in one epoch; the engine is started here
+// once the vehicles have heard each other (else the first to hear the Task_State plans
+// alone, and a task it has started stays its own: docs/DDS.md).
 TEST(DdsProcesses, PlanConsensusOverDdsAllocatesFig5AsTheInProcessRunDoes) {
   World w(8);
   std::string output;
@@ -390,9 +399,17 @@ TEST(DdsProcesses, PlanConsensusOverDdsAllocatesFig5AsTheInProcessRunDoes) {
     w.vehicle({v.id, v.position.lat, v.position.lon, v.yaw_degrees},
               {"--alt", fmt::format("{}", v.position.alt)});
   }
+  const auto watch = EpochWatch::open(w.domain(), localhost_config(), error);
+  ASSERT_TRUE(watch) << error;
+  ASSERT_TRUE(wait_until([&] { return watch->share_an_epoch({"uav1", "uav2"}); }));
   w.engine(example("fig5-constrained-concurrency.xml"));
-  ASSERT_EQ(w.engine_end(), 0) << w.log("engine");
+  const int code = w.engine_end();
   const auto h = w.history();
+  std::string events;
+  for (const auto& e : h) {
+    events += fmt::format("{} {} -> {} {}\n", e.time, e.task, ir::to_string(e.to), e.agent);
+  }
+  ASSERT_EQ(code, 0) << w.log("engine") << w.log("uav1") << w.log("uav2") << events;
   for (const char* task : {"1", "2", "3", "4"}) {
     const TaskLog t = of(h, task);
     ASSERT_EQ(t.count(TaskStatus::Done), 1) << task;

@@ -9,10 +9,10 @@
 #include "analysis/prepatch_reviewer.h"
 #include "runtime/engine/rpl_folder.h"
 #include "runtime/engine/engine.h"
+#include "sim/geometry/pose.h"
 #include "sim/runner/allocator.h"
 #include "sim/runner/fleet_port.h"
 #include "sim/runner/summary.h"
-#include "sim/geometry/pose.h"
 
 namespace csl::experiment {
 namespace {

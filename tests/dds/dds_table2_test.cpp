@@ -54,7 +54,9 @@ TEST(CslexpDds, Table2WithVehicleProcessesOverDdsDoesEveryMissionAndReportsTheTh
   EXPECT_EQ(run->allocator, "distributed-dds");
   ASSERT_EQ(static_cast<int>(run->missions.size()), workload.missions());
   for (const MissionRecord& m : run->missions) {
-    EXPECT_EQ(m.assignments, 1) << m.task;  // no re-allocation without a failure
+    // Assigned (a task may move between vehicles when a later one arrives: each new
+    // epoch re-plans, as in-process), and done (read_times: by one vehicle).
+    EXPECT_GE(m.assignments, 1) << m.task;
     EXPECT_FALSE(m.agent.empty()) << m.task;
     // Over DDS the vehicles agree in rounds of real messages: never in the cycle that
     // published the task, and within seconds.

@@ -2,14 +2,11 @@
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
-#include <spawn.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cerrno>
 #include <chrono>
 #include <csignal>
-#include <cstring>
 #include <map>
 #include <ostream>
 #include <thread>
@@ -17,11 +14,10 @@
 
 #include "dds/config.h"
 #include "dds/topics.h"
+#include "driver/child_process.h"
 #include "driver/command_line.h"
 #include "driver/cslfleet/signal_command.h"
 #include "sim/runner/sim_inputs.h"
-
-extern char** environ;
 
 namespace csl::driver {
 namespace {
@@ -35,6 +31,7 @@ struct Options {
   std::optional<double> turn_radius;
   std::optional<std::string> config;
   std::string vehicle_program;
+  std::string allocator = "improved";
   bool quiet = false;
 };
 
@@ -50,7 +47,8 @@ std::vector<std::string> vehicle_args(const Options& o, const sim_runner::Vehicl
       "--domain",             std::to_string(o.domain),
       "--speed",              fmt::format("{:.12g}", o.speed),
       "--drop",               fmt::format("{:.12g}", o.drop),
-      "--lease",              fmt::format("{:.12g}", o.lease)};
+      "--lease",              fmt::format("{:.12g}", o.lease),
+      "--allocator",          o.allocator};
   if (o.config) {
     args.push_back("--dds-config");
     args.push_back(*o.config);
@@ -58,26 +56,6 @@ std::vector<std::string> vehicle_args(const Options& o, const sim_runner::Vehicl
   if (o.quiet) args.push_back("--quiet");
   args.push_back("--exit-with-parent");
   return args;
-}
-
-pid_t spawn(const std::vector<std::string>& args, std::string& error) {
-  std::vector<char*> argv;
-  for (const std::string& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = -1;
-  // posix_spawnp: a bare name is looked up on PATH.
-  const int rc = posix_spawnp(&pid, args[0].c_str(), nullptr, nullptr, argv.data(), environ);
-  if (rc != 0) {
-    error = fmt::format("cannot start {}: {}", args[0], std::strerror(rc));
-    return -1;
-  }
-  return pid;
-}
-
-std::string describe_exit(int status) {
-  if (WIFEXITED(status)) return fmt::format("exited with code {}", WEXITSTATUS(status));
-  if (WIFSIGNALED(status)) return fmt::format("was killed by signal {}", WTERMSIG(status));
-  return "stopped";
 }
 
 }  // namespace
@@ -113,11 +91,23 @@ int run_cslfleet(int argc, const char* const* argv, std::ostream& out, std::ostr
       ->check(CLI::ExistingFile);
   up->add_option("--cslvehicle", o.vehicle_program, "The cslvehicle program to start")
       ->check(CLI::ExistingFile);
+  up->add_option("--allocator", o.allocator,
+                 "The vehicles' distributed protocol: improved (plan consensus) or greedy")
+      ->check(CLI::IsMember({"greedy", "improved"}))
+      ->default_val("improved");
   up->add_flag("--quiet,-q", o.quiet, "Vehicles print no status lines");
   SignalCommand signal_command;
   signal_command.add_to(app);
+  bool with_parent = false;
+  up->add_flag("--exit-with-parent", with_parent,
+               "Stop (as on SIGTERM) when the process that started this one ends (cslexp "
+               "passes it)");
   if (auto code = parse_command_line(app, argc, argv, out, err)) return *code;
   if (signal_command.chosen()) return signal_command.run(out, err);
+  if (with_parent && !exit_with_parent()) {
+    err << "cslfleet: the process that started it has ended\n";
+    return kExitErrors;
+  }
 
   std::string error;
   auto fleet = sim_runner::read_fleet_file(o.fleet, o.turn_radius, error);
@@ -130,7 +120,7 @@ int run_cslfleet(int argc, const char* const* argv, std::ostream& out, std::ostr
     for (const auto& [pid, id] : running) ::kill(pid, signal);
   };
   for (const sim_runner::VehicleSpec& v : *fleet) {
-    const pid_t pid = spawn(vehicle_args(o, v), error);
+    const pid_t pid = spawn_program(vehicle_args(o, v), "", error);
     if (pid < 0) {
       err << "cslfleet: " << v.id << ": " << error << '\n';
       stop_all(SIGTERM);

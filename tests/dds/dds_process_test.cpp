@@ -21,9 +21,13 @@
 #include "dds/codec.h"
 #include "dds/config.h"
 #include "dds/endpoint.h"
+#include "dds/epoch_watch.h"
 #include "dds/topics.h"
+#include "frontend/load.h"
 #include "runtime/engine/sqlite_db.h"
+#include "sim/runner/default_fleet.h"
 #include "sim/runner/summary.h"
+#include "tests/dds/test_domain.h"
 #include "tests/runtime_engine/child_process.h"
 #include "tests/runtime_engine/engine_fixture.h"
 
@@ -66,17 +70,10 @@ struct VehicleAt {
 const VehicleAt kUav1{"uav1", 35.6970, -120.7950, 90};
 const VehicleAt kUav2{"uav2", 35.6920, -120.7950, 90};
 
-// The signal tests' own domains (index 0..2): 190 + 14 x their index + pid mod 14, above
-// those of the indexed tests (1..160) and of DdsEnginePort (170..189), at most 231.
-struct SignalDomain {
-  int index;
-};
-
 class World {
  public:
-  // `index`: the test's own number (0..7): domains of different tests never meet.
-  explicit World(int index) : domain_(1 + index * 20 + static_cast<int>(::getpid() % 20)) {}
-  explicit World(SignalDomain d) : domain_(190 + d.index * 14 + static_cast<int>(::getpid() % 14)) {}
+  // `index`: the test's own number (tests/dds/test_domain.h): domains of different tests never meet.
+  explicit World(int index) : domain_(testing::test_domain(index)) {}
 
   Child& vehicle(const VehicleAt& v, std::vector<std::string> extra = {}) {
     std::vector<std::string> args = {"--id", v.id, "--lat", fmt::format("{}", v.lat), "--lon",
@@ -352,8 +349,13 @@ TEST(DdsProcesses, ThirtyPercentLossOnTheVehiclesReceiveSideEveryTaskDoneExactly
   w.vehicle(kUav1, {"--drop", "0.3", "--seed", "7"});
   w.vehicle(kUav2, {"--drop", "0.3", "--seed", "8"});
   w.engine(example("fig5-constrained-concurrency.xml"));
-  ASSERT_EQ(w.engine_end(), 0) << w.log("engine");
+  const int code = w.engine_end();
   const auto h = w.history();
+  std::string events;
+  for (const auto& e : h) {
+    events += fmt::format("{} {} -> {} {}\n", e.time, e.task, ir::to_string(e.to), e.agent);
+  }
+  ASSERT_EQ(code, 0) << w.log("engine") << w.log("uav1") << w.log("uav2") << events;
   for (const char* task : {"1", "2", "3", "4"}) {
     EXPECT_EQ(of(h, task).count(TaskStatus::Done), 1) << task;
     EXPECT_EQ(w.flown(task), 1) << task;
@@ -419,7 +421,7 @@ bool journaled(const World& w, const std::string& name) {
 }
 
 TEST(DdsProcesses, ASignalOverDdsFiresItsTransitionAndIsJournaledWithTheSourceDdsAfterANanIsRefused) {
-  World w(SignalDomain{0});
+  World w(10);
   w.engine(example("search-revisit/search-revisit.csl"), "600");
   // A sighting with a NaN latitude: refused with its reason, the engine runs on.
   Detector detector(w.domain());
@@ -454,7 +456,7 @@ TEST(DdsProcesses, ASignalOverDdsFiresItsTransitionAndIsJournaledWithTheSourceDd
 }
 
 TEST(DdsProcesses, ARestartedEngineDoesNotTakeAgainASignalItJournaledThatItsWriterStillOffers) {
-  World w(SignalDomain{1});
+  World w(11);
   w.engine(example("search-revisit/search-revisit.csl"), "600");
   Detector detector(w.domain());
   ASSERT_TRUE(detector.raise({"truck_seen", true, runtime::GeoPoint{35.708, -120.78}, "cam1", 0}));
@@ -477,7 +479,7 @@ TEST(DdsProcesses, ARestartedEngineDoesNotTakeAgainASignalItJournaledThatItsWrit
 }
 
 TEST(DdsProcesses, TheSignalToolSendsNothingWithoutAReaderNorWhatTheEngineWouldRefuse) {
-  World w(SignalDomain{2});  // no engine in this domain
+  World w(12);  // no engine in this domain
   std::string output;
   EXPECT_EQ(runtime::testing::run_program(
                 CSLFLEET_PATH, {"signal", "truck_seen", "--domain", std::to_string(w.domain()),
@@ -497,6 +499,64 @@ TEST(DdsProcesses, TheSignalToolSendsNothingWithoutAReaderNorWhatTheEngineWouldR
                                            std::to_string(w.domain())},
                                           output),
             2);  // --lat needs --lon
+
+// Plan consensus over DDS allocates as in-process: on Figure 5 with cslrun --sim's
+// default fleet, the in-process run (plan consensus) gives missions 2 and 3 to other
+// vehicles than the paper's greedy does (the greedy: task 3 to uav1, 4 to uav2), and the
+// vehicle processes, started where that fleet starts, must make the in-process choice
+// for every task. In-process the agents start in one epoch; the engine is started here
+// once the vehicles have heard each other (else the first to hear the Task_State plans
+// alone, and a task it has started stays its own: docs/DDS.md).
+TEST(DdsProcesses, PlanConsensusOverDdsAllocatesFig5AsTheInProcessRunDoes) {
+  World w(8);
+  std::string output;
+  const std::string in_process = w.dir("in-process");
+  std::filesystem::create_directories(in_process + "/rpl");
+  ASSERT_EQ(runtime::testing::run_program(
+                CSLRUN_PATH,
+                {"--sim", "--initial",
+                 example("fig5-constrained-concurrency.xml"), "--out", in_process + "/out",
+                 "--rpl-dir", in_process + "/rpl", "--until", "done", "--no-sync", "-q"},
+                output),
+            0)
+      << output;
+  std::string error;
+  auto db = runtime::sql::Database::open(in_process + "/out/journal.sqlite", error,
+                                         runtime::sql::Database::Mode::Existing);
+  ASSERT_TRUE(db) << error;
+  const auto expected = sim_runner::read_task_history(*db, error);
+  ASSERT_TRUE(expected) << error;
+  ASSERT_EQ(of(*expected, "3").agent_of(TaskStatus::Done), "uav2") << output;
+  ASSERT_EQ(of(*expected, "4").agent_of(TaskStatus::Done), "uav1") << output;
+
+  SourceManager sources;
+  Diagnostics diags;
+  const auto document = frontend::load(sources, example("fig5-constrained-concurrency.xml"), diags);
+  ASSERT_TRUE(document);
+  const auto centre =
+      sim_runner::centre_of_points(std::get<ast::MclDocument>(document->body));
+  ASSERT_TRUE(centre);
+  for (const sim_runner::VehicleSpec& v : sim_runner::default_fleet(*centre, 2, std::nullopt)) {
+    w.vehicle({v.id, v.position.lat, v.position.lon, v.yaw_degrees},
+              {"--alt", fmt::format("{}", v.position.alt)});
+  }
+  const auto watch = EpochWatch::open(w.domain(), localhost_config(), error);
+  ASSERT_TRUE(watch) << error;
+  ASSERT_TRUE(wait_until([&] { return watch->share_an_epoch({"uav1", "uav2"}); }));
+  w.engine(example("fig5-constrained-concurrency.xml"));
+  const int code = w.engine_end();
+  const auto h = w.history();
+  std::string events;
+  for (const auto& e : h) {
+    events += fmt::format("{} {} -> {} {}\n", e.time, e.task, ir::to_string(e.to), e.agent);
+  }
+  ASSERT_EQ(code, 0) << w.log("engine") << w.log("uav1") << w.log("uav2") << events;
+  for (const char* task : {"1", "2", "3", "4"}) {
+    const TaskLog t = of(h, task);
+    ASSERT_EQ(t.count(TaskStatus::Done), 1) << task;
+    EXPECT_EQ(t.agent_of(TaskStatus::Done), of(*expected, task).agent_of(TaskStatus::Done))
+        << "task " << task << "\n" << w.log("engine");
+  }
 }
 
 }  // namespace

@@ -499,6 +499,7 @@ TEST(DdsProcesses, TheSignalToolSendsNothingWithoutAReaderNorWhatTheEngineWouldR
                                            std::to_string(w.domain())},
                                           output),
             2);  // --lat needs --lon
+}
 
 // Plan consensus over DDS allocates as in-process: on Figure 5 with cslrun --sim's
 // default fleet, the in-process run (plan consensus) gives missions 2 and 3 to other

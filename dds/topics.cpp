@@ -7,9 +7,8 @@ namespace {
 
 dds_duration_t seconds(double s) { return static_cast<dds_duration_t>(std::llround(s * 1e9)); }
 
-}  // namespace
-
-Qos task_state_qos() {
+// Reliable, the latest sample per key kept for late joiners.
+Qos latest_state_qos() {
   Qos q;
   dds_qset_reliability(q.get(), DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
   dds_qset_durability(q.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
@@ -18,6 +17,10 @@ Qos task_state_qos() {
                               DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
   return q;
 }
+
+}  // namespace
+
+Qos task_state_qos() { return latest_state_qos(); }
 
 Qos resource_state_qos() {
   Qos q;
@@ -27,33 +30,14 @@ Qos resource_state_qos() {
   return q;
 }
 
-Qos agent_message_qos() {
-  Qos q;
-  dds_qset_reliability(q.get(), DDS_RELIABILITY_BEST_EFFORT, 0);
-  dds_qset_durability(q.get(), DDS_DURABILITY_VOLATILE);
-  dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 1);
-  return q;
-}
+Qos agent_message_qos() { return resource_state_qos(); }
 
 Qos task_report_qos(double lease_seconds) {
-  Qos q;
-  dds_qset_reliability(q.get(), DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
-  dds_qset_durability(q.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 1);
-  dds_qset_durability_service(q.get(), 0, DDS_HISTORY_KEEP_LAST, 1, DDS_LENGTH_UNLIMITED,
-                              DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
+  Qos q = latest_state_qos();
   dds_qset_liveliness(q.get(), DDS_LIVELINESS_MANUAL_BY_TOPIC, seconds(lease_seconds));
   return q;
 }
 
-Qos signal_qos() {
-  Qos q;
-  dds_qset_reliability(q.get(), DDS_RELIABILITY_RELIABLE, DDS_SECS(10));
-  dds_qset_durability(q.get(), DDS_DURABILITY_TRANSIENT_LOCAL);
-  dds_qset_history(q.get(), DDS_HISTORY_KEEP_LAST, 1);
-  dds_qset_durability_service(q.get(), 0, DDS_HISTORY_KEEP_LAST, 1, DDS_LENGTH_UNLIMITED,
-                              DDS_LENGTH_UNLIMITED, DDS_LENGTH_UNLIMITED);
-  return q;
-}
+Qos signal_qos() { return latest_state_qos(); }
 
 }  // namespace csl::dds

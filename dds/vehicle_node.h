@@ -44,9 +44,9 @@ struct VehicleNodeOptions {
   double lease_seconds = 1.5;  // wall seconds
   double round_seconds = 0.25; // simulated seconds per protocol round
   std::uint64_t seed = 1;      // of the drops
-  // The distributed protocol (docs/CCS.md): plan consensus (the default, as in-process)
-  // or the paper's greedy consensus.
-  ccs::AllocatorKind allocator = ccs::AllocatorKind::Improved;
+  // The distributed protocol (docs/CCS.md): the paper's greedy consensus (the default over
+  // DDS: docs/DDS.md, "Allocators") or plan consensus (Improved).
+  ccs::AllocatorKind allocator = ccs::AllocatorKind::Greedy;
   std::ostream* log = nullptr; // a line per task started and done
 };
 

@@ -3,11 +3,13 @@
 # (--speed 1; docs/PERFORMANCE.md): two cslvehicle processes and cslrun --dds on Figure 5;
 # once a vehicle flies task 1 it is killed with SIGKILL; printed: the wall seconds until
 # the engine notices (its "vehicle ... lost" line) and until tasks.xml shows task 1
-# assigned to the other vehicle. RUNS=N repeats (default 5); BUILD=dir (default build).
+# assigned to the other vehicle. RUNS=N repeats (default 5); BUILD=dir (default build);
+# ALLOCATOR=greedy|improved, the vehicles' protocol (default greedy, cslvehicle's default).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=${BUILD:-build}/tools
 RUNS=${RUNS:-5}
+ALLOCATOR=${ALLOCATOR:-greedy}
 now() { date +%s.%N; }
 wait_for() {  # wait_for SECONDS COMMAND...: true once COMMAND succeeds
   local end=$(( $(date +%s) + $1 )); shift
@@ -17,8 +19,8 @@ for run in $(seq 1 "$RUNS"); do
   W=$(mktemp -d)
   D=$(( 150 + run ))
   pids=()
-  $B/cslvehicle/cslvehicle --id uav1 --lat 35.6970 --lon -120.7950 --yaw 90 --domain $D > "$W/uav1.log" 2>&1 & pids+=($!)
-  $B/cslvehicle/cslvehicle --id uav2 --lat 35.6920 --lon -120.7950 --yaw 90 --domain $D > "$W/uav2.log" 2>&1 & pids+=($!)
+  $B/cslvehicle/cslvehicle --id uav1 --lat 35.6970 --lon -120.7950 --yaw 90 --domain $D --allocator "$ALLOCATOR" > "$W/uav1.log" 2>&1 & pids+=($!)
+  $B/cslvehicle/cslvehicle --id uav2 --lat 35.6920 --lon -120.7950 --yaw 90 --domain $D --allocator "$ALLOCATOR" > "$W/uav2.log" 2>&1 & pids+=($!)
   $B/cslrun/cslrun --dds --domain $D --initial examples/fig5-constrained-concurrency.xml \
     --out "$W/out" --until 60 --speed 1 --no-sync -q > "$W/engine.log" 2>&1 & engine=$!
   wait_for 30 grep -q "flying 1" "$W/uav1.log" "$W/uav2.log"

@@ -539,7 +539,7 @@ TEST(DdsProcesses, PlanConsensusOverDdsAllocatesFig5AsTheInProcessRunDoes) {
   ASSERT_TRUE(centre);
   for (const sim_runner::VehicleSpec& v : sim_runner::default_fleet(*centre, 2, std::nullopt)) {
     w.vehicle({v.id, v.position.lat, v.position.lon, v.yaw_degrees},
-              {"--alt", fmt::format("{}", v.position.alt)});
+              {"--alt", fmt::format("{}", v.position.alt), "--allocator", "improved"});
   }
   const auto watch = EpochWatch::open(w.domain(), localhost_config(), error);
   ASSERT_TRUE(watch) << error;

@@ -143,11 +143,11 @@ TEST(NumericOptions, CslrunAndItsSimulatorOptionsRefuseNaNAndInfinityAsAUsageErr
   fs::remove_all(dir);
 }
 
-TEST(ServeOptions, TheEventRingAndTheTrackLengthAreOptionsRefusedOutsideTheirRanges) {
-  const fs::path dir = fs::temp_directory_path() / ("csl-serve-options-" + std::to_string(::getpid()));
-  for (auto [option, value] : std::vector<std::pair<std::string, std::string>>{
-           {"--serve-events", "15"}, {"--serve-events", "1000001"}, {"--serve-events", "-5"},
-           {"--serve-track-points", "0"}, {"--serve-track-points", "100001"}, {"--serve-track-points", "2.5"}}) {
+// cslrun (no CCS plugin) refuses each (option, value) as a usage error naming the option.
+void expect_cslrun_refuses(const std::string& name,
+                           const std::vector<std::pair<std::string, std::string>>& cases) {
+  const fs::path dir = fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
+  for (const auto& [option, value] : cases) {
     auto run = [](int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
       return driver::run_cslrun(argc, argv, out, err, {});
     };
@@ -161,22 +161,17 @@ TEST(ServeOptions, TheEventRingAndTheTrackLengthAreOptionsRefusedOutsideTheirRan
   fs::remove_all(dir);
 }
 
+TEST(ServeOptions, TheEventRingAndTheTrackLengthAreOptionsRefusedOutsideTheirRanges) {
+  expect_cslrun_refuses("csl-serve-options",
+                        {{"--serve-events", "15"}, {"--serve-events", "1000001"}, {"--serve-events", "-5"},
+                         {"--serve-track-points", "0"}, {"--serve-track-points", "100001"},
+                         {"--serve-track-points", "2.5"}});
+}
+
 TEST(EngineLimits, ThePatchAndRejectionSizesAndTheSignalCountAreOptionsRefusedOutsideTheirRanges) {
-  const fs::path dir = fs::temp_directory_path() / ("csl-engine-limits-" + std::to_string(::getpid()));
-  for (auto [option, value] : std::vector<std::pair<std::string, std::string>>{
-           {"--max-patch-bytes", "1023"}, {"--max-patch-bytes", "268435457"},
-           {"--max-rejection-bytes", "10"}, {"--max-signals", "0"}, {"--max-signals", "-1"}}) {
-    auto run = [](int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
-      return driver::run_cslrun(argc, argv, out, err, {});
-    };
-    Outcome o = run_tool("cslrun",
-                         {"--rpl-dir", (dir / "rpl").string(), "--out", (dir / "out").string(), "--no-sync",
-                          "-q", "--clock", "simulated", "--until", "1", option, value},
-                         run);
-    EXPECT_EQ(o.code, driver::kExitUsage) << option << " " << value << ": " << o.err;
-    EXPECT_THAT(o.err, HasSubstr(option)) << o.err;
-  }
-  fs::remove_all(dir);
+  expect_cslrun_refuses("csl-engine-limits",
+                        {{"--max-patch-bytes", "1023"}, {"--max-patch-bytes", "268435457"},
+                         {"--max-rejection-bytes", "10"}, {"--max-signals", "0"}, {"--max-signals", "-1"}});
 }
 
 TEST(EngineLimits, APatchLargerThanMaxPatchBytesIsRejectedUnread) {

@@ -150,8 +150,6 @@ experiment::ExternalFleetFactory dds_fleet(DdsFleetOptions o) {
                                      fmt::format("{:.12g}", o.lease_seconds),
                                      "--turn-radius",
                                      fmt::format("{:.12g}", vehicles.front().params.turn_radius),
-                                     "--allocator",
-                                     "improved",  // plan consensus, as the in-process run
                                      "--quiet",
                                      "--exit-with-parent"};
     if (o.config) {

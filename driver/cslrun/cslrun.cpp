@@ -248,7 +248,7 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
                                                 : runtime::SyncMode::None);
   // Signals: the folder, the plugin's (configure() added them), the server's queue.
   if (o.signals_dir.empty()) o.signals_dir = runtime::default_signals_dir(o.engine.rpl_dir);
-  runtime::SignalFolder signal_folder(o.signals_dir, writer, o.max_signal_bytes);
+  runtime::SignalFolder signal_folder(o.signals_dir, writer, o.max_signal_bytes, &err);
   runtime::SignalQueue server_signals("server");
   o.engine.signal_sources.insert(o.engine.signal_sources.begin(), &signal_folder);
   if (serving) {

@@ -69,7 +69,6 @@ void SignalFolder::resume(const std::map<std::string, std::string>& last_keys) {
 
 std::vector<SignalUpdate> SignalFolder::poll(double now) {
   (void)now;
-  refused_.clear();
   std::vector<SignalUpdate> out;
   std::error_code ec;
   std::vector<std::string> files;
@@ -105,7 +104,9 @@ std::vector<SignalUpdate> SignalFolder::poll(double now) {
                                        : parse_xml_signal(path, read.text, name, error);
     }
     if (!update) {
-      refused_.push_back(fmt::format("{}: {}", file, error));
+      if (log_ != nullptr) {
+        *log_ << fmt::format("cslrun: refused the signal file {}: {}\n", path, error) << std::flush;
+      }
       writer_.write_atomic(path + ".rejected.txt", fmt::format("{}: {}\n", path, error),
                            kPrivateFileMode);
       continue;

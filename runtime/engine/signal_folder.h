@@ -5,10 +5,12 @@
 // since it was last read (another inode, size or modification time) is read with the
 // RPL folder's safe read (regular files only, never a link, at most max_file_bytes)
 // and delivered as an update. A file that cannot be read or parsed is refused, with its
-// reason in NAME.json.rejected.txt beside it. Deleting a file changes nothing: write
+// reason in NAME.json.rejected.txt beside it (and on the log, when one is given, as the
+// DDS signal reader does). Deleting a file changes nothing: write
 // {"value": false} to clear a signal.
 #include <cstddef>
 #include <map>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -23,23 +25,23 @@ std::string default_signals_dir(const std::string& rpl_dir);
 
 class SignalFolder final : public SignalSource {
  public:
-  // `writer` (not owned) writes the rejection files.
-  SignalFolder(std::string dir, FileWriter& writer, std::size_t max_file_bytes = 64 * 1024)
-      : dir_(std::move(dir)), writer_(writer), max_file_bytes_(max_file_bytes) {}
+  // `writer` (not owned) writes the rejection files; `log` (not owned, may be null) gets
+  // one line per refused file.
+  SignalFolder(std::string dir, FileWriter& writer, std::size_t max_file_bytes = 64 * 1024,
+               std::ostream* log = nullptr)
+      : dir_(std::move(dir)), writer_(writer), max_file_bytes_(max_file_bytes), log_(log) {}
 
   [[nodiscard]] std::string name() const override { return "folder"; }
   void resume(const std::map<std::string, std::string>& last_keys) override;
   std::vector<SignalUpdate> poll(double now) override;
   [[nodiscard]] const std::string& dir() const { return dir_; }
-  // What was refused in the last poll ("truck.json: ..."), for the engine's status line.
-  [[nodiscard]] const std::vector<std::string>& refused() const { return refused_; }
 
  private:
   std::string dir_;
   FileWriter& writer_;
   std::size_t max_file_bytes_;
+  std::ostream* log_;
   std::map<std::string, std::string> seen_;  // file name -> key of the version last read
-  std::vector<std::string> refused_;
 };
 
 }  // namespace csl::runtime

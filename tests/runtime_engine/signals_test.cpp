@@ -5,7 +5,9 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <sstream>
 
 #include "runtime/core/debug_serialize.h"
 #include "runtime/core/export.h"
@@ -45,7 +47,7 @@ class Signals : public ::testing::Test {
 
   Engine& open(const char* controller = nullptr) {
     engine_.reset();  // a restart: the old engine goes first, then its sources
-    folder_ = std::make_unique<SignalFolder>(signals_dir(), writer_);
+    folder_ = std::make_unique<SignalFolder>(signals_dir(), writer_, 64 * 1024, &log_);
     EngineConfig config = setup_.config();
     if (controller != nullptr) {
       write_file(tmp_ / "controller.csl", controller);
@@ -75,6 +77,7 @@ class Signals : public ::testing::Test {
   EngineSetup setup_;
   NullCcs null_;
   PosixFileWriter writer_{SyncMode::None};
+  std::ostringstream log_;  // the folder's refusals
   std::unique_ptr<SignalFolder> folder_;
   std::unique_ptr<Engine> engine_;
 };
@@ -159,7 +162,7 @@ TEST_F(Signals, ClearingASignalKeepsItsPointAndAnXmlFileWorksLikeJson) {
   EXPECT_EQ(signal_rows().size(), 2u);
 }
 
-TEST_F(Signals, AFileWithACoordinateOutOfRangeIsRefusedWithItsReasonBesideIt) {
+TEST_F(Signals, AFileWithACoordinateOutOfRangeIsRefusedWithItsReasonBesideItAndOnceOnTheLog) {
   open();
   signal_file("truck.json", R"({"value": true, "lat": 1e999, "lon": 0})");
   signal_file("car.json", R"({"value": true, "lat": 91, "lon": 0})");
@@ -172,6 +175,10 @@ TEST_F(Signals, AFileWithACoordinateOutOfRangeIsRefusedWithItsReasonBesideIt) {
   EXPECT_NE(read_file(signals_dir() + "/car.json.rejected.txt").find("[-90, 90]"), std::string::npos);
   EXPECT_TRUE(exists(signals_dir() + "/truck.json.rejected.txt"));
   EXPECT_TRUE(exists(signals_dir() + "/van.json.rejected.txt"));
+  const std::string log = log_.str();
+  EXPECT_NE(log.find("car.json: "), std::string::npos) << log;
+  EXPECT_NE(log.find("[-90, 90]"), std::string::npos) << log;
+  EXPECT_EQ(std::count(log.begin(), log.end(), '\n'), 3) << log;  // two cycles, each file once
 }
 
 TEST_F(Signals, ASymbolicLinkInTheSignalsFolderIsRefusedUnread) {

@@ -7,16 +7,8 @@ set -uo pipefail
 cslc=$1
 cslrun=$2
 src=$3
-work=$(mktemp -d "${TMPDIR:-/tmp}/csl-client-test.XXXXXX")
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; done
-  rm -rf "$work"
-}
-trap cleanup EXIT
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-pass() { echo "ok: $*"; }
+# shellcheck source=../common/blackbox.sh
+source "$src/tests/common/blackbox.sh" csl-client-test
 # until_true SECONDS COMMAND...: polls the command every 0.1 s, at most SECONDS.
 until_true() {
   local end=$(( $(date +%s) + $1 ))
@@ -204,5 +196,4 @@ kill -TERM "$server_pid"
 wait "$server_pid" 2> /dev/null
 
 [[ -n ${CSL_CLIENT_TEST_KEEP:-} ]] && { cp -r "$work/." "$CSL_CLIENT_TEST_KEEP/"; }
-if (( failures > 0 )); then echo "$failures failures" >&2; exit 1; fi
-echo "all passed"
+blackbox_exit

@@ -7,16 +7,8 @@ set -uo pipefail
 cslrun=$1
 src=$2
 schema=$src/tests/data/kml-2.2/ogckml22.xsd
-work=$(mktemp -d "${TMPDIR:-/tmp}/csl-server-test.XXXXXX")
-pids=()
-cleanup() {
-  for p in "${pids[@]}"; do kill -9 "$p" 2>/dev/null; done
-  rm -rf "$work"
-}
-trap cleanup EXIT
-failures=0
-fail() { echo "FAIL: $*" >&2; failures=$((failures + 1)); }
-pass() { echo "ok: $*"; }
+# shellcheck source=../common/blackbox.sh
+source "$src/tests/common/blackbox.sh" csl-server-test
 # expect NAME WANTED_STATUS CURL_ARGS...: the status, and the body in $work/body
 expect() {
   local name=$1 want=$2
@@ -221,5 +213,4 @@ authored=$(grep -o '"author":"admin"' <<< "$history" | wc -l)
 kill -TERM "$engine_pid"
 wait "$engine_pid" || fail "the restarted engine did not exit 0 on SIGTERM"
 
-if (( failures > 0 )); then echo "$failures failures" >&2; exit 1; fi
-echo "all passed"
+blackbox_exit

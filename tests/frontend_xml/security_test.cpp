@@ -123,7 +123,7 @@ TEST(HostileXml, NestingJustBelowTheLimitIsRead) {
 TEST(HostileXml, BillionLaughsIsRejectedNotExpanded) {
   auto start = Clock::now();
   ReadResult r = read_data("billion_laughs.xml");
-  EXPECT_LT(seconds_since(start), 1.0);
+  EXPECT_LT(seconds_since(start), 5.0);  // expanded, it would not end (nor fit in memory)
   EXPECT_FALSE(r.document);
   EXPECT_EQ(r.messages(),
             std::vector<std::string>{
@@ -141,7 +141,7 @@ TEST(HostileXml, ExternalEntitiesAreNeverFetched) {
 
   auto start = Clock::now();
   ReadResult remote = read_data("external_parameter_entity.xml");
-  EXPECT_LT(seconds_since(start), 1.0);
+  EXPECT_LT(seconds_since(start), 5.0);  // a fetch would wait on the network
   EXPECT_FALSE(remote.document);
   EXPECT_NE(remote.error_containing("declares entity 'remote'"), nullptr) << remote.all_messages();
 }

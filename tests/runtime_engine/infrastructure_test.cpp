@@ -38,18 +38,20 @@ TEST(Clock, SimulatedClockNeverWaits) {
   SimulatedClock clock;
   auto start = std::chrono::steady_clock::now();
   for (int k = 0; k < 1000; ++k) ASSERT_TRUE(clock.wait_for_cycle(k, nullptr));
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(50));
+  // Waiting even 1 ms a cycle would take a second; a loaded machine takes far less.
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(500));
 }
 
 TEST(Clock, WallClockSleepsToThePeriodBoundary) {
-  WallClock clock(0.05, 10);
+  // A period long enough that the upper bounds hold on a loaded CI machine.
+  WallClock clock(0.3, 10);
   auto start = std::chrono::steady_clock::now();
   ASSERT_TRUE(clock.wait_for_cycle(10, nullptr));  // the first cycle runs at once
-  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(20));
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::milliseconds(250));
   ASSERT_TRUE(clock.wait_for_cycle(13, nullptr));
   auto elapsed = std::chrono::steady_clock::now() - start;
-  EXPECT_GE(elapsed, std::chrono::milliseconds(149));
-  EXPECT_LT(elapsed, std::chrono::milliseconds(400));
+  EXPECT_GE(elapsed, std::chrono::milliseconds(899));
+  EXPECT_LT(elapsed, std::chrono::milliseconds(2500));
 }
 
 TEST(Clock, WallClockWaitEndsOnStop) {

@@ -26,6 +26,7 @@
 #include "runtime/core/csl_state.h"
 #include "runtime/core/export.h"
 #include "runtime/engine/rpl_folder.h"
+#include "server/convert_route.h"
 #include "server/history.h"
 #include "server/kml_feed.h"
 #include "server/page_assets.h"
@@ -214,6 +215,7 @@ struct Server::Impl {
   void routes();
   void post_patch(const httplib::Request& req, httplib::Response& res);
   void post_signal(const httplib::Request& req, httplib::Response& res);
+  void post_convert(const httplib::Request& req, httplib::Response& res);
   void events(const httplib::Request& req, httplib::Response& res);
 };
 
@@ -292,6 +294,9 @@ void Server::Impl::routes() {
   });
   http.Post(R"(/api/v1/signals/([^/]{1,256}))",
             [this](const httplib::Request& req, httplib::Response& res) { post_signal(req, res); });
+  http.Post("/api/v1/convert", [this](const httplib::Request& req, httplib::Response& res) {
+    post_convert(req, res);
+  });
 
   http.Get("/api/v1/patches", [this](const httplib::Request& req, httplib::Response& res) {
     if (!authenticate(req, res)) return;
@@ -399,6 +404,29 @@ void Server::Impl::post_signal(const httplib::Request& req, httplib::Response& r
   }
   res.status = answer.status;
   res.set_content(nlohmann::json{{"accepted", true}, {"message", answer.message}}.dump(), kJson);
+}
+
+// POST /api/v1/convert?to=xml|text (server/convert_route.h): any role; it reads nothing
+// of the run, so it is answered after the run's end too.
+void Server::Impl::post_convert(const httplib::Request& req, httplib::Response& res) {
+  Via via = Via::None;
+  if (!authenticate(req, res, &via)) return;
+  const std::string origin = req.get_header_value("Origin");
+  if (via == Via::Cookie && (origin.empty() || origin != "http://" + req.get_header_value("Host"))) {
+    send_error(res, 403, "a request authenticated by cookie must come from this server's origin");
+    return;
+  }
+  if (req.body.size() > options.max_body_bytes) {  // httplib refuses most of these first
+    send_error(res, 413,
+               fmt::format("the document is larger than {} bytes", options.max_body_bytes));
+    return;
+  }
+  frontend::ReadOptions read;
+  read.max_depth = options.max_depth;
+  ConvertAnswer answer = convert_document(
+      req.body, media_type(req), req.has_param("to") ? req.get_param_value("to") : "", read);
+  res.status = answer.status;
+  res.set_content(answer.body, answer.content_type);
 }
 
 void Server::Impl::post_patch(const httplib::Request& req, httplib::Response& res) {

@@ -26,6 +26,21 @@ export async function postPatch(text, { dryRun }) {
   return { status: res.status, body };
 }
 
+// POST /api/v1/convert?to=xml|text: a controller or patch written by the server's own
+// writers (what `cslc to-xml` / `cslc to-text` print). {ok, text} or {ok: false, body}.
+export async function convert(text, to) {
+  const xml = /^\s*(\uFEFF)?\s*</.test(text);
+  const res = await fetch(`/api/v1/convert?to=${to}`, {
+    method: "POST",
+    credentials: "same-origin",
+    headers: { "Content-Type": xml ? "application/xml" : "text/plain" },
+    body: text,
+  });
+  if (res.ok) return { ok: true, text: await res.text() };
+  const body = await res.json().catch(() => ({ error: `HTTP ${res.status}`, diagnostics: [] }));
+  return { ok: false, status: res.status, body };
+}
+
 export const api = {
   me: () => getJson("/api/v1/me"),
   state: () => getJson("/api/v1/state"),
@@ -34,4 +49,5 @@ export const api = {
   history: (from, to) => getJson(`/api/v1/history?from=${from}&to=${to}`),
   controllerDot: () => getText("/api/v1/controller.dot"),
   postPatch,
+  convert,
 };

@@ -10,10 +10,23 @@ function number(e, name) {
 }
 
 export function emptyController() {
-  return { missions: new Map(), transitions: new Map(), iarcs: new Map(), oarcs: new Map(), tokens: new Map() };
+  return { missions: new Map(), transitions: new Map(), iarcs: new Map(), oarcs: new Map(), tokens: new Map(), tokened: new Set() };
 }
 
-// {missions: id -> {id, name, parent, primitive|null}, transitions, iarcs, oarcs, tokens: task -> mission}
+// An IARC's CONDITION and ACTION as the text writer takes them (rpl-text.js): what a
+// regrouping adds again.
+function arcTest(e) {
+  const cond = [...e.children].find((k) => k.tagName === "CONDITION");
+  const action = [...e.children].find((k) => k.tagName === "ACTION");
+  let condition = { status: "done", scope: "task" };
+  if (cond?.getAttribute("timer")) condition = { timer: Number(cond.getAttribute("timer")) };
+  else if (cond?.getAttribute("signal")) condition = { signal: cond.getAttribute("signal") };
+  else if (cond) condition = { status: cond.getAttribute("onStatus"), scope: cond.getAttribute("scope") || "task" };
+  return { condition, remove: action?.getAttribute("remove") || "one", clear: action?.getAttribute("clear") === "true" };
+}
+
+// {missions: id -> {id, name, parent, primitive|null}, transitions, iarcs (with condition,
+// remove, clear), oarcs, tokens: task -> mission (TOKEN and TASK), tokened: the TOKENs' task ids}
 export function readControllerXml(text) {
   const c = emptyController();
   const doc = new DOMParser().parseFromString(text, "application/xml");
@@ -40,9 +53,12 @@ export function readControllerXml(text) {
           break;
         }
         case "TRANSITION": c.transitions.set(id, { id, parent }); break;
-        case "IARC": c.iarcs.set(id, { id, parent, mission: e.getAttribute("mission"), transition: e.getAttribute("transition") }); break;
+        case "IARC": c.iarcs.set(id, { id, parent, mission: e.getAttribute("mission"), transition: e.getAttribute("transition"), ...arcTest(e) }); break;
         case "OARC": c.oarcs.set(id, { id, parent, mission: e.getAttribute("mission"), transition: e.getAttribute("transition") }); break;
-        case "TOKEN": case "TASK": c.tokens.set(id, e.getAttribute("mid")); break;
+        case "TOKEN": case "TASK":
+          c.tokens.set(id, e.getAttribute("mid"));
+          if (e.tagName === "TOKEN") c.tokened.add(id);
+          break;
         default: break;
       }
     }

@@ -336,6 +336,54 @@ test("as an admin: the visit point tool and a click in the middle of the map put
   await finish(run);
 });
 
+test("the token tool on a token deletes it; the group tool puts a live mission and a transition into a new composite as deletes and adds with their arcs, " +
+     "the controller's drawing marks what the draft deletes and moves, Check shows the cancelled tasks and Apply makes the composite", { timeout: kTestTimeout }, async () => {
+  const run = await open(fig5, "ann");
+  const { page } = run;
+  // Mission 1 holds the tokens of tasks 1 and 2 until T1 fires.
+  await page.waitForSelector("#net [data-token-id='2'][data-token-mission='1']");
+  await page.click("#tool-token");
+  await clickNet(page, "[data-token-id='2']");
+  assert.equal(await page.inputValue("#patch-editor"), "rpl {\n  delete token 2;\n}\n");
+  await page.waitForSelector("#net text.draft-deleted[data-token-id='2']");
+  assert.equal(await page.locator("#net text.draft-deleted[data-token-id='1']").count(), 0, "token 1 stays");
+  assert.equal((await checkDraft(page)).state, "checked");
+  // A token the draft adds is taken out of the draft by the delete tool.
+  await clickNet(page, "[data-mission-id='2']");
+  assert.equal(await page.inputValue("#patch-editor"), "rpl {\n  delete token 2;\n  add token k1 in 2;\n}\n");
+  await page.click("#tool-delete");
+  await clickNet(page, "[data-draft-mark='token:k1']");
+  assert.equal(await page.inputValue("#patch-editor"), "rpl {\n  delete token 2;\n}\n");
+  // Grouping mission 1 (on the map) and T1 (in the controller).
+  await page.click("#draft-new");
+  await page.click("#tool-group");
+  await page.locator("#map path.mission[data-mission-id='1']").dispatchEvent("click");
+  await clickNet(page, "[data-transition-id='T1']");
+  await page.waitForSelector("#net g.grouping[data-transition-id='T1']");
+  await page.click("#group-make");
+  const grouped = await page.inputValue("#patch-editor");
+  assert.equal(grouped, "rpl {\n  delete mission 1;\n  delete transition T1;\n  add mission c1 {}\n" +
+    "  add into c1: mission 1 \"Border\" = visit line (35.7, -120.79) (35.7, -120.75);\n  add into c1: transition T1;\n" +
+    "  add into c1: iarc A1: 1 -> T1 when done scope mission remove all;\n  add oarc A2: T1 -> 2;\n  add oarc A3: T1 -> 3;\n}\n");
+  assert.equal(cslcToText(grouped), grouped);
+  // The drawing: mission 1 and T1 deleted and added again, the live arcs deleted.
+  await page.waitForSelector("#net g.draft-moved[data-mission-id='1']");
+  await page.waitForSelector("#net g.draft-moved[data-transition-id='T1']");
+  await page.waitForSelector("#net g.edge.draft-deleted[data-edge='iarc'][data-from='1'][data-to='T1']:not([data-draft-edge])");
+  await page.waitForSelector("#net g.edge[data-draft-edge='A1']:not(.draft-deleted)");
+  await page.waitForSelector("#net [data-composite][data-mission-id='c1']");
+  assert.equal(await page.locator("#net-legend .legend-deleted").count(), 1);
+  const checked = await checkDraft(page);
+  assert.equal(checked.state, "warned", checked.text);
+  assert.match(checked.text, /cancelled tasks: 1, 2/);
+  page.on("dialog", (d) => d.accept());
+  await page.click("#patch-apply");
+  await page.waitForSelector("#patch-result.result-applied");
+  const xml = await controllerXml(page);
+  assert.match(xml, /<MISSION mid="c1">\s*<TRANSITION id="T1"\/>\s*<IARC id="A1"[\s\S]*<MISSION mid="1" name="Border">/);
+  await finish(run);
+});
+
 test("dragging a point of a running mission puts one update in the draft, and Apply keeps its tasks and their vehicles; deleting a mission that feeds an arc shows the cascade and the cancelled tasks at Check", { timeout: kTestTimeout }, async () => {
   const run = await open(fig5, "ann");
   const { page } = run;

@@ -27,9 +27,9 @@ function elementDot(e) {
     case "transition":
       return `${dotString("t:" + e.id)} [shape=box, style="filled,dashed", color="#e0218a", fillcolor="#e0218a", label="", width=0.1, height=0.7, xlabel=${dotString(`Transition ${e.id}`)}];\n`;
     case "iarc":
-      return `${dotString("m:" + e.mission)} -> ${dotString("t:" + e.transition)} [style=dashed, color="#e0218a", label=${dotString(`${e.id}: ${conditionLabel(e.condition)}\nremove(${e.remove})`)}];\n`;
+      return `${dotString("m:" + e.mission)} -> ${dotString("t:" + e.transition)} [id=${dotString("draft:" + e.id)}, style=dashed, color="#e0218a", label=${dotString(`${e.id}: ${conditionLabel(e.condition)}\nremove(${e.remove})`)}];\n`;
     case "oarc":
-      return `${dotString("t:" + e.transition)} -> ${dotString("m:" + e.mission)} [style=dashed, color="#e0218a", label=${dotString(e.id)}];\n`;
+      return `${dotString("t:" + e.transition)} -> ${dotString("m:" + e.mission)} [id=${dotString("draft:" + e.id)}, style=dashed, color="#e0218a", label=${dotString(e.id)}];\n`;
     case "token": case "task":
       return `${dotString(`d:${e.type}:${e.id}`)} [shape=circle, style="filled,dashed", fillcolor="#e0218a", width=0.15, label="", xlabel=${dotString(`${e.type} ${e.id}`)}];\n` +
              `${dotString(`d:${e.type}:${e.id}`)} -> ${dotString("m:" + e.mission)} [style=dotted, arrowhead=none, color="#e0218a"];\n`;
@@ -37,18 +37,24 @@ function elementDot(e) {
   }
 }
 
-// The draft's commands as DOT statements for the controller's drawing.
-export function draftDot(commands) {
+// The draft's commands as DOT statements for the controller's drawing; `controller`
+// (controller-doc.js) tells a composite deleted (a cluster, marked by net.js) from a
+// mission or transition (a node, labelled here).
+export function draftDot(commands, controller) {
   let out = "";
+  const readded = new Set(commands.filter((c) => c.op === "add").map((c) => `${c.element.type}:${c.element.id}`));
   for (const c of commands) {
     if (c.op === "add") {
       const dot = elementDot(c.element);
       out += c.into != null && !["iarc", "oarc", "token", "task"].includes(c.element.type)
         ? `subgraph ${dotString("cluster_" + c.into)} {\n${dot}}\n` : dot;
     } else if (c.op === "delete") {
-      const prefix = c.kind === "transition" ? "t:" : "m:";
-      if (!c.kind || c.kind === "mission" || c.kind === "transition") {
-        out += `${dotString(prefix + c.id)} [fontcolor="#c00000", color="#c00000", xlabel=${dotString(`${c.id}: deleted`)}];\n`;
+      const kind = c.kind || (controller?.transitions.has(String(c.id)) ? "transition" : "mission");
+      const live = kind === "transition" ? controller?.transitions.get(String(c.id)) : kind === "mission" ? controller?.missions.get(String(c.id)) : null;
+      if (live && !(kind === "mission" && !live.primitive)) {
+        const prefix = kind === "transition" ? "t:" : "m:";
+        const what = readded.has(`${kind}:${c.id}`) ? "deleted, added again" : "deleted";
+        out += `${dotString(prefix + c.id)} [fontcolor="#c00000", color="#c00000", xlabel=${dotString(`${c.id}: ${what}`)}];\n`;
       }
     } else if (c.op === "update" && c.element.type === "mission") {
       out += `${dotString("m:" + c.element.id)} [fontcolor="#a0105f", xlabel="updated"];\n`;

@@ -86,6 +86,30 @@ export class Draft {
                    : text.slice(0, item.start) + text.slice(item.end));
   }
 
+  // One step: takes out `items` (of commands()) and adds `commands` at the end, as one
+  // text change (one undo step), e.g. a regrouping's deletes and adds.
+  edit(items, commands) {
+    const before = this.text();
+    let text = before;
+    for (const item of [...items].sort((a, b) => b.start - a.start)) {
+      const lineStart = text.lastIndexOf("\n", item.start - 1) + 1;
+      let lineEnd = text.indexOf("\n", item.end);
+      if (lineEnd < 0) lineEnd = text.length;
+      const whole = text.slice(lineStart, item.start).trim() === "" && text.slice(item.end, lineEnd).trim() === "";
+      text = whole ? text.slice(0, lineStart) + text.slice(Math.min(lineEnd + 1, text.length)) : text.slice(0, item.start) + text.slice(item.end);
+    }
+    // The commands appended as append() does, on the text without the taken items.
+    this.editor.setText(text);
+    this.parsed = null;
+    const doc = this.read();
+    if (!doc.ok) { this.editor.setText(before); this.parsed = null; return false; }
+    let head = text.slice(0, doc.items.length ? doc.close : doc.open).replace(/[ \t]*$/, "");
+    if (!head.endsWith("\n")) head += "\n";
+    const body = commands.map((c) => `  ${commandText(c)}\n`).join("");
+    this.set(`${head}${body}${text.slice(doc.close)}${text.endsWith("\n") ? "" : "\n"}`);
+    return true;
+  }
+
   canUndo() { return this.at > 0; }
   canRedo() { return this.at < this.history.length - 1; }
   undo() { if (this.canUndo()) this.step(-1); }

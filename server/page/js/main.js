@@ -49,12 +49,12 @@ async function start() {
   };
   const draft = new Draft(views.editor, model);
   const toolNames = ["visit-point", "visit-line", "sweep-area", "loiter-point", "patrol-line", "patrol-area",
-                     "transition", "iarc", "oarc", "token", "delete", "composite"];
+                     "transition", "iarc", "oarc", "token", "delete", "composite", "group"];
   views.tools = new Tools({
     buttons: Object.fromEntries(toolNames.map((n) => [n, $(`tool-${n}`)])),
     id: $("draw-id"), name: $("draw-name"), radius: $("draw-radius"), width: $("draw-width"), into: $("draw-into"),
     arcWhen: $("arc-when"), arcScope: $("arc-scope"), arcTimer: $("arc-timer"), arcRemove: $("arc-remove"),
-    status: $("draw-status"),
+    status: $("draw-status"), groupMake: $("group-make"),
   }, { model, map: views.map, net: views.net, editor: views.editor, draft });
   window.cslPage = { model, views, stats, api, draft };
   wireDraftButtons(draft, views.tools);
@@ -116,28 +116,57 @@ async function start() {
   $("map-bg-bounds").addEventListener("change", background);
 }
 
-// Undo/redo, a new draft, saving it (a download) and loading a .csl file into it.
+// Undo/redo, a new draft, saving it (a download, .csl or .xml) and loading a .csl or
+// .xml file into it. XML goes through the server's writers (POST /api/v1/convert): the
+// page writes and reads only the text syntax.
 function wireDraftButtons(draft, tools) {
   const enable = () => { $("draft-undo").disabled = !draft.canUndo(); $("draft-redo").disabled = !draft.canRedo(); };
   draft.model.on("draft", enable);
   $("draft-undo").addEventListener("click", () => draft.undo());
   $("draft-redo").addEventListener("click", () => draft.redo());
   $("draft-new").addEventListener("click", () => draft.set("rpl {}\n"));
-  const download = (name, text) => {
-    const a = Object.assign(document.createElement("a"), { href: URL.createObjectURL(new Blob([text], { type: "text/plain" })), download: name });
+  const download = (name, text, type) => {
+    const a = Object.assign(document.createElement("a"), { href: URL.createObjectURL(new Blob([text], { type })), download: name });
     a.click();
     setTimeout(() => URL.revokeObjectURL(a.href), 1000);
   };
-  $("draft-save-rpl").addEventListener("click", () => download("patch.csl", draft.text()));
+  // Saves `text` (the text syntax) as NAME.csl, or as NAME.xml converted by the server.
+  const save = async (name, text) => {
+    if ($("draft-format").value !== "xml") {
+      download(`${name}.csl`, text, "text/plain");
+      return `${name}.csl`;
+    }
+    const made = await api.convert(text, "xml");
+    if (!made.ok) {
+      const d = (made.body.diagnostics || [])[0];
+      throw new Error(`${made.body.error}${d ? ` (line ${d.line}: ${d.message})` : ""}`);
+    }
+    download(`${name}.xml`, made.text, "application/xml");
+    return `${name}.xml`;
+  };
+  const saved = (what) => (file) => tools.status("added", `Saved ${what} as ${file}.`);
+  const failed = (e) => tools.status("refused", `Not saved: ${e.message}.`);
+  $("draft-save-rpl").addEventListener("click", () => save("patch", draft.text()).then(saved("the draft"), failed));
   $("draft-save-mcl").addEventListener("click", () => {
     const made = tools.asController();
     if (made.error) tools.status("refused", `Not saved: ${made.error}.`);
-    else { download("controller.csl", made.text); tools.status("added", "Saved the draft as controller.csl."); }
+    else save("controller", made.text).then(saved("the draft as a controller"), failed);
   });
   $("draft-load").addEventListener("change", async () => {
     const file = $("draft-load").files[0];
-    if (file) tools.loadText(await file.text());
     $("draft-load").value = "";
+    if (!file) return;
+    let text = await file.text();
+    if (/^\s*(\uFEFF)?\s*</.test(text)) {
+      const made = await api.convert(text, "text");
+      if (!made.ok) {
+        const d = (made.body.diagnostics || [])[0];
+        tools.status("refused", `Not loaded: ${file.name}: ${made.body.error}${d ? ` (line ${d.line}: ${d.message})` : ""}.`);
+        return;
+      }
+      text = made.text;
+    }
+    tools.loadText(text);
   });
 }
 

@@ -23,6 +23,7 @@ export class NetView {
     this.firedUntil = new Map();  // transition -> performance.now() deadline
     this.extraDot = null;  // () -> DOT statements added before the closing brace
     this.pick = null;      // ({kind, id}) -> true when the editor took the click
+    this.draftMarks = null;  // () -> {deleted, moved, updated, grouping}: sets of keys (tools.js draftMarks)
     this.drawnDot = null;  // the controller's DOT, kept for a redraw of the draft alone
     model.on("controller", () => this.schedule());
     model.on("fired", (ids) => this.fired(ids));
@@ -53,6 +54,10 @@ export class NetView {
   // What a click in the drawing is: {kind: mission|transition, id} or {kind: edge, arc:
   // iarc|oarc, from, to}.
   elementAt(target) {
+    const token = target.closest("[data-token-id]");
+    if (token) return { kind: "token", id: token.getAttribute("data-token-id"), mission: token.getAttribute("data-token-mission") };
+    const mark = target.closest("[data-draft-mark]");
+    if (mark && /^token:/.test(mark.getAttribute("data-draft-mark"))) return { kind: "token", id: mark.getAttribute("data-draft-mark").slice(6), mission: null };
     const g = target.closest("[data-mission-id], [data-transition-id], [data-edge]");
     if (!g) return null;
     if (g.hasAttribute("data-transition-id")) return { kind: "transition", id: g.getAttribute("data-transition-id") };
@@ -93,13 +98,22 @@ export class NetView {
           g.setAttribute("data-composite", "");
         }
       }
-      // Edges are titled "m:1->t:T1": an arc is found by its two ends.
+      // A token is a row "● Task ID" of its mission's table (frontend/dot/dot_writer.cpp).
+      for (const text of svg.querySelectorAll("g.node[data-mission-id] text")) {
+        const m = /^\u25CF Task (.+)$/.exec(text.textContent);
+        if (!m) continue;
+        text.setAttribute("data-token-id", m[1]);
+        text.setAttribute("data-token-mission", text.closest("[data-mission-id]").getAttribute("data-mission-id"));
+      }
+      // Edges are titled "m:1->t:T1": an arc is found by its two ends (the draft's own
+      // edges have an id "draft:ID").
       for (const g of svg.querySelectorAll("g.edge")) {
         const m = /^([mt]):(.*)->([mt]):(.*)$/.exec(g.querySelector("title")?.textContent || "");
         if (!m) continue;
         g.setAttribute("data-edge", m[1] === "m" ? "iarc" : "oarc");
         g.setAttribute("data-from", m[2]);
         g.setAttribute("data-to", m[4]);
+        if ((g.getAttribute("id") || "").startsWith("draft:")) g.setAttribute("data-draft-edge", g.getAttribute("id").slice(6));
       }
       this.mark();
       this.lastCost = performance.now() - start;
@@ -130,6 +144,19 @@ export class NetView {
     for (const g of this.element.querySelectorAll("[data-transition-id]")) {
       const until = this.firedUntil.get(g.getAttribute("data-transition-id"));
       g.classList.toggle("fired", until !== undefined && until > now);
+    }
+    // The draft's deletions and regroupings (docs/PAGE.md, "The draft in the controller").
+    const marks = this.draftMarks ? this.draftMarks() : { deleted: new Set(), moved: new Set(), updated: new Set(), grouping: new Set() };
+    const keyOf = (g) => g.hasAttribute("data-mission-id") ? `m:${g.getAttribute("data-mission-id")}`
+      : g.hasAttribute("data-transition-id") ? `t:${g.getAttribute("data-transition-id")}`
+      : g.hasAttribute("data-token-id") ? `k:${g.getAttribute("data-token-id")}`
+      : g.hasAttribute("data-draft-edge") ? null : `${g.getAttribute("data-edge")}:${g.getAttribute("data-from")}:${g.getAttribute("data-to")}`;
+    for (const g of this.element.querySelectorAll("[data-mission-id], [data-transition-id], [data-token-id], [data-edge]")) {
+      const key = keyOf(g);
+      g.classList.toggle("draft-deleted", key != null && marks.deleted.has(key));
+      g.classList.toggle("draft-moved", key != null && marks.moved.has(key));
+      g.classList.toggle("draft-updated", key != null && marks.updated.has(key));
+      g.classList.toggle("grouping", key != null && marks.grouping.has(key));
     }
   }
 }

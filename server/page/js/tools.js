@@ -18,7 +18,7 @@ const kMissionTools = {
   "patrol-line": { kind: "patrol line", prefix: "patrol" },
   "patrol-area": { kind: "patrol area", prefix: "zone" },
 };
-const kPrefix = { transition: "t", iarc: "a", oarc: "o", token: "k", composite: "c" };
+const kPrefix = { transition: "t", iarc: "a", oarc: "o", token: "k", composite: "c", group: "c" };
 const kRadiusKinds = new Set(["loiter point", "patrol line", "patrol area"]);
 const kWidthKinds = new Set(["sweep area", "patrol area"]);
 const kDoubleClickPx = 6;   // a point this close to the one before ends a line (the double-click's clicks)
@@ -38,6 +38,8 @@ export class Tools {
     this.tool = null;
     this.progress = [];   // the points of the line or area being drawn
     this.first = null;    // an arc's first end: {kind, id}
+    this.group = [];      // the elements the group tool has collected: [{kind, id}]
+    parts.groupMake.addEventListener("click", () => this.makeGroup());
     for (const [name, button] of Object.entries(parts.buttons)) {
       button.addEventListener("click", () => this.choose(name));
     }
@@ -49,7 +51,8 @@ export class Tools {
     map.hooks.vehicle = (e) => (this.drawsMission() ? (this.mapClick(...map.latLonOf(e)), true) : false);
     map.hooks.drag = (id, index, ll) => this.dragPoint(id, index, ll);
     map.hooks.screen = () => this.drawMap();
-    net.extraDot = () => draftDot(this.draft.commands());
+    net.extraDot = () => draftDot(this.draft.commands(), this.controller);
+    net.draftMarks = () => this.draftMarks();
     net.pick = (hit) => this.pickElement(hit);
     document.addEventListener("keydown", (e) => {
       if (["INPUT", "SELECT", "TEXTAREA"].includes(e.target.tagName)) return;
@@ -57,6 +60,9 @@ export class Tools {
       else if (e.key === "Enter" && this.progress.length) {
         e.preventDefault();  // not also a click on the focused tool button
         this.finishShape();
+      } else if (e.key === "Enter" && this.tool === "group" && this.group.length) {
+        e.preventDefault();
+        this.makeGroup();
       }
     });
     parts.arcWhen.addEventListener("change", () => this.showArcFields());
@@ -130,14 +136,18 @@ export class Tools {
     return {
       iarc: this.first ? `Now click a transition in the controller.` : "Input arc: click a mission (map or controller), then a transition.",
       oarc: this.first ? `Now click a mission (map or controller).` : "Output arc: click a transition in the controller, then a mission.",
-      token: "Click a mission to put a token (a new task) on it.",
-      delete: "Click a mission, transition or arc to delete it.",
+      token: "Click a mission to put a token (a new task) on it, or a token (a ● row in the controller) to remove it.",
+      delete: "Click a mission, transition, arc or token (a ● row in the controller) to delete it.",
+      group: "Group: click the missions and transitions to put into a new composite, then \"group them\" (or Enter).",
     }[this.tool] || "Choose a tool, or drag a point of a mission to move it.";
   }
 
   cancel(why) {
     this.progress = [];
     this.first = null;
+    this.group = [];
+    this.p.groupMake.disabled = true;
+    this.net.mark();
     if (why) this.status("hint", `Drawing ${why}. ${this.hint()}`);
     this.drawMap();
   }
@@ -160,16 +170,28 @@ export class Tools {
   // Adds one command to the draft, unless the draft does not read or the operator's
   // scope refuses it: then the page says why and the draft stays as it was.
   commit(command, done) {
-    if (!this.model.me || this.model.me.role === "viewer") { this.status("refused", "Refused: drawing needs the operator or admin role."); return false; }
-    const unreadable = this.draft.unreadable();
-    if (unreadable) { this.status("refused", `Not added: ${unreadable}.`); return false; }
-    const refusal = scopeRefusal(command, this.model.me, this.controller, this.draft.commands());
-    if (refusal) { this.status("refused", `Refused: ${refusal}.`); return false; }
+    const refusal = this.refusal([command]);
+    if (refusal) { this.status("refused", refusal); return false; }
     if (command.replace) this.draft.replace(command.replace, { ...command, replace: undefined });
     else this.draft.append(command);
     this.status("added", done);
     if (command.op === "add" && command.element.type === "mission" && !command.element.primitive) this.fillInto();
     return true;
+  }
+
+  // Why the draft cannot take `commands` (the role, a draft that does not read, the
+  // operator's scope, each command judged after the ones before it); null when it can.
+  refusal(commands) {
+    if (!this.model.me || this.model.me.role === "viewer") return "Refused: drawing needs the operator or admin role.";
+    const unreadable = this.draft.unreadable();
+    if (unreadable) return `Not added: ${unreadable}.`;
+    const draft = [...this.draft.commands()];
+    for (const c of commands) {
+      const why = scopeRefusal(c, this.model.me, this.controller, draft);
+      if (why) return `Refused: ${why}.`;
+      draft.push(c);
+    }
+    return null;
   }
 
   missionElement(kind, points) {
@@ -243,16 +265,23 @@ export class Tools {
   // A mission, transition or arc clicked (map or controller) while a tool wants one;
   // true when the tool took it.
   pickElement(hit) {
+    // A token's row in a mission is the mission for every tool but token and delete.
+    if (hit.kind === "token" && this.tool !== "token" && this.tool !== "delete") {
+      if (hit.mission == null) return false;
+      hit = { kind: "mission", id: hit.mission };
+    }
     switch (this.tool) {
       case "iarc": return this.arcEnd(hit, "mission", "transition");
       case "oarc": return this.arcEnd(hit, "transition", "mission");
       case "token": {
+        if (hit.kind === "token") { this.deleteToken(hit); return true; }
         if (hit.kind !== "mission") return false;
         const id = this.takeId(kPrefix.token);
         this.commit({ op: "add", into: null, element: { type: "token", id, mission: hit.id } }, `Added token ${id} in mission ${hit.id}.`);
         return true;
       }
       case "delete": this.deleteElement(hit); return true;
+      case "group": this.toggleGroup(hit); return true;
       default: return false;
     }
   }
@@ -285,6 +314,7 @@ export class Tools {
   // Deleting what the draft adds takes its command out of the draft; deleting a live
   // element adds `delete KIND ID` (Check then shows the cascade and the cancelled tasks).
   deleteElement(hit) {
+    if (hit.kind === "token") { this.deleteToken(hit); return; }
     let kind = hit.kind, id = hit.id;
     if (kind === "edge") {
       const [arcKind, mission, transition] = hit.arc === "iarc" ? ["iarc", hit.from, hit.to] : ["oarc", hit.to, hit.from];
@@ -297,6 +327,177 @@ export class Tools {
     const added = this.draft.commands().find((c) => c.op === "add" && c.element.type === kind && String(c.element.id) === id);
     if (added) { this.draft.replace(added, null); this.status("added", `Took ${kind} ${id} out of the draft.`); return; }
     this.commit({ op: "delete", kind, id }, `Added delete ${kind} ${id}: Check shows what it cancels.`);
+  }
+
+  // A token clicked (token or delete tool): one the draft adds is taken out of the draft;
+  // a live one gets `delete token ID` (docs/SEMANTICS.md section 5: the token goes, its
+  // task stays with its status).
+  deleteToken(hit) {
+    const added = this.draft.commands().find((c) => c.op === "add" && c.element.type === "token" && String(c.element.id) === hit.id);
+    if (added) { this.draft.replace(added, null); this.status("added", `Took token ${hit.id} out of the draft.`); return; }
+    if (!this.controller.tokened.has(hit.id)) { this.status("hint", `Task ${hit.id} holds no token of the controller.`); return; }
+    if (this.draft.commands().some((c) => c.op === "delete" && c.kind === "token" && String(c.id) === hit.id)) {
+      this.status("hint", `The draft already deletes token ${hit.id}.`);
+      return;
+    }
+    this.commit({ op: "delete", kind: "token", id: hit.id }, `Added delete token ${hit.id}: task ${hit.id} stays, without its token.`);
+  }
+
+  // --- grouping existing elements into a new composite ---
+
+  toggleGroup(hit) {
+    if (hit.kind !== "mission" && hit.kind !== "transition") {
+      this.status("hint", "Group takes missions and transitions (their arcs come with them).");
+      return;
+    }
+    const i = this.group.findIndex((g) => g.kind === hit.kind && g.id === hit.id);
+    if (i >= 0) this.group.splice(i, 1);
+    else this.group.push({ kind: hit.kind, id: hit.id });
+    this.p.groupMake.disabled = !this.group.length;
+    this.status("hint", this.group.length
+      ? `Group: ${this.group.map((g) => `${g.kind} ${g.id}`).join(", ")}; click more, then "group them" (or Enter).`
+      : this.hint());
+    this.drawMap();
+    this.net.mark();
+  }
+
+  // The element of the live controller as the text writer takes it: a primitive mission
+  // (with the draft's update of it, if any), a transition, or a composite with everything
+  // declared inside it (missions, transitions, arcs).
+  liveElement(kind, id) {
+    const c = this.controller;
+    if (kind === "transition") return { type: "transition", id };
+    const m = c.missions.get(id);
+    if (m.primitive) return { type: "mission", id, name: m.name, primitive: structuredClone(m.primitive) };
+    const children = [];
+    for (const t of c.transitions.values()) if (t.parent === id) children.push({ type: "transition", id: t.id });
+    for (const a of c.iarcs.values()) if (a.parent === id) children.push({ type: "iarc", id: a.id, mission: a.mission, transition: a.transition, condition: a.condition, remove: a.remove, clear: a.clear });
+    for (const a of c.oarcs.values()) if (a.parent === id) children.push({ type: "oarc", id: a.id, transition: a.transition, mission: a.mission });
+    for (const k of c.missions.values()) if (k.parent === id) children.push(this.liveElement("mission", k.id));
+    return { type: "mission", id, name: m.name, children };
+  }
+
+  // Whether composite `parent` of the live controller is `ancestor` or inside it.
+  within(parent, ancestors) {
+    for (let at = parent, n = 0; at != null && n < 10000; at = this.controller.missions.get(at)?.parent, ++n) {
+      if (ancestors.has(at)) return true;
+    }
+    return false;
+  }
+
+  // RPL cannot re-parent: the group is `delete` of each live element, then `add` of the
+  // new composite and `add into` it of each element again, with the arcs the deletes
+  // took with them (docs/PAGE.md, "Grouping"). {take: draft items moved, commands} or {error}.
+  groupCommands(members, id, name, into) {
+    const ctl = this.controller;
+    const draft = this.draft.commands();
+    const take = [], deletes = [], adds = [], arcs = [], after = [];
+    const removed = new Set();       // "mission:X", "transition:T": live elements the deletes remove
+    const composites = new Set();    // live composites deleted (their subtree goes with them)
+    const moved = new Set();         // the members, as "kind:id"
+    const addOf = (kind, eid) => draft.find((c) => c.op === "add" && c.element.type === kind && String(c.element.id) === eid);
+    for (const m of members) {
+      moved.add(`${m.kind}:${m.id}`);
+      const added = addOf(m.kind, m.id);
+      if (added) { take.push(added); adds.push({ op: "add", into: id, element: added.element }); continue; }
+      const live = m.kind === "mission" ? ctl.missions.get(m.id) : ctl.transitions.get(m.id);
+      if (!live) return { error: `${m.kind} ${m.id} is not in the controller or the draft` };
+      if (draft.some((c) => c.op === "delete" && (c.kind || "mission") === m.kind && String(c.id) === m.id)) return { error: `the draft deletes ${m.kind} ${m.id} already` };
+      if (m.kind === "mission" && members.some((o) => o.kind === "mission" && o.id !== m.id && this.within(live.parent, new Set([o.id])))) {
+        return { error: `mission ${m.id} is inside ${live.parent}, also grouped: group the composite alone` };
+      }
+      deletes.push({ op: "delete", kind: m.kind, id: m.id });
+      removed.add(`${m.kind}:${m.id}`);
+      const element = this.liveElement(m.kind, m.id);
+      const update = draft.find((c) => c.op === "update" && c.element.type === "mission" && String(c.element.id) === m.id);
+      if (update) { take.push(update); element.primitive = structuredClone(update.element.primitive); element.name = update.element.name; }
+      adds.push({ op: "add", into: id, element });
+      if (m.kind === "mission" && !live.primitive) composites.add(m.id);
+    }
+    // A deleted composite takes its whole subtree.
+    for (const k of ctl.missions.values()) if (this.within(k.parent, composites)) removed.add(`mission:${k.id}`);
+    for (const t of ctl.transitions.values()) if (this.within(t.parent, composites)) removed.add(`transition:${t.id}`);
+    const inGroup = (kind, eid) => moved.has(`${kind}:${eid}`) || (kind === "mission" ? this.within(ctl.missions.get(eid)?.parent, composites) : this.within(ctl.transitions.get(eid)?.parent, composites));
+    // The live arcs the deletes take (cascade) and that are not in a deleted subtree's
+    // text: added again, inside the new composite when both ends are grouped, else where
+    // they were declared. An arc the draft deletes stays deleted.
+    for (const kind of ["iarc", "oarc"]) {
+      for (const a of ctl[kind + "s"].values()) {
+        if (!removed.has(`mission:${a.mission}`) && !removed.has(`transition:${a.transition}`)) continue;
+        if (this.within(a.parent, composites)) continue;
+        if (draft.some((c) => c.op === "delete" && c.kind === kind && String(c.id) === a.id)) continue;
+        const element = kind === "iarc"
+          ? { type: "iarc", id: a.id, mission: a.mission, transition: a.transition, condition: a.condition, remove: a.remove, clear: a.clear }
+          : { type: "oarc", id: a.id, transition: a.transition, mission: a.mission };
+        const update = kind === "iarc" && draft.find((c) => c.op === "update" && c.element.type === "iarc" && String(c.element.id) === a.id);
+        if (update) { take.push(update); Object.assign(element, { condition: update.element.condition, remove: update.element.remove, clear: update.element.clear }); }
+        arcs.push({ op: "add", into: inGroup("mission", a.mission) && inGroup("transition", a.transition) ? id : a.parent, element });
+      }
+    }
+    // The draft's own adds that the deletes would undo (arcs and tokens at a removed
+    // element), or that name a moved composite of the draft: moved after the group.
+    const movedDraft = new Set(members.filter((m) => addOf(m.kind, m.id)).map((m) => m.id));
+    for (const c of draft) {
+      if (c.op !== "add" || take.includes(c)) continue;
+      const e = c.element;
+      const hits = (["iarc", "oarc"].includes(e.type) && (removed.has(`mission:${e.mission}`) || removed.has(`transition:${e.transition}`))) ||
+        (["token", "task"].includes(e.type) && removed.has(`mission:${e.mission}`)) || (c.into != null && movedDraft.has(String(c.into)));
+      if (hits) { take.push(c); after.push({ op: "add", into: c.into, element: e }); }
+    }
+    const composite = { op: "add", into, element: { type: "mission", id, name, children: [] } };
+    return { take, commands: [...deletes, composite, ...adds, ...arcs, ...after] };
+  }
+
+  makeGroup() {
+    if (this.tool !== "group" || !this.group.length) return;
+    const unreadable = this.draft.unreadable();
+    if (unreadable) { this.status("refused", `Not grouped: ${unreadable}.`); return; }
+    const id = this.takeId(kPrefix.group);
+    const name = this.p.name.value.trim() || null;
+    const made = this.groupCommands(this.group, id, name, this.into());
+    if (made.error) { this.status("refused", `Not grouped: ${made.error}.`); return; }
+    const refusal = this.refusal(made.commands);
+    if (refusal) { this.status("refused", refusal); return; }
+    this.p.name.value = "";
+    const count = this.group.length;
+    const deletes = made.commands.filter((c) => c.op === "delete").length;
+    this.group = [];
+    this.p.groupMake.disabled = true;
+    this.draft.edit(made.take, made.commands);
+    this.fillInto();
+    this.status("added", `Grouped ${count} element(s) into ${id}: ${deletes} delete(s) and ${made.commands.length - deletes} add(s); Check shows the tasks the deletes cancel.`);
+    this.net.mark();
+  }
+
+  // What the draft takes away or moves, as the controller's drawing marks it
+  // (net.js): {deleted, moved} sets of "m:ID", "t:ID", "iarc:MISSION:TRANSITION",
+  // "oarc:TRANSITION:MISSION", "k:TASK" (a token), and `grouping`, the group tool's picks.
+  draftMarks() {
+    const ctl = this.controller;
+    const commands = this.draft.commands();
+    const deleted = new Set(), moved = new Set(), updated = new Set();
+    const readded = new Set();
+    for (const c of commands) if (c.op === "add") readded.add(`${c.element.type === "transition" ? "t" : c.element.type === "mission" ? "m" : c.element.type}:${c.element.id}`);
+    const gone = new Set();  // live missions and transitions deleted, with subtrees
+    for (const c of commands) {
+      if (c.op === "update") updated.add(`m:${c.element.id}`);
+      if (c.op !== "delete") continue;
+      const kind = c.kind || (ctl.missions.has(String(c.id)) ? "mission" : ctl.transitions.has(String(c.id)) ? "transition" : ctl.iarcs.has(String(c.id)) ? "iarc" : ctl.oarcs.has(String(c.id)) ? "oarc" : "token");
+      const id = String(c.id);
+      if (kind === "mission" || kind === "transition") gone.add(`${kind === "mission" ? "m" : "t"}:${id}`);
+      else if (kind === "iarc" && ctl.iarcs.has(id)) deleted.add(`iarc:${ctl.iarcs.get(id).mission}:${ctl.iarcs.get(id).transition}`);
+      else if (kind === "oarc" && ctl.oarcs.has(id)) deleted.add(`oarc:${ctl.oarcs.get(id).transition}:${ctl.oarcs.get(id).mission}`);
+      else if (kind === "token") deleted.add(`k:${id}`);
+    }
+    const composites = new Set([...gone].filter((k) => k.startsWith("m:") && ctl.missions.get(k.slice(2)) && !ctl.missions.get(k.slice(2)).primitive).map((k) => k.slice(2)));
+    for (const m of ctl.missions.values()) if (this.within(m.parent, composites)) gone.add(`m:${m.id}`);
+    for (const t of ctl.transitions.values()) if (this.within(t.parent, composites)) gone.add(`t:${t.id}`);
+    for (const key of gone) (readded.has(key) ? moved : deleted).add(key);
+    for (const a of ctl.iarcs.values()) if (gone.has(`m:${a.mission}`) || gone.has(`t:${a.transition}`)) deleted.add(`iarc:${a.mission}:${a.transition}`);
+    for (const a of ctl.oarcs.values()) if (gone.has(`m:${a.mission}`) || gone.has(`t:${a.transition}`)) deleted.add(`oarc:${a.transition}:${a.mission}`);
+    for (const [task, mission] of ctl.tokens) if (ctl.tokened.has(task) && gone.has(`m:${mission}`)) deleted.add(`k:${task}`);
+    const grouping = new Set(this.group.map((g) => `${g.kind === "mission" ? "m" : "t"}:${g.id}`));
+    return { deleted, moved, updated, grouping };
   }
 
   // A point of a mission dragged: a mission the draft adds or updates gets its command
@@ -320,6 +521,8 @@ export class Tools {
 
   drawMap() {
     drawDraftOnMap(this.map, this.draft.commands(), this.progress);
+    const grouping = new Set(this.group.filter((g) => g.kind === "mission").map((g) => g.id));
+    this.map.svg.selectAll("[data-mission-id]").classed("grouping", function () { return grouping.has(this.getAttribute("data-mission-id")); });
   }
 
   // --- files ---

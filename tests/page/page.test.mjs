@@ -14,6 +14,8 @@ assert.ok(cslc, "set CSLC to the cslc binary");
 
 const fig5 = ["--fleet", join(source, "examples/fleets/two-uavs.xml"),
               "--initial", join(source, "examples/fig5-constrained-concurrency.xml"), "--speed", "5"];
+// Figure 5 paced fast: the test that draws a net waits for the fleet to fly it.
+const fig5Fast = fig5.map((a, i) => (fig5[i - 1] === "--speed" ? "100" : a));
 const zones = ["--fleet", join(source, "examples/fleets/two-uavs.xml"),
                "--initial", join(source, "tests/server/data/zones.csl"), "--speed", "5"];
 const kWait = 15000;  // generous: the machine may be loaded
@@ -93,13 +95,15 @@ async function checkDraft(page) {
 }
 
 // What `cslc to-text` prints for a text.
-function cslcToText(text) {
+function cslcConvert(command, text) {
   const file = join(dir, `draft-${process.pid}-${Math.random().toString(36).slice(2)}.csl`);
   writeFileSync(file, text);
-  const r = spawnSync(cslc, ["to-text", file], { encoding: "utf8" });
+  const r = spawnSync(cslc, [command, file], { encoding: "utf8" });
   assert.equal(r.status, 0, r.stderr);
   return r.stdout;
 }
+const cslcToText = (text) => cslcConvert("to-text", text);
+const cslcToXml = (text) => cslcConvert("to-xml", text);
 
 const controllerXml = (page) => page.evaluate(async () => (await fetch("/api/v1/documents/controller.xml")).text());
 const idsOf = (xml) => [...xml.matchAll(/<(MISSION mid|TRANSITION id|IARC id|OARC id|TOKEN mid="[^"]*" id)="([^"]*)"/g)].map((m) => `${m[1].split(" ")[0]}:${m[2]}`).sort();
@@ -268,8 +272,8 @@ test("an operator sees its scope, a patch outside it gets the server's refusal s
 
 // The issue's "Checked by" first, then a whole net drawn in the same page (one server).
 test("as an admin: the visit point tool and a click in the middle of the map put an add mission command in the draft and Check shows no error; a mission typed into the text is drawn; " +
-     "a visit line of three clicks, a transition and two arcs that start it after the visit point is done are what cslc to-text prints, Check does not warn, Apply makes exactly those elements", { timeout: kTestTimeout }, async () => {
-  const run = await open(fig5, "ada");
+     "a visit line of three clicks, a transition and two arcs that start it after the visit point is done are what cslc to-text prints, Check does not warn, saved as .xml it is what cslc to-xml prints and loaded from it the same commands, Apply makes exactly those elements and the fleet flies them", { timeout: kTestTimeout }, async () => {
+  const run = await open(fig5Fast, "ada");
   const { page } = run;
   await page.waitForSelector("#map [data-mission-id='1']", { state: "attached" });
   const before = idsOf(await controllerXml(page));
@@ -324,15 +328,39 @@ test("as an admin: the visit point tool and a click in the middle of the map put
   const saved = readFileSync(await download.path(), "utf8");
   assert.match(saved, /^mcl \{\n  transition t1;\n/);
   assert.equal(cslcToText(saved), saved);
+  // Saved as .xml: the project's XML, what cslc to-xml prints for the same controller.
+  await page.selectOption("#draft-format", "xml");
+  const [xmlDownload] = await Promise.all([page.waitForEvent("download"), page.click("#draft-save-mcl")]);
+  assert.equal(xmlDownload.suggestedFilename(), "controller.xml");
+  assert.equal(readFileSync(await xmlDownload.path(), "utf8"), cslcToXml(saved));
+  await page.selectOption("#draft-format", "csl");
   await page.click("#patch-apply");
   await page.waitForSelector("#patch-result.result-applied");
-  const after = idsOf(await controllerXml(page));
-  assert.deepEqual(after, [...before, "IARC:a1", "MISSION:line1", "MISSION:visit1", "OARC:o1", "TOKEN:k1", "TRANSITION:t1"].sort());
+  // Figure 5's own tokens move as it runs (fast): the elements are compared, and k1.
+  const elements = (ids) => ids.filter((id) => !id.startsWith("TOKEN:") || id === "TOKEN:k1");
+  const after = elements(idsOf(await controllerXml(page)));
+  assert.deepEqual(after, [...elements(before), "IARC:a1", "MISSION:line1", "MISSION:visit1", "OARC:o1", "TOKEN:k1", "TRANSITION:t1"].sort());
   // The engine made the token's task (given to a vehicle by the CCS when one is free).
   await page.waitForSelector("#tasks [data-task-id='k1']");
-  // Loaded from the file, the controller comes back as one add per element.
+  // Loaded from the file, the controller comes back as one add per element; from the
+  // .xml file, the same commands.
   await page.setInputFiles("#draft-load", await download.path());
   await page.waitForFunction(() => document.querySelector("#patch-editor").value.startsWith("rpl {\n  add transition t1;\n  add iarc a1: visit1 -> t1"));
+  const loaded = await page.inputValue("#patch-editor");
+  await page.click("#draft-new");
+  await page.setInputFiles("#draft-load", { name: "controller.xml", mimeType: "application/xml", buffer: readFileSync(await xmlDownload.path()) });
+  await page.waitForFunction((text) => document.querySelector("#patch-editor").value === text, loaded);
+  // The fleet flies the drawn net: k1 at the visit point, then the task t1 puts on the
+  // visit line (bounded: 60 s of wall time at --speed 100 is 100 min of the run).
+  const flown = () => page.evaluate(async () => (await (await fetch("/api/v1/state")).json()).tasks
+    .filter((t) => t.mission === "visit1" || t.mission === "line1").map((t) => `${t.mission}:${t.status}`).sort().join());
+  const deadline = Date.now() + 60000;
+  let status = await flown();
+  while (status !== "line1:done,visit1:done" && Date.now() < deadline) {
+    await page.waitForTimeout(250);
+    status = await flown();
+  }
+  assert.equal(status, "line1:done,visit1:done", "the fleet flew the visit point, then the visit line");
   await finish(run);
 });
 

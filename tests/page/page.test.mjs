@@ -267,6 +267,20 @@ test("an operator sees its scope, a patch outside it gets the server's refusal s
   await page.click("#map circle.mission[data-mission-id='7']");
   assert.match(await page.textContent("#draw-status"), /mission '7' is outside your scope \(Z\)/);
   assert.equal(await page.inputValue("#patch-editor"), grouped, "nothing refused reached the draft");
+  // Grouping: Z1 (inside Z) into a new composite inside Z; mission 7 (outside) refused.
+  await page.click("#draft-new");
+  assert.equal(await page.inputValue("#draw-into"), "Z", "the composites the draft added are gone with it");
+  await page.click("#tool-group");
+  await page.click("#map circle.mission[data-mission-id='Z1']");
+  await page.click("#group-make");
+  assert.equal(await page.inputValue("#patch-editor"),
+               "rpl {\n  delete mission Z1;\n  add into Z: mission c1 {}\n  add into c1: mission Z1 = visit point (35.72, -120.77);\n}\n");
+  assert.notEqual((await checkDraft(page)).state, "refused", "inside Z for the server too");
+  await page.click("#draft-new");
+  await page.click("#map circle.mission[data-mission-id='7']");
+  await page.click("#group-make");
+  assert.match(await page.textContent("#draw-status"), /Refused: mission '7' is outside your scope \(Z\)/);
+  assert.equal(await page.inputValue("#patch-editor"), "rpl {}\n");
   await finish(run);
 });
 

@@ -1,7 +1,8 @@
 // Takes the screenshots of the operator page in docs/ (README.md shows them): Figure 5
 // on two simulated UAVs, a patch applied, a delete checked (its report warns), a patch
 // drawn with the tools (a visit point, a visit line, a transition and its arcs), a point
-// dragged (one update).
+// dragged (one update), a token and an arc deleted, a mission and a transition grouped
+// into a new composite.
 //   CSLRUN=build/driver/cslrun/cslrun node tests/page/screenshots.mjs [OUT_DIR]   (default docs)
 import { launchBrowser, makeUsers, startServer, tempDir, source, join, rmSync } from "./harness.mjs";
 
@@ -79,6 +80,27 @@ try {
   await page.waitForSelector("#patch-result.result-warned, #patch-result.result-checked");
   await page.waitForTimeout(1200);
   await page.locator("#layout").screenshot({ path: join(outDir, "page-draw-drag.png") });
+  // Deleting a token (the token tool on its row) and an output arc (the delete tool on
+  // the edge): both marked, struck through, in the controller.
+  await page.click("#draft-new");
+  await page.click("#tool-token");
+  await clickNet("[data-token-id='4']");
+  await page.click("#tool-delete");
+  await clickNet("g.edge[data-edge='oarc'][data-from='T1'][data-to='3']");
+  await page.click("#patch-check");
+  await page.waitForSelector("#patch-result.result-warned, #patch-result.result-checked");
+  await page.waitForTimeout(1200);
+  await page.locator("#layout").screenshot({ path: join(outDir, "page-draw-delete.png") });
+  // Grouping mission 1 and T1 into a new composite: deletes and adds, the arcs again.
+  await page.click("#draft-new");
+  await page.click("#tool-group");
+  await page.locator("#map path.mission[data-mission-id='1']").dispatchEvent("click");
+  await clickNet("[data-transition-id='T1']");
+  await page.click("#group-make");
+  await page.click("#patch-check");
+  await page.waitForSelector("#patch-result.result-warned, #patch-result.result-checked");
+  await page.waitForTimeout(1200);
+  await page.locator("#layout").screenshot({ path: join(outDir, "page-draw-group.png") });
   console.log(`screenshots in ${outDir}`);
 } finally {
   await browser.close();

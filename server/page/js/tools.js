@@ -67,7 +67,7 @@ export class Tools {
     });
     parts.arcWhen.addEventListener("change", () => this.showArcFields());
     model.on("controller", () => this.loadController());
-    model.on("draft", () => { this.drawMap(); this.net.schedule(false); this.propose(); });
+    model.on("draft", () => { this.fillInto(); this.drawMap(); this.net.schedule(false); this.propose(); });
     model.on("selection", () => this.drawMap());
     model.on("me", () => this.roles());
     this.showArcFields();

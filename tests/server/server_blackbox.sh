@@ -104,6 +104,17 @@ expect "history with a bad bound" 400 -H "$(bearer "$tok_viewer")" "$base/api/v1
 expect "XML patch from an admin" 202 -H "$(bearer "$tok_root")" -H 'Content-Type: application/xml' \
   --data-binary '<RPL><ADD_ACTION><MISSION mid="R"><TRAVEL DIMENSION="0" REFERENCE="INERTIAL"><POINT LAT="35.7" LON="-120.75"/></TRAVEL></MISSION></ADD_ACTION></RPL>' "$base/api/v1/patches"
 
+# Conversion (the page's .xml files): any role, the frontend's writers, bounded, located.
+expect "convert without a token" 401 -H 'Content-Type: text/plain' --data-binary "$ok_patch" "$base/api/v1/convert?to=xml"
+expect "a viewer converts a patch to XML" 200 -H "$(bearer "$tok_viewer")" -H 'Content-Type: text/plain' --data-binary "$ok_patch" "$base/api/v1/convert?to=xml"
+grep -q '<TOKEN mid="P" id="p1"/>' "$work/body" || fail "the converted patch: $(head -c 300 "$work/body")"
+expect "and the XML back to text" 200 -H "$(bearer "$tok_viewer")" -H 'Content-Type: application/xml' --data-binary @"$work/body" "$base/api/v1/convert?to=text"
+[[ $(cat "$work/body") == "${ok_patch%$'\n'}" ]] && pass "the round trip gives the canonical text back" || fail "convert round trip: $(cat "$work/body")"
+expect "convert a document that does not check" 422 -H "$(bearer "$tok_viewer")" -H 'Content-Type: text/plain' \
+  --data-binary $'mcl {\n  token k in Nowhere;\n}\n' "$base/api/v1/convert?to=xml"
+grep -q '"line":2' "$work/body" || fail "the convert 422 has no diagnostic at line 2: $(cat "$work/body")"
+expect "convert to an unknown syntax" 400 -H "$(bearer "$tok_viewer")" -H 'Content-Type: text/plain' --data-binary "$ok_patch" "$base/api/v1/convert?to=dot"
+
 # Bad input.
 head -c 2097152 /dev/zero | tr '\0' 'x' > "$work/big"
 expect "a 2 MiB body" 413 -H "$(bearer "$tok_ann")" -H 'Content-Type: text/plain' --data-binary @"$work/big" "$base/api/v1/patches"
@@ -113,6 +124,7 @@ expect "a binary body" 422 -H "$(bearer "$tok_ann")" -H 'Content-Type: text/plai
 expect "a malformed XML body" 422 -H "$(bearer "$tok_ann")" -H 'Content-Type: application/xml' --data-binary '<RPL><ADD_ACTION>' "$base/api/v1/patches"
 expect "an MCL controller as a patch" 422 -H "$(bearer "$tok_ann")" -H 'Content-Type: text/plain' --data-binary 'mcl { mission 5 = visit point (1, 2); }' "$base/api/v1/patches"
 expect "a wrong content type" 415 -H "$(bearer "$tok_ann")" -H 'Content-Type: application/json' --data-binary '{}' "$base/api/v1/patches"
+expect "a 2 MiB body to convert" 413 -H "$(bearer "$tok_ann")" -H 'Content-Type: text/plain' --data-binary @"$work/big" "$base/api/v1/convert?to=xml"
 expect "an unknown path" 404 -H "$(bearer "$tok_root")" "$base/api/v2/nothing"
 grep -q '"error"' "$work/body" || fail "a 404 without a JSON error"
 expect "an unknown document" 404 -H "$(bearer "$tok_root")" "$base/api/v1/documents/journal.sqlite"

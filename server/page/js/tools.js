@@ -436,12 +436,15 @@ export class Tools {
     }
     // The draft's own adds that the deletes would undo (arcs and tokens at a removed
     // element), or that name a moved composite of the draft: moved after the group.
-    const movedDraft = new Set(members.filter((m) => addOf(m.kind, m.id)).map((m) => m.id));
+    // (An element the draft adds and the group moves counts as removed here: its add
+    // comes after them now.)
+    const movedDraft = new Set(members.filter((m) => addOf(m.kind, m.id)).map((m) => `${m.kind}:${m.id}`));
+    const gone = (key) => removed.has(key) || movedDraft.has(key);
     for (const c of draft) {
       if (c.op !== "add" || take.includes(c)) continue;
       const e = c.element;
-      const hits = (["iarc", "oarc"].includes(e.type) && (removed.has(`mission:${e.mission}`) || removed.has(`transition:${e.transition}`))) ||
-        (["token", "task"].includes(e.type) && removed.has(`mission:${e.mission}`)) || (c.into != null && movedDraft.has(String(c.into)));
+      const hits = (["iarc", "oarc"].includes(e.type) && (gone(`mission:${e.mission}`) || gone(`transition:${e.transition}`))) ||
+        (["token", "task"].includes(e.type) && gone(`mission:${e.mission}`)) || (c.into != null && movedDraft.has(`mission:${c.into}`));
       if (hits) { take.push(c); after.push({ op: "add", into: c.into, element: e }); }
     }
     const composite = { op: "add", into, element: { type: "mission", id, name, children: [] } };

@@ -16,6 +16,8 @@ const fig5 = ["--fleet", join(source, "examples/fleets/two-uavs.xml"),
               "--initial", join(source, "examples/fig5-constrained-concurrency.xml"), "--speed", "5"];
 // Figure 5 paced fast: the test that draws a net waits for the fleet to fly it.
 const fig5Fast = fig5.map((a, i) => (fig5[i - 1] === "--speed" ? "100" : a));
+// And slow: the test that groups mission 1 needs its tasks assigned (not yet done).
+const fig5Slow = fig5.map((a, i) => (fig5[i - 1] === "--speed" ? "2" : a));
 const zones = ["--fleet", join(source, "examples/fleets/two-uavs.xml"),
                "--initial", join(source, "tests/server/data/zones.csl"), "--speed", "5"];
 const kWait = 15000;  // generous: the machine may be loaded
@@ -380,9 +382,9 @@ test("as an admin: the visit point tool and a click in the middle of the map put
 
 test("the token tool on a token deletes it; the group tool puts a live mission and a transition into a new composite as deletes and adds with their arcs, " +
      "the controller's drawing marks what the draft deletes and moves, Check shows the cancelled tasks and Apply makes the composite", { timeout: kTestTimeout }, async () => {
-  const run = await open(fig5, "ann");
+  const run = await open(fig5Slow, "ann");
   const { page } = run;
-  // Mission 1 holds the tokens of tasks 1 and 2 until T1 fires.
+  // Mission 1 holds the tokens of tasks 1 and 2 until T1 fires (after about 90 s here).
   await page.waitForSelector("#net [data-token-id='2'][data-token-mission='1']");
   await page.click("#tool-token");
   await clickNet(page, "[data-token-id='2']");

@@ -39,7 +39,7 @@ void add_serve_options(CLI::App& app, ServeOptions& o) {
       ->default_val(64)
       ->check(CLI::Range(std::uint64_t{2}, kMaxServeThreads));
   app.add_option("--serve-max-body", o.max_body_bytes,
-                 "The largest patch the server takes, in bytes (larger: 413)")
+                 "The largest patch (or document to convert) the server takes, in bytes (larger: 413)")
       ->default_val(std::size_t{1} << 20)
       ->check(CLI::Range(std::uint64_t{1}, kMaxBodyBytes));
   app.add_option("--serve-history-rows", o.history_rows,

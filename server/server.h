@@ -24,7 +24,7 @@ struct ServerOptions {
   std::string host = "127.0.0.1";
   int port = 0;                                   // 0: any free port
   std::size_t threads = 64;                       // request threads; each SSE stream holds one
-  std::size_t max_body_bytes = std::size_t{1} << 20;  // a larger patch or convert body: 413
+  std::size_t max_body_bytes = std::size_t{1} << 20;  // a larger patch is refused: 413
   std::string rpl_dir;                            // where patches are submitted
   runtime::SyncMode sync = runtime::SyncMode::Full;
   double period = 0.25;                           // the engine's, for the dry run's analysis

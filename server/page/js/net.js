@@ -5,7 +5,8 @@
 // again after a change to the controller or the tokens, at most once per `kRedrawMs`
 // (or twice the time the last layout took);
 // a transition that fired is highlighted for `kFiredMs`. The graphical editor adds the
-// draft to the drawing (`extraDot`, dashed) and takes clicks first (`pick`).
+// draft to the drawing (`extraDot`, dashed), marks what the draft deletes or moves
+// (`draftMarks`, as classes) and takes clicks first (`pick`).
 import { api } from "./api.js";
 import { record } from "./events.js";
 

@@ -352,10 +352,12 @@ test("as an admin: the visit point tool and a click in the middle of the map put
   await page.selectOption("#draft-format", "csl");
   await page.click("#patch-apply");
   await page.waitForSelector("#patch-result.result-applied");
-  // Figure 5's own tokens move as it runs (fast): the elements are compared, and k1.
-  const elements = (ids) => ids.filter((id) => !id.startsWith("TOKEN:") || id === "TOKEN:k1");
+  // Tokens move as the run goes (fast: k1 itself is taken by t1 once visit1's task is
+  // done, which may be before the controller is read): the other elements are compared,
+  // k1 by the task it made and by the visit line that t1 starts (below).
+  const elements = (ids) => ids.filter((id) => !id.startsWith("TOKEN:"));
   const after = elements(idsOf(await controllerXml(page)));
-  assert.deepEqual(after, [...elements(before), "IARC:a1", "MISSION:line1", "MISSION:visit1", "OARC:o1", "TOKEN:k1", "TRANSITION:t1"].sort());
+  assert.deepEqual(after, [...elements(before), "IARC:a1", "MISSION:line1", "MISSION:visit1", "OARC:o1", "TRANSITION:t1"].sort());
   // The engine made the token's task (given to a vehicle by the CCS when one is free).
   await page.waitForSelector("#tasks [data-task-id='k1']");
   // Loaded from the file, the controller comes back as one add per element; from the

@@ -61,14 +61,7 @@ class Search {
                    !t.geometry.points.empty();
     }
     if (all_points) {
-      lines_.resize(static_cast<std::size_t>(tasks_) * tasks_);
-      for (int i = 0; i < tasks_; ++i) {
-        for (int j = 0; j < tasks_; ++j) {
-          const double d = (problem.tasks[i].geometry.points.front() -
-                            problem.tasks[j].geometry.points.front()).norm();
-          lines_[static_cast<std::size_t>(i) * tasks_ + j] = d * (1 - 1e-9);
-        }
-      }
+      for (const Task& t : problem.tasks) points_.push_back(t.geometry.points.front());
       if (tasks_ > options.candidate_list_above && options.neighbours > 0) {
         near_.assign(static_cast<std::size_t>(tasks_) * tasks_, 0);
         std::vector<int> order(tasks_);
@@ -83,6 +76,12 @@ class Search {
             near_[static_cast<std::size_t>(order[m]) * tasks_ + i] = 1;  // symmetric
           }
         }
+        near_list_.resize(tasks_);
+        for (int i = 0; i < tasks_; ++i) {
+          for (int j = 0; j < tasks_; ++j) {
+            if (near(i, j)) near_list_[i].push_back(j);
+          }
+        }
       }
     }
     pinned_.assign(agents_, 0);
@@ -94,6 +93,7 @@ class Search {
   void reset(const TaskOrders& orders) {
     orders_ = orders;
     orders_.resize(agents_);
+    where_.assign(tasks_, {-1, 0});
     values_.assign(agents_, {});
     poses_.assign(agents_, {});
     cumulative_.assign(agents_, {});
@@ -208,6 +208,7 @@ class Search {
     poses_[a].assign(1, agent.pose);
     cumulative_[a].assign(1, 0.0);
     values_[a] = cost_from(a, orders_[a], 0, true);
+    for (int k = 0; k < size(a); ++k) where_[orders_[a][k]] = {a, k};
   }
 
   // The value of `order` for agent a, reusing the current plan's first `first` steps.
@@ -244,13 +245,18 @@ class Search {
 
   // A lower bound of order's cost for agent a, exact over the first `first` steps: the
   // model's bound for the next step, then straight lines between consecutive visit points
-  // (every model prices a path, never shorter than the straight line).
+  // (every model prices a path, never shorter than the straight line). When every task is
+  // a visit point, the next step's bound is the straight line too, from the points kept
+  // side by side (no virtual call, no task record to fetch: with a thousand tasks those
+  // cache misses were a sixth of the search's time).
   double cost_bound(int a, const std::vector<int>& order, int first) const {
     double bound = cumulative_[a][first];
     const int n = static_cast<int>(order.size());
     if (first < n) {
-      bound += model_.lower_bound(problem_.agents[a], poses_[a][first],
-                                  problem_.tasks[order[first]].geometry);
+      bound += points_.empty()
+                   ? model_.lower_bound(problem_.agents[a], poses_[a][first],
+                                        problem_.tasks[order[first]].geometry)
+                   : line(poses_[a][first].position, points_[order[first]]);
     }
     for (int k = first + 1; k < n; ++k) bound += leg_bound(order[k - 1], order[k]);
     return bound;
@@ -267,8 +273,13 @@ class Search {
            (j < size(b) && near(orders_[b][j], last));
   }
 
+  // Straight lines, less a margin for rounding; computed, not tabled: a T x T table is
+  // 8 MB at 1,000 tasks, and computing them measured as fast as looking them up.
+  [[nodiscard]] static double line(const sim::Vec2& from, const sim::Vec2& to) {
+    return (to - from).norm() * (1 - 1e-9);
+  }
   [[nodiscard]] double leg_bound(int from, int to) const {
-    return lines_.empty() ? 0 : lines_[static_cast<std::size_t>(from) * tasks_ + to];
+    return points_.empty() ? 0 : line(points_[from], points_[to]);
   }
 
   // Takes the candidate (new orders for a and, if b >= 0, b) if strictly better. Bounds
@@ -397,6 +408,12 @@ class Search {
     rest_.assign(order.begin(), order.begin() + i);
     rest_.insert(rest_.end(), order.begin() + i + length, order.end());
     const int rest_size = static_cast<int>(rest_.size());
+    // With candidate lists, the other plans' positions next to a near task are gathered
+    // from the segment's near tasks (O(k) instead of testing all O(T) positions), sorted
+    // by plan then position: the order of the full scan.
+    const bool listed = !near_list_.empty();
+    if (listed) near_positions(a);
+    std::size_t next = 0;  // into positions_
     for (int b = 0; b < agents_; ++b) {
       if (b == a) {
         for (int j = pinned_[a]; j <= rest_size; ++j) {
@@ -407,14 +424,45 @@ class Search {
         }
         continue;
       }
+      if (listed) {
+        for (; next < positions_.size() && positions_[next].first == b; ++next) {
+          if (insert_segment(a, i, b, positions_[next].second)) return true;
+        }
+        continue;
+      }
       for (int j = pinned_[b]; j <= size(b); ++j) {
         if (!near_position(b, j, segment_.front(), segment_.back())) continue;
-        candidate_a_ = rest_;
-        spliced(candidate_b_, orders_[b], j);
-        if (offer(a, candidate_a_, i, b, candidate_b_, j)) return true;
+        if (insert_segment(a, i, b, j)) return true;
       }
     }
     return false;
+  }
+
+  // positions_ = the (plan, position) pairs of the plans other than a where
+  // near_position(plan, position, segment's front, back) holds, sorted.
+  void near_positions(int a) {
+    positions_.clear();
+    for (const int u : near_list_[segment_.front()]) {  // u, then the segment
+      const auto [b, k] = where_[u];
+      if (b >= 0 && b != a && k + 1 >= pinned_[b]) positions_.emplace_back(b, k + 1);
+    }
+    for (const int u : near_list_[segment_.back()]) {  // the segment, then u
+      const auto [b, k] = where_[u];
+      if (b >= 0 && b != a && k >= pinned_[b]) positions_.emplace_back(b, k);
+    }
+    for (int b = 0; b < agents_; ++b) {
+      if (b != a && orders_[b].empty()) positions_.emplace_back(b, 0);
+    }
+    std::sort(positions_.begin(), positions_.end());
+    positions_.erase(std::unique(positions_.begin(), positions_.end()), positions_.end());
+  }
+
+  // The segment (segment_, taken from plan a at i, leaving rest_) before position j of
+  // plan b != a.
+  bool insert_segment(int a, int i, int b, int j) {
+    candidate_a_ = rest_;
+    spliced(candidate_b_, orders_[b], j);
+    return offer(a, candidate_a_, i, b, candidate_b_, j);
   }
 
   // The same test against `base` (a plan with the segment taken out).
@@ -436,6 +484,10 @@ class Search {
     bool any = false;
     for (int a = 0; a < agents_; ++a) {
       for (int i = pinned_[a]; i < size(a) && !out_of_time(); ++i) {
+        if (!near_list_.empty()) {
+          any = listed_swaps(a, i) || any;
+          continue;
+        }
         for (int b = a; b < agents_; ++b) {
           for (int j = b == a ? i + 1 : pinned_[b]; j < size(b) && i < size(a); ++j) {
             if (!near(orders_[a][i], orders_[b][j])) continue;
@@ -451,6 +503,43 @@ class Search {
             if (offer(a, candidate_a_, i, b, candidate_b_, j)) any = true;
           }
         }
+      }
+    }
+    return any;
+  }
+
+  // The swaps of step i of plan a with the near steps after it (later in plan a, or in a
+  // later plan): the candidates of the full scan above in its order (plan, then position),
+  // gathered from the step's near tasks; gathered again after a swap, which changes the
+  // step, from the position after the swap.
+  bool listed_swaps(int a, int i) {
+    bool any = false;
+    std::pair<int, int> from{a, i + 1};
+    bool gather = true;
+    while (gather) {
+      gather = false;
+      positions_.clear();
+      for (const int u : near_list_[orders_[a][i]]) {
+        const std::pair<int, int> at = where_[u];
+        if (at >= from && at.first >= 0 && at.second >= pinned_[at.first]) {
+          positions_.push_back(at);
+        }
+      }
+      std::sort(positions_.begin(), positions_.end());
+      for (const auto& [b, j] : positions_) {
+        candidate_a_ = orders_[a];
+        if (b == a) {
+          std::swap(candidate_a_[i], candidate_a_[j]);
+          if (!offer(a, candidate_a_, i, -1, candidate_b_, 0)) continue;
+        } else {
+          candidate_b_ = orders_[b];
+          std::swap(candidate_a_[i], candidate_b_[j]);
+          if (!offer(a, candidate_a_, i, b, candidate_b_, j)) continue;
+        }
+        any = true;
+        from = {b, j + 1};
+        gather = true;
+        break;
       }
     }
     return any;
@@ -493,8 +582,11 @@ class Search {
   const Deadline& deadline_;
   mutable std::int64_t next_clock_check_ = 0;
   int tasks_ = 0;
-  std::vector<double> lines_;  // [i * tasks + j]: straight line i -> j (visit points only)
+  std::vector<sim::Vec2> points_;  // [task]: its point (when every task is a visit point)
   std::vector<std::uint8_t> near_;  // [i * tasks + j]: j among i's nearest (candidate lists)
+  std::vector<std::vector<int>> near_list_;  // [i]: the j with near(i, j), ascending
+  std::vector<std::pair<int, int>> where_;   // [task]: (plan, position); plan -1: none
+  std::vector<std::pair<int, int>> positions_;  // reused buffer of (plan, position)
   std::vector<int> pinned_;
   mutable bool dirty_ = true;
   mutable Objective cached_;

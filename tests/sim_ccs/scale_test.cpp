@@ -112,6 +112,28 @@ TEST(LocalSearchAtScale, WithoutATimeBudgetTheSameSeedGivesTheSameAllocation) {
   EXPECT_NE(task_orders(improved_allocate(p, model, {}, options)), task_orders(a));
 }
 
+TEST(LocalSearchAtScale, CandidateListsGatherTheMovesOfTheFullScanInItsOrder) {
+  // Every task near every other: the moves gathered from the near tasks' positions must be
+  // those of the scan over every position (neighbours = 0: no lists), in the same order,
+  // so the search takes the same moves and costs the same candidates.
+  const DubinsCostModel model;
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const Problem p = random_problem(5, 50, 20 + seed);  // above candidate_list_above
+    LocalSearchOptions scanned;
+    scanned.max_evaluations = 100'000;
+    scanned.neighbours = 0;
+    LocalSearchOptions listed = scanned;
+    listed.neighbours = static_cast<int>(p.tasks.size());
+    LocalSearchStats by_scan, by_lists;
+    const Allocation a = improved_allocate(p, model, {}, scanned, &by_scan);
+    const Allocation b = improved_allocate(p, model, {}, listed, &by_lists);
+    EXPECT_EQ(task_orders(a), task_orders(b)) << seed;
+    EXPECT_EQ(by_scan.evaluations, by_lists.evaluations) << seed;
+    EXPECT_EQ(by_scan.moves, by_lists.moves) << seed;
+    EXPECT_GT(by_lists.moves, 0) << seed;
+  }
+}
+
 TEST(LowerBound, EachPartBelowTheFleetModelOptimum) {
   const DubinsCostModel model;
   for (unsigned seed = 1; seed <= 6; ++seed) {

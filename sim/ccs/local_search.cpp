@@ -94,6 +94,7 @@ class Search {
     orders_ = orders;
     orders_.resize(agents_);
     where_.assign(tasks_, {-1, 0});
+    legs_.assign(agents_, {});
     values_.assign(agents_, {});
     poses_.assign(agents_, {});
     cumulative_.assign(agents_, {});
@@ -209,6 +210,10 @@ class Search {
     cumulative_[a].assign(1, 0.0);
     values_[a] = cost_from(a, orders_[a], 0, true);
     for (int k = 0; k < size(a); ++k) where_[orders_[a][k]] = {a, k};
+    legs_[a].assign(size(a) + 1, 0.0);
+    for (int k = 2; k <= size(a); ++k) {
+      legs_[a][k] = legs_[a][k - 1] + leg_bound(orders_[a][k - 2], orders_[a][k - 1]);
+    }
   }
 
   // The value of `order` for agent a, reusing the current plan's first `first` steps.
@@ -282,6 +287,23 @@ class Search {
     return points_.empty() ? 0 : line(points_[from], points_[to]);
   }
 
+  // Whether a candidate whose new plans for a and b (if b >= 0) cost at least lb_a and
+  // lb_b metres cannot be better: a plan past the makespan, or the makespan held by a plan
+  // the move leaves alone and the total cost not lower. Any lower bound gives the same
+  // decisions as the exact costs (a candidate it rejects, they reject).
+  [[nodiscard]] bool hopeless(int a, double lb_a, int b, double lb_b) const {
+    const Objective now = current();
+    const double limit = now.makespan * (1 + kObjectiveEpsilon);
+    const double others = longest_other(a, b);
+    const double lb_time = std::max({others, lb_a / problem_.agents[a].speed,
+                                     b >= 0 ? lb_b / problem_.agents[b].speed : 0.0});
+    if (lb_time > limit) return true;
+    const double rest = now.total_cost - values_[a].cost - (b >= 0 ? values_[b].cost : 0);
+    // The makespan cannot drop if a plan the move leaves alone already reaches it.
+    return others >= now.makespan * (1 - kObjectiveEpsilon) &&
+           rest + lb_a + lb_b >= now.total_cost * (1 - kObjectiveEpsilon);
+  }
+
   // Takes the candidate (new orders for a and, if b >= 0, b) if strictly better. Bounds
   // first: most candidates are rejected without costing a single step.
   bool offer(int a, std::vector<int>& order_a, int first_a, int b, std::vector<int>& order_b,
@@ -291,15 +313,8 @@ class Search {
     const double others = longest_other(a, b);  // makespan of the plans the move leaves alone
     const double lb_a = cost_bound(a, order_a, first_a);
     const double lb_b = b >= 0 ? cost_bound(b, order_b, first_b) : 0;
-    const double lb_time = std::max({others, lb_a / problem_.agents[a].speed,
-                                     b >= 0 ? lb_b / problem_.agents[b].speed : 0.0});
-    if (lb_time > limit) return false;
+    if (hopeless(a, lb_a, b, lb_b)) return false;
     const double rest = now.total_cost - values_[a].cost - (b >= 0 ? values_[b].cost : 0);
-    // The makespan cannot drop if a plan the move leaves alone already reaches it.
-    if (others >= now.makespan * (1 - kObjectiveEpsilon) &&
-        rest + lb_a + lb_b >= now.total_cost * (1 - kObjectiveEpsilon)) {
-      return false;
-    }
     const PlanValue va = cost_from(a, order_a, first_a);
     if (!va.valid || va.time > limit) return false;
     PlanValue vb;
@@ -376,6 +391,9 @@ class Search {
   bool exchange_tails(int a, int i, int b, int j) {
     const std::vector<int>& oa = orders_[a];
     const std::vector<int>& ob = orders_[b];
+    if (!points_.empty() && hopeless(a, tail_bound(a, i, b, j), b, tail_bound(b, j, a, i))) {
+      return false;  // decided in O(1), before the candidates are built
+    }
     candidate_a_.assign(oa.begin(), oa.begin() + i);
     candidate_a_.insert(candidate_a_.end(), ob.begin() + j, ob.end());
     candidate_b_.assign(ob.begin(), ob.begin() + j);
@@ -412,7 +430,14 @@ class Search {
     // from the segment's near tasks (O(k) instead of testing all O(T) positions), sorted
     // by plan then position: the order of the full scan.
     const bool listed = !near_list_.empty();
-    if (listed) near_positions(a);
+    // With them, each position's bound in O(1) before a candidate is built: the bound of
+    // a without the segment, and the straight legs inside the segment.
+    double rest_bound = 0, segment_legs = 0;
+    if (listed) {
+      near_positions(a);
+      rest_bound = cost_bound(a, rest_, i);
+      for (int k = 1; k < length; ++k) segment_legs += leg_bound(segment_[k - 1], segment_[k]);
+    }
     std::size_t next = 0;  // into positions_
     for (int b = 0; b < agents_; ++b) {
       if (b == a) {
@@ -426,7 +451,9 @@ class Search {
       }
       if (listed) {
         for (; next < positions_.size() && positions_[next].first == b; ++next) {
-          if (insert_segment(a, i, b, positions_[next].second)) return true;
+          const int j = positions_[next].second;
+          if (hopeless(a, rest_bound, b, insertion_bound(b, j, segment_legs))) continue;
+          if (insert_segment(a, i, b, j)) return true;
         }
         continue;
       }
@@ -436,6 +463,28 @@ class Search {
       }
     }
     return false;
+  }
+
+  // cost_bound of plan b with segment_ (its inner legs: segment_legs) inserted before
+  // position j, in O(1) from b's straight-leg sums (candidate lists imply visit points).
+  [[nodiscard]] double insertion_bound(int b, int j, double segment_legs) const {
+    const std::vector<int>& order = orders_[b];
+    const int n = size(b);
+    double bound = cumulative_[b][j] + line(poses_[b][j].position, points_[segment_.front()]) +
+                   segment_legs;
+    if (j < n) {
+      bound += leg_bound(segment_.back(), order[j]) + legs_[b][n] - legs_[b][j + 1];
+    }
+    return bound;
+  }
+
+  // cost_bound of plan a's first i steps followed by plan b's tail from step j, in O(1)
+  // from b's straight-leg sums (visit points only).
+  [[nodiscard]] double tail_bound(int a, int i, int b, int j) const {
+    const int n = size(b);
+    if (j == n) return cumulative_[a][i];
+    return cumulative_[a][i] + line(poses_[a][i].position, points_[orders_[b][j]]) +
+           legs_[b][n] - legs_[b][j + 1];
   }
 
   // positions_ = the (plan, position) pairs of the plans other than a where
@@ -587,6 +636,7 @@ class Search {
   std::vector<std::vector<int>> near_list_;  // [i]: the j with near(i, j), ascending
   std::vector<std::pair<int, int>> where_;   // [task]: (plan, position); plan -1: none
   std::vector<std::pair<int, int>> positions_;  // reused buffer of (plan, position)
+  std::vector<std::vector<double>> legs_;  // [a][k]: straight legs among a's first k steps
   std::vector<int> pinned_;
   mutable bool dirty_ = true;
   mutable Objective cached_;

@@ -361,6 +361,7 @@ class Search {
         }
       }
       for (int j = i + 2; j < size(a); ++j) {
+        if (hopeless_reversal(a, i, j)) continue;
         candidate_a_ = orders_[a];
         std::reverse(candidate_a_.begin() + i, candidate_a_.begin() + j + 1);
         if (offer(a, candidate_a_, i, -1, candidate_b_, 0)) return true;
@@ -370,7 +371,7 @@ class Search {
       if (b == a) continue;
       for (int i = pinned_[a]; i < size(a); ++i) {
         for (int j = pinned_[b]; j < size(b); ++j) {
-          if (!near(orders_[a][i], orders_[b][j])) continue;
+          if (!near(orders_[a][i], orders_[b][j]) || hopeless_swap(a, i, b, j)) continue;
           candidate_a_ = orders_[a];
           candidate_b_ = orders_[b];
           std::swap(candidate_a_[i], candidate_b_[j]);
@@ -487,6 +488,30 @@ class Search {
            legs_[b][n] - legs_[b][j + 1];
   }
 
+  // cost_bound of plan a with step i's task replaced by `task`, in O(1) (visit points).
+  [[nodiscard]] double replaced_bound(int a, int i, int task) const {
+    const int n = size(a);
+    double bound = cumulative_[a][i] + line(poses_[a][i].position, points_[task]);
+    if (i + 1 < n) bound += leg_bound(task, orders_[a][i + 1]) + legs_[a][n] - legs_[a][i + 2];
+    return bound;
+  }
+  // Whether swapping step i of plan a with step j of plan b != a is hopeless, in O(1).
+  [[nodiscard]] bool hopeless_swap(int a, int i, int b, int j) const {
+    return !points_.empty() && hopeless(a, replaced_bound(a, i, orders_[b][j]), b,
+                                        replaced_bound(b, j, orders_[a][i]));
+  }
+  // Whether reversing steps i..j of plan a is hopeless, in O(1) (the legs inside the run
+  // are the same straight lines backwards).
+  [[nodiscard]] bool hopeless_reversal(int a, int i, int j) const {
+    if (points_.empty()) return false;
+    const std::vector<int>& order = orders_[a];
+    const int n = size(a);
+    double bound = cumulative_[a][i] + line(poses_[a][i].position, points_[order[j]]) +
+                   legs_[a][j + 1] - legs_[a][i + 1];
+    if (j + 1 < n) bound += leg_bound(order[i], order[j + 1]) + legs_[a][n] - legs_[a][j + 2];
+    return hopeless(a, bound, -1, 0);
+  }
+
   // positions_ = the (plan, position) pairs of the plans other than a where
   // near_position(plan, position, segment's front, back) holds, sorted.
   void near_positions(int a) {
@@ -546,6 +571,7 @@ class Search {
               if (offer(a, candidate_a_, i, -1, candidate_b_, 0)) any = true;
               continue;
             }
+            if (hopeless_swap(a, i, b, j)) continue;
             candidate_a_ = orders_[a];
             candidate_b_ = orders_[b];
             std::swap(candidate_a_[i], candidate_b_[j]);
@@ -576,6 +602,7 @@ class Search {
       }
       std::sort(positions_.begin(), positions_.end());
       for (const auto& [b, j] : positions_) {
+        if (b != a && hopeless_swap(a, i, b, j)) continue;
         candidate_a_ = orders_[a];
         if (b == a) {
           std::swap(candidate_a_[i], candidate_a_[j]);
@@ -599,6 +626,7 @@ class Search {
     for (int a = 0; a < agents_; ++a) {
       for (int i = pinned_[a]; i < size(a) && !out_of_time(); ++i) {
         for (int j = i + 2; j < size(a); ++j) {  // runs of 2 are swaps
+          if (hopeless_reversal(a, i, j)) continue;
           candidate_a_ = orders_[a];
           std::reverse(candidate_a_.begin() + i, candidate_a_.begin() + j + 1);
           if (offer(a, candidate_a_, i, -1, candidate_b_, 0)) any = true;

@@ -134,6 +134,34 @@ TEST(LocalSearchAtScale, CandidateListsGatherTheMovesOfTheFullScanInItsOrder) {
   }
 }
 
+TEST(LocalSearchAtScale, ItsQuickBoundsCostTheCandidatesTheFullBoundsCost) {
+  // The O(1) bounds of tail exchanges, insertions, swaps and reversals (before a candidate
+  // is built) and the candidate lists' gathered positions only skip work: the search costs
+  // the same candidates and takes the same moves as the search that bounded every built
+  // candidate over its whole order and tested every position (the figures below are that
+  // search's, commit df579ff; a bound above the true cost would skip a move and change them).
+  struct Case {
+    int agents, tasks;
+    unsigned seed;
+    std::int64_t evaluations;
+    int moves;
+    double makespan;
+  };
+  const DubinsCostModel model;
+  for (const Case& c : {Case{6, 60, 8, 102'086, 885, 551.83259442969722},
+                        Case{3, 12, 4, 11'364, 569, 579.96386175508951},
+                        Case{10, 100, 3, 102'021, 377, 508.37576711418882}}) {
+    const Problem p = random_problem(c.agents, c.tasks, c.seed);
+    LocalSearchOptions options;
+    options.max_evaluations = 100'000;
+    LocalSearchStats stats;
+    const Allocation a = improved_allocate(p, model, {}, options, &stats);
+    EXPECT_EQ(stats.evaluations, c.evaluations) << c.tasks;
+    EXPECT_EQ(stats.moves, c.moves) << c.tasks;
+    EXPECT_NEAR(objective(a).makespan, c.makespan, 1e-9 * c.makespan) << c.tasks;
+  }
+}
+
 TEST(LowerBound, EachPartBelowTheFleetModelOptimum) {
   const DubinsCostModel model;
   for (unsigned seed = 1; seed <= 6; ++seed) {

@@ -194,6 +194,25 @@ BENCHMARK(BM_ImprovedScale)
     ->Args({100, 10, 30'000, 1})->Args({1000, 100, 60'000, 1})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// The local search's work for a fixed 300,000 evaluations (the greedy included), once: for
+// counting instructions, which do not depend on the machine's load (docs/PERFORMANCE.md:
+// valgrind --tool=lackey --basic-counts=yes csl_bench_ccs --benchmark_filter=...).
+void BM_ImprovedEvaluations(benchmark::State& state) {
+  const Problem p = random_problem(static_cast<int>(state.range(1)),
+                                   static_cast<int>(state.range(0)), 11);
+  const DubinsCostModel model;
+  LocalSearchOptions options;
+  options.max_evaluations = 300'000;
+  double makespan = 0;
+  for (auto _ : state) {
+    makespan = objective(improved_allocate(p, model, {}, options)).makespan;
+    benchmark::DoNotOptimize(makespan);
+  }
+  state.counters["makespan_s"] = makespan;
+}
+BENCHMARK(BM_ImprovedEvaluations)->Args({100, 10})->Args({1000, 100})
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+
 // The lower bound's own cost (lower_bound.h): the path forest's 100 subgradient steps.
 void BM_LowerBound(benchmark::State& state) {
   const Problem p = random_problem(static_cast<int>(state.range(1)),

@@ -15,7 +15,12 @@
 // segments, runs, swaps and tails), repeated while they shorten it: with many vehicles
 // only those lower the makespan, and they cost a fraction of a full pass. Candidates are
 // bounded before they are costed (the model's lower_bound for the first changed step,
-// straight lines between visit points after it), so most cost no Dubins evaluation.
+// straight lines between visit points after it), so most cost no Dubins evaluation; when
+// every task is a visit point, tail exchanges, insertions into another plan, swaps between
+// plans and reversals are bounded in O(1) from each plan's sums of straight legs before the
+// candidate is even built, and with candidate lists the positions next to a segment's
+// near tasks are gathered from a task -> position index instead of tested one by one
+// (both only skip work: the same candidates are costed, in the same order).
 // Then, `kicks` times, the best allocation is perturbed (1 to 3 runs of steps moved,
 // the first from the longest plan, by a generator with a fixed seed, so the result is
 // deterministic) and searched again; the best is kept.

@@ -61,14 +61,7 @@ class Search {
                    !t.geometry.points.empty();
     }
     if (all_points) {
-      lines_.resize(static_cast<std::size_t>(tasks_) * tasks_);
-      for (int i = 0; i < tasks_; ++i) {
-        for (int j = 0; j < tasks_; ++j) {
-          const double d = (problem.tasks[i].geometry.points.front() -
-                            problem.tasks[j].geometry.points.front()).norm();
-          lines_[static_cast<std::size_t>(i) * tasks_ + j] = d * (1 - 1e-9);
-        }
-      }
+      for (const Task& t : problem.tasks) points_.push_back(t.geometry.points.front());
       if (tasks_ > options.candidate_list_above && options.neighbours > 0) {
         near_.assign(static_cast<std::size_t>(tasks_) * tasks_, 0);
         std::vector<int> order(tasks_);
@@ -83,6 +76,12 @@ class Search {
             near_[static_cast<std::size_t>(order[m]) * tasks_ + i] = 1;  // symmetric
           }
         }
+        near_list_.resize(tasks_);
+        for (int i = 0; i < tasks_; ++i) {
+          for (int j = 0; j < tasks_; ++j) {
+            if (near(i, j)) near_list_[i].push_back(j);
+          }
+        }
       }
     }
     pinned_.assign(agents_, 0);
@@ -94,6 +93,8 @@ class Search {
   void reset(const TaskOrders& orders) {
     orders_ = orders;
     orders_.resize(agents_);
+    where_.assign(tasks_, {-1, 0});
+    legs_.assign(agents_, {});
     values_.assign(agents_, {});
     poses_.assign(agents_, {});
     cumulative_.assign(agents_, {});
@@ -208,6 +209,11 @@ class Search {
     poses_[a].assign(1, agent.pose);
     cumulative_[a].assign(1, 0.0);
     values_[a] = cost_from(a, orders_[a], 0, true);
+    for (int k = 0; k < size(a); ++k) where_[orders_[a][k]] = {a, k};
+    legs_[a].assign(size(a) + 1, 0.0);
+    for (int k = 2; k <= size(a); ++k) {
+      legs_[a][k] = legs_[a][k - 1] + leg_bound(orders_[a][k - 2], orders_[a][k - 1]);
+    }
   }
 
   // The value of `order` for agent a, reusing the current plan's first `first` steps.
@@ -244,13 +250,18 @@ class Search {
 
   // A lower bound of order's cost for agent a, exact over the first `first` steps: the
   // model's bound for the next step, then straight lines between consecutive visit points
-  // (every model prices a path, never shorter than the straight line).
+  // (every model prices a path, never shorter than the straight line). When every task is
+  // a visit point, the next step's bound is the straight line too, from the points kept
+  // side by side (no virtual call, no task record to fetch: with a thousand tasks those
+  // cache misses were a sixth of the search's time).
   double cost_bound(int a, const std::vector<int>& order, int first) const {
     double bound = cumulative_[a][first];
     const int n = static_cast<int>(order.size());
     if (first < n) {
-      bound += model_.lower_bound(problem_.agents[a], poses_[a][first],
-                                  problem_.tasks[order[first]].geometry);
+      bound += points_.empty()
+                   ? model_.lower_bound(problem_.agents[a], poses_[a][first],
+                                        problem_.tasks[order[first]].geometry)
+                   : line(poses_[a][first].position, points_[order[first]]);
     }
     for (int k = first + 1; k < n; ++k) bound += leg_bound(order[k - 1], order[k]);
     return bound;
@@ -267,8 +278,30 @@ class Search {
            (j < size(b) && near(orders_[b][j], last));
   }
 
+  // Straight lines, less a margin for rounding; computed, not tabled: a T x T table is
+  // 8 MB at 1,000 tasks, and computing them measured as fast as looking them up.
+  [[nodiscard]] static double line(const sim::Vec2& from, const sim::Vec2& to) {
+    return (to - from).norm() * (1 - 1e-9);
+  }
   [[nodiscard]] double leg_bound(int from, int to) const {
-    return lines_.empty() ? 0 : lines_[static_cast<std::size_t>(from) * tasks_ + to];
+    return points_.empty() ? 0 : line(points_[from], points_[to]);
+  }
+
+  // Whether a candidate whose new plans for a and b (if b >= 0) cost at least lb_a and
+  // lb_b metres cannot be better: a plan past the makespan, or the makespan held by a plan
+  // the move leaves alone and the total cost not lower. Any lower bound gives the same
+  // decisions as the exact costs (a candidate it rejects, they reject).
+  [[nodiscard]] bool hopeless(int a, double lb_a, int b, double lb_b) const {
+    const Objective now = current();
+    const double limit = now.makespan * (1 + kObjectiveEpsilon);
+    const double others = longest_other(a, b);
+    const double lb_time = std::max({others, lb_a / problem_.agents[a].speed,
+                                     b >= 0 ? lb_b / problem_.agents[b].speed : 0.0});
+    if (lb_time > limit) return true;
+    const double rest = now.total_cost - values_[a].cost - (b >= 0 ? values_[b].cost : 0);
+    // The makespan cannot drop if a plan the move leaves alone already reaches it.
+    return others >= now.makespan * (1 - kObjectiveEpsilon) &&
+           rest + lb_a + lb_b >= now.total_cost * (1 - kObjectiveEpsilon);
   }
 
   // Takes the candidate (new orders for a and, if b >= 0, b) if strictly better. Bounds
@@ -280,15 +313,8 @@ class Search {
     const double others = longest_other(a, b);  // makespan of the plans the move leaves alone
     const double lb_a = cost_bound(a, order_a, first_a);
     const double lb_b = b >= 0 ? cost_bound(b, order_b, first_b) : 0;
-    const double lb_time = std::max({others, lb_a / problem_.agents[a].speed,
-                                     b >= 0 ? lb_b / problem_.agents[b].speed : 0.0});
-    if (lb_time > limit) return false;
+    if (hopeless(a, lb_a, b, lb_b)) return false;
     const double rest = now.total_cost - values_[a].cost - (b >= 0 ? values_[b].cost : 0);
-    // The makespan cannot drop if a plan the move leaves alone already reaches it.
-    if (others >= now.makespan * (1 - kObjectiveEpsilon) &&
-        rest + lb_a + lb_b >= now.total_cost * (1 - kObjectiveEpsilon)) {
-      return false;
-    }
     const PlanValue va = cost_from(a, order_a, first_a);
     if (!va.valid || va.time > limit) return false;
     PlanValue vb;
@@ -335,6 +361,7 @@ class Search {
         }
       }
       for (int j = i + 2; j < size(a); ++j) {
+        if (hopeless_reversal(a, i, j)) continue;
         candidate_a_ = orders_[a];
         std::reverse(candidate_a_.begin() + i, candidate_a_.begin() + j + 1);
         if (offer(a, candidate_a_, i, -1, candidate_b_, 0)) return true;
@@ -344,7 +371,7 @@ class Search {
       if (b == a) continue;
       for (int i = pinned_[a]; i < size(a); ++i) {
         for (int j = pinned_[b]; j < size(b); ++j) {
-          if (!near(orders_[a][i], orders_[b][j])) continue;
+          if (!near(orders_[a][i], orders_[b][j]) || hopeless_swap(a, i, b, j)) continue;
           candidate_a_ = orders_[a];
           candidate_b_ = orders_[b];
           std::swap(candidate_a_[i], candidate_b_[j]);
@@ -365,6 +392,9 @@ class Search {
   bool exchange_tails(int a, int i, int b, int j) {
     const std::vector<int>& oa = orders_[a];
     const std::vector<int>& ob = orders_[b];
+    if (!points_.empty() && hopeless(a, tail_bound(a, i, b, j), b, tail_bound(b, j, a, i))) {
+      return false;  // decided in O(1), before the candidates are built
+    }
     candidate_a_.assign(oa.begin(), oa.begin() + i);
     candidate_a_.insert(candidate_a_.end(), ob.begin() + j, ob.end());
     candidate_b_.assign(ob.begin(), ob.begin() + j);
@@ -397,6 +427,19 @@ class Search {
     rest_.assign(order.begin(), order.begin() + i);
     rest_.insert(rest_.end(), order.begin() + i + length, order.end());
     const int rest_size = static_cast<int>(rest_.size());
+    // With candidate lists, the other plans' positions next to a near task are gathered
+    // from the segment's near tasks (O(k) instead of testing all O(T) positions), sorted
+    // by plan then position: the order of the full scan.
+    const bool listed = !near_list_.empty();
+    // With them, each position's bound in O(1) before a candidate is built: the bound of
+    // a without the segment, and the straight legs inside the segment.
+    double rest_bound = 0, segment_legs = 0;
+    if (listed) {
+      near_positions(a);
+      rest_bound = cost_bound(a, rest_, i);
+      for (int k = 1; k < length; ++k) segment_legs += leg_bound(segment_[k - 1], segment_[k]);
+    }
+    std::size_t next = 0;  // into positions_
     for (int b = 0; b < agents_; ++b) {
       if (b == a) {
         for (int j = pinned_[a]; j <= rest_size; ++j) {
@@ -407,14 +450,93 @@ class Search {
         }
         continue;
       }
+      if (listed) {
+        for (; next < positions_.size() && positions_[next].first == b; ++next) {
+          const int j = positions_[next].second;
+          if (hopeless(a, rest_bound, b, insertion_bound(b, j, segment_legs))) continue;
+          if (insert_segment(a, i, b, j)) return true;
+        }
+        continue;
+      }
       for (int j = pinned_[b]; j <= size(b); ++j) {
         if (!near_position(b, j, segment_.front(), segment_.back())) continue;
-        candidate_a_ = rest_;
-        spliced(candidate_b_, orders_[b], j);
-        if (offer(a, candidate_a_, i, b, candidate_b_, j)) return true;
+        if (insert_segment(a, i, b, j)) return true;
       }
     }
     return false;
+  }
+
+  // cost_bound of plan b with segment_ (its inner legs: segment_legs) inserted before
+  // position j, in O(1) from b's straight-leg sums (candidate lists imply visit points).
+  [[nodiscard]] double insertion_bound(int b, int j, double segment_legs) const {
+    const std::vector<int>& order = orders_[b];
+    const int n = size(b);
+    double bound = cumulative_[b][j] + line(poses_[b][j].position, points_[segment_.front()]) +
+                   segment_legs;
+    if (j < n) {
+      bound += leg_bound(segment_.back(), order[j]) + legs_[b][n] - legs_[b][j + 1];
+    }
+    return bound;
+  }
+
+  // cost_bound of plan a's first i steps followed by plan b's tail from step j, in O(1)
+  // from b's straight-leg sums (visit points only).
+  [[nodiscard]] double tail_bound(int a, int i, int b, int j) const {
+    const int n = size(b);
+    if (j == n) return cumulative_[a][i];
+    return cumulative_[a][i] + line(poses_[a][i].position, points_[orders_[b][j]]) +
+           legs_[b][n] - legs_[b][j + 1];
+  }
+
+  // cost_bound of plan a with step i's task replaced by `task`, in O(1) (visit points).
+  [[nodiscard]] double replaced_bound(int a, int i, int task) const {
+    const int n = size(a);
+    double bound = cumulative_[a][i] + line(poses_[a][i].position, points_[task]);
+    if (i + 1 < n) bound += leg_bound(task, orders_[a][i + 1]) + legs_[a][n] - legs_[a][i + 2];
+    return bound;
+  }
+  // Whether swapping step i of plan a with step j of plan b != a is hopeless, in O(1).
+  [[nodiscard]] bool hopeless_swap(int a, int i, int b, int j) const {
+    return !points_.empty() && hopeless(a, replaced_bound(a, i, orders_[b][j]), b,
+                                        replaced_bound(b, j, orders_[a][i]));
+  }
+  // Whether reversing steps i..j of plan a is hopeless, in O(1) (the legs inside the run
+  // are the same straight lines backwards).
+  [[nodiscard]] bool hopeless_reversal(int a, int i, int j) const {
+    if (points_.empty()) return false;
+    const std::vector<int>& order = orders_[a];
+    const int n = size(a);
+    double bound = cumulative_[a][i] + line(poses_[a][i].position, points_[order[j]]) +
+                   legs_[a][j + 1] - legs_[a][i + 1];
+    if (j + 1 < n) bound += leg_bound(order[i], order[j + 1]) + legs_[a][n] - legs_[a][j + 2];
+    return hopeless(a, bound, -1, 0);
+  }
+
+  // positions_ = the (plan, position) pairs of the plans other than a where
+  // near_position(plan, position, segment's front, back) holds, sorted.
+  void near_positions(int a) {
+    positions_.clear();
+    for (const int u : near_list_[segment_.front()]) {  // u, then the segment
+      const auto [b, k] = where_[u];
+      if (b >= 0 && b != a && k + 1 >= pinned_[b]) positions_.emplace_back(b, k + 1);
+    }
+    for (const int u : near_list_[segment_.back()]) {  // the segment, then u
+      const auto [b, k] = where_[u];
+      if (b >= 0 && b != a && k >= pinned_[b]) positions_.emplace_back(b, k);
+    }
+    for (int b = 0; b < agents_; ++b) {
+      if (b != a && orders_[b].empty()) positions_.emplace_back(b, 0);
+    }
+    std::sort(positions_.begin(), positions_.end());
+    positions_.erase(std::unique(positions_.begin(), positions_.end()), positions_.end());
+  }
+
+  // The segment (segment_, taken from plan a at i, leaving rest_) before position j of
+  // plan b != a.
+  bool insert_segment(int a, int i, int b, int j) {
+    candidate_a_ = rest_;
+    spliced(candidate_b_, orders_[b], j);
+    return offer(a, candidate_a_, i, b, candidate_b_, j);
   }
 
   // The same test against `base` (a plan with the segment taken out).
@@ -436,6 +558,10 @@ class Search {
     bool any = false;
     for (int a = 0; a < agents_; ++a) {
       for (int i = pinned_[a]; i < size(a) && !out_of_time(); ++i) {
+        if (!near_list_.empty()) {
+          any = listed_swaps(a, i) || any;
+          continue;
+        }
         for (int b = a; b < agents_; ++b) {
           for (int j = b == a ? i + 1 : pinned_[b]; j < size(b) && i < size(a); ++j) {
             if (!near(orders_[a][i], orders_[b][j])) continue;
@@ -445,6 +571,7 @@ class Search {
               if (offer(a, candidate_a_, i, -1, candidate_b_, 0)) any = true;
               continue;
             }
+            if (hopeless_swap(a, i, b, j)) continue;
             candidate_a_ = orders_[a];
             candidate_b_ = orders_[b];
             std::swap(candidate_a_[i], candidate_b_[j]);
@@ -456,11 +583,50 @@ class Search {
     return any;
   }
 
+  // The swaps of step i of plan a with the near steps after it (later in plan a, or in a
+  // later plan): the candidates of the full scan above in its order (plan, then position),
+  // gathered from the step's near tasks; gathered again after a swap, which changes the
+  // step, from the position after the swap.
+  bool listed_swaps(int a, int i) {
+    bool any = false;
+    std::pair<int, int> from{a, i + 1};
+    bool gather = true;
+    while (gather) {
+      gather = false;
+      positions_.clear();
+      for (const int u : near_list_[orders_[a][i]]) {
+        const std::pair<int, int> at = where_[u];
+        if (at >= from && at.first >= 0 && at.second >= pinned_[at.first]) {
+          positions_.push_back(at);
+        }
+      }
+      std::sort(positions_.begin(), positions_.end());
+      for (const auto& [b, j] : positions_) {
+        if (b != a && hopeless_swap(a, i, b, j)) continue;
+        candidate_a_ = orders_[a];
+        if (b == a) {
+          std::swap(candidate_a_[i], candidate_a_[j]);
+          if (!offer(a, candidate_a_, i, -1, candidate_b_, 0)) continue;
+        } else {
+          candidate_b_ = orders_[b];
+          std::swap(candidate_a_[i], candidate_b_[j]);
+          if (!offer(a, candidate_a_, i, b, candidate_b_, j)) continue;
+        }
+        any = true;
+        from = {b, j + 1};
+        gather = true;
+        break;
+      }
+    }
+    return any;
+  }
+
   bool two_opt() {
     bool any = false;
     for (int a = 0; a < agents_; ++a) {
       for (int i = pinned_[a]; i < size(a) && !out_of_time(); ++i) {
         for (int j = i + 2; j < size(a); ++j) {  // runs of 2 are swaps
+          if (hopeless_reversal(a, i, j)) continue;
           candidate_a_ = orders_[a];
           std::reverse(candidate_a_.begin() + i, candidate_a_.begin() + j + 1);
           if (offer(a, candidate_a_, i, -1, candidate_b_, 0)) any = true;
@@ -493,8 +659,12 @@ class Search {
   const Deadline& deadline_;
   mutable std::int64_t next_clock_check_ = 0;
   int tasks_ = 0;
-  std::vector<double> lines_;  // [i * tasks + j]: straight line i -> j (visit points only)
+  std::vector<sim::Vec2> points_;  // [task]: its point (when every task is a visit point)
   std::vector<std::uint8_t> near_;  // [i * tasks + j]: j among i's nearest (candidate lists)
+  std::vector<std::vector<int>> near_list_;  // [i]: the j with near(i, j), ascending
+  std::vector<std::pair<int, int>> where_;   // [task]: (plan, position); plan -1: none
+  std::vector<std::pair<int, int>> positions_;  // reused buffer of (plan, position)
+  std::vector<std::vector<double>> legs_;  // [a][k]: straight legs among a's first k steps
   std::vector<int> pinned_;
   mutable bool dirty_ = true;
   mutable Objective cached_;

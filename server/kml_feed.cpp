@@ -22,7 +22,7 @@ std::string live_kml(const std::string& fleet_url) {
 std::string fleet_kml(const Snapshot& snapshot, const std::vector<SnapshotStore::Track>& tracks) {
   const runtime::CslState& state = *snapshot.state;
   std::vector<sim::KmlVehicle> vehicles;
-  for (const ir::ResourceRecord& r : state.resources().resources) {
+  for (const ir::ResourceRecord& r : snapshot.resources->resources) {
     std::string description = r.status == ir::ResourceStatus::Idle ? "idle" : "assigned";
     if (r.task_id) description += " to " + *r.task_id;
     vehicles.push_back({r.agent_id, {r.lat, r.lon, r.alt}, r.yaw, std::move(description)});

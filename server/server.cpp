@@ -2,12 +2,15 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <sys/resource.h>
 #include <sys/socket.h>
+#include <unistd.h>
 #include <fmt/format.h>
 #include <httplib.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cerrno>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -159,6 +162,7 @@ struct Server::Impl {
   const std::atomic<bool>& read_only;
   httplib::Server http;
   std::thread thread;
+  std::thread relay;  // SnapshotStore::relay_events
   std::atomic<bool> stopping{false};
   runtime::RplFolder folder;
   History history;
@@ -262,14 +266,13 @@ void Server::Impl::routes() {
     if (!authenticate(req, res)) return;
     auto s = snapshot(res);
     if (!s) return;
-    const runtime::CycleTimes& t = s->cycle_times;
+    const auto times = [](const runtime::CycleTimes& t) {
+      return nlohmann::json{
+          {"count", t.count}, {"p50", t.p50}, {"p99", t.p99}, {"max", t.max}, {"total", t.total}};
+    };
     const nlohmann::json body{{"cycle", s->cycle},
-                              {"cycle_seconds",
-                               {{"count", t.count},
-                                {"p50", t.p50},
-                                {"p99", t.p99},
-                                {"max", t.max},
-                                {"total", t.total}}}};
+                              {"cycle_seconds", times(s->cycle_times)},
+                              {"cycle_cpu_seconds", times(s->cycle_cpu_times)}};
     res.set_content(body.dump(), kJson);
   });
 
@@ -279,12 +282,13 @@ void Server::Impl::routes() {
              auto s = snapshot(res);
              if (!s) return;
              const std::string& which = req.matches[1].str();
-             const Documents& d = *s->documents;
-             const std::string& text = which == "controller" ? d.controller
-                                       : which == "tasks"    ? d.tasks
-                                       : which == "resources" ? d.resources
-                                                              : d.tokens;
-             res.set_content(text, "application/xml");
+             const Documents& d = s->documents;
+             const std::shared_ptr<const std::string>& text =
+                 which == "controller" ? d.controller
+                 : which == "tasks"    ? d.tasks
+                 : which == "resources" ? d.resources
+                                        : d.tokens;
+             res.set_content(text ? *text : std::string(), "application/xml");
            });
 
   http.Post("/api/v1/patches", [this](const httplib::Request& req, httplib::Response& res) {
@@ -620,7 +624,18 @@ bool Server::start(std::string& error) {
   }
   s.options.port = port_;
   raise_listen_backlog(port_);
-  s.thread = std::thread([&s] { s.http.listen_after_bind(); });
+  const int nice = s.options.nice;
+  s.thread = std::thread([&s, nice] {
+    // Linux keeps a nice value per thread and a new thread starts with its creator's:
+    // cpp-httplib makes its pool's threads inside listen_after_bind(), on this thread, so
+    // they all run at this one's. Raising one's own nice value needs no privilege.
+    const auto self = static_cast<id_t>(::gettid());
+    errno = 0;
+    const int current = ::getpriority(PRIO_PROCESS, self);
+    if (errno == 0 && nice > current) ::setpriority(PRIO_PROCESS, self, nice);
+    s.relay = std::thread([&s] { s.store.relay_events(s.stopping); });  // at the same nice value
+    s.http.listen_after_bind();
+  });
   // 0.11 has no wait_until_ready(): the listener is bound already; wait for the loop.
   for (int i = 0; i < 200 && !s.http.is_running(); ++i) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -638,6 +653,7 @@ void Server::stop() {
   impl_->store.wake_all();
   impl_->http.stop();
   impl_->thread.join();
+  if (impl_->relay.joinable()) impl_->relay.join();
 }
 
 }  // namespace csl::server

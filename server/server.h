@@ -24,6 +24,11 @@ struct ServerOptions {
   std::string host = "127.0.0.1";
   int port = 0;                                   // 0: any free port
   std::size_t threads = 64;                       // request threads; each SSE stream holds one
+  // The nice value of the server's threads (the listener and every request thread; not
+  // the engine's), unless they are nicer already: on a machine with few cores the
+  // Publisher cycle gets a core first when server threads want one too (docs/SERVER.md,
+  // "Threads").
+  int nice = 10;
   std::size_t max_body_bytes = std::size_t{1} << 20;  // a larger patch is refused: 413
   std::string rpl_dir;                            // where patches are submitted
   runtime::SyncMode sync = runtime::SyncMode::Full;

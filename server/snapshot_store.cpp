@@ -73,31 +73,34 @@ void SnapshotStore::published(const runtime::CycleView& view) {
   next->time = view.time;
   next->next_rpl = view.next_rpl;
   next->cycle_times = view.cycle_times;
-  {
-    std::lock_guard lock(snapshot_mutex_);
-    if (snapshot_) {
-      next->state = snapshot_->state;
-      next->documents = snapshot_->documents;
-    }
+  next->cycle_cpu_times = view.cycle_cpu_times;
+  next->documents = view.documents;  // the engine's immutable texts: shared, not copied
+  if (engine_snapshot_) {
+    next->state = engine_snapshot_->state;
+    next->resources = engine_snapshot_->resources;
   }
-  const bool changed = view.state_changed || view.resources_changed || !next->state;
-  if (changed) {
+  // Only what the cycle changed is copied; the rest is the previous snapshot's.
+  if (view.state_changed || !next->state) {
     next->state = std::make_shared<const runtime::CslState>(view.state);
-    next->documents = std::make_shared<const Documents>(
-        Documents{view.documents.controller, view.documents.tasks, view.documents.resources,
-                  view.documents.tokens});
   }
-  {
-    std::lock_guard lock(snapshot_mutex_);
-    snapshot_ = std::move(next);
+  if (view.resources_changed || !next->resources) {
+    next->resources = std::make_shared<const ir::ResourceState>(view.state.resources());
   }
+  engine_snapshot_ = next;
+  snapshot_.publish(std::move(next));
+  std::vector<Event> fresh;
   if (view.record != nullptr) {
     if (view.record->patch) record_patch(*view.record->patch);
     if (view.record->patch || !view.record->firings.empty() || !view.record->task_events.empty()) {
-      push_event("cycle", cycle_event(view).dump());
+      fresh.push_back(Event{0, "cycle", cycle_event(view).dump()});
     }
   }
-  if (view.resources_changed) record_positions(view.state.resources(), view.time);
+  if (view.resources_changed) {
+    if (auto vehicles = record_positions(view.state.resources(), view.time)) {
+      fresh.push_back(std::move(*vehicles));
+    }
+  }
+  if (!fresh.empty()) push_events(std::move(fresh));
 }
 
 void SnapshotStore::record_patch(const runtime::PatchRecord& record) {
@@ -111,10 +114,10 @@ void SnapshotStore::record_patch(const runtime::PatchRecord& record) {
   entry.time = record.time;
 }
 
-void SnapshotStore::record_positions(const ir::ResourceState& resources, double time) {
+std::optional<Event> SnapshotStore::record_positions(const ir::ResourceState& resources,
+                                                     double time) {
   nlohmann::json vehicles = nlohmann::json::array();
   {
-    std::lock_guard lock(events_mutex_);
     for (const ir::ResourceRecord& r : resources.resources) {
       Track& track = tracks_[r.agent_id];
       const bool first = track.vehicle.empty();
@@ -143,21 +146,52 @@ void SnapshotStore::record_positions(const ir::ResourceState& resources, double 
                           {"reported", track.reported}});
     }
   }
-  if (vehicles.empty()) return;
+  if (vehicles.empty()) return std::nullopt;
   const double now = steady_seconds();
-  if (now - last_vehicle_event_ < limits_.vehicle_event_seconds) return;
+  if (now - last_vehicle_event_ < limits_.vehicle_event_seconds) return std::nullopt;
   last_vehicle_event_ = now;
-  push_event("vehicles",
-             nlohmann::json{{"time", time}, {"vehicles", std::move(vehicles)}}.dump());
+  auto copy = std::make_shared<std::vector<Track>>();
+  for (const auto& [id, track] : tracks_) copy->push_back(track);
+  published_tracks_.publish(std::move(copy));
+  return Event{0, "vehicles",
+               nlohmann::json{{"time", time}, {"vehicles", std::move(vehicles)}}.dump()};
 }
 
-void SnapshotStore::push_event(std::string type, std::string data) {
-  {
-    std::lock_guard lock(events_mutex_);
-    events_.push_back(Event{next_event_id_++, std::move(type), std::move(data)});
-    while (events_.size() > limits_.events) events_.pop_front();
+void SnapshotStore::push_events(std::vector<Event> fresh) {
+  // The engine's thread alone publishes, so its last ring is the latest. The new ring
+  // shares every event of the old one (a pointer copy each), which stays as it was for
+  // the streams still reading it.
+  auto next = std::make_shared<EventRing>(*engine_events_);
+  for (Event& e : fresh) {
+    e.id = next->next_id++;
+    next->events.push_back(std::make_shared<const Event>(std::move(e)));
   }
-  events_changed_.notify_all();
+  if (next->events.size() > limits_.events) {
+    next->events.erase(next->events.begin(),
+                       next->events.begin() + static_cast<std::ptrdiff_t>(next->events.size() - limits_.events));
+  }
+  engine_events_ = next;
+  events_.publish(std::move(next));
+  if (relayed_.load(std::memory_order_acquire)) {
+    published_.notify_all();  // one thread to wake
+  } else {
+    events_changed_.notify_all();
+  }
+}
+
+void SnapshotStore::relay_events(const std::atomic<bool>& stop) {
+  relayed_.store(true, std::memory_order_release);
+  std::uint32_t seen = published_.value();
+  while (!stop.load()) {
+    published_.wait(seen, std::chrono::milliseconds(200));
+    const std::uint32_t now = published_.value();
+    if (now != seen) {
+      seen = now;
+      events_changed_.notify_all();
+    }
+  }
+  relayed_.store(false, std::memory_order_release);
+  events_changed_.notify_all();  // an event the engine published as the relay stopped
 }
 
 std::string SnapshotStore::author_of(std::int64_t number) {
@@ -215,10 +249,7 @@ void SnapshotStore::log_author(std::int64_t number, const std::string& author) {
   ::close(fd);
 }
 
-std::shared_ptr<const Snapshot> SnapshotStore::latest() const {
-  std::lock_guard lock(snapshot_mutex_);
-  return snapshot_;
-}
+std::shared_ptr<const Snapshot> SnapshotStore::latest() const { return snapshot_.latest(); }
 
 std::vector<PatchEntry> SnapshotStore::patches() const {
   std::lock_guard lock(ledger_mutex_);
@@ -235,35 +266,37 @@ std::optional<PatchEntry> SnapshotStore::patch(std::int64_t number) const {
 }
 
 std::optional<std::vector<Event>> SnapshotStore::events_after(std::int64_t last_id) const {
-  std::lock_guard lock(events_mutex_);
+  std::shared_ptr<const EventRing> ring = events_.latest();
+  if (!ring) ring = std::make_shared<const EventRing>();  // nothing published yet
   std::vector<Event> out;
   // An id this process never gave (from before a restart: ids start at 1 again) is as
   // unknown as one that left the ring.
-  if (last_id >= next_event_id_) return std::nullopt;
-  if (last_id + 1 == next_event_id_) return out;
-  if (events_.empty() || events_.front().id > last_id + 1) return std::nullopt;
-  for (const Event& e : events_) {
-    if (e.id > last_id) out.push_back(e);
+  if (last_id >= ring->next_id) return std::nullopt;
+  if (last_id + 1 == ring->next_id) return out;
+  const std::int64_t first = ring->next_id - static_cast<std::int64_t>(ring->events.size());
+  if (ring->events.empty() || first > last_id + 1) return std::nullopt;
+  for (auto i = static_cast<std::size_t>(last_id + 1 - first); i < ring->events.size(); ++i) {
+    out.push_back(*ring->events[i]);
   }
   return out;
 }
 
 void SnapshotStore::wait_for_event(std::int64_t last_id, int timeout_ms) const {
-  std::unique_lock lock(events_mutex_);
-  events_changed_.wait_for(lock, std::chrono::milliseconds(timeout_ms),
-                           [&] { return next_event_id_ - 1 > last_id; });
+  // The counter is read before the ring: an event published in between changes it, and
+  // the wait returns at once.
+  const std::uint32_t seen = events_changed_.value();
+  if (last_event_id() > last_id) return;
+  events_changed_.wait(seen, std::chrono::milliseconds(timeout_ms));
 }
 
 std::int64_t SnapshotStore::last_event_id() const {
-  std::lock_guard lock(events_mutex_);
-  return next_event_id_ - 1;
+  const std::shared_ptr<const EventRing> ring = events_.latest();
+  return ring ? ring->next_id - 1 : 0;
 }
 
 std::vector<SnapshotStore::Track> SnapshotStore::tracks() const {
-  std::lock_guard lock(events_mutex_);
-  std::vector<Track> out;
-  for (const auto& [id, track] : tracks_) out.push_back(track);
-  return out;
+  const std::shared_ptr<const std::vector<Track>> tracks = published_tracks_.latest();
+  return tracks ? *tracks : std::vector<Track>();
 }
 
 }  // namespace csl::server

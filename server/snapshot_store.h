@@ -1,12 +1,19 @@
 #pragma once
 // What the operator server knows of the run: the engine publishes into it once per cycle
 // (runtime/engine/state_observer.h) and request threads read from it. Every reader gets
-// an immutable Snapshot (a shared_ptr swapped under a mutex), so no client, slow or hung,
-// can hold a Publisher cycle up: the engine's side copies what changed and returns.
+// an immutable Snapshot (a shared_ptr swapped under a mutex held for nothing else), so no
+// client, slow or hung, can hold a Publisher cycle up: the engine's side copies what
+// changed and returns. A snapshot shares every piece the cycle did not change with the
+// one before it: the state is copied only in a cycle that changed the controller, tasks
+// or tokens, the Resource_State only when one came in, and the four documents are the
+// engine's own immutable texts (outputs.h), never copied.
 //
-// Beside the snapshot it keeps, bounded: the event ring the SSE stream replays from,
-// each vehicle's recent track (for fleet.kml), and the ledger of patches submitted
-// through the server (author, submission time, outcome).
+// Beside the snapshot it keeps, bounded: the event ring the SSE stream replays from (also
+// immutable and handed over the same way, streams woken by a ChangeSignal, so the engine
+// never waits for a stream), each vehicle's recent track (for fleet.kml; handed over with
+// each vehicles event), and the ledger of patches submitted through the server (author,
+// submission time, outcome).
+#include <atomic>
 #include <condition_variable>
 #include <cstdint>
 #include <deque>
@@ -19,20 +26,26 @@
 
 #include "runtime/core/csl_state.h"
 #include "runtime/engine/state_observer.h"
+#include "server/change_signal.h"
+#include "server/published.h"
 
 namespace csl::server {
 
-struct Documents {
-  std::string controller, tasks, resources, tokens;  // canonical XML, as in --out
-};
+// Canonical XML, as in --out: the engine's texts, shared (never null in a published
+// snapshot).
+using Documents = runtime::DocumentTexts;
 
 struct Snapshot {
   std::int64_t cycle = -1;
   double time = 0;
   std::int64_t next_rpl = 1;
-  std::shared_ptr<const runtime::CslState> state;  // shared while nothing changes
-  std::shared_ptr<const Documents> documents;
+  // The controller, tasks and tokens; shared while they do not change. Its resources()
+  // are those of the last cycle that changed the state: read `resources` instead.
+  std::shared_ptr<const runtime::CslState> state;
+  std::shared_ptr<const ir::ResourceState> resources;  // the latest Resource_State
+  Documents documents;
   runtime::CycleTimes cycle_times;  // the engine's cycles so far (GET /api/v1/metrics)
+  runtime::CycleTimes cycle_cpu_times;  // the CPU time its thread used in them
 };
 
 struct TrackPoint {
@@ -115,8 +128,16 @@ class SnapshotStore final : public runtime::StateObserver {
   // Waits until an event after `last_id` exists or `timeout_ms` passed.
   void wait_for_event(std::int64_t last_id, int timeout_ms) const;
   [[nodiscard]] std::int64_t last_event_id() const;
-  // Wakes every waiting stream (at shutdown).
-  void wake_all() const { events_changed_.notify_all(); }
+  // Wakes every waiting stream (at shutdown) and the relay.
+  void wake_all() {
+    published_.notify_all();
+    events_changed_.notify_all();
+  }
+  // Run by one server thread until `stop`: wakes the streams for the engine, which then
+  // wakes only this thread when it publishes events. Waking hundreds of stream threads
+  // from the engine's thread got it preempted by them in the middle of its cycle (on two
+  // cores); without a relay running the engine wakes the streams itself.
+  void relay_events(const std::atomic<bool>& stop);
 
   struct Track {
     std::string vehicle;
@@ -127,14 +148,22 @@ class SnapshotStore final : public runtime::StateObserver {
   [[nodiscard]] std::vector<Track> tracks() const;
 
  private:
-  void push_event(std::string type, std::string data);
+  // The events kept for replay, immutable once published: ids consecutive, the last
+  // next_id - 1.
+  struct EventRing {
+    std::vector<std::shared_ptr<const Event>> events;
+    std::int64_t next_id = 1;
+  };
+  // Publishes a ring with `fresh` appended (their ids given here) and wakes the streams.
+  void push_events(std::vector<Event> fresh);
   void record_patch(const runtime::PatchRecord& record);
-  void record_positions(const ir::ResourceState& resources, double time);
+  // Updates the tracks; the vehicles event to send, if one is due.
+  std::optional<Event> record_positions(const ir::ResourceState& resources, double time);
   void log_author(std::int64_t number, const std::string& author);
 
   StoreLimits limits_;
-  mutable std::mutex snapshot_mutex_;
-  std::shared_ptr<const Snapshot> snapshot_;
+  Published<Snapshot> snapshot_;
+  std::shared_ptr<const Snapshot> engine_snapshot_;  // the engine's thread's last one
 
   std::mutex submit_mutex_;  // one submission at a time (held across its write and fsync)
   mutable std::mutex ledger_mutex_;  // the ledger below; never held across a write or fsync
@@ -144,11 +173,14 @@ class SnapshotStore final : public runtime::StateObserver {
   std::string authors_path_;
   std::map<std::int64_t, std::string> logged_authors_;  // from earlier runs
 
-  mutable std::mutex events_mutex_;
-  mutable std::condition_variable events_changed_;
-  std::deque<Event> events_;
-  std::int64_t next_event_id_ = 1;
+  Published<EventRing> events_;
+  std::shared_ptr<const EventRing> engine_events_ = std::make_shared<const EventRing>();
+  ChangeSignal events_changed_;  // the streams wait on it
+  ChangeSignal published_;       // the relay waits on it
+  std::atomic<bool> relayed_{false};
+  // The engine's thread's alone; a copy is published with each vehicles event.
   std::map<std::string, Track> tracks_;
+  Published<std::vector<Track>> published_tracks_;
   std::map<std::string, ir::ResourceRecord> last_records_;  // each vehicle's last report
   double last_vehicle_event_ = -1e300;  // steady-clock seconds
 };

@@ -95,7 +95,7 @@ std::string state_json(const Snapshot& snapshot) {
          {"cycle", snapshot.cycle},
          {"next_rpl", snapshot.next_rpl},
          {"tasks", tasks_json(state, snapshot.time)},
-         {"resources", resources_json(state.resources())},
+         {"resources", resources_json(*snapshot.resources)},
          {"tokens", tokens_json(state)},
          {"controller", controller_json(state.net())}};
   return j.dump();

@@ -1,11 +1,18 @@
 #!/usr/bin/env bash
 # The engine's cycle time with and without the operator server's load (docs/PERFORMANCE.md,
-# issue 12): three runs of the same `cslrun --sim --serve` for S seconds each: idle; with
-# N SSE clients and P polling clients (GET /api/v1/state once a second each) and no
-# patches; and with those clients and R patch submissions per second
-# (bench/server/sse_load.js). Each prints the engine's cycle p50/p99/max from GET
-# /api/v1/metrics. Not a test. The environment variable CSLRUN_EXTRA is added to each
-# cslrun command line (e.g. CSLRUN_EXTRA=--no-pre-patch-check).
+# issue 12): runs of the same `cslrun --sim --serve` for S seconds each, chosen by the
+# environment variable RUNS (default "idle clients loaded folder"):
+#   idle     no client;
+#   clients  N SSE clients and P polling clients (GET /api/v1/state once a second each),
+#            no patches;
+#   loaded   those clients and R patch submissions per second through the server
+#            (bench/server/sse_load.js);
+#   folder   no client, the same R patches per second written into the RPL folder
+#            (sse_load.js with RPL_DIR): against "loaded", what the server and its
+#            clients cost the cycles that apply patches.
+# Each prints the engine's cycle wall-clock and CPU p50/p99/max from GET /api/v1/metrics
+# and `uptime`. Not a test. The environment variable CSLRUN_EXTRA is added to each cslrun
+# command line (e.g. CSLRUN_EXTRA=--no-pre-patch-check).
 #   bench/server/cycle_load.sh CSLRUN [SECONDS=60] [CLIENTS=200] [RATE=20] [PERIOD=0.25] [POLLERS=20]
 set -euo pipefail
 cslrun=$1
@@ -40,21 +47,32 @@ stop_server() {
   pid=
 }
 
-start_server idle
-sleep "$seconds"
-echo "without load ($seconds s, period $period s): $(curl -s -H "Authorization: Bearer $token" "$base/api/v1/metrics")"
-stop_server
-
 metrics() { curl -s -H "Authorization: Bearer $token" "$base/api/v1/metrics"; }
-load() {  # load NAME RATE
-  start_server "$1"
-  node "$src/bench/server/sse_load.js" "$base" "$token" "$pid" "$clients" "$2" "$seconds" "$pollers" \
-    > "$work/$1.json"
-  echo "with $clients SSE clients, $pollers polling clients and $2 patches/s ($seconds s): $(metrics)"
-  grep -E '"(accepted|applied|applied_in_submission_order|journaled_exactly_once|clients_without_events|polls_answered|polls_failed|rss_kib|threads)"' \
+summary() {  # summary NAME: the load run's outcome
+  grep -E '"(accepted|applied|applied_in_submission_order|journaled_exactly_once|clients_without_events|polls_answered|polls_failed|rss_kib|threads|p50|p99|max)"' \
     "$work/$1.json" | tr -d ' \n'
   echo
+}
+load() {  # load NAME CLIENTS POLLERS RATE [RPL_DIR]
+  start_server "$1"
+  RPL_DIR=${5:-} node "$src/bench/server/sse_load.js" "$base" "$token" "$pid" "$2" "$4" "$seconds" "$3" \
+    > "$work/$1.json"
+  echo "$1: $2 SSE clients, $3 polling clients, $4 patches/s${5:+ into the RPL folder} ($seconds s, period $period s): $(metrics)"
+  summary "$1"
+  echo "  $(uptime)"
   stop_server
 }
-load clients 0
-if (( $(awk "BEGIN{print ($rate > 0)}") )); then load loaded "$rate"; fi  # RATE 0: the first two runs only
+for run in ${RUNS:-idle clients loaded folder}; do
+  case $run in
+    idle)
+      start_server idle
+      sleep "$seconds"
+      echo "idle: no client ($seconds s, period $period s): $(metrics)"
+      echo "  $(uptime)"
+      stop_server ;;
+    clients) load clients "$clients" "$pollers" 0 ;;  # RATE 0: loaded and folder are skipped
+    loaded) (( $(awk "BEGIN{print ($rate > 0)}") )) && load loaded "$clients" "$pollers" "$rate" ;;
+    folder) (( $(awk "BEGIN{print ($rate > 0)}") )) && load folder 0 0 "$rate" "$work/folder/rpl" ;;
+    *) echo "cycle_load.sh: unknown run '$run' (idle, clients, loaded, folder)" >&2; exit 2 ;;
+  esac
+done

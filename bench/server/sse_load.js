@@ -8,9 +8,15 @@
 // engine's own cycle times (GET /api/v1/metrics). Not a test: figures go into
 // docs/PERFORMANCE.md.
 //   node bench/server/sse_load.js BASE_URL TOKEN PID [CLIENTS=200] [RATE=20] [SECONDS=60] [POLLERS=0]
+// With RPL_DIR=DIR in the environment the patches are not POSTed: each is written into
+// that (fresh) RPL folder as N.xml, N = 1, 2, ... (N.xml.tmp renamed, as docs/ENGINE.md
+// asks of writers), the same patch in XML, so that a run without clients submits the same
+// load the server would; its submit-to-applied times are not known (null).
 'use strict';
 const http = require('http');
 const fs = require('fs');
+const path = require('path');
+const rplDir = process.env.RPL_DIR || '';
 const [base, token, pid] = process.argv.slice(2, 5);
 const clients = Number(process.argv[5] || 200);
 const rate = Number(process.argv[6] || 20);
@@ -33,6 +39,13 @@ function request(method, path, body, type) {
     if (body !== undefined) req.write(body);
     req.end();
   });
+}
+
+// The XML the server writes for the text patch above (frontend::write_xml).
+function folderPatch(i) {
+  return `<?xml version="1.0" encoding="UTF-8"?>\n<RPL>\n  <ADD_ACTION>\n    <MISSION mid="L${i}">\n` +
+    `      <TRAVEL DIMENSION="0" REFERENCE="INERTIAL">\n        <POINT LAT="35.7" LON="-120.7"/>\n` +
+    `      </TRAVEL>\n    </MISSION>\n  </ADD_ACTION>\n</RPL>\n`;
 }
 
 const received = new Array(clients).fill(0);
@@ -81,6 +94,14 @@ async function poll(i) {
     const due = start + (i * 1000) / rate;
     const wait = due - Date.now();
     if (wait > 0) await new Promise((r) => setTimeout(r, wait));
+    if (rplDir) {
+      const number = i + 1;
+      const file = path.join(rplDir, `${number}.xml`);
+      fs.writeFileSync(`${file}.tmp`, folderPatch(i));
+      fs.renameSync(`${file}.tmp`, file);
+      accepted.push(number);
+      continue;
+    }
     const patch = `rpl {\n  add mission L${i} = visit point (35.7, -120.7);\n}\n`;
     const r = await request('POST', '/api/v1/patches', patch, 'text/plain');
     if (r.status === 202) accepted.push(JSON.parse(r.body).number);
@@ -93,7 +114,9 @@ async function poll(i) {
   let list = [];
   for (let waited = 0; waited < 120000; waited += 500) {
     list = JSON.parse((await request('GET', '/api/v1/patches')).body).patches;
-    if (!list.some((p) => p.status === 'pending')) break;
+    // A file written into the folder is listed only once the engine has taken it.
+    const taken = new Set(list.filter((p) => p.status !== 'pending').map((p) => p.number));
+    if (!list.some((p) => p.status === 'pending') && accepted.every((n) => taken.has(n))) break;
     await new Promise((r) => setTimeout(r, 500));
   }
   const byNumber = new Map(list.map((p) => [p.number, p]));
@@ -105,10 +128,10 @@ async function poll(i) {
     ++applied;
     if (p.cycle < lastCycle) ordered = false;
     lastCycle = p.cycle;
-    latencies.push(p.time - p.submitted);
+    if (!rplDir) latencies.push(p.time - p.submitted);
   }
   latencies.sort((a, b) => a - b);
-  const q = (f) => latencies[Math.min(latencies.length - 1, Math.floor(f * latencies.length))];
+  const q = (f) => latencies.length === 0 ? null : latencies[Math.min(latencies.length - 1, Math.floor(f * latencies.length))];
   const history = JSON.parse((await request('GET', '/api/v1/history')).body);
   const journaled = new Map();
   for (const p of history.patches) journaled.set(p.number, (journaled.get(p.number) || 0) + 1);
@@ -118,10 +141,11 @@ async function poll(i) {
   console.log(JSON.stringify({
     clients, rate, seconds, submitted: total, accepted: accepted.length, refused, applied,
     applied_in_submission_order: ordered, journaled_exactly_once: once,
-    submit_to_applied_run_seconds: { p50: q(0.5), p99: q(0.99), max: latencies[latencies.length - 1] },
+    submit_to_applied_run_seconds: { p50: q(0.5), p99: q(0.99), max: q(1) },
     clients_without_events: silent, pollers, polls_answered: polls, polls_failed: pollsFailed,
     server_during_load: during,
     engine_cycle_seconds: metrics.cycle_seconds,
+    engine_cycle_cpu_seconds: metrics.cycle_cpu_seconds,
   }, null, 2));
   for (const s of streams) s.destroy();
   agent.destroy();

@@ -17,6 +17,7 @@ namespace csl::driver {
 constexpr double kMinSpeed = 0.01;
 constexpr double kMaxSpeed = 1000;
 constexpr std::uint64_t kMaxServeThreads = 4096;
+constexpr int kMaxNice = 19;  // Linux's lowest priority
 constexpr std::uint64_t kMaxBodyBytes = std::uint64_t{64} << 20;
 constexpr std::uint64_t kMaxHistoryRows = 10000000;
 constexpr std::uint64_t kMinEvents = 16;
@@ -38,6 +39,11 @@ void add_serve_options(CLI::App& app, ServeOptions& o) {
                  "The server's request threads; each open event stream holds one")
       ->default_val(64)
       ->check(CLI::Range(std::uint64_t{2}, kMaxServeThreads));
+  app.add_option("--serve-nice", o.nice,
+                 "The nice value of the server's threads (the engine's thread keeps the "
+                 "process's): 0 to 19, higher yields the cores to the Publisher cycle sooner")
+      ->default_val(10)
+      ->check(CLI::Range(0, kMaxNice));
   app.add_option("--serve-max-body", o.max_body_bytes,
                  "The largest patch the server takes, in bytes (larger: 413)")
       ->default_val(std::size_t{1} << 20)
@@ -107,6 +113,7 @@ RunningServer start_server(const ServeOptions& o, server::SnapshotStore& store,
   options.host = o.host;
   options.port = o.port;
   options.threads = o.threads;
+  options.nice = o.nice;
   options.max_body_bytes = o.max_body_bytes;
   options.rpl_dir = engine.rpl_dir;
   options.signals = o.signals;

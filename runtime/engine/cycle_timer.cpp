@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <time.h>
+
 #include <algorithm>
 #include <bit>
 #include <cmath>
@@ -57,6 +59,12 @@ CycleTimes CycleTimer::summary() const {
   out.max = static_cast<double>(max_ns_) * 1e-9;
   out.total = static_cast<double>(total_ns_) * 1e-9;
   return out;
+}
+
+std::chrono::nanoseconds thread_cpu_time() {
+  timespec ts{};
+  if (clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts) != 0) return std::chrono::nanoseconds{0};
+  return std::chrono::seconds{ts.tv_sec} + std::chrono::nanoseconds{ts.tv_nsec};
 }
 
 std::string format_cycle_times(const CycleTimes& times) {

@@ -20,6 +20,11 @@ struct CycleTimes {
 // "cycle time p50 0.21 ms, p99 0.35 ms, max 1.20 ms (400 cycles)"
 std::string format_cycle_times(const CycleTimes& times);
 
+// The CPU time the calling thread has used (CLOCK_THREAD_CPUTIME_ID). A cycle's CPU time
+// beside its wall-clock time tells work from waiting: a cycle whose wall time is far above
+// its CPU time was descheduled (other threads or processes had the cores) or blocked.
+std::chrono::nanoseconds thread_cpu_time();
+
 class CycleTimer {
  public:
   void record(std::chrono::nanoseconds duration);

@@ -16,6 +16,7 @@ namespace csl::runtime {
 
 bool Engine::run_cycle(std::string& error) {
   const auto started = std::chrono::steady_clock::now();
+  const auto cpu_started = thread_cpu_time();
   const std::int64_t k = next_cycle_;
   const double now = cycle_time(k, config_.period);
   CycleRecord record;
@@ -100,6 +101,7 @@ bool Engine::run_cycle(std::string& error) {
   if (!outputs_.refresh(state_, now, changes, error)) return false;
   notify(&record, changes);
   cycle_timer_.record(std::chrono::steady_clock::now() - started);
+  cycle_cpu_timer_.record(thread_cpu_time() - cpu_started);
   return true;
 }
 
@@ -146,7 +148,8 @@ void Engine::notify(const CycleRecord* record, OutputChanges changes) {
                  {outputs_.controller_text(), outputs_.tasks_text(), outputs_.resources_text(),
                   outputs_.tokens_text()},
                  next_rpl_,
-                 cycle_timer_.summary()};
+                 cycle_timer_.summary(),
+                 cycle_cpu_timer_.summary()};
   config_.observer->published(view);
 }
 

@@ -124,6 +124,8 @@ class Engine {
   // How long this process's cycles took, each from its start to after the observer
   // returned (cycle_timer.h).
   [[nodiscard]] CycleTimes cycle_times() const { return cycle_timer_.summary(); }
+  // The CPU time the engine's thread used in those cycles (same histogram).
+  [[nodiscard]] CycleTimes cycle_cpu_times() const { return cycle_cpu_timer_.summary(); }
 
  private:
   Engine(const EngineConfig& config, CcsPort& port, FileWriter& writer);
@@ -157,6 +159,7 @@ class Engine {
   EngineStatus status_;
   bool next_file_absent_ = false;
   CycleTimer cycle_timer_;
+  CycleTimer cycle_cpu_timer_;
 };
 
 }  // namespace csl::runtime

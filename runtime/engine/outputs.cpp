@@ -12,15 +12,14 @@ std::string OutputWriter::path_of(const char* name) const {
   return (std::filesystem::path(dir_) / name).string();
 }
 
-bool OutputWriter::put(const char* name, std::string text, std::string& last,
-                       std::string& error) {
-  if (text == last) return true;
+bool OutputWriter::put(const char* name, std::string text, Text& last, std::string& error) {
+  if (text == *last) return true;
   WriteResult result = writer_.write_atomic(path_of(name), text);
   if (!result.ok) {
     error = result.error;
     return false;
   }
-  last = std::move(text);
+  last = std::make_shared<const std::string>(std::move(text));
   return true;
 }
 

@@ -3,7 +3,9 @@
 // (atomic_file.h): controller.xml (the running controller, as MCL), tasks.xml
 // (Task_State), resources.xml (Resource_State), tokens.xml (Token_State).
 // refresh() renders the documents whose inputs changed in the cycle and rewrites a file
-// only when its text differs from what it holds.
+// only when its text differs from what it holds. Each text is kept immutable behind a
+// shared_ptr, so the operator server's snapshot shares it instead of copying it.
+#include <memory>
 #include <string>
 
 #include "runtime/core/csl_state.h"
@@ -29,18 +31,21 @@ class OutputWriter {
   }
 
   [[nodiscard]] std::string path_of(const char* name) const;
-  // What each file holds now.
-  [[nodiscard]] const std::string& controller_text() const { return controller_; }
-  [[nodiscard]] const std::string& tasks_text() const { return tasks_; }
-  [[nodiscard]] const std::string& resources_text() const { return resources_; }
-  [[nodiscard]] const std::string& tokens_text() const { return tokens_; }
+  // What each file holds now (never null; a text that changes is a new string, the old
+  // one stays as it was for whoever shares it).
+  using Text = std::shared_ptr<const std::string>;
+  [[nodiscard]] const Text& controller_text() const { return controller_; }
+  [[nodiscard]] const Text& tasks_text() const { return tasks_; }
+  [[nodiscard]] const Text& resources_text() const { return resources_; }
+  [[nodiscard]] const Text& tokens_text() const { return tokens_; }
 
  private:
-  bool put(const char* name, std::string text, std::string& last, std::string& error);
+  bool put(const char* name, std::string text, Text& last, std::string& error);
 
   std::string dir_;
   FileWriter& writer_;
-  std::string controller_, tasks_, resources_, tokens_;  // what each file holds
+  Text controller_ = empty(), tasks_ = empty(), resources_ = empty(), tokens_ = empty();
+  static Text empty() { return std::make_shared<const std::string>(); }
 };
 
 }  // namespace csl::runtime

@@ -5,6 +5,7 @@
 // snapshot and returns, so readers never hold the engine up. cslrun wires the two
 // together; without an observer nothing is published.
 #include <cstdint>
+#include <memory>
 #include <string>
 
 #include "runtime/core/csl_state.h"
@@ -14,11 +15,9 @@
 namespace csl::runtime {
 
 // The output documents as the engine last rendered them (outputs.h), canonical XML.
+// Immutable and shared: an observer keeps the pointers, it need not copy the texts.
 struct DocumentTexts {
-  const std::string& controller;
-  const std::string& tasks;
-  const std::string& resources;
-  const std::string& tokens;
+  std::shared_ptr<const std::string> controller, tasks, resources, tokens;
 };
 
 struct CycleView {
@@ -31,6 +30,7 @@ struct CycleView {
   DocumentTexts documents;
   std::int64_t next_rpl = 1;
   CycleTimes cycle_times;  // the cycles before this one (cycle_timer.h)
+  CycleTimes cycle_cpu_times;  // the CPU time the engine's thread used in them
 };
 
 class StateObserver {

@@ -55,6 +55,12 @@ TEST_F(PublisherCycle, EveryCycleIsTimed) {
   EXPECT_GT(t.max, 0);
   EXPECT_LE(t.p50, t.max);
   EXPECT_LE(t.p99, t.max);
+  const CycleTimes cpu = engine_->cycle_cpu_times();
+  EXPECT_EQ(cpu.count, 5) << "every cycle's CPU time is recorded too";
+  EXPECT_GT(cpu.total, 0);
+  // The thread cannot use more CPU than the wall-clock time passed (1 ms of slack for
+  // the two clocks' granularity).
+  EXPECT_LE(cpu.total, t.total + 1e-3);
 }
 
 TEST_F(PublisherCycle, AtMostOneFilePerCycle) {

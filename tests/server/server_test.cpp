@@ -5,9 +5,15 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sys/resource.h>
+#include <unistd.h>
+
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <future>
+#include <sstream>
+#include <thread>
 
 #include "frontend/load.h"
 #include "runtime/core/state_editor.h"
@@ -176,6 +182,94 @@ TEST(SnapshotStore, HasASnapshotFromStartUpAndOneEveryCycle) {
   EXPECT_EQ(first->cycle, -1) << "a published snapshot changed";
 }
 
+TEST(SnapshotStore, ACycleThatChangedTheStateLeavesTheSnapshotsBeforeItAsTheyWere) {
+  ObservedEngine e;
+  auto before = e.store.latest();
+  runtime::testing::publish_rpl(e.tmp / "rpl", 1, runtime::testing::rpl({runtime::testing::add_visit("M")}));
+  e.cycle();
+  auto after = e.store.latest();
+  EXPECT_NE(after->state, before->state) << "the cycle changed the state: a new copy";
+  EXPECT_TRUE(after->state->net().find_mission("M").valid());
+  EXPECT_FALSE(before->state->net().find_mission("M").valid()) << "an old snapshot changed";
+  EXPECT_NE(after->documents.controller, before->documents.controller);
+  EXPECT_EQ(before->documents.controller->find("mid=\"M\""), std::string::npos)
+      << "an old snapshot's controller.xml changed";
+  EXPECT_NE(after->documents.controller->find("mid=\"M\""), std::string::npos);
+}
+
+TEST(SnapshotStore, SharesTheEnginesDocumentsInsteadOfCopyingThem) {
+  ObservedEngine e;
+  auto first = e.store.latest();
+  ASSERT_TRUE(first->documents.controller);
+  runtime::testing::publish_rpl(e.tmp / "rpl", 1, runtime::testing::rpl({runtime::testing::add_visit("M")}));
+  e.cycle();
+  e.cycle();  // idle
+  auto a = e.store.latest();
+  e.cycle();  // idle
+  auto b = e.store.latest();
+  EXPECT_EQ(a->documents.controller.get(), b->documents.controller.get())
+      << "an idle cycle made a new controller text";
+  EXPECT_EQ(a->documents.tasks.get(), b->documents.tasks.get());
+  EXPECT_EQ(a->state, b->state);
+}
+
+TEST(SnapshotStore, ACycleThatOnlyMovedTheVehiclesSharesTheStateAndCopiesTheResources) {
+  SnapshotStore store{StoreLimits{16, 8, 0}};
+  runtime::CslState state;
+  const auto publish = [&](double time, bool state_changed, double lat) {
+    ir::ResourceRecord r;
+    r.agent_id = "uav1";
+    r.lat = lat;
+    runtime::StateEditor(state, nullptr).set_resources(ir::ResourceState{"fleet", time, {r}});
+    runtime::CycleView view{static_cast<std::int64_t>(time * 4), time, state, state_changed, true,
+                            nullptr, runtime::DocumentTexts{}, 1, {}, {}};
+    store.published(view);
+    return store.latest();
+  };
+  auto first = publish(0, true, 1);
+  auto moved = publish(0.25, false, 2);
+  EXPECT_EQ(moved->state, first->state) << "the state was copied for a Resource_State alone";
+  EXPECT_NE(moved->resources, first->resources);
+  EXPECT_EQ(moved->resources->resources.at(0).lat, 2);
+  EXPECT_EQ(first->resources->resources.at(0).lat, 1) << "an old snapshot's resources changed";
+  auto changed = publish(0.5, true, 3);
+  EXPECT_NE(changed->state, moved->state);
+}
+
+TEST(SnapshotStore, AStreamWaitingForAnEventWakesWhenTheEnginePublishesOne) {
+  SnapshotStore store{StoreLimits{16, 8, 0}};
+  runtime::CslState state;
+  const std::int64_t last = store.last_event_id();
+  auto waiter = std::async(std::launch::async, [&] {
+    const auto start = std::chrono::steady_clock::now();
+    while (store.last_event_id() == last) store.wait_for_event(last, 20000);
+    return std::chrono::steady_clock::now() - start;
+  });
+  std::this_thread::sleep_for(std::chrono::milliseconds(50));  // most likely waiting by now
+  ir::ResourceRecord r;
+  r.agent_id = "uav1";
+  runtime::StateEditor(state, nullptr).set_resources(ir::ResourceState{"fleet", 0, {r}});
+  store.published(runtime::CycleView{0, 0, state, false, true, nullptr, runtime::DocumentTexts{}, 1,
+                                     {}, {}});
+  ASSERT_EQ(waiter.wait_for(std::chrono::seconds(10)), std::future_status::ready)
+      << "the stream was not woken";
+  EXPECT_LT(waiter.get(), std::chrono::seconds(10));
+  EXPECT_EQ(store.last_event_id(), last + 1);
+}
+
+TEST(ChangeSignal, AWaitReturnsAtOnceWhenTheValueItReadHasChangedAndTimesOutOtherwise) {
+  ChangeSignal signal;
+  const std::uint32_t seen = signal.value();
+  signal.notify_all();
+  const auto start = std::chrono::steady_clock::now();
+  signal.wait(seen, std::chrono::milliseconds(20000));  // a missed change would wait 20 s
+  EXPECT_LT(std::chrono::steady_clock::now() - start, std::chrono::seconds(10));
+  const auto quiet = std::chrono::steady_clock::now();
+  signal.wait(signal.value(), std::chrono::milliseconds(30));
+  EXPECT_GE(std::chrono::steady_clock::now() - quiet, std::chrono::milliseconds(25))
+      << "returned before its timeout with nothing changed";
+}
+
 TEST(SnapshotStore, JournalsThePatchAuthorAndReportsTheOutcome) {
   ObservedEngine e;
   runtime::RplFolder folder(e.tmp / "rpl");
@@ -297,9 +391,8 @@ TEST(SnapshotStore, ReplaysEventsAfterAnIdAndAsksForAResyncOnceTheyAreGone) {
 void publish_positions(SnapshotStore& store, runtime::CslState& state, double time,
                        std::vector<ir::ResourceRecord> records) {
   runtime::StateEditor(state, nullptr).set_resources(ir::ResourceState{"fleet", time, std::move(records)});
-  const std::string none;
   runtime::CycleView view{static_cast<std::int64_t>(time * 4), time, state, false, true, nullptr,
-                          runtime::DocumentTexts{none, none, none, none}, 1, {}};
+                          runtime::DocumentTexts{}, 1, {}, {}};
   store.published(view);
 }
 
@@ -383,7 +476,50 @@ TEST(Server, ServesTheEnginesCycleTimes) {
   EXPECT_EQ(body["cycle_seconds"]["count"], 2);
   EXPECT_GT(body["cycle_seconds"]["max"].get<double>(), 0);
   EXPECT_LE(body["cycle_seconds"]["p99"].get<double>(), body["cycle_seconds"]["max"].get<double>());
+  EXPECT_EQ(body["cycle_cpu_seconds"]["count"], 2) << "the CPU time of the same cycles";
+  EXPECT_LE(body["cycle_cpu_seconds"]["total"].get<double>(),
+            body["cycle_seconds"]["total"].get<double>() + 1e-3);
   EXPECT_EQ(c.Get("/api/v1/metrics")->status, 401);
+}
+
+// The nice value of each of this process's threads (/proc/self/task/TID/stat, field 19).
+std::vector<int> thread_nice_values() {
+  std::vector<int> out;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
+    std::ifstream in(task.path() / "stat");
+    std::string stat((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    const std::size_t paren = stat.rfind(')');  // the command may hold spaces
+    if (paren == std::string::npos) continue;
+    std::istringstream fields(stat.substr(paren + 2));
+    std::string field;
+    for (int i = 3; i <= 19 && fields >> field; ++i) {
+      if (i == 19) out.push_back(std::stoi(field));
+    }
+  }
+  return out;
+}
+
+TEST(Server, RunsItsThreadsAtTheNiceValueItWasGivenAndLeavesTheEnginesAlone) {
+  ObservedEngine e;
+  ServerOptions options;
+  options.rpl_dir = e.tmp / "rpl";
+  options.threads = 3;
+  options.nice = 7;
+  options.sync = runtime::SyncMode::None;
+  const int own = ::getpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()));
+  Server server(options, Users::single_admin("t"), e.store);
+  std::string error;
+  ASSERT_TRUE(server.start(error)) << error;
+  httplib::Client c("127.0.0.1", server.port());
+  c.set_read_timeout(5);
+  auto r = c.Get("/api/v1/state", {{"Authorization", "Bearer t"}});
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  const std::vector<int> nice = thread_nice_values();
+  EXPECT_GE(std::count(nice.begin(), nice.end(), 7), 4) << "the listener and its 3 request threads";
+  EXPECT_EQ(::getpriority(PRIO_PROCESS, static_cast<id_t>(::gettid())), own)
+      << "the thread that started the server (the engine's) was reniced";
+  server.stop();
 }
 
 TEST(Server, SubmitsAPatchThatTheNextCycleApplies) {

@@ -257,6 +257,20 @@ TEST(SnapshotStore, AStreamWaitingForAnEventWakesWhenTheEnginePublishesOne) {
   EXPECT_EQ(store.last_event_id(), last + 1);
 }
 
+TEST(Published, HandsReadersTheNewestValueAndDropsOneNoReaderTook) {
+  Published<int> box;
+  EXPECT_FALSE(box.latest()) << "nothing published yet";
+  auto one = std::make_shared<const int>(1);
+  std::weak_ptr<const int> unread = one;
+  box.publish(std::move(one));
+  box.publish(std::make_shared<const int>(2));
+  EXPECT_TRUE(unread.expired()) << "a value replaced before any reader took it was kept";
+  EXPECT_EQ(*box.latest(), 2);
+  EXPECT_EQ(*box.latest(), 2) << "a reader after the first saw nothing";
+  box.publish(std::make_shared<const int>(3));
+  EXPECT_EQ(*box.latest(), 3);
+}
+
 TEST(ChangeSignal, AWaitReturnsAtOnceWhenTheValueItReadHasChangedAndTimesOutOtherwise) {
   ChangeSignal signal;
   const std::uint32_t seen = signal.value();

@@ -62,6 +62,7 @@ load() {  # load NAME CLIENTS POLLERS RATE [RPL_DIR]
   echo "  $(uptime)"
   stop_server
 }
+patches=$(awk "BEGIN{print ($rate > 0)}")
 for run in ${RUNS:-idle clients loaded folder}; do
   case $run in
     idle)
@@ -71,8 +72,8 @@ for run in ${RUNS:-idle clients loaded folder}; do
       echo "  $(uptime)"
       stop_server ;;
     clients) load clients "$clients" "$pollers" 0 ;;  # RATE 0: loaded and folder are skipped
-    loaded) (( $(awk "BEGIN{print ($rate > 0)}") )) && load loaded "$clients" "$pollers" "$rate" ;;
-    folder) (( $(awk "BEGIN{print ($rate > 0)}") )) && load folder 0 0 "$rate" "$work/folder/rpl" ;;
+    loaded) if (( patches )); then load loaded "$clients" "$pollers" "$rate"; fi ;;
+    folder) if (( patches )); then load folder 0 0 "$rate" "$work/folder/rpl"; fi ;;
     *) echo "cycle_load.sh: unknown run '$run' (idle, clients, loaded, folder)" >&2; exit 2 ;;
   esac
 done

@@ -45,8 +45,9 @@ done
 # The engine's cycles while that went on: the 99th percentile within the period.
 metrics=$(curl -s -m 10 -H "$auth" "$base/api/v1/metrics")
 echo "metrics: $metrics"
-p99=$(grep -o '"p99":[0-9.e+-]*' <<< "$metrics" | cut -d: -f2)
-count=$(grep -o '"count":[0-9]*' <<< "$metrics" | cut -d: -f2)
+wall=$(grep -o '"cycle_seconds":{[^}]*}' <<< "$metrics")  # not cycle_cpu_seconds
+p99=$(grep -o '"p99":[0-9.e+-]*' <<< "$wall" | cut -d: -f2)
+count=$(grep -o '"count":[0-9]*' <<< "$wall" | cut -d: -f2)
 [[ -n $p99 && -n $count && $count -gt 0 ]] || fail "no cycle times in /api/v1/metrics: $metrics"
 awk -v p="$p99" -v t="$period" 'BEGIN { exit !(p <= t) }' || fail "cycle p99 $p99 s is over the period $period s"
 

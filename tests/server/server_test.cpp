@@ -514,13 +514,15 @@ std::vector<int> thread_nice_values() {
 }
 
 TEST(Server, RunsItsThreadsAtTheNiceValueItWasGivenAndLeavesTheEnginesAlone) {
+  const int own = ::getpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()));
+  if (own > 16) GTEST_SKIP() << "the tests run at nice " << own << ": no room above it";
+  const int wanted = own + 3;  // the tests may run under `nice` already
   ObservedEngine e;
   ServerOptions options;
   options.rpl_dir = e.tmp / "rpl";
   options.threads = 3;
-  options.nice = 7;
+  options.nice = wanted;
   options.sync = runtime::SyncMode::None;
-  const int own = ::getpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()));
   Server server(options, Users::single_admin("t"), e.store);
   std::string error;
   ASSERT_TRUE(server.start(error)) << error;
@@ -530,7 +532,8 @@ TEST(Server, RunsItsThreadsAtTheNiceValueItWasGivenAndLeavesTheEnginesAlone) {
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 200);
   const std::vector<int> nice = thread_nice_values();
-  EXPECT_GE(std::count(nice.begin(), nice.end(), 7), 4) << "the listener and its 3 request threads";
+  EXPECT_GE(std::count(nice.begin(), nice.end(), wanted), 5)
+      << "the listener, the relay and the 3 request threads";
   EXPECT_EQ(::getpriority(PRIO_PROCESS, static_cast<id_t>(::gettid())), own)
       << "the thread that started the server (the engine's) was reniced";
   server.stop();

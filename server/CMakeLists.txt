@@ -41,7 +41,7 @@ add_custom_command(
 set_source_files_properties(${page_cpp} PROPERTIES COMPILE_OPTIONS -Wno-overlength-strings)
 
 csl_library(csl_server
-  SOURCES snapshot_store.cpp change_signal.cpp users.cpp patch_scope.cpp state_json.cpp kml_feed.cpp history.cpp signal_route.cpp convert_route.cpp
+  SOURCES snapshot_store.cpp change_signal.cpp event_id.cpp users.cpp patch_scope.cpp state_json.cpp kml_feed.cpp history.cpp signal_route.cpp convert_route.cpp
           page_assets.cpp ${page_cpp} server.cpp
   PUBLIC_DEPS csl_runtime_engine csl_runtime_core csl_ir csl_support
   PRIVATE_DEPS csl_analysis csl_frontend csl_frontend_xml csl_frontend_text csl_sim_fleet PkgConfig::HTTPLIB

@@ -30,6 +30,7 @@
 #include "runtime/core/export.h"
 #include "runtime/engine/rpl_folder.h"
 #include "server/convert_route.h"
+#include "server/event_id.h"
 #include "server/history.h"
 #include "server/kml_feed.h"
 #include "server/page_assets.h"
@@ -167,6 +168,7 @@ struct Server::Impl {
   std::atomic<bool> stopping{false};
   runtime::RplFolder folder;
   History history;
+  const std::string event_epoch = new_event_epoch();  // server/event_id.h
 
   Impl(ServerOptions o, Users u, SnapshotStore& s, const std::atomic<bool>& ro)
       : options(std::move(o)), users(std::move(u)), store(s), read_only(ro),
@@ -538,11 +540,8 @@ void Server::Impl::events(const httplib::Request& req, httplib::Response& res) {
   std::int64_t last = store.last_event_id();
   const std::string header = req.get_header_value("Last-Event-ID");
   if (!header.empty()) {
-    try {
-      last = std::stoll(header);
-    } catch (const std::exception&) {
-      last = -1;  // unreadable: treated as too old, so the client resyncs
-    }
+    // Another process's id, or none: treated as too old, so the client resyncs.
+    last = parse_event_id(event_epoch, header).value_or(-1);
   }
   res.set_header("Cache-Control", "no-cache");
   auto position = std::make_shared<std::int64_t>(last);
@@ -552,6 +551,7 @@ void Server::Impl::events(const httplib::Request& req, httplib::Response& res) {
   res.set_chunked_content_provider(
       "text/event-stream", [this, position, greeted, idle_since](std::size_t,
                                                                  httplib::DataSink& sink) {
+        const auto id = [this](std::int64_t n) { return format_event_id(event_epoch, n); };
         if (stopping.load()) return false;
         const auto write = [&](const std::string& text) {
           return sink.write(text.data(), text.size());
@@ -562,14 +562,14 @@ void Server::Impl::events(const httplib::Request& req, httplib::Response& res) {
           auto s = store.latest();
           const std::string hello =
               nlohmann::json{{"cycle", s ? s->cycle : -1}, {"time", s ? s->time : 0.0}}.dump();
-          if (!write(fmt::format("id: {}\nevent: hello\ndata: {}\n\n", *position, hello))) {
+          if (!write(fmt::format("id: {}\nevent: hello\ndata: {}\n\n", id(*position), hello))) {
             return false;
           }
         }
         std::optional<std::vector<Event>> events = store.events_after(*position);
         if (!events) {
           *position = store.last_event_id();
-          return write(fmt::format("id: {}\nevent: resync\ndata: {{}}\n\n", *position));
+          return write(fmt::format("id: {}\nevent: resync\ndata: {{}}\n\n", id(*position)));
         }
         if (events->empty()) {
           store.wait_for_event(*position, kStreamWaitMs);
@@ -581,7 +581,7 @@ void Server::Impl::events(const httplib::Request& req, httplib::Response& res) {
           return true;
         }
         for (const Event& e : *events) {
-          if (!write(fmt::format("id: {}\nevent: {}\ndata: {}\n\n", e.id, e.type, e.data))) {
+          if (!write(fmt::format("id: {}\nevent: {}\ndata: {}\n\n", id(e.id), e.type, e.data))) {
             return false;
           }
           *position = e.id;

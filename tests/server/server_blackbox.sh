@@ -152,7 +152,7 @@ done
 
 # An SSE event within 5 s, with an id; a stale Last-Event-ID gets a resync.
 timeout 5 curl -s -N -H "$(bearer "$tok_viewer")" "$base/api/v1/events" > "$work/events" 2>/dev/null
-grep -q '^event: vehicles' "$work/events" && grep -q '^id: [0-9]' "$work/events" && pass "an SSE event within 5 s" || fail "no SSE event in 5 s: $(head -c 300 "$work/events")"
+grep -q '^event: vehicles' "$work/events" && grep -q '^id: [0-9a-f]\{8\}-[0-9]' "$work/events" && pass "an SSE event within 5 s" || fail "no SSE event in 5 s: $(head -c 300 "$work/events")"
 timeout 2 curl -s -N -H "$(bearer "$tok_viewer")" -H 'Last-Event-ID: -5' "$base/api/v1/events" > "$work/events" 2>/dev/null
 grep -q '^event: resync' "$work/events" && pass "an old Last-Event-ID gets resync" || fail "no resync: $(head -c 300 "$work/events")"
 

@@ -476,6 +476,33 @@ TEST(Server, AnswersStateToABearerTokenOnly) {
   EXPECT_NE(ok->body.find("\"cycle\":-1"), std::string::npos) << ok->body;
 }
 
+// The first event of a stream opened with `headers` (read until its blank line).
+std::string first_event(const LiveServer& s, httplib::Headers headers) {
+  auto c = s.client();
+  std::string text;
+  c.Get("/api/v1/events", headers, [&](const char* data, std::size_t size) {
+    text.append(data, size);
+    return text.find("\n\n") == std::string::npos;
+  });
+  return text;
+}
+
+TEST(Server, AStreamResumedWithAnIdOfAnotherProcessResyncsThoughItsNumberIsOneOfThisOne) {
+  LiveServer s;
+  const std::string hello = first_event(s, s.auth());
+  ASSERT_TRUE(hello.starts_with("id: ")) << hello;
+  const std::string id = hello.substr(4, hello.find('\n') - 4);  // EPOCH-N
+  const auto dash = id.find('-');
+  ASSERT_NE(dash, std::string::npos) << id;
+  std::string other = id;  // the same number, another epoch: a process before a restart
+  other[0] = other[0] == '0' ? '1' : '0';
+  auto headers = s.auth();
+  headers.emplace("Last-Event-ID", other);
+  const std::string resumed = first_event(s, headers);
+  EXPECT_NE(resumed.find("event: resync"), std::string::npos) << resumed;
+  EXPECT_TRUE(resumed.starts_with("id: " + id.substr(0, dash + 1))) << resumed;
+}
+
 TEST(Server, ServesTheEnginesCycleTimes) {
   LiveServer s;
   s.e.cycle();

@@ -154,7 +154,12 @@ void ProtocolAgent::update_plans() {
   if (decided_ || epoch_->tasks.empty()) return;
   const int count = proposers();
   const std::uint64_t own = self_index_ >= 0 && self_index_ < count ? 1ull << self_index_ : 0;
-  if (own != 0 && (seen_ & own) == 0 && states_known_ == epoch_->members.size()) {
+  // A proposal is of every task of the epoch: a proposer that lacks a definition (an
+  // agent that adopted the epoch of one that read a newer Task_State) waits for it. A
+  // proposal that left such tasks out would have the least makespan and win, and the
+  // epoch, whose tasks do not change, would never plan them.
+  if (own != 0 && (seen_ & own) == 0 && states_known_ == epoch_->members.size() &&
+      knows_every_task()) {
     auto mine = std::make_shared<const Proposal>(
         propose(epoch_, states_, tasks_, model_, self_index_, options_.exact, options_.search));
     if (best_ == nullptr || proposal_before(*mine, *best_)) best_ = std::move(mine);
@@ -162,6 +167,11 @@ void ProtocolAgent::update_plans() {
   }
   const std::uint64_t all = count >= 64 ? ~0ull : (1ull << count) - 1;
   decided_ = best_ != nullptr && (seen_ & all) == all;
+}
+
+bool ProtocolAgent::knows_every_task() const {
+  return std::all_of(epoch_->tasks.begin(), epoch_->tasks.end(),
+                     [&](const std::string& t) { return tasks_.contains(t); });
 }
 
 bool ProtocolAgent::timed_out(const Heard& heard, double now) const {

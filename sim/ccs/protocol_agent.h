@@ -101,6 +101,7 @@ class ProtocolAgent {
   [[nodiscard]] bool is_member(const std::string& agent) const;
   [[nodiscard]] Bid own_bid() const;
   [[nodiscard]] std::vector<std::string> open_tasks() const;
+  [[nodiscard]] bool knows_every_task() const;  // the definition of each of the epoch's tasks
 
   Agent self_;
   struct Started {

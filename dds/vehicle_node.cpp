@@ -141,18 +141,36 @@ std::vector<AgentWire> VehicleNode::read_messages(double now) {
   return messages;
 }
 
+// Two rounds after the agent's own timeout: the agent has dropped a dead peer from its
+// epoch before that peer's task reopens here. (The other way round, the epoch the
+// reopened task starts would grant the dead member another timeout's grace.)
+bool VehicleNode::heard_lately(const Peer& peer, double now) const {
+  return now - peer.heard <= agent_timeout() + 2 * options_.round_seconds;
+}
+
+// Two vehicles fly one task only when each took it before hearing that the other had (a
+// vehicle that planned alone before it discovered the others, or one that was silent
+// for the lease and resumed); the one of the lesser id keeps it, and a task a peer has
+// done is given up. Both sides decide alike from what they hear, so exactly one flies on.
+std::optional<std::string> VehicleNode::own_flight(double now) const {
+  const auto flying = fleet_.vehicles().front().current_task();
+  if (!flying || !engine_open(*flying) || done_.contains(*flying)) return std::nullopt;
+  for (const auto& [peer, p] : peers_) {
+    if (!heard_lately(p, now)) continue;
+    const bool done = std::find(p.done.begin(), p.done.end(), *flying) != p.done.end();
+    if (done || (p.flying == *flying && peer < id())) return std::nullopt;
+  }
+  return flying;
+}
+
 // Every vehicle computes the same view from the same Task_State and the same messages:
 // the open tasks less those done or being flown by a vehicle still heard.
 std::vector<std::string> VehicleNode::open_view(double now) const {
   std::set<std::string> taken(done_.begin(), done_.end());
   const sim::Vehicle& self = fleet_.vehicles().front();
   if (const auto flying = self.current_task()) taken.insert(*flying);
-  // Two rounds after the agent's own timeout: the agent has dropped a dead peer from its
-  // epoch before that peer's task reopens here. (The other way round, the epoch the
-  // reopened task starts would grant the dead member another timeout's grace.)
-  const double timeout = agent_timeout() + 2 * options_.round_seconds;
   for (const auto& [peer, p] : peers_) {
-    if (now - p.heard > timeout) continue;
+    if (!heard_lately(p, now)) continue;
     if (!p.flying.empty()) taken.insert(p.flying);
     taken.insert(p.done.begin(), p.done.end());
   }
@@ -167,8 +185,8 @@ void VehicleNode::bid(double now, const std::vector<AgentWire>& messages) {
   const sim::Vehicle& self = fleet_.vehicles().front();
   agent_->set_pose(self.pose());
   // The task being flown stays this vehicle's: bids go on from where it ends.
-  const auto flying = self.current_task();
-  if (flying && engine_open(*flying)) {
+  const auto flying = own_flight(now);
+  if (flying) {
     if (!started_ || started_->task != *flying) {
       const ccs::Agent a{id(), self.pose(), self.params().speed, self.params().turn_radius};
       const ccs::StepCost cost = model_.append(a, self.pose(), book_.at(*flying));
@@ -198,12 +216,18 @@ void VehicleNode::bid(double now, const std::vector<AgentWire>& messages) {
   endpoints_->messages_out.write(sample.value());
 }
 
-void VehicleNode::assign_plan() {
+void VehicleNode::assign_plan(double now) {
   sim::Vehicle& self = fleet_.vehicles().front();
   std::vector<std::string> ids;
-  const auto flying = self.current_task();
-  const bool keeps_flying = flying && engine_open(*flying) && !done_.contains(*flying);
+  const auto flying = own_flight(now);
+  const bool keeps_flying = flying.has_value();
   if (keeps_flying) ids.push_back(*flying);
+  const auto current = self.current_task();
+  if (current && !keeps_flying && engine_open(*current) && !done_.contains(*current) &&
+      options_.log != nullptr) {
+    *options_.log << fmt::format("{}: gave up {} (another vehicle flies it or has done it)\n",
+                                 id(), *current);
+  }
   if (!(keeps_flying && started_ && started_->closed)) {
     for (const ccs::Claim& c : agent_->claims()) {
       if (c.agent != id() || !std::binary_search(open_.begin(), open_.end(), c.task)) continue;
@@ -224,9 +248,9 @@ void VehicleNode::report(double now) {
   r.send_time = now;
   r.epoch = agent_->epoch().number;
   r.settled = agent_->complete();
-  const auto flying = self.current_task();
+  const auto flying = own_flight(now);
   double previous = 0;
-  if (flying && engine_open(*flying) && !done_.contains(*flying)) {
+  if (flying) {
     r.flying = *flying;
     const double seconds =
         started_ ? std::max(0.0, started_->seconds - (now - started_->start)) : 0.0;
@@ -283,7 +307,7 @@ void VehicleNode::round() {
   fly(t);
   const std::vector<AgentWire> messages = read_messages(t);
   bid(t, messages);
-  assign_plan();
+  assign_plan(t);
   report(t);
 }
 

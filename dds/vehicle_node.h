@@ -44,9 +44,9 @@ struct VehicleNodeOptions {
   double lease_seconds = 1.5;  // wall seconds
   double round_seconds = 0.25; // simulated seconds per protocol round
   std::uint64_t seed = 1;      // of the drops
-  // The distributed protocol (docs/CCS.md): the paper's greedy consensus (the default over
-  // DDS: docs/DDS.md, "Allocators") or plan consensus (Improved).
-  ccs::AllocatorKind allocator = ccs::AllocatorKind::Greedy;
+  // The distributed protocol (docs/CCS.md): plan consensus (Improved, the default, as
+  // in-process) or the paper's greedy consensus (docs/DDS.md, "Allocators").
+  ccs::AllocatorKind allocator = ccs::AllocatorKind::Improved;
   std::ostream* log = nullptr; // a line per task started and done
 };
 
@@ -76,10 +76,14 @@ class VehicleNode {
   void fly(double now);
   std::vector<AgentWire> read_messages(double now);
   void bid(double now, const std::vector<AgentWire>& messages);
-  void assign_plan();
+  void assign_plan(double now);
   void report(double now);
   [[nodiscard]] std::vector<std::string> open_view(double now) const;
   [[nodiscard]] bool engine_open(const std::string& task) const;
+  struct Peer;
+  [[nodiscard]] bool heard_lately(const Peer& peer, double now) const;
+  // The task it flies and keeps (not done, open in the Task_State, not one to give up).
+  [[nodiscard]] std::optional<std::string> own_flight(double now) const;
 
   VehicleNodeOptions options_;
   std::unique_ptr<Endpoints> endpoints_;
@@ -90,7 +94,7 @@ class VehicleNode {
   ccs::TaskBook book_;  // definitions are added or replaced, never removed (the agent's)
   std::map<std::string, ir::TaskRecord> tasks_;  // the latest Task_State
   std::set<std::string> done_;  // done here, not yet done in the Task_State
-  struct Peer {
+  struct Peer {  // what the latest message heard from a peer said
     double heard = 0;
     std::string flying;
     std::vector<std::string> done;

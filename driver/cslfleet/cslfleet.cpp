@@ -31,7 +31,7 @@ struct Options {
   std::optional<double> turn_radius;
   std::optional<std::string> config;
   std::string vehicle_program;
-  std::string allocator = "greedy";
+  std::string allocator = "improved";
   bool quiet = false;
 };
 
@@ -92,10 +92,10 @@ int run_cslfleet(int argc, const char* const* argv, std::ostream& out, std::ostr
   up->add_option("--cslvehicle", o.vehicle_program, "The cslvehicle program to start")
       ->check(CLI::ExistingFile);
   up->add_option("--allocator", o.allocator,
-                 "The vehicles' distributed protocol: greedy (the paper's) or improved (plan "
-                 "consensus; docs/DDS.md, \"Allocators\")")
+                 "The vehicles' distributed protocol: improved (plan consensus, the default) "
+                 "or greedy (the paper's); docs/DDS.md, \"Allocators\"")
       ->check(CLI::IsMember({"greedy", "improved"}))
-      ->default_val("greedy");
+      ->default_val("improved");
   up->add_flag("--quiet,-q", o.quiet, "Vehicles print no status lines");
   SignalCommand signal_command;
   signal_command.add_to(app);

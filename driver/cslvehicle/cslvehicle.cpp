@@ -65,14 +65,12 @@ int run_cslvehicle(int argc, const char* const* argv, std::ostream& out, std::os
       ->default_val(0.25)
       ->check(number_in(0.01, 60));
   app.add_option("--seed", o.seed, "Seed of --drop")->default_val(1);
-  // The paper's consensus by default: plan consensus over DDS does not yet converge
-  // reliably under message loss (docs/DDS.md, "Allocators").
-  std::string allocator = "greedy";
+  std::string allocator = "improved";
   app.add_option("--allocator", allocator,
-                 "The distributed protocol: greedy (the paper's consensus on the greedy's steps) "
-                 "or improved (plan consensus), docs/CCS.md and docs/DDS.md")
+                 "The distributed protocol: improved (plan consensus, the default) or greedy "
+                 "(the paper's consensus on the greedy's steps), docs/CCS.md and docs/DDS.md")
       ->check(CLI::IsMember({"greedy", "improved"}))
-      ->default_val("greedy");
+      ->default_val("improved");
   app.add_option("--dds-config", config,
                  "CycloneDDS XML configuration (default: CYCLONEDDS_URI if set, else the "
                  "one-machine configuration)")

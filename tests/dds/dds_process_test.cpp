@@ -8,6 +8,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -15,8 +16,11 @@
 #include <functional>
 #include <map>
 #include <memory>
+#include <optional>
+#include <set>
 #include <sstream>
 #include <thread>
+#include <tuple>
 
 #include "dds/codec.h"
 #include "dds/config.h"
@@ -25,6 +29,9 @@
 #include "dds/topics.h"
 #include "frontend/load.h"
 #include "runtime/engine/sqlite_db.h"
+#include "sim/ccs/dubins_cost_model.h"
+#include "sim/ccs/plan_consensus.h"
+#include "sim/geometry/primitive_geometry.h"
 #include "sim/runner/default_fleet.h"
 #include "sim/runner/summary.h"
 #include "tests/dds/test_domain.h"
@@ -211,7 +218,8 @@ TEST(DdsProcesses, Fig5WithTwoVehicleProcessesFliesTasksOneAndTwoAtOnceThenMissi
   World w(0);
   Child fleet(CSLFLEET_PATH,
               {"up", "--fleet", example("fleets/two-uavs.xml"), "--domain",
-               std::to_string(w.domain()), "--speed", fmt::format("{}", kSpeed)},
+               std::to_string(w.domain()), "--speed", fmt::format("{}", kSpeed), "--allocator",
+               "greedy"},
               w.log_of("fleet"));
   // cslfleet shows two cslvehicle children.
   ASSERT_TRUE(wait_until([&] { return children_of(fleet.pid()).size() == 2; }));
@@ -274,6 +282,30 @@ TEST(DdsProcesses, KilledVehicleItsTaskBackToTodoWithinTheLeaseAndDoneOnceByTheO
 
 TEST(DdsProcesses, HungVehicleSigstopIsNoticedTheSameWay) {
   lose_the_vehicle_flying_task_1(2, SIGSTOP);
+}
+
+// The flier of task 1 hangs (SIGSTOP) for longer than the lease: the other takes task 1
+// over. When the hung one resumes, two vehicles fly task 1, each having taken it before
+// hearing that the other had: the one of the lesser id keeps it, and a task that one has
+// done the other gives up (docs/DDS.md, "The vehicle's round"): it is done once.
+TEST(DdsProcesses, AHungVehicleThatResumesAndTheOneThatTookItsTaskOverDoItOnce) {
+  World w(13);
+  w.vehicle(kUav1);
+  w.vehicle(kUav2);
+  w.engine(example("fig5-constrained-concurrency.xml"));
+  const std::string flier = w.flier_of("1");
+  ASSERT_FALSE(flier.empty()) << w.log("engine");
+  const std::string other = flier == "uav1" ? "uav2" : "uav1";
+  w.vehicle_process(flier).kill(SIGSTOP);
+  ASSERT_TRUE(wait_until([&] { return w.logged(other, other + ": flying 1\n"); }))
+      << w.log("engine") << w.log(other);
+  w.vehicle_process(flier).kill(SIGCONT);
+  ASSERT_EQ(w.engine_end(), 0) << w.log("engine");
+  const TaskLog t1 = of(w.history(), "1");
+  EXPECT_EQ(t1.count(TaskStatus::Done), 1);
+  EXPECT_EQ(w.flown("1"), 1) << w.log(flier) << w.log(other);
+  EXPECT_TRUE(w.logged(flier, flier + ": gave up 1") || w.logged(other, other + ": gave up 1"))
+      << w.log(flier) << w.log(other);
 }
 
 TEST(DdsProcesses, AVehicleStartedLateJoinsAndGetsWork) {
@@ -501,38 +533,88 @@ TEST(DdsProcesses, TheSignalToolSendsNothingWithoutAReaderNorWhatTheEngineWouldR
             2);  // --lat needs --lon
 }
 
-// Plan consensus over DDS allocates as in-process: on Figure 5 with cslrun --sim's
-// default fleet, the in-process run (plan consensus) gives missions 2 and 3 to other
-// vehicles than the paper's greedy does (the greedy: task 3 to uav1, 4 to uav2), and the
-// vehicle processes, started where that fleet starts, must make the in-process choice
-// for every task. In-process the agents start in one epoch; the engine is started here
-// once the vehicles have heard each other (else the first to hear the Task_State plans
-// alone, and a task it has started stays its own: docs/DDS.md).
-// Disabled: plan consensus over DDS does not converge reliably yet (docs/DDS.md,
-// "Allocators"; in a loaded CI-like run no task was assigned in 90 s). Kept to reproduce:
-//   csl_dds_tests --gtest_also_run_disabled_tests --gtest_filter='*PlanConsensusOverDds*'
-TEST(DdsProcesses, DISABLED_PlanConsensusOverDdsAllocatesFig5AsTheInProcessRunDoes) {
-  World w(8);
-  std::string output;
-  const std::string in_process = w.dir("in-process");
-  std::filesystem::create_directories(in_process + "/rpl");
-  ASSERT_EQ(runtime::testing::run_program(
-                CSLRUN_PATH,
-                {"--sim", "--initial",
-                 example("fig5-constrained-concurrency.xml"), "--out", in_process + "/out",
-                 "--rpl-dir", in_process + "/rpl", "--until", "done", "--no-sync", "-q"},
-                output),
-            0)
-      << output;
-  std::string error;
-  auto db = runtime::sql::Database::open(in_process + "/out/journal.sqlite", error,
-                                         runtime::sql::Database::Mode::Existing);
-  ASSERT_TRUE(db) << error;
-  const auto expected = sim_runner::read_task_history(*db, error);
-  ASSERT_TRUE(expected) << error;
-  ASSERT_EQ(of(*expected, "3").agent_of(TaskStatus::Done), "uav2") << output;
-  ASSERT_EQ(of(*expected, "4").agent_of(TaskStatus::Done), "uav1") << output;
+// Listens to the vehicles' protocol messages and the Task_State (in a frame of its own)
+// and keeps, for each epoch of plan consensus, the members' start states and the
+// proposal decided (the best of every proposer's), to check them against the proposals
+// recomputed from those start states.
+class PlanWatch {
+ public:
+  struct EpochSeen {
+    std::shared_ptr<const ccs::Epoch> epoch;
+    std::vector<std::optional<ccs::StartState>> states;
+    ccs::SharedProposal decided;
+  };
+  PlanWatch(int domain, const sim::LocalFrame& frame) : frame_(frame) {
+    std::string error;  // the process has a participant in the domain (an EpochWatch)
+    auto participant = Participant::open(domain, "", error);
+    EXPECT_TRUE(participant) << error;
+    participant_ = std::move(participant);
+    // Every message, not the latest of each sender: an epoch may last three rounds.
+    Qos every = agent_message_qos();
+    dds_qset_history(every.get(), DDS_HISTORY_KEEP_LAST, 4096);
+    messages_ = Reader<AgentMessageMsg>::open(*participant_, kAgentMessageType, kAgentMessageTopic,
+                                              every, error);
+    tasks_ = Reader<TaskStateMsg>::open(*participant_, kTaskStateType, kTaskStateTopic,
+                                        task_state_qos(), error);
+    EXPECT_TRUE(messages_ && tasks_) << error;
+  }
+  void poll() {
+    tasks_->take([&](const TaskStateMsg& msg, const dds_sample_info_t& info) {
+      if (!info.valid_data) return;
+      for (const ir::TaskRecord& r : decode(msg).tasks) {
+        if (r.definition) book_[r.id] = sim::task_geometry(*r.definition, frame_);
+      }
+    });
+    messages_->take([&](const AgentMessageMsg& msg, const dds_sample_info_t& info) {
+      if (!info.valid_data) return;
+      const ccs::AgentMessage m = decode(msg, frame_).message;
+      if (m.epoch->tasks.empty() || m.member_index < 0) return;
+      const auto key = std::tuple(m.epoch->number, m.epoch->members, m.epoch->tasks);
+      EpochSeen& e = epochs_[key];
+      if (!e.epoch) {
+        e.epoch = m.epoch;
+        e.states.resize(m.epoch->members.size());
+      }
+      e.states[static_cast<std::size_t>(m.member_index)] = m.start;
+      const std::size_t proposers = std::min<std::size_t>(3, m.epoch->members.size());
+      if (m.best && m.proposals_seen == (1ull << proposers) - 1) e.decided = m.best;
+    });
+  }
+  [[nodiscard]] std::vector<EpochSeen> decided() const {
+    std::vector<EpochSeen> out;
+    for (const auto& [key, e] : epochs_) {
+      if (e.decided) out.push_back(e);
+    }
+    return out;
+  }
+  [[nodiscard]] const ccs::TaskBook& book() const { return book_; }
 
+ private:
+  sim::LocalFrame frame_;
+  std::optional<Participant> participant_;
+  std::optional<Reader<AgentMessageMsg>> messages_;
+  std::optional<Reader<TaskStateMsg>> tasks_;
+  ccs::TaskBook book_;
+  std::map<std::tuple<int, std::vector<std::string>, std::vector<std::string>>, EpochSeen> epochs_;
+};
+
+// task -> agent of a proposal's claims.
+std::map<std::string, std::string> agents_of(const ccs::Proposal& p) {
+  std::map<std::string, std::string> out;
+  for (const ccs::Claim& c : p.claims) out[c.task] = c.agent;
+  return out;
+}
+
+// Plan consensus over DDS (the vehicles' default) on Figure 5: every epoch the vehicles
+// decided is the best of the proposals that its members' start states give (recomputed
+// here, as every proposer computes them: docs/CCS.md), and every task is done, once, by
+// the vehicle the last decided proposal that holds it gives it. (The vehicles circle
+// while they wait for the Task_State, so their poses when they first plan depend on when
+// the engine starts: the allocation is checked against their start states, not against
+// an in-process run from other poses.) The engine is started once the vehicles have
+// heard each other (else the first to hear the Task_State plans alone: docs/DDS.md).
+TEST(DdsProcesses, PlanConsensusOverDdsFliesFig5AsTheProposalsOfItsStartStatesSay) {
+  World w(8);
   SourceManager sources;
   Diagnostics diags;
   const auto document = frontend::load(sources, example("fig5-constrained-concurrency.xml"), diags);
@@ -542,25 +624,57 @@ TEST(DdsProcesses, DISABLED_PlanConsensusOverDdsAllocatesFig5AsTheInProcessRunDo
   ASSERT_TRUE(centre);
   for (const sim_runner::VehicleSpec& v : sim_runner::default_fleet(*centre, 2, std::nullopt)) {
     w.vehicle({v.id, v.position.lat, v.position.lon, v.yaw_degrees},
-              {"--alt", fmt::format("{}", v.position.alt), "--allocator", "improved"});
+              {"--alt", fmt::format("{}", v.position.alt)});
   }
+  std::string error;
   const auto watch = EpochWatch::open(w.domain(), localhost_config(), error);
   ASSERT_TRUE(watch) << error;
+  PlanWatch plans(w.domain(), sim::LocalFrame(centre->lat, centre->lon, 0));
   ASSERT_TRUE(wait_until([&] { return watch->share_an_epoch({"uav1", "uav2"}); }));
   w.engine(example("fig5-constrained-concurrency.xml"));
-  const int code = w.engine_end();
+  std::optional<int> code;
+  wait_until([&] {
+    plans.poll();
+    return (code = w.engine_process().poll()).has_value();
+  });
   const auto h = w.history();
   std::string events;
   for (const auto& e : h) {
     events += fmt::format("{} {} -> {} {}\n", e.time, e.task, ir::to_string(e.to), e.agent);
   }
   ASSERT_EQ(code, 0) << w.log("engine") << w.log("uav1") << w.log("uav2") << events;
+
+  const ccs::DubinsCostModel model;
+  std::map<std::string, std::string> planned;  // task -> agent, of the last decided epoch
+  std::set<std::string> checked;
+  for (const PlanWatch::EpochSeen& e : plans.decided()) {
+    if (!std::all_of(e.states.begin(), e.states.end(), [](const auto& s) { return s.has_value(); })) {
+      continue;  // a start state this listener missed (best-effort samples)
+    }
+    std::vector<ccs::StartState> states;
+    for (const auto& s : e.states) states.push_back(*s);
+    std::optional<ccs::Proposal> best;
+    for (int rank = 0; rank < static_cast<int>(std::min<std::size_t>(3, states.size())); ++rank) {
+      ccs::Proposal p = ccs::propose(e.epoch, states, plans.book(), model, rank);
+      if (!best || ccs::proposal_before(p, *best)) best = std::move(p);
+    }
+    ASSERT_TRUE(best);
+    EXPECT_EQ(agents_of(*e.decided), agents_of(*best)) << "epoch " << e.epoch->number;
+    // Each proposer plans in its own local frame, this listener in another: ~1e-5 apart.
+    EXPECT_NEAR(e.decided->makespan, best->makespan, 1e-4 * best->makespan);
+    for (const auto& [task, agent] : agents_of(*e.decided)) {
+      planned[task] = agent;
+      checked.insert(task);
+    }
+  }
   for (const char* task : {"1", "2", "3", "4"}) {
     const TaskLog t = of(h, task);
     ASSERT_EQ(t.count(TaskStatus::Done), 1) << task;
-    EXPECT_EQ(t.agent_of(TaskStatus::Done), of(*expected, task).agent_of(TaskStatus::Done))
-        << "task " << task << "\n" << w.log("engine");
+    EXPECT_EQ(w.flown(task), 1) << task;
+    ASSERT_TRUE(checked.contains(task)) << "no decided epoch with task " << task << " was seen";
+    EXPECT_EQ(t.agent_of(TaskStatus::Done), planned.at(task)) << "task " << task << "\n" << events;
   }
+  EXPECT_NE(of(h, "1").agent_of(TaskStatus::Done), of(h, "2").agent_of(TaskStatus::Done));
 }
 
 }  // namespace

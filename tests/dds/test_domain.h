@@ -4,7 +4,7 @@
 // and picks one by the pid. Indices 0..11: domains 1..168; 12..14: 190..231 (the engine
 // port tests, engine_port_test.cpp, use 170..189). CycloneDDS allows 0..232.
 // In use: 0..7 and 10..12 the process tests (dds_process_test.cpp), 8 plan consensus,
-// 9 cslexp table2 (dds_table2_test.cpp).
+// 9 cslexp table2 (dds_table2_test.cpp), 13 a hung vehicle that resumes.
 #include <unistd.h>
 
 namespace csl::dds::testing {

@@ -89,6 +89,7 @@ void ProtocolAgent::set_started(const sim::Pose& end, double busy_seconds, bool 
 
 void ProtocolAgent::set_tasks(std::vector<std::string> open_tasks, double now) {
   std::sort(open_tasks.begin(), open_tasks.end());
+  view_ = open_tasks;
   if (open_tasks == epoch_->tasks) return;
   adopt(std::make_shared<const Epoch>(
             Epoch{epoch_->number + 1, epoch_->members, std::move(open_tasks)}),
@@ -157,9 +158,13 @@ void ProtocolAgent::update_plans() {
   // A proposal is of every task of the epoch: a proposer that lacks a definition (an
   // agent that adopted the epoch of one that read a newer Task_State) waits for it. A
   // proposal that left such tasks out would have the least makespan and win, and the
-  // epoch, whose tasks do not change, would never plan them.
+  // epoch, whose tasks do not change, would never plan them. Nor does a proposer
+  // propose in an epoch whose tasks are not the open tasks it was last given (it
+  // adopted the epoch of one that has not heard what it has, e.g. that a task is being
+  // flown): its next set_tasks starts another epoch anyway, and a plan decided in this
+  // one could give a task flown already to another agent.
   if (own != 0 && (seen_ & own) == 0 && states_known_ == epoch_->members.size() &&
-      knows_every_task()) {
+      (!view_ || *view_ == epoch_->tasks) && knows_every_task()) {
     auto mine = std::make_shared<const Proposal>(
         propose(epoch_, states_, tasks_, model_, self_index_, options_.exact, options_.search));
     if (best_ == nullptr || proposal_before(*mine, *best_)) best_ = std::move(mine);

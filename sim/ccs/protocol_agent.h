@@ -71,7 +71,9 @@ class ProtocolAgent {
   // Without a call (or after clear_started) bids start at the pose, at time 0.
   void set_started(const sim::Pose& end, double busy_seconds, bool closed);
   void clear_started() { started_.reset(); }
-  // The open tasks changed (a new Task_State): a new epoch with these tasks.
+  // The open tasks changed (a new Task_State): a new epoch with these tasks. The agent
+  // proposes (plan consensus) only in an epoch of the open tasks it was last given
+  // (any epoch, before the first call).
   void set_tasks(std::vector<std::string> open_tasks, double now);
   void receive(const AgentMessage& message, double now);
   // Membership and timeouts, own bid, decisions. Call once per round after receiving.
@@ -115,6 +117,7 @@ class ProtocolAgent {
   const CostModel& model_;
   ProtocolOptions options_;
   SharedEpoch epoch_;
+  std::optional<std::vector<std::string>> view_;  // the last set_tasks's, sorted
   std::vector<Claim> claims_;
   std::map<std::string, Bid> bids_;  // for stage claims_.size()
   bool all_empty_ = false;           // the last stage's bids were all empty

@@ -74,6 +74,46 @@ TEST(PlanConsensusViews, AProposerThatLacksATasksDefinitionProposesNothingUntilI
   EXPECT_EQ(claimed(b), claimed(a));
 }
 
+// One round of a vehicle: its open tasks, what it heard, update, its message.
+AgentMessage vehicle_round(ProtocolAgent& agent, const std::vector<std::string>& open,
+                           const std::optional<AgentMessage>& heard, int round) {
+  agent.set_tasks(open, round);
+  if (heard) agent.receive(*heard, round);
+  agent.update(round);
+  return agent.message(round);
+}
+
+TEST(PlanConsensusViews, NoPlanIsDecidedWhileAProposersOpenTasksAreNotTheEpochs) {
+  // a flies t000 (no longer open for a); b has not heard that yet, so b's epochs have
+  // t000. a adopts b's epoch (the greater) between two of its set_tasks: a proposal of
+  // a's in it would plan t000 again, and b, holding both proposals, would decide a plan
+  // in which t000 is flown twice or not at all. So a proposes only in an epoch of its own
+  // open tasks; nothing is decided until b hears, then the plan of the rest.
+  const PointMassCostModel model;
+  const TaskBook book = four_tasks();
+  const std::vector<std::string> all = ids(book);
+  const std::vector<std::string> rest(all.begin() + 1, all.end());
+  const auto epoch = std::make_shared<const Epoch>(Epoch{0, {"a", "b"}, {}});
+  ProtocolAgent a(Agent{"a", {}, 20, 100}, book, model, plans(), epoch, 0);
+  ProtocolAgent b(Agent{"b", {}, 20, 100}, book, model, plans(), epoch, 0);
+  a.set_started(sim::Pose{}, 50, false);
+  std::optional<AgentMessage> from_a, from_b;
+  int round = 0;
+  for (; round < 20; ++round) {
+    from_a = vehicle_round(a, rest, from_b, round);
+    from_b = vehicle_round(b, all, from_a, round);
+    EXPECT_FALSE(b.complete() && !b.epoch().tasks.empty() && b.epoch().tasks != rest)
+        << "round " << round << ": b decided an epoch of " << b.epoch().tasks.size() << " tasks";
+  }
+  for (int k = 0; k < 10 && !(a.complete() && b.complete()); ++k, ++round) {  // b heard
+    from_a = vehicle_round(a, rest, from_b, round);
+    from_b = vehicle_round(b, rest, from_a, round);
+  }
+  ASSERT_TRUE(a.complete() && b.complete());
+  EXPECT_EQ(claimed(a), std::set<std::string>(rest.begin(), rest.end()));
+  EXPECT_EQ(claimed(b), claimed(a));
+}
+
 // A fleet of agents as the vehicle processes are: each with its own book, which it reads
 // from the Task_State some rounds after the others (or before); rounds not in lock-step
 // (an agent skips a round with probability `skip`); each message lost with probability

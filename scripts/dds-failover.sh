@@ -4,12 +4,12 @@
 # once a vehicle flies task 1 it is killed with SIGKILL; printed: the wall seconds until
 # the engine notices (its "vehicle ... lost" line) and until tasks.xml shows task 1
 # assigned to the other vehicle. RUNS=N repeats (default 5); BUILD=dir (default build);
-# ALLOCATOR=greedy|improved, the vehicles' protocol (default greedy, cslvehicle's default).
+# ALLOCATOR=improved|greedy, the vehicles' protocol (default improved, cslvehicle's default).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 B=${BUILD:-build}/tools
 RUNS=${RUNS:-5}
-ALLOCATOR=${ALLOCATOR:-greedy}
+ALLOCATOR=${ALLOCATOR:-improved}
 now() { date +%s.%N; }
 wait_for() {  # wait_for SECONDS COMMAND...: true once COMMAND succeeds
   local end=$(( $(date +%s) + $1 )); shift

@@ -89,7 +89,7 @@ void ProtocolAgent::set_started(const sim::Pose& end, double busy_seconds, bool 
 
 void ProtocolAgent::set_tasks(std::vector<std::string> open_tasks, double now) {
   std::sort(open_tasks.begin(), open_tasks.end());
-  view_ = open_tasks;
+  if (!view_ || *view_ != open_tasks) view_ = open_tasks;  // no copy per round
   if (open_tasks == epoch_->tasks) return;
   adopt(std::make_shared<const Epoch>(
             Epoch{epoch_->number + 1, epoch_->members, std::move(open_tasks)}),

@@ -284,28 +284,35 @@ TEST(DdsProcesses, HungVehicleSigstopIsNoticedTheSameWay) {
   lose_the_vehicle_flying_task_1(2, SIGSTOP);
 }
 
-// The flier of task 1 hangs (SIGSTOP) for longer than the lease: the other takes task 1
-// over. When the hung one resumes, two vehicles fly task 1, each having taken it before
-// hearing that the other had: the one of the lesser id keeps it, and a task that one has
-// done the other gives up (docs/DDS.md, "The vehicle's round"): it is done once.
-TEST(DdsProcesses, AHungVehicleThatResumesAndTheOneThatTookItsTaskOverDoItOnce) {
+// The flier of task 1 hangs (SIGSTOP) for the lease: a third vehicle, idle (Figure 5
+// has two tasks at first), takes task 1 over. The hung one resumes with task 1 far from
+// done, so two vehicles fly it, each having taken it before hearing that the other had:
+// the one of the lesser id keeps it and the other gives it up (docs/DDS.md, "Two
+// vehicles on one task"); it is done once, by the keeper.
+TEST(DdsProcesses, AHungVehicleThatResumesAndTheOneThatTookItsTaskOverLeaveItToTheLesserId) {
   World w(13);
   w.vehicle(kUav1);
   w.vehicle(kUav2);
+  w.vehicle({"uav3", 35.6945, -120.7950, 90});
   w.engine(example("fig5-constrained-concurrency.xml"));
   const std::string flier = w.flier_of("1");
   ASSERT_FALSE(flier.empty()) << w.log("engine");
-  const std::string other = flier == "uav1" ? "uav2" : "uav1";
   w.vehicle_process(flier).kill(SIGSTOP);
-  ASSERT_TRUE(wait_until([&] { return w.logged(other, other + ": flying 1\n"); }))
-      << w.log("engine") << w.log(other);
+  std::string taker;
+  ASSERT_TRUE(wait_until([&] {
+    for (const char* v : {"uav1", "uav2", "uav3"}) {
+      if (v != flier && w.logged(v, fmt::format("{}: flying 1\n", v))) taker = v;
+    }
+    return !taker.empty();
+  })) << w.log("engine");
   w.vehicle_process(flier).kill(SIGCONT);
   ASSERT_EQ(w.engine_end(), 0) << w.log("engine");
+  const std::string keeper = std::min(flier, taker), other = std::max(flier, taker);
   const TaskLog t1 = of(w.history(), "1");
   EXPECT_EQ(t1.count(TaskStatus::Done), 1);
-  EXPECT_EQ(w.flown("1"), 1) << w.log(flier) << w.log(other);
-  EXPECT_TRUE(w.logged(flier, flier + ": gave up 1") || w.logged(other, other + ": gave up 1"))
-      << w.log(flier) << w.log(other);
+  EXPECT_EQ(t1.agent_of(TaskStatus::Done), keeper) << w.log(flier) << w.log(taker);
+  EXPECT_EQ(w.flown("1"), 1);
+  EXPECT_TRUE(w.logged(other, other + ": gave up 1")) << w.log(flier) << w.log(taker);
 }
 
 TEST(DdsProcesses, AVehicleStartedLateJoinsAndGetsWork) {

@@ -89,6 +89,7 @@ void ProtocolAgent::set_started(const sim::Pose& end, double busy_seconds, bool 
 
 void ProtocolAgent::set_tasks(std::vector<std::string> open_tasks, double now) {
   std::sort(open_tasks.begin(), open_tasks.end());
+  if (!view_ || *view_ != open_tasks) view_ = open_tasks;  // no copy per round
   if (open_tasks == epoch_->tasks) return;
   adopt(std::make_shared<const Epoch>(
             Epoch{epoch_->number + 1, epoch_->members, std::move(open_tasks)}),
@@ -154,7 +155,16 @@ void ProtocolAgent::update_plans() {
   if (decided_ || epoch_->tasks.empty()) return;
   const int count = proposers();
   const std::uint64_t own = self_index_ >= 0 && self_index_ < count ? 1ull << self_index_ : 0;
-  if (own != 0 && (seen_ & own) == 0 && states_known_ == epoch_->members.size()) {
+  // A proposal is of every task of the epoch: a proposer that lacks a definition (an
+  // agent that adopted the epoch of one that read a newer Task_State) waits for it. A
+  // proposal that left such tasks out would have the least makespan and win, and the
+  // epoch, whose tasks do not change, would never plan them. Nor does a proposer
+  // propose in an epoch whose tasks are not the open tasks it was last given (it
+  // adopted the epoch of one that has not heard what it has, e.g. that a task is being
+  // flown): its next set_tasks starts another epoch anyway, and a plan decided in this
+  // one could give a task flown already to another agent.
+  if (own != 0 && (seen_ & own) == 0 && states_known_ == epoch_->members.size() &&
+      (!view_ || *view_ == epoch_->tasks) && knows_every_task()) {
     auto mine = std::make_shared<const Proposal>(
         propose(epoch_, states_, tasks_, model_, self_index_, options_.exact, options_.search));
     if (best_ == nullptr || proposal_before(*mine, *best_)) best_ = std::move(mine);
@@ -162,6 +172,11 @@ void ProtocolAgent::update_plans() {
   }
   const std::uint64_t all = count >= 64 ? ~0ull : (1ull << count) - 1;
   decided_ = best_ != nullptr && (seen_ & all) == all;
+}
+
+bool ProtocolAgent::knows_every_task() const {
+  return std::all_of(epoch_->tasks.begin(), epoch_->tasks.end(),
+                     [&](const std::string& t) { return tasks_.contains(t); });
 }
 
 bool ProtocolAgent::timed_out(const Heard& heard, double now) const {

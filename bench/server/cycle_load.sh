@@ -12,7 +12,9 @@
 #            clients cost the cycles that apply patches.
 # Each prints the engine's cycle wall-clock and CPU p50/p99/max from GET /api/v1/metrics
 # and `uptime`. Not a test. The environment variable CSLRUN_EXTRA is added to each cslrun
-# command line (e.g. CSLRUN_EXTRA=--no-pre-patch-check).
+# command line (e.g. CSLRUN_EXTRA=--no-pre-patch-check); LOAD_NICE (default 0) is the nice
+# value of the load generator (node), which shares the engine's cores here: at 10 it
+# yields to the engine as clients on other machines would.
 #   bench/server/cycle_load.sh CSLRUN [SECONDS=60] [CLIENTS=200] [RATE=20] [PERIOD=0.25] [POLLERS=20]
 set -euo pipefail
 cslrun=$1
@@ -55,7 +57,7 @@ summary() {  # summary NAME: the load run's outcome
 }
 load() {  # load NAME CLIENTS POLLERS RATE [RPL_DIR]
   start_server "$1"
-  RPL_DIR=${5:-} node "$src/bench/server/sse_load.js" "$base" "$token" "$pid" "$2" "$4" "$seconds" "$3" \
+  RPL_DIR=${5:-} nice -n "${LOAD_NICE:-0}" node "$src/bench/server/sse_load.js" "$base" "$token" "$pid" "$2" "$4" "$seconds" "$3" \
     > "$work/$1.json"
   echo "$1: $2 SSE clients, $3 polling clients, $4 patches/s${5:+ into the RPL folder} ($seconds s, period $period s): $(metrics)"
   summary "$1"

@@ -65,3 +65,20 @@ test("after a new stream (hello or resync) a state of an earlier cycle is loaded
   model.applyCycle(cycle(401, [["p1", "assigned", "done", "uav1"]]));
   assert.equal(statusOf(model, "p1"), "done");
 });
+
+test("a submission whose outcome the event stream told before the POST's answer was handled stays applied", () => {
+  const model = new Model();
+  model.restartStream();
+  model.loadState(state(10, []));
+  // The engine applies patch 4 in cycle 11; its event arrives first...
+  model.applyCycle(cycle(11, [], { patch: { number: 4, status: "applied", author: "root" } }));
+  // ... then the page handles the 202 of its POST.
+  model.submitted(4, "root", 2.5);
+  assert.equal(model.patches.get(4).status, "applied", "not shown pending again");
+  assert.equal(model.patches.get(4).submitted, 2.5);
+  // A submission whose outcome is not known yet is pending.
+  model.submitted(5, "root", 2.75);
+  assert.equal(model.patches.get(5).status, "pending");
+  model.applyCycle(cycle(12, [], { patch: { number: 5, status: "rejected", author: "root" } }));
+  assert.equal(model.patches.get(5).status, "rejected");
+});

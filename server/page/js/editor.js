@@ -134,9 +134,10 @@ export class EditorView {
     }
     this.pendingNumber = body.number;
     this.pendingText = text;
-    this.model.patches.set(body.number, { number: body.number, author: this.model.me?.name || "", status: "pending", submitted: this.model.live.time });
-    this.model.emit("patches");
     this.result("submitted", el("p", { "data-patch-number": body.number }, `Submitted as patch ${body.number}: pending until the engine applies it.`));
+    // After the "submitted" line: when the outcome is known already, drawHistory (on
+    // "patches") replaces it with the outcome at once.
+    this.model.submitted(body.number, this.model.me?.name || "", this.model.live.time);
   }
 
   drawHistory() {

@@ -108,6 +108,16 @@ export class Model {
     this.emit("vehicles");
   }
 
+  // The page's own submission got its 202 (patch `number`): known as pending, unless the
+  // event stream (or a patches answer) has already told its outcome, which happens when
+  // the engine applies it before the POST's answer is handled here.
+  submitted(number, author, time) {
+    const known = this.patches.get(number);
+    this.patches.set(number, known ? { ...known, author: known.author || author, submitted: known.submitted || time }
+                                   : { number, author, status: "pending", submitted: time });
+    this.emit("patches");
+  }
+
   loadPatches(answer) {
     this.patches = new Map(answer.patches.map((p) => [p.number, p]));
     this.emit("patches");

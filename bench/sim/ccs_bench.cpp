@@ -194,6 +194,50 @@ BENCHMARK(BM_ImprovedScale)
     ->Args({100, 10, 30'000, 1})->Args({1000, 100, 60'000, 1})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// The starts of the search (LocalSearchOptions::construction; docs/CCS.md, "A partition
+// construction"): /T/A/MS/C, C = 0 greedy, 1 partition, 2 better of both (the default),
+// with MS milliseconds of CPU (0: best_allocate's evaluation budget, no clock). Counters:
+// the start's makespan (start_s: the construction alone) and the search's.
+void BM_ConstructionScale(benchmark::State& state) {
+  using Construction = LocalSearchOptions::Construction;
+  const Problem p = random_problem(static_cast<int>(state.range(1)),
+                                   static_cast<int>(state.range(0)), 11);
+  const DubinsCostModel model;
+  const Construction construction = state.range(3) == 0   ? Construction::Greedy
+                                    : state.range(3) == 1 ? Construction::Partition
+                                                          : Construction::Better;
+  LocalSearchOptions options;
+  options.construction = construction;
+  if (state.range(2) > 0) {
+    options.time_budget_seconds = static_cast<double>(state.range(2)) / 1000;
+    options.max_evaluations = std::int64_t{1} << 60;
+    options.kicks = 1'000'000'000;
+    options.time_budget_cpu = true;
+  }
+  LocalSearchOptions start_only = options;
+  start_only.max_evaluations = 0;
+  start_only.time_budget_seconds = 0;
+  double makespan = 0, start = 0;
+  LocalSearchStats stats;
+  for (auto _ : state) {
+    stats = {};
+    makespan = objective(improved_allocate(p, model, {}, options, &stats)).makespan;
+    benchmark::DoNotOptimize(makespan);
+  }
+  start = objective(improved_allocate(p, model, {}, start_only)).makespan;
+  const double bound = makespan_lower_bound(p);
+  state.counters["start_s"] = start;
+  state.counters["makespan_s"] = makespan;
+  state.counters["to_bound"] = makespan / bound;
+  state.counters["evaluations"] = static_cast<double>(stats.evaluations);
+}
+BENCHMARK(BM_ConstructionScale)
+    ->Args({100, 10, 50, 0})->Args({100, 10, 50, 1})->Args({100, 10, 50, 2})
+    ->Args({100, 10, 0, 0})->Args({100, 10, 0, 2})
+    ->Args({1000, 100, 1000, 0})->Args({1000, 100, 1000, 1})->Args({1000, 100, 1000, 2})
+    ->Args({1000, 100, 0, 0})->Args({1000, 100, 0, 2})
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+
 // The local search's work for a fixed 300,000 evaluations (the greedy included), once: for
 // counting instructions, which do not depend on the machine's load (docs/PERFORMANCE.md:
 // valgrind --tool=lackey --basic-counts=yes csl_bench_ccs --benchmark_filter=...).

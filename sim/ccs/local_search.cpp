@@ -5,9 +5,11 @@
 #include <chrono>
 #include <ctime>
 #include <limits>
+#include <optional>
 #include <random>
 #include <utility>
 
+#include "sim/ccs/construction.h"
 #include "sim/ccs/fleet_optimum.h"
 #include "sim/ccs/greedy.h"
 
@@ -720,6 +722,26 @@ Allocation improved_allocate(const Problem& problem, const CostModel& model,
                              const TaskOrders& prefixes, const LocalSearchOptions& options,
                              LocalSearchStats* stats) {
   const Deadline deadline(options);
+  using Construction = LocalSearchOptions::Construction;
+  const bool nothing_pinned = std::all_of(prefixes.begin(), prefixes.end(),
+                                          [](const std::vector<int>& p) { return p.empty(); });
+  const bool partition =
+      nothing_pinned && (options.construction == Construction::Partition ||
+                         (options.construction == Construction::Better &&
+                          static_cast<int>(problem.tasks.size()) > options.partition_above));
+  if (partition) {
+    LocalSearchStats local;
+    LocalSearchStats& s = stats ? *stats : local;
+    if (const std::optional<TaskOrders> orders =
+            partition_construct(problem, model, {}, &s.evaluations)) {
+      Allocation start = cost_orders(problem, model, *orders);
+      if (options.construction == Construction::Better) {
+        Allocation greedy = greedy_allocate(problem, model);
+        if (!better(objective(start), objective(greedy))) start = std::move(greedy);
+      }
+      return improve_until(problem, model, start, {}, options, deadline, &s);
+    }
+  }
   const Allocation greedy = greedy_allocate(problem, model, prefixes);
   // The pinned steps are the prefix tasks the greedy kept (valid, not duplicated).
   std::vector<int> pinned(problem.agents.size(), 0);

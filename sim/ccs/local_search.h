@@ -61,6 +61,15 @@ struct LocalSearchOptions {
   // Count the budget in this thread's CPU time instead of the wall clock: for measuring
   // the search on a shared machine (the wall clock is what a cycle has).
   bool time_budget_cpu = false;
+  // improved_allocate's start (docs/CCS.md, "A partition construction"): Greedy (the
+  // default), the multi-step greedy; Partition, construction.h's cluster-first
+  // route-second where it applies (every task a visit point, no prefixes; else the
+  // greedy); Better: above partition_above tasks, both, and the search starts from the
+  // better of the two (at or below it, the greedy alone). Greedy is the default because
+  // the partition's searches ended no better at 100 x 10 and 1,000 x 100 (measured there).
+  enum class Construction { Greedy, Partition, Better };
+  Construction construction = Construction::Greedy;
+  int partition_above = 40;
 };
 
 // How often (in CostModel::append calls) the local search reads the clock.
@@ -82,8 +91,9 @@ struct LocalSearchStats {
                                             const LocalSearchOptions& options = {},
                                             LocalSearchStats* stats = nullptr);
 
-// greedy_allocate(problem, model, prefixes), then improve_allocation with the prefixes
-// pinned. The drop-in replacement for greedy_allocate.
+// greedy_allocate(problem, model, prefixes) (or the partition construction, per
+// options.construction), then improve_allocation with the prefixes pinned. The drop-in
+// replacement for greedy_allocate.
 [[nodiscard]] Allocation improved_allocate(const Problem& problem, const CostModel& model,
                                            const TaskOrders& prefixes = {},
                                            const LocalSearchOptions& options = {},

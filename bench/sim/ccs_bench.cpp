@@ -7,8 +7,10 @@
 #include <algorithm>
 #include <ctime>
 #include <map>
+#include <optional>
 #include <random>
 
+#include "sim/ccs/construction.h"
 #include "sim/ccs/distributed.h"
 #include "sim/ccs/dubins_cost_model.h"
 #include "sim/ccs/exact.h"
@@ -237,6 +239,55 @@ BENCHMARK(BM_ConstructionScale)
     ->Args({1000, 100, 1000, 0})->Args({1000, 100, 1000, 1})->Args({1000, 100, 1000, 2})
     ->Args({1000, 100, 0, 0})->Args({1000, 100, 0, 2})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The same comparison over seeds 1-5 with the deterministic evaluation budget (the plans
+// do not depend on the machine): /T/A/C, the mean makespan and its ratio to the bound.
+void BM_ConstructionSeeds(benchmark::State& state) {
+  using Construction = LocalSearchOptions::Construction;
+  LocalSearchOptions options;
+  options.construction = state.range(2) == 0   ? Construction::Greedy
+                         : state.range(2) == 1 ? Construction::Partition
+                                               : Construction::Better;
+  double makespan = 0, to_bound = 0, worst = 0;
+  for (auto _ : state) {
+    makespan = to_bound = worst = 0;
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+      const Problem p = random_problem(static_cast<int>(state.range(1)),
+                                       static_cast<int>(state.range(0)), seed);
+      const double m = objective(improved_allocate(p, DubinsCostModel{}, {}, options)).makespan;
+      makespan += m / 5;
+      to_bound += m / makespan_lower_bound(p) / 5;
+      worst = std::max(worst, m / makespan_lower_bound(p));
+    }
+  }
+  state.counters["mean_makespan_s"] = makespan;
+  state.counters["mean_to_bound"] = to_bound;
+  state.counters["worst_to_bound"] = worst;
+}
+BENCHMARK(BM_ConstructionSeeds)
+    ->Args({100, 10, 0})->Args({100, 10, 1})->Args({100, 10, 2})
+    ->Args({1000, 100, 0})->Args({1000, 100, 1})->Args({1000, 100, 2})
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The partition construction alone (construction.h), against the greedy on the same
+// instance: its CPU, and the start's makespan (counters).
+void BM_PartitionConstruct(benchmark::State& state) {
+  const Problem p = random_problem(static_cast<int>(state.range(1)),
+                                   static_cast<int>(state.range(0)), 11);
+  const DubinsCostModel model;
+  std::int64_t evaluations = 0;
+  std::optional<TaskOrders> orders;
+  for (auto _ : state) {
+    evaluations = 0;
+    orders = partition_construct(p, model, {}, &evaluations);
+    benchmark::DoNotOptimize(orders);
+  }
+  state.counters["start_s"] = objective(cost_orders(p, model, *orders)).makespan;
+  state.counters["greedy_s"] = objective(greedy_allocate(p, model)).makespan;
+  state.counters["evaluations"] = static_cast<double>(evaluations);
+}
+BENCHMARK(BM_PartitionConstruct)->Args({100, 10})->Args({1000, 100})
+    ->Unit(benchmark::kMillisecond);
 
 // The local search's work for a fixed 300,000 evaluations (the greedy included), once: for
 // counting instructions, which do not depend on the machine's load (docs/PERFORMANCE.md:

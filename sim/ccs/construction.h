@@ -34,17 +34,18 @@ struct PartitionOptions {
   double step = 0.05;          // first price step, x the route-time gap in metres
   double step_decay = 0.98;    // per round
   double turn_weight = 1;      // the turns' price in the estimate (construction.cpp)
-  std::int64_t route_evaluations = 20'000;  // per vehicle, for step 2
+  std::int64_t route_evaluations = 1'000;  // per vehicle, for step 2 (a pass that starts ends)
 };
 
 // The construction's task orders, or nothing where it does not apply (above). Adds the
 // cost evaluations of step 2 to *evaluations if given (the local searches' and the
 // starts' steps; the one-vehicle greedy's own evaluations are not counted).
 //
-// Measured (docs/CCS.md, "A partition construction"): a better start than the greedy at
-// 100 x 10 (534 s against 617 s) but not at 1,000 x 100 (331 s against 340 s: compact
-// cells of points ~300 m apart cost about twice their straight length in Dubins turns),
-// and in both the search ends no better from it, so it is not the default.
+// Measured (docs/CCS.md, "A partition construction"): a better start than the greedy
+// (534 s against 617 s at 100 x 10; 338 s against 340 s at 1,000 x 100: compact cells of
+// points ~300 m apart cost about 1.7 times their straight length in Dubins turns), but
+// the search from it is not consistently better (over 5 instances 0.5 % better at
+// 100 x 10, worse at 1,000 x 100), so it is not the default.
 [[nodiscard]] std::optional<TaskOrders> partition_construct(
     const Problem& problem, const CostModel& model, const PartitionOptions& options = {},
     std::int64_t* evaluations = nullptr);

@@ -1,5 +1,6 @@
 #pragma once
-// An improved allocator: the multi-step greedy (greedy.h) followed by a local search on
+// An improved allocator: the multi-step greedy (greedy.h; optionally the partition
+// construction of construction.h, LocalSearchOptions::construction) followed by a local search on
 // the same objective (plan.h: minimise the makespan, then the total cost), costed by the
 // same CostModel, so with DubinsCostModel it improves what the vehicles actually fly.
 //
@@ -66,7 +67,8 @@ struct LocalSearchOptions {
   // route-second where it applies (every task a visit point, no prefixes; else the
   // greedy); Better: above partition_above tasks, both, and the search starts from the
   // better of the two (at or below it, the greedy alone). Greedy is the default because
-  // the partition's searches ended no better at 100 x 10 and 1,000 x 100 (measured there).
+  // the searches from the partition were not consistently better at 100 x 10 and
+  // 1,000 x 100 (measured there).
   enum class Construction { Greedy, Partition, Better };
   Construction construction = Construction::Greedy;
   int partition_above = 40;

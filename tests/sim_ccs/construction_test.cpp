@@ -63,7 +63,7 @@ TEST(PartitionConstruction, IsDeterministic) {
   EXPECT_EQ(partition_construct(p, model), partition_construct(p, model));
 }
 
-TEST(PartitionConstruction, DoesNotApplyToATaskThatIsNotAVisitPoint) {
+TEST(PartitionConstruction, DoesNotApplyWithoutVehiclesOrToATaskThatIsNotAVisitPoint) {
   const DubinsCostModel model;
   Problem p = random_problem(3, 10, 8);
   p.tasks[4].geometry.kind = ir::PrimitiveKind::VisitLine;

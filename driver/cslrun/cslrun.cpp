@@ -255,6 +255,9 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
     o.engine.signal_sources.push_back(&server_signals);
     o.serve.signals = &server_signals;
   }
+  // The outputs are written off the cycle (docs/ENGINE.md, "Outputs"); run_while's end
+  // waits for them, so they are complete before anything below reports or serves.
+  o.engine.output_writes = runtime::OutputWrites::Background;
   auto opened = runtime::Engine::open(o.engine, *port, writer);
   if (!opened.engine) {
     err << "cslrun: " << opened.error << '\n';

@@ -13,6 +13,7 @@ csl_library(csl_runtime_engine
     engine_open.cpp
     file_lock.cpp
     journal.cpp
+    output_write_thread.cpp
     outputs.cpp
     patch_intake.cpp
     progress.cpp

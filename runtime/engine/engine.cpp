@@ -17,6 +17,9 @@ namespace csl::runtime {
 bool Engine::run_cycle(std::string& error) {
   const auto started = std::chrono::steady_clock::now();
   const auto cpu_started = thread_cpu_time();
+  // A background output write that failed since the previous cycle ends the run here,
+  // before this cycle reads, fires or commits anything.
+  if (!outputs_.check(error)) return false;
   const std::int64_t k = next_cycle_;
   const double now = cycle_time(k, config_.period);
   CycleRecord record;
@@ -175,10 +178,11 @@ bool Engine::finish(std::string& error) {
     idle.next_rpl = next_rpl_;
     if (!commit(idle, error)) return false;
   }
-  // The outputs are already up to date: start-up wrote all four and every cycle rewrote
+  // The outputs are already rendered: start-up wrote all four and every cycle rendered
   // those whose inputs changed (rendering a 100,000-mission controller again here took a
-  // fifth of a short run's time, to write the same text).
-  return true;
+  // fifth of a short run's time, to write the same text). What remains is to wait for the
+  // writer thread, so that every file holds its last text when the run ends.
+  return outputs_.flush(error);
 }
 
 bool Engine::run(Clock& clock, std::optional<std::int64_t> last_cycle,

@@ -82,6 +82,13 @@ struct EngineConfig {
   // At most this many distinct signals in the state (cslrun --max-signals): an update
   // naming a new signal past it is refused, so no source can grow the state without end.
   std::size_t max_signals = 1000;
+  // Where the output documents are written (outputs.h; docs/ENGINE.md, "Outputs").
+  // InCycle (the default, for tests, cslexp and other in-process runs): in the cycle, which
+  // fails on a failed write. Background (cslrun): on a writer thread, so the cycle does no
+  // output I/O; a failed write ends the run at the start of the next cycle (or at the end
+  // of the run), and finish() waits until every file holds its last text. The FileWriter
+  // is then called from that thread too, while the engine uses it for rejection files.
+  OutputWrites output_writes = OutputWrites::InCycle;
 };
 
 class Engine {
@@ -99,7 +106,9 @@ class Engine {
   ~Engine();
 
   // Runs the next cycle. false with `error` on a failure the run cannot go on after
-  // (journal or output write); the journal then holds every cycle before this one.
+  // (journal or output write; with OutputWrites::Background a write that failed since the
+  // previous cycle, reported before this one does anything); the journal then holds every
+  // cycle before this one.
   bool run_cycle(std::string& error);
   // Runs cycles paced by `clock` until the cycle `last_cycle` (inclusive; nullopt: no
   // end) has run or `stop` becomes true, calling `on_status` after each; then finish().
@@ -109,7 +118,8 @@ class Engine {
   bool run_while(Clock& clock, std::optional<std::int64_t> last_cycle,
                  const std::atomic<bool>* stop,
                  const std::function<bool(const EngineStatus&)>& keep_going, std::string& error);
-  // Commits the progress of idle cycles (the outputs are up to date after every cycle).
+  // Commits the progress of idle cycles and waits until the outputs are written (with
+  // OutputWrites::InCycle they are after every cycle); false on a failure of either.
   bool finish(std::string& error);
 
   [[nodiscard]] const CslState& state() const { return state_; }

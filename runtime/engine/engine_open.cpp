@@ -81,7 +81,7 @@ Engine::Engine(const EngineConfig& config, CcsPort& port, FileWriter& writer)
       writer_(writer),
       folder_(config.rpl_dir, config.rpl_limits),
       timed_(config.timed_patches),
-      outputs_(config.out_dir, writer) {}
+      outputs_(config.out_dir, writer, config.output_writes) {}
 
 Engine::~Engine() = default;
 

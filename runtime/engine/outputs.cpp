@@ -8,12 +8,30 @@
 
 namespace csl::runtime {
 
+OutputWriter::OutputWriter(std::string dir, FileWriter& writer, OutputWrites mode)
+    : dir_(std::move(dir)), writer_(writer) {
+  if (mode == OutputWrites::Background) thread_.emplace(writer);
+}
+
+bool OutputWriter::check(std::string& error) const {
+  return !thread_ || thread_->check(error);
+}
+
+bool OutputWriter::flush(std::string& error) {
+  return !thread_ || thread_->flush(error);
+}
+
 std::string OutputWriter::path_of(const char* name) const {
   return (std::filesystem::path(dir_) / name).string();
 }
 
 bool OutputWriter::put(const char* name, std::string text, Text& last, std::string& error) {
   if (text == *last) return true;
+  if (thread_) {
+    last = std::make_shared<const std::string>(std::move(text));
+    thread_->submit(path_of(name), last);
+    return true;
+  }
   WriteResult result = writer_.write_atomic(path_of(name), text);
   if (!result.ok) {
     error = result.error;

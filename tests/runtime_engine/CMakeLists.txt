@@ -2,6 +2,7 @@ csl_test(csl_runtime_engine_tests
   SOURCES
     engine_fixture.cpp
     cycle_timer_test.cpp
+    output_write_thread_test.cpp
     outputs_test.cpp
     infrastructure_test.cpp
     rpl_folder_test.cpp

@@ -269,8 +269,9 @@ std::optional<std::vector<Event>> SnapshotStore::events_after(std::int64_t last_
   std::shared_ptr<const EventRing> ring = events_.latest();
   if (!ring) ring = std::make_shared<const EventRing>();  // nothing published yet
   std::vector<Event> out;
-  // An id this process never gave (from before a restart: ids start at 1 again) is as
-  // unknown as one that left the ring.
+  // An id this process never gave (past its last; the stream's epoch, server/event_id.h,
+  // already turns away the ids of a process before a restart) is as unknown as one that
+  // left the ring.
   if (last_id >= ring->next_id) return std::nullopt;
   if (last_id + 1 == ring->next_id) return out;
   const std::int64_t first = ring->next_id - static_cast<std::int64_t>(ring->events.size());

@@ -27,17 +27,14 @@ std::string OutputWriter::path_of(const char* name) const {
 
 bool OutputWriter::put(const char* name, std::string text, Text& last, std::string& error) {
   if (text == *last) return true;
+  Text next = std::make_shared<const std::string>(std::move(text));
   if (thread_) {
-    last = std::make_shared<const std::string>(std::move(text));
-    thread_->submit(path_of(name), last);
-    return true;
-  }
-  WriteResult result = writer_.write_atomic(path_of(name), text);
-  if (!result.ok) {
+    thread_->submit(path_of(name), next);
+  } else if (WriteResult result = writer_.write_atomic(path_of(name), *next); !result.ok) {
     error = result.error;
     return false;
   }
-  last = std::make_shared<const std::string>(std::move(text));
+  last = std::move(next);
   return true;
 }
 

@@ -34,6 +34,7 @@ void ProtocolAgent::adopt(SharedEpoch epoch, double now) {
   claims_.clear();
   bids_.clear();
   all_empty_ = false;
+  lacking_since_.reset();
   epoch_pose_ = self_.pose;
   epoch_started_ = started_;
   member_heard_.assign(epoch_->members.size(), Heard{});
@@ -219,7 +220,10 @@ void ProtocolAgent::update(double now) {
   }
 
   while (!complete()) {
-    if (!bids_.contains(self_.id)) bids_.emplace(self_.id, own_bid());
+    if (!bids_.contains(self_.id)) {
+      if (!may_bid(now)) break;
+      bids_.emplace(self_.id, own_bid());
+    }
     if (bids_.size() < epoch_->members.size()) break;
     const Bid* winner = nullptr;
     for (const auto& [agent, bid] : bids_) {  // map order: agent id
@@ -237,30 +241,63 @@ void ProtocolAgent::update(double now) {
   }
 }
 
-std::vector<std::string> ProtocolAgent::open_tasks() const {
+std::vector<std::string> ProtocolAgent::unclaimed_tasks() const {
   std::set<std::string> claimed;
   for (const Claim& c : claims_) claimed.insert(c.task);
   std::vector<std::string> open;
   for (const std::string& t : epoch_->tasks) {
-    if (!claimed.contains(t) && tasks_.contains(t)) open.push_back(t);
+    if (!claimed.contains(t)) open.push_back(t);
   }
   return open;
 }
 
+std::vector<std::string> ProtocolAgent::open_tasks() const {
+  std::vector<std::string> open = unclaimed_tasks();
+  std::erase_if(open, [&](const std::string& t) { return !tasks_.contains(t); });
+  return open;
+}
+
+bool ProtocolAgent::plan_closed() const {
+  if (epoch_started_ && epoch_started_->closed) return true;
+  return std::any_of(claims_.begin(), claims_.end(), [&](const Claim& c) {
+    const auto it = c.agent == self_.id ? tasks_.find(c.task) : tasks_.end();
+    return it != tasks_.end() && never_ends(it->second.kind);
+  });
+}
+
+bool ProtocolAgent::may_bid(double now) {
+  // A bid over the tasks this agent can cost is not its bid over the stage's open tasks
+  // when it lacks a definition (it adopted the epoch of an agent that read a newer
+  // Task_State): it could win a task that the greedy gives another agent once this one
+  // has taken the task it has not read. So it waits for the definitions, as long as a
+  // silent member is waited for (then it bids on what it knows, so that a definition
+  // that never comes does not stall the epoch). A closed plan bids nothing anyway.
+  // (Its own claims too: a restarted process may adopt claims of its former self.)
+  const auto known = [&](const std::string& t) { return tasks_.contains(t); };
+  const std::vector<std::string> open = unclaimed_tasks();
+  const bool knows = std::all_of(open.begin(), open.end(), known) &&
+                     std::all_of(claims_.begin(), claims_.end(), [&](const Claim& c) {
+                       return c.agent != self_.id || known(c.task);
+                     });
+  if (knows || plan_closed()) return true;
+  if (!lacking_since_) lacking_since_ = now;
+  return timed_out(Heard{*lacking_since_, current_task_seconds()}, now);
+}
+
 Bid ProtocolAgent::own_bid() const {
+  if (plan_closed()) return Bid{self_.id, {}, 0};
   // The agent's plan so far, costed exactly as greedy_allocate costs it.
   sim::Pose end = epoch_pose_;
   double time = 0;
   if (epoch_started_) {
-    if (epoch_started_->closed) return Bid{self_.id, {}, 0};
     end = epoch_started_->end;
     time = epoch_started_->busy_seconds;
   }
   for (const Claim& c : claims_) {
     if (c.agent != self_.id) continue;
-    const sim::TaskGeometry& g = tasks_.at(c.task);
-    if (never_ends(g.kind)) return Bid{self_.id, {}, 0};  // closed
-    const StepCost s = model_.append(self_, end, g);
+    const auto task = tasks_.find(c.task);
+    if (task == tasks_.end()) return Bid{self_.id, {}, 0};  // its plan cannot be costed
+    const StepCost s = model_.append(self_, end, task->second);
     time = time + s.cost / self_.speed;
     end = s.end;
   }
@@ -276,7 +313,8 @@ Bid ProtocolAgent::own_bid() const {
 
 bool ProtocolAgent::complete() const {
   if (options_.allocator == AllocatorKind::Improved) return decided_ || epoch_->tasks.empty();
-  return all_empty_ || claims_.size() >= epoch_->tasks.size() || open_tasks().empty();
+  // Not open_tasks(): tasks this agent has no definition of are still to allocate.
+  return all_empty_ || claims_.size() >= epoch_->tasks.size() || unclaimed_tasks().empty();
 }
 
 AgentMessage ProtocolAgent::message(double now) const {
@@ -294,18 +332,17 @@ AgentMessage ProtocolAgent::message(double now) const {
     for (const auto& [agent, bid] : bids_) m.bids.push_back(bid);
   }
   m.pose = self_.pose;
-  // The heartbeat's expected time to finish the first step: the started one, if any.
-  if (epoch_started_) {
-    m.current_task_seconds = epoch_started_->busy_seconds;
-    return m;
-  }
-  for (const Claim& c : claims()) {
-    if (c.agent == self_.id) {
-      m.current_task_seconds = c.bid;
-      break;
-    }
-  }
+  m.current_task_seconds = current_task_seconds();
   return m;
+}
+
+double ProtocolAgent::current_task_seconds() const {
+  // The expected time to finish the first step: the started one, if any.
+  if (epoch_started_) return epoch_started_->busy_seconds;
+  for (const Claim& c : claims()) {
+    if (c.agent == self_.id) return c.bid;
+  }
+  return 0;
 }
 
 }  // namespace csl::ccs

@@ -21,6 +21,10 @@
 // Every agent that decides stage k decides the same claim, since the bids are fixed
 // functions of the agreed prefix; agents that lag adopt longer claim lists they receive.
 // With no loss the claims are exactly greedy_allocate's steps (same cost model, poses).
+// A member bids only once it has the definition of every open task (and of its own
+// claims): one that adopted the epoch of an agent that read a newer Task_State first
+// waits for it, up to a member's timeout (then bids on the tasks it knows), since a bid
+// over fewer tasks could win a stage the greedy gives another agent.
 //
 // Membership: a member that has not been heard for
 //   timeout_factor * (its reported current_task_seconds) + timeout_margin_seconds
@@ -102,7 +106,12 @@ class ProtocolAgent {
   [[nodiscard]] int proposers() const;
   [[nodiscard]] bool is_member(const std::string& agent) const;
   [[nodiscard]] Bid own_bid() const;
+  // Greedy: the epoch's tasks not claimed yet, and those of them this agent can cost.
+  [[nodiscard]] std::vector<std::string> unclaimed_tasks() const;
   [[nodiscard]] std::vector<std::string> open_tasks() const;
+  [[nodiscard]] bool plan_closed() const;  // greedy: it takes nothing more in the epoch
+  // Greedy: whether it bids now (it knows every open task, or has waited long enough).
+  [[nodiscard]] bool may_bid(double now);
   [[nodiscard]] bool knows_every_task() const;  // the definition of each of the epoch's tasks
 
   Agent self_;
@@ -121,6 +130,7 @@ class ProtocolAgent {
   std::vector<Claim> claims_;
   std::map<std::string, Bid> bids_;  // for stage claims_.size()
   bool all_empty_ = false;           // the last stage's bids were all empty
+  std::optional<double> lacking_since_;  // it first lacked an open task's definition
   struct Heard {
     double last = 0;     // when its last message arrived
     double seconds = 0;  // the current_task_seconds it reported
@@ -131,6 +141,7 @@ class ProtocolAgent {
   std::map<std::string, Heard> heard_;  // non-members, and members of earlier epochs
   std::set<std::string> joiners_;
   [[nodiscard]] bool timed_out(const Heard& heard, double now) const;
+  [[nodiscard]] double current_task_seconds() const;  // as its heartbeat reports it
   // Plan consensus.
   int self_index_ = -1;                     // in epoch_->members
   std::vector<StartState> states_;          // by member index (proposers only)

@@ -195,6 +195,11 @@ void VehicleNode::bid(double now, const std::vector<AgentWire>& messages) {
     }
     agent_->set_started(started_->end, std::max(0.0, started_->seconds - (now - started_->start)),
                         started_->closed);
+  } else if (started_) {
+    // It gave up the step it had started, which did not end (a peer flies it or has done
+    // it, or the engine no longer has it open): its plans start here and now.
+    agent_->give_up_started(now);
+    started_.reset();
   } else {
     agent_->clear_started();
   }

@@ -88,6 +88,13 @@ void ProtocolAgent::set_started(const sim::Pose& end, double busy_seconds, bool 
   started_ = Started{end, busy_seconds, closed};
 }
 
+void ProtocolAgent::give_up_started(double now) {
+  started_.reset();
+  if (!epoch_started_) return;
+  adopt(std::make_shared<const Epoch>(Epoch{epoch_->number + 1, epoch_->members, epoch_->tasks}),
+        now);
+}
+
 void ProtocolAgent::set_tasks(std::vector<std::string> open_tasks, double now) {
   std::sort(open_tasks.begin(), open_tasks.end());
   if (!view_ || *view_ != open_tasks) view_ = open_tasks;  // no copy per round

@@ -75,6 +75,13 @@ class ProtocolAgent {
   // Without a call (or after clear_started) bids start at the pose, at time 0.
   void set_started(const sim::Pose& end, double busy_seconds, bool closed);
   void clear_started() { started_.reset(); }
+  // The step it started is no longer its own, though it did not end (another vehicle
+  // keeps it or has done it: docs/DDS.md, "Two vehicles on one task"). If the epoch's
+  // start state holds it, a new epoch begins (number + 1, the same members and tasks),
+  // whose plans start at the pose, now: the old one would plan this agent busy until
+  // that step would have ended, where it would have ended. (clear_started, for a step
+  // that ended, keeps the epoch: its start state was right.)
+  void give_up_started(double now);
   // The open tasks changed (a new Task_State): a new epoch with these tasks. The agent
   // proposes (plan consensus) only in an epoch of the open tasks it was last given
   // (any epoch, before the first call).

@@ -6,7 +6,8 @@
 # assigned to the other vehicle, and the load average before and after (the machine may
 # be shared). RUNS=N repeats (default 5); BUILD=dir (default build);
 # ALLOCATOR=improved|greedy, the vehicles' protocol (default improved, cslvehicle's default);
-# DOMAIN=n, the DDS domain (default 232, which no test uses: tests/dds/test_domain.h).
+# DOMAIN=n, the DDS domain (default 232, which no test uses: tests/dds/test_domain.h);
+# KEEP=1 keeps each run's folder (the vehicles' and the engine's logs, --out) and prints it.
 # A run whose wait times out (30 s) is reported as such; every process started is killed.
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -27,7 +28,9 @@ cleanup() {
   [ ${#pids[@]} -eq 0 ] || kill "${pids[@]}" 2>/dev/null || true
   wait 2>/dev/null || true
   pids=()
-  [ -z "$W" ] || rm -rf "$W"
+  if [ -n "$W" ]; then
+    if [ -n "${KEEP:-}" ]; then echo "  kept $W"; else rm -rf "$W"; fi
+  fi
   W=
 }
 trap cleanup EXIT

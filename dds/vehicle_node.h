@@ -8,8 +8,9 @@
 //     (a test knob for message loss);
 //   - flies from its time to now;
 //   - gives its agent the open tasks (the Task_State's open tasks less those done or
-//     being flown by any vehicle it hears), its pose and the task it flies, the messages,
-//     and runs one protocol round; broadcasts its message;
+//     being flown by any vehicle it hears), its pose and the task it flies (or that it
+//     gave up the one it flew: ProtocolAgent::give_up_started), the messages, and runs
+//     one protocol round; broadcasts its message;
 //   - flies the task it started, then its own agreed claims in order;
 //   - reports to the engine (rt/csl/ccs/task_report; its liveliness is the heartbeat)
 //     and, once per simulated second or on a change of task, its RESOURCE.

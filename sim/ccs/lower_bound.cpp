@@ -6,27 +6,98 @@
 #include <vector>
 
 #include "sim/geometry/dubins.h"
+#include "sim/geometry/route.h"
+
+// Why each part is below the makespan of every allocation the vehicles can fly (T: the
+// makespan; agent a flies M_a metres at speed v_a, so M_a <= T v_a and sum M_a <= T sum v):
+//   A flown plan is one curvature-bounded path with a continuous heading (every approach
+//   is a Dubins path from the previous step's end pose, every line or sweep a chain of
+//   Dubins paths between its route's poses), so from the agent's pose to a task's entry
+//   it is at least the shortest Dubins path between those poses (Dubins' theorem; free
+//   final heading at a visit point) and at least the straight line. The point-mass model
+//   flies straight lines, enters a line at its first point and a sweep at its first vertex.
+//   - nearest visit: the task completes after the path to its entry plus its execution by
+//     the agent that flies it, each at least what the part prices for that agent and that
+//     way of flying it; the least over agents and ways is below it.
+//   - total work: each task's execution by its agent is at least the least over the agents
+//     (the execution depends only on the task and the turn radius: sim::task_route), so
+//     sum M_a >= W, the sum of those least executions.
+//   - spanning tree: map each route to edges: its start to its first task's entry, each
+//     task's entry to its exit (the execution), each exit to the next task's entry; each
+//     start to the root. Every travel task's nodes are covered once, so that is a spanning
+//     tree containing every entry-exit edge, and its legs cost at most the metres flown
+//     between the tasks (a leg from u's exit to v's entry is at least the straight line
+//     between the positions flown, and those positions are among u's exits and v's
+//     entries, which the edge's cost minimises over). So sum M_a >= W + the least spanning
+//     tree that keeps those edges. Tasks left out (track tasks end a route; a task
+//     without points is flown nowhere) only remove a route's last node or a node where
+//     the route does not move: the straight lines around it are no longer than the path.
+//   - path forest: that tree has at most 2 edges at every node but the root (a visit point:
+//     in and out; an entry: in and its execution; an exit: its execution and out; a start:
+//     the root's and the first leg), so its cost under c + pi(u) + pi(v) less 2 sum pi is
+//     at most its cost under c for pi >= 0; the least spanning tree under c + pi is below
+//     that.
+// Every part is scaled by 1 - 1e-9 for rounding.
 
 namespace csl::ccs {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// The graph of the tree bounds: points 0..n-1, the agents' starts n..n+A-1, and a root
-// joined to every start at cost 0 (so the starts are one root, as in lower_bound.h, but
-// each keeps its own degree: one route, so at most one edge to a point).
+// A node of the tree bounds: a visit point (entered and left at once), or a travel task's
+// entry or exit. A leg joins an exit (or point) to an entry (or point); no route joins two
+// entries or two exits.
+enum class Role : unsigned char { Point, Entry, Exit };
+
+// The graph of the tree bounds: nodes 0..n-1 (the tasks' points, entries and exits), the
+// agents' starts n..n+A-1, and a root joined to every start at cost 0 (so the starts are
+// one root, as in lower_bound.h, but each keeps its own degree: one route, so at most one
+// edge to a task).
 struct Graph {
-  std::vector<sim::Vec2> points;
+  std::vector<sim::Vec2> at;      // each node's position (its first, if it has several)
+  std::vector<Role> role;
+  std::vector<int> twin;          // an entry's exit and an exit's entry; -1 for a point
+  // A sweep's entry and exit are each one of several positions (the ends of its four ways,
+  // and in the straight-line bound the point-mass model's first vertex): a leg to it costs
+  // the least over them. [more_begin[v], more_begin[v + 1]) in `more`; empty: just `at`.
+  std::vector<int> more_begin{0};
+  std::vector<sim::Vec2> more;
   int starts = 0;
-  std::vector<double> first_leg;  // [a * n + i]: metres of start a's first leg to point i
-  [[nodiscard]] int size() const { return static_cast<int>(points.size()); }
+  std::vector<double> first_leg;  // [a * n + v]: metres of start a's first leg to node v
+  [[nodiscard]] int size() const { return static_cast<int>(at.size()); }
+
+  int add(const sim::Vec2& position, Role r, const std::vector<sim::Vec2>& others = {}) {
+    at.push_back(position);
+    role.push_back(r);
+    twin.push_back(-1);
+    more.insert(more.end(), others.begin(), others.end());
+    more_begin.push_back(static_cast<int>(more.size()));
+    return size() - 1;
+  }
+
+  // Metres of the straight leg between u and v (either way), infinite if no route has it.
+  [[nodiscard]] double leg(int u, int v) const {
+    if (role[u] == role[v] && role[u] != Role::Point) return kInfinity;
+    double best = (at[u] - at[v]).norm();
+    if (more_begin[u] == more_begin[u + 1] && more_begin[v] == more_begin[v + 1]) return best;
+    auto each = [&](int w, auto&& f) {
+      f(at[w]);
+      for (int k = more_begin[w]; k < more_begin[w + 1]; ++k) f(more[k]);
+    };
+    each(u, [&](const sim::Vec2& p) {
+      each(v, [&](const sim::Vec2& q) { best = std::min(best, (p - q).norm()); });
+    });
+    return best;
+  }
 };
 
-// A minimum spanning tree of the root, the starts and the points under the costs
-// c(u, v) + pi[u] + pi[v] (pi: points, then starts; the root's is 0), by Prim's algorithm
-// from the root, O(n (n + A)). Every start hangs from the root (its edge there, pi[start],
-// is never dearer than one through a point). Returns the tree's cost; degree[v] = v's
-// edges in it.
+// A minimum spanning tree of the root, the starts and the nodes under the costs
+// c(u, v) + pi[u] + pi[v] (pi: nodes, then starts; the root's is 0) that keeps every
+// entry-exit edge, by Prim's algorithm from the root, O(n (n + A)): a node's twin joins
+// the tree right after it (the kept edge costs its penalties here; its metres, the
+// execution, are added by the caller). Every start hangs from the root (its edge there,
+// pi[start], is never dearer than one through a node). Returns the tree's cost; degree[v]
+// = v's edges in it.
 double spanning_tree(const Graph& g, const std::vector<double>& pi, std::vector<int>& degree) {
   const int n = g.size();
   degree.assign(n + g.starts, 0);
@@ -48,7 +119,19 @@ double spanning_tree(const Graph& g, const std::vector<double>& pi, std::vector<
       }
     }
   }
-  for (int added = 0; added < n; ++added) {
+  auto relax_from = [&](int from) {
+    const double pi_from = pi[from];
+    for (int i = 0; i < n; ++i) {
+      if (in_tree[i]) continue;
+      const double c = g.leg(from, i) + pi_from + pi[i];
+      if (c < best[i]) {
+        best[i] = c;
+        parent[i] = from;
+      }
+    }
+  };
+  int added = 0;
+  while (added < n) {
     int next = -1;
     double least = kInfinity;
     for (int i = 0; i < n; ++i) {
@@ -57,27 +140,29 @@ double spanning_tree(const Graph& g, const std::vector<double>& pi, std::vector<
         next = i;
       }
     }
+    if (next < 0) return kInfinity;  // not reachable from any start (cannot happen: entries are)
     in_tree[next] = true;
     tree += least;
     ++degree[next];
     ++degree[parent[next]];
-    const sim::Vec2 at = g.points[next];
-    const double pi_next = pi[next];
-    for (int i = 0; i < n; ++i) {
-      if (in_tree[i]) continue;
-      const double c = (g.points[i] - at).norm() + pi_next + pi[i];
-      if (c < best[i]) {
-        best[i] = c;
-        parent[i] = next;
-      }
+    ++added;
+    const int twin = g.twin[next];
+    if (twin >= 0 && !in_tree[twin]) {
+      in_tree[twin] = true;
+      tree += pi[next] + pi[twin];
+      ++degree[next];
+      ++degree[twin];
+      ++added;
+      relax_from(twin);
     }
+    relax_from(next);
   }
   return tree;
 }
 
-// The path forest's Lagrangian bound (lower_bound.h), metres; at least the plain tree
-// (the penalties start at 0, and the best value is kept). Limits: 2 edges per point, 2 per
-// start (the root's and one route).
+// The path forest's Lagrangian bound (lower_bound.h), metres of legs (the executions are
+// the caller's); at least the plain tree (the penalties start at 0, and the best value is
+// kept). Limits: 2 edges per node, 2 per start (the root's and one route).
 double path_forest(const Graph& g, int iterations, double plain_tree,
                    const std::vector<int>& plain_degree) {
   const int n = g.size();
@@ -114,53 +199,174 @@ double path_forest(const Graph& g, int iterations, double plain_tree,
   return best;
 }
 
+double straight_length(const sim::Route& route) {
+  double length = 0;
+  for (std::size_t i = 1; i < route.waypoints.size(); ++i) {
+    length += (route.waypoints[i].position - route.waypoints[i - 1].position).norm();
+  }
+  return length;
+}
+
+double polygon_area(const std::vector<sim::Vec2>& points) {
+  double twice = 0;
+  for (std::size_t i = 0; i < points.size(); ++i) {
+    const sim::Vec2& a = points[i];
+    const sim::Vec2& b = points[(i + 1) % points.size()];
+    twice += a.x() * b.y() - b.x() * a.y();
+  }
+  return std::abs(twice) / 2;
+}
+
+// The ways a travel task other than a visit point can be flown (sim::task_route): a
+// line's one route, a sweep's four (its points as a line when it has no lanes).
+std::vector<sim::Route> ways(const sim::TaskGeometry& task) {
+  if (task.kind == ir::PrimitiveKind::SweepArea) {
+    std::vector<sim::Route> routes = sim::sweep_routes(task);
+    if (!routes.empty()) return routes;
+  }
+  return {sim::task_route(task, sim::Pose{}, 1)};  // a line's route needs no pose or radius
+}
+
 }  // namespace
 
 double LowerBoundParts::makespan() const {
-  return std::max({nearest_visit, spanning_tree, path_forest});
+  return std::max({nearest_visit, total_work, spanning_tree, path_forest});
 }
 
 LowerBoundParts makespan_lower_bound_parts(const Problem& problem,
                                            const LowerBoundOptions& options) {
   LowerBoundParts parts;
   if (problem.agents.empty()) return parts;
-  Graph g;
-  for (const Task& t : problem.tasks) {
-    if (t.geometry.kind == ir::PrimitiveKind::VisitPoint && !t.geometry.points.empty()) {
-      g.points.push_back(t.geometry.points.front());
-    }
-  }
-  if (g.points.empty()) return parts;
+  const int agents = static_cast<int>(problem.agents.size());
   double speeds = 0;
   for (const Agent& a : problem.agents) speeds += a.speed;
-  // Each start's first leg to each point (metres), and each point's soonest visit
-  // (seconds) over the agents.
-  const int n = g.size();
-  g.starts = static_cast<int>(problem.agents.size());
-  g.first_leg.resize(static_cast<std::size_t>(g.starts) * n);
-  std::vector<double> soonest(n, kInfinity);
-  for (int a = 0; a < g.starts; ++a) {
-    const Agent& agent = problem.agents[a];
-    const sim::PreparedPose start(agent.pose);
-    for (int i = 0; i < n; ++i) {
-      const double d = options.turns && agent.turn_radius > 0
-                           ? sim::dubins_to_point(start, g.points[i], agent.turn_radius).length
-                           : (g.points[i] - agent.pose.position).norm();
-      g.first_leg[static_cast<std::size_t>(a) * n + i] = d;
-      soonest[i] = std::min(soonest[i], d / agent.speed);
+  auto dubins = [&](const Agent& agent) { return options.turns && agent.turn_radius > 0; };
+  std::vector<sim::PreparedPose> starts;
+  for (const Agent& a : problem.agents) starts.emplace_back(a.pose);
+
+  // Each node's first leg from each start (metres; computed per task below, stored per
+  // node), each task's soonest completion (seconds), the total work (metres).
+  Graph g;
+  std::vector<std::vector<double>> first_leg;  // [node][agent]
+  double soonest_latest = 0;
+  double work = 0;
+  for (const Task& task : problem.tasks) {
+    const sim::TaskGeometry& t = task.geometry;
+    if (t.points.empty() || never_ends(t.kind)) continue;
+    std::vector<sim::Route> flown;
+    if (t.kind != ir::PrimitiveKind::VisitPoint) flown = ways(t);
+    if (flown.empty() || flown.front().waypoints.size() < 2) {
+      // A visit point, or a one-point line (flown to its point with a fixed heading: the
+      // free-heading path is never longer). No execution.
+      const sim::Vec2 p = t.points.front();
+      std::vector<double> legs(agents);
+      double soonest = kInfinity;
+      for (int a = 0; a < agents; ++a) {
+        const Agent& agent = problem.agents[a];
+        legs[a] = dubins(agent) ? sim::dubins_to_point(starts[a], p, agent.turn_radius).length
+                                : (p - agent.pose.position).norm();
+        soonest = std::min(soonest, legs[a] / agent.speed);
+      }
+      g.add(p, Role::Point);
+      first_leg.push_back(std::move(legs));
+      soonest_latest = std::max(soonest_latest, soonest);
+      continue;
     }
+    // Where it can be entered and left, and its execution per agent (metres).
+    std::vector<sim::Vec2> entries, exits;
+    for (const sim::Route& r : flown) {
+      entries.push_back(r.waypoints.front().position);
+      exits.push_back(r.waypoints.back().position);
+    }
+    std::vector<double> entry_leg(agents, kInfinity), execution(agents, kInfinity);
+    double soonest = kInfinity;
+    if (options.turns) {
+      // Per agent: the least over the ways of the path to the way's entry pose plus its
+      // route; the executions depend only on the turn radius, so agents that share one
+      // share them (computed once per radius).
+      std::vector<std::pair<double, std::vector<double>>> by_radius;
+      for (int a = 0; a < agents; ++a) {
+        const Agent& agent = problem.agents[a];
+        if (!dubins(agent)) {
+          // A vehicle without a turn radius flies straight lines at least.
+          double least_exec = kInfinity;
+          for (const sim::Route& r : flown) least_exec = std::min(least_exec, straight_length(r));
+          for (const sim::Vec2& e : entries) {
+            entry_leg[a] = std::min(entry_leg[a], (e - agent.pose.position).norm());
+          }
+          execution[a] = least_exec;
+          soonest = std::min(soonest, (entry_leg[a] + least_exec) / agent.speed);
+          continue;
+        }
+        auto known = std::find_if(by_radius.begin(), by_radius.end(),
+                                  [&](const auto& e) { return e.first == agent.turn_radius; });
+        if (known == by_radius.end()) {
+          std::vector<double> lengths;
+          for (const sim::Route& r : flown) lengths.push_back(sim::route_length(r, agent.turn_radius));
+          by_radius.emplace_back(agent.turn_radius, std::move(lengths));
+          known = by_radius.end() - 1;
+        }
+        double complete = kInfinity;
+        for (std::size_t w = 0; w < flown.size(); ++w) {
+          const double approach = sim::dubins_length(
+              starts[a], sim::PreparedPose(flown[w].waypoints.front()), agent.turn_radius);
+          entry_leg[a] = std::min(entry_leg[a], approach);
+          execution[a] = std::min(execution[a], known->second[w]);
+          complete = std::min(complete, approach + known->second[w]);
+        }
+        soonest = std::min(soonest, complete / agent.speed);
+      }
+    } else {
+      // Straight lines: a Dubins flight of a way is at least its straight length; the
+      // point-mass model flies a line's polyline (the same) and a sweep as its area over
+      // the lane width, entering and leaving it at its first vertex.
+      double least_exec = kInfinity;
+      for (const sim::Route& r : flown) least_exec = std::min(least_exec, straight_length(r));
+      if (t.kind == ir::PrimitiveKind::SweepArea) {
+        const double width = sim::sweep_width(t);
+        least_exec = std::min(least_exec, width > 0 ? polygon_area(t.points) / width : 0.0);
+        entries.push_back(t.points.front());
+        exits.push_back(t.points.front());
+      }
+      for (int a = 0; a < agents; ++a) {
+        const Agent& agent = problem.agents[a];
+        for (const sim::Vec2& e : entries) {
+          entry_leg[a] = std::min(entry_leg[a], (e - agent.pose.position).norm());
+        }
+        execution[a] = least_exec;
+        soonest = std::min(soonest, (entry_leg[a] + least_exec) / agent.speed);
+      }
+    }
+    soonest_latest = std::max(soonest_latest, soonest);
+    work += *std::min_element(execution.begin(), execution.end());
+    const int entry = g.add(entries.front(), Role::Entry, {entries.begin() + 1, entries.end()});
+    first_leg.push_back(std::move(entry_leg));
+    const int exit = g.add(exits.front(), Role::Exit, {exits.begin() + 1, exits.end()});
+    first_leg.emplace_back(agents, kInfinity);  // no route starts at an exit
+    g.twin[entry] = exit;
+    g.twin[exit] = entry;
   }
-  parts.nearest_visit = *std::max_element(soonest.begin(), soonest.end());
+  if (g.size() == 0) return parts;
+  const int n = g.size();
+  g.starts = agents;
+  g.first_leg.resize(static_cast<std::size_t>(agents) * n);
+  for (int v = 0; v < n; ++v) {
+    for (int a = 0; a < agents; ++a) g.first_leg[static_cast<std::size_t>(a) * n + v] = first_leg[v][a];
+  }
+  parts.nearest_visit = soonest_latest;
+  parts.total_work = work / speeds;
   std::vector<int> degree;
   const std::vector<double> no_penalty(n + g.starts, 0.0);
   const double tree = spanning_tree(g, no_penalty, degree);
-  parts.spanning_tree = tree / speeds;
+  parts.spanning_tree = (tree + work) / speeds;
   if (options.forest_iterations > 0) {
-    parts.path_forest = path_forest(g, options.forest_iterations, tree, degree) / speeds;
+    parts.path_forest =
+        (path_forest(g, options.forest_iterations, tree, degree) + work) / speeds;
   }
   // A margin for rounding: a bound must never exceed what it bounds.
   constexpr double kMargin = 1 - 1e-9;
   parts.nearest_visit *= kMargin;
+  parts.total_work *= kMargin;
   parts.spanning_tree *= kMargin;
   parts.path_forest *= kMargin;
   return parts;

@@ -1,51 +1,65 @@
 #pragma once
-// A lower bound on the makespan of any allocation of visit points (docs/CCS.md, "A lower
-// bound at scale"), the yardstick of the improved allocator on instances too large for an
-// exact solver. The largest of
-//   - the longest nearest-agent visit: each point is visited by some agent, no earlier
-//     than the shortest path from that agent's pose to it over its speed;
-//   - the spanning tree: the union of the routes is a forest that joins every point to
-//     some agent's start, so the metres flown are at least the minimum spanning tree of
-//     the points and one root (the starts merged; a point's edge to it is its shortest
-//     first leg from any start), and the makespan at least those metres over the sum of
-//     the speeds;
-//   - the path forest: that forest is made of paths, one per agent at most, so every point
-//     has at most 2 edges and every start at most one (the starts are kept apart, each
-//     joined to the root at cost 0: at most 2 edges with that one). Lagrangian relaxation
-//     of those degree limits (the Held-Karp bound of the TSP, here for open paths from the
-//     starts): for any penalties pi >= 0, the spanning tree under the edge costs
-//     c(u, v) + pi(u) + pi(v), less 2 pi(v) for every point and start, is below every
-//     forest of paths; the penalties are improved by subgradient steps and the best value
-//     is kept. Over the sum of the speeds, like the tree.
-// Legs between points are priced as straight lines (a flown path is never shorter); the
-// first leg of a route (from the agent's pose, heading fixed) as the shortest
-// curvature-bounded path with free final heading (sim::dubins_to_point), when `turns`.
-// O(iterations T (T + A)) time, O(T A) memory.
+// A lower bound on the makespan of any allocation of travel tasks (docs/CCS.md, "A lower
+// bound"), the yardstick of the improved allocator on instances too large for an exact
+// solver. A task is where the vehicle enters it, its execution (metres flown doing it: 0
+// for a visit point, the line's route for a visit line, the lanes and their turns for a
+// sweep), and where it leaves it. The largest of
+//   - the longest nearest-agent visit: each task is complete no earlier than the shortest
+//     path from some agent's pose to where that agent can enter it, plus its execution,
+//     over that agent's speed;
+//   - the total work over the fleet: every task is executed by some agent, so the fleet
+//     flies at least the sum of the executions (each the least over the agents), and the
+//     makespan is at least that over the sum of the speeds;
+//   - the spanning tree: the routes, with each task's entry and exit joined by its
+//     execution, form a forest that joins every task to some agent's start, so the metres
+//     flown are at least the total work plus the minimum spanning tree of the tasks' entries
+//     and exits and one root (the starts, each joined to it at cost 0; a task's entry and
+//     exit always joined), over the sum of the speeds;
+//   - the path forest: that forest is made of paths, one per agent at most, so every visit
+//     point, entry and exit has at most 2 edges (an entry: its execution and the leg that
+//     arrives; an exit: its execution and the leg that leaves) and every start at most
+//     one. Lagrangian relaxation of those degree limits (the Held-Karp bound of the TSP,
+//     here for open paths from the starts; with entries and exits, the split-node form of
+//     the asymmetric TSP): for any penalties pi >= 0, the spanning tree under the edge costs
+//     c(u, v) + pi(u) + pi(v), less 2 pi(v) for every node, is below every forest of
+//     paths; the penalties are improved by subgradient steps and the best value is kept.
+//     Plus the total work, over the sum of the speeds, like the tree.
+// Legs between tasks are priced as straight lines (a flown path is never shorter); a leg
+// never joins two entries or two exits (no route does). The first leg of a route (from the
+// agent's pose, heading fixed) is priced as the shortest curvature-bounded path to the
+// task's entry (free final heading at a visit point; the entry's pose on a line or sweep),
+// when `turns`. Each part holds for every allocation the vehicles can fly: the proofs are
+// in lower_bound.cpp. O(iterations N (N + A)) time for N = visit points + 2 x other travel
+// tasks, O(T A) memory.
 #include "sim/ccs/problem.h"
 
 namespace csl::ccs {
 
 struct LowerBoundOptions {
-  // The first leg of a route priced as a Dubins path with the agent's turn radius: a bound
-  // for every model whose vehicles fly curvature-bounded paths (DubinsCostModel,
-  // HeadingGridDubinsCostModel). false: straight lines, a bound for every model that costs
-  // at least the straight line (PointMassCostModel too).
+  // true: the Dubins geometry (DubinsCostModel, HeadingGridDubinsCostModel; sim::task_cost):
+  // first legs as curvature-bounded paths with the agent's turn radius, executions as the
+  // routes sim::task_route flies (a sweep: the least of its four ways), entered and left
+  // at those routes' ends. false: straight lines, and every task's execution, entry and
+  // exit as the least of what the Dubins and the point-mass model (PointMassCostModel)
+  // fly: a bound for both.
   bool turns = true;
   // Subgradient steps of the path forest (0: no path forest, the tree alone). Each is one
-  // spanning tree, O(T (T + A)); 100 take ~0.3 s of CPU at 1,000 points x 100 agents.
+  // spanning tree, O(N (N + A)); 100 take ~0.3 s of CPU at 1,000 points x 100 agents.
   int forest_iterations = 100;
 };
 
-// Each part in seconds; 0 where it does not apply (no agents, no visit points).
+// Each part in seconds; 0 where it does not apply (no agents, no travel tasks).
 struct LowerBoundParts {
   double nearest_visit = 0;
+  double total_work = 0;  // never above spanning_tree (which adds the legs); 0 without work
   double spanning_tree = 0;
   double path_forest = 0;
   [[nodiscard]] double makespan() const;
 };
 
-// Tasks that are not visit points (or have no point) are left out (the bound stays a bound
-// of the rest).
+// Track tasks (loiter, patrol: a plan ends with one) and tasks without points are left out:
+// the bound stays a bound of the rest (leaving out the last task of a route, or one that
+// costs nothing, never makes the route's bound dearer).
 [[nodiscard]] LowerBoundParts makespan_lower_bound_parts(const Problem& problem,
                                                          const LowerBoundOptions& options = {});
 // makespan_lower_bound_parts(...).makespan(): seconds, 0 without agents.

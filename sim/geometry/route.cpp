@@ -102,25 +102,32 @@ Route task_route(const TaskGeometry& task, const Pose& from, double turn_radius)
     case ir::PrimitiveKind::PatrolArea:
       return patrol_area_route(task.points);
     case ir::PrimitiveKind::SweepArea: {
-      const auto passes = sweep_passes(task.points, sweep_width(task));
-      if (passes.empty()) return line_route(task.points);
-      Route best;
+      std::vector<Route> routes = sweep_routes(task);
+      if (routes.empty()) return line_route(task.points);
+      std::size_t best = 0;
       double best_cost = std::numeric_limits<double>::infinity();
-      for (const bool last_first : {false, true}) {
-        for (const bool flip : {false, true}) {
-          Route route = sweep_route(passes, last_first, flip);
-          const double cost = dubins_length(from, route.waypoints.front(), turn_radius) +
-                              route_length(route, turn_radius);
-          if (cost < best_cost) {
-            best_cost = cost;
-            best = std::move(route);
-          }
+      for (std::size_t i = 0; i < routes.size(); ++i) {
+        const double cost = dubins_length(from, routes[i].waypoints.front(), turn_radius) +
+                            route_length(routes[i], turn_radius);
+        if (cost < best_cost) {
+          best_cost = cost;
+          best = i;
         }
       }
-      return best;
+      return std::move(routes[best]);
     }
   }
   return {};
+}
+
+std::vector<Route> sweep_routes(const TaskGeometry& task) {
+  std::vector<Route> routes;
+  const auto passes = sweep_passes(task.points, sweep_width(task));
+  if (passes.empty()) return routes;
+  for (const bool last_first : {false, true}) {
+    for (const bool flip : {false, true}) routes.push_back(sweep_route(passes, last_first, flip));
+  }
+  return routes;
 }
 
 LoiterEntry loiter_entry(const Vec2& centre, double radius, const Pose& from,

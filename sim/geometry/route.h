@@ -33,6 +33,12 @@ struct Route {
 // their points as a visit line. Empty when the task has no points.
 Route task_route(const TaskGeometry& task, const Pose& from, double turn_radius);
 
+// The four ways to fly a sweep's lanes (first pass at either side, either direction), of
+// which task_route picks the cheapest from `from`; empty when the area has no lanes (fewer
+// than 3 points; task_route then flies its points as a line). For bounds over every way a
+// sweep can be flown (sim/ccs/lower_bound.h).
+std::vector<Route> sweep_routes(const TaskGeometry& task);
+
 // The sum of the Dubins lengths between consecutive waypoints (one pass, no cycle).
 double route_length(const Route& route, double turn_radius);
 

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <random>
 #include <set>
 
 #include "instances.h"
@@ -214,6 +215,129 @@ TEST(LowerBound, PathForestGivesEachStartOneRoute) {
                                                                .forest_iterations = 500});
   EXPECT_NEAR(parts.spanning_tree * 40, 2000, 1e-3);
   EXPECT_GT(parts.path_forest * 40, 0.99 * 3000);
+}
+
+sim::TaskGeometry line(std::vector<sim::Vec2> points) {
+  sim::TaskGeometry g;
+  g.kind = ir::PrimitiveKind::VisitLine;
+  g.points = std::move(points);
+  return g;
+}
+
+sim::TaskGeometry sweep(double x, double y, double w, double h, double angle) {
+  sim::TaskGeometry g;
+  g.kind = ir::PrimitiveKind::SweepArea;
+  const sim::Vec2 u(std::cos(angle), std::sin(angle)), v(-std::sin(angle), std::cos(angle));
+  const sim::Vec2 o(x, y);
+  g.points = {o, o + w * u, o + w * u + h * v, o + h * v};
+  return g;
+}
+
+// Small instances of visit points, visit lines and sweeps (2 of each kind, lines 300 m to
+// 1 km, sweeps up to 500 m x 400 m at the default 100 m lanes) in a 3 km square.
+Problem mixed_problem(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> coord(0, 3000), unit(0, 1);
+  auto at = [&] { return sim::Vec2(coord(rng), coord(rng)); };
+  std::vector<Agent> as;
+  for (int i = 0; i < 2; ++i) as.push_back(Agent{testing::numbered('a', i), {at(), 6.28 * unit(rng)}, 20, 150});
+  std::vector<Task> ts;
+  for (int i = 0; i < 2; ++i) {
+    const sim::Vec2 p = at();
+    ts.push_back(Task{testing::numbered('p', i), visit(p.x(), p.y())});
+    const sim::Vec2 a = at();
+    const double angle = 6.28 * unit(rng), length = 300 + 700 * unit(rng);
+    ts.push_back(Task{testing::numbered('l', i),
+                      line({a, a + length * sim::Vec2(std::cos(angle), std::sin(angle))})});
+    const sim::Vec2 c = at();
+    ts.push_back(Task{testing::numbered('s', i),
+                      sweep(c.x(), c.y(), 200 + 300 * unit(rng), 150 + 250 * unit(rng),
+                            6.28 * unit(rng))});
+  }
+  return make_problem(std::move(as), std::move(ts));
+}
+
+TEST(LowerBound, EachPartBelowTheFleetModelOptimumWithLinesAndSweeps) {
+  const DubinsCostModel dubins;
+  const PointMassCostModel point_mass;
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    const Problem p = mixed_problem(seed);
+    for (const bool turns : {true, false}) {
+      // turns: the Dubins model's bound; straight lines: a bound of both models.
+      const LowerBoundParts parts = makespan_lower_bound_parts(p, {.turns = turns});
+      EXPECT_GT(parts.total_work, 0) << seed;
+      EXPECT_GE(parts.spanning_tree, parts.total_work) << seed;
+      EXPECT_GE(parts.path_forest, parts.spanning_tree) << seed;
+      for (const CostModel* model : {static_cast<const CostModel*>(&dubins),
+                                     static_cast<const CostModel*>(&point_mass)}) {
+        if (turns && model == &point_mass) continue;
+        const FleetOptimum optimum = fleet_optimum(
+            p, *model, objective(greedy_allocate(p, *model)).makespan * (1 + 1e-9), 1'000'000'000);
+        ASSERT_TRUE(optimum.proven);
+        EXPECT_LE(parts.nearest_visit, optimum.makespan) << seed << turns;
+        EXPECT_LE(parts.spanning_tree, optimum.makespan) << seed << turns;
+        EXPECT_LE(parts.path_forest, optimum.makespan) << seed << turns;
+      }
+    }
+  }
+}
+
+TEST(LowerBound, CountsALinesExecutionAndEntersItWithItsHeading) {
+  // A 1 km line pointing back at the vehicle: it turns around to enter it at its far end,
+  // then flies it: exactly what the nearest visit prices.
+  const Problem p = make_problem({Agent{"a", sim::Pose{sim::Vec2(0, 0), 0}, 20, 150}},
+                                 {Task{"l", line({sim::Vec2(1000, 0), sim::Vec2(0, 0)})}});
+  const double flown = DubinsCostModel{}.append(p.agents[0], p.agents[0].pose,
+                                                p.tasks[0].geometry).cost;
+  EXPECT_GT(flown, 2000 + 150);
+  const LowerBoundParts parts = makespan_lower_bound_parts(p);
+  EXPECT_NEAR(parts.nearest_visit, flown / 20, 1e-6);
+  EXPECT_NEAR(parts.total_work, 1000.0 / 20, 1e-6);
+  EXPECT_NEAR(makespan_lower_bound(p, {.turns = false}), 2000.0 / 20, 1e-6);
+}
+
+TEST(LowerBound, PricesASweepAsItsCheapestWayFromTheVehicle) {
+  const Problem p = make_problem({Agent{"a", sim::Pose{sim::Vec2(-500, 300), 1}, 20, 150}},
+                                 {Task{"s", sweep(0, 0, 800, 600, 0.3)}});
+  const double flown = DubinsCostModel{}.append(p.agents[0], p.agents[0].pose,
+                                                p.tasks[0].geometry).cost;
+  EXPECT_NEAR(makespan_lower_bound(p), flown / 20, 1e-6 * flown);
+  // Straight lines: at least the lanes (6 of 800 m) or the area over the lane width.
+  EXPECT_GE(makespan_lower_bound(p, {.turns = false}) * 20, 800.0 * 600 / 100 * (1 - 1e-9));
+}
+
+TEST(LowerBound, EntersATaskAtOneEndAndLeavesItAtTheOther) {
+  // Line 1 starts at the vehicle and ends at x = 1 km, line 2 ends there too and starts
+  // at x = 2 km. A route flies 1, then 1 km back out to 2's start, then 2: 3 km. Were a
+  // line's two ends alike, a tree would join the two lines' common end: 2 km.
+  const Problem p = make_problem(
+      {Agent{"a", sim::Pose{sim::Vec2(0, 0), 0}, 20, 150}},
+      {Task{"l1", line({sim::Vec2(0, 0), sim::Vec2(1000, 0)})},
+       Task{"l2", line({sim::Vec2(2000, 0), sim::Vec2(1000, 0)})}});
+  const LowerBoundParts parts = makespan_lower_bound_parts(p, {.turns = false});
+  EXPECT_NEAR(parts.spanning_tree * 20, 3000, 1e-3);
+  EXPECT_NEAR(parts.total_work * 20, 2000, 1e-3);
+  const PointMassCostModel point_mass;
+  const FleetOptimum optimum = fleet_optimum(p, point_mass, 1e9, 1'000'000);
+  ASSERT_TRUE(optimum.proven);
+  EXPECT_NEAR(parts.makespan(), optimum.makespan, 1e-6);  // tight
+}
+
+TEST(LowerBound, IsTheOptimumWhenEachVehicleHasItsOwnLongLine) {
+  // Four vehicles, each at the start of a 5 km line along its heading: 250 s is what
+  // the best plan flies and what the bound gives (nearest visit and total work alike).
+  std::vector<Agent> agents;
+  std::vector<Task> tasks;
+  for (int i = 0; i < 4; ++i) {
+    const sim::Vec2 start(0, 3000.0 * i);
+    agents.push_back(Agent{testing::numbered('a', i), sim::Pose{start, 0}, 20, 150});
+    tasks.push_back(Task{testing::numbered('l', i), line({start, start + sim::Vec2(5000, 0)})});
+  }
+  const Problem p = make_problem(std::move(agents), std::move(tasks));
+  const DubinsCostModel model;
+  EXPECT_NEAR(objective(best_allocate(p, model)).makespan, 250, 1e-6);
+  EXPECT_NEAR(makespan_lower_bound(p), 250, 1e-6);
+  EXPECT_NEAR(makespan_lower_bound_parts(p).total_work, 4 * 5000.0 / 80, 1e-6);  // = 250 s
 }
 
 TEST(LowerBound, ZeroWithoutAgentsOrVisitPoints) {

@@ -20,6 +20,7 @@
 #include "sim/ccs/local_search.h"
 #include "sim/ccs/lower_bound.h"
 #include "sim/ccs/replan.h"
+#include "mixed_workload.h"
 
 namespace {
 
@@ -315,6 +316,81 @@ void BM_LowerBound(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(makespan_lower_bound(p));
 }
 BENCHMARK(BM_LowerBound)->Args({100, 10})->Args({1000, 100})->Unit(benchmark::kMillisecond);
+
+// The improved allocator on the mixed workload (mixed_workload.h; docs/CCS.md, "A mixed
+// workload"): /T/A/M/MS over seeds 1-5, mix M = 0 visit points only, 1 two points to a
+// line (the paper's Fig. 5), 2 points and areas half and half (Fig. 6 and 8), 3 a third
+// of each kind; MS milliseconds of CPU per instance (time_budget_cpu, evaluations and
+// kicks unbounded), 0: best_allocate's defaults (no clock). Counters: the mean and worst
+// makespan / lower bound, the greedy's mean, the bound's parts against the bound (which
+// one binds), the CPU per instance of the search and of the bound.
+constexpr csl::bench::Mix kMixes[] = {{100, 0}, {67, 33}, {50, 0}, {34, 33}};
+
+void BM_MixedScale(benchmark::State& state) {
+  const int tasks = static_cast<int>(state.range(0)), agents = static_cast<int>(state.range(1));
+  const csl::bench::Mix mix = kMixes[state.range(2)];
+  const DubinsCostModel model;
+  LocalSearchOptions options;
+  if (state.range(3) > 0) {
+    options.time_budget_seconds = static_cast<double>(state.range(3)) / 1000;
+    options.max_evaluations = std::int64_t{1} << 60;
+    options.kicks = 1'000'000'000;
+    options.time_budget_cpu = true;
+  }
+  constexpr int kSeeds = 5;
+  double to_bound = 0, worst = 0, greedy = 0, makespan = 0, bound_mean = 0, work = 0,
+         visit = 0, forest = 0, search_cpu = 0, bound_cpu = 0, mean_plan = 0;
+  for (auto _ : state) {
+    to_bound = worst = greedy = makespan = bound_mean = work = visit = forest = mean_plan = 0;
+    search_cpu = bound_cpu = 0;
+    for (unsigned seed = 1; seed <= kSeeds; ++seed) {
+      const Problem p = csl::bench::mixed_workload(agents, tasks, mix, seed);
+      std::clock_t start = std::clock();
+      const Objective o = objective(state.range(3) > 0 ? improved_allocate(p, model, {}, options)
+                                                       : best_allocate(p, model));
+      const double m = o.makespan;
+      search_cpu += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC / kSeeds;
+      start = std::clock();
+      const LowerBoundParts parts = makespan_lower_bound_parts(p);
+      bound_cpu += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC / kSeeds;
+      const double bound = parts.makespan();
+      makespan += m / kSeeds;
+      mean_plan += o.total_cost / p.agents.front().speed / agents / bound / kSeeds;
+      bound_mean += bound / kSeeds;
+      to_bound += m / bound / kSeeds;
+      worst = std::max(worst, m / bound);
+      greedy += objective(greedy_allocate(p, model)).makespan / bound / kSeeds;
+      work += parts.total_work / bound / kSeeds;
+      visit += parts.nearest_visit / bound / kSeeds;
+      forest += parts.path_forest / bound / kSeeds;
+    }
+  }
+  state.counters["mean_to_bound"] = to_bound;
+  state.counters["worst_to_bound"] = worst;
+  state.counters["greedy_to_bound"] = greedy;
+  state.counters["mean_plan_to_bound"] = mean_plan;  // the plans' mean: makespan less imbalance
+  state.counters["mean_makespan_s"] = makespan;
+  state.counters["mean_bound_s"] = bound_mean;
+  state.counters["work_of_bound"] = work;
+  state.counters["visit_of_bound"] = visit;
+  state.counters["forest_of_bound"] = forest;
+  state.counters["search_cpu_s"] = search_cpu;
+  state.counters["bound_cpu_s"] = bound_cpu;
+}
+BENCHMARK(BM_MixedScale)
+    ->Args({100, 10, 0, 50})->Args({100, 10, 1, 50})->Args({100, 10, 2, 50})
+    ->Args({100, 10, 3, 50})
+    ->Args({100, 10, 0, 1000})->Args({100, 10, 1, 1000})->Args({100, 10, 2, 1000})
+    ->Args({100, 10, 3, 1000})
+    ->Args({1000, 100, 0, 1000})->Args({1000, 100, 1, 1000})->Args({1000, 100, 2, 1000})
+    ->Args({1000, 100, 3, 1000})
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+// The same without a clock (best_allocate's defaults: 2,000,000 evaluations), for plans
+// that do not depend on the machine.
+BENCHMARK(BM_MixedScale)
+    ->Name("BM_MixedScaleEvaluations")
+    ->Args({100, 10, 0, 0})->Args({100, 10, 1, 0})->Args({100, 10, 2, 0})->Args({100, 10, 3, 0})
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Plan consensus at 100 tasks x 10 vehicles, with and without 30 % loss: rounds to agree,
 // and the agreed makespan against the central improved allocator's and the lower bound.

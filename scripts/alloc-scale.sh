@@ -1,19 +1,31 @@
 #!/usr/bin/env bash
-# The improved allocator at scale (issue 15 item 3; docs/CCS.md "A lower bound at scale",
-# docs/PERFORMANCE.md): 100 tasks x 10 vehicles and 1,000 x 100, seed 11, Dubins, against
+# The improved allocator at scale (issue 15 item 3; docs/CCS.md "The improved allocator at
+# scale", docs/PERFORMANCE.md): 100 tasks x 10 vehicles and 1,000 x 100, Dubins, against
 # the lower bound of sim/ccs/lower_bound.h. Runs build/bench/sim/csl_bench_ccs:
-#   BM_ImprovedScale/T/A/0     best_allocate's defaults (2,000,000 evaluations, no clock)
-#   BM_ImprovedScale/T/A/MS    the anytime search with a time budget of MS milliseconds
+#   BM_ImprovedScale/T/A/0     visit points (seed 11): best_allocate's defaults
+#                              (2,000,000 evaluations, no clock)
+#   BM_ImprovedScale/T/A/MS/C  the anytime search with a time budget of MS milliseconds
+#                              (C = 1: of CPU, 0: of wall clock)
 #   BM_LowerBound/T/A          the bound's own cost
-#   BM_LongSearchReference     the same search for 30 s / 60 s of CPU: the best plans found
-# LONG=0 skips the reference (90 s of CPU; minutes of wall clock on a loaded machine). BUILD=dir (default build). Prints the
-# benchmark's table (counters: makespan_s, lower_bound_s and its parts, to_bound, ...)
-# and the load average, which the times depend on (the budget is wall clock).
+#   BM_MixedScale/T/A/M/MS     the mixed workload (bench/sim/mixed_workload.h: visit points,
+#                              lines, sweeps; mix M = 0..3), seeds 1-5, MS ms of CPU each
+#   BM_ConstructionScale, BM_ConstructionSeeds, BM_PartitionConstruct
+#                              the partition construction against the greedy start
+#   BM_LongSearchReference     the visit-point search for 30 s / 60 s of CPU: the best plans found
+# LONG=0 skips the reference (90 s of CPU; minutes of wall clock on a loaded machine);
+# MIXED=0 skips the mixed workload (~2.5 minutes of CPU); CONSTRUCTION=0 the construction
+# rows (~1 minute). BUILD=dir (default build). Prints the benchmark's tables (counters:
+# makespan_s, lower_bound_s and its parts, to_bound, mean_to_bound, worst_to_bound, ...)
+# and the load average, which wall-clock times depend on (the budgets that matter are CPU).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 BENCH=${BUILD:-build}/bench/sim/csl_bench_ccs
 [ -x "$BENCH" ] || { echo "build it first: cmake --build ${BUILD:-build} --target csl_bench_ccs" >&2; exit 1; }
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 "$BENCH" --benchmark_filter='BM_ImprovedScale/|BM_LowerBound'
+if [ "${MIXED:-1}" != 0 ]; then "$BENCH" --benchmark_filter='BM_MixedScale'; fi
+if [ "${CONSTRUCTION:-1}" != 0 ]; then
+  "$BENCH" --benchmark_filter='BM_ConstructionScale|BM_ConstructionSeeds|BM_PartitionConstruct'
+fi
 if [ "${LONG:-1}" != 0 ]; then "$BENCH" --benchmark_filter=BM_LongSearchReference; fi
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"

@@ -321,7 +321,9 @@ BENCHMARK(BM_LowerBound)->Args({100, 10})->Args({1000, 100})->Unit(benchmark::kM
 // workload"): /T/A/M/MS over seeds 1-5, mix M = 0 visit points only, 1 two points to a
 // line (the paper's Fig. 5), 2 points and areas half and half (Fig. 6 and 8), 3 a third
 // of each kind; MS milliseconds of CPU per instance (time_budget_cpu, evaluations and
-// kicks unbounded), 0: best_allocate's defaults (no clock). Counters: the mean and worst
+// kicks unbounded; the 100 x 10 rows also at 1 s, to tell the search's part), 0:
+// best_allocate's defaults (no clock; not registered: with sweeps, 2,000,000 evaluations
+// take minutes). Counters: the mean and worst
 // makespan / lower bound, the greedy's mean, the bound's parts against the bound (which
 // one binds), the CPU per instance of the search and of the bound.
 constexpr csl::bench::Mix kMixes[] = {{100, 0}, {67, 33}, {50, 0}, {34, 33}};
@@ -384,12 +386,6 @@ BENCHMARK(BM_MixedScale)
     ->Args({100, 10, 3, 1000})
     ->Args({1000, 100, 0, 1000})->Args({1000, 100, 1, 1000})->Args({1000, 100, 2, 1000})
     ->Args({1000, 100, 3, 1000})
-    ->Unit(benchmark::kMillisecond)->Iterations(1);
-// The same without a clock (best_allocate's defaults: 2,000,000 evaluations), for plans
-// that do not depend on the machine.
-BENCHMARK(BM_MixedScale)
-    ->Name("BM_MixedScaleEvaluations")
-    ->Args({100, 10, 0, 0})->Args({100, 10, 1, 0})->Args({100, 10, 2, 0})->Args({100, 10, 3, 0})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Plan consensus at 100 tasks x 10 vehicles, with and without 30 % loss: rounds to agree,

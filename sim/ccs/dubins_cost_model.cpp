@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include "sim/ccs/lower_bound.h"
 #include "sim/geometry/dubins.h"
 
 namespace csl::ccs {
@@ -14,14 +15,15 @@ StepCost DubinsCostModel::append(const Agent& agent, const sim::Pose& from,
   return StepCost{c.total(), c.end};
 }
 
-double DubinsCostModel::lower_bound(const Agent& /*agent*/, const sim::Pose& from,
+double DubinsCostModel::lower_bound(const Agent& agent, const sim::Pose& from,
                                     const sim::TaskGeometry& task) const {
-  if (task.kind != ir::PrimitiveKind::VisitPoint && task.kind != ir::PrimitiveKind::VisitLine) {
-    return 0;
+  if (task.kind == ir::PrimitiveKind::VisitPoint) {
+    return task.points.empty() ? 0 : (task.points.front() - from.position).norm() * (1 - 1e-9);
   }
-  double nearest = std::numeric_limits<double>::infinity();
-  for (const sim::Vec2& p : task.points) nearest = std::min(nearest, (p - from.position).norm());
-  return task.points.empty() ? 0 : nearest * (1 - 1e-9);  // margin for rounding
+  if (task.kind == ir::PrimitiveKind::VisitLine || task.kind == ir::PrimitiveKind::SweepArea) {
+    return travel_cost_lower_bound(from, task, agent.turn_radius);
+  }
+  return 0;
 }
 
 StepCost HeadingGridDubinsCostModel::append(const Agent& agent, const sim::Pose& from,

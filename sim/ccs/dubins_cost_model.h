@@ -10,8 +10,8 @@ class DubinsCostModel final : public CostModel {
  public:
   [[nodiscard]] StepCost append(const Agent& agent, const sim::Pose& from,
                                 const sim::TaskGeometry& task) const override;
-  // Visit point and visit line: the straight-line distance to the nearest point of the
-  // task (a Dubins path is never shorter); other kinds: 0.
+  // Visit point: the straight line to it (a Dubins path is never shorter); visit line and
+  // sweep area: travel_cost_lower_bound (lower_bound.h: approach and execution); others: 0.
   [[nodiscard]] double lower_bound(const Agent& agent, const sim::Pose& from,
                                    const sim::TaskGeometry& task) const override;
 };

@@ -66,4 +66,19 @@ struct LowerBoundParts {
 [[nodiscard]] double makespan_lower_bound(const Problem& problem,
                                           const LowerBoundOptions& options = {});
 
+// A cheap lower bound (metres) on flying a travel task other than a visit point from
+// `from` with the turn radius, approach and execution (sim::task_cost), for
+// DubinsCostModel::lower_bound (the greedy's and the local search's lazy evaluation):
+//   visit line  the straight line to its first point plus the polyline's length;
+//   sweep area  the straight line to the polygon less half a lane spacing (a lane end is
+//               within that of it), plus the lanes (at least the area over the spacing:
+//               every strip's part of the area lies within its lane's span times the
+//               spacing), plus pi r for each turn between passes (consecutive passes are
+//               flown in opposite directions, and turning by pi takes pi r at least);
+//               with fewer than 3 points, as a line;
+//   others      0.
+// O(points), no Dubins path and no lanes computed.
+[[nodiscard]] double travel_cost_lower_bound(const sim::Pose& from, const sim::TaskGeometry& task,
+                                             double turn_radius);
+
 }  // namespace csl::ccs

@@ -340,6 +340,38 @@ TEST(LowerBound, IsTheOptimumWhenEachVehicleHasItsOwnLongLine) {
   EXPECT_NEAR(makespan_lower_bound_parts(p).total_work, 4 * 5000.0 / 80, 1e-6);  // = 250 s
 }
 
+TEST(TravelCostLowerBound, NeverAboveWhatTheDubinsModelPricesForLinesAndSweeps) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coord(-3000, 3000), unit(0, 1);
+  const DubinsCostModel model;
+  int close = 0;
+  for (int k = 0; k < 400; ++k) {
+    sim::TaskGeometry g;
+    const double shape = unit(rng);
+    if (shape < 0.25) {
+      g = line({sim::Vec2(coord(rng), coord(rng)), sim::Vec2(coord(rng), coord(rng)),
+                sim::Vec2(coord(rng), coord(rng))});
+    } else if (shape < 0.75) {
+      g = sweep(coord(rng) / 3, coord(rng) / 3, 100 + 1000 * unit(rng), 50 + 800 * unit(rng),
+                6.28 * unit(rng));
+    } else {  // an L (concave) or a triangle
+      g.kind = ir::PrimitiveKind::SweepArea;
+      const double w = 300 + 700 * unit(rng);
+      g.points = shape < 0.9 ? std::vector<sim::Vec2>{{0, 0}, {w, 0}, {w, 200}, {200, 200}, {200, w}, {0, w}}
+                             : std::vector<sim::Vec2>{{0, 0}, {w, 100}, {w / 3, w}};
+    }
+    if (unit(rng) < 0.5) g.width = 30 + 400 * unit(rng);
+    const Agent agent{"a", sim::Pose{sim::Vec2(coord(rng), coord(rng)), 6.28 * unit(rng)}, 20,
+                      unit(rng) < 0.5 ? 150.0 : 40.0};
+    const double bound = model.lower_bound(agent, agent.pose, g);
+    const double cost = model.append(agent, agent.pose, g).cost;
+    EXPECT_LE(bound, cost) << k;
+    EXPECT_GT(bound, 0) << k;
+    close += bound > 0.6 * cost;
+  }
+  EXPECT_GT(close, 200);  // and not far below it
+}
+
 TEST(LowerBound, ZeroWithoutAgentsOrVisitPoints) {
   EXPECT_EQ(makespan_lower_bound(make_problem({}, {Task{"t", visit(1, 1)}})), 0);
   EXPECT_EQ(makespan_lower_bound(

@@ -74,11 +74,22 @@ struct Graph {
     twin.push_back(-1);
     more.insert(more.end(), others.begin(), others.end());
     more_begin.push_back(static_cast<int>(more.size()));
+    poses.emplace_back();
     return size() - 1;
   }
 
-  // Metres of the straight leg between u and v (either way), infinite if no route has it.
+  // With turns: each entry's and exit's poses (its ways' ends, with their headings); empty
+  // for points and in the straight-line bound.
+  std::vector<std::vector<sim::Pose>> poses;
+  // [u * n + v]: the legs priced with turns (price_legs_with_turns); empty: straight.
+  std::vector<float> legs;
+
   [[nodiscard]] double leg(int u, int v) const {
+    return legs.empty() ? straight_leg(u, v) : legs[static_cast<std::size_t>(u) * size() + v];
+  }
+
+  // Metres of the straight leg between u and v (either way), infinite if no route has it.
+  [[nodiscard]] double straight_leg(int u, int v) const {
     if (role[u] == role[v] && role[u] != Role::Point) return kInfinity;
     double best = (at[u] - at[v]).norm();
     if (more_begin[u] == more_begin[u + 1] && more_begin[v] == more_begin[v + 1]) return best;
@@ -92,6 +103,55 @@ struct Graph {
     return best;
   }
 };
+
+// The shortest curvature-bounded leg between u and v in the one direction a route can fly
+// it (an exit or a point to an entry or a point): from a visit point the heading is free
+// (the reverse of the Dubins path with free final heading from the entry's pose turned
+// around), into a visit point the final heading is free, from an exit to an entry both
+// are the ways' poses; the least over the candidates.
+double dubins_leg(const Graph& g, int u, int v, double radius) {
+  if (g.role[u] == Role::Entry || g.role[v] == Role::Exit) std::swap(u, v);  // u flies to v
+  double best = kInfinity;
+  if (g.role[u] == Role::Point) {
+    for (const sim::Pose& to : g.poses[v]) {
+      const sim::Pose back{to.position, sim::normalize_angle(to.heading + std::numbers::pi)};
+      best = std::min(best, sim::dubins_to_point(back, g.at[u], radius).length);
+    }
+  } else if (g.role[v] == Role::Point) {
+    for (const sim::Pose& from : g.poses[u]) {
+      best = std::min(best, sim::dubins_to_point(from, g.at[v], radius).length);
+    }
+  } else {
+    for (const sim::Pose& from : g.poses[u]) {
+      const sim::PreparedPose prepared(from);
+      for (const sim::Pose& to : g.poses[v]) {
+        best = std::min(best, sim::dubins_length(prepared, sim::PreparedPose(to), radius));
+      }
+    }
+  }
+  return best;
+}
+
+// Prices every leg that touches an entry or an exit, and is shorter than `within` in a
+// straight line, as the shortest curvature-bounded path with the fleet's least turn
+// radius (a vehicle with a smaller radius can fly every path one with a larger can), the
+// rest as straight lines; kept as floats a little below the metres.
+void price_legs_with_turns(Graph& g, double radius, double within) {
+  const int n = g.size();
+  g.legs.assign(static_cast<std::size_t>(n) * n, std::numeric_limits<float>::infinity());
+  for (int u = 0; u < n; ++u) {
+    for (int v = u + 1; v < n; ++v) {
+      double d = g.straight_leg(u, v);
+      if (d == kInfinity) continue;
+      if (d < within && (g.role[u] != Role::Point || g.role[v] != Role::Point)) {
+        d = std::max(d, dubins_leg(g, u, v, radius));
+      }
+      const auto f = static_cast<float>(d * (1 - 1e-6));
+      g.legs[static_cast<std::size_t>(u) * n + v] = f;
+      g.legs[static_cast<std::size_t>(v) * n + u] = f;
+    }
+  }
+}
 
 // A minimum spanning tree of the root, the starts and the nodes under the costs
 // c(u, v) + pi[u] + pi[v] (pi: nodes, then starts; the root's is 0) that keeps every
@@ -276,9 +336,12 @@ LowerBoundParts makespan_lower_bound_parts(const Problem& problem,
     }
     // Where it can be entered and left, and its execution per agent (metres).
     std::vector<sim::Vec2> entries, exits;
+    std::vector<sim::Pose> entry_poses, exit_poses;
     for (const sim::Route& r : flown) {
       entries.push_back(r.waypoints.front().position);
       exits.push_back(r.waypoints.back().position);
+      entry_poses.push_back(r.waypoints.front());
+      exit_poses.push_back(r.waypoints.back());
     }
     std::vector<double> entry_leg(agents, kInfinity), execution(agents, kInfinity);
     double soonest = kInfinity;
@@ -347,6 +410,10 @@ LowerBoundParts makespan_lower_bound_parts(const Problem& problem,
     first_leg.emplace_back(agents, kInfinity);  // no route starts at an exit
     g.twin[entry] = exit;
     g.twin[exit] = entry;
+    if (options.turns) {
+      g.poses[entry] = std::move(entry_poses);
+      g.poses[exit] = std::move(exit_poses);
+    }
   }
   if (g.size() == 0) return parts;
   const int n = g.size();
@@ -357,6 +424,12 @@ LowerBoundParts makespan_lower_bound_parts(const Problem& problem,
   }
   parts.nearest_visit = soonest_latest;
   parts.total_work = work / speeds;
+  double least_radius = kInfinity;
+  for (const Agent& a : problem.agents) least_radius = std::min(least_radius, a.turn_radius);
+  if (options.turns && least_radius > 0 && n <= options.turning_legs_max_nodes &&
+      std::any_of(g.role.begin(), g.role.end(), [](Role r) { return r != Role::Point; })) {
+    price_legs_with_turns(g, least_radius, options.turning_legs_within);
+  }
   std::vector<int> degree;
   const std::vector<double> no_penalty(n + g.starts, 0.0);
   const double tree = spanning_tree(g, no_penalty, degree);

@@ -24,8 +24,9 @@
 //     c(u, v) + pi(u) + pi(v), less 2 pi(v) for every node, is below every forest of
 //     paths; the penalties are improved by subgradient steps and the best value is kept.
 //     Plus the total work, over the sum of the speeds, like the tree.
-// Legs between tasks are priced as straight lines (a flown path is never shorter); a leg
-// never joins two entries or two exits (no route does). The first leg of a route (from the
+// Legs between tasks are priced as straight lines (a flown path is never shorter), with
+// turns those into an entry or out of an exit as Dubins paths onto or from its heading; a
+// leg never joins two entries or two exits (no route does). The first leg of a route (from the
 // agent's pose, heading fixed) is priced as the shortest curvature-bounded path to the
 // task's entry (free final heading at a visit point; the entry's pose on a line or sweep),
 // when `turns`. Each part holds for every allocation the vehicles can fly: the proofs are
@@ -46,6 +47,14 @@ struct LowerBoundOptions {
   // Subgradient steps of the path forest (0: no path forest, the tree alone). Each is one
   // spanning tree, O(N (N + A)); 100 take ~0.3 s of CPU at 1,000 points x 100 agents.
   int forest_iterations = 100;
+  // With turns, a leg into a line's or sweep's entry (onto its heading) or out of its exit
+  // is priced as the shortest curvature-bounded path with the fleet's least turn radius,
+  // when it is shorter than turning_legs_within metres in a straight line (3 km = 20 turn
+  // radii of 150 m: the spanning trees use short legs; O(N^2) Dubins evaluations beyond)
+  // and the tasks make at most turning_legs_max_nodes nodes (the legs are kept in an
+  // N x N table: 4,000 nodes, 64 MB); otherwise straight lines.
+  double turning_legs_within = 3000;
+  int turning_legs_max_nodes = 4000;
 };
 
 // Each part in seconds; 0 where it does not apply (no agents, no travel tasks).

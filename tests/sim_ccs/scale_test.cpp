@@ -372,6 +372,22 @@ TEST(TravelCostLowerBound, NeverAboveWhatTheDubinsModelPricesForLinesAndSweeps) 
   EXPECT_GT(close, 200);  // and not far below it
 }
 
+TEST(LowerBound, PricesTheLegOntoALinesHeadingAsACurvatureBoundedPath) {
+  // A point 1 km ahead, and a line starting 100 m to its left that runs back: from the
+  // point the vehicle must turn around to enter it, far more than the 100 m straight.
+  const Problem p = make_problem(
+      {Agent{"a", sim::Pose{sim::Vec2(0, 0), 0}, 20, 150}},
+      {Task{"p", visit(1000, 0)}, Task{"l", line({sim::Vec2(1000, 100), sim::Vec2(0, 100)})}});
+  const LowerBoundParts turning = makespan_lower_bound_parts(p);
+  const LowerBoundParts straight = makespan_lower_bound_parts(p, {.turning_legs_within = 0});
+  EXPECT_NEAR(straight.spanning_tree * 20, 1000 + 100 + 1000, 1e-3);
+  EXPECT_GT(turning.spanning_tree * 20, 2100 + 150);
+  const DubinsCostModel model;
+  const FleetOptimum optimum = fleet_optimum(p, model, 1e9, 1'000'000);
+  ASSERT_TRUE(optimum.proven);
+  EXPECT_LE(turning.makespan(), optimum.makespan);
+}
+
 TEST(LowerBound, ZeroWithoutAgentsOrVisitPoints) {
   EXPECT_EQ(makespan_lower_bound(make_problem({}, {Task{"t", visit(1, 1)}})), 0);
   EXPECT_EQ(makespan_lower_bound(

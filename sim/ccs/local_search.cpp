@@ -12,6 +12,7 @@
 #include "sim/ccs/construction.h"
 #include "sim/ccs/fleet_optimum.h"
 #include "sim/ccs/greedy.h"
+#include "sim/ccs/lower_bound.h"
 
 namespace csl::ccs {
 namespace {
@@ -89,6 +90,13 @@ class Search {
     pinned_.assign(agents_, 0);
     for (int a = 0; a < agents_ && a < static_cast<int>(pinned.size()); ++a) {
       pinned_[a] = std::max(0, pinned[a]);
+    }
+    // Lines and sweeps (issue 15 item 3, the mixed workload): a step after a step costs at
+    // least the straight line from where the one can end to where the other can start,
+    // plus the other's least execution, under either model. Not with pinned steps, whose
+    // costs are fixed (a started step's rest can be below its task's execution).
+    if (!all_points && std::all_of(pinned_.begin(), pinned_.end(), [](int p) { return p == 0; })) {
+      for (const Task& t : problem.tasks) ends_.push_back(travel_task_ends(t.geometry));
     }
   }
 
@@ -286,7 +294,15 @@ class Search {
     return (to - from).norm() * (1 - 1e-9);
   }
   [[nodiscard]] double leg_bound(int from, int to) const {
-    return points_.empty() ? 0 : line(points_[from], points_[to]);
+    if (!points_.empty()) return line(points_[from], points_[to]);
+    if (ends_.empty()) return 0;
+    const TravelTaskEnds& f = ends_[from];
+    const TravelTaskEnds& t = ends_[to];
+    double least = f.exits.empty() || t.entries.empty() ? 0 : kInfinityMetres;
+    for (const sim::Vec2& e : f.exits) {
+      for (const sim::Vec2& g : t.entries) least = std::min(least, line(e, g));
+    }
+    return least + t.execution;
   }
 
   // Whether a candidate whose new plans for a and b (if b >= 0) cost at least lb_a and
@@ -662,6 +678,8 @@ class Search {
   mutable std::int64_t next_clock_check_ = 0;
   int tasks_ = 0;
   std::vector<sim::Vec2> points_;  // [task]: its point (when every task is a visit point)
+  std::vector<TravelTaskEnds> ends_;  // [task]: when some are not, and nothing is pinned
+  static constexpr double kInfinityMetres = std::numeric_limits<double>::infinity();
   std::vector<std::uint8_t> near_;  // [i * tasks + j]: j among i's nearest (candidate lists)
   std::vector<std::vector<int>> near_list_;  // [i]: the j with near(i, j), ascending
   std::vector<std::pair<int, int>> where_;   // [task]: (plan, position); plan -1: none

@@ -506,6 +506,29 @@ double travel_cost_lower_bound(const sim::Pose& from, const sim::TaskGeometry& t
   return (approach + lanes_length + turns) * (1 - 1e-9);
 }
 
+TravelTaskEnds travel_task_ends(const sim::TaskGeometry& task) {
+  TravelTaskEnds ends;
+  if (task.points.empty() || never_ends(task.kind)) return ends;
+  if (task.kind == ir::PrimitiveKind::VisitPoint) {
+    ends.entries = ends.exits = {task.points.front()};
+    return ends;
+  }
+  ends.execution = kInfinity;
+  for (const sim::Route& r : ways(task)) {
+    ends.entries.push_back(r.waypoints.front().position);
+    ends.exits.push_back(r.waypoints.back().position);
+    ends.execution = std::min(ends.execution, straight_length(r));
+  }
+  if (task.kind == ir::PrimitiveKind::SweepArea) {
+    const double width = sim::sweep_width(task);
+    ends.execution = std::min(ends.execution, width > 0 ? polygon_area(task.points) / width : 0.0);
+    ends.entries.push_back(task.points.front());
+    ends.exits.push_back(task.points.front());
+  }
+  ends.execution *= 1 - 1e-9;
+  return ends;
+}
+
 double makespan_lower_bound(const Problem& problem, const LowerBoundOptions& options) {
   return makespan_lower_bound_parts(problem, options).makespan();
 }

@@ -90,4 +90,17 @@ struct LowerBoundParts {
 [[nodiscard]] double travel_cost_lower_bound(const sim::Pose& from, const sim::TaskGeometry& task,
                                              double turn_radius);
 
+// Where a travel task can be entered and left, and the least metres executing it takes,
+// under either model (DubinsCostModel and PointMassCostModel: the union of their ends, the
+// least of their executions, straight lines): a visit point is its point and 0; a line
+// its first and last points and its polyline's length; a sweep its ways' ends and its
+// first vertex, and the least of its area over the lane width and its ways' straight
+// lengths. Empty ends for track tasks and tasks without points (no bound). For the local
+// search's bounds of a step after a step (local_search.cpp).
+struct TravelTaskEnds {
+  std::vector<sim::Vec2> entries, exits;
+  double execution = 0;
+};
+[[nodiscard]] TravelTaskEnds travel_task_ends(const sim::TaskGeometry& task);
+
 }  // namespace csl::ccs

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -386,6 +387,55 @@ TEST(LowerBound, PricesTheLegOntoALinesHeadingAsACurvatureBoundedPath) {
   const FleetOptimum optimum = fleet_optimum(p, model, 1e9, 1'000'000);
   ASSERT_TRUE(optimum.proven);
   EXPECT_LE(turning.makespan(), optimum.makespan);
+}
+
+TEST(TravelTaskEnds, BoundAStepAfterAStepUnderEitherModel) {
+  // What the local search's step bound assumes: after u, appending v costs at least the
+  // straight line from one of u's exits to one of v's entries plus v's execution.
+  const DubinsCostModel dubins;
+  const PointMassCostModel point_mass;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    const Problem p = mixed_problem(seed);
+    const Agent& agent = p.agents[0];
+    for (const Task& u : p.tasks) {
+      for (const Task& v : p.tasks) {
+        const TravelTaskEnds from = travel_task_ends(u.geometry);
+        const TravelTaskEnds to = travel_task_ends(v.geometry);
+        double least = std::numeric_limits<double>::infinity();
+        for (const sim::Vec2& e : from.exits) {
+          for (const sim::Vec2& g : to.entries) least = std::min(least, (g - e).norm());
+        }
+        for (const CostModel* model : {static_cast<const CostModel*>(&dubins),
+                                       static_cast<const CostModel*>(&point_mass)}) {
+          const StepCost first = model->append(agent, agent.pose, u.geometry);
+          const StepCost next = model->append(agent, first.end, v.geometry);
+          EXPECT_LE(least + to.execution, next.cost * (1 + 1e-9)) << seed << u.id << v.id;
+        }
+      }
+    }
+  }
+}
+
+TEST(LocalSearchAtScale, SearchesLinesAndSweepsToAFlyableAllocationAboveTheBound) {
+  const DubinsCostModel model;
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const Problem p = mixed_problem(seed);
+    LocalSearchOptions options;
+    options.max_evaluations = 20'000;
+    const Allocation a = improved_allocate(p, model, {}, options);
+    const double greedy = objective(greedy_allocate(p, model)).makespan;
+    EXPECT_LE(objective(a).makespan, greedy);
+    EXPECT_GE(objective(a).makespan, makespan_lower_bound(p));
+    // Each step costs what the model prices after the previous one.
+    for (std::size_t i = 0; i < a.plans.size(); ++i) {
+      sim::Pose at = p.agents[i].pose;
+      for (const PlanStep& step : a.plans[i].steps) {
+        const StepCost c = model.append(p.agents[i], at, p.tasks[step.task].geometry);
+        EXPECT_NEAR(step.cost, c.cost, 1e-6 * c.cost);
+        at = c.end;
+      }
+    }
+  }
 }
 
 TEST(LowerBound, ZeroWithoutAgentsOrVisitPoints) {

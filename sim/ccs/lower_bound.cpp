@@ -30,7 +30,11 @@
 //     tree containing every entry-exit edge, and its legs cost at most the metres flown
 //     between the tasks (a leg from u's exit to v's entry is at least the straight line
 //     between the positions flown, and those positions are among u's exits and v's
-//     entries, which the edge's cost minimises over). So sum M_a >= W + the least spanning
+//     entries, which the edge's cost minimises over; with turns, a leg into an entry or
+//     out of an exit is the part of the flown path between those poses, so at least the
+//     shortest curvature-bounded path between them with free heading at a visit point,
+//     and with the fleet's least turn radius, which allows every path a larger one
+//     allows). So sum M_a >= W + the least spanning
 //     tree that keeps those edges. Tasks left out (track tasks end a route; a task
 //     without points is flown nowhere) only remove a route's last node or a node where
 //     the route does not move: the straight lines around it are no longer than the path.

@@ -13,7 +13,7 @@
 #                              the partition construction against the greedy start
 #   BM_LongSearchReference     the visit-point search for 30 s / 60 s of CPU: the best plans found
 # LONG=0 skips the reference (90 s of CPU; minutes of wall clock on a loaded machine);
-# MIXED=0 skips the mixed workload (~2.5 minutes of CPU); CONSTRUCTION=0 the construction
+# MIXED=0 skips the mixed workload (~1 minute of CPU); CONSTRUCTION=0 the construction
 # rows (~1 minute). BUILD=dir (default build). Prints the benchmark's tables (counters:
 # makespan_s, lower_bound_s and its parts, to_bound, mean_to_bound, worst_to_bound, ...)
 # and the load average, which wall-clock times depend on (the budgets that matter are CPU).

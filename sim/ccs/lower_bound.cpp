@@ -185,8 +185,22 @@ double spanning_tree(const Graph& g, const std::vector<double>& pi, std::vector<
       }
     }
   }
+  const bool points_only = g.legs.empty() && g.more.empty() &&
+                           std::all_of(g.role.begin(), g.role.end(), [](Role r) { return r == Role::Point; });
   auto relax_from = [&](int from) {
     const double pi_from = pi[from];
+    if (points_only) {  // the straight lines alone, as fast as before there were other nodes
+      const sim::Vec2 at = g.at[from];
+      for (int i = 0; i < n; ++i) {
+        if (in_tree[i]) continue;
+        const double c = (g.at[i] - at).norm() + pi_from + pi[i];
+        if (c < best[i]) {
+          best[i] = c;
+          parent[i] = from;
+        }
+      }
+      return;
+    }
     for (int i = 0; i < n; ++i) {
       if (in_tree[i]) continue;
       const double c = g.leg(from, i) + pi_from + pi[i];

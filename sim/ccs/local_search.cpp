@@ -12,6 +12,7 @@
 #include "sim/ccs/construction.h"
 #include "sim/ccs/fleet_optimum.h"
 #include "sim/ccs/greedy.h"
+#include "sim/ccs/local_search_prepared_model.h"
 #include "sim/ccs/lower_bound.h"
 
 namespace csl::ccs {
@@ -736,10 +737,11 @@ Allocation improve_allocation(const Problem& problem, const CostModel& model,
   return improve_until(problem, model, start, pinned, options, Deadline(options), stats);
 }
 
-Allocation improved_allocate(const Problem& problem, const CostModel& model,
-                             const TaskOrders& prefixes, const LocalSearchOptions& options,
-                             LocalSearchStats* stats) {
-  const Deadline deadline(options);
+namespace {
+
+Allocation improved_allocate_with(const Problem& problem, const CostModel& model,
+                                  const TaskOrders& prefixes, const LocalSearchOptions& options,
+                                  const Deadline& deadline, LocalSearchStats* stats) {
   using Construction = LocalSearchOptions::Construction;
   const bool nothing_pinned = std::all_of(prefixes.begin(), prefixes.end(),
                                           [](const std::vector<int>& p) { return p.empty(); });
@@ -772,6 +774,18 @@ Allocation improved_allocate(const Problem& problem, const CostModel& model,
     pinned[a] = k;
   }
   return improve_until(problem, model, greedy, pinned, options, deadline, stats);
+}
+
+}  // namespace
+
+Allocation improved_allocate(const Problem& problem, const CostModel& model,
+                             const TaskOrders& prefixes, const LocalSearchOptions& options,
+                             LocalSearchStats* stats) {
+  const Deadline deadline(options);  // the preparation counts in the time budget
+  // Lines and sweeps priced with their executions computed once (the same prices).
+  const PreparedTravelModel prepared(problem, model);
+  return improved_allocate_with(problem, prepared.active() ? prepared : model, prefixes,
+                                options, deadline, stats);
 }
 
 Allocation best_allocate(const Problem& problem, const CostModel& model,

@@ -14,6 +14,7 @@
 #include "sim/ccs/fleet_optimum.h"
 #include "sim/ccs/greedy.h"
 #include "sim/ccs/local_search.h"
+#include "sim/ccs/local_search_prepared_model.h"
 #include "sim/ccs/lower_bound.h"
 #include "sim/geometry/dubins.h"
 
@@ -436,6 +437,32 @@ TEST(LocalSearchAtScale, SearchesLinesAndSweepsToAFlyableAllocationAboveTheBound
       }
     }
   }
+}
+
+TEST(PreparedTravelModel, PricesEveryTaskAsTheDubinsModelToTheLastBit) {
+  const DubinsCostModel dubins;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> coord(-500, 3500), unit(0, 1);
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    Problem p = mixed_problem(seed);
+    p.agents[1].turn_radius = 60;  // two radii
+    const PreparedTravelModel prepared(p, dubins);
+    ASSERT_TRUE(prepared.active());
+    for (const Agent& agent : p.agents) {
+      for (const Task& t : p.tasks) {
+        for (int k = 0; k < 20; ++k) {
+          const sim::Pose from{sim::Vec2(coord(rng), coord(rng)), 6.28 * unit(rng)};
+          const StepCost want = dubins.append(agent, from, t.geometry);
+          const StepCost got = prepared.append(agent, from, t.geometry);
+          EXPECT_EQ(got.cost, want.cost) << t.id;
+          EXPECT_EQ(got.end.position, want.end.position) << t.id;
+          EXPECT_EQ(got.end.heading, want.end.heading) << t.id;
+        }
+      }
+    }
+  }
+  // Not a Dubins model: nothing prepared.
+  EXPECT_FALSE(PreparedTravelModel(mixed_problem(1), PointMassCostModel{}).active());
 }
 
 TEST(LowerBound, ZeroWithoutAgentsOrVisitPoints) {

@@ -12,7 +12,8 @@
 #   BM_ConstructionScale, BM_ConstructionSeeds, BM_PartitionConstruct
 #                              the partition construction against the greedy start
 #   BM_LongSearchReference     the visit-point search for 30 s / 60 s of CPU: the best plans found
-# LONG=0 skips the reference (90 s of CPU; minutes of wall clock on a loaded machine);
+#   BM_MixedLongSearch         the mixes with areas at 100 x 10, 5 s of CPU per instance
+# LONG=0 skips the references (140 s of CPU; minutes of wall clock on a loaded machine);
 # MIXED=0 skips the mixed workload (~1 minute of CPU); CONSTRUCTION=0 the construction
 # rows (~1 minute). BUILD=dir (default build). Prints the benchmark's tables (counters:
 # makespan_s, lower_bound_s and its parts, to_bound, mean_to_bound, worst_to_bound, ...)
@@ -27,5 +28,5 @@ if [ "${MIXED:-1}" != 0 ]; then "$BENCH" --benchmark_filter='BM_MixedScale'; fi
 if [ "${CONSTRUCTION:-1}" != 0 ]; then
   "$BENCH" --benchmark_filter='BM_ConstructionScale|BM_ConstructionSeeds|BM_PartitionConstruct'
 fi
-if [ "${LONG:-1}" != 0 ]; then "$BENCH" --benchmark_filter=BM_LongSearchReference; fi
+if [ "${LONG:-1}" != 0 ]; then "$BENCH" --benchmark_filter='BM_LongSearchReference|BM_MixedLongSearch'; fi
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"

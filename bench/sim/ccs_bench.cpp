@@ -387,6 +387,12 @@ BENCHMARK(BM_MixedScale)
     ->Args({1000, 100, 0, 1000})->Args({1000, 100, 1, 1000})->Args({1000, 100, 2, 1000})
     ->Args({1000, 100, 3, 1000})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
+// The same run long (5 s of CPU per instance, 100 x 10, the mixes with areas): how much
+// of the gap to the bound the allocator could still close (scripts/alloc-scale.sh, LONG).
+BENCHMARK(BM_MixedScale)
+    ->Name("BM_MixedLongSearch")
+    ->Args({100, 10, 2, 5000})->Args({100, 10, 3, 5000})
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Plan consensus at 100 tasks x 10 vehicles, with and without 30 % loss: rounds to agree,
 // and the agreed makespan against the central improved allocator's and the lower bound.

@@ -270,13 +270,25 @@ void Server::Impl::routes() {
     if (!authenticate(req, res)) return;
     auto s = snapshot(res);
     if (!s) return;
-    const auto times = [](const runtime::CycleTimes& t) {
-      return nlohmann::json{
-          {"count", t.count}, {"p50", t.p50}, {"p99", t.p99}, {"max", t.max}, {"total", t.total}};
+    // Read from the engine's timers now, on this thread (the engine only records).
+    const bool with_buckets = req.get_param_value("buckets") == "1";
+    const auto times = [with_buckets](const std::shared_ptr<const runtime::CycleTimer>& timer) {
+      const runtime::CycleTimes t = timer ? timer->summary() : runtime::CycleTimes{};
+      nlohmann::json j{{"count", t.count}, {"p50", t.p50},   {"p90", t.p90}, {"p99", t.p99},
+                       {"p999", t.p999},   {"max", t.max},   {"total", t.total}};
+      if (with_buckets) {
+        nlohmann::json buckets = nlohmann::json::array();
+        if (timer) {
+          for (const auto& [largest, n] : timer->buckets()) buckets.push_back({largest, n});
+        }
+        j["buckets_ns"] = std::move(buckets);
+      }
+      return j;
     };
     const nlohmann::json body{{"cycle", s->cycle},
-                              {"cycle_seconds", times(s->cycle_times)},
-                              {"cycle_cpu_seconds", times(s->cycle_cpu_times)}};
+                              {"quantile_relative_width", runtime::CycleTimer::kRelativeWidth},
+                              {"cycle_seconds", times(s->cycle_timer)},
+                              {"cycle_cpu_seconds", times(s->cycle_cpu_timer)}};
     res.set_content(body.dump(), kJson);
   });
 

@@ -72,8 +72,8 @@ void SnapshotStore::published(const runtime::CycleView& view) {
   next->cycle = view.cycle;
   next->time = view.time;
   next->next_rpl = view.next_rpl;
-  next->cycle_times = view.cycle_times;
-  next->cycle_cpu_times = view.cycle_cpu_times;
+  next->cycle_timer = view.cycle_timer;
+  next->cycle_cpu_timer = view.cycle_cpu_timer;
   next->documents = view.documents;  // the engine's immutable texts: shared, not copied
   if (engine_snapshot_) {
     next->state = engine_snapshot_->state;

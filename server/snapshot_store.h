@@ -44,8 +44,9 @@ struct Snapshot {
   std::shared_ptr<const runtime::CslState> state;
   std::shared_ptr<const ir::ResourceState> resources;  // the latest Resource_State
   Documents documents;
-  runtime::CycleTimes cycle_times;  // the engine's cycles so far (GET /api/v1/metrics)
-  runtime::CycleTimes cycle_cpu_times;  // the CPU time its thread used in them
+  // The engine's cycle timers (GET /api/v1/metrics), read when a request asks: the
+  // engine's thread computes no summary for the server.
+  std::shared_ptr<const runtime::CycleTimer> cycle_timer, cycle_cpu_timer;
 };
 
 struct TrackPoint {

@@ -103,8 +103,8 @@ bool Engine::run_cycle(std::string& error) {
   }
   if (!outputs_.refresh(state_, now, changes, error)) return false;
   notify(&record, changes);
-  cycle_timer_.record(std::chrono::steady_clock::now() - started);
-  cycle_cpu_timer_.record(thread_cpu_time() - cpu_started);
+  cycle_timer_->record(std::chrono::steady_clock::now() - started);
+  cycle_cpu_timer_->record(thread_cpu_time() - cpu_started);
   return true;
 }
 
@@ -151,8 +151,8 @@ void Engine::notify(const CycleRecord* record, OutputChanges changes) {
                  {outputs_.controller_text(), outputs_.tasks_text(), outputs_.resources_text(),
                   outputs_.tokens_text()},
                  next_rpl_,
-                 cycle_timer_.summary(),
-                 cycle_cpu_timer_.summary()};
+                 cycle_timer_,
+                 cycle_cpu_timer_};
   config_.observer->published(view);
 }
 

@@ -133,9 +133,9 @@ class Engine {
   [[nodiscard]] const TimedPatches& timed_patches() const { return timed_; }
   // How long this process's cycles took, each from its start to after the observer
   // returned (cycle_timer.h).
-  [[nodiscard]] CycleTimes cycle_times() const { return cycle_timer_.summary(); }
+  [[nodiscard]] CycleTimes cycle_times() const { return cycle_timer_->summary(); }
   // The CPU time the engine's thread used in those cycles (same histogram).
-  [[nodiscard]] CycleTimes cycle_cpu_times() const { return cycle_cpu_timer_.summary(); }
+  [[nodiscard]] CycleTimes cycle_cpu_times() const { return cycle_cpu_timer_->summary(); }
 
  private:
   Engine(const EngineConfig& config, CcsPort& port, FileWriter& writer);
@@ -168,8 +168,9 @@ class Engine {
 
   EngineStatus status_;
   bool next_file_absent_ = false;
-  CycleTimer cycle_timer_;
-  CycleTimer cycle_cpu_timer_;
+  // Shared with the observer, which may read them from its own threads (state_observer.h).
+  std::shared_ptr<CycleTimer> cycle_timer_ = std::make_shared<CycleTimer>();
+  std::shared_ptr<CycleTimer> cycle_cpu_timer_ = std::make_shared<CycleTimer>();
 };
 
 }  // namespace csl::runtime

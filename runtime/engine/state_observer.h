@@ -29,8 +29,10 @@ struct CycleView {
   const CycleRecord* record = nullptr;  // what the cycle did; null at start-up
   DocumentTexts documents;
   std::int64_t next_rpl = 1;
-  CycleTimes cycle_times;  // the cycles before this one (cycle_timer.h)
-  CycleTimes cycle_cpu_times;  // the CPU time the engine's thread used in them
+  // The engine's cycle timers (wall clock, and the CPU time its thread used), the same
+  // objects in every view: an observer keeps the pointers and reads them on any thread,
+  // whenever it wants (cycle_timer.h); the engine computes no summary for it.
+  std::shared_ptr<const CycleTimer> cycle_timer, cycle_cpu_timer;
 };
 
 class StateObserver {

@@ -507,19 +507,27 @@ TEST(Server, ServesTheEnginesCycleTimes) {
   LiveServer s;
   s.e.cycle();
   s.e.cycle();
-  s.e.cycle();  // the snapshot of a cycle carries the cycles before it
+  s.e.cycle();
   auto c = s.client();
   auto r = c.Get("/api/v1/metrics", s.auth());
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 200);
   const nlohmann::json body = nlohmann::json::parse(r->body);
   EXPECT_EQ(body["cycle"], 2);
-  EXPECT_EQ(body["cycle_seconds"]["count"], 2);
+  EXPECT_EQ(body["cycle_seconds"]["count"], 3) << "read from the timer: every cycle that ran";
   EXPECT_GT(body["cycle_seconds"]["max"].get<double>(), 0);
   EXPECT_LE(body["cycle_seconds"]["p99"].get<double>(), body["cycle_seconds"]["max"].get<double>());
-  EXPECT_EQ(body["cycle_cpu_seconds"]["count"], 2) << "the CPU time of the same cycles";
+  EXPECT_EQ(body["cycle_cpu_seconds"]["count"], 3) << "the CPU time of the same cycles";
   EXPECT_LE(body["cycle_cpu_seconds"]["total"].get<double>(),
             body["cycle_seconds"]["total"].get<double>() + 1e-3);
+  EXPECT_DOUBLE_EQ(body["quantile_relative_width"].get<double>(), 1.0 / 128);
+  EXPECT_FALSE(body["cycle_seconds"].contains("buckets_ns")) << "only when asked for";
+  auto with_buckets = c.Get("/api/v1/metrics?buckets=1", s.auth());
+  ASSERT_TRUE(with_buckets);
+  const nlohmann::json buckets = nlohmann::json::parse(with_buckets->body)["cycle_seconds"]["buckets_ns"];
+  std::int64_t counted = 0;
+  for (const auto& bucket : buckets) counted += bucket[1].get<std::int64_t>();
+  EXPECT_EQ(counted, 3) << buckets.dump();
   EXPECT_EQ(c.Get("/api/v1/metrics")->status, 401);
 }
 

@@ -1,7 +1,6 @@
 #!/usr/bin/env bash
 # The engine's cycle time with and without the operator server's load (docs/PERFORMANCE.md,
-# issue 12): runs of the same `cslrun --sim --serve` for S seconds each, chosen by the
-# environment variable RUNS (default "idle clients loaded folder"):
+# issue 12): runs of the same `cslrun --sim --serve` for S seconds each. The kinds of run:
 #   idle     no client;
 #   clients  N SSE clients and P polling clients (GET /api/v1/state once a second each),
 #            no patches;
@@ -10,12 +9,38 @@
 #   folder   no client, the same R patches per second written into the RPL folder
 #            (sse_load.js with RPL_DIR): against "loaded", what the server and its
 #            clients cost the cycles that apply patches.
-# Each prints the engine's cycle wall-clock and CPU p50/p99/max from GET /api/v1/metrics
-# and `uptime`. Not a test. The environment variable CSLRUN_EXTRA is added to each cslrun
-# command line (e.g. CSLRUN_EXTRA=--no-pre-patch-check); LOAD_NICE (default 0) is the nice
-# value of the load generator (node), which shares the engine's cores here: at 10 it
-# yields to the engine as clients on other machines would.
-#   bench/server/cycle_load.sh CSLRUN [SECONDS=60] [CLIENTS=200] [RATE=20] [PERIOD=0.25] [POLLERS=20]
+# Every run goes through sse_load.js (idle: no client, no patch), which reads the engine's
+# cycle timers (GET /api/v1/metrics?buckets=1) when its load starts and once its patches
+# are applied: the quantiles below are over that window alone (not the start-up, not the
+# clients' connecting), bucket bounds at most 1/128 (0.78 %) above the true ones.
+#
+# Two ways to run it:
+#   RUNS="idle clients loaded folder" (the default without PAIRS): each kind once, in
+#     that order, printing each run's figures.
+#   PAIRS=K: K pairs of the two kinds in PAIR (default "folder loaded"), in ABBA order
+#     (pair 1: folder then loaded, pair 2: loaded then folder, ...), so that a drift of
+#     the machine's load over the measurement falls on both kinds alike; then a table of
+#     every run and the verdict.
+#
+# The verdict rule, fixed before any paired measurement was made (docs/PERFORMANCE.md,
+# "The paired protocol"): for each pair, ratio = (the second kind's window wall-clock
+# p99) / (the first kind's), e.g. loaded / folder. The goal "the cycle p99 with the load
+# within 10 % of without" is MET when the median of the K per-pair ratios is <= 1.10,
+# NOT MET when it is above (a median of an even count: the mean of the two middle
+# ratios). The run is INVALID (no verdict) when any run had a submission refused or a
+# patch not applied, applied one out of submission order, journaled one other than
+# exactly once, or left an SSE client without events. The table also gives the ratio of
+# the two kinds' median p99s and how many pairs are within 10 % (ratio <= 1.10), for the
+# record; they do not decide.
+#
+# Environment: LOAD_NICE (default 10) is the nice value of the load generator (node),
+# which shares the engine's 2 cores here while real clients run on other machines (the
+# argument: docs/PERFORMANCE.md); LOAD_NICE=0 measures the generator competing at the
+# engine's priority. CSLRUN_EXTRA is added to each cslrun command line. KEEP=DIR keeps
+# each run's JSON (sse_load.js's output) in DIR.
+#   [PAIRS=K [PAIR="folder loaded"]] bench/server/cycle_load.sh CSLRUN [SECONDS=60] [CLIENTS=200] [RATE=20] [PERIOD=0.25] [POLLERS=20]
+# The final measurement of issue 12 (about 17 minutes):
+#   PAIRS=8 bench/server/cycle_load.sh build/tools/cslrun/cslrun 60 200 20 0.05 20
 set -euo pipefail
 cslrun=$1
 seconds=${2:-60}
@@ -27,7 +52,7 @@ src=$(cd "$(dirname "$0")/../.." && pwd)
 work=$(mktemp -d "${TMPDIR:-/tmp}/csl-cycle-load.XXXXXX")
 pid=
 cleanup() {
-  [[ -n $pid ]] && kill -9 "$pid" 2>/dev/null
+  if [[ -n $pid ]]; then kill -9 "$pid" 2>/dev/null || true; fi
   rm -rf "$work"
 }
 trap cleanup EXIT
@@ -40,6 +65,7 @@ start_server() {  # start_server NAME: sets pid, base, token
   for _ in $(seq 200); do grep -q "serving on" "$work/$1.stdout" && break; sleep 0.05; done
   local url
   url=$(grep -o 'http://127.0.0.1:[0-9]*/?token=[0-9a-f]*' "$work/$1.stdout" | head -1)
+  [[ -n $url ]] || { echo "cycle_load.sh: cslrun did not start: $(cat "$work/$1.stderr")" >&2; exit 1; }
   base=${url%%/?token=*}
   token=${url##*token=}
 }
@@ -49,33 +75,54 @@ stop_server() {
   pid=
 }
 
-metrics() { curl -s -H "Authorization: Bearer $token" "$base/api/v1/metrics"; }
-summary() {  # summary NAME: the load run's outcome
-  grep -E '"(accepted|applied|applied_in_submission_order|journaled_exactly_once|clients_without_events|polls_answered|polls_failed|rss_kib|threads|p50|p99|max)"' \
-    "$work/$1.json" | tr -d ' \n'
-  echo
-}
-load() {  # load NAME CLIENTS POLLERS RATE [RPL_DIR]
-  start_server "$1"
-  RPL_DIR=${5:-} nice -n "${LOAD_NICE:-0}" node "$src/bench/server/sse_load.js" "$base" "$token" "$pid" "$2" "$4" "$seconds" "$3" \
-    > "$work/$1.json"
-  echo "$1: $2 SSE clients, $3 polling clients, $4 patches/s${5:+ into the RPL folder} ($seconds s, period $period s): $(metrics)"
-  summary "$1"
-  echo "  $(uptime)"
-  stop_server
-}
-patches=$(awk "BEGIN{print ($rate > 0)}")
-for run in ${RUNS:-idle clients loaded folder}; do
-  case $run in
-    idle)
-      start_server idle
-      sleep "$seconds"
-      echo "idle: no client ($seconds s, period $period s): $(metrics)"
-      echo "  $(uptime)"
-      stop_server ;;
-    clients) load clients "$clients" "$pollers" 0 ;;  # RATE 0: loaded and folder are skipped
-    loaded) if (( patches )); then load loaded "$clients" "$pollers" "$rate"; fi ;;
-    folder) if (( patches )); then load folder 0 0 "$rate" "$work/folder/rpl"; fi ;;
-    *) echo "cycle_load.sh: unknown run '$run' (idle, clients, loaded, folder)" >&2; exit 2 ;;
+# One run: NAME KIND. Its sse_load.js output, with the kind and `uptime` added, is
+# $work/NAME.json.
+run() {
+  local name=$1 kind=$2 n=0 p=0 r=0 dir=
+  case $kind in
+    idle) ;;
+    clients) n=$clients; p=$pollers ;;
+    loaded) n=$clients; p=$pollers; r=$rate ;;
+    folder) r=$rate; dir=$work/$name/rpl ;;
+    *) echo "cycle_load.sh: unknown run '$kind' (idle, clients, loaded, folder)" >&2; exit 2 ;;
   esac
-done
+  start_server "$name"
+  local load_before
+  load_before=$(cut -d' ' -f1 /proc/loadavg)
+  RPL_DIR=$dir nice -n "${LOAD_NICE:-10}" node "$src/bench/server/sse_load.js" "$base" "$token" "$pid" "$n" "$r" "$seconds" "$p" \
+    > "$work/$name.raw.json"
+  stop_server
+  node -e '
+    const [file, kind, name, before, after] = process.argv.slice(1);
+    const j = JSON.parse(require("fs").readFileSync(file, "utf8"));
+    Object.assign(j, { kind, name, load_average: [Number(before), Number(after)] });
+    console.log(JSON.stringify(j));' \
+    "$work/$name.raw.json" "$kind" "$name" "$load_before" "$(cut -d' ' -f1 /proc/loadavg)" > "$work/$name.json"
+  node "$src/bench/server/cycle_summary.js" --run "$work/$name.json"
+  if [[ -n ${KEEP:-} ]]; then mkdir -p "$KEEP" && cp "$work/$name.json" "$KEEP/"; fi
+}
+
+patches=$(awk "BEGIN{print ($rate > 0)}")
+needs_patches() { [[ $1 == loaded || $1 == folder ]]; }
+echo "cycle_load.sh: $seconds s a run, $clients SSE + $pollers polling clients, $rate patches/s, period $period s, load generator at nice ${LOAD_NICE:-10}; $(uptime)"
+if [[ -n ${PAIRS:-} ]]; then
+  read -r first second <<< "${PAIR:-folder loaded}"
+  [[ -n ${second:-} ]] || { echo "cycle_load.sh: PAIR names two kinds, e.g. \"folder loaded\"" >&2; exit 2; }
+  if (( ! patches )) && { needs_patches "$first" || needs_patches "$second"; }; then
+    echo "cycle_load.sh: PAIR \"$first $second\" needs RATE > 0" >&2; exit 2
+  fi
+  files=()
+  for i in $(seq "$PAIRS"); do
+    if (( i % 2 )); then order="$first $second"; else order="$second $first"; fi
+    for kind in $order; do
+      run "pair$i-$kind" "$kind"
+      files+=("$work/pair$i-$kind.json")
+    done
+  done
+  node "$src/bench/server/cycle_summary.js" --pairs "$first" "$second" "${files[@]}"
+else
+  for kind in ${RUNS:-idle clients loaded folder}; do
+    if needs_patches "$kind" && (( ! patches )); then continue; fi  # RATE 0: loaded and folder are skipped
+    run "$kind" "$kind"
+  done
+fi

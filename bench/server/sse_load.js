@@ -5,8 +5,8 @@
 // held for the S seconds); then it reports how many clients got events, every patch's
 // outcome and order, the run time from submission to application (p50/p99, in the
 // engine's cycle times), the polls answered, the server's RSS and threads, and the
-// engine's own cycle times (GET /api/v1/metrics). Not a test: figures go into
-// docs/PERFORMANCE.md.
+// engine's own cycle times (GET /api/v1/metrics): over the whole run, and over the load's
+// window alone (engine_window). Not a test: figures go into docs/PERFORMANCE.md.
 //   node bench/server/sse_load.js BASE_URL TOKEN PID [CLIENTS=200] [RATE=20] [SECONDS=60] [POLLERS=0]
 // With RPL_DIR=DIR in the environment the patches are not POSTed: each is written into
 // that (fresh) RPL folder as N.xml, N = 1, 2, ... (N.xml.tmp renamed, as docs/ENGINE.md
@@ -81,8 +81,39 @@ async function poll(i) {
   }
 }
 
+// The engine's cycle times over the load's window alone: two readings of the timers'
+// buckets (GET /api/v1/metrics?buckets=1) subtracted, and their quantiles as the engine
+// computes them (runtime/engine/cycle_timer.h: a bucket's largest duration, at most 1/128
+// above the true quantile), so the start-up and the clients' connecting are not counted.
+async function readTimers() {
+  return JSON.parse((await request('GET', '/api/v1/metrics?buckets=1')).body);
+}
+function windowOf(before, after) {
+  const counts = new Map();
+  for (const [ns, n] of after.buckets_ns) counts.set(ns, n);
+  for (const [ns, n] of before.buckets_ns) counts.set(ns, (counts.get(ns) || 0) - n);
+  const buckets = [...counts].filter(([, n]) => n > 0).sort((a, b) => a[0] - b[0]);
+  const count = buckets.reduce((sum, [, n]) => sum + n, 0);
+  const capped = (ns) => Math.min(ns * 1e-9, after.max);
+  const quantile = (q) => {
+    const rank = Math.max(1, Math.ceil(q * count));
+    let below = 0;
+    for (const [ns, n] of buckets) {
+      below += n;
+      if (below >= rank) return capped(ns);
+    }
+    return null;
+  };
+  return {
+    count, p50: quantile(0.5), p90: quantile(0.9), p99: quantile(0.99), p999: quantile(0.999),
+    max: count === 0 ? null : capped(buckets[buckets.length - 1][0]),
+    mean: count === 0 ? null : (after.total - before.total) / count,
+  };
+}
+
 (async () => {
   await new Promise((r) => setTimeout(r, 1000));
+  const timersBefore = await readTimers();
   const pollersDone = Array.from({ length: pollers }, (_, i) => poll(i));
   const accepted = [];
   let refused = 0;
@@ -119,6 +150,7 @@ async function poll(i) {
     if (!list.some((p) => p.status === 'pending') && accepted.every((n) => taken.has(n))) break;
     await new Promise((r) => setTimeout(r, 500));
   }
+  const timersAfter = await readTimers();
   const byNumber = new Map(list.map((p) => [p.number, p]));
   const latencies = [];
   let applied = 0, lastCycle = -1, ordered = true;
@@ -146,6 +178,12 @@ async function poll(i) {
     server_during_load: during,
     engine_cycle_seconds: metrics.cycle_seconds,
     engine_cycle_cpu_seconds: metrics.cycle_cpu_seconds,
+    // From the first submission (or the start of the hold) to the drained queue.
+    engine_window: {
+      from_cycle: timersBefore.cycle, to_cycle: timersAfter.cycle,
+      wall_seconds: windowOf(timersBefore.cycle_seconds, timersAfter.cycle_seconds),
+      cpu_seconds: windowOf(timersBefore.cycle_cpu_seconds, timersAfter.cycle_cpu_seconds),
+    },
   }, null, 2));
   for (const s of streams) s.destroy();
   agent.destroy();

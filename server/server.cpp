@@ -536,9 +536,8 @@ void Server::Impl::post_patch(const httplib::Request& req, httplib::Response& re
   const std::string xml =
       *syntax == frontend::Syntax::Xml ? req.body : frontend::write_xml(*document);
   std::string error;
-  std::optional<std::int64_t> number = store.submit(user->name, snap->time, [&] {
-    return folder.submit(xml, options.sync, error, snap->next_rpl);
-  });
+  std::optional<std::int64_t> number =
+      store.submit(user->name, snap->time, folder, xml, options.sync, error, snap->next_rpl);
   if (!number) {
     send_error(res, 500, "cannot write the patch into the RPL folder: " + error);
     return;

@@ -88,9 +88,13 @@ void SnapshotStore::published(const runtime::CycleView& view) {
   }
   engine_snapshot_ = next;
   snapshot_.publish(std::move(next));
+  engine_next_rpl_.store(view.next_rpl, std::memory_order_release);
   std::vector<Event> fresh;
   if (view.record != nullptr) {
-    if (view.record->patch) record_patch(*view.record->patch);
+    if (const auto& patch = view.record->patch) {
+      outcomes_.push(Outcome{patch->number, patch->author, patch->applied, patch->diagnostics,
+                             patch->cycle, patch->time});
+    }
     if (view.record->patch || !view.record->firings.empty() || !view.record->task_events.empty()) {
       fresh.push_back(Event{0, "cycle", cycle_event(view).dump()});
     }
@@ -103,15 +107,16 @@ void SnapshotStore::published(const runtime::CycleView& view) {
   if (!fresh.empty()) push_events(std::move(fresh));
 }
 
-void SnapshotStore::record_patch(const runtime::PatchRecord& record) {
-  std::lock_guard lock(ledger_mutex_);
-  PatchEntry& entry = patches_[record.number];
-  entry.number = record.number;
-  if (entry.author.empty()) entry.author = record.author;
-  entry.status = record.applied ? "applied" : "rejected";
-  entry.diagnostics = record.diagnostics;
-  entry.cycle = record.cycle;
-  entry.time = record.time;
+void SnapshotStore::take_outcomes() const {
+  for (Outcome& o : outcomes_.take()) {
+    PatchEntry& entry = patches_[o.number];
+    entry.number = o.number;
+    if (entry.author.empty()) entry.author = std::move(o.author);
+    entry.status = o.applied ? "applied" : "rejected";
+    entry.diagnostics = std::move(o.diagnostics);
+    entry.cycle = o.cycle;
+    entry.time = o.time;
+  }
 }
 
 std::optional<Event> SnapshotStore::record_positions(const ir::ResourceState& resources,
@@ -194,15 +199,53 @@ void SnapshotStore::relay_events(const std::atomic<bool>& stop) {
   events_changed_.notify_all();  // an event the engine published as the relay stopped
 }
 
-std::string SnapshotStore::author_of(std::int64_t number) {
-  std::unique_lock lock(ledger_mutex_);
-  // N.xml may be the file a submission is linking now: its author is recorded when the
-  // write returns.
-  written_.wait(lock, [&] { return !writing_ || patches_.contains(number); });
-  auto it = patches_.find(number);
-  if (it != patches_.end() && !it->second.author.empty()) return it->second.author;
+std::string SnapshotStore::author_of(std::int64_t number, std::string_view text) const {
+  if (const auto pending = pending_authors_.latest()) {
+    for (const PendingAuthor& p : *pending) {
+      if (p.number == number && *p.text == text) return p.author;
+    }
+  }
   auto logged = logged_authors_.find(number);
   return logged == logged_authors_.end() ? std::string() : logged->second;
+}
+
+void SnapshotStore::hand_over_pending() {
+  // The engine has read every number below its next one: those it no longer asks about.
+  const std::int64_t taken = engine_next_rpl_.load(std::memory_order_acquire);
+  std::erase_if(pending_, [&](const PendingAuthor& p) { return p.number < taken; });
+  pending_authors_.publish(std::make_shared<const std::vector<PendingAuthor>>(pending_));
+}
+
+std::optional<std::int64_t> SnapshotStore::submit(const std::string& author, double now,
+                                                  const runtime::RplFolder& folder,
+                                                  const std::string& text,
+                                                  runtime::SyncMode sync, std::string& error,
+                                                  std::int64_t at_least) {
+  std::lock_guard submitting(submit_mutex_);
+  auto shared_text = std::make_shared<const std::string>(text);
+  std::int64_t number = folder.submit_number(at_least);
+  for (int attempt = 0;; ++attempt, ++number) {
+    // The engine may read N.xml as soon as it is linked: it knows N's author before.
+    pending_.push_back(PendingAuthor{number, author, shared_text});
+    hand_over_pending();
+    if (folder.submit_as(number, text, sync, error)) break;
+    pending_.pop_back();
+    hand_over_pending();
+    // Another writer's file at N (its text is not this one): the next number, as
+    // RplFolder::submit does; anything else is an error.
+    const bool taken = folder.poll(number).status != runtime::RplPoll::Status::Absent;
+    if (!taken || attempt >= 1000) return std::nullopt;
+    error.clear();
+  }
+  {
+    std::lock_guard lock(ledger_mutex_);
+    PatchEntry& entry = patches_[number];
+    entry.number = number;
+    entry.author = author;
+    entry.submitted = now;
+  }
+  log_author(number, author);
+  return number;
 }
 
 bool SnapshotStore::keep_authors_in(const std::string& path, std::string& error) {
@@ -253,6 +296,7 @@ std::shared_ptr<const Snapshot> SnapshotStore::latest() const { return snapshot_
 
 std::vector<PatchEntry> SnapshotStore::patches() const {
   std::lock_guard lock(ledger_mutex_);
+  take_outcomes();
   std::vector<PatchEntry> out;
   for (const auto& [number, entry] : patches_) out.push_back(entry);
   return out;
@@ -260,6 +304,7 @@ std::vector<PatchEntry> SnapshotStore::patches() const {
 
 std::optional<PatchEntry> SnapshotStore::patch(std::int64_t number) const {
   std::lock_guard lock(ledger_mutex_);
+  take_outcomes();
   auto it = patches_.find(number);
   if (it == patches_.end()) return std::nullopt;
   return it->second;

@@ -12,9 +12,9 @@
 // immutable and handed over the same way, streams woken by a ChangeSignal, so the engine
 // never waits for a stream), each vehicle's recent track (for fleet.kml; handed over with
 // each vehicles event), and the ledger of patches submitted through the server (author,
-// submission time, outcome).
+// submission time, outcome), which the engine never locks: authors reach it through a
+// mailbox before their files exist, outcomes leave it through an Inbox.
 #include <atomic>
-#include <condition_variable>
 #include <cstdint>
 #include <deque>
 #include <map>
@@ -22,11 +22,14 @@
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "runtime/core/csl_state.h"
+#include "runtime/engine/rpl_folder.h"
 #include "runtime/engine/state_observer.h"
 #include "server/change_signal.h"
+#include "server/inbox.h"
 #include "server/published.h"
 
 namespace csl::server {
@@ -80,46 +83,33 @@ class SnapshotStore final : public runtime::StateObserver {
  public:
   explicit SnapshotStore(StoreLimits limits = {}) : limits_(limits) {}
 
-  // The engine's side (its thread).
+  // The engine's side (its thread). It takes no lock a server thread holds: what it
+  // reads and hands over goes through Published mailboxes and an Inbox.
   void published(const runtime::CycleView& view) override;
-  // The author of patch N, for the journal (EngineConfig::patch_author).
-  std::string author_of(std::int64_t number);
+  // The author of patch N whose file held `text` (EngineConfig::patch_author): the user
+  // who submitted that text as N through the server (handed over before N.xml existed,
+  // so there is nothing to wait for), else the author authors.jsonl gave N in an earlier
+  // run, else none.
+  [[nodiscard]] std::string author_of(std::int64_t number, std::string_view text) const;
 
   [[nodiscard]] std::shared_ptr<const Snapshot> latest() const;
 
   // Keeps who submitted which number in `path` too (one JSON line each, fsync'ed), so a
   // patch accepted before a crash is journaled with its author after the restart. Reads
-  // the lines already there; false with `error` if the file cannot be read.
+  // the lines already there; false with `error` if the file cannot be read. Called before
+  // the engine runs (the engine's author_of reads those lines without a lock).
   bool keep_authors_in(const std::string& path, std::string& error);
 
-  // Patches. Submission runs `write` (which returns the number it wrote, or nullopt), one
-  // submission at a time, and records N's author before the engine can ask for it: while
-  // `write` runs, author_of() of a number with no author yet waits for it to return (the
-  // file may be the one being linked). The engine's thread never waits for the author
-  // line's fsync, nor for a write the number it asks about is not part of unless that
-  // write is in flight (docs/SERVER.md).
-  template <class Write>
-  std::optional<std::int64_t> submit(const std::string& author, double now, Write&& write) {
-    std::lock_guard submitting(submit_mutex_);
-    {
-      std::lock_guard lock(ledger_mutex_);
-      writing_ = true;
-    }
-    std::optional<std::int64_t> number = write();
-    {
-      std::lock_guard lock(ledger_mutex_);
-      writing_ = false;
-      if (number) {
-        PatchEntry& entry = patches_[*number];
-        entry.number = *number;
-        entry.author = author;
-        entry.submitted = now;
-      }
-    }
-    written_.notify_all();
-    if (number) log_author(*number, author);
-    return number;
-  }
+  // Writes `text` into `folder` as the next free N.xml, N >= at_least, one submission at
+  // a time: N chosen (RplFolder::submit_number), N's author and text handed to the engine,
+  // then the file written (RplFolder::submit_as); a number another writer took in between
+  // is given up (its file is not this text, so the engine credits it to no one) and the
+  // next one tried. Then N enters the ledger and authors.jsonl. Returns N, or nullopt
+  // with `error` (docs/SERVER.md, "Authors").
+  std::optional<std::int64_t> submit(const std::string& author, double now,
+                                     const runtime::RplFolder& folder, const std::string& text,
+                                     runtime::SyncMode sync, std::string& error,
+                                     std::int64_t at_least = 1);
   [[nodiscard]] std::vector<PatchEntry> patches() const;
   [[nodiscard]] std::optional<PatchEntry> patch(std::int64_t number) const;
 
@@ -157,7 +147,10 @@ class SnapshotStore final : public runtime::StateObserver {
   };
   // Publishes a ring with `fresh` appended (their ids given here) and wakes the streams.
   void push_events(std::vector<Event> fresh);
-  void record_patch(const runtime::PatchRecord& record);
+  // The engine's outcomes pushed since, into the ledger (ledger_mutex_ held).
+  void take_outcomes() const;
+  // Hands the engine the submissions it has not taken yet (submit_mutex_ held).
+  void hand_over_pending();
   // Updates the tracks; the vehicles event to send, if one is due.
   std::optional<Event> record_positions(const ir::ResourceState& resources, double time);
   void log_author(std::int64_t number, const std::string& author);
@@ -166,13 +159,33 @@ class SnapshotStore final : public runtime::StateObserver {
   Published<Snapshot> snapshot_;
   std::shared_ptr<const Snapshot> engine_snapshot_;  // the engine's thread's last one
 
+  // Submissions the engine has not read yet, as the engine's author_of sees them: put
+  // by the submitting thread (one at a time), read by the engine's thread alone, so the
+  // mailbox's read lock is the engine's own.
+  struct PendingAuthor {
+    std::int64_t number = 0;
+    std::string author;
+    std::shared_ptr<const std::string> text;
+  };
   std::mutex submit_mutex_;  // one submission at a time (held across its write and fsync)
-  mutable std::mutex ledger_mutex_;  // the ledger below; never held across a write or fsync
-  std::condition_variable written_;  // a submission's write returned
-  bool writing_ = false;
-  std::map<std::int64_t, PatchEntry> patches_;
+  std::vector<PendingAuthor> pending_;  // the submitters' copy (submit_mutex_)
+  Published<std::vector<PendingAuthor>> pending_authors_;
+  std::atomic<std::int64_t> engine_next_rpl_{1};  // the engine has read every number below
+  std::map<std::int64_t, std::string> logged_authors_;  // from earlier runs; set before the run
+
+  // What the engine read of each patch, pushed on its thread, taken by request threads.
+  struct Outcome {
+    std::int64_t number = 0;
+    std::string author;
+    bool applied = false;
+    std::string diagnostics;
+    std::int64_t cycle = 0;
+    double time = 0;
+  };
+  mutable Inbox<Outcome> outcomes_;
+  mutable std::mutex ledger_mutex_;  // the ledger below; request threads and submitters only
+  mutable std::map<std::int64_t, PatchEntry> patches_;
   std::string authors_path_;
-  std::map<std::int64_t, std::string> logged_authors_;  // from earlier runs
 
   Published<EventRing> events_;
   std::shared_ptr<const EventRing> engine_events_ = std::make_shared<const EventRing>();

@@ -238,7 +238,9 @@ int run_cslrun(int argc, const char* const* argv, std::ostream& out, std::ostrea
       return kExitErrors;
     }
     o.engine.observer = &store;
-    o.engine.patch_author = [&store](std::int64_t number) { return store.author_of(number); };
+    o.engine.patch_author = [&store](std::int64_t number, std::string_view text) {
+      return store.author_of(number, text);
+    };
   }
 
   o.review.period = o.engine.period;

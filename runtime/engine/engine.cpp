@@ -36,7 +36,9 @@ bool Engine::run_cycle(std::string& error) {
   next_file_absent_ = poll.status == RplPoll::Status::Absent;
   if (!next_file_absent_) {
     PatchIntake intake = take_patch(state_, sources_, poll, k, now, config_.reviewer);
-    if (config_.patch_author) intake.record.author = config_.patch_author(poll.number);
+    if (config_.patch_author) {
+      intake.record.author = config_.patch_author(poll.number, intake.record.text);
+    }
     if (intake.record.applied) {
       changes.state = true;
       ++status_.applied;

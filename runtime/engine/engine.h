@@ -15,6 +15,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "runtime/core/csl_state.h"
 #include "runtime/engine/atomic_file.h"
@@ -74,8 +75,11 @@ struct EngineConfig {
   // outlives the engine). None: nothing is published.
   StateObserver* observer = nullptr;
   // The author journaled with patch N (e.g. the operator who submitted it over the
-  // server); none, or an empty answer: no author.
-  std::function<std::string(std::int64_t number)> patch_author;
+  // server), given N and the text read from N.xml (so that a file another writer put at
+  // the number a submitter meant to use is credited to no one); none, or an empty answer:
+  // no author. Called on the engine's thread in the cycle that reads N: it must not wait
+  // for another thread.
+  std::function<std::string(std::int64_t number, std::string_view text)> patch_author;
   // Where signals come from (signal_source.h; not owned, outlive the engine), polled in
   // this order at the start of every cycle (docs/ENGINE.md, "Signals").
   std::vector<SignalSource*> signal_sources;

@@ -19,6 +19,7 @@
 #include "runtime/core/state_editor.h"
 #include "runtime/engine/engine.h"
 #include "runtime/engine/sqlite_db.h"
+#include "server/inbox.h"
 #include "server/patch_scope.h"
 #include "server/server.h"
 #include "server/snapshot_store.h"
@@ -157,7 +158,9 @@ struct ObservedEngine {
     runtime::testing::EngineSetup setup{tmp / "rpl", tmp / "out"};
     runtime::EngineConfig config = setup.config();
     config.observer = &store;
-    config.patch_author = [this](std::int64_t n) { return store.author_of(n); };
+    config.patch_author = [this](std::int64_t n, std::string_view text) {
+      return store.author_of(n, text);
+    };
     auto opened = runtime::Engine::open(config, port, writer);
     EXPECT_TRUE(opened.engine) << opened.error;
     engine = std::move(opened.engine);
@@ -288,10 +291,9 @@ TEST(SnapshotStore, JournalsThePatchAuthorAndReportsTheOutcome) {
   ObservedEngine e;
   runtime::RplFolder folder(e.tmp / "rpl");
   std::string error;
-  auto number = e.store.submit("ann", 0, [&] {
-    return folder.submit(runtime::testing::rpl({runtime::testing::add_visit("M")}),
-                         runtime::SyncMode::None, error);
-  });
+  auto number = e.store.submit("ann", 0, folder,
+                               runtime::testing::rpl({runtime::testing::add_visit("M")}),
+                               runtime::SyncMode::None, error);
   ASSERT_TRUE(number) << error;
   EXPECT_EQ(e.store.patch(*number)->status, "pending");
   e.cycle();
@@ -306,36 +308,80 @@ TEST(SnapshotStore, JournalsThePatchAuthorAndReportsTheOutcome) {
   EXPECT_TRUE(e.store.latest()->state->net().find_mission("M").valid());
 }
 
-// The engine asks for the author of each patch it reads (EngineConfig::patch_author): a
-// submission still writing (a slow disk, a long fsync) must not hold up that lookup for a
-// patch submitted before it, and a lookup of the number being written waits for it.
-TEST(SnapshotStore, AnAuthorLookupWaitsOnlyForTheSubmissionThatMayBeWritingThatNumber) {
+// The engine asks for the author of each patch it reads (EngineConfig::patch_author) on
+// its own thread: the submission hands it over before the file exists, so the lookup
+// never waits, and it is given only for the text that was submitted under that number.
+TEST(SnapshotStore, KnowsASubmittedPatchsAuthorOnlyForTheTextSubmitted) {
+  TempDir tmp;
+  std::filesystem::create_directories(tmp / "rpl");
+  runtime::RplFolder folder(tmp / "rpl");
   SnapshotStore store;
-  store.submit("ann", 0, [] { return std::optional<std::int64_t>(1); });
-  std::promise<void> release;
-  std::promise<void> writing;
-  auto second = std::async(std::launch::async, [&] {
-    return store.submit("bob", 0, [&] {
-      writing.set_value();
-      release.get_future().wait();
-      return std::optional<std::int64_t>(2);
+  std::string error;
+  const std::string text = runtime::testing::rpl({runtime::testing::add_visit("M")});
+  ASSERT_EQ(store.submit("ann", 0, folder, text, runtime::SyncMode::None, error), 1) << error;
+  EXPECT_EQ(store.author_of(1, text), "ann");
+  EXPECT_EQ(store.author_of(1, "<RPL/>"), "") << "another writer's file at that number";
+  EXPECT_EQ(store.author_of(2, text), "");
+  EXPECT_EQ(store.patch(1)->author, "ann");
+  EXPECT_EQ(store.patch(1)->status, "pending");
+}
+
+TEST(SnapshotStore, ASubmissionSkipsANumberAnotherWriterTookAndCreditsOnlyItsOwnFile) {
+  TempDir tmp;
+  std::filesystem::create_directories(tmp / "rpl");
+  runtime::RplFolder folder(tmp / "rpl");
+  runtime::testing::publish_rpl(tmp / "rpl", 3, "<RPL/>");  // another writer's 3.xml
+  SnapshotStore store;
+  std::string error;
+  const std::string text = runtime::testing::rpl({runtime::testing::add_visit("M")});
+  // Asked to start at 3 (the number its snapshot expected): 3 is taken, 4 is its own.
+  ASSERT_EQ(store.submit("ann", 0, folder, text, runtime::SyncMode::None, error, 3), 4) << error;
+  EXPECT_EQ(store.author_of(3, "<RPL/>"), "");
+  EXPECT_EQ(store.author_of(4, text), "ann");
+  EXPECT_FALSE(store.patch(3)) << "not a submission of the server's";
+}
+
+TEST(SnapshotStore, TheEnginesOutcomesReachTheLedgerWithTheSubmittersAuthors) {
+  ObservedEngine e;
+  runtime::RplFolder folder(e.tmp / "rpl");
+  std::string error;
+  const std::string good = runtime::testing::rpl({runtime::testing::add_visit("M")});
+  ASSERT_EQ(e.store.submit("ann", 0, folder, good, runtime::SyncMode::None, error), 1) << error;
+  ASSERT_EQ(e.store.submit("bob", 0, folder, "<RPL><BAD/></RPL>", runtime::SyncMode::None, error), 2)
+      << error;
+  e.cycle();
+  e.cycle();
+  const std::vector<PatchEntry> all = e.store.patches();
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_EQ(all[0].status, "applied");
+  EXPECT_EQ(all[0].author, "ann");
+  EXPECT_EQ(all[0].cycle, 0);
+  EXPECT_EQ(all[1].status, "rejected");
+  EXPECT_EQ(all[1].author, "bob");
+  EXPECT_FALSE(all[1].diagnostics.empty());
+}
+
+TEST(Inbox, TakesWhatEveryThreadPushedOnceInEachThreadsOrder) {
+  Inbox<std::pair<int, int>> inbox;
+  std::vector<std::thread> pushers;
+  for (int t = 0; t < 4; ++t) {
+    pushers.emplace_back([&inbox, t] {
+      for (int i = 0; i < 5000; ++i) inbox.push({t, i});
     });
-  });
-  writing.get_future().wait();
-  auto earlier = std::async(std::launch::async, [&] { return store.author_of(1); });
-  if (earlier.wait_for(std::chrono::seconds(10)) != std::future_status::ready) {
-    release.set_value();  // so that the threads end
-    second.get();
-    earlier.get();
-    FAIL() << "the lookup of patch 1 waited for the submission of patch 2";
   }
-  EXPECT_EQ(earlier.get(), "ann");
-  auto linking = std::async(std::launch::async, [&] { return store.author_of(2); });
-  EXPECT_EQ(linking.wait_for(std::chrono::milliseconds(50)), std::future_status::timeout)
-      << "patch 2 may be the file being linked: its author is known when the write returns";
-  release.set_value();
-  EXPECT_EQ(second.get(), std::optional<std::int64_t>(2));
-  EXPECT_EQ(linking.get(), "bob");
+  std::vector<std::pair<int, int>> taken;
+  for (int spins = 0; spins < 100 && taken.size() < 20000; ++spins) {
+    for (auto& v : inbox.take()) taken.push_back(v);
+  }
+  for (std::thread& p : pushers) p.join();
+  for (auto& v : inbox.take()) taken.push_back(v);
+  ASSERT_EQ(taken.size(), 20000u);
+  std::vector<int> next(4, 0);
+  for (const auto& [t, i] : taken) {
+    ASSERT_EQ(i, next[static_cast<std::size_t>(t)]) << "thread " << t;
+    ++next[static_cast<std::size_t>(t)];
+  }
+  EXPECT_TRUE(inbox.take().empty());
 }
 
 TEST(SnapshotStore, KnowsTheAuthorsOfAnEarlierRunAndSkipsALineCutByACrash) {
@@ -345,13 +391,15 @@ TEST(SnapshotStore, KnowsTheAuthorsOfAnEarlierRunAndSkipsALineCutByACrash) {
   SnapshotStore store;
   std::string error;
   ASSERT_TRUE(store.keep_authors_in(tmp / "authors.jsonl", error)) << error;
-  EXPECT_EQ(store.author_of(3), "ann");
-  EXPECT_EQ(store.author_of(4), "");
-  auto number = store.submit("bob", 0, [] { return std::optional<std::int64_t>(5); });
-  ASSERT_TRUE(number);
+  EXPECT_EQ(store.author_of(3, "<RPL/>"), "ann") << "an earlier run's: by number";
+  EXPECT_EQ(store.author_of(4, "<RPL/>"), "");
+  std::filesystem::create_directories(tmp / "rpl");
+  runtime::RplFolder folder(tmp / "rpl");
+  auto number = store.submit("bob", 0, folder, "<RPL/>", runtime::SyncMode::None, error, 5);
+  ASSERT_EQ(number, 5) << error;
   SnapshotStore restarted;
   ASSERT_TRUE(restarted.keep_authors_in(tmp / "authors.jsonl", error)) << error;
-  EXPECT_EQ(restarted.author_of(5), "bob");
+  EXPECT_EQ(restarted.author_of(5, "<RPL/>"), "bob");
 }
 
 TEST(SnapshotStore, RefusesAnAuthorsFileWithABadLineInTheMiddle) {

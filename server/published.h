@@ -6,7 +6,10 @@
 // value no reader took before the next put is dropped by that put. Readers never see an
 // older value after a newer one. With a lock the engine shared with readers, a reader
 // preempted while holding it (hundreds of server threads on two cores, at a lower
-// priority) would hold the Publisher cycle up until it ran again.
+// priority) would hold the Publisher cycle up until it ran again. The same mailbox also
+// runs the other way: the server's submitters (one at a time) put the authors of the
+// patches they are writing, and the engine's thread is the only reader, so the read lock
+// is its alone (snapshot_store.h).
 #include <atomic>
 #include <memory>
 #include <mutex>
@@ -21,7 +24,7 @@ class Published {
   Published& operator=(const Published&) = delete;
   ~Published() { Holder unread(slot_.exchange(nullptr)); }
 
-  // The engine's side (one thread).
+  // The writer's side (one thread at a time; the engine's, for snapshots).
   void publish(std::shared_ptr<const T> value) {
     auto holder = std::make_unique<std::shared_ptr<const T>>(std::move(value));
     Holder unread(slot_.exchange(holder.release(), std::memory_order_acq_rel));

@@ -121,40 +121,43 @@ void SnapshotStore::take_outcomes() const {
 
 std::optional<Event> SnapshotStore::record_positions(const ir::ResourceState& resources,
                                                      double time) {
-  nlohmann::json vehicles = nlohmann::json::array();
-  {
-    for (const ir::ResourceRecord& r : resources.resources) {
-      Track& track = tracks_[r.agent_id];
-      const bool first = track.vehicle.empty();
-      track.vehicle = r.agent_id;
-      // A report that changed nothing (the same record again) is no news of the vehicle:
-      // its age (the page's "last report") goes on growing.
-      const TrackPoint point{r.lat, r.lon, r.alt, time};
-      const bool moved = first || track.points.empty() || track.points.back().lat != r.lat ||
-                         track.points.back().lon != r.lon || track.points.back().alt != r.alt;
-      const bool changed = moved || !last_records_.contains(r.agent_id) ||
-                           !same_report(last_records_.at(r.agent_id), r);
-      if (changed) track.reported = time;
-      if (!first && moved && !track.points.empty()) {
-        track.distance += ground_distance(track.points.back(), point);
-      }
-      last_records_[r.agent_id] = r;
-      track.points.push_back(point);
-      while (track.points.size() > limits_.track_points) track.points.pop_front();
-      vehicles.push_back({{"id", r.agent_id},
-                          {"lat", r.lat},
-                          {"lon", r.lon},
-                          {"alt", r.alt},
-                          {"heading", r.yaw ? nlohmann::json(*r.yaw) : nlohmann::json()},
-                          {"task", r.task_id ? nlohmann::json(*r.task_id) : nlohmann::json()},
-                          {"distance", track.distance},
-                          {"reported", track.reported}});
+  for (const ir::ResourceRecord& r : resources.resources) {
+    Track& track = tracks_[r.agent_id];
+    const bool first = track.vehicle.empty();
+    track.vehicle = r.agent_id;
+    // A report that changed nothing (the same record again) is no news of the vehicle:
+    // its age (the page's "last report") goes on growing.
+    const TrackPoint point{r.lat, r.lon, r.alt, time};
+    const bool moved = first || track.points.empty() || track.points.back().lat != r.lat ||
+                       track.points.back().lon != r.lon || track.points.back().alt != r.alt;
+    const bool changed = moved || !last_records_.contains(r.agent_id) ||
+                         !same_report(last_records_.at(r.agent_id), r);
+    if (changed) track.reported = time;
+    if (!first && moved && !track.points.empty()) {
+      track.distance += ground_distance(track.points.back(), point);
     }
+    last_records_[r.agent_id] = r;
+    track.points.push_back(point);
+    while (track.points.size() > limits_.track_points) track.points.pop_front();
   }
-  if (vehicles.empty()) return std::nullopt;
+  if (resources.resources.empty()) return std::nullopt;
+  // At most one vehicles event per vehicle_event_seconds: the event's JSON and the
+  // tracks' copy are made only for the reports that are sent (on the engine's thread).
   const double now = steady_seconds();
   if (now - last_vehicle_event_ < limits_.vehicle_event_seconds) return std::nullopt;
   last_vehicle_event_ = now;
+  nlohmann::json vehicles = nlohmann::json::array();
+  for (const ir::ResourceRecord& r : resources.resources) {
+    const Track& track = tracks_.at(r.agent_id);
+    vehicles.push_back({{"id", r.agent_id},
+                        {"lat", r.lat},
+                        {"lon", r.lon},
+                        {"alt", r.alt},
+                        {"heading", r.yaw ? nlohmann::json(*r.yaw) : nlohmann::json()},
+                        {"task", r.task_id ? nlohmann::json(*r.task_id) : nlohmann::json()},
+                        {"distance", track.distance},
+                        {"reported", track.reported}});
+  }
   auto copy = std::make_shared<std::vector<Track>>();
   for (const auto& [id, track] : tracks_) copy->push_back(track);
   published_tracks_.publish(std::move(copy));

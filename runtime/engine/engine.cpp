@@ -36,7 +36,9 @@ bool Engine::run_cycle(std::string& error) {
   next_file_absent_ = poll.status == RplPoll::Status::Absent;
   if (!next_file_absent_) {
     PatchIntake intake = take_patch(state_, sources_, poll, k, now, config_.reviewer);
-    if (config_.patch_author) intake.record.author = config_.patch_author(poll.number);
+    if (config_.patch_author) {
+      intake.record.author = config_.patch_author(poll.number, intake.record.text);
+    }
     if (intake.record.applied) {
       changes.state = true;
       ++status_.applied;
@@ -103,8 +105,8 @@ bool Engine::run_cycle(std::string& error) {
   }
   if (!outputs_.refresh(state_, now, changes, error)) return false;
   notify(&record, changes);
-  cycle_timer_.record(std::chrono::steady_clock::now() - started);
-  cycle_cpu_timer_.record(thread_cpu_time() - cpu_started);
+  cycle_timer_->record(std::chrono::steady_clock::now() - started);
+  cycle_cpu_timer_->record(thread_cpu_time() - cpu_started);
   return true;
 }
 
@@ -151,8 +153,8 @@ void Engine::notify(const CycleRecord* record, OutputChanges changes) {
                  {outputs_.controller_text(), outputs_.tasks_text(), outputs_.resources_text(),
                   outputs_.tokens_text()},
                  next_rpl_,
-                 cycle_timer_.summary(),
-                 cycle_cpu_timer_.summary()};
+                 cycle_timer_,
+                 cycle_cpu_timer_};
   config_.observer->published(view);
 }
 

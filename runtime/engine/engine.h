@@ -15,6 +15,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <string_view>
 
 #include "runtime/core/csl_state.h"
 #include "runtime/engine/atomic_file.h"
@@ -74,8 +75,11 @@ struct EngineConfig {
   // outlives the engine). None: nothing is published.
   StateObserver* observer = nullptr;
   // The author journaled with patch N (e.g. the operator who submitted it over the
-  // server); none, or an empty answer: no author.
-  std::function<std::string(std::int64_t number)> patch_author;
+  // server), given N and the text read from N.xml (so that a file another writer put at
+  // the number a submitter meant to use is credited to no one); none, or an empty answer:
+  // no author. Called on the engine's thread in the cycle that reads N: it must not wait
+  // for another thread.
+  std::function<std::string(std::int64_t number, std::string_view text)> patch_author;
   // Where signals come from (signal_source.h; not owned, outlive the engine), polled in
   // this order at the start of every cycle (docs/ENGINE.md, "Signals").
   std::vector<SignalSource*> signal_sources;
@@ -133,9 +137,9 @@ class Engine {
   [[nodiscard]] const TimedPatches& timed_patches() const { return timed_; }
   // How long this process's cycles took, each from its start to after the observer
   // returned (cycle_timer.h).
-  [[nodiscard]] CycleTimes cycle_times() const { return cycle_timer_.summary(); }
+  [[nodiscard]] CycleTimes cycle_times() const { return cycle_timer_->summary(); }
   // The CPU time the engine's thread used in those cycles (same histogram).
-  [[nodiscard]] CycleTimes cycle_cpu_times() const { return cycle_cpu_timer_.summary(); }
+  [[nodiscard]] CycleTimes cycle_cpu_times() const { return cycle_cpu_timer_->summary(); }
 
  private:
   Engine(const EngineConfig& config, CcsPort& port, FileWriter& writer);
@@ -168,8 +172,9 @@ class Engine {
 
   EngineStatus status_;
   bool next_file_absent_ = false;
-  CycleTimer cycle_timer_;
-  CycleTimer cycle_cpu_timer_;
+  // Shared with the observer, which may read them from its own threads (state_observer.h).
+  std::shared_ptr<CycleTimer> cycle_timer_ = std::make_shared<CycleTimer>();
+  std::shared_ptr<CycleTimer> cycle_cpu_timer_ = std::make_shared<CycleTimer>();
 };
 
 }  // namespace csl::runtime

@@ -2,6 +2,7 @@
 
 #include <arpa/inet.h>
 #include <netinet/in.h>
+#include <sched.h>
 #include <sys/resource.h>
 #include <sys/socket.h>
 #include <unistd.h>
@@ -664,14 +665,20 @@ bool Server::start(std::string& error) {
   s.options.port = port_;
   raise_listen_backlog(port_);
   const int nice = s.options.nice;
-  s.thread = std::thread([&s, nice] {
-    // Linux keeps a nice value per thread and a new thread starts with its creator's:
-    // cpp-httplib makes its pool's threads inside listen_after_bind(), on this thread, so
-    // they all run at this one's. Raising one's own nice value needs no privilege.
+  const bool idle_class = s.options.idle_class;
+  s.thread = std::thread([&s, nice, idle_class] {
+    // Linux keeps a nice value and a scheduling class per thread and a new thread starts
+    // with its creator's: cpp-httplib makes its pool's threads inside listen_after_bind(),
+    // on this thread, so they all run at this one's. Raising one's own nice value, and
+    // moving oneself to SCHED_IDLE, need no privilege.
     const auto self = static_cast<id_t>(::gettid());
     errno = 0;
     const int current = ::getpriority(PRIO_PROCESS, self);
     if (errno == 0 && nice > current) ::setpriority(PRIO_PROCESS, self, nice);
+    if (idle_class) {
+      const sched_param none{};
+      ::sched_setscheduler(static_cast<pid_t>(self), SCHED_IDLE, &none);
+    }
     s.relay = std::thread([&s] { s.store.relay_events(s.stopping); });  // at the same nice value
     s.http.listen_after_bind();
   });

@@ -29,6 +29,10 @@ struct ServerOptions {
   // Publisher cycle gets a core first when server threads want one too (docs/SERVER.md,
   // "Threads").
   int nice = 10;
+  // Run the server's threads in Linux's SCHED_IDLE class instead (`--serve-sched idle`):
+  // a core goes to them only when no normal thread (the engine's) wants it. Off by
+  // default: on a machine kept busy by other work they would barely run (docs/SERVER.md).
+  bool idle_class = false;
   std::size_t max_body_bytes = std::size_t{1} << 20;  // a larger patch is refused: 413
   std::string rpl_dir;                            // where patches are submitted
   runtime::SyncMode sync = runtime::SyncMode::Full;

@@ -1,5 +1,7 @@
 #include "server/snapshot_store.h"
 
+#include <algorithm>
+
 #include <nlohmann/json.hpp>
 
 #include <fcntl.h>
@@ -226,20 +228,25 @@ std::optional<std::int64_t> SnapshotStore::submit(const std::string& author, dou
                                                   std::int64_t at_least) {
   std::lock_guard submitting(submit_mutex_);
   auto shared_text = std::make_shared<const std::string>(text);
-  std::int64_t number = folder.submit_number(at_least);
-  for (int attempt = 0;; ++attempt, ++number) {
-    // The engine may read N.xml as soon as it is linked: it knows N's author before.
-    pending_.push_back(PendingAuthor{number, author, shared_text});
+  // The engine may read N.xml as soon as it is linked: it knows N's author before. A
+  // number another writer took meanwhile is given up for the next (submit() tries it).
+  const auto mine = [&](const PendingAuthor& p) { return p.text == shared_text; };
+  const std::optional<std::int64_t> submitted =
+      folder.submit(text, sync, error, at_least, [&](std::int64_t number) {
+        const auto it = std::find_if(pending_.begin(), pending_.end(), mine);
+        if (it == pending_.end()) {
+          pending_.push_back(PendingAuthor{number, author, shared_text});
+        } else {
+          it->number = number;
+        }
+        hand_over_pending();
+      });
+  if (!submitted) {
+    std::erase_if(pending_, mine);
     hand_over_pending();
-    if (folder.submit_as(number, text, sync, error)) break;
-    pending_.pop_back();
-    hand_over_pending();
-    // Another writer's file at N (its text is not this one): the next number, as
-    // RplFolder::submit does; anything else is an error.
-    const bool taken = folder.poll(number).status != runtime::RplPoll::Status::Absent;
-    if (!taken || attempt >= 1000) return std::nullopt;
-    error.clear();
+    return std::nullopt;
   }
+  const std::int64_t number = *submitted;
   {
     std::lock_guard lock(ledger_mutex_);
     PatchEntry& entry = patches_[number];

@@ -36,7 +36,10 @@
 # Environment: LOAD_NICE (default 10) is the nice value of the load generator (node),
 # which shares the engine's 2 cores here while real clients run on other machines (the
 # argument: docs/PERFORMANCE.md); LOAD_NICE=0 measures the generator competing at the
-# engine's priority. CSLRUN_EXTRA is added to each cslrun command line. KEEP=DIR keeps
+# engine's priority; LOAD_SCHED=idle runs it in Linux's SCHED_IDLE class (chrt --idle 0),
+# a stand-in for clients on other machines that take none of the engine's cores (with
+# CSLRUN_EXTRA="--serve-sched idle" the server's threads too). CSLRUN_EXTRA is added to
+# each cslrun command line. KEEP=DIR keeps
 # each run's JSON (sse_load.js's output) in DIR.
 #   [PAIRS=K [PAIR="folder loaded"]] bench/server/cycle_load.sh CSLRUN [SECONDS=60] [CLIENTS=200] [RATE=20] [PERIOD=0.25] [POLLERS=20]
 # The final measurement of issue 12 (about 17 minutes):
@@ -89,7 +92,9 @@ run() {
   start_server "$name"
   local load_before
   load_before=$(cut -d' ' -f1 /proc/loadavg)
-  RPL_DIR=$dir nice -n "${LOAD_NICE:-10}" node "$src/bench/server/sse_load.js" "$base" "$token" "$pid" "$n" "$r" "$seconds" "$p" \
+  local sched=()
+  [[ ${LOAD_SCHED:-normal} == idle ]] && sched=(chrt --idle 0)
+  RPL_DIR=$dir "${sched[@]}" nice -n "${LOAD_NICE:-10}" node "$src/bench/server/sse_load.js" "$base" "$token" "$pid" "$n" "$r" "$seconds" "$p" \
     > "$work/$name.raw.json"
   stop_server
   node -e '
@@ -104,7 +109,7 @@ run() {
 
 patches=$(awk "BEGIN{print ($rate > 0)}")
 needs_patches() { [[ $1 == loaded || $1 == folder ]]; }
-echo "cycle_load.sh: $seconds s a run, $clients SSE + $pollers polling clients, $rate patches/s, period $period s, load generator at nice ${LOAD_NICE:-10}; $(uptime)"
+echo "cycle_load.sh: $seconds s a run, $clients SSE + $pollers polling clients, $rate patches/s, period $period s, load generator at nice ${LOAD_NICE:-10} (class ${LOAD_SCHED:-normal}), cslrun ${CSLRUN_EXTRA:-}; $(uptime)"
 if [[ -n ${PAIRS:-} ]]; then
   read -r first second <<< "${PAIR:-folder loaded}"
   [[ -n ${second:-} ]] || { echo "cycle_load.sh: PAIR names two kinds, e.g. \"folder loaded\"" >&2; exit 2; }

@@ -44,6 +44,12 @@ void add_serve_options(CLI::App& app, ServeOptions& o) {
                  "process's): 0 to 19, higher yields the cores to the Publisher cycle sooner")
       ->default_val(10)
       ->check(CLI::Range(0, kMaxNice));
+  app.add_option("--serve-sched", o.sched,
+                 "The scheduling class of the server's threads: normal (at --serve-nice), or "
+                 "idle (Linux SCHED_IDLE: a core only when the engine's thread does not want "
+                 "it; for a machine that runs nothing else)")
+      ->default_val("normal")
+      ->check(CLI::IsMember({"normal", "idle"}));
   app.add_option("--serve-max-body", o.max_body_bytes,
                  "The largest patch (or document to convert) the server takes, in bytes (larger: 413)")
       ->default_val(std::size_t{1} << 20)
@@ -114,6 +120,7 @@ RunningServer start_server(const ServeOptions& o, server::SnapshotStore& store,
   options.port = o.port;
   options.threads = o.threads;
   options.nice = o.nice;
+  options.idle_class = o.sched == "idle";
   options.max_body_bytes = o.max_body_bytes;
   options.rpl_dir = engine.rpl_dir;
   options.signals = o.signals;

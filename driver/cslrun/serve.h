@@ -21,6 +21,7 @@ struct ServeOptions {
   double speed = 1;  // simulated seconds per wall second (a wall-clock run)
   std::size_t threads = 64;
   int nice = 10;  // the server threads' nice value (--serve-nice)
+  std::string sched = "normal";  // the server threads' scheduling class (--serve-sched)
   std::size_t max_body_bytes = std::size_t{1} << 20;
   std::size_t history_rows = 10000;
   // Where POST /api/v1/signals/NAME puts its updates (set by cslrun; not owned).

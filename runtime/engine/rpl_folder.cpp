@@ -191,13 +191,15 @@ bool RplFolder::submit_as(std::int64_t number, std::string_view text, SyncMode s
   return true;
 }
 
-std::optional<std::int64_t> RplFolder::submit(std::string_view text, SyncMode sync,
-                                              std::string& error, std::int64_t at_least) const {
+std::optional<std::int64_t> RplFolder::submit(
+    std::string_view text, SyncMode sync, std::string& error, std::int64_t at_least,
+    const std::function<void(std::int64_t)>& before_link) const {
   const std::string tmp = write_temporary(dir_, "submit", text, sync, kPublicFileMode, error);
   if (tmp.empty()) return std::nullopt;
   // Another writer may take a number between the scan and the link: then try the next.
   std::int64_t number = submit_number(at_least);
   for (int attempt = 0; attempt < 1000; ++attempt, ++number) {
+    if (before_link) before_link(number);
     if (::link(tmp.c_str(), path_of(number).c_str()) == 0) {
       ::unlink(tmp.c_str());
       if (sync == SyncMode::Full) sync_directory(dir_);

@@ -18,6 +18,7 @@
 // devices and files over the size limit. Rejection files are created private (0600).
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -93,8 +94,11 @@ class RplFolder {
   // (one more than the highest N.xml or N.xml.rejected.txt present): a new temporary
   // file, fsync'ed, then linked to N.xml, which never replaces a file another writer put
   // there (the next number is tried instead). Returns N, or nullopt with `error`.
-  std::optional<std::int64_t> submit(std::string_view text, SyncMode sync, std::string& error,
-                                     std::int64_t at_least = 1) const;
+  // `before_link`, if given, is told each number just before N.xml is linked under it (a
+  // reader may see the file from then on: the server tells the engine N's author first).
+  std::optional<std::int64_t> submit(
+      std::string_view text, SyncMode sync, std::string& error, std::int64_t at_least = 1,
+      const std::function<void(std::int64_t)>& before_link = nullptr) const;
   // Writes `text` as N.xml for a number chosen earlier (submit_number()). Succeeds when
   // N.xml already holds exactly `text` (the write is being redone after a crash); an
   // N.xml with other content is an error.

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <sched.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -579,8 +580,9 @@ TEST(Server, ServesTheEnginesCycleTimes) {
   EXPECT_EQ(c.Get("/api/v1/metrics")->status, 401);
 }
 
-// The nice value of each of this process's threads (/proc/self/task/TID/stat, field 19).
-std::vector<int> thread_nice_values() {
+// Field N of each of this process's threads' /proc/self/task/TID/stat (19: the nice value,
+// 41: the scheduling policy).
+std::vector<int> thread_stat_field(int wanted) {
   std::vector<int> out;
   for (const auto& task : std::filesystem::directory_iterator("/proc/self/task")) {
     std::ifstream in(task.path() / "stat");
@@ -589,12 +591,13 @@ std::vector<int> thread_nice_values() {
     if (paren == std::string::npos) continue;
     std::istringstream fields(stat.substr(paren + 2));
     std::string field;
-    for (int i = 3; i <= 19 && fields >> field; ++i) {
-      if (i == 19) out.push_back(std::stoi(field));
+    for (int i = 3; i <= wanted && fields >> field; ++i) {
+      if (i == wanted) out.push_back(std::stoi(field));
     }
   }
   return out;
 }
+std::vector<int> thread_nice_values() { return thread_stat_field(19); }
 
 TEST(Server, RunsItsThreadsAtTheNiceValueItWasGivenAndLeavesTheEnginesAlone) {
   const int own = ::getpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()));
@@ -619,6 +622,29 @@ TEST(Server, RunsItsThreadsAtTheNiceValueItWasGivenAndLeavesTheEnginesAlone) {
       << "the listener, the relay and the 3 request threads";
   EXPECT_EQ(::getpriority(PRIO_PROCESS, static_cast<id_t>(::gettid())), own)
       << "the thread that started the server (the engine's) was reniced";
+  server.stop();
+}
+
+TEST(Server, RunsItsThreadsInTheIdleClassWhenAskedAndLeavesTheEnginesAlone) {
+  ObservedEngine e;
+  ServerOptions options;
+  options.rpl_dir = e.tmp / "rpl";
+  options.threads = 3;
+  options.idle_class = true;
+  options.sync = runtime::SyncMode::None;
+  Server server(options, Users::single_admin("t"), e.store);
+  std::string error;
+  ASSERT_TRUE(server.start(error)) << error;
+  httplib::Client c("127.0.0.1", server.port());
+  c.set_read_timeout(5);
+  auto r = c.Get("/api/v1/state", {{"Authorization", "Bearer t"}});
+  ASSERT_TRUE(r);
+  EXPECT_EQ(r->status, 200);
+  const std::vector<int> policy = thread_stat_field(41);
+  EXPECT_GE(std::count(policy.begin(), policy.end(), SCHED_IDLE), 5)
+      << "the listener, the relay and the 3 request threads";
+  EXPECT_EQ(::sched_getscheduler(0), SCHED_OTHER)
+      << "the thread that started the server (the engine's) left its class";
   server.stop();
 }
 

@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
 # Installs what CSL needs on Debian 12 (as root, or through sudo), then configures and
 # builds it. Idempotent: packages already installed are skipped, the build is incremental.
-#   scripts/setup.sh [BUILD_DIR]      (default: build)
+#   scripts/setup.sh [BUILD_DIR [CMAKE_OPTION...]]      (default: build)
+# CMAKE_OPTIONs (e.g. -DCSL_BUILD_BENCH=OFF) are passed to the configure step.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${1:-build}
+cmake_options=("${@:2}")
 
 packages=(
   cmake ninja-build g++ pkg-config git
@@ -53,5 +55,5 @@ for dir in tests/lsp server/page tests/page; do
 done
 
 jobs=$(nproc 2>/dev/null || echo 2)
-cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCSL_WERROR=ON >/dev/null
+cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DCSL_WERROR=ON "${cmake_options[@]}" >/dev/null
 cmake --build "$build_dir" -j "$jobs"

@@ -5,6 +5,11 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 build_dir=${1:-build}
-scripts/setup.sh "$build_dir"
+# No test runs a benchmark (bench/), so a build folder this script creates leaves them out
+# (CSL_BUILD_BENCH=OFF; CI's is always new). An existing folder keeps its own setting, so
+# running this in a developer's build/ neither drops its benchmarks nor rebuilds anything.
+cmake_options=()
+[ -f "$build_dir/CMakeCache.txt" ] || cmake_options+=(-DCSL_BUILD_BENCH=OFF)
+scripts/setup.sh "$build_dir" "${cmake_options[@]}"
 jobs=$(nproc 2>/dev/null || echo 2)
 ctest --test-dir "$build_dir" --output-on-failure -j "$jobs" --timeout 600

@@ -22,6 +22,12 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O2 -DNDEBUG" CACHE STRING "Release flags" FORCE)
 option(CSL_BUILD_TESTS "Build the unit and golden tests" ON)
 option(CSL_BUILD_BENCH "Build the benchmarks" ON)
 option(CSL_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
+# Precompiled headers for the tests (GoogleTest, GoogleMock and the standard library,
+# parsed once instead of in each of the ~110 test files): AUTO uses them unless a compiler
+# launcher (ccache) is set, because ccache does not cache a compile that uses a PCH unless
+# its own configuration has sloppiness=pch_defines,time_macros, which a project cannot set.
+set(CSL_PCH AUTO CACHE STRING "Precompiled headers for the tests: AUTO (on without a compiler launcher), ON or OFF")
+set_property(CACHE CSL_PCH PROPERTY STRINGS AUTO ON OFF)
 
 include(cmake/CslWarnings.cmake)
 include(cmake/CslDependencies.cmake)

@@ -12,7 +12,8 @@ csl_test(csl_sim_dubins_lattice_native_tests
           ${PROJECT_SOURCE_DIR}/sim/geometry/pose.cpp ${PROJECT_SOURCE_DIR}/sim/geometry/dubins_words.cpp
           ${PROJECT_SOURCE_DIR}/sim/geometry/dubins.cpp ${PROJECT_SOURCE_DIR}/sim/geometry/dubins_length.cpp
           ${PROJECT_SOURCE_DIR}/sim/geometry/dubins_point.cpp
-  DEPS Eigen3::Eigen PkgConfig::SLEEF)
+  DEPS Eigen3::Eigen PkgConfig::SLEEF
+  NO_PCH)
 target_include_directories(csl_sim_dubins_lattice_native_tests PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(csl_sim_dubins_lattice_native_tests PRIVATE
   -O3 -march=native -fno-trapping-math -fno-math-errno)

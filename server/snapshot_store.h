@@ -101,11 +101,11 @@ class SnapshotStore final : public runtime::StateObserver {
   bool keep_authors_in(const std::string& path, std::string& error);
 
   // Writes `text` into `folder` as the next free N.xml, N >= at_least, one submission at
-  // a time: N chosen (RplFolder::submit_number), N's author and text handed to the engine,
-  // then the file written (RplFolder::submit_as); a number another writer took in between
-  // is given up (its file is not this text, so the engine credits it to no one) and the
-  // next one tried. Then N enters the ledger and authors.jsonl. Returns N, or nullopt
-  // with `error` (docs/SERVER.md, "Authors").
+  // a time, through RplFolder::submit(): before it links the file as N.xml, N's author
+  // and text are handed to the engine; a number another writer took first is given up
+  // for the next (its file is not this text, so the engine credits it to no one). Then N
+  // enters the ledger and authors.jsonl. Returns N, or nullopt with `error`
+  // (docs/SERVER.md, "Authors").
   std::optional<std::int64_t> submit(const std::string& author, double now,
                                      const runtime::RplFolder& folder, const std::string& text,
                                      runtime::SyncMode sync, std::string& error,

@@ -162,6 +162,26 @@ TEST(RplFolder, SubmitTakesTheNextFreeNumberAndNeverReplacesAFile) {
                                              "4.xml"}));
 }
 
+TEST(RplFolder, SubmitNamesEachNumberBeforeTheFileIsThere) {
+  TempDir dir;
+  RplFolder folder(dir.path().string());
+  std::string error;
+  std::vector<std::int64_t> named;
+  std::vector<bool> present;
+  // A writer that takes 1 between the scan and the link (as another process may):
+  // submit() names 1, finds it taken, then names 2.
+  const auto before_link = [&](std::int64_t n) {
+    named.push_back(n);
+    present.push_back(std::filesystem::exists(dir / (std::to_string(n) + ".xml")));
+    if (n == 1) write_file(dir / "1.xml", "another writer's");
+  };
+  EXPECT_EQ(folder.submit("<RPL/>", SyncMode::None, error, 1, before_link), 2) << error;
+  EXPECT_EQ(named, (std::vector<std::int64_t>{1, 2}));
+  EXPECT_EQ(present, (std::vector<bool>{false, false}));
+  EXPECT_EQ(testing::read_file(dir / "1.xml"), "another writer's");
+  EXPECT_EQ(testing::read_file(dir / "2.xml"), "<RPL/>");
+}
+
 TEST(RplFolder, SubmitAsAcceptsItsOwnFileAgainAndRefusesAnother) {
   TempDir dir;
   RplFolder folder(dir.path().string());

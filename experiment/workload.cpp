@@ -2,20 +2,11 @@
 
 #include <cmath>
 #include <cstdio>
-#include <random>
+
+#include "support/uniform.h"
 
 namespace csl::experiment {
 namespace {
-
-class Uniform {
- public:
-  explicit Uniform(std::uint64_t seed) : rng_(seed) {}
-  double next() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }  // [0, 1)
-  double between(double lo, double hi) { return lo + (hi - lo) * next(); }
-
- private:
-  std::mt19937_64 rng_;
-};
 
 std::string two_digits(int n) {
   char buffer[16];

@@ -14,18 +14,18 @@
 //                at the default lane width (100 m, no WIDTH: ir::kDefaultSweepWidth).
 // Lines and areas may reach past the square's edge. The kinds are given by counts, not
 // drawn: the first round(T x points %) tasks are visit points, then the lines, then the
-// areas (ids in that order). Draws: mt19937_64 from `seed`, each uniform its top 53 bits
-// mapped to [lo, hi) (as experiment/workload.cpp; no std distributions, whose output
-// the standard leaves to the library), every value drawn into a named variable in the
+// areas (ids in that order). Draws: support/uniform.h from `seed` (mt19937_64, each
+// uniform its top 53 bits mapped to [lo, hi), as the paper's experiment draws; no std
+// distributions, whose output the standard leaves to the library), every value drawn into a named variable in the
 // order written here, so every compiler builds the same workload.
 #include <cmath>
 #include <cstdint>
 #include <numbers>
-#include <random>
 #include <string>
 #include <vector>
 
 #include "sim/ccs/problem.h"
+#include "support/uniform.h"
 
 namespace csl::bench {
 
@@ -33,16 +33,6 @@ namespace csl::bench {
 struct Mix {
   int points = 100;
   int lines = 0;
-};
-
-class Uniform {
- public:
-  explicit Uniform(std::uint64_t seed) : rng_(seed) {}
-  double next() { return static_cast<double>(rng_() >> 11) * 0x1.0p-53; }  // [0, 1)
-  double between(double lo, double hi) { return lo + (hi - lo) * next(); }
-
- private:
-  std::mt19937_64 rng_;
 };
 
 inline double mixed_workload_side(int agents) { return 10000 * std::sqrt(agents / 10.0); }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "sim/geometry/sweep_lanes.h"
+
 namespace csl::ccs {
 namespace {
 
@@ -9,16 +11,6 @@ double polyline_length(const std::vector<sim::Vec2>& points) {
   double length = 0;
   for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
   return length;
-}
-
-double polygon_area(const std::vector<sim::Vec2>& points) {
-  double twice = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const sim::Vec2& a = points[i];
-    const sim::Vec2& b = points[(i + 1) % points.size()];
-    twice += a.x() * b.y() - b.x() * a.y();
-  }
-  return std::abs(twice) / 2;
 }
 
 }  // namespace
@@ -41,7 +33,7 @@ StepCost PointMassCostModel::append(const Agent& /*agent*/, const sim::Pose& fro
       break;
     case ir::PrimitiveKind::SweepArea: {
       const double width = task.width.value_or(kDefaultSweepWidth);
-      execution = width > 0 ? polygon_area(task.points) / width : 0;
+      execution = width > 0 ? sim::polygon_area(task.points) / width : 0;
       break;
     }
   }

@@ -287,16 +287,6 @@ double straight_length(const sim::Route& route) {
   return length;
 }
 
-double polygon_area(const std::vector<sim::Vec2>& points) {
-  double twice = 0;
-  for (std::size_t i = 0; i < points.size(); ++i) {
-    const sim::Vec2& a = points[i];
-    const sim::Vec2& b = points[(i + 1) % points.size()];
-    twice += a.x() * b.y() - b.x() * a.y();
-  }
-  return std::abs(twice) / 2;
-}
-
 // The ways a travel task other than a visit point can be flown (sim::task_route): a
 // line's one route, a sweep's four (its points as a line when it has no lanes).
 std::vector<sim::Route> ways(const sim::TaskGeometry& task) {
@@ -407,7 +397,7 @@ LowerBoundParts makespan_lower_bound_parts(const Problem& problem,
       for (const sim::Route& r : flown) least_exec = std::min(least_exec, straight_length(r));
       if (t.kind == ir::PrimitiveKind::SweepArea) {
         const double width = sim::sweep_width(t);
-        least_exec = std::min(least_exec, width > 0 ? polygon_area(t.points) / width : 0.0);
+        least_exec = std::min(least_exec, width > 0 ? sim::polygon_area(t.points) / width : 0.0);
         entries.push_back(t.points.front());
         exits.push_back(t.points.front());
       }
@@ -519,7 +509,7 @@ double travel_cost_lower_bound(const sim::Pose& from, const sim::TaskGeometry& t
       std::min(wanted, static_cast<double>(ir::PrimitiveLimits{}.max_sweep_lanes));
   const double spacing = extent / passes;
   const double approach = std::max(0.0, distance_to_polygon(from.position, task.points) - spacing / 2);
-  const double lanes_length = spacing > 0 ? polygon_area(task.points) / spacing : 0;
+  const double lanes_length = spacing > 0 ? sim::polygon_area(task.points) / spacing : 0;
   const double turns = (passes - 1) * std::numbers::pi * std::max(0.0, turn_radius);
   return (approach + lanes_length + turns) * (1 - 1e-9);
 }
@@ -539,7 +529,7 @@ TravelTaskEnds travel_task_ends(const sim::TaskGeometry& task) {
   }
   if (task.kind == ir::PrimitiveKind::SweepArea) {
     const double width = sim::sweep_width(task);
-    ends.execution = std::min(ends.execution, width > 0 ? polygon_area(task.points) / width : 0.0);
+    ends.execution = std::min(ends.execution, width > 0 ? sim::polygon_area(task.points) / width : 0.0);
     ends.entries.push_back(task.points.front());
     ends.exits.push_back(task.points.front());
   }

@@ -110,4 +110,14 @@ std::vector<std::vector<Lane>> sweep_passes(const std::vector<Vec2>& polygon, do
   return passes;
 }
 
+double polygon_area(const std::vector<Vec2>& polygon) {
+  double twice = 0;
+  for (std::size_t i = 0; i < polygon.size(); ++i) {
+    const Vec2& a = polygon[i];
+    const Vec2& b = polygon[(i + 1) % polygon.size()];
+    twice += a.x() * b.y() - b.x() * a.y();
+  }
+  return std::abs(twice) / 2;
+}
+
 }  // namespace csl::sim

@@ -34,4 +34,7 @@ std::vector<std::vector<Lane>> sweep_passes(const std::vector<Vec2>& polygon, do
 // The unit direction of the polygon's longest edge (the lane direction).
 Vec2 lane_direction(const std::vector<Vec2>& polygon);
 
+// The area a simple polygon encloses (the shoelace formula; either orientation).
+double polygon_area(const std::vector<Vec2>& polygon);
+
 }  // namespace csl::sim

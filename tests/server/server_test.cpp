@@ -599,17 +599,16 @@ std::vector<int> thread_stat_field(int wanted) {
 }
 std::vector<int> thread_nice_values() { return thread_stat_field(19); }
 
-TEST(Server, RunsItsThreadsAtTheNiceValueItWasGivenAndLeavesTheEnginesAlone) {
-  const int own = ::getpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()));
-  if (own > 16) GTEST_SKIP() << "the tests run at nice " << own << ": no room above it";
-  const int wanted = own + 3;  // the tests may run under `nice` already
-  ObservedEngine e;
+// A server with 3 request threads (its listener and relay besides), for the tests of its
+// threads' priority.
+ServerOptions three_thread_options(const ObservedEngine& e) {
   ServerOptions options;
   options.rpl_dir = e.tmp / "rpl";
   options.threads = 3;
-  options.nice = wanted;
   options.sync = runtime::SyncMode::None;
-  Server server(options, Users::single_admin("t"), e.store);
+  return options;
+}
+void start_and_answer_one_request(Server& server) {
   std::string error;
   ASSERT_TRUE(server.start(error)) << error;
   httplib::Client c("127.0.0.1", server.port());
@@ -617,6 +616,17 @@ TEST(Server, RunsItsThreadsAtTheNiceValueItWasGivenAndLeavesTheEnginesAlone) {
   auto r = c.Get("/api/v1/state", {{"Authorization", "Bearer t"}});
   ASSERT_TRUE(r);
   EXPECT_EQ(r->status, 200);
+}
+
+TEST(Server, RunsItsThreadsAtTheNiceValueItWasGivenAndLeavesTheEnginesAlone) {
+  const int own = ::getpriority(PRIO_PROCESS, static_cast<id_t>(::gettid()));
+  if (own > 16) GTEST_SKIP() << "the tests run at nice " << own << ": no room above it";
+  const int wanted = own + 3;  // the tests may run under `nice` already
+  ObservedEngine e;
+  ServerOptions options = three_thread_options(e);
+  options.nice = wanted;
+  Server server(options, Users::single_admin("t"), e.store);
+  ASSERT_NO_FATAL_FAILURE(start_and_answer_one_request(server));
   const std::vector<int> nice = thread_nice_values();
   EXPECT_GE(std::count(nice.begin(), nice.end(), wanted), 5)
       << "the listener, the relay and the 3 request threads";
@@ -627,19 +637,10 @@ TEST(Server, RunsItsThreadsAtTheNiceValueItWasGivenAndLeavesTheEnginesAlone) {
 
 TEST(Server, RunsItsThreadsInTheIdleClassWhenAskedAndLeavesTheEnginesAlone) {
   ObservedEngine e;
-  ServerOptions options;
-  options.rpl_dir = e.tmp / "rpl";
-  options.threads = 3;
+  ServerOptions options = three_thread_options(e);
   options.idle_class = true;
-  options.sync = runtime::SyncMode::None;
   Server server(options, Users::single_admin("t"), e.store);
-  std::string error;
-  ASSERT_TRUE(server.start(error)) << error;
-  httplib::Client c("127.0.0.1", server.port());
-  c.set_read_timeout(5);
-  auto r = c.Get("/api/v1/state", {{"Authorization", "Bearer t"}});
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->status, 200);
+  ASSERT_NO_FATAL_FAILURE(start_and_answer_one_request(server));
   const std::vector<int> policy = thread_stat_field(41);
   EXPECT_GE(std::count(policy.begin(), policy.end(), SCHED_IDLE), 5)
       << "the listener, the relay and the 3 request threads";

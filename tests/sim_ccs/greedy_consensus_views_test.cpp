@@ -12,12 +12,15 @@
 #include <vector>
 
 #include "consensus_async_fleet.h"
+#include "agent_exchange.h"
 #include "instances.h"
 #include "sim/ccs/greedy.h"
 #include "sim/ccs/protocol_agent.h"
 
 namespace csl::ccs {
 namespace {
+
+using testing::exchange;
 
 using Plans = std::map<std::string, std::vector<std::string>>;
 using testing::AsyncFleet;
@@ -52,17 +55,6 @@ std::vector<std::string> ids(const TaskBook& book) {
   std::vector<std::string> out;
   for (const auto& [id, g] : book) out.push_back(id);
   return out;
-}
-
-// Rounds of two agents that hear each other every round, one second apart.
-void exchange(ProtocolAgent& a, ProtocolAgent& b, int& round, int rounds) {
-  for (int k = 0; k < rounds; ++k, ++round) {
-    const AgentMessage ma = a.message(round), mb = b.message(round);
-    a.receive(mb, round);
-    b.receive(ma, round);
-    a.update(round);
-    b.update(round);
-  }
 }
 
 // a at 0 and b at 10 km on the x axis; t000 at 5.5 km (a: 275 s, b: 225 s) and t001 at

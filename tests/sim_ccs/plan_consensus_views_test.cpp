@@ -8,11 +8,14 @@
 #include <set>
 
 #include "consensus_async_fleet.h"
+#include "agent_exchange.h"
 #include "instances.h"
 #include "sim/ccs/protocol_agent.h"
 
 namespace csl::ccs {
 namespace {
+
+using testing::exchange;
 
 using testing::AsyncFleet;
 
@@ -34,17 +37,6 @@ std::set<std::string> claimed(const ProtocolAgent& agent) {
   std::set<std::string> out;
   for (const Claim& c : agent.claims()) out.insert(c.task);
   return out;
-}
-
-// Rounds of two agents that hear each other every round.
-void exchange(ProtocolAgent& a, ProtocolAgent& b, int& round, int rounds) {
-  for (int k = 0; k < rounds; ++k, ++round) {
-    const AgentMessage ma = a.message(round), mb = b.message(round);
-    a.receive(mb, round);
-    b.receive(ma, round);
-    a.update(round);
-    b.update(round);
-  }
 }
 
 TEST(PlanConsensusViews, AProposerThatLacksATasksDefinitionProposesNothingUntilItHasIt) {

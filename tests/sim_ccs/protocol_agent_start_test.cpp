@@ -6,27 +6,19 @@
 #include <string>
 #include <vector>
 
+#include "agent_exchange.h"
 #include "instances.h"
 #include "sim/ccs/protocol_agent.h"
 
 namespace csl::ccs {
 namespace {
 
+using testing::exchange;
+
 ProtocolOptions with(AllocatorKind allocator) {
   ProtocolOptions o;
   o.allocator = allocator;
   return o;
-}
-
-// Rounds of two agents that hear each other every round, one second apart.
-void exchange(ProtocolAgent& a, ProtocolAgent& b, int& round, int rounds) {
-  for (int k = 0; k < rounds; ++k, ++round) {
-    const AgentMessage ma = a.message(round), mb = b.message(round);
-    a.receive(mb, round);
-    b.receive(ma, round);
-    a.update(round);
-    b.update(round);
-  }
 }
 
 std::vector<Claim> claims_of(const ProtocolAgent& agent, const std::string& who) {

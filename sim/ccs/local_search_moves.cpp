@@ -1,0 +1,259 @@
+// The local search's descent and neighbourhoods (local_search_state.h, local_search.h).
+#include "sim/ccs/local_search_state.h"
+
+#include <algorithm>
+#include <utility>
+#include <vector>
+
+namespace csl::ccs::local_search_internal {
+
+void LocalSearch::descend() {
+  const bool large = tasks_ > options_.candidate_list_above;
+  for (int pass = 0; pass < options_.max_passes && !exhausted(); ++pass) {
+    ++stats_.passes;
+    bool improved = large && longest_plan_moves();
+    improved = segment_moves() || improved;
+    improved = swaps() || improved;
+    improved = two_opt() || improved;
+    improved = tail_exchanges() || improved;
+    if (!improved) break;
+  }
+}
+
+bool LocalSearch::longest_plan_moves() {
+  bool any = false;
+  while (!exhausted()) {
+    refresh();
+    const int a = longest_[0].first;
+    if (a < 0 || !improve_plan(a)) break;
+    any = true;
+  }
+  return any;
+}
+
+bool LocalSearch::improve_plan(int a) {
+  for (int i = pinned_[a]; i < size(a) && !out_of_time(); ++i) {
+    for (int length = 1; length <= options_.max_segment && i + length <= size(a); ++length) {
+      for (int reversed = 0; reversed < (length > 1 ? 2 : 1); ++reversed) {
+        if (move_segment(a, i, length, reversed == 1)) return true;
+      }
+    }
+    for (int j = i + 2; j < size(a); ++j) {
+      if (hopeless_reversal(a, i, j)) continue;
+      candidate_a_ = orders_[a];
+      std::reverse(candidate_a_.begin() + i, candidate_a_.begin() + j + 1);
+      if (offer(a, candidate_a_, i, -1, candidate_b_, 0)) return true;
+    }
+  }
+  for (int b = 0; b < agents_ && !out_of_time(); ++b) {
+    if (b == a) continue;
+    for (int i = pinned_[a]; i < size(a); ++i) {
+      for (int j = pinned_[b]; j < size(b); ++j) {
+        if (!near(orders_[a][i], orders_[b][j]) || hopeless_swap(a, i, b, j)) continue;
+        candidate_a_ = orders_[a];
+        candidate_b_ = orders_[b];
+        std::swap(candidate_a_[i], candidate_b_[j]);
+        if (offer(a, candidate_a_, i, b, candidate_b_, j)) return true;
+      }
+    }
+    for (int i = pinned_[a]; i <= size(a); ++i) {
+      for (int j = pinned_[b]; j <= size(b); ++j) {
+        if (i == size(a) && j == size(b)) continue;
+        if (exchange_tails(a, i, b, j)) return true;
+      }
+    }
+  }
+  return false;
+}
+
+bool LocalSearch::exchange_tails(int a, int i, int b, int j) {
+  const std::vector<int>& oa = orders_[a];
+  const std::vector<int>& ob = orders_[b];
+  if (!points_.empty() && hopeless(a, tail_bound(a, i, b, j), b, tail_bound(b, j, a, i))) {
+    return false;  // decided in O(1), before the candidates are built
+  }
+  candidate_a_.assign(oa.begin(), oa.begin() + i);
+  candidate_a_.insert(candidate_a_.end(), ob.begin() + j, ob.end());
+  candidate_b_.assign(ob.begin(), ob.begin() + j);
+  candidate_b_.insert(candidate_b_.end(), oa.begin() + i, oa.end());
+  return offer(a, candidate_a_, i, b, candidate_b_, j);
+}
+
+bool LocalSearch::segment_moves() {
+  bool any = false;
+  for (int a = 0; a < agents_; ++a) {
+    for (int i = pinned_[a]; i < size(a) && !out_of_time(); ++i) {
+      for (int length = 1; length <= options_.max_segment && i + length <= size(a); ++length) {
+        for (int reversed = 0; reversed < (length > 1 ? 2 : 1); ++reversed) {
+          if (move_segment(a, i, length, reversed == 1)) any = true;
+        }
+      }
+    }
+  }
+  return any;
+}
+
+bool LocalSearch::move_segment(int a, int i, int length, bool reversed) {
+  if (i + length > size(a)) return false;  // an earlier move shortened the plan
+  const std::vector<int>& order = orders_[a];
+  segment_.assign(order.begin() + i, order.begin() + i + length);
+  if (reversed) std::reverse(segment_.begin(), segment_.end());
+  rest_.assign(order.begin(), order.begin() + i);
+  rest_.insert(rest_.end(), order.begin() + i + length, order.end());
+  const int rest_size = static_cast<int>(rest_.size());
+  // With candidate lists, the other plans' positions next to a near task are gathered
+  // from the segment's near tasks (O(k) instead of testing all O(T) positions), sorted
+  // by plan then position: the order of the full scan.
+  const bool listed = !near_list_.empty();
+  // With them, each position's bound in O(1) before a candidate is built: the bound of
+  // a without the segment, and the straight legs inside the segment.
+  double rest_bound = 0, segment_legs = 0;
+  if (listed) {
+    near_positions(a);
+    rest_bound = cost_bound(a, rest_, i);
+    for (int k = 1; k < length; ++k) segment_legs += leg_bound(segment_[k - 1], segment_[k]);
+  }
+  std::size_t next = 0;  // into positions_
+  for (int b = 0; b < agents_; ++b) {
+    if (b == a) {
+      for (int j = pinned_[a]; j <= rest_size; ++j) {
+        if (j == i && !reversed) continue;
+        if (!near_empty_position(rest_, j)) continue;
+        spliced(candidate_a_, rest_, j);
+        if (offer(a, candidate_a_, std::min(i, j), -1, candidate_b_, 0)) return true;
+      }
+      continue;
+    }
+    if (listed) {
+      for (; next < positions_.size() && positions_[next].first == b; ++next) {
+        const int j = positions_[next].second;
+        if (hopeless(a, rest_bound, b, insertion_bound(b, j, segment_legs))) continue;
+        if (insert_segment(a, i, b, j)) return true;
+      }
+      continue;
+    }
+    for (int j = pinned_[b]; j <= size(b); ++j) {
+      if (!near_position(b, j, segment_.front(), segment_.back())) continue;
+      if (insert_segment(a, i, b, j)) return true;
+    }
+  }
+  return false;
+}
+
+void LocalSearch::near_positions(int a) {
+  positions_.clear();
+  for (const int u : near_list_[segment_.front()]) {  // u, then the segment
+    const auto [b, k] = where_[u];
+    if (b >= 0 && b != a && k + 1 >= pinned_[b]) positions_.emplace_back(b, k + 1);
+  }
+  for (const int u : near_list_[segment_.back()]) {  // the segment, then u
+    const auto [b, k] = where_[u];
+    if (b >= 0 && b != a && k >= pinned_[b]) positions_.emplace_back(b, k);
+  }
+  for (int b = 0; b < agents_; ++b) {
+    if (b != a && orders_[b].empty()) positions_.emplace_back(b, 0);
+  }
+  std::sort(positions_.begin(), positions_.end());
+  positions_.erase(std::unique(positions_.begin(), positions_.end()), positions_.end());
+}
+
+bool LocalSearch::insert_segment(int a, int i, int b, int j) {
+  candidate_a_ = rest_;
+  spliced(candidate_b_, orders_[b], j);
+  return offer(a, candidate_a_, i, b, candidate_b_, j);
+}
+
+bool LocalSearch::swaps() {
+  bool any = false;
+  for (int a = 0; a < agents_; ++a) {
+    for (int i = pinned_[a]; i < size(a) && !out_of_time(); ++i) {
+      if (!near_list_.empty()) {
+        any = listed_swaps(a, i) || any;
+        continue;
+      }
+      for (int b = a; b < agents_; ++b) {
+        for (int j = b == a ? i + 1 : pinned_[b]; j < size(b) && i < size(a); ++j) {
+          if (!near(orders_[a][i], orders_[b][j])) continue;
+          if (b == a) {
+            candidate_a_ = orders_[a];
+            std::swap(candidate_a_[i], candidate_a_[j]);
+            if (offer(a, candidate_a_, i, -1, candidate_b_, 0)) any = true;
+            continue;
+          }
+          if (hopeless_swap(a, i, b, j)) continue;
+          candidate_a_ = orders_[a];
+          candidate_b_ = orders_[b];
+          std::swap(candidate_a_[i], candidate_b_[j]);
+          if (offer(a, candidate_a_, i, b, candidate_b_, j)) any = true;
+        }
+      }
+    }
+  }
+  return any;
+}
+
+bool LocalSearch::listed_swaps(int a, int i) {
+  bool any = false;
+  std::pair<int, int> from{a, i + 1};
+  bool gather = true;
+  while (gather) {
+    gather = false;
+    positions_.clear();
+    for (const int u : near_list_[orders_[a][i]]) {
+      const std::pair<int, int> at = where_[u];
+      if (at >= from && at.first >= 0 && at.second >= pinned_[at.first]) {
+        positions_.push_back(at);
+      }
+    }
+    std::sort(positions_.begin(), positions_.end());
+    for (const auto& [b, j] : positions_) {
+      if (b != a && hopeless_swap(a, i, b, j)) continue;
+      candidate_a_ = orders_[a];
+      if (b == a) {
+        std::swap(candidate_a_[i], candidate_a_[j]);
+        if (!offer(a, candidate_a_, i, -1, candidate_b_, 0)) continue;
+      } else {
+        candidate_b_ = orders_[b];
+        std::swap(candidate_a_[i], candidate_b_[j]);
+        if (!offer(a, candidate_a_, i, b, candidate_b_, j)) continue;
+      }
+      any = true;
+      from = {b, j + 1};
+      gather = true;
+      break;
+    }
+  }
+  return any;
+}
+
+bool LocalSearch::two_opt() {
+  bool any = false;
+  for (int a = 0; a < agents_; ++a) {
+    for (int i = pinned_[a]; i < size(a) && !out_of_time(); ++i) {
+      for (int j = i + 2; j < size(a); ++j) {  // runs of 2 are swaps
+        if (hopeless_reversal(a, i, j)) continue;
+        candidate_a_ = orders_[a];
+        std::reverse(candidate_a_.begin() + i, candidate_a_.begin() + j + 1);
+        if (offer(a, candidate_a_, i, -1, candidate_b_, 0)) any = true;
+      }
+    }
+  }
+  return any;
+}
+
+bool LocalSearch::tail_exchanges() {
+  bool any = false;
+  for (int a = 0; a < agents_; ++a) {
+    for (int b = a + 1; b < agents_ && !out_of_time(); ++b) {
+      for (int i = pinned_[a]; i <= size(a); ++i) {
+        for (int j = pinned_[b]; j <= size(b) && i <= size(a); ++j) {
+          if (i == size(a) && j == size(b)) continue;
+          if (exchange_tails(a, i, b, j)) any = true;
+        }
+      }
+    }
+  }
+  return any;
+}
+
+}  // namespace csl::ccs::local_search_internal

@@ -1,0 +1,157 @@
+// The local search's state: set-up, costs, and taking a candidate (local_search_state.h).
+#include "sim/ccs/local_search_state.h"
+
+#include <algorithm>
+
+namespace csl::ccs::local_search_internal {
+
+LocalSearch::LocalSearch(const Problem& problem, const CostModel& model,
+                         const std::vector<int>& pinned, const LocalSearchOptions& options,
+                         const Deadline& deadline, LocalSearchStats& stats)
+    : problem_(problem), model_(model), options_(options), stats_(stats),
+      agents_(static_cast<int>(problem.agents.size())), deadline_(deadline) {
+  tasks_ = static_cast<int>(problem.tasks.size());
+  bool all_points = true;
+  for (const Task& t : problem.tasks) {
+    all_points = all_points && t.geometry.kind == ir::PrimitiveKind::VisitPoint &&
+                 !t.geometry.points.empty();
+  }
+  if (all_points) {
+    for (const Task& t : problem.tasks) points_.push_back(t.geometry.points.front());
+    if (tasks_ > options.candidate_list_above && options.neighbours > 0) {
+      near_.assign(static_cast<std::size_t>(tasks_) * tasks_, 0);
+      std::vector<int> order(tasks_);
+      for (int i = 0; i < tasks_; ++i) {
+        for (int j = 0; j < tasks_; ++j) order[j] = j;
+        const int k = std::min(options.neighbours + 1, tasks_);
+        std::partial_sort(order.begin(), order.begin() + k, order.end(), [&](int x, int y) {
+          return leg_bound(i, x) < leg_bound(i, y);
+        });
+        for (int m = 0; m < k; ++m) {
+          near_[static_cast<std::size_t>(i) * tasks_ + order[m]] = 1;
+          near_[static_cast<std::size_t>(order[m]) * tasks_ + i] = 1;  // symmetric
+        }
+      }
+      near_list_.resize(tasks_);
+      for (int i = 0; i < tasks_; ++i) {
+        for (int j = 0; j < tasks_; ++j) {
+          if (near(i, j)) near_list_[i].push_back(j);
+        }
+      }
+    }
+  }
+  pinned_.assign(agents_, 0);
+  for (int a = 0; a < agents_ && a < static_cast<int>(pinned.size()); ++a) {
+    pinned_[a] = std::max(0, pinned[a]);
+  }
+  // Lines and sweeps (issue 15 item 3, the mixed workload): a step after a step costs at
+  // least the straight line from where the one can end to where the other can start,
+  // plus the other's least execution, under either model. Not with pinned steps, whose
+  // costs are fixed (a started step's rest can be below its task's execution).
+  if (!all_points && std::all_of(pinned_.begin(), pinned_.end(), [](int p) { return p == 0; })) {
+    for (const Task& t : problem.tasks) ends_.push_back(travel_task_ends(t.geometry));
+  }
+}
+
+void LocalSearch::reset(const TaskOrders& orders) {
+  orders_ = orders;
+  orders_.resize(agents_);
+  where_.assign(tasks_, {-1, 0});
+  legs_.assign(agents_, {});
+  values_.assign(agents_, {});
+  poses_.assign(agents_, {});
+  cumulative_.assign(agents_, {});
+  for (int a = 0; a < agents_; ++a) {
+    pinned_[a] = std::min<int>(pinned_[a], static_cast<int>(orders_[a].size()));
+    rebuild(a);
+  }
+}
+
+void LocalSearch::rebuild(int a) {
+  dirty_ = true;
+  const Agent& agent = problem_.agents[a];
+  poses_[a].assign(1, agent.pose);
+  cumulative_[a].assign(1, 0.0);
+  values_[a] = cost_from(a, orders_[a], 0, true);
+  for (int k = 0; k < size(a); ++k) where_[orders_[a][k]] = {a, k};
+  legs_[a].assign(size(a) + 1, 0.0);
+  for (int k = 2; k <= size(a); ++k) {
+    legs_[a][k] = legs_[a][k - 1] + leg_bound(orders_[a][k - 2], orders_[a][k - 1]);
+  }
+}
+
+PlanValue LocalSearch::cost_from(int a, const std::vector<int>& order, int first,
+                                 bool record) {
+  const Agent& agent = problem_.agents[a];
+  sim::Pose at = poses_[a][first];
+  double cost = cumulative_[a][first];
+  const int n = static_cast<int>(order.size());
+  for (int k = first; k < n; ++k) {
+    const Task& task = problem_.tasks[order[k]];
+    if (k + 1 < n && never_ends(task.geometry.kind)) return PlanValue{0, 0, false};
+    const StepCost c = model_.append(agent, at, task.geometry);
+    ++stats_.evaluations;
+    cost += c.cost;
+    at = c.end;
+    if (record) {
+      poses_[a].push_back(at);
+      cumulative_[a].push_back(cost);
+    }
+  }
+  return PlanValue{cost / agent.speed, cost, true};
+}
+
+Objective LocalSearch::objective_of(const std::vector<PlanValue>& values, int a,
+                                    const PlanValue& va, int b, const PlanValue& vb) const {
+  Objective o;
+  for (int i = 0; i < agents_; ++i) {
+    const PlanValue& v = i == a ? va : i == b ? vb : values[i];
+    o.makespan = std::max(o.makespan, v.time);
+    o.total_cost += v.cost;
+  }
+  return o;
+}
+
+double LocalSearch::cost_bound(int a, const std::vector<int>& order, int first) const {
+  double bound = cumulative_[a][first];
+  const int n = static_cast<int>(order.size());
+  if (first < n) {
+    bound += points_.empty()
+                 ? model_.lower_bound(problem_.agents[a], poses_[a][first],
+                                      problem_.tasks[order[first]].geometry)
+                 : line(poses_[a][first].position, points_[order[first]]);
+  }
+  for (int k = first + 1; k < n; ++k) bound += leg_bound(order[k - 1], order[k]);
+  return bound;
+}
+
+bool LocalSearch::offer(int a, std::vector<int>& order_a, int first_a, int b,
+                        std::vector<int>& order_b, int first_b) {
+  const Objective now = current();
+  const double limit = now.makespan * (1 + kObjectiveEpsilon);
+  const double others = longest_other(a, b);  // makespan of the plans the move leaves alone
+  const double lb_a = cost_bound(a, order_a, first_a);
+  const double lb_b = b >= 0 ? cost_bound(b, order_b, first_b) : 0;
+  if (hopeless(a, lb_a, b, lb_b)) return false;
+  const double rest = now.total_cost - values_[a].cost - (b >= 0 ? values_[b].cost : 0);
+  const PlanValue va = cost_from(a, order_a, first_a);
+  if (!va.valid || va.time > limit) return false;
+  PlanValue vb;
+  if (b >= 0) {
+    vb = cost_from(b, order_b, first_b);
+    if (!vb.valid || vb.time > limit) return false;
+  }
+  const Objective candidate{std::max({others, va.time, b >= 0 ? vb.time : 0.0}),
+                            rest + va.cost + (b >= 0 ? vb.cost : 0.0)};
+  if (!better(candidate, now)) return false;
+  orders_[a].swap(order_a);
+  rebuild(a);
+  if (b >= 0) {
+    orders_[b].swap(order_b);
+    rebuild(b);
+  }
+  ++stats_.moves;
+  return true;
+}
+
+}  // namespace csl::ccs::local_search_internal

@@ -1,0 +1,306 @@
+#pragma once
+// The local search's state (local_search.h; docs/CCS.md, "The improved allocator at
+// scale"): the current task orders, their values, and per plan the poses and cumulative
+// costs after each step, so that a candidate is costed from its first changed step; the
+// bounds that reject candidates before they are costed; and the neighbourhoods that move
+// between allocations. Internal to local_search*.cpp. Its parts, one file each:
+//   local_search_state.cpp      the state, the costs, the bounds and offer (take a
+//                               candidate if strictly better);
+//   local_search_moves.cpp      the descent and its neighbourhoods;
+//   local_search_kicks.cpp      the perturbations between descents;
+//   local_search.cpp            the driver: descents and kicks within the budgets, the
+//                               allocators.
+#include <algorithm>
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <utility>
+#include <vector>
+
+#include "sim/ccs/cost_model.h"
+#include "sim/ccs/local_search.h"
+#include "sim/ccs/local_search_deadline.h"
+#include "sim/ccs/lower_bound.h"
+#include "sim/ccs/plan.h"
+#include "sim/ccs/problem.h"
+
+namespace csl::ccs::local_search_internal {
+
+struct PlanValue {
+  double time = 0;  // seconds
+  double cost = 0;  // metres
+  bool valid = true;
+};
+
+class LocalSearch {
+ public:
+  LocalSearch(const Problem& problem, const CostModel& model, const std::vector<int>& pinned,
+              const LocalSearchOptions& options, const Deadline& deadline,
+              LocalSearchStats& stats);
+
+  // Starts from `orders` (the pinned steps kept first).
+  void reset(const TaskOrders& orders);
+
+  [[nodiscard]] const TaskOrders& orders() const { return orders_; }
+  [[nodiscard]] Objective current() const {
+    refresh();
+    return cached_;
+  }
+
+  // Out of evaluations (checked between passes and kicks, so a pass that started within
+  // the budget ends), or out of time.
+  [[nodiscard]] bool exhausted() const {
+    return stats_.evaluations >= options_.max_evaluations || out_of_time();
+  }
+
+  // Past the deadline, reading the clock at most every kTimeCheckEvaluations evaluations;
+  // also checked inside the passes, so the search stops within a few checks of it.
+  [[nodiscard]] bool out_of_time() const {
+    if (stats_.out_of_time || !deadline_.set()) return stats_.out_of_time;
+    if (stats_.evaluations >= next_clock_check_) {
+      next_clock_check_ = stats_.evaluations + kTimeCheckEvaluations;
+      stats_.out_of_time = deadline_.passed();
+    }
+    return stats_.out_of_time;
+  }
+
+  // Repeats passes over every neighbourhood until none improves. Above
+  // candidate_list_above tasks, each pass starts with the moves of the longest plan.
+  void descend();
+
+  // A perturbation: `moves` random runs of 1..2 steps, each taken from a plan (the longest
+  // one first) to a random position of another plan. The generator has a fixed seed, so
+  // the search stays deterministic. False if there is nothing to move.
+  bool kick(std::mt19937& rng, int moves);
+
+ private:
+  [[nodiscard]] int size(int a) const { return static_cast<int>(orders_[a].size()); }
+  [[nodiscard]] int movable(int a) const { return size(a) - pinned_[a]; }
+
+  // The objective and the three longest plans, recomputed (O(A)) only after a plan
+  // changed, so that a candidate is judged in O(1) plus its own plans, whatever the fleet.
+  void refresh() const {
+    if (!dirty_) return;
+    cached_ = objective_of(values_, -1, {}, -1, {});
+    longest_.fill({-1, 0.0});
+    for (int i = 0; i < agents_; ++i) {
+      std::pair<int, double> entry{i, values_[i].time};
+      for (auto& slot : longest_) {
+        if (slot.first < 0 || entry.second > slot.second) std::swap(slot, entry);
+        if (entry.first < 0) break;
+      }
+    }
+    dirty_ = false;
+  }
+
+  // The makespan of the plans other than a and b (0 if none).
+  [[nodiscard]] double longest_other(int a, int b) const {
+    refresh();
+    for (const auto& [i, time] : longest_) {
+      if (i >= 0 && i != a && i != b) return time;
+    }
+    return 0;
+  }
+
+  // Without candidate lists every pair is near.
+  [[nodiscard]] bool near(int a, int b) const {
+    return near_.empty() || near_[static_cast<std::size_t>(a) * tasks_ + b] != 0;
+  }
+
+  // Position j of plan b is worth a segment from `first` to `last`: next to a near task.
+  [[nodiscard]] bool near_position(int b, int j, int first, int last) const {
+    if (near_.empty() || orders_[b].empty()) return true;
+    return (j > 0 && near(orders_[b][j - 1], first)) ||
+           (j < size(b) && near(orders_[b][j], last));
+  }
+
+  // Straight lines, less a margin for rounding; computed, not tabled: a T x T table is
+  // 8 MB at 1,000 tasks, and computing them measured as fast as looking them up.
+  [[nodiscard]] static double line(const sim::Vec2& from, const sim::Vec2& to) {
+    return (to - from).norm() * (1 - 1e-9);
+  }
+
+  [[nodiscard]] double leg_bound(int from, int to) const {
+    if (!points_.empty()) return line(points_[from], points_[to]);
+    if (ends_.empty()) return 0;
+    const TravelTaskEnds& f = ends_[from];
+    const TravelTaskEnds& t = ends_[to];
+    double least = f.exits.empty() || t.entries.empty() ? 0 : kInfinityMetres;
+    for (const sim::Vec2& e : f.exits) {
+      for (const sim::Vec2& g : t.entries) least = std::min(least, line(e, g));
+    }
+    return least + t.execution;
+  }
+
+  // Whether a candidate whose new plans for a and b (if b >= 0) cost at least lb_a and
+  // lb_b metres cannot be better: a plan past the makespan, or the makespan held by a plan
+  // the move leaves alone and the total cost not lower. Any lower bound gives the same
+  // decisions as the exact costs (a candidate it rejects, they reject).
+  [[nodiscard]] bool hopeless(int a, double lb_a, int b, double lb_b) const {
+    const Objective now = current();
+    const double limit = now.makespan * (1 + kObjectiveEpsilon);
+    const double others = longest_other(a, b);
+    const double lb_time = std::max({others, lb_a / problem_.agents[a].speed,
+                                     b >= 0 ? lb_b / problem_.agents[b].speed : 0.0});
+    if (lb_time > limit) return true;
+    const double rest = now.total_cost - values_[a].cost - (b >= 0 ? values_[b].cost : 0);
+    // The makespan cannot drop if a plan the move leaves alone already reaches it.
+    return others >= now.makespan * (1 - kObjectiveEpsilon) &&
+           rest + lb_a + lb_b >= now.total_cost * (1 - kObjectiveEpsilon);
+  }
+
+  // cost_bound of plan b with segment_ (its inner legs: segment_legs) inserted before
+  // position j, in O(1) from b's straight-leg sums (candidate lists imply visit points).
+  [[nodiscard]] double insertion_bound(int b, int j, double segment_legs) const {
+    const std::vector<int>& order = orders_[b];
+    const int n = size(b);
+    double bound = cumulative_[b][j] + line(poses_[b][j].position, points_[segment_.front()]) +
+                   segment_legs;
+    if (j < n) {
+      bound += leg_bound(segment_.back(), order[j]) + legs_[b][n] - legs_[b][j + 1];
+    }
+    return bound;
+  }
+
+  // cost_bound of plan a's first i steps followed by plan b's tail from step j, in O(1)
+  // from b's straight-leg sums (visit points only).
+  [[nodiscard]] double tail_bound(int a, int i, int b, int j) const {
+    const int n = size(b);
+    if (j == n) return cumulative_[a][i];
+    return cumulative_[a][i] + line(poses_[a][i].position, points_[orders_[b][j]]) +
+           legs_[b][n] - legs_[b][j + 1];
+  }
+
+  // cost_bound of plan a with step i's task replaced by `task`, in O(1) (visit points).
+  [[nodiscard]] double replaced_bound(int a, int i, int task) const {
+    const int n = size(a);
+    double bound = cumulative_[a][i] + line(poses_[a][i].position, points_[task]);
+    if (i + 1 < n) bound += leg_bound(task, orders_[a][i + 1]) + legs_[a][n] - legs_[a][i + 2];
+    return bound;
+  }
+
+  // Whether swapping step i of plan a with step j of plan b != a is hopeless, in O(1).
+  [[nodiscard]] bool hopeless_swap(int a, int i, int b, int j) const {
+    return !points_.empty() && hopeless(a, replaced_bound(a, i, orders_[b][j]), b,
+                                        replaced_bound(b, j, orders_[a][i]));
+  }
+
+  // Whether reversing steps i..j of plan a is hopeless, in O(1) (the legs inside the run
+  // are the same straight lines backwards).
+  [[nodiscard]] bool hopeless_reversal(int a, int i, int j) const {
+    if (points_.empty()) return false;
+    const std::vector<int>& order = orders_[a];
+    const int n = size(a);
+    double bound = cumulative_[a][i] + line(poses_[a][i].position, points_[order[j]]) +
+                   legs_[a][j + 1] - legs_[a][i + 1];
+    if (j + 1 < n) bound += leg_bound(order[i], order[j + 1]) + legs_[a][n] - legs_[a][j + 2];
+    return hopeless(a, bound, -1, 0);
+  }
+
+  // The same test against `base` (a plan with the segment taken out).
+  [[nodiscard]] bool near_empty_position(const std::vector<int>& base, int j) const {
+    if (near_.empty() || base.empty()) return true;
+    const int n = static_cast<int>(base.size());
+    return (j > 0 && near(base[j - 1], segment_.front())) ||
+           (j < n && near(base[j], segment_.back()));
+  }
+
+  // out = base with segment_ inserted before position j.
+  void spliced(std::vector<int>& out, const std::vector<int>& base, int j) const {
+    out.assign(base.begin(), base.begin() + j);
+    out.insert(out.end(), segment_.begin(), segment_.end());
+    out.insert(out.end(), base.begin() + j, base.end());
+  }
+
+  // Plan a's poses, costs, value, positions and straight legs, recomputed after it changed.
+  void rebuild(int a);
+
+  // The value of `order` for agent a, reusing the current plan's first `first` steps.
+  PlanValue cost_from(int a, const std::vector<int>& order, int first, bool record = false);
+
+  [[nodiscard]] Objective objective_of(const std::vector<PlanValue>& values, int a,
+                                       const PlanValue& va, int b, const PlanValue& vb) const;
+
+  // A lower bound of order's cost for agent a, exact over the first `first` steps: the
+  // model's bound for the next step, then straight lines between consecutive visit points
+  // (every model prices a path, never shorter than the straight line). When every task is
+  // a visit point, the next step's bound is the straight line too, from the points kept
+  // side by side (no virtual call, no task record to fetch: with a thousand tasks those
+  // cache misses were a sixth of the search's time).
+  double cost_bound(int a, const std::vector<int>& order, int first) const;
+
+  // Takes the candidate (new orders for a and, if b >= 0, b) if strictly better. Bounds
+  // first: most candidates are rejected without costing a single step.
+  bool offer(int a, std::vector<int>& order_a, int first_a, int b, std::vector<int>& order_b,
+             int first_b);
+
+  // Moves that can shorten the longest plan, tried first on large instances: with many
+  // vehicles only a move that touches the longest plan lowers the makespan, and a full
+  // pass (tail exchanges alone are O(A^2 L^2) candidates) costs far more than these.
+  // Repeated while one helps (the longest plan may then be another).
+  bool longest_plan_moves();
+
+  // The first improving move of plan a's: a segment of it moved (next to a near task, as
+  // in segment_moves), a run of it reversed, a step of it swapped with a near step of
+  // another plan, its tail exchanged with another plan's.
+  bool improve_plan(int a);
+
+  // Plan a after step i takes plan b's tail after step j, and b takes a's.
+  bool exchange_tails(int a, int i, int b, int j);
+
+  // Each neighbourhood scans all its moves once, taking every improving one as it goes
+  // (the loop bounds are re-read, so a move that changes a plan's length is safe); it
+  // returns whether it took any. Candidates are built in reused buffers.
+  bool segment_moves();
+
+  bool move_segment(int a, int i, int length, bool reversed);
+
+  // positions_ = the (plan, position) pairs of the plans other than a where
+  // near_position(plan, position, segment's front, back) holds, sorted.
+  void near_positions(int a);
+
+  // The segment (segment_, taken from plan a at i, leaving rest_) before position j of
+  // plan b != a.
+  bool insert_segment(int a, int i, int b, int j);
+
+  bool swaps();
+
+  // The swaps of step i of plan a with the near steps after it (later in plan a, or in a
+  // later plan): the candidates of the full scan above in its order (plan, then position),
+  // gathered from the step's near tasks; gathered again after a swap, which changes the
+  // step, from the position after the swap.
+  bool listed_swaps(int a, int i);
+
+  bool two_opt();
+
+  bool tail_exchanges();
+
+  const Problem& problem_;
+  const CostModel& model_;
+  const LocalSearchOptions& options_;
+  LocalSearchStats& stats_;
+  int agents_;
+  const Deadline& deadline_;
+  mutable std::int64_t next_clock_check_ = 0;
+  int tasks_ = 0;
+  std::vector<sim::Vec2> points_;  // [task]: its point (when every task is a visit point)
+  std::vector<TravelTaskEnds> ends_;  // [task]: when some are not, and nothing is pinned
+  static constexpr double kInfinityMetres = std::numeric_limits<double>::infinity();
+  std::vector<std::uint8_t> near_;  // [i * tasks + j]: j among i's nearest (candidate lists)
+  std::vector<std::vector<int>> near_list_;  // [i]: the j with near(i, j), ascending
+  std::vector<std::pair<int, int>> where_;   // [task]: (plan, position); plan -1: none
+  std::vector<std::pair<int, int>> positions_;  // reused buffer of (plan, position)
+  std::vector<std::vector<double>> legs_;  // [a][k]: straight legs among a's first k steps
+  std::vector<int> pinned_;
+  mutable bool dirty_ = true;
+  mutable Objective cached_;
+  mutable std::array<std::pair<int, double>, 3> longest_{};  // (agent, time), longest first
+  std::vector<int> segment_, rest_, candidate_a_, candidate_b_;  // reused buffers
+  TaskOrders orders_;
+  std::vector<PlanValue> values_;
+  std::vector<std::vector<sim::Pose>> poses_;      // [a][k]: pose after k steps
+  std::vector<std::vector<double>> cumulative_;    // [a][k]: metres after k steps
+};
+
+}  // namespace csl::ccs::local_search_internal

@@ -183,6 +183,7 @@ void BM_ImprovedScale(benchmark::State& state) {
       makespan / makespan_lower_bound(p, {.turns = false, .forest_iterations = 0});
   state.counters["greedy_to_bound"] = objective(greedy_allocate(p, model)).makespan / bound;
   state.counters["kicks_improved"] = stats.kicks_improved;
+  state.counters["evaluations"] = static_cast<double>(stats.evaluations);
 }
 BENCHMARK(BM_ImprovedScale)
     ->Args({100, 10, 0, 0})->Args({1000, 100, 0, 0})
@@ -195,6 +196,41 @@ BENCHMARK(BM_ImprovedScale)
 BENCHMARK(BM_ImprovedScale)
     ->Name("BM_LongSearchReference")
     ->Args({100, 10, 30'000, 1})->Args({1000, 100, 60'000, 1})
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The anytime search over seeds 1-5 of the same instances (docs/CCS.md, "The improved
+// allocator at scale"; one instance says little: which kick pays off is luck):
+// /T/A/MS/V, MS milliseconds of CPU per instance; V = 0 the search before its two savings
+// (only_changed_plans and early_exit off), 1 the defaults, 2 the defaults with the
+// ruin-and-recreate kick. Counters: the mean and worst makespan / lower bound.
+void BM_ImprovedSeeds(benchmark::State& state) {
+  LocalSearchOptions options;
+  options.time_budget_seconds = static_cast<double>(state.range(2)) / 1000;
+  options.max_evaluations = std::int64_t{1} << 60;
+  options.kicks = 1'000'000'000;
+  options.time_budget_cpu = true;
+  options.only_changed_plans = options.early_exit = state.range(3) != 0;
+  if (state.range(3) == 2) options.kick = LocalSearchOptions::Kick::RuinRecreate;
+  double makespan = 0, to_bound = 0, worst = 0;
+  for (auto _ : state) {
+    makespan = to_bound = worst = 0;
+    for (unsigned seed = 1; seed <= 5; ++seed) {
+      const Problem p = random_problem(static_cast<int>(state.range(1)),
+                                       static_cast<int>(state.range(0)), seed);
+      const double m = objective(improved_allocate(p, DubinsCostModel{}, {}, options)).makespan;
+      const double bound = makespan_lower_bound(p);
+      makespan += m / 5;
+      to_bound += m / bound / 5;
+      worst = std::max(worst, m / bound);
+    }
+  }
+  state.counters["mean_makespan_s"] = makespan;
+  state.counters["mean_to_bound"] = to_bound;
+  state.counters["worst_to_bound"] = worst;
+}
+BENCHMARK(BM_ImprovedSeeds)
+    ->Args({100, 10, 50, 0})->Args({100, 10, 50, 1})->Args({100, 10, 50, 2})
+    ->Args({1000, 100, 1000, 0})->Args({1000, 100, 1000, 1})->Args({1000, 100, 1000, 2})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The starts of the search (LocalSearchOptions::construction; docs/CCS.md, "A partition

@@ -8,5 +8,5 @@ csl_library(csl_sim_ccs
     exact.cpp network.cpp plan_consensus.cpp protocol_agent.cpp distributed.cpp task_updates.cpp
     dubins_cost_model.cpp exact_dubins.cpp fleet_optimum.cpp lower_bound.cpp construction.cpp ccs.cpp
     local_search_prepared_model.cpp local_search_state.cpp local_search_moves.cpp
-    local_search_kicks.cpp
+    local_search_kicks.cpp local_search_ruin.cpp
   PUBLIC_DEPS csl_ir Eigen3::Eigen csl_sim_geometry)

@@ -37,7 +37,11 @@ Allocation improve_until(const Problem& problem, const CostModel& model,
   std::mt19937 rng(options.seed);  // fixed: the search is deterministic
   for (int k = 0; k < options.kicks && !search.exhausted(); ++k) {
     search.reset(best);
-    if (!search.kick(rng, 1 + k % 3)) break;
+    search.settled();  // best is a local optimum: the descent starts from the kicked plans
+    const bool kicked = options.kick == LocalSearchOptions::Kick::RuinRecreate
+                            ? search.ruin_and_recreate(rng)
+                            : search.kick(rng, 1 + k % 3);
+    if (!kicked) break;
     search.descend();
     if (better(search.current(), best_objective)) {
       best = search.orders();

@@ -47,7 +47,7 @@ struct LocalSearchOptions {
   int max_segment = 3;               // longest run a segment move takes
   int max_passes = 100;              // per descent
   std::int64_t max_evaluations = 2'000'000;  // CostModel::append calls, all descents
-  int kicks = 30;                    // perturbations after the first descent
+  int kicks = 30;                    // perturbations after the first descent (Kicks)
   std::uint32_t seed = 0x5eed;       // of the perturbations' generator
   // Above this many tasks (visit points), a segment is inserted, and a step swapped, only
   // next to one of its `neighbours` nearest tasks (straight line): candidate lists, so
@@ -72,6 +72,26 @@ struct LocalSearchOptions {
   enum class Construction { Greedy, Partition, Better };
   Construction construction = Construction::Greedy;
   int partition_above = 40;
+  // The kick (docs/CCS.md, "The improved allocator at scale"): Moves (the default), the
+  // random runs of steps above; or RuinRecreate, strings of near tasks removed from a few
+  // plans (about ruin_tasks tasks, strings of at most ruin_string steps, the first near a
+  // task of the longest plan every other kick) and put back one by one where they cost
+  // least (slack induction by string removals, SISR). Measured no better than Moves
+  // within the budgets, so not the default.
+  enum class Kick { Moves, RuinRecreate };
+  Kick kick = Kick::Moves;
+  int ruin_tasks = 30;
+  int ruin_string = 10;
+  // Two ways of saving work, both on by default (off: the search as it was before them,
+  // for tests and measurements). only_changed_plans: a pass after the first (and the
+  // descent after a kick) scans only the moves that involve a plan changed since the pass
+  // before, or the longest plan; a move between two other plans was rejected and would be
+  // again, so this changes which local optimum is reached, not what a move must gain.
+  // early_exit: a candidate is costed step by step only while what it has cost plus
+  // straight lines for the rest could still be better (the same decisions as costing it
+  // in full, fewer evaluations).
+  bool only_changed_plans = true;
+  bool early_exit = true;
 };
 
 // How often (in CostModel::append calls) the local search reads the clock.

@@ -11,6 +11,8 @@ void LocalSearch::descend() {
   const bool large = tasks_ > options_.candidate_list_above;
   for (int pass = 0; pass < options_.max_passes && !exhausted(); ++pass) {
     ++stats_.passes;
+    scan_.swap(changed_);  // the plans changed since the last pass; none changed in this one
+    changed_.assign(agents_, 0);
     bool improved = large && longest_plan_moves();
     improved = segment_moves() || improved;
     improved = swaps() || improved;
@@ -115,8 +117,9 @@ bool LocalSearch::move_segment(int a, int i, int length, bool reversed) {
   }
   std::size_t next = 0;  // into positions_
   for (int b = 0; b < agents_; ++b) {
+    const bool pair_active = active(a) || active(b);
     if (b == a) {
-      for (int j = pinned_[a]; j <= rest_size; ++j) {
+      for (int j = pinned_[a]; j <= rest_size && pair_active; ++j) {
         if (j == i && !reversed) continue;
         if (!near_empty_position(rest_, j)) continue;
         spliced(candidate_a_, rest_, j);
@@ -126,13 +129,14 @@ bool LocalSearch::move_segment(int a, int i, int length, bool reversed) {
     }
     if (listed) {
       for (; next < positions_.size() && positions_[next].first == b; ++next) {
+        if (!pair_active) continue;
         const int j = positions_[next].second;
         if (hopeless(a, rest_bound, b, insertion_bound(b, j, segment_legs))) continue;
         if (insert_segment(a, i, b, j)) return true;
       }
       continue;
     }
-    for (int j = pinned_[b]; j <= size(b); ++j) {
+    for (int j = pinned_[b]; j <= size(b) && pair_active; ++j) {
       if (!near_position(b, j, segment_.front(), segment_.back())) continue;
       if (insert_segment(a, i, b, j)) return true;
     }
@@ -172,6 +176,7 @@ bool LocalSearch::swaps() {
         continue;
       }
       for (int b = a; b < agents_; ++b) {
+        if (!active(a) && !active(b)) continue;
         for (int j = b == a ? i + 1 : pinned_[b]; j < size(b) && i < size(a); ++j) {
           if (!near(orders_[a][i], orders_[b][j])) continue;
           if (b == a) {
@@ -207,6 +212,7 @@ bool LocalSearch::listed_swaps(int a, int i) {
     }
     std::sort(positions_.begin(), positions_.end());
     for (const auto& [b, j] : positions_) {
+      if (!active(a) && !active(b)) continue;
       if (b != a && hopeless_swap(a, i, b, j)) continue;
       candidate_a_ = orders_[a];
       if (b == a) {
@@ -229,6 +235,7 @@ bool LocalSearch::listed_swaps(int a, int i) {
 bool LocalSearch::two_opt() {
   bool any = false;
   for (int a = 0; a < agents_; ++a) {
+    if (!active(a)) continue;
     for (int i = pinned_[a]; i < size(a) && !out_of_time(); ++i) {
       for (int j = i + 2; j < size(a); ++j) {  // runs of 2 are swaps
         if (hopeless_reversal(a, i, j)) continue;
@@ -245,6 +252,7 @@ bool LocalSearch::tail_exchanges() {
   bool any = false;
   for (int a = 0; a < agents_; ++a) {
     for (int b = a + 1; b < agents_ && !out_of_time(); ++b) {
+      if (!active(a) && !active(b)) continue;
       for (int i = pinned_[a]; i <= size(a); ++i) {
         for (int j = pinned_[b]; j <= size(b) && i <= size(a); ++j) {
           if (i == size(a) && j == size(b)) continue;

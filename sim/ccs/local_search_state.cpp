@@ -61,6 +61,8 @@ void LocalSearch::reset(const TaskOrders& orders) {
   values_.assign(agents_, {});
   poses_.assign(agents_, {});
   cumulative_.assign(agents_, {});
+  changed_.assign(agents_, 0);
+  scan_.assign(agents_, 0);
   for (int a = 0; a < agents_; ++a) {
     pinned_[a] = std::min<int>(pinned_[a], static_cast<int>(orders_[a].size()));
     rebuild(a);
@@ -69,6 +71,7 @@ void LocalSearch::reset(const TaskOrders& orders) {
 
 void LocalSearch::rebuild(int a) {
   dirty_ = true;
+  changed_[a] = 1;
   const Agent& agent = problem_.agents[a];
   poses_[a].assign(1, agent.pose);
   cumulative_[a].assign(1, 0.0);
@@ -96,6 +99,33 @@ PlanValue LocalSearch::cost_from(int a, const std::vector<int>& order, int first
     if (record) {
       poses_[a].push_back(at);
       cumulative_[a].push_back(cost);
+    }
+  }
+  return PlanValue{cost / agent.speed, cost, true};
+}
+
+PlanValue LocalSearch::cost_while_hopeful(int plan, const std::vector<int>& order, int first,
+                                          int a, double lb_a, int b, double lb_b) {
+  const int n = static_cast<int>(order.size());
+  rest_bound_.assign(n + 1, 0.0);  // [k]: the straight legs of steps k + 1 .. n - 1
+  for (int k = n - 2; k >= first; --k) {
+    rest_bound_[k] = rest_bound_[k + 1] + leg_bound(order[k], order[k + 1]);
+  }
+  const Agent& agent = problem_.agents[plan];
+  sim::Pose at = poses_[plan][first];
+  double cost = cumulative_[plan][first];
+  for (int k = first; k < n; ++k) {
+    const Task& task = problem_.tasks[order[k]];
+    if (k + 1 < n && never_ends(task.geometry.kind)) return PlanValue{0, 0, false};
+    const StepCost c = model_.append(agent, at, task.geometry);
+    ++stats_.evaluations;
+    cost += c.cost;
+    at = c.end;
+    if (k + 1 < n) {
+      const double bound = cost + rest_bound_[k];
+      if (plan == a ? hopeless(a, bound, b, lb_b) : hopeless(a, lb_a, b, bound)) {
+        return PlanValue{0, 0, false};
+      }
     }
   }
   return PlanValue{cost / agent.speed, cost, true};
@@ -134,11 +164,13 @@ bool LocalSearch::offer(int a, std::vector<int>& order_a, int first_a, int b,
   const double lb_b = b >= 0 ? cost_bound(b, order_b, first_b) : 0;
   if (hopeless(a, lb_a, b, lb_b)) return false;
   const double rest = now.total_cost - values_[a].cost - (b >= 0 ? values_[b].cost : 0);
-  const PlanValue va = cost_from(a, order_a, first_a);
+  const PlanValue va = options_.early_exit ? cost_while_hopeful(a, order_a, first_a, a, lb_a, b, lb_b)
+                                   : cost_from(a, order_a, first_a);
   if (!va.valid || va.time > limit) return false;
   PlanValue vb;
   if (b >= 0) {
-    vb = cost_from(b, order_b, first_b);
+    vb = options_.early_exit ? cost_while_hopeful(b, order_b, first_b, a, va.cost, b, lb_b)
+                     : cost_from(b, order_b, first_b);
     if (!vb.valid || vb.time > limit) return false;
   }
   const Objective candidate{std::max({others, va.time, b >= 0 ? vb.time : 0.0}),

@@ -74,6 +74,17 @@ class LocalSearch {
   // the search stays deterministic. False if there is nothing to move.
   bool kick(std::mt19937& rng, int moves);
 
+  // The other kick (LocalSearchOptions::Kick::RuinRecreate; local_search_ruin.cpp): strings
+  // of tasks near a random task (every other kick one of the longest plan's) removed from
+  // a few plans (pinned steps and a last track task stay), then put back one by one at the
+  // position that costs least, the makespan included. False if there is nothing to move.
+  bool ruin_and_recreate(std::mt19937& rng);
+  // The current plans are a local optimum: the next descent starts with no plan changed.
+  void settled() {
+    changed_.assign(agents_, 0);
+    scan_.assign(agents_, 0);
+  }
+
  private:
   [[nodiscard]] int size(int a) const { return static_cast<int>(orders_[a].size()); }
   [[nodiscard]] int movable(int a) const { return size(a) - pinned_[a]; }
@@ -216,8 +227,24 @@ class LocalSearch {
   // Plan a's poses, costs, value, positions and straight legs, recomputed after it changed.
   void rebuild(int a);
 
+  // Whether the moves of plan a are worth scanning: it changed since the pass before, or in
+  // this one, or it is the longest (a move between two plans that did not change, neither
+  // holding the makespan, was rejected before and would be again).
+  [[nodiscard]] bool active(int a) const {
+    if (!options_.only_changed_plans || scan_[a] || changed_[a]) return true;
+    refresh();
+    return a == longest_[0].first;
+  }
+
   // The value of `order` for agent a, reusing the current plan's first `first` steps.
   PlanValue cost_from(int a, const std::vector<int>& order, int first, bool record = false);
+
+  // cost_from(plan, order, first) for plan a (lb_a: the bound of a's new order) or plan b
+  // (lb_b) of offer's candidate, given up (invalid) at the first step after which what it
+  // has cost plus the straight legs of the rest make the candidate hopeless: the same
+  // decisions as costing it in full (hopeless holds for any lower bound), fewer evaluations.
+  PlanValue cost_while_hopeful(int plan, const std::vector<int>& order, int first, int a,
+                               double lb_a, int b, double lb_b);
 
   [[nodiscard]] Objective objective_of(const std::vector<PlanValue>& values, int a,
                                        const PlanValue& va, int b, const PlanValue& vb) const;
@@ -276,6 +303,14 @@ class LocalSearch {
 
   bool tail_exchanges();
 
+  // Ruin and recreate's neighbours (adjacent_) and the tasks' first points, computed once.
+  void prepare_ruin();
+  // The end of plan a's steps that may move: before a track task that ends it.
+  [[nodiscard]] int movable_end(int a) const;
+  // Puts `task` where it costs least (straight lines for every position, the model for the
+  // best few), then rebuilds that plan.
+  void insert_cheapest(int task, std::mt19937& rng);
+
   const Problem& problem_;
   const CostModel& model_;
   const LocalSearchOptions& options_;
@@ -301,6 +336,12 @@ class LocalSearch {
   std::vector<PlanValue> values_;
   std::vector<std::vector<sim::Pose>> poses_;      // [a][k]: pose after k steps
   std::vector<std::vector<double>> cumulative_;    // [a][k]: metres after k steps
+  std::vector<sim::Vec2> centres_;             // [task]: its first point (ruin and recreate)
+  std::vector<std::vector<int>> adjacent_;     // [task]: the nearest tasks, nearest first
+  std::vector<int> removed_;                   // the kick's removed tasks
+  std::vector<double> rest_bound_;  // cost_while_hopeful's buffer
+  std::vector<std::uint8_t> changed_;  // [a]: changed in this pass (or since the last)
+  std::vector<std::uint8_t> scan_;     // [a]: changed in the pass before
 };
 
 }  // namespace csl::ccs::local_search_internal

@@ -157,6 +157,8 @@ TEST(LocalSearchAtScale, ItsQuickBoundsCostTheCandidatesTheFullBoundsCost) {
     const Problem p = random_problem(c.agents, c.tasks, c.seed);
     LocalSearchOptions options;
     options.max_evaluations = 100'000;
+    options.only_changed_plans = false;  // the search of those figures: every move scanned,
+    options.early_exit = false;          // every candidate that passes the bounds costed in full
     LocalSearchStats stats;
     const Allocation a = improved_allocate(p, model, {}, options, &stats);
     EXPECT_EQ(stats.evaluations, c.evaluations) << c.tasks;

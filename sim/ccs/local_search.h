@@ -22,9 +22,13 @@
 // candidate is even built, and with candidate lists the positions next to a segment's
 // near tasks are gathered from a task -> position index instead of tested one by one
 // (both only skip work: the same candidates are costed, in the same order).
+// A pass after the first scans only the moves that touch a plan changed since the pass
+// before, or the longest plan (only_changed_plans), and a candidate is costed step by step
+// only while it can still be better (early_exit: the same decisions, fewer evaluations).
 // Then, `kicks` times, the best allocation is perturbed (1 to 3 runs of steps moved,
 // the first from the longest plan, by a generator with a fixed seed, so the result is
-// deterministic) and searched again; the best is kept.
+// deterministic; or, with Kick::RuinRecreate, strings of near tasks removed and put back
+// where they cost least) and searched again from the kicked plans; the best is kept.
 //
 // Budgets: max_evaluations (deterministic: the same inputs give the same result on every
 // machine) and, optionally, time_budget_seconds of wall clock (anytime: the search stops

@@ -25,11 +25,13 @@ bool LocalSearch::kick(std::mt19937& rng, int moves) {
     const int n = movable(from);
     const int length = std::min<int>(n, 1 + static_cast<int>(rng() % 2));
     const int start = pinned_[from] + static_cast<int>(rng() % (n - length + 1));
+    // Before a track task that ends the target (a pinned one leaves no place at all).
+    const int slots = movable_end(to) - pinned_[to] + 1;
+    if (slots <= 0) continue;
     std::vector<int>& source = orders_[from];
     std::vector<int> segment(source.begin() + start, source.begin() + start + length);
     source.erase(source.begin() + start, source.begin() + start + length);
     std::vector<int>& target = orders_[to];
-    const int slots = static_cast<int>(target.size()) - pinned_[to] + 1;
     const int at = pinned_[to] + static_cast<int>(rng() % slots);
     target.insert(target.begin() + at, segment.begin(), segment.end());
     rebuild(from);

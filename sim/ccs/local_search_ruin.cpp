@@ -52,8 +52,7 @@ void LocalSearch::prepare_ruin() {
 
 int LocalSearch::movable_end(int a) const {
   const int n = size(a);
-  return n > pinned_[a] && never_ends(problem_.tasks[orders_[a][n - 1]].geometry.kind) ? n - 1
-                                                                                       : n;
+  return n > 0 && never_ends(problem_.tasks[orders_[a][n - 1]].geometry.kind) ? n - 1 : n;
 }
 
 bool LocalSearch::ruin_and_recreate(std::mt19937& rng) {
@@ -62,7 +61,7 @@ bool LocalSearch::ruin_and_recreate(std::mt19937& rng) {
   // ruin_tasks removed on average.
   int routes = 0, steps = 0;
   for (int a = 0; a < agents_; ++a) {
-    const int n = movable_end(a) - pinned_[a];
+    const int n = movable(a);
     if (n > 0) {
       ++routes;
       steps += n;
@@ -153,8 +152,12 @@ void LocalSearch::insert_cheapest(int task, std::mt19937& rng) {
       }
     }
   }
-  if (listed == 0) {  // every position blinked: the end of the first plan that can take it
-    for (int b = 0; b < agents_ && listed == 0; ++b) shortlist[listed++] = {0, b, movable_end(b)};
+  // Every position blinked: the end of the first plan that can take it (the plan the task
+  // came from can).
+  if (listed == 0) {
+    for (int b = 0; b < agents_ && listed == 0; ++b) {
+      if (movable_end(b) >= pinned_[b]) shortlist[listed++] = {0, b, movable_end(b)};
+    }
   }
   // The model's price of the best few: the step into the task and the one after it (the
   // rest of the plan as it was; rebuild costs it exactly once the task is in).

@@ -89,6 +89,7 @@ PlanValue LocalSearch::cost_from(int a, const std::vector<int>& order, int first
   sim::Pose at = poses_[a][first];
   double cost = cumulative_[a][first];
   const int n = static_cast<int>(order.size());
+  if (ends_after_kept_step(order, first)) return PlanValue{0, 0, false};
   for (int k = first; k < n; ++k) {
     const Task& task = problem_.tasks[order[k]];
     if (k + 1 < n && never_ends(task.geometry.kind)) return PlanValue{0, 0, false};
@@ -111,6 +112,7 @@ PlanValue LocalSearch::cost_while_hopeful(int plan, const std::vector<int>& orde
   for (int k = n - 2; k >= first; --k) {
     rest_bound_[k] = rest_bound_[k + 1] + leg_bound(order[k], order[k + 1]);
   }
+  if (ends_after_kept_step(order, first)) return PlanValue{0, 0, false};
   const Agent& agent = problem_.agents[plan];
   sim::Pose at = poses_[plan][first];
   double cost = cumulative_[plan][first];

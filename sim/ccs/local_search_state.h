@@ -87,7 +87,9 @@ class LocalSearch {
 
  private:
   [[nodiscard]] int size(int a) const { return static_cast<int>(orders_[a].size()); }
-  [[nodiscard]] int movable(int a) const { return size(a) - pinned_[a]; }
+  // The steps of plan a that may move: after its pinned ones, before a track task that
+  // ends it.
+  [[nodiscard]] int movable(int a) const { return movable_end(a) - pinned_[a]; }
 
   // The objective and the three longest plans, recomputed (O(A)) only after a plan
   // changed, so that a candidate is judged in O(1) plus its own plans, whatever the fleet.
@@ -236,6 +238,13 @@ class LocalSearch {
     return a == longest_[0].first;
   }
 
+  // Whether `order` puts a step after its kept steps' last (before `first`) and that one
+  // is a track task, which never ends (a move onto the end of a plan that ends with one).
+  [[nodiscard]] bool ends_after_kept_step(const std::vector<int>& order, int first) const {
+    return first > 0 && first < static_cast<int>(order.size()) &&
+           never_ends(problem_.tasks[order[first - 1]].geometry.kind);
+  }
+
   // The value of `order` for agent a, reusing the current plan's first `first` steps.
   PlanValue cost_from(int a, const std::vector<int>& order, int first, bool record = false);
 
@@ -305,7 +314,8 @@ class LocalSearch {
 
   // Ruin and recreate's neighbours (adjacent_) and the tasks' first points, computed once.
   void prepare_ruin();
-  // The end of plan a's steps that may move: before a track task that ends it.
+  // The end of plan a's steps that may move, and of the places a step may be put: before a
+  // track task that ends it (pinned or not).
   [[nodiscard]] int movable_end(int a) const;
   // Puts `task` where it costs least (straight lines for every position, the model for the
   // best few), then rebuilds that plan.

@@ -1,8 +1,8 @@
-// The local search's savings and its other kick (docs/CCS.md, "The improved allocator at
+// The local search's savings and its kicks (docs/CCS.md, "The improved allocator at
 // scale"): early_exit takes the moves of costing every candidate in full; a descent that
 // scans only the changed plans ends where the full scan finds nothing more; the
 // ruin-and-recreate kick returns valid allocations, keeps pinned steps and a last track
-// task, and is deterministic.
+// task, and is deterministic; no move or kick puts a step after a track task.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -126,6 +126,48 @@ TEST(RuinRecreateKick, TheSameSeedGivesTheSameAllocation) {
     const TaskOrders first = task_orders(improved_allocate(p, model, {}, options));
     EXPECT_EQ(task_orders(improved_allocate(p, model, {}, options)), first) << tasks;
     expect_each_task_once(p, improved_allocate(p, model, {}, options));
+  }
+}
+
+TEST(LocalSearchKicks, NeitherAMoveNorAKickPutsAStepAfterATrackTask) {
+  // Plans that end with a loiter, one of them pinned (the vehicle is flying it): a kick
+  // takes steps only from before a plan's track task and puts them only before it, and a
+  // move onto the end of such a plan (a segment inserted, a tail exchanged) is refused.
+  const DubinsCostModel model;
+  for (const LocalSearchOptions::Kick kick :
+       {LocalSearchOptions::Kick::Moves, LocalSearchOptions::Kick::RuinRecreate}) {
+    for (unsigned seed = 1; seed <= 6; ++seed) {
+      Problem p = random_problem(3, 12, seed);
+      std::vector<Task> tasks = p.tasks;
+      for (int i = 0; i < 3; ++i) {
+        sim::TaskGeometry loiter = visit(2000.0 + 3000.0 * i, 5000);
+        loiter.kind = ir::PrimitiveKind::LoiterPoint;
+        tasks.push_back(Task{testing::numbered('z', i), loiter});
+      }
+      p = make_problem(p.agents, std::move(tasks));
+      const TaskOrders prefixes = {{}, {12}, {}};  // agent 1 is flying the first loiter
+      LocalSearchOptions options;
+      options.kick = kick;
+      options.max_evaluations = 20'000;
+      const Allocation a = improved_allocate(p, model, prefixes, options);
+      // Three loiters end three plans: what the greedy could not place stays out.
+      std::multiset<int> placed, by_greedy;
+      for (const AgentPlan& plan : a.plans) {
+        for (const PlanStep& step : plan.steps) placed.insert(step.task);
+      }
+      for (const AgentPlan& plan : greedy_allocate(p, model, prefixes).plans) {
+        for (const PlanStep& step : plan.steps) by_greedy.insert(step.task);
+      }
+      EXPECT_EQ(placed, by_greedy) << seed;
+      ASSERT_FALSE(a.plans[1].steps.empty());
+      EXPECT_EQ(a.plans[1].steps[0].task, 12) << seed;
+      for (const AgentPlan& plan : a.plans) {
+        for (std::size_t k = 0; k + 1 < plan.steps.size(); ++k) {
+          EXPECT_FALSE(never_ends(p.tasks[plan.steps[k].task].geometry.kind))
+              << seed << " kick " << static_cast<int>(kick);
+        }
+      }
+    }
   }
 }
 

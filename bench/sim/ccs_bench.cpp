@@ -178,6 +178,7 @@ void BM_ImprovedScale(benchmark::State& state) {
   state.counters["bound_visit_s"] = parts.nearest_visit;
   state.counters["bound_tree_s"] = parts.spanning_tree;
   state.counters["bound_forest_s"] = parts.path_forest;
+  state.counters["bound_turning_s"] = parts.turning_forest;
   state.counters["to_bound"] = makespan / bound;
   state.counters["to_tree_bound"] =
       makespan / makespan_lower_bound(p, {.turns = false, .forest_iterations = 0});
@@ -341,9 +342,9 @@ void BM_MixedScale(benchmark::State& state) {
   }
   constexpr int kSeeds = 5;
   double to_bound = 0, worst = 0, greedy = 0, makespan = 0, bound_mean = 0, work = 0,
-         visit = 0, forest = 0, search_cpu = 0, bound_cpu = 0, mean_plan = 0;
+         visit = 0, forest = 0, turning = 0, search_cpu = 0, bound_cpu = 0, mean_plan = 0;
   for (auto _ : state) {
-    to_bound = worst = greedy = makespan = bound_mean = work = visit = forest = mean_plan = 0;
+    to_bound = worst = greedy = makespan = bound_mean = work = visit = forest = turning = mean_plan = 0;
     search_cpu = bound_cpu = 0;
     for (unsigned seed = 1; seed <= kSeeds; ++seed) {
       const Problem p = csl::bench::mixed_workload(agents, tasks, mix, seed);
@@ -365,6 +366,7 @@ void BM_MixedScale(benchmark::State& state) {
       work += parts.total_work / bound / kSeeds;
       visit += parts.nearest_visit / bound / kSeeds;
       forest += parts.path_forest / bound / kSeeds;
+      turning += parts.turning_forest / bound / kSeeds;
     }
   }
   state.counters["mean_to_bound"] = to_bound;
@@ -376,6 +378,7 @@ void BM_MixedScale(benchmark::State& state) {
   state.counters["work_of_bound"] = work;
   state.counters["visit_of_bound"] = visit;
   state.counters["forest_of_bound"] = forest;
+  state.counters["turning_of_bound"] = turning;
   state.counters["search_cpu_s"] = search_cpu;
   state.counters["bound_cpu_s"] = bound_cpu;
 }

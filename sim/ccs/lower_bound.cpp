@@ -1,5 +1,7 @@
 #include "sim/ccs/lower_bound.h"
 
+#include "sim/ccs/turn_excess.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -241,34 +243,37 @@ double spanning_tree(const Graph& g, const std::vector<double>& pi, std::vector<
 }
 
 // The path forest's Lagrangian bound (lower_bound.h), metres of legs (the executions are
-// the caller's); at least the plain tree (the penalties start at 0, and the best value is
-// kept). Limits: 2 edges per node, 2 per start (the root's and one route).
-double path_forest(const Graph& g, int iterations, double plain_tree,
-                   const std::vector<int>& plain_degree) {
+// the caller's), from penalties at their floors (0, or a point's largest turn share in the
+// turning forest), whose value (start_value, the tree's degrees start_degree) is kept if
+// no step improves on it. Limits: 2 edges per node, 2 per start (the root's and one route).
+double path_forest(const Graph& g, int iterations, const std::vector<double>& floor,
+                   double start_value, const std::vector<int>& start_degree) {
   const int n = g.size();
   const int nodes = n + g.starts;
-  std::vector<double> pi(nodes, 0.0);
-  std::vector<int> degree = plain_degree;
-  double best = plain_tree;
+  std::vector<double> pi = floor;
+  std::vector<int> degree = start_degree;
+  double best = start_value;
   // Step sizes: a fraction of the mean edge, halved whenever the bound has not improved
-  // for a while (the classic Held-Karp schedule); penalties stay >= 0 (inequalities).
-  // (0.2 of the mean edge and a patience of 10 reach the best value on the benchmark's
-  // instances within 0.1 % of what 1,000 iterations reach; tried 0.01-1 and 5-20.)
-  double step = 0.2 * plain_tree / std::max(1, n);
+  // for a while (the classic Held-Karp schedule); penalties stay >= their floors
+  // (inequalities). (0.2 of the mean edge and a patience of 10 reach the best value on
+  // the benchmark's instances within 0.1 % of what 1,000 iterations reach; tried 0.01-1
+  // and 5-20.)
+  double step = 0.2 * std::max(0.0, start_value) / std::max(1, n);
   constexpr int kPatience = 10;
   constexpr int kLimit = 2;
   int since_improved = 0;
   for (int k = 0; k < iterations; ++k) {
-    // Complementary slackness: every limit holds, and every penalised one with equality.
+    // Complementary slackness: every limit holds, and every penalty above its floor with
+    // equality (the tree is then a forest of paths whose value is its own cost).
     bool tight = true;
     for (int v = 0; v < nodes; ++v) {
-      tight = tight && degree[v] <= kLimit && (pi[v] == 0 || degree[v] == kLimit);
+      tight = tight && degree[v] <= kLimit && (pi[v] == floor[v] || degree[v] == kLimit);
     }
     if (tight) break;  // the tree is an optimal forest of paths: nothing more to gain
-    for (int v = 0; v < nodes; ++v) pi[v] = std::max(0.0, pi[v] + step * (degree[v] - kLimit));
+    for (int v = 0; v < nodes; ++v) pi[v] = std::max(floor[v], pi[v] + step * (degree[v] - kLimit));
     double value = spanning_tree(g, pi, degree);
     for (int v = 0; v < nodes; ++v) value -= kLimit * pi[v];
-    if (value > best * (1 + 1e-12)) {
+    if (value > best + 1e-12 * std::abs(best)) {
       best = value;
       since_improved = 0;
     } else if (++since_improved >= kPatience) {
@@ -277,6 +282,74 @@ double path_forest(const Graph& g, int iterations, double plain_tree,
     }
   }
   return best;
+}
+
+// A double below d as a float (the tabled legs must not round up).
+float float_below(double d) {
+  float f = static_cast<float>(d);
+  if (static_cast<double>(f) > d) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
+  return f;
+}
+
+// The turning forest (lower_bound.h): the path forest of g with each leg's turn excess at
+// the visit points it joins (turn_excess.h) added to its cost, and a point's penalty
+// floored at its largest share (a route's last point has one leg: the share that leg
+// carries is taken back by the penalty, see the proofs above). Metres of legs; g's legs
+// and first legs are replaced.
+double turning_forest(Graph g, const Problem& problem, double radius,
+                      const LowerBoundOptions& options) {
+  const int n = g.size();
+  const int agents = g.starts;
+  std::vector<int> point_nodes, point_index(n, -1);
+  std::vector<sim::Vec2> points, starts;
+  for (int v = 0; v < n; ++v) {
+    if (g.role[v] != Role::Point) continue;
+    point_index[v] = static_cast<int>(point_nodes.size());
+    point_nodes.push_back(v);
+    points.push_back(g.at[v]);
+  }
+  for (const Agent& a : problem.agents) starts.push_back(a.pose.position);
+  const int np = static_cast<int>(points.size());
+  std::vector<double> legs(static_cast<std::size_t>(n) * n);
+  for (int u = 0; u < n; ++u) {
+    for (int v = 0; v < n; ++v) legs[static_cast<std::size_t>(u) * n + v] = u == v ? kInfinity : g.leg(u, v);
+  }
+  std::vector<double> floor(n + agents, 0.0);
+  std::vector<double> share, rows;
+  for (int j = 0; j < np; ++j) {
+    const int node = point_nodes[j];
+    const double largest = turn_excess_shares(points, starts, j, radius, options.turn_headings, share, rows);
+    floor[node] = largest;
+    for (int v = 0; v < n; ++v) {
+      if (v == node) continue;
+      // A point's share of the leg to another point; a leg to an entry or exit (priced
+      // whole: its Dubins path or straight line) carries minus the largest share.
+      const double add = point_index[v] >= 0 ? share[point_index[v]] : -largest;
+      legs[static_cast<std::size_t>(node) * n + v] += add;
+      legs[static_cast<std::size_t>(v) * n + node] += add;
+    }
+    // The first legs into j: the start's half (its heading fixed) and j's share, or the
+    // whole Dubins path to j less j's largest share (the leg after it may carry up to
+    // that), whichever is more.
+    for (int a = 0; a < agents; ++a) {
+      const sim::Pose& pose = problem.agents[a].pose;
+      const sim::Vec2 d = points[j] - pose.position;
+      const double off = std::abs(sim::normalize_angle(pose.heading - std::atan2(d.y(), d.x())));
+      double& leg = g.first_leg[static_cast<std::size_t>(a) * n + node];
+      leg = std::max(leg - largest, d.norm() +
+                                        line_reach_excess(std::max(0.0, off - 1e-12), d.norm() / 2, radius) +
+                                        share[np + a]);
+    }
+  }
+  g.legs.resize(legs.size());
+  for (std::size_t i = 0; i < legs.size(); ++i) {
+    g.legs[i] = legs[i] == kInfinity ? std::numeric_limits<float>::infinity()
+                                     : float_below(legs[i] - 1e-9 * std::abs(legs[i]));
+  }
+  std::vector<int> degree;
+  double value = spanning_tree(g, floor, degree);
+  for (double f : floor) value -= 2 * f;
+  return path_forest(g, options.forest_iterations, floor, value, degree);
 }
 
 double straight_length(const sim::Route& route) {
@@ -300,7 +373,7 @@ std::vector<sim::Route> ways(const sim::TaskGeometry& task) {
 }  // namespace
 
 double LowerBoundParts::makespan() const {
-  return std::max({nearest_visit, total_work, spanning_tree, path_forest});
+  return std::max({nearest_visit, total_work, spanning_tree, path_forest, turning_forest});
 }
 
 LowerBoundParts makespan_lower_bound_parts(const Problem& problem,
@@ -444,7 +517,12 @@ LowerBoundParts makespan_lower_bound_parts(const Problem& problem,
   parts.spanning_tree = (tree + work) / speeds;
   if (options.forest_iterations > 0) {
     parts.path_forest =
-        (path_forest(g, options.forest_iterations, tree, degree) + work) / speeds;
+        (path_forest(g, options.forest_iterations, no_penalty, tree, degree) + work) / speeds;
+  }
+  const bool points = std::any_of(g.role.begin(), g.role.end(), [](Role r) { return r == Role::Point; });
+  if (options.turns && least_radius > 0 && options.turn_headings > 0 && points &&
+      n <= options.turning_forest_max_nodes) {
+    parts.turning_forest = (turning_forest(std::move(g), problem, least_radius, options) + work) / speeds;
   }
   // A margin for rounding: a bound must never exceed what it bounds.
   constexpr double kMargin = 1 - 1e-9;
@@ -452,6 +530,7 @@ LowerBoundParts makespan_lower_bound_parts(const Problem& problem,
   parts.total_work *= kMargin;
   parts.spanning_tree *= kMargin;
   parts.path_forest *= kMargin;
+  parts.turning_forest *= kMargin;
   return parts;
 }
 

@@ -55,6 +55,12 @@ struct LowerBoundOptions {
   // N x N table: 4,000 nodes, 64 MB); otherwise straight lines.
   double turning_legs_within = 3000;
   int turning_legs_max_nodes = 4000;
+  // With turns, the turning forest (below): the heading bins of each visit point's turn
+  // excess (turn_excess.h; even, 0: no turning forest; 64 bins of 5.6 degrees leave
+  // ~0.1 % of the bound against 256), and at most turning_forest_max_nodes nodes (its legs
+  // are tabled: N x N doubles while built, 32 MB at 2,000; O(N (N + A) bins) time).
+  int turn_headings = 64;
+  int turning_forest_max_nodes = 2000;
 };
 
 // Each part in seconds; 0 where it does not apply (no agents, no travel tasks).
@@ -63,6 +69,7 @@ struct LowerBoundParts {
   double total_work = 0;  // never above spanning_tree (which adds the legs); 0 without work
   double spanning_tree = 0;
   double path_forest = 0;
+  double turning_forest = 0;  // 0 without visit points, turns or a turn radius
   [[nodiscard]] double makespan() const;
 };
 

@@ -1,0 +1,168 @@
+// The turn-aware part of the lower bound (docs/CCS.md, "A lower bound": the turning
+// forest; sim/ccs/turn_excess.h): the excess at a visit point on hand-made geometry, never
+// above what a curvature-bounded path flies, and the bound never above any plan.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include "instances.h"
+#include "sim/ccs/dubins_cost_model.h"
+#include "sim/ccs/fleet_optimum.h"
+#include "sim/ccs/greedy.h"
+#include "sim/ccs/local_search.h"
+#include "sim/ccs/lower_bound.h"
+#include "sim/ccs/turn_excess.h"
+#include "sim/geometry/dubins.h"
+
+namespace csl::ccs {
+namespace {
+
+using testing::random_problem;
+using testing::visit;
+
+constexpr double kPi = std::numbers::pi;
+
+TEST(LineReachExcess, IsZeroHeadingAlongTheNormalAndAQuarterTurnsLossAcross) {
+  EXPECT_EQ(line_reach_excess(0, 500, 150), 0);
+  // A quarter turn climbs r: r pi / 2 flown for r of the distance.
+  EXPECT_NEAR(line_reach_excess(kPi / 2, 500, 150), 150 * (kPi / 2 - 1), 1e-9);
+  // Heading away: a half turn gains nothing.
+  EXPECT_NEAR(line_reach_excess(kPi, 500, 150), 150 * kPi, 1e-9);
+  // A line reached during the quarter turn: at 1 - cos psi = h / r... psi = acos(1 - h/r).
+  EXPECT_NEAR(line_reach_excess(kPi / 2, 75, 150), 150 * (kPi / 2 - std::asin(0.5)) - 75, 1e-9);
+}
+
+TEST(LineReachExcess, NeverAboveTheShortestPathToAPointOfTheLineAndReachesIt) {
+  // From (0, 0), the line y = h; heading phi off +y. The least Dubins path to a point of
+  // the line (sampled every metre) is at least h + X, and the turn's own end point is at X.
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> angle(0, kPi), distance(1, 600);
+  for (int i = 0; i < 200; ++i) {
+    const double phi = angle(rng), h = distance(rng), r = 150;
+    const sim::Pose from{sim::Vec2(0, 0), kPi / 2 - phi};  // phi clockwise of +y
+    double least = std::numeric_limits<double>::infinity();
+    for (double x = -1200; x <= 1200; x += 1) {
+      least = std::min(least, sim::dubins_to_point(from, sim::Vec2(x, h), r).length);
+    }
+    const double bound = h + line_reach_excess(phi, h, r);
+    EXPECT_LE(bound, least + 1e-6) << phi << " " << h;
+    EXPECT_GE(bound, least - 2) << phi << " " << h;  // the sampling's 1 m, turned
+  }
+}
+
+TEST(TurnExcess, IsZeroThroughCollinearPointsAndAboutRPiLess2ForAUTurn) {
+  EXPECT_EQ(turn_excess_lower_bound(sim::Vec2(-500, 0), sim::Vec2(0, 0), sim::Vec2(700, 0), 150, 64), 0);
+  // Out 1 km and back (b next to a): the heading at j is at best across, each leg's half
+  // next to j turns a quarter: 2 r (pi / 2 - 1); the bins give a little less.
+  const double u_turn =
+      turn_excess_lower_bound(sim::Vec2(-1000, 0), sim::Vec2(0, 0), sim::Vec2(-1000, 1), 150, 64);
+  EXPECT_LE(u_turn, 150 * (kPi - 2) + 1e-9);
+  EXPECT_GE(u_turn, 0.9 * 150 * (kPi - 2));  // 64 bins of 5.6 degrees
+  // More bins, never less.
+  EXPECT_GE(turn_excess_lower_bound(sim::Vec2(-1000, 0), sim::Vec2(0, 0), sim::Vec2(-1000, 1), 150, 256),
+            u_turn);
+}
+
+TEST(TurnExcess, NeverAboveTwoLegsFlownThroughThePointWithOneHeading) {
+  // The least over the heading at j (sampled finely) of the shortest paths from a (any
+  // heading) to j and from j to b (any heading), less the straight lines.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> coord(-800, 800);
+  for (int i = 0; i < 300; ++i) {
+    const sim::Vec2 a(coord(rng), coord(rng)), b(coord(rng), coord(rng)), j(0, 0);
+    double least = std::numeric_limits<double>::infinity();
+    for (int k = 0; k < 3600; ++k) {
+      const double theta = 2 * kPi * k / 3600;
+      // a -> (j, theta) with a free start heading: backwards from (j, theta + pi) to a.
+      const double in = sim::dubins_to_point(sim::Pose{j, theta + kPi}, a, 150).length;
+      const double out = sim::dubins_to_point(sim::Pose{j, theta}, b, 150).length;
+      least = std::min(least, in + out);
+    }
+    const double excess = least - a.norm() - b.norm();
+    EXPECT_LE(turn_excess_lower_bound(a, j, b, 150, 64), excess + 1e-6) << i;
+  }
+}
+
+TEST(TurnExcessShares, EveryPairsExcessIsAtLeastItsTwoShares) {
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> coord(0, 2000);
+  std::vector<sim::Vec2> points, starts;
+  for (int i = 0; i < 12; ++i) points.emplace_back(coord(rng), coord(rng));
+  for (int i = 0; i < 3; ++i) starts.emplace_back(coord(rng), coord(rng));
+  std::vector<double> share, rows;
+  const int n = static_cast<int>(points.size());
+  for (int j = 0; j < n; ++j) {
+    const double largest = turn_excess_shares(points, starts, j, 150, 64, share, rows);
+    bool some = false;
+    for (int a = 0; a < n + 3; ++a) {
+      if (a == j) continue;
+      EXPECT_LE(share[a], largest);
+      some = some || share[a] > 0;
+      const sim::Vec2 from = a < n ? points[a] : starts[a - n];
+      for (int b = 0; b < n; ++b) {
+        if (b == j || b == a) continue;
+        EXPECT_GE(turn_excess_lower_bound(from, points[j], points[b], 150, 64) + 1e-9,
+                  share[a] + share[b]) << j << " " << a << " " << b;
+      }
+    }
+    EXPECT_TRUE(some) << j;  // 12 points in 2 km: some neighbour always has to turn
+  }
+}
+
+// Points dense against the turn radius (1.5 km square, 150 m radius), where turns matter.
+TEST(LowerBound, TurningForestBelowTheFleetModelOptimumAndAboveThePathForest) {
+  const DubinsCostModel model;
+  double gained = 0;
+  for (unsigned seed = 1; seed <= 8; ++seed) {
+    const Problem p = random_problem(2, 6, seed, 1500);
+    const FleetOptimum optimum =
+        fleet_optimum(p, model, objective(greedy_allocate(p, model)).makespan * (1 + 1e-9),
+                      1'000'000'000);
+    ASSERT_TRUE(optimum.proven);
+    const LowerBoundParts parts = makespan_lower_bound_parts(p, {.forest_iterations = 300});
+    EXPECT_GT(parts.turning_forest, 0) << seed;
+    EXPECT_LE(parts.turning_forest, optimum.makespan) << seed;
+    EXPECT_LE(parts.makespan(), optimum.makespan) << seed;
+    gained += parts.turning_forest / parts.path_forest / 8;
+  }
+  EXPECT_GT(gained, 1.0);  // on average it sees something the path forest does not
+  const Problem p = random_problem(2, 6, 1, 1500);
+  EXPECT_EQ(makespan_lower_bound_parts(p, {.turn_headings = 0}).turning_forest, 0);
+  EXPECT_EQ(makespan_lower_bound_parts(p, {.turns = false}).turning_forest, 0);
+  EXPECT_EQ(makespan_lower_bound_parts(p, {.turning_forest_max_nodes = 5}).turning_forest, 0);
+}
+
+TEST(LowerBound, TurningForestKnowsAVehicleMustTurnBackThroughTwoPoints) {
+  // One vehicle, two points on either side of it 400 m away: out to one, turn back through
+  // the start, to the other. The straight legs are 400 + 800 m; the turn at the first point
+  // costs at least r (pi - 2) = 171 m less the bins' rounding (64 bins: 157 m).
+  const Problem p = make_problem({Agent{"a", sim::Pose{sim::Vec2(0, 0), 0}, 20, 150}},
+                                 {Task{"e", visit(400, 0)}, Task{"w", visit(-400, 0)}});
+  const LowerBoundParts parts = makespan_lower_bound_parts(p, {.forest_iterations = 300});
+  EXPECT_GT(parts.turning_forest * 20, 1200 + 0.9 * 150 * (kPi - 2));
+  EXPECT_LE(parts.makespan(), objective(best_allocate(p, DubinsCostModel{})).makespan);
+}
+
+TEST(LowerBound, NoPlanOfAnyAllocatorBelowTheTurningBound) {
+  const DubinsCostModel model;
+  LocalSearchOptions quick;
+  quick.max_evaluations = 20'000;
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const Problem p = random_problem(10, 100, seed);
+    const double bound = makespan_lower_bound(p);
+    EXPECT_GE(objective(greedy_allocate(p, model)).makespan, bound) << seed;
+    EXPECT_GE(objective(improved_allocate(p, model, {}, quick)).makespan, bound) << seed;
+  }
+  // Denser: 30 points in a 2 km square.
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const Problem p = random_problem(3, 30, seed, 2000);
+    const LowerBoundParts parts = makespan_lower_bound_parts(p);
+    EXPECT_GT(parts.turning_forest, parts.path_forest) << seed;
+    EXPECT_GE(objective(improved_allocate(p, model, {}, quick)).makespan, parts.makespan()) << seed;
+  }
+}
+
+}  // namespace
+}  // namespace csl::ccs

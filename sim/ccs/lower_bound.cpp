@@ -45,6 +45,26 @@
 //     the root's and the first leg), so its cost under c + pi(u) + pi(v) less 2 sum pi is
 //     at most its cost under c for pi >= 0; the least spanning tree under c + pi is below
 //     that.
+//   - turning forest: cut every leg where it first crosses the bisector of its ends; each
+//     half is at least half the straight line plus its end's term (turn_excess.cpp), the
+//     halves disjoint, so a route flies at least its straight legs (or, for a leg touching
+//     an entry or exit, the tabled leg whole, its point end's term dropped), its start's
+//     term on the first leg, and at every point j it passes through with heading theta in
+//     bin k its two ends' terms there: the leg from its previous node a at least
+//     row_ja(k + bins/2) (the row of a leg from j, turned by pi), the leg to its next b at
+//     least row_jb(k); with lambda_j antisymmetric, lambda_j(k + bins/2) + lambda_j(k) = 0
+//     can be added, so the two are at least t_j(a) + t_j(b), t_j(v) = min over bins m of
+//     row_jv(m) + lambda_j(m) (for a v beyond the nearest, or an entry or exit, at least
+//     lambda_j's least, since rows are >= 0, and for an entry or exit the pair's sum is
+//     still at most row_ja(k + bins/2) as lambda's least is at most -lambda_j(k + bins/2)).
+//     At its last point j, nothing: the tree's legs there carry t_j(prev) <= F_j, the
+//     largest end term (beyond the nearest: at most lambda's largest, the own bin's row
+//     being 0), and j has degree 1, so penalties pi_j >= max(0, F_j) take it back in
+//     pi_j (degree - 2) (for degree 2 it is 0). A first leg to j carries either the
+//     start's half plus t_j(start), or the Dubins path (at most the leg) less max(0, F_j)
+//     (at least what j's other leg carries from j's end); both hold, so the more does.
+//     So for any lambda, and penalties pi >= the floors (>= 0 elsewhere, as in the path
+//     forest), the tree under c + pi less 2 sum pi is below every forest of routes.
 // Every part is scaled by 1 - 1e-9 for rounding.
 
 namespace csl::ccs {
@@ -166,7 +186,8 @@ void price_legs_with_turns(Graph& g, double radius, double within) {
 // execution, are added by the caller). Every start hangs from the root (its edge there,
 // pi[start], is never dearer than one through a node). Returns the tree's cost; degree[v]
 // = v's edges in it.
-double spanning_tree(const Graph& g, const std::vector<double>& pi, std::vector<int>& degree) {
+double spanning_tree(const Graph& g, const std::vector<double>& pi, std::vector<int>& degree,
+                     std::vector<int>* parents = nullptr) {
   const int n = g.size();
   degree.assign(n + g.starts, 0);
   double tree = 0;
@@ -231,6 +252,7 @@ double spanning_tree(const Graph& g, const std::vector<double>& pi, std::vector<
     const int twin = g.twin[next];
     if (twin >= 0 && !in_tree[twin]) {
       in_tree[twin] = true;
+      parent[twin] = -1;  // joined by its execution
       tree += pi[next] + pi[twin];
       ++degree[next];
       ++degree[twin];
@@ -239,6 +261,7 @@ double spanning_tree(const Graph& g, const std::vector<double>& pi, std::vector<
     }
     relax_from(next);
   }
+  if (parents != nullptr) *parents = std::move(parent);
   return tree;
 }
 
@@ -284,72 +307,197 @@ double path_forest(const Graph& g, int iterations, const std::vector<double>& fl
   return best;
 }
 
-// A double below d as a float (the tabled legs must not round up).
-float float_below(double d) {
-  float f = static_cast<float>(d);
-  if (static_cast<double>(f) > d) f = std::nextafter(f, -std::numeric_limits<float>::infinity());
-  return f;
-}
-
-// The turning forest (lower_bound.h): the path forest of g with each leg's turn excess at
-// the visit points it joins (turn_excess.h) added to its cost, and a point's penalty
-// floored at its largest share (a route's last point has one leg: the share that leg
-// carries is taken back by the penalty, see the proofs above). Metres of legs; g's legs
-// and first legs are replaced.
-double turning_forest(Graph g, const Problem& problem, double radius,
-                      const LowerBoundOptions& options) {
+// The turning forest (lower_bound.h; the proof above): the path forest with every leg's
+// terms at the visit points it joins (turn_excess_row), each end choosing its own heading
+// bin, the ends' agreement through a point relaxed by antisymmetric multipliers
+// lambda_j(k) = -lambda_j(k + bins / 2), improved by subgradient steps with the degree
+// penalties (the best value is kept; lambda = 0 is the path forest with the first legs'
+// halves). Metres of legs.
+double turning_forest(Graph g, const Problem& problem, double radius, const LowerBoundOptions& options) {
   const int n = g.size();
   const int agents = g.starts;
-  std::vector<int> point_nodes, point_index(n, -1);
-  std::vector<sim::Vec2> points, starts;
+  const int bins = std::max(2, options.turn_headings + options.turn_headings % 2);
+  const int half = bins / 2;
+  std::vector<int> point_nodes;
   for (int v = 0; v < n; ++v) {
-    if (g.role[v] != Role::Point) continue;
-    point_index[v] = static_cast<int>(point_nodes.size());
-    point_nodes.push_back(v);
-    points.push_back(g.at[v]);
+    if (g.role[v] == Role::Point) point_nodes.push_back(v);
   }
-  for (const Agent& a : problem.agents) starts.push_back(a.pose.position);
-  const int np = static_cast<int>(points.size());
-  std::vector<double> legs(static_cast<std::size_t>(n) * n);
+  const int np = static_cast<int>(point_nodes.size());
+  std::vector<int> point_index(n, -1);
+  for (int j = 0; j < np; ++j) point_index[point_nodes[j]] = j;
+  auto position = [&](int id) { return id < n ? g.at[id] : problem.agents[id - n].pose.position; };
+  // Each point's nearest points and starts (ids: nodes, n + a for a start) with their rows.
+  const int near = std::min(options.turn_neighbours, np - 1 + agents);
+  std::vector<int> neighbours(static_cast<std::size_t>(np) * near);
+  std::vector<double> rows(static_cast<std::size_t>(np) * near * bins);
+  {
+    std::vector<std::pair<double, int>> by_distance;
+    for (int j = 0; j < np; ++j) {
+      by_distance.clear();
+      const sim::Vec2 at = g.at[point_nodes[j]];
+      for (int i = 0; i < np; ++i) {
+        if (i != j) by_distance.emplace_back((g.at[point_nodes[i]] - at).squaredNorm(), point_nodes[i]);
+      }
+      for (int a = 0; a < agents; ++a) {
+        by_distance.emplace_back((problem.agents[a].pose.position - at).squaredNorm(), n + a);
+      }
+      std::partial_sort(by_distance.begin(), by_distance.begin() + near, by_distance.end());
+      for (int e = 0; e < near; ++e) {
+        const std::size_t slot = static_cast<std::size_t>(j) * near + e;
+        neighbours[slot] = by_distance[e].second;
+        turn_excess_row(at, position(by_distance[e].second), radius, bins, &rows[slot * bins]);
+      }
+    }
+  }
+  const bool all_near = near == np - 1 + agents;
+  std::vector<double> base(static_cast<std::size_t>(n) * n);
   for (int u = 0; u < n; ++u) {
-    for (int v = 0; v < n; ++v) legs[static_cast<std::size_t>(u) * n + v] = u == v ? kInfinity : g.leg(u, v);
+    for (int v = 0; v < n; ++v) base[static_cast<std::size_t>(u) * n + v] = u == v ? kInfinity : g.leg(u, v);
   }
-  std::vector<double> floor(n + agents, 0.0);
-  std::vector<double> share, rows;
-  for (int j = 0; j < np; ++j) {
-    const int node = point_nodes[j];
-    const double largest = turn_excess_shares(points, starts, j, radius, options.turn_headings, share, rows);
-    floor[node] = largest;
-    for (int v = 0; v < n; ++v) {
-      if (v == node) continue;
-      // A point's share of the leg to another point; a leg to an entry or exit (priced
-      // whole: its Dubins path or straight line) carries minus the largest share.
-      const double add = point_index[v] >= 0 ? share[point_index[v]] : -largest;
-      legs[static_cast<std::size_t>(node) * n + v] += add;
-      legs[static_cast<std::size_t>(v) * n + node] += add;
-    }
-    // The first legs into j: the start's half (its heading fixed) and j's share, or the
-    // whole Dubins path to j less j's largest share (the leg after it may carry up to
-    // that), whichever is more.
-    for (int a = 0; a < agents; ++a) {
-      const sim::Pose& pose = problem.agents[a].pose;
-      const sim::Vec2 d = points[j] - pose.position;
+  // A first leg: its start's half (heading fixed) plus the point's end, or the whole Dubins
+  // path less the point's floor.
+  const std::vector<double> dubins_first = g.first_leg;
+  std::vector<double> start_half(static_cast<std::size_t>(agents) * n, kInfinity);
+  for (int a = 0; a < agents; ++a) {
+    const sim::Pose& pose = problem.agents[a].pose;
+    for (int node : point_nodes) {
+      const sim::Vec2 d = g.at[node] - pose.position;
       const double off = std::abs(sim::normalize_angle(pose.heading - std::atan2(d.y(), d.x())));
-      double& leg = g.first_leg[static_cast<std::size_t>(a) * n + node];
-      leg = std::max(leg - largest, d.norm() +
-                                        line_reach_excess(std::max(0.0, off - 1e-12), d.norm() / 2, radius) +
-                                        share[np + a]);
+      start_half[static_cast<std::size_t>(a) * n + node] =
+          d.norm() + line_reach_excess(std::max(0.0, off - 1e-12), d.norm() / 2, radius);
     }
   }
-  g.legs.resize(legs.size());
-  for (std::size_t i = 0; i < legs.size(); ++i) {
-    g.legs[i] = legs[i] == kInfinity ? std::numeric_limits<float>::infinity()
-                                     : float_below(legs[i] - 1e-9 * std::abs(legs[i]));
+  std::vector<double> lambda(static_cast<std::size_t>(np) * half, 0.0);
+  auto lam = [&](int j, int k) {
+    return k < half ? lambda[static_cast<std::size_t>(j) * half + k]
+                    : -lambda[static_cast<std::size_t>(j) * half + k - half];
+  };
+  std::vector<double> end(static_cast<std::size_t>(np) * near), lowest(np), floor(n + agents, 0.0);
+  std::vector<int> choice(static_cast<std::size_t>(np) * near), lowest_bin(np);
+  std::vector<double> offset(n), pi(n + agents, 0.0), used, lam_j(bins);
+  // A float below d (float rounding is within 6e-8 of it; the infinite stays infinite).
+  auto below = [](double d) {
+    return d == kInfinity ? std::numeric_limits<float>::infinity() : static_cast<float>(d - 1e-6 * std::abs(d));
+  };
+  // Where each nearest-slot's pair is in the other point's slots, and each start's slot.
+  std::vector<int> reverse(neighbours.size(), -1), start_slot(static_cast<std::size_t>(np) * agents, -1);
+  for (int j = 0; j < np; ++j) {
+    for (int e = 0; e < near; ++e) {
+      const std::size_t slot = static_cast<std::size_t>(j) * near + e;
+      const int v = neighbours[slot];
+      if (v >= n) {
+        start_slot[static_cast<std::size_t>(j) * agents + (v - n)] = static_cast<int>(slot);
+        continue;
+      }
+      const int i = point_index[v];
+      for (int f = 0; f < near; ++f) {
+        if (neighbours[static_cast<std::size_t>(i) * near + f] == point_nodes[j]) {
+          reverse[slot] = i * near + f;
+        }
+      }
+    }
   }
-  std::vector<int> degree;
-  double value = spanning_tree(g, floor, degree);
-  for (double f : floor) value -= 2 * f;
-  return path_forest(g, options.forest_iterations, floor, value, degree);
+  std::vector<int> degree, parents;
+  g.legs.resize(base.size());
+  double best = -kInfinity, step = 0;
+  constexpr int kPatience = 10;
+  int since_improved = 0;
+  const int iterations = options.turning_iterations;
+  for (int k = 0; k <= iterations; ++k) {
+    // Each end's term under lambda: min over the bins of row + lambda; beyond the nearest,
+    // at least lambda's least (rows are >= 0), at most its largest (the own bin's row is 0).
+    for (int j = 0; j < np; ++j) {
+      double lo = kInfinity, hi = -kInfinity;
+      for (int b = 0; b < bins; ++b) {
+        const double l = lam(j, b);
+        lam_j[b] = l;
+        if (l < lo) {
+          lo = l;
+          lowest_bin[j] = b;
+        }
+        hi = std::max(hi, l);
+      }
+      lowest[j] = lo;
+      double largest = all_near ? -kInfinity : hi;
+      for (int e = 0; e < near; ++e) {
+        const std::size_t slot = static_cast<std::size_t>(j) * near + e;
+        const double* row = &rows[slot * bins];
+        double t = kInfinity;
+        int c = 0;
+        for (int b = 0; b < bins; ++b) {
+          const double v = row[b] + lam_j[b];
+          if (v < t) {
+            t = v;
+            c = b;
+          }
+        }
+        end[slot] = t;
+        choice[slot] = c;
+        largest = std::max(largest, t);
+      }
+      floor[point_nodes[j]] = std::max(0.0, largest);
+    }
+    // The legs: straight or tabled, plus each point end's term (lambda's least beyond
+    // the nearest, whose terms are added next).
+    for (int v = 0; v < n; ++v) offset[v] = point_index[v] >= 0 ? lowest[point_index[v]] : 0.0;
+    for (int u = 0; u < n; ++u) {
+      const std::size_t row = static_cast<std::size_t>(u) * n;
+      for (int v = 0; v < n; ++v) g.legs[row + v] = below(base[row + v] + offset[u] + offset[v]);
+    }
+    for (int j = 0; j < np; ++j) {
+      const int u = point_nodes[j];
+      for (int e = 0; e < near; ++e) {
+        const std::size_t slot = static_cast<std::size_t>(j) * near + e;
+        const int v = neighbours[slot];
+        if (v >= n) continue;
+        const int back = reverse[slot];  // u among v's nearest, or -1
+        const double at_v = back >= 0 ? end[static_cast<std::size_t>(back)] : offset[v];
+        const float leg = below(base[static_cast<std::size_t>(u) * n + v] + end[slot] + at_v);
+        g.legs[static_cast<std::size_t>(u) * n + v] = g.legs[static_cast<std::size_t>(v) * n + u] = leg;
+      }
+      for (int a = 0; a < agents; ++a) {
+        const int slot = start_slot[static_cast<std::size_t>(j) * agents + a];
+        const double t = slot >= 0 ? end[static_cast<std::size_t>(slot)] : lowest[j];
+        const std::size_t i = static_cast<std::size_t>(a) * n + u;
+        g.first_leg[i] = std::max(dubins_first[i] - floor[u], start_half[i] + t);
+      }
+    }
+    used.assign(n + agents, 0.0);
+    for (int v = 0; v < n + agents; ++v) used[v] = floor[v] + pi[v];
+    double value = spanning_tree(g, used, degree, &parents);
+    for (int v = 0; v < n + agents; ++v) value -= 2 * used[v];
+    if (k == 0) step = 0.2 * std::max(0.0, value) / std::max(1, n);
+    if (k == 0 || value > best + 1e-12 * std::abs(best)) {
+      best = value;
+      since_improved = 0;
+    } else if (++since_improved >= kPatience) {
+      step /= 2;
+      since_improved = 0;
+    }
+    if (k == iterations) break;
+    // Subgradients: the degrees' excess over 2; per point, the ends choosing each bin less
+    // those choosing its opposite.
+    for (int v = 0; v < n + agents; ++v) pi[v] = std::max(0.0, pi[v] + step * (degree[v] - 2));
+    std::vector<double> grad(lambda.size(), 0.0);
+    auto count = [&](int j, int v) {
+      int b = lowest_bin[j];
+      for (int e = 0; e < near; ++e) {
+        if (neighbours[static_cast<std::size_t>(j) * near + e] == v) b = choice[static_cast<std::size_t>(j) * near + e];
+      }
+      if (b < half) grad[static_cast<std::size_t>(j) * half + b] += 1;
+      else grad[static_cast<std::size_t>(j) * half + b - half] -= 1;
+    };
+    for (int v = 0; v < n; ++v) {
+      const int p = parents[v];
+      if (p < 0) continue;
+      if (point_index[v] >= 0) count(point_index[v], p);
+      if (p < n && point_index[p] >= 0) count(point_index[p], v);
+    }
+    // (A fifth of the penalties' step: 0.1-0.3 reach the same, 1 is 0.6 % lower, 3 2.6 %,
+    // 0.03 0.5 %, at 100 x 10 after 300 steps.)
+    for (std::size_t i = 0; i < lambda.size(); ++i) lambda[i] += 0.2 * step * grad[i];
+  }
+  return best;
 }
 
 double straight_length(const sim::Route& route) {

@@ -24,6 +24,16 @@
 //     c(u, v) + pi(u) + pi(v), less 2 pi(v) for every node, is below every forest of
 //     paths; the penalties are improved by subgradient steps and the best value is kept.
 //     Plus the total work, over the sum of the speeds, like the tree.
+//   - the turning forest (with turns and a turn radius, on visit points): the path forest
+//     with the turns priced. A leg is cut where it first crosses the bisector of its ends;
+//     each half must turn from its end's heading towards the other end (turn_excess.h), a
+//     term per end and heading bin. A visit point is passed through with one heading: its
+//     two ends' bins are opposite. Relaxed: each end takes its least term plus a multiplier
+//     of its bin, the multipliers antisymmetric (lambda(k + pi) = -lambda(k), so they
+//     cancel when the ends agree) and improved by subgradient steps with the degree
+//     penalties; a route's last point turns for nothing, so its penalty is floored at its
+//     largest end term. A first leg: the more of its start's half plus the point's end, and
+//     the Dubins path less that floor.
 // Legs between tasks are priced as straight lines (a flown path is never shorter), with
 // turns those into an entry or out of an exit as Dubins paths onto or from its heading; a
 // leg never joins two entries or two exits (no route does). The first leg of a route (from the
@@ -31,7 +41,7 @@
 // task's entry (free final heading at a visit point; the entry's pose on a line or sweep),
 // when `turns`. Each part holds for every allocation the vehicles can fly: the proofs are
 // in lower_bound.cpp. O(iterations N (N + A)) time for N = visit points + 2 x other travel
-// tasks, O(T A) memory.
+// tasks (the turning forest: plus O(N (N + A) bins)), O(T A + N^2) memory.
 #include "sim/ccs/problem.h"
 
 namespace csl::ccs {
@@ -55,11 +65,19 @@ struct LowerBoundOptions {
   // N x N table: 4,000 nodes, 64 MB); otherwise straight lines.
   double turning_legs_within = 3000;
   int turning_legs_max_nodes = 4000;
-  // With turns, the turning forest (below): the heading bins of each visit point's turn
-  // excess (turn_excess.h; even, 0: no turning forest; 64 bins of 5.6 degrees leave
-  // ~0.1 % of the bound against 256), and at most turning_forest_max_nodes nodes (its legs
-  // are tabled: N x N doubles while built, 32 MB at 2,000; O(N (N + A) bins) time).
+  // With turns, the turning forest (above): turn_headings heading bins at each visit point
+  // (made even; 0: no turning forest; 64 bins of 5.6 degrees price a U-turn 157 m of the
+  // 171 m it costs at least; 128 add 0.1 % to the bound at 100 x 10, nothing at
+  // 1,000 x 100), each point's ends with its turn_neighbours nearest points and starts
+  // priced per bin (the others at the multipliers' least, a lower bound; 16 give what all
+  // give at 1,000 x 100 and 0.02 % less at 100 x 10), turning_iterations subgradient steps
+  // (300: +0.9 % of the bound against 100 at 100 x 10, +2.7 % at 1,000 x 100; 1,000 add
+  // under 0.1 %), and at most turning_forest_max_nodes nodes (its legs are tabled: N x N
+  // doubles and floats, 48 MB at 2,000). O(N neighbours bins + iterations (N^2 +
+  // N neighbours bins + N A)) time: ~0.05 s of CPU at 100 x 10, ~2 s at 1,000 x 100.
   int turn_headings = 64;
+  int turn_neighbours = 16;
+  int turning_iterations = 300;
   int turning_forest_max_nodes = 2000;
 };
 

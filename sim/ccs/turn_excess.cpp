@@ -43,10 +43,12 @@ constexpr double kTwoPi = 2 * std::numbers::pi;
 
 int even_bins(int headings) { return std::max(2, headings + (headings % 2)); }
 
+}  // namespace
+
 // row[k] = X over bin k = [k w, (k + 1) w) of the heading at j, w = 2 pi / bins, for the leg
 // from j to q (its half next to j: d / 2); the leg from q to j is the row turned by pi
 // (bin k + bins / 2).
-void excess_row(const sim::Vec2& j, const sim::Vec2& q, double radius, int bins, double* row) {
+void turn_excess_row(const sim::Vec2& j, const sim::Vec2& q, double radius, int bins, double* row) {
   const sim::Vec2 d = q - j;
   const double half = d.norm() / 2;
   if (half == 0) {
@@ -67,8 +69,6 @@ void excess_row(const sim::Vec2& j, const sim::Vec2& q, double radius, int bins,
   }
 }
 
-}  // namespace
-
 double line_reach_excess(double off_normal, double distance, double radius) {
   if (distance <= 0 || radius <= 0 || off_normal <= 0) return 0;
   const double phi = std::min(off_normal, std::numbers::pi);
@@ -81,61 +81,11 @@ double turn_excess_lower_bound(const sim::Vec2& a, const sim::Vec2& j, const sim
                                double radius, int headings) {
   const int bins = even_bins(headings);
   std::vector<double> from_a(bins), to_b(bins);
-  excess_row(j, a, radius, bins, from_a.data());
-  excess_row(j, b, radius, bins, to_b.data());
+  turn_excess_row(j, a, radius, bins, from_a.data());
+  turn_excess_row(j, b, radius, bins, to_b.data());
   double least = kInfinity;
   for (int k = 0; k < bins; ++k) least = std::min(least, from_a[(k + bins / 2) % bins] + to_b[k]);
   return least;
-}
-
-double turn_excess_shares(const std::vector<sim::Vec2>& points, const std::vector<sim::Vec2>& starts,
-                          int j, double radius, int headings, std::vector<double>& share,
-                          std::vector<double>& rows) {
-  const int bins = even_bins(headings);
-  const int n = static_cast<int>(points.size());
-  const int all = n + static_cast<int>(starts.size());
-  share.assign(all, 0.0);
-  if (radius <= 0) return 0;
-  // rows[v]: the leg j -> v's term per bin (v a point or start); a leg v -> j is it turned
-  // by pi. The least over the points (with which one, and the second least, to leave a
-  // point out of its own partners) and, turned, over the starts.
-  rows.resize(static_cast<std::size_t>(all) * bins);
-  std::vector<double> first(bins, kInfinity), second(bins, kInfinity), from_start(bins, kInfinity);
-  std::vector<int> first_of(bins, -1);
-  const sim::Vec2 at = points[j];
-  for (int v = 0; v < all; ++v) {
-    if (v == j) continue;
-    double* row = &rows[static_cast<std::size_t>(v) * bins];
-    excess_row(at, v < n ? points[v] : starts[v - n], radius, bins, row);
-    for (int k = 0; k < bins; ++k) {
-      if (v < n) {
-        if (row[k] < first[k]) {
-          second[k] = first[k];
-          first[k] = row[k];
-          first_of[k] = v;
-        } else if (row[k] < second[k]) {
-          second[k] = row[k];
-        }
-      } else {
-        const int turned = (k + bins / 2) % bins;
-        from_start[turned] = std::min(from_start[turned], row[k]);
-      }
-    }
-  }
-  double largest = 0;
-  for (int v = 0; v < all; ++v) {
-    if (v == j) continue;
-    const double* row = &rows[static_cast<std::size_t>(v) * bins];
-    double least = kInfinity;
-    for (int k = 0; k < bins; ++k) {
-      const double into_j = row[(k + bins / 2) % bins];  // v before j
-      least = std::min(least, into_j + (first_of[k] == v ? second[k] : first[k]));
-      if (v < n) least = std::min(least, row[k] + from_start[k]);  // a start before, v after
-    }
-    share[v] = least == kInfinity ? 0.0 : least / 2;  // no partner: j is always a route's end
-    largest = std::max(largest, share[v]);
-  }
-  return largest;
 }
 
 }  // namespace csl::ccs

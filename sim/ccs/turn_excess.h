@@ -14,6 +14,11 @@ namespace csl::ccs {
 // the turn). 0 when heading along the normal; r (phi - sin phi) when distance >= r sin phi.
 [[nodiscard]] double line_reach_excess(double off_normal, double distance, double radius);
 
+// row[k] for k < bins (even): a lower bound of the term of a leg between j and q at j (the
+// least over the bin's headings at j, bin k = [k, k + 1) 2 pi / bins), the leg flown from j
+// to q; flown from q to j, the row turned by pi (row[(k + bins / 2) % bins]).
+void turn_excess_row(const sim::Vec2& j, const sim::Vec2& q, double radius, int bins, double* row);
+
 // A lower bound of the metres beyond |a j| + |j b| that two legs a -> j -> b flown as
 // curvature-bounded paths (any heading at a and b, one heading through j) take, from the
 // half of each leg next to j: the least over the heading at j, in `headings` bins (the
@@ -21,16 +26,5 @@ namespace csl::ccs {
 // in that order; r (pi - 2) for a U-turn between points 2 r or more away.
 [[nodiscard]] double turn_excess_lower_bound(const sim::Vec2& a, const sim::Vec2& j,
                                              const sim::Vec2& b, double radius, int headings);
-
-// The shares of point j's turn excess (the turning forest, lower_bound.cpp): share[v] for
-// every other point v (indices into `points`, j's own is 0) and every start (after the
-// points: points.size() + s), such that for every point or start a and point b (a != b,
-// neither j) the excess turn_excess_lower_bound would bound for a -> j -> b (the start's
-// leg with the same half) is at least share[a] + share[b]: half the least over the other
-// side. O((points + starts) headings) time; `rows` is scratch space (kept between calls to
-// save allocating it). Returns the largest share (>= 0).
-double turn_excess_shares(const std::vector<sim::Vec2>& points, const std::vector<sim::Vec2>& starts,
-                          int j, double radius, int headings, std::vector<double>& share,
-                          std::vector<double>& rows);
 
 }  // namespace csl::ccs

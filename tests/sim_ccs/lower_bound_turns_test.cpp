@@ -85,32 +85,6 @@ TEST(TurnExcess, NeverAboveTwoLegsFlownThroughThePointWithOneHeading) {
   }
 }
 
-TEST(TurnExcessShares, EveryPairsExcessIsAtLeastItsTwoShares) {
-  std::mt19937 rng(3);
-  std::uniform_real_distribution<double> coord(0, 2000);
-  std::vector<sim::Vec2> points, starts;
-  for (int i = 0; i < 12; ++i) points.emplace_back(coord(rng), coord(rng));
-  for (int i = 0; i < 3; ++i) starts.emplace_back(coord(rng), coord(rng));
-  std::vector<double> share, rows;
-  const int n = static_cast<int>(points.size());
-  for (int j = 0; j < n; ++j) {
-    const double largest = turn_excess_shares(points, starts, j, 150, 64, share, rows);
-    bool some = false;
-    for (int a = 0; a < n + 3; ++a) {
-      if (a == j) continue;
-      EXPECT_LE(share[a], largest);
-      some = some || share[a] > 0;
-      const sim::Vec2 from = a < n ? points[a] : starts[a - n];
-      for (int b = 0; b < n; ++b) {
-        if (b == j || b == a) continue;
-        EXPECT_GE(turn_excess_lower_bound(from, points[j], points[b], 150, 64) + 1e-9,
-                  share[a] + share[b]) << j << " " << a << " " << b;
-      }
-    }
-    EXPECT_TRUE(some) << j;  // 12 points in 2 km: some neighbour always has to turn
-  }
-}
-
 // Points dense against the turn radius (1.5 km square, 150 m radius), where turns matter.
 TEST(LowerBound, TurningForestBelowTheFleetModelOptimumAndAboveThePathForest) {
   const DubinsCostModel model;
@@ -134,6 +108,49 @@ TEST(LowerBound, TurningForestBelowTheFleetModelOptimumAndAboveThePathForest) {
   EXPECT_EQ(makespan_lower_bound_parts(p, {.turning_forest_max_nodes = 5}).turning_forest, 0);
 }
 
+TEST(LowerBound, TurningForestBelowTheFleetModelOptimumWithPointsCloserThanTwoRadii) {
+  // 7 points in 500 m: most legs shorter than 2 r, where a leg's halves reach the bisector
+  // within their turn.
+  const DubinsCostModel model;
+  for (unsigned seed = 11; seed <= 16; ++seed) {
+    const Problem p = random_problem(2, 7, seed, 500);
+    const FleetOptimum optimum =
+        fleet_optimum(p, model, objective(greedy_allocate(p, model)).makespan * (1 + 1e-9),
+                      1'000'000'000);
+    ASSERT_TRUE(optimum.proven);
+    EXPECT_LE(makespan_lower_bound_parts(p).turning_forest, optimum.makespan) << seed;
+  }
+}
+
+TEST(LowerBound, TurningForestBelowTheFleetModelOptimumWithALine) {
+  // Points and a visit line: a point's leg to the line's entry or from its exit is priced
+  // whole, the point's end of it at lambda's least.
+  const DubinsCostModel model;
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<double> coord(0, 1500), unit(0, 1);
+    std::vector<Agent> as;
+    for (int i = 0; i < 2; ++i) {
+      as.push_back(Agent{testing::numbered('a', i), {sim::Vec2(coord(rng), coord(rng)), 6.28 * unit(rng)}, 20, 150});
+    }
+    std::vector<Task> ts;
+    for (int i = 0; i < 5; ++i) ts.push_back(Task{testing::numbered('p', i), visit(coord(rng), coord(rng))});
+    sim::TaskGeometry line;
+    line.kind = ir::PrimitiveKind::VisitLine;
+    const sim::Vec2 from(coord(rng), coord(rng));
+    line.points = {from, from + sim::Vec2(400, 300)};
+    ts.push_back(Task{"line", line});
+    const Problem p = make_problem(std::move(as), std::move(ts));
+    const FleetOptimum optimum =
+        fleet_optimum(p, model, objective(greedy_allocate(p, model)).makespan * (1 + 1e-9),
+                      1'000'000'000);
+    ASSERT_TRUE(optimum.proven);
+    const LowerBoundParts parts = makespan_lower_bound_parts(p);
+    EXPECT_GT(parts.turning_forest, 0) << seed;
+    EXPECT_LE(parts.turning_forest, optimum.makespan) << seed;
+  }
+}
+
 TEST(LowerBound, TurningForestKnowsAVehicleMustTurnBackThroughTwoPoints) {
   // One vehicle, two points on either side of it 400 m away: out to one, turn back through
   // the start, to the other. The straight legs are 400 + 800 m; the turn at the first point
@@ -154,6 +171,14 @@ TEST(LowerBound, NoPlanOfAnyAllocatorBelowTheTurningBound) {
     const double bound = makespan_lower_bound(p);
     EXPECT_GE(objective(greedy_allocate(p, model)).makespan, bound) << seed;
     EXPECT_GE(objective(improved_allocate(p, model, {}, quick)).makespan, bound) << seed;
+  }
+  // The benchmark's 1,000 x 100 (BM_ImprovedScale, seed 11: ~2.5 s of CPU for the bound).
+  {
+    const Problem p = random_problem(100, 1000, 11);
+    const LowerBoundParts parts = makespan_lower_bound_parts(p);
+    EXPECT_GT(parts.turning_forest, parts.path_forest);
+    EXPECT_GE(objective(greedy_allocate(p, model)).makespan, parts.makespan());
+    EXPECT_GE(objective(improved_allocate(p, model, {}, quick)).makespan, parts.makespan());
   }
   // Denser: 30 points in a 2 km square.
   for (unsigned seed = 1; seed <= 4; ++seed) {

@@ -362,7 +362,8 @@ double turning_forest(Graph g, const Problem& problem, double radius, const Lowe
     const sim::Pose& pose = problem.agents[a].pose;
     for (int node : point_nodes) {
       const sim::Vec2 d = g.at[node] - pose.position;
-      const double off = std::abs(sim::normalize_angle(pose.heading - std::atan2(d.y(), d.x())));
+      // The heading's angle off the leg, in [0, pi] (normalize_angle is [0, 2 pi)).
+      const double off = std::abs(std::remainder(pose.heading - std::atan2(d.y(), d.x()), 2 * std::numbers::pi));
       start_half[static_cast<std::size_t>(a) * n + node] =
           d.norm() + line_reach_excess(std::max(0.0, off - 1e-12), d.norm() / 2, radius);
     }
@@ -493,8 +494,8 @@ double turning_forest(Graph g, const Problem& problem, double radius, const Lowe
       if (point_index[v] >= 0) count(point_index[v], p);
       if (p < n && point_index[p] >= 0) count(point_index[p], v);
     }
-    // (A fifth of the penalties' step: 0.1-0.3 reach the same, 1 is 0.6 % lower, 3 2.6 %,
-    // 0.03 0.5 %, at 100 x 10 after 300 steps.)
+    // (A fifth of the penalties' step: after 300 steps at 100 x 10 / 1,000 x 100, 0.1 of
+    // it gives 0.1 % / 0.3 % less, 0.5 0.3 % less / the same, 1 0.7 % / 0.1 % less.)
     for (std::size_t i = 0; i < lambda.size(); ++i) lambda[i] += 0.2 * step * grad[i];
   }
   return best;

@@ -67,14 +67,15 @@ struct LowerBoundOptions {
   int turning_legs_max_nodes = 4000;
   // With turns, the turning forest (above): turn_headings heading bins at each visit point
   // (made even; 0: no turning forest; 64 bins of 5.6 degrees price a U-turn 157 m of the
-  // 171 m it costs at least; 128 add 0.1 % to the bound at 100 x 10, nothing at
+  // 171 m it costs at least; 128 add 0.1 % to the bound at 100 x 10, 0.04 % at
   // 1,000 x 100), each point's ends with its turn_neighbours nearest points and starts
-  // priced per bin (the others at the multipliers' least, a lower bound; 16 give what all
-  // give at 1,000 x 100 and 0.02 % less at 100 x 10), turning_iterations subgradient steps
-  // (300: +0.9 % of the bound against 100 at 100 x 10, +2.7 % at 1,000 x 100; 1,000 add
-  // under 0.1 %), and at most turning_forest_max_nodes nodes (its legs are tabled: N x N
-  // doubles and floats, 48 MB at 2,000). O(N neighbours bins + iterations (N^2 +
-  // N neighbours bins + N A)) time: ~0.05 s of CPU at 100 x 10, ~2 s at 1,000 x 100.
+  // priced per bin (the others at the multipliers' least, a lower bound; 16 give what 32
+  // give at 1,000 x 100, and 0.1 % less than all at 100 x 10), turning_iterations
+  // subgradient steps (300: +0.6 % of the bound against 100 at 100 x 10, +1.3 % at
+  // 1,000 x 100; 1,000 add under 0.05 %), and at most turning_forest_max_nodes nodes (its
+  // legs are tabled: N x N doubles and floats, 48 MB at 2,000). O(N neighbours bins +
+  // iterations (N^2 + N neighbours bins + N A)) time: ~0.05 s of CPU at 100 x 10, ~2 s at
+  // 1,000 x 100.
   int turn_headings = 64;
   int turn_neighbours = 16;
   int turning_iterations = 300;

@@ -2,6 +2,7 @@
 // forest; sim/ccs/turn_excess.h): the excess at a visit point on hand-made geometry, never
 // above what a curvature-bounded path flies, and the bound never above any plan.
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
 #include <cmath>
 #include <numbers>
@@ -149,6 +150,31 @@ TEST(LowerBound, TurningForestBelowTheFleetModelOptimumWithALine) {
     EXPECT_GT(parts.turning_forest, 0) << seed;
     EXPECT_LE(parts.turning_forest, optimum.makespan) << seed;
   }
+}
+
+// Random small fleets (1-3 vehicles, each its own pose, speed and turn radius, 1-6 points
+// in a 200 m to 5 km square): the bound is never above the fleet-model optimum.
+RC_GTEST_PROP(LowerBound, NeverAboveTheFleetModelOptimumOfRandomSmallFleets, ()) {
+  const int agents = *rc::gen::inRange(1, 4);
+  const int tasks = *rc::gen::inRange(1, 7);
+  const double side = *rc::gen::inRange(200, 5001);
+  std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
+  std::uniform_real_distribution<double> coord(0, side), unit(0, 1);
+  std::vector<Agent> as;
+  for (int i = 0; i < agents; ++i) {
+    as.push_back(Agent{testing::numbered('a', i), {sim::Vec2(coord(rng), coord(rng)), 6.3 * unit(rng)},
+                       10 + 20 * unit(rng), 50 + 200 * unit(rng)});
+  }
+  std::vector<Task> ts;
+  for (int i = 0; i < tasks; ++i) ts.push_back(Task{testing::numbered('t', i), visit(coord(rng), coord(rng))});
+  const Problem p = make_problem(std::move(as), std::move(ts));
+  const DubinsCostModel model;
+  const FleetOptimum optimum =
+      fleet_optimum(p, model, objective(greedy_allocate(p, model)).makespan * (1 + 1e-9), 1'000'000'000);
+  RC_ASSERT(optimum.proven);
+  const LowerBoundParts parts = makespan_lower_bound_parts(p);
+  RC_ASSERT(parts.turning_forest <= optimum.makespan);
+  RC_ASSERT(parts.makespan() <= optimum.makespan);
 }
 
 TEST(LowerBound, TurningForestKnowsAVehicleMustTurnBackThroughTwoPoints) {

@@ -266,37 +266,34 @@ double spanning_tree(const Graph& g, const std::vector<double>& pi, std::vector<
 }
 
 // The path forest's Lagrangian bound (lower_bound.h), metres of legs (the executions are
-// the caller's), from penalties at their floors (0, or a point's largest turn share in the
-// turning forest), whose value (start_value, the tree's degrees start_degree) is kept if
-// no step improves on it. Limits: 2 edges per node, 2 per start (the root's and one route).
-double path_forest(const Graph& g, int iterations, const std::vector<double>& floor,
-                   double start_value, const std::vector<int>& start_degree) {
+// the caller's); at least the plain tree (the penalties start at 0, and the best value is
+// kept). Limits: 2 edges per node, 2 per start (the root's and one route).
+double path_forest(const Graph& g, int iterations, double plain_tree,
+                   const std::vector<int>& plain_degree) {
   const int n = g.size();
   const int nodes = n + g.starts;
-  std::vector<double> pi = floor;
-  std::vector<int> degree = start_degree;
-  double best = start_value;
+  std::vector<double> pi(nodes, 0.0);
+  std::vector<int> degree = plain_degree;
+  double best = plain_tree;
   // Step sizes: a fraction of the mean edge, halved whenever the bound has not improved
-  // for a while (the classic Held-Karp schedule); penalties stay >= their floors
-  // (inequalities). (0.2 of the mean edge and a patience of 10 reach the best value on
-  // the benchmark's instances within 0.1 % of what 1,000 iterations reach; tried 0.01-1
-  // and 5-20.)
-  double step = 0.2 * std::max(0.0, start_value) / std::max(1, n);
+  // for a while (the classic Held-Karp schedule); penalties stay >= 0 (inequalities).
+  // (0.2 of the mean edge and a patience of 10 reach the best value on the benchmark's
+  // instances within 0.1 % of what 1,000 iterations reach; tried 0.01-1 and 5-20.)
+  double step = 0.2 * plain_tree / std::max(1, n);
   constexpr int kPatience = 10;
   constexpr int kLimit = 2;
   int since_improved = 0;
   for (int k = 0; k < iterations; ++k) {
-    // Complementary slackness: every limit holds, and every penalty above its floor with
-    // equality (the tree is then a forest of paths whose value is its own cost).
+    // Complementary slackness: every limit holds, and every penalised one with equality.
     bool tight = true;
     for (int v = 0; v < nodes; ++v) {
-      tight = tight && degree[v] <= kLimit && (pi[v] == floor[v] || degree[v] == kLimit);
+      tight = tight && degree[v] <= kLimit && (pi[v] == 0 || degree[v] == kLimit);
     }
     if (tight) break;  // the tree is an optimal forest of paths: nothing more to gain
-    for (int v = 0; v < nodes; ++v) pi[v] = std::max(floor[v], pi[v] + step * (degree[v] - kLimit));
+    for (int v = 0; v < nodes; ++v) pi[v] = std::max(0.0, pi[v] + step * (degree[v] - kLimit));
     double value = spanning_tree(g, pi, degree);
     for (int v = 0; v < nodes; ++v) value -= kLimit * pi[v];
-    if (value > best + 1e-12 * std::abs(best)) {
+    if (value > best * (1 + 1e-12)) {
       best = value;
       since_improved = 0;
     } else if (++since_improved >= kPatience) {
@@ -666,7 +663,7 @@ LowerBoundParts makespan_lower_bound_parts(const Problem& problem,
   parts.spanning_tree = (tree + work) / speeds;
   if (options.forest_iterations > 0) {
     parts.path_forest =
-        (path_forest(g, options.forest_iterations, no_penalty, tree, degree) + work) / speeds;
+        (path_forest(g, options.forest_iterations, tree, degree) + work) / speeds;
   }
   const bool points = std::any_of(g.role.begin(), g.role.end(), [](Role r) { return r == Role::Point; });
   if (options.turns && least_radius > 0 && options.turn_headings > 0 && points &&

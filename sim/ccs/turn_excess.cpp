@@ -28,12 +28,9 @@
 //   are X(dist(theta, dir a -> j), |a j| / 2) + X(dist(theta, dir j -> b), |j b| / 2). For
 //   theta in a bin, each is at least X at the bin's least angular distance (X grows with
 //   it), so the least over the bins of those sums is below the least over theta.
-//   Reversing the route through j turns theta by pi and swaps the two terms: the excess of
-//   (a, b) is that of (b, a), so a share bounds a neighbour before or after j alike.
-//   turn_excess_shares: with e(a, b) the bound above (for a start a, its leg's half at j),
-//   share[v] = e-least over v's possible partners / 2 gives e(a, b) >= 2 max(share[a],
-//   share[b]) >= share[a] + share[b]; the partners of a point are the other points and the
-//   starts (a start only ever comes before), those of a start the points.
+//   turn_excess_row: the same per bin, for one leg's end at j; the leg q -> j arrives with
+//   heading theta, off q -> j as theta + pi is off j -> q, so its row is the leg j -> q's
+//   turned by pi (bins / 2 bins, the bins being even).
 
 namespace csl::ccs {
 namespace {

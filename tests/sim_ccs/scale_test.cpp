@@ -279,6 +279,7 @@ TEST(LowerBound, EachPartBelowTheFleetModelOptimumWithLinesAndSweeps) {
         EXPECT_LE(parts.nearest_visit, optimum.makespan) << seed << turns;
         EXPECT_LE(parts.spanning_tree, optimum.makespan) << seed << turns;
         EXPECT_LE(parts.path_forest, optimum.makespan) << seed << turns;
+        EXPECT_LE(parts.turning_forest, optimum.makespan) << seed << turns;
       }
     }
   }

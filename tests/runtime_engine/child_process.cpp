@@ -3,9 +3,11 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cerrno>
 #include <cstdio>
 #include <filesystem>
 
@@ -32,34 +34,44 @@ Child::Child(const std::string& program, const std::vector<std::string>& args,
 }
 
 Child::~Child() {
-  if (pid_ > 0 && !reaped_) {
+  if (pid_ > 0 && !code_) {
     ::kill(pid_, SIGKILL);
     wait();
   }
 }
 
-int Child::wait() {
-  int status = 0;
-  while (::waitpid(pid_, &status, 0) < 0) {
-  }
-  reaped_ = true;
+int Child::code_of(int status) {
   if (WIFEXITED(status)) return WEXITSTATUS(status);
   if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
   return -1;
+}
+
+int Child::wait() {
+  if (code_) return *code_;
+  if (pid_ <= 0) return -1;
+  int status = 0;
+  while (::waitpid(pid_, &status, 0) < 0) {
+    if (errno != EINTR) return -1;
+  }
+  code_ = code_of(status);
+  return *code_;
 }
 
 std::optional<int> Child::poll() {
-  if (reaped_) return std::nullopt;
+  if (code_ || pid_ <= 0) return code_;
   int status = 0;
   if (::waitpid(pid_, &status, WNOHANG) != pid_) return std::nullopt;
-  reaped_ = true;
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-  return -1;
+  code_ = code_of(status);
+  return code_;
 }
 
 void Child::kill(int signal) {
-  if (pid_ > 0 && !reaped_) ::kill(pid_, signal);
+  if (pid_ > 0 && !code_) ::kill(pid_, signal);
+}
+
+bool Child::renice(int value) {
+  return pid_ > 0 && !code_ &&
+         ::setpriority(PRIO_PROCESS, static_cast<id_t>(pid_), value) == 0;
 }
 
 int run_program(const std::string& program, const std::vector<std::string>& args,

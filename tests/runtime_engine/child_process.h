@@ -15,17 +15,23 @@ class Child {
   Child(const Child&) = delete;
   Child& operator=(const Child&) = delete;
   ~Child();  // kills and reaps a child still running
-  // Waits for the end; the exit code, or 128 + signal.
+  // Waits for the end; the exit code, or 128 + signal (the same again once reaped, also
+  // after poll() has seen the end).
   int wait();
   void kill(int signal);
+  // Sets the child's nice value (19: the lowest CPU priority); false if it could not.
+  bool renice(int value);
   [[nodiscard]] bool started() const { return pid_ > 0; }
   [[nodiscard]] pid_t pid() const { return pid_; }
   // The exit code (as wait()) if the child has ended, without blocking.
   [[nodiscard]] std::optional<int> poll();
 
  private:
+  // The exit code, or 128 + signal, of a wait status.
+  static int code_of(int status);
+
   pid_t pid_ = -1;
-  bool reaped_ = false;
+  std::optional<int> code_;  // set once the child is reaped
 };
 
 // Runs to the end and returns the exit code; `output` gets stdout + stderr.

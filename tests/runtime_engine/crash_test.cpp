@@ -8,6 +8,9 @@
 #include <random>
 #include <thread>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include "runtime/engine/sqlite_db.h"
 #include "tests/runtime_engine/child_process.h"
 #include "tests/runtime_engine/engine_fixture.h"
@@ -19,12 +22,28 @@ using namespace testing;
 
 constexpr int kFiles = 60;
 constexpr const char* kUntil = "60";  // 241 cycles
+constexpr std::int64_t kLastCycle = 240;
+// The interrupted run is paced: 50 simulated seconds per wall second, a cycle every 5 ms
+// (the whole run 1.2 s). On the simulated clock it ran its 241 cycles in about 0.1 s, and
+// on a loaded machine (load 6-8 on 2 cores) a watcher that did not get the CPU for a few
+// tens of milliseconds let it run on to the end between two looks at its journal: later
+// attempts found the run complete and too few kills were mid-run. Paced, a stall of the
+// watcher costs a few cycles, not the run.
+constexpr const char* kSpeed = "50";
+constexpr auto kCycle = std::chrono::microseconds(5000);  // 0.25 s / 50
 
 std::vector<std::string> args_for(const TempDir& tmp, const std::string& name) {
   return {"--rpl-dir", tmp / (name + "-rpl"), "--out",     tmp / (name + "-out"),
           "--clock",   "simulated",           "--until",   kUntil,
           "--test-ccs", tmp / "ccs.txt",      "--quiet",
           "--no-sync"};
+}
+// The same run, paced by the wall clock (the cycle times stay k x period).
+std::vector<std::string> paced_args_for(const TempDir& tmp, const std::string& name) {
+  std::vector<std::string> args = args_for(tmp, name);
+  args[5] = "wall";  // --clock
+  args.insert(args.end(), {"--speed", kSpeed});
+  return args;
 }
 
 void fill_folder(const std::string& dir) {
@@ -45,11 +64,12 @@ TEST(CrashRecovery, KilledAtRandomMomentsEndsLikeAnUninterruptedRun) {
   ASSERT_EQ(run_program(CSLRUN_PATH, args_for(tmp, "a"), out), 0) << out;
 
   // The first kill comes after a random few milliseconds (start-up, replay, the first
-  // cycles); each later one once the journal shows a randomly chosen cycle committed,
-  // plus a random fraction of a cycle, so kills land in every phase of the cycle and
-  // inside commits.
+  // cycles); kill k (1 to 6) once the journal shows a randomly chosen cycle of the k-th
+  // eighth of the run committed (at least 3 cycles after the attempt's start), plus a
+  // random fraction of a cycle, so kills land in every phase of the cycle and inside
+  // commits, and the last leaves 30 cycles (150 ms) before the end.
   std::mt19937 random(20261213);
-  const std::int64_t last_cycle = 240;
+  const std::int64_t eighth = (kLastCycle + 1) / 8;
   auto committed = [&]() -> std::int64_t {  // 0 while the journal is being created
     if (!exists(tmp / "b-out/journal.sqlite")) return 0;
     std::string error;
@@ -60,25 +80,31 @@ TEST(CrashRecovery, KilledAtRandomMomentsEndsLikeAnUninterruptedRun) {
     return stmt->column_int(0);
   };
   int killed_mid_run = 0;
+  std::vector<std::string> attempts;  // what each attempt saw, for the failure message
   for (int attempt = 0; attempt < 7; ++attempt) {
     const std::int64_t from = committed();
-    Child child(CSLRUN_PATH, args_for(tmp, "b"), tmp / "b.log");
+    Child child(CSLRUN_PATH, paced_args_for(tmp, "b"), tmp / "b.log");
     ASSERT_TRUE(child.started());
+    std::int64_t target = 0;
     if (attempt == 0) {
       std::this_thread::sleep_for(std::chrono::milliseconds(random() % 20));
     } else {
-      const std::int64_t target =
-          from + 3 + static_cast<std::int64_t>(random() % std::max<std::int64_t>(1, (last_cycle - from) / 3));
-      for (int i = 0; i < 5000 && committed() < target; ++i) {
+      target = std::max<std::int64_t>(from + 3, attempt * eighth + random() % eighth);
+      // Bounded by the child's end (a run that got to its end), not by a count of looks.
+      while (committed() < target && !child.poll()) {
         std::this_thread::sleep_for(std::chrono::microseconds(500));
       }
-      std::this_thread::sleep_for(std::chrono::microseconds(random() % 3000));
+      std::this_thread::sleep_for(std::chrono::microseconds(random() % kCycle.count()));
     }
     child.kill(SIGKILL);
-    if (child.wait() == 128 + SIGKILL) ++killed_mid_run;
+    const int code = child.wait();
+    if (code == 128 + SIGKILL) ++killed_mid_run;
+    attempts.push_back(fmt::format("attempt {}: from cycle {}, kill after {}, ended at {} with {}",
+                                   attempt, from, target, committed(), code));
   }
   ASSERT_EQ(run_program(CSLRUN_PATH, args_for(tmp, "b"), out), 0) << out;
-  EXPECT_GE(killed_mid_run, 5) << "the run was too quick to be interrupted";
+  EXPECT_GE(killed_mid_run, 5) << "the run was too quick to be interrupted:\n"
+                               << fmt::format("{}", fmt::join(attempts, "\n"));
 
   for (const char* name : {"controller.xml", "tasks.xml", "tokens.xml", "resources.xml"}) {
     EXPECT_EQ(read_file(tmp / ("b-out/" + std::string(name))),

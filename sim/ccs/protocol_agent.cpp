@@ -23,7 +23,11 @@ bool ProtocolAgent::is_member(const std::string& agent) const {
 
 void ProtocolAgent::adopt(SharedEpoch epoch, double now) {
   // What was heard from the old members goes back to the map, then the new members'
-  // entries come from it (with a grace period for members this agent had not heard).
+  // entries come from it. Only a member this agent has never heard gets a grace period,
+  // from now (it may not have reached this agent yet); one heard before keeps its time,
+  // so its silence counts from when it was last heard: a fresh grace at every epoch
+  // would keep a dead member in for as long as epochs follow each other within a
+  // timeout (a Task_State that changes, a peer's task that reopens).
   if (epoch_) {
     for (std::size_t i = 0; i < member_heard_.size() && i < epoch_->members.size(); ++i) {
       Heard& h = heard_[epoch_->members[i]];
@@ -45,8 +49,9 @@ void ProtocolAgent::adopt(SharedEpoch epoch, double now) {
     if (const auto it = heard_.find(m); it != heard_.end()) {
       member_heard_[i] = it->second;
       heard_.erase(it);
+    } else {
+      member_heard_[i].last = now;
     }
-    member_heard_[i].last = std::max(member_heard_[i].last, now);
     joiners_.erase(m);
   }
   // Only proposers collect start states (N of them each: kept to a few agents, so the

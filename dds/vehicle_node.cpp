@@ -141,11 +141,12 @@ std::vector<AgentWire> VehicleNode::read_messages(double now) {
   return messages;
 }
 
-// Two rounds after the agent's own timeout: the agent has dropped a dead peer from its
-// epoch before that peer's task reopens here. (The other way round, the epoch the
-// reopened task starts would grant the dead member another timeout's grace.)
+// Within the agent's own timeout, so a dead peer's task reopens here in the round its
+// agent leaves it out of the epoch. (The epoch the reopened task starts still names the
+// dead peer, for the rest of that round; it no longer grants it a fresh timeout, since a
+// member's silence counts from when it was last heard: ProtocolAgent, docs/CCS.md.)
 bool VehicleNode::heard_lately(const Peer& peer, double now) const {
-  return now - peer.heard <= agent_timeout() + 2 * options_.round_seconds;
+  return now - peer.heard <= agent_timeout();
 }
 
 // Two vehicles fly one task only when each took it before hearing that the other had (a

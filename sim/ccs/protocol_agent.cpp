@@ -285,6 +285,14 @@ bool ProtocolAgent::may_bid(double now) {
   // silent member is waited for (then it bids on what it knows, so that a definition
   // that never comes does not stall the epoch). A closed plan bids nothing anyway.
   // (Its own claims too: a restarted process may adopt claims of its former self.)
+  //
+  // Nor does it bid in an epoch whose tasks are not the open tasks it was last given (it
+  // adopted the epoch of one that has not heard what it has, e.g. that a task is being
+  // flown), as a plan consensus proposer does not propose there: every stage needs every
+  // member's bid, so none is decided in such an epoch, where the one that has not heard
+  // could win the task flown already; its next set_tasks starts another epoch anyway.
+  // Not even an empty bid of a closed plan, which would complete a stage's bids as well.
+  if (view_ && *view_ != epoch_->tasks) return false;
   const auto known = [&](const std::string& t) { return tasks_.contains(t); };
   const std::vector<std::string> open = unclaimed_tasks();
   const bool knows = std::all_of(open.begin(), open.end(), known) &&

@@ -24,7 +24,9 @@
 // A member bids only once it has the definition of every open task (and of its own
 // claims): one that adopted the epoch of an agent that read a newer Task_State first
 // waits for it, up to a member's timeout (then bids on the tasks it knows), since a bid
-// over fewer tasks could win a stage the greedy gives another agent.
+// over fewer tasks could win a stage the greedy gives another agent. Nor does a member
+// bid in an epoch whose tasks are not the open tasks it was last given (as a proposer
+// does not propose there): no stage of it is decided.
 //
 // Membership: a member that has not been heard for
 //   timeout_factor * (its reported current_task_seconds) + timeout_margin_seconds
@@ -83,8 +85,8 @@ class ProtocolAgent {
   // that ended, keeps the epoch: its start state was right.)
   void give_up_started(double now);
   // The open tasks changed (a new Task_State): a new epoch with these tasks. The agent
-  // proposes (plan consensus) only in an epoch of the open tasks it was last given
-  // (any epoch, before the first call).
+  // proposes (plan consensus) or bids (greedy) only in an epoch of the open tasks it was
+  // last given (any epoch, before the first call).
   void set_tasks(std::vector<std::string> open_tasks, double now);
   void receive(const AgentMessage& message, double now);
   // Membership and timeouts, own bid, decisions. Call once per round after receiving.

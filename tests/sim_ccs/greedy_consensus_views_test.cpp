@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <algorithm>
 #include <memory>
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -109,6 +111,57 @@ TEST(GreedyConsensusViews, ABidderThatNeverGetsADefinitionBidsOnWhatItKnowsAfter
   ASSERT_TRUE(f.a->complete() && f.b->complete());
   EXPECT_EQ(plans_of(f.a->claims()), (Plans{{"b", {"t000"}}, {"a", {"t001"}}}));
   EXPECT_EQ(plans_of(f.b->claims()), plans_of(f.a->claims()));
+}
+
+// One round of a vehicle: its open tasks, what it heard, update, its message.
+AgentMessage vehicle_round(ProtocolAgent& agent, const std::vector<std::string>& open,
+                           const std::optional<AgentMessage>& heard, int round) {
+  agent.set_tasks(open, round);
+  if (heard) agent.receive(*heard, round);
+  agent.update(round);
+  return agent.message(round);
+}
+
+bool claims_task(const ProtocolAgent& agent, const std::string& task) {
+  return std::any_of(agent.claims().begin(), agent.claims().end(),
+                     [&](const Claim& c) { return c.task == task; });
+}
+
+TEST(GreedyConsensusViews, NoStageIsDecidedWhileABiddersOpenTasksAreNotTheEpochs) {
+  // a flies t000 (no longer open for a); b, nearer t000, has not heard that yet, so b's
+  // epochs have t000. Each round a starts an epoch of its open tasks, and adopts b's
+  // (the greater: b's tasks sort first) between two of its set_tasks. A bid of a's in
+  // b's epoch would let b decide its stages: b would win t000 and fly it too. So a bids
+  // only in an epoch of its own open tasks (as a plan consensus proposer proposes);
+  // nothing is decided until b hears, then the greedy's plans of the rest.
+  const PointMassCostModel model;
+  TaskBook book;
+  for (int i = 0; i < 4; ++i) book[testing::numbered('t', i)] = testing::visit(1000.0 * (i + 1), 0);
+  const std::vector<std::string> all = ids(book);
+  const std::vector<std::string> rest(all.begin() + 1, all.end());
+  const auto epoch = std::make_shared<const Epoch>(Epoch{0, {"a", "b"}, {}});
+  ProtocolAgent a(Agent{"a", sim::Pose{sim::Vec2(5000, 0), 0}, 20, 100}, book, model,
+                  greedy(60), epoch, 0);
+  ProtocolAgent b(Agent{"b", {}, 20, 100}, book, model, greedy(60), epoch, 0);
+  a.set_started(sim::Pose{sim::Vec2(1000, 0), 0}, 200, false);
+  std::optional<AgentMessage> from_a, from_b;
+  int round = 0;
+  for (; round < 20; ++round) {
+    from_a = vehicle_round(a, rest, from_b, round);
+    from_b = vehicle_round(b, all, from_a, round);
+    EXPECT_FALSE(claims_task(b, "t000")) << "round " << round << ": b claimed t000, flown by a";
+    EXPECT_FALSE(claims_task(a, "t000")) << "round " << round << ": a agreed on a claim of t000";
+  }
+  for (int k = 0; k < 20 && !(a.complete() && b.complete()); ++k, ++round) {  // b heard
+    from_a = vehicle_round(a, rest, from_b, round);
+    from_b = vehicle_round(b, rest, from_a, round);
+  }
+  ASSERT_TRUE(a.complete() && b.complete());
+  EXPECT_EQ(a.epoch().tasks, rest);
+  EXPECT_EQ(plans_of(a.claims()), plans_of(b.claims()));
+  std::set<std::string> claimed;
+  for (const Claim& c : a.claims()) claimed.insert(c.task);
+  EXPECT_EQ(claimed, std::set<std::string>(rest.begin(), rest.end()));
 }
 
 TEST(GreedyConsensusViews, AgreesOnTheCentralGreedysPlansWithOwnBooksLossLastSampleOnlyAndNoLockStep) {

@@ -3,7 +3,6 @@
 #include <fcntl.h>
 #include <signal.h>
 #include <spawn.h>
-#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -67,11 +66,6 @@ std::optional<int> Child::poll() {
 
 void Child::kill(int signal) {
   if (pid_ > 0 && !code_) ::kill(pid_, signal);
-}
-
-bool Child::renice(int value) {
-  return pid_ > 0 && !code_ &&
-         ::setpriority(PRIO_PROCESS, static_cast<id_t>(pid_), value) == 0;
 }
 
 int run_program(const std::string& program, const std::vector<std::string>& args,

@@ -19,8 +19,6 @@ class Child {
   // after poll() has seen the end).
   int wait();
   void kill(int signal);
-  // Sets the child's nice value (19: the lowest CPU priority); false if it could not.
-  bool renice(int value);
   [[nodiscard]] bool started() const { return pid_ > 0; }
   [[nodiscard]] pid_t pid() const { return pid_; }
   // The exit code (as wait()) if the child has ended, without blocking.

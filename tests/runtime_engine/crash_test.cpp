@@ -4,6 +4,7 @@
 #include <signal.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <random>
 #include <thread>
@@ -41,7 +42,7 @@ std::vector<std::string> args_for(const TempDir& tmp, const std::string& name) {
 // The same run, paced by the wall clock (the cycle times stay k x period).
 std::vector<std::string> paced_args_for(const TempDir& tmp, const std::string& name) {
   std::vector<std::string> args = args_for(tmp, name);
-  args[5] = "wall";  // --clock
+  *std::next(std::find(args.begin(), args.end(), "--clock")) = "wall";
   args.insert(args.end(), {"--speed", kSpeed});
   return args;
 }
@@ -66,8 +67,10 @@ TEST(CrashRecovery, KilledAtRandomMomentsEndsLikeAnUninterruptedRun) {
   // The first kill comes after a random few milliseconds (start-up, replay, the first
   // cycles); kill k (1 to 6) once the journal shows a randomly chosen cycle of the k-th
   // eighth of the run committed (at least 3 cycles after the attempt's start), plus a
-  // random fraction of a cycle, so kills land in every phase of the cycle and inside
-  // commits, and the last leaves 30 cycles (150 ms) before the end.
+  // random fraction of a cycle period, so kills land in every phase of a cycle (its
+  // work, its commit, the wait for the next), and the last leaves at least 30 cycles
+  // (150 ms) before the end. (Measured at load 6-9: a kill lands 0-10 cycles after its
+  // target.)
   std::mt19937 random(20261213);
   const std::int64_t eighth = (kLastCycle + 1) / 8;
   auto committed = [&]() -> std::int64_t {  // 0 while the journal is being created
@@ -90,8 +93,11 @@ TEST(CrashRecovery, KilledAtRandomMomentsEndsLikeAnUninterruptedRun) {
       std::this_thread::sleep_for(std::chrono::milliseconds(random() % 20));
     } else {
       target = std::max<std::int64_t>(from + 3, attempt * eighth + random() % eighth);
-      // Bounded by the child's end (a run that got to its end), not by a count of looks.
-      while (committed() < target && !child.poll()) {
+      // Bounded by the child's end (a run that got to its end) and a generous deadline
+      // (a hung child), not by a count of looks, which load makes long.
+      const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+      while (committed() < target && !child.poll() &&
+             std::chrono::steady_clock::now() < deadline) {
         std::this_thread::sleep_for(std::chrono::microseconds(500));
       }
       std::this_thread::sleep_for(std::chrono::microseconds(random() % kCycle.count()));

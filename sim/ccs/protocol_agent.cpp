@@ -23,7 +23,11 @@ bool ProtocolAgent::is_member(const std::string& agent) const {
 
 void ProtocolAgent::adopt(SharedEpoch epoch, double now) {
   // What was heard from the old members goes back to the map, then the new members'
-  // entries come from it (with a grace period for members this agent had not heard).
+  // entries come from it. Only a member this agent has never heard gets a grace period,
+  // from now (it may not have reached this agent yet); one heard before keeps its time,
+  // so its silence counts from when it was last heard: a fresh grace at every epoch
+  // would keep a dead member in for as long as epochs follow each other within a
+  // timeout (a Task_State that changes, a peer's task that reopens).
   if (epoch_) {
     for (std::size_t i = 0; i < member_heard_.size() && i < epoch_->members.size(); ++i) {
       Heard& h = heard_[epoch_->members[i]];
@@ -45,8 +49,9 @@ void ProtocolAgent::adopt(SharedEpoch epoch, double now) {
     if (const auto it = heard_.find(m); it != heard_.end()) {
       member_heard_[i] = it->second;
       heard_.erase(it);
+    } else {
+      member_heard_[i].last = now;
     }
-    member_heard_[i].last = std::max(member_heard_[i].last, now);
     joiners_.erase(m);
   }
   // Only proposers collect start states (N of them each: kept to a few agents, so the
@@ -280,6 +285,14 @@ bool ProtocolAgent::may_bid(double now) {
   // silent member is waited for (then it bids on what it knows, so that a definition
   // that never comes does not stall the epoch). A closed plan bids nothing anyway.
   // (Its own claims too: a restarted process may adopt claims of its former self.)
+  //
+  // Nor does it bid in an epoch whose tasks are not the open tasks it was last given (it
+  // adopted the epoch of one that has not heard what it has, e.g. that a task is being
+  // flown), as a plan consensus proposer does not propose there: every stage needs every
+  // member's bid, so none is decided in such an epoch, where the one that has not heard
+  // could win the task flown already; its next set_tasks starts another epoch anyway.
+  // Not even an empty bid of a closed plan, which would complete a stage's bids as well.
+  if (view_ && *view_ != epoch_->tasks) return false;
   const auto known = [&](const std::string& t) { return tasks_.contains(t); };
   const std::vector<std::string> open = unclaimed_tasks();
   const bool knows = std::all_of(open.begin(), open.end(), known) &&

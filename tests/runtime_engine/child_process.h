@@ -15,7 +15,8 @@ class Child {
   Child(const Child&) = delete;
   Child& operator=(const Child&) = delete;
   ~Child();  // kills and reaps a child still running
-  // Waits for the end; the exit code, or 128 + signal.
+  // Waits for the end; the exit code, or 128 + signal (the same again once reaped, also
+  // after poll() has seen the end).
   int wait();
   void kill(int signal);
   [[nodiscard]] bool started() const { return pid_ > 0; }
@@ -24,8 +25,11 @@ class Child {
   [[nodiscard]] std::optional<int> poll();
 
  private:
+  // The exit code, or 128 + signal, of a wait status.
+  static int code_of(int status);
+
   pid_t pid_ = -1;
-  bool reaped_ = false;
+  std::optional<int> code_;  // set once the child is reaped
 };
 
 // Runs to the end and returns the exit code; `output` gets stdout + stderr.

@@ -83,13 +83,14 @@ void LocalSearch::rebuild(int a) {
   }
 }
 
-PlanValue LocalSearch::cost_from(int a, const std::vector<int>& order, int first,
-                                 bool record) {
-  const Agent& agent = problem_.agents[a];
-  sim::Pose at = poses_[a][first];
-  double cost = cumulative_[a][first];
-  const int n = static_cast<int>(order.size());
+template <class Stop>
+PlanValue LocalSearch::cost_steps(int plan, const std::vector<int>& order, int first,
+                                  bool record, Stop&& stop) {
   if (ends_after_kept_step(order, first)) return PlanValue{0, 0, false};
+  const Agent& agent = problem_.agents[plan];
+  sim::Pose at = poses_[plan][first];
+  double cost = cumulative_[plan][first];
+  const int n = static_cast<int>(order.size());
   for (int k = first; k < n; ++k) {
     const Task& task = problem_.tasks[order[k]];
     if (k + 1 < n && never_ends(task.geometry.kind)) return PlanValue{0, 0, false};
@@ -98,11 +99,17 @@ PlanValue LocalSearch::cost_from(int a, const std::vector<int>& order, int first
     cost += c.cost;
     at = c.end;
     if (record) {
-      poses_[a].push_back(at);
-      cumulative_[a].push_back(cost);
+      poses_[plan].push_back(at);
+      cumulative_[plan].push_back(cost);
     }
+    if (k + 1 < n && stop(k, cost)) return PlanValue{0, 0, false};
   }
   return PlanValue{cost / agent.speed, cost, true};
+}
+
+PlanValue LocalSearch::cost_from(int a, const std::vector<int>& order, int first,
+                                 bool record) {
+  return cost_steps(a, order, first, record, [](int, double) { return false; });
 }
 
 PlanValue LocalSearch::cost_while_hopeful(int plan, const std::vector<int>& order, int first,
@@ -112,25 +119,10 @@ PlanValue LocalSearch::cost_while_hopeful(int plan, const std::vector<int>& orde
   for (int k = n - 2; k >= first; --k) {
     rest_bound_[k] = rest_bound_[k + 1] + leg_bound(order[k], order[k + 1]);
   }
-  if (ends_after_kept_step(order, first)) return PlanValue{0, 0, false};
-  const Agent& agent = problem_.agents[plan];
-  sim::Pose at = poses_[plan][first];
-  double cost = cumulative_[plan][first];
-  for (int k = first; k < n; ++k) {
-    const Task& task = problem_.tasks[order[k]];
-    if (k + 1 < n && never_ends(task.geometry.kind)) return PlanValue{0, 0, false};
-    const StepCost c = model_.append(agent, at, task.geometry);
-    ++stats_.evaluations;
-    cost += c.cost;
-    at = c.end;
-    if (k + 1 < n) {
-      const double bound = cost + rest_bound_[k];
-      if (plan == a ? hopeless(a, bound, b, lb_b) : hopeless(a, lb_a, b, bound)) {
-        return PlanValue{0, 0, false};
-      }
-    }
-  }
-  return PlanValue{cost / agent.speed, cost, true};
+  return cost_steps(plan, order, first, false, [&](int k, double cost) {
+    const double bound = cost + rest_bound_[k];
+    return plan == a ? hopeless(a, bound, b, lb_b) : hopeless(a, lb_a, b, bound);
+  });
 }
 
 Objective LocalSearch::objective_of(const std::vector<PlanValue>& values, int a,

@@ -255,6 +255,12 @@ class LocalSearch {
   PlanValue cost_while_hopeful(int plan, const std::vector<int>& order, int first, int a,
                                double lb_a, int b, double lb_b);
 
+  // The one loop of both: costs `order` for `plan` from step `first`, recording the poses
+  // and costs when `record`, given up (invalid) after step k when stop(k, cost so far).
+  template <class Stop>
+  PlanValue cost_steps(int plan, const std::vector<int>& order, int first, bool record,
+                       Stop&& stop);
+
   [[nodiscard]] Objective objective_of(const std::vector<PlanValue>& values, int a,
                                        const PlanValue& va, int b, const PlanValue& vb) const;
 

@@ -199,6 +199,34 @@ BENCHMARK(BM_ImprovedScale)
     ->Args({100, 10, 30'000, 1})->Args({1000, 100, 60'000, 1})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// The improved allocator with `options` on seeds 1-5 of random_problem(A, T) (T, A: the
+// benchmark's first two arguments); the bounds are computed before the timed loop.
+// Counters: the mean makespan, the mean and worst makespan / lower bound.
+void improve_over_seeds(benchmark::State& state, const LocalSearchOptions& options) {
+  constexpr unsigned kSeeds = 5;
+  std::vector<Problem> problems;
+  std::vector<double> bounds;
+  for (unsigned seed = 1; seed <= kSeeds; ++seed) {
+    problems.push_back(random_problem(static_cast<int>(state.range(1)),
+                                      static_cast<int>(state.range(0)), seed));
+    bounds.push_back(makespan_lower_bound(problems.back()));
+  }
+  double makespan = 0, to_bound = 0, worst = 0;
+  for (auto _ : state) {
+    makespan = to_bound = worst = 0;
+    for (unsigned i = 0; i < kSeeds; ++i) {
+      const double m =
+          objective(improved_allocate(problems[i], DubinsCostModel{}, {}, options)).makespan;
+      makespan += m / kSeeds;
+      to_bound += m / bounds[i] / kSeeds;
+      worst = std::max(worst, m / bounds[i]);
+    }
+  }
+  state.counters["mean_makespan_s"] = makespan;
+  state.counters["mean_to_bound"] = to_bound;
+  state.counters["worst_to_bound"] = worst;
+}
+
 // The anytime search over seeds 1-5 of the same instances (docs/CCS.md, "The improved
 // allocator at scale"; one instance says little: which kick pays off is luck):
 // /T/A/MS/V, MS milliseconds of CPU per instance; V = 0 the search before its two savings
@@ -212,22 +240,7 @@ void BM_ImprovedSeeds(benchmark::State& state) {
   options.time_budget_cpu = true;
   options.only_changed_plans = options.early_exit = state.range(3) != 0;
   if (state.range(3) == 2) options.kick = LocalSearchOptions::Kick::RuinRecreate;
-  double makespan = 0, to_bound = 0, worst = 0;
-  for (auto _ : state) {
-    makespan = to_bound = worst = 0;
-    for (unsigned seed = 1; seed <= 5; ++seed) {
-      const Problem p = random_problem(static_cast<int>(state.range(1)),
-                                       static_cast<int>(state.range(0)), seed);
-      const double m = objective(improved_allocate(p, DubinsCostModel{}, {}, options)).makespan;
-      const double bound = makespan_lower_bound(p);
-      makespan += m / 5;
-      to_bound += m / bound / 5;
-      worst = std::max(worst, m / bound);
-    }
-  }
-  state.counters["mean_makespan_s"] = makespan;
-  state.counters["mean_to_bound"] = to_bound;
-  state.counters["worst_to_bound"] = worst;
+  improve_over_seeds(state, options);
 }
 BENCHMARK(BM_ImprovedSeeds)
     ->Args({100, 10, 50, 0})->Args({100, 10, 50, 1})->Args({100, 10, 50, 2})
@@ -286,21 +299,7 @@ void BM_ConstructionSeeds(benchmark::State& state) {
   options.construction = state.range(2) == 0   ? Construction::Greedy
                          : state.range(2) == 1 ? Construction::Partition
                                                : Construction::Better;
-  double makespan = 0, to_bound = 0, worst = 0;
-  for (auto _ : state) {
-    makespan = to_bound = worst = 0;
-    for (unsigned seed = 1; seed <= 5; ++seed) {
-      const Problem p = random_problem(static_cast<int>(state.range(1)),
-                                       static_cast<int>(state.range(0)), seed);
-      const double m = objective(improved_allocate(p, DubinsCostModel{}, {}, options)).makespan;
-      makespan += m / 5;
-      to_bound += m / makespan_lower_bound(p) / 5;
-      worst = std::max(worst, m / makespan_lower_bound(p));
-    }
-  }
-  state.counters["mean_makespan_s"] = makespan;
-  state.counters["mean_to_bound"] = to_bound;
-  state.counters["worst_to_bound"] = worst;
+  improve_over_seeds(state, options);
 }
 BENCHMARK(BM_ConstructionSeeds)
     ->Args({100, 10, 0})->Args({100, 10, 1})->Args({100, 10, 2})

@@ -23,6 +23,7 @@ namespace csl::ccs {
 namespace {
 
 using testing::exchange;
+using testing::vehicle_round;
 
 using Plans = std::map<std::string, std::vector<std::string>>;
 using testing::AsyncFleet;
@@ -111,15 +112,6 @@ TEST(GreedyConsensusViews, ABidderThatNeverGetsADefinitionBidsOnWhatItKnowsAfter
   ASSERT_TRUE(f.a->complete() && f.b->complete());
   EXPECT_EQ(plans_of(f.a->claims()), (Plans{{"b", {"t000"}}, {"a", {"t001"}}}));
   EXPECT_EQ(plans_of(f.b->claims()), plans_of(f.a->claims()));
-}
-
-// One round of a vehicle: its open tasks, what it heard, update, its message.
-AgentMessage vehicle_round(ProtocolAgent& agent, const std::vector<std::string>& open,
-                           const std::optional<AgentMessage>& heard, int round) {
-  agent.set_tasks(open, round);
-  if (heard) agent.receive(*heard, round);
-  agent.update(round);
-  return agent.message(round);
 }
 
 bool claims_task(const ProtocolAgent& agent, const std::string& task) {

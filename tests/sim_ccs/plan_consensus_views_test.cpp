@@ -16,6 +16,7 @@ namespace csl::ccs {
 namespace {
 
 using testing::exchange;
+using testing::vehicle_round;
 
 using testing::AsyncFleet;
 
@@ -63,15 +64,6 @@ TEST(PlanConsensusViews, AProposerThatLacksATasksDefinitionProposesNothingUntilI
   const std::vector<std::string> all = ids(full);
   EXPECT_EQ(claimed(a), std::set<std::string>(all.begin(), all.end()));
   EXPECT_EQ(claimed(b), claimed(a));
-}
-
-// One round of a vehicle: its open tasks, what it heard, update, its message.
-AgentMessage vehicle_round(ProtocolAgent& agent, const std::vector<std::string>& open,
-                           const std::optional<AgentMessage>& heard, int round) {
-  agent.set_tasks(open, round);
-  if (heard) agent.receive(*heard, round);
-  agent.update(round);
-  return agent.message(round);
 }
 
 TEST(PlanConsensusViews, NoPlanIsDecidedWhileAProposersOpenTasksAreNotTheEpochs) {

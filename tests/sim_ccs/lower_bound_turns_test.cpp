@@ -23,6 +23,13 @@ namespace {
 using testing::random_problem;
 using testing::visit;
 
+// The fleet-model optimum, searched from just above the greedy's makespan with a budget
+// that small instances never reach (callers assert `proven`).
+FleetOptimum proven_optimum(const Problem& p, const CostModel& model) {
+  return fleet_optimum(p, model, objective(greedy_allocate(p, model)).makespan * (1 + 1e-9),
+                       1'000'000'000);
+}
+
 constexpr double kPi = std::numbers::pi;
 
 TEST(LineReachExcess, IsZeroHeadingAlongTheNormalAndAQuarterTurnsLossAcross) {
@@ -92,9 +99,7 @@ TEST(LowerBound, TurningForestBelowTheFleetModelOptimumAndAboveThePathForest) {
   double gained = 0;
   for (unsigned seed = 1; seed <= 8; ++seed) {
     const Problem p = random_problem(2, 6, seed, 1500);
-    const FleetOptimum optimum =
-        fleet_optimum(p, model, objective(greedy_allocate(p, model)).makespan * (1 + 1e-9),
-                      1'000'000'000);
+    const FleetOptimum optimum = proven_optimum(p, model);
     ASSERT_TRUE(optimum.proven);
     const LowerBoundParts parts = makespan_lower_bound_parts(p, {.forest_iterations = 300});
     EXPECT_GT(parts.turning_forest, 0) << seed;
@@ -115,9 +120,7 @@ TEST(LowerBound, TurningForestBelowTheFleetModelOptimumWithPointsCloserThanTwoRa
   const DubinsCostModel model;
   for (unsigned seed = 11; seed <= 16; ++seed) {
     const Problem p = random_problem(2, 7, seed, 500);
-    const FleetOptimum optimum =
-        fleet_optimum(p, model, objective(greedy_allocate(p, model)).makespan * (1 + 1e-9),
-                      1'000'000'000);
+    const FleetOptimum optimum = proven_optimum(p, model);
     ASSERT_TRUE(optimum.proven);
     EXPECT_LE(makespan_lower_bound_parts(p).turning_forest, optimum.makespan) << seed;
   }
@@ -142,9 +145,7 @@ TEST(LowerBound, TurningForestBelowTheFleetModelOptimumWithALine) {
     line.points = {from, from + sim::Vec2(400, 300)};
     ts.push_back(Task{"line", line});
     const Problem p = make_problem(std::move(as), std::move(ts));
-    const FleetOptimum optimum =
-        fleet_optimum(p, model, objective(greedy_allocate(p, model)).makespan * (1 + 1e-9),
-                      1'000'000'000);
+    const FleetOptimum optimum = proven_optimum(p, model);
     ASSERT_TRUE(optimum.proven);
     const LowerBoundParts parts = makespan_lower_bound_parts(p);
     EXPECT_GT(parts.turning_forest, 0) << seed;
@@ -169,8 +170,7 @@ RC_GTEST_PROP(LowerBound, NeverAboveTheFleetModelOptimumOfRandomSmallFleets, ())
   for (int i = 0; i < tasks; ++i) ts.push_back(Task{testing::numbered('t', i), visit(coord(rng), coord(rng))});
   const Problem p = make_problem(std::move(as), std::move(ts));
   const DubinsCostModel model;
-  const FleetOptimum optimum =
-      fleet_optimum(p, model, objective(greedy_allocate(p, model)).makespan * (1 + 1e-9), 1'000'000'000);
+  const FleetOptimum optimum = proven_optimum(p, model);
   RC_ASSERT(optimum.proven);
   const LowerBoundParts parts = makespan_lower_bound_parts(p);
   RC_ASSERT(parts.turning_forest <= optimum.makespan);

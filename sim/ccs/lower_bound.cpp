@@ -396,6 +396,7 @@ double turning_forest(Graph g, const Problem& problem, double radius, const Lowe
     }
   }
   std::vector<int> degree, parents;
+  std::vector<double> grad;  // the multipliers' subgradient, per step
   g.legs.resize(base.size());
   double best = -kInfinity, step = 0;
   constexpr int kPatience = 10;
@@ -476,7 +477,7 @@ double turning_forest(Graph g, const Problem& problem, double radius, const Lowe
     // Subgradients: the degrees' excess over 2; per point, the ends choosing each bin less
     // those choosing its opposite.
     for (int v = 0; v < n + agents; ++v) pi[v] = std::max(0.0, pi[v] + step * (degree[v] - 2));
-    std::vector<double> grad(lambda.size(), 0.0);
+    grad.assign(lambda.size(), 0.0);
     auto count = [&](int j, int v) {
       int b = lowest_bin[j];
       for (int e = 0; e < near; ++e) {

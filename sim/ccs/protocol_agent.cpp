@@ -174,8 +174,8 @@ void ProtocolAgent::update_plans() {
   // epoch, whose tasks do not change, would never plan them. Nor does a proposer
   // propose in an epoch whose tasks are not the open tasks it was last given (it
   // adopted the epoch of one that has not heard what it has, e.g. that a task is being
-  // flown): its next set_tasks starts another epoch anyway, and a plan decided in this
-  // one could give a task flown already to another agent.
+  // flown): a plan decided in it could give a task flown already to another agent.
+  // (update() has left such an epoch before it gets here: the check states the rule.)
   if (own != 0 && (seen_ & own) == 0 && states_known_ == epoch_->members.size() &&
       (!view_ || *view_ == epoch_->tasks) && knows_every_task()) {
     auto mine = std::make_shared<const Proposal>(
@@ -197,6 +197,16 @@ bool ProtocolAgent::timed_out(const Heard& heard, double now) const {
 }
 
 void ProtocolAgent::update(double now) {
+  // An epoch whose tasks are not the open tasks this agent was last given (adopted from
+  // an agent that has not read what this one has) is left here for one of its own open
+  // tasks, as set_tasks would: the agent neither bids nor proposes in it, and it must
+  // not wait for a driver that calls set_tasks only when the open tasks change. Without
+  // this a fleet could stall for good: if the agent that started such an epoch fails
+  // before it reads the new tasks, the others' epoch without it keeps its tasks, and no
+  // member bids or proposes there (tests/sim_ccs/protocol_agent_views_test.cpp).
+  if (view_ && *view_ != epoch_->tasks) {
+    adopt(std::make_shared<const Epoch>(Epoch{epoch_->number + 1, epoch_->members, *view_}), now);
+  }
   // Membership: rebuilt only when a member timed out or someone joins (an O(N) scan of
   // numbers otherwise).
   bool changed = self_index_ < 0;
@@ -290,8 +300,9 @@ bool ProtocolAgent::may_bid(double now) {
   // adopted the epoch of one that has not heard what it has, e.g. that a task is being
   // flown), as a plan consensus proposer does not propose there: every stage needs every
   // member's bid, so none is decided in such an epoch, where the one that has not heard
-  // could win the task flown already; its next set_tasks starts another epoch anyway.
-  // Not even an empty bid of a closed plan, which would complete a stage's bids as well.
+  // could win the task flown already; update() leaves such an epoch for one of its own
+  // open tasks. Not even an empty bid of a closed plan, which would complete a stage's
+  // bids as well.
   if (view_ && *view_ != epoch_->tasks) return false;
   const auto known = [&](const std::string& t) { return tasks_.contains(t); };
   const std::vector<std::string> open = unclaimed_tasks();

@@ -86,7 +86,9 @@ class ProtocolAgent {
   void give_up_started(double now);
   // The open tasks changed (a new Task_State): a new epoch with these tasks. The agent
   // proposes (plan consensus) or bids (greedy) only in an epoch of the open tasks it was
-  // last given (any epoch, before the first call).
+  // last given (any epoch, before the first call), and update() leaves an epoch it
+  // adopted of other tasks for one of these; so a call when they change is enough (a
+  // call per round with the same tasks costs a comparison).
   void set_tasks(std::vector<std::string> open_tasks, double now);
   void receive(const AgentMessage& message, double now);
   // Membership and timeouts, own bid, decisions. Call once per round after receiving.

@@ -215,13 +215,13 @@ TEST_P(ProtocolAgentViews, TheNewOpenTasksAreAllocatedThoughAnAgentThatHadNotRea
 
 TEST_P(ProtocolAgentViews, StaggeredTaskStatesWithLossAJoinerAndAFailureAreAllocatedWithinBoundedRounds) {
   // Four agents have allocated t000-t005. A new Task_State (t004 done, t006 and t007
-  // added) reaches each at its own round within 4 rounds; within the same rounds a fifth
+  // added) reaches each at its own round within 2 rounds; within the same rounds a fifth
   // agent joins (with the old or the new Task_State; it reads the new one up to 6 rounds
   // later) and one of the four fails before it reads it; 30 % loss, jitter of 2 rounds.
   // Over 400 seeds (plan consensus: 200) the live agents allocate the new open tasks
   // within 160 rounds of the last event (a failed member is left out after 20 rounds of
   // silence). Before the fix (ProtocolAgent::update leaves an epoch not of its own open
-  // tasks), with set_tasks only on change, 6 of the 400 and 3 of the 200 stalled.
+  // tasks), with set_tasks only on change, 9 of the 400 and 4 of the 200 stalled.
   const TaskBook book = tasks(8);
   const std::vector<std::string> old_open = first_ids(6);
   const std::vector<std::string> new_open = {"t000", "t001", "t002", "t003", "t005", "t006", "t007"};
@@ -241,7 +241,7 @@ TEST_P(ProtocolAgentViews, StaggeredTaskStatesWithLossAJoinerAndAFailureAreAlloc
       return std::uniform_real_distribution<double>(0, 1)(*loss) < 0.3;
     };
     const int start = fleet.round();
-    constexpr int kWindow = 4;
+    constexpr int kWindow = 2;
     std::map<int, std::vector<std::function<void()>>> events;
     std::vector<std::string> ids;
     for (const Agent& a : four) ids.push_back(a.id);

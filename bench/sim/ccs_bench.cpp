@@ -19,6 +19,7 @@
 #include "sim/ccs/greedy.h"
 #include "sim/ccs/local_search.h"
 #include "sim/ccs/lower_bound.h"
+#include "sim/ccs/plan_consensus.h"
 #include "sim/ccs/replan.h"
 #include "mixed_workload.h"
 
@@ -430,6 +431,125 @@ BENCHMARK(BM_MixedScale)
 BENCHMARK(BM_MixedScale)
     ->Name("BM_MixedLongSearch")
     ->Args({100, 10, 2, 5000})->Args({100, 10, 3, 5000})
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The mixed workload with every vehicle flying one of its lines or sweeps (docs/CCS.md,
+// "Pinned steps on lines and sweeps"): for each vehicle in order, the nearest line or
+// sweep not taken (straight line to its first point) is the step it is flying, so T - A
+// tasks are open. /T/A/M/MS/V over seeds 1-5, mix M as BM_MixedScale's (1-3: with
+// lines or areas), MS milliseconds of CPU per instance (0: an evaluation budget of
+// 100,000, a proposer's), V: 0 nothing flown (all T tasks open, BM_MixedScale's search),
+// 1 the flown step pinned as the central CCS re-plans (replan.h: a prefix of the real
+// task, costed from the vehicle's pose: improved_allocate with prefixes), 2 as plan
+// consensus proposes (propose: the flown step a pinned point of fixed cost, where and
+// when it ends; the flown task not in the problem). Counters: the mean makespan, the
+// mean evaluations and evaluations per second of CPU (V 0-1: the search's count; V 2:
+// not counted), the CPU per instance.
+struct Flown {
+  Problem open;                    // the tasks not flown, the vehicles at their poses
+  std::vector<int> task;           // [agent]: the flown task's index in the full problem
+  std::vector<StepCost> step;      // [agent]: its cost and end from the vehicle's pose
+};
+
+Flown fly_nearest_lines(const Problem& full, const CostModel& model) {
+  Flown f;
+  std::vector<bool> taken(full.tasks.size(), false);
+  for (const Agent& agent : full.agents) {
+    int best = -1;
+    double best_metres = 0;
+    for (std::size_t t = 0; t < full.tasks.size(); ++t) {
+      const csl::sim::TaskGeometry& g = full.tasks[t].geometry;
+      if (taken[t] || g.kind == csl::ir::PrimitiveKind::VisitPoint) continue;
+      const double metres = (g.points.front() - agent.pose.position).norm();
+      if (best < 0 || metres < best_metres) {
+        best = static_cast<int>(t);
+        best_metres = metres;
+      }
+    }
+    f.task.push_back(best);
+    if (best >= 0) taken[best] = true;
+    f.step.push_back(best >= 0 ? model.append(agent, agent.pose, full.tasks[best].geometry)
+                               : StepCost{0, agent.pose});
+  }
+  std::vector<Task> open;
+  for (std::size_t t = 0; t < full.tasks.size(); ++t) {
+    if (!taken[t]) open.push_back(full.tasks[t]);
+  }
+  f.open = make_problem(full.agents, std::move(open));
+  return f;
+}
+
+void BM_MixedPinned(benchmark::State& state) {
+  const int tasks = static_cast<int>(state.range(0)), agents = static_cast<int>(state.range(1));
+  const csl::bench::Mix mix = kMixes[state.range(2)];
+  const int variant = static_cast<int>(state.range(4));
+  const DubinsCostModel model;
+  LocalSearchOptions options;
+  options.max_evaluations = 100'000;
+  if (state.range(3) > 0) {
+    options.time_budget_seconds = static_cast<double>(state.range(3)) / 1000;
+    options.max_evaluations = std::int64_t{1} << 60;
+    options.kicks = 1'000'000'000;
+    options.time_budget_cpu = true;
+  }
+  constexpr int kSeeds = 5;
+  std::vector<Problem> problems;
+  std::vector<Flown> flown;
+  for (unsigned seed = 1; seed <= kSeeds; ++seed) {
+    problems.push_back(csl::bench::mixed_workload(agents, tasks, mix, seed));
+    flown.push_back(fly_nearest_lines(problems.back(), model));
+  }
+  double makespan = 0, evaluations = 0, cpu = 0;
+  for (auto _ : state) {
+    makespan = evaluations = cpu = 0;
+    for (int i = 0; i < kSeeds; ++i) {
+      const Problem& p = problems[i];
+      const Flown& f = flown[i];
+      LocalSearchStats stats;
+      const std::clock_t start = std::clock();
+      double m = 0;
+      if (variant == 0) {
+        m = objective(improved_allocate(p, model, {}, options, &stats)).makespan;
+      } else if (variant == 1) {
+        TaskOrders prefixes(p.agents.size());
+        for (std::size_t a = 0; a < p.agents.size(); ++a) {
+          if (f.task[a] >= 0) prefixes[a] = {f.task[a]};
+        }
+        m = objective(improved_allocate(p, model, prefixes, options, &stats)).makespan;
+      } else {
+        TaskBook book;
+        auto epoch = std::make_shared<Epoch>();
+        for (const Task& t : f.open.tasks) {
+          book[t.id] = t.geometry;
+          epoch->tasks.push_back(t.id);
+        }
+        std::vector<StartState> states;
+        for (std::size_t a = 0; a < f.open.agents.size(); ++a) {
+          const Agent& agent = f.open.agents[a];
+          epoch->members.push_back(agent.id);
+          StartState s;
+          s.pose = agent.pose;
+          s.speed = agent.speed;
+          s.turn_radius = agent.turn_radius;
+          s.started = f.task[a] >= 0;
+          s.started_end = f.step[a].end;
+          s.busy_seconds = f.step[a].cost / agent.speed;
+          states.push_back(s);
+        }
+        m = propose(epoch, states, book, model, 0, {}, options).makespan;
+      }
+      cpu += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC / kSeeds;
+      makespan += m / kSeeds;
+      evaluations += static_cast<double>(stats.evaluations) / kSeeds;
+    }
+  }
+  state.counters["mean_makespan_s"] = makespan;
+  state.counters["evaluations"] = evaluations;
+  state.counters["evaluations_per_cpu_s"] = cpu > 0 ? evaluations / cpu : 0;
+  state.counters["cpu_s"] = cpu;
+}
+BENCHMARK(BM_MixedPinned)
+    ->ArgsProduct({{100}, {10}, {1, 2, 3}, {50, 0}, {0, 1, 2}})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Plan consensus at 100 tasks x 10 vehicles, with and without 30 % loss: rounds to agree,

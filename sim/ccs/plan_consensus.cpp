@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <unordered_map>
 
+#include "sim/ccs/local_search_prepared_model.h"
+
 namespace csl::ccs {
 namespace {
 
@@ -59,7 +61,13 @@ Proposal propose(const SharedEpoch& epoch, const std::vector<StartState>& states
     }
   }
   Problem problem = make_problem(std::move(agents), std::move(tasks));
-  StartedStepModel costs(model);
+  // Lines and sweeps priced with their executions computed once, at the same prices
+  // (local_search_prepared_model.h): improved_allocate prepares them itself only for a
+  // DubinsCostModel, which the started steps' model is not, and without it a proposal
+  // of 100 tasks with sweeps cost 15 times as much CPU (docs/CCS.md, "Pinned steps on
+  // lines and sweeps").
+  const PreparedTravelModel prepared(problem, model);
+  StartedStepModel costs(prepared.active() ? static_cast<const CostModel&>(prepared) : model);
   TaskOrders prefixes(problem.agents.size());
   std::vector<bool> is_started(problem.tasks.size(), false);
   for (std::size_t a = 0; a < problem.agents.size(); ++a) {

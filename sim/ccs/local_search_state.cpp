@@ -46,9 +46,13 @@ LocalSearch::LocalSearch(const Problem& problem, const CostModel& model,
   }
   // Lines and sweeps (issue 15 item 3, the mixed workload): a step after a step costs at
   // least the straight line from where the one can end to where the other can start,
-  // plus the other's least execution, under either model. Not with pinned steps, whose
-  // costs are fixed (a started step's rest can be below its task's execution).
-  if (!all_points && std::all_of(pinned_.begin(), pinned_.end(), [](int p) { return p == 0; })) {
+  // plus the other's least execution, under either model. Also with pinned steps (until
+  // 2026-12-16 not, and with a vehicle flying a line or sweep every candidate was costed
+  // in full): a pinned step's cost is fixed (a started step's rest can be below its
+  // task's execution), but no bound reaches into or out of one: a candidate changes a
+  // plan only after its pinned steps and is bounded from the exact pose there (the
+  // straight-leg sums that span whole plans are read only when every task is a point).
+  if (!all_points) {
     for (const Task& t : problem.tasks) ends_.push_back(travel_task_ends(t.geometry));
   }
 }

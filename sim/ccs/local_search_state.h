@@ -336,7 +336,7 @@ class LocalSearch {
   mutable std::int64_t next_clock_check_ = 0;
   int tasks_ = 0;
   std::vector<sim::Vec2> points_;  // [task]: its point (when every task is a visit point)
-  std::vector<TravelTaskEnds> ends_;  // [task]: when some are not, and nothing is pinned
+  std::vector<TravelTaskEnds> ends_;  // [task]: when some are not
   static constexpr double kInfinityMetres = std::numeric_limits<double>::infinity();
   std::vector<std::uint8_t> near_;  // [i * tasks + j]: j among i's nearest (candidate lists)
   std::vector<std::vector<int>> near_list_;  // [i]: the j with near(i, j), ascending

@@ -135,5 +135,41 @@ TEST(PinnedSearch, AProposalPricesLinesAndSweepsPreparedAndIsTheSameToTheLastBit
   }
 }
 
+TEST(PinnedSearch, BoundsTheLegsAfterAPinnedLineOrSweepAndTakesTheSameMoves) {
+  // As the central CCS re-plans: each vehicle's flown line or sweep pinned first. The
+  // step-after-step bounds of lines and sweeps (travel_task_ends) hold after a pinned step
+  // (its end pose is exact; no bound ever reaches back into it), so with them the search
+  // takes the same moves to the same plans as without (the figures of the search before,
+  // which had them only with nothing pinned; kicks bound it, not its evaluations), costing
+  // far fewer candidates (48,488, 49,616 and 56,584 evaluations).
+  struct Case {
+    unsigned seed;
+    int moves;
+    double makespan;
+    std::int64_t evaluations_before;
+  };
+  const DubinsCostModel model;
+  for (const Case& c : {Case{1, 258, 795.65767843450033, 243'428},
+                        Case{2, 169, 881.72676263318897, 166'738},
+                        Case{3, 199, 842.51134702002719, 150'929}}) {
+    const Problem p = lines_and_sweeps(c.seed);
+    const std::vector<int> flown = flown_lines(p);
+    TaskOrders prefixes(p.agents.size());
+    for (std::size_t a = 0; a < p.agents.size(); ++a) prefixes[a] = {flown[a]};
+    LocalSearchOptions options;
+    options.max_evaluations = std::int64_t{1} << 60;
+    options.kicks = 5;
+    LocalSearchStats stats;
+    const Allocation a = improved_allocate(p, model, prefixes, options, &stats);
+    for (std::size_t i = 0; i < p.agents.size(); ++i) {
+      ASSERT_FALSE(a.plans[i].steps.empty());
+      EXPECT_EQ(a.plans[i].steps.front().task, flown[i]) << c.seed;
+    }
+    EXPECT_EQ(stats.moves, c.moves) << c.seed;
+    EXPECT_EQ(objective(a).makespan, c.makespan) << c.seed;
+    EXPECT_LT(stats.evaluations, c.evaluations_before / 2) << c.seed;
+  }
+}
+
 }  // namespace
 }  // namespace csl::ccs

@@ -35,6 +35,7 @@ void ProtocolAgent::adopt(SharedEpoch epoch, double now) {
     }
   }
   epoch_ = std::move(epoch);
+  if (epoch_->members.size() > 1) fresh_ = false;
   claims_.clear();
   bids_.clear();
   all_empty_ = false;
@@ -124,7 +125,14 @@ void ProtocolAgent::receive(const AgentMessage& m, double now) {
     }
   }
   if (m.epoch != epoch_) {
-    if (*epoch_ < *m.epoch) adopt(m.epoch, now);
+    if (*epoch_ < *m.epoch) {
+      // A new agent (a restarted process) adopting an epoch that names it as a member:
+      // its former self may have bid, proposed or told its start state there, which some
+      // peers still hold and what it says now differs, so it starts the next epoch.
+      renew_ = renew_ || (fresh_ && std::binary_search(m.epoch->members.begin(),
+                                                       m.epoch->members.end(), self_.id));
+      adopt(m.epoch, now);
+    }
     if (!(*m.epoch == *epoch_)) return;
     // Equal epochs made by two agents: hold one of the two objects (the one at the lower
     // address, so that all agents end up sharing one), which only saves comparisons.
@@ -204,8 +212,12 @@ void ProtocolAgent::update(double now) {
   // this a fleet could stall for good: if the agent that started such an epoch fails
   // before it reads the new tasks, the others' epoch without it keeps its tasks, and no
   // member bids or proposes there (tests/sim_ccs/protocol_agent_views_test.cpp).
-  if (view_ && *view_ != epoch_->tasks) {
-    adopt(std::make_shared<const Epoch>(Epoch{epoch_->number + 1, epoch_->members, *view_}), now);
+  // (An epoch a new agent adopted that names it is left here too: receive.)
+  if (renew_ || (view_ && *view_ != epoch_->tasks)) {
+    renew_ = false;
+    adopt(std::make_shared<const Epoch>(
+              Epoch{epoch_->number + 1, epoch_->members, view_ ? *view_ : epoch_->tasks}),
+          now);
   }
   // Membership: rebuilt only when a member timed out or someone joins (an O(N) scan of
   // numbers otherwise).

@@ -32,7 +32,10 @@
 //   timeout_factor * (its reported current_task_seconds) + timeout_margin_seconds
 // has left; an agent heard that is not a member has joined. Either starts a new epoch
 // (number + 1), whose allocation starts again with every task of the epoch open, so the
-// tasks of an agent that left go back to todo and are re-allocated.
+// tasks of an agent that left go back to todo and are re-allocated. A new agent (it has
+// held no epoch with another member: a process that restarted within the timeout) that
+// adopts an epoch naming it starts the next one too: its former self's bids, start state
+// or proposal may still be held there, and its own now differ.
 #include <map>
 #include <optional>
 #include <set>
@@ -138,6 +141,10 @@ class ProtocolAgent {
   ProtocolOptions options_;
   SharedEpoch epoch_;
   std::optional<std::vector<std::string>> view_;  // the last set_tasks's, sorted
+  // It has held no epoch with another member yet (a new process: started alone); renew_:
+  // it adopted, so, an epoch that names it, and starts the next one in update().
+  bool fresh_ = true;
+  bool renew_ = false;
   std::vector<Claim> claims_;
   std::map<std::string, Bid> bids_;  // for stage claims_.size()
   bool all_empty_ = false;           // the last stage's bids were all empty

@@ -64,7 +64,7 @@ Proposal propose(const SharedEpoch& epoch, const std::vector<StartState>& states
   // Lines and sweeps priced with their executions computed once, at the same prices
   // (local_search_prepared_model.h): improved_allocate prepares them itself only for a
   // DubinsCostModel, which the started steps' model is not, and without it a proposal
-  // of 100 tasks with sweeps cost 15 times as much CPU (docs/CCS.md, "Pinned steps on
+  // of 100 tasks with sweeps cost 14 times as much CPU (docs/CCS.md, "Pinned steps on
   // lines and sweeps").
   const PreparedTravelModel prepared(problem, model);
   StartedStepModel costs(prepared.active() ? static_cast<const CostModel&>(prepared) : model);

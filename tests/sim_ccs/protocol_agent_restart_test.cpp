@@ -55,6 +55,35 @@ TEST_P(ProtocolAgentRestart, AGreedyBidderRestartedMidStageMakesTheFleetAllocate
   ASSERT_GE(rounds, 0) << "no agreement on every task once:\n" << fleet.describe();
 }
 
+TEST_P(ProtocolAgentRestart, AProposerRestartedAfterProposingIsPlannedFromWhereItIsNow) {
+  // Plan consensus, the same vehicles and tasks: every member proposes with b's start
+  // state 200 m from t000, then b's process dies and restarts 20 km east, and hears the
+  // proposals relayed (its former self's too, so it would not propose again). Deciding
+  // them would plan the new b from where the old one was (t000 done in 10 s); in the
+  // next epoch, which it starts, every plan of b starts where it is now (here: none).
+  TaskBook book;
+  book["t000"] = testing::visit(5200, 0);
+  book["t001"] = testing::visit(4000, 500);
+  book["t002"] = testing::visit(10000, 3000);
+  const std::vector<std::string> open = {"t000", "t001", "t002"};
+  ViewFleet fleet(FleetSetup{AllocatorKind::Improved, GetParam()}, book, 1);
+  const auto at = [](const std::string& id, double x) {
+    return Agent{id, sim::Pose{sim::Vec2(x, 0), 0}, 20, 100};
+  };
+  fleet.start({at("a", 0), at("b", 5000), at("c", 10000)}, open);
+  fleet.run_round();  // the start states
+  fleet.run_round();  // the proposals
+  fleet.fail("b");
+  const Agent restarted = at("b", 20000);
+  fleet.join(restarted, open);
+  ASSERT_GE(fleet.run_until_allocated(open, 60), 0) << fleet.describe();
+  for (const Claim& c : fleet.claims()) {
+    if (c.agent != "b") continue;
+    const double least = (book.at(c.task).points.front() - restarted.pose.position).norm() / 20;
+    EXPECT_GE(c.bid, least) << c.task << " planned from b's former pose:\n" << fleet.describe();
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(Drivers, ProtocolAgentRestart,
                          ::testing::Values(Driver::EveryRound, Driver::OnChange),
                          [](const ::testing::TestParamInfo<Driver>& param) {

@@ -120,6 +120,10 @@ class ViewFleet {
     return true;
   }
   [[nodiscard]] int round() const { return round_; }
+  // The first live agent's claims.
+  [[nodiscard]] const std::vector<Claim>& claims() const {
+    return nodes_.begin()->second.agent->claims();
+  }
   [[nodiscard]] std::string describe() const {
     std::string out;
     for (const auto& [id, n] : nodes_) {

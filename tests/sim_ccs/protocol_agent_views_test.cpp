@@ -28,11 +28,15 @@ using testing::Driver;
 using testing::FleetSetup;
 using testing::ViewFleet;
 
-Agent agent(const std::string& id, double x) { return Agent{id, sim::Pose{sim::Vec2(x, 0), 0}, 20, 100}; }
+Agent agent(const std::string& id, double x) {
+  return Agent{id, sim::Pose{sim::Vec2(x, 0), 0}, 20, 100};
+}
 
 TaskBook tasks(int count) {
   TaskBook book;
-  for (int i = 0; i < count; ++i) book[testing::numbered('t', i)] = testing::visit(1000.0 * i, 2000);
+  for (int i = 0; i < count; ++i) {
+    book[testing::numbered('t', i)] = testing::visit(1000.0 * i, 2000);
+  }
   return book;
 }
 
@@ -44,7 +48,8 @@ std::vector<std::string> first_ids(int count) {
 
 class ProtocolAgentViews : public ::testing::TestWithParam<FleetSetup> {};
 
-TEST_P(ProtocolAgentViews, TheNewOpenTasksAreAllocatedThoughAnAgentThatHadNotReadThemStartedAnEpochAndFailed) {
+TEST_P(ProtocolAgentViews,
+       TheNewOpenTasksAreAllocatedThoughAnAgentThatHadNotReadThemStartedAnEpochAndFailed) {
   // a, b and c have allocated t000-t003; t003 is done: the new open tasks are t000-t002.
   // a and c read that at round R; b has not. d joins with the new Task_State read, and its
   // first message reaches only b, which starts the epoch with d, of its own open tasks
@@ -74,7 +79,8 @@ TEST_P(ProtocolAgentViews, TheNewOpenTasksAreAllocatedThoughAnAgentThatHadNotRea
   EXPECT_GE(rounds, 0) << "stalled:\n" << fleet.describe();
 }
 
-TEST_P(ProtocolAgentViews, StaggeredTaskStatesWithLossAJoinerAndAFailureAreAllocatedWithinBoundedRounds) {
+TEST_P(ProtocolAgentViews,
+       StaggeredTaskStatesWithLossAJoinerAndAFailureAreAllocatedWithinBoundedRounds) {
   // Four agents have allocated t000-t005. A new Task_State (t004 done, t006 and t007
   // added) reaches each at its own round within 2 rounds; within the same rounds a fifth
   // agent joins (with the old or the new Task_State; it reads the new one up to 6 rounds
@@ -85,7 +91,8 @@ TEST_P(ProtocolAgentViews, StaggeredTaskStatesWithLossAJoinerAndAFailureAreAlloc
   // tasks), with set_tasks only on change, 9 of the 400 and 4 of the 200 stalled.
   const TaskBook book = tasks(8);
   const std::vector<std::string> old_open = first_ids(6);
-  const std::vector<std::string> new_open = {"t000", "t001", "t002", "t003", "t005", "t006", "t007"};
+  const std::vector<std::string> new_open = {"t000", "t001", "t002", "t003",
+                                             "t005", "t006", "t007"};
   // Plan consensus proposes at every epoch (~3.5 ms a seed): fewer seeds.
   const unsigned seeds = GetParam().allocator == AllocatorKind::Greedy ? 400 : 200;
   for (unsigned seed = 1; seed <= seeds; ++seed) {
@@ -109,7 +116,8 @@ TEST_P(ProtocolAgentViews, StaggeredTaskStatesWithLossAJoinerAndAFailureAreAlloc
     const std::string failing = ids[pick(3)];
     for (const std::string& id : ids) {
       if (id == failing) continue;
-      events[start + pick(kWindow)].push_back([&fleet, id, &new_open] { fleet.give(id, new_open); });
+      events[start + pick(kWindow)].push_back(
+          [&fleet, id, &new_open] { fleet.give(id, new_open); });
     }
     const bool joiner_reads_late = pick(1) == 1;
     const int join = start + pick(kWindow), read = join + pick(6);
@@ -137,7 +145,8 @@ INSTANTIATE_TEST_SUITE_P(
                       FleetSetup{AllocatorKind::Improved, Driver::EveryRound},
                       FleetSetup{AllocatorKind::Improved, Driver::OnChange}),
     [](const ::testing::TestParamInfo<FleetSetup>& param) {
-      return std::string(param.param.allocator == AllocatorKind::Greedy ? "Greedy" : "PlanConsensus") +
+      return std::string(param.param.allocator == AllocatorKind::Greedy ? "Greedy"
+                                                                        : "PlanConsensus") +
              (param.param.driver == Driver::EveryRound ? "SetTasksEveryRound" : "SetTasksOnChange");
     });
 

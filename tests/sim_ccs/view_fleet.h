@@ -36,7 +36,8 @@ constexpr double kTimeoutSeconds = 5;  // 20 rounds
 // 1 + 0..jitter rounds.
 class ViewFleet {
  public:
-  ViewFleet(FleetSetup setup, TaskBook book, unsigned seed) : setup_(setup), book_(std::move(book)), rng_(seed) {}
+  ViewFleet(FleetSetup setup, TaskBook book, unsigned seed)
+      : setup_(setup), book_(std::move(book)), rng_(seed) {}
 
   // The agents in `initial` start together in epoch 5 (of a fleet that has been running)
   // of `open`.

@@ -40,8 +40,9 @@
 // agent's pose, heading fixed) is priced as the shortest curvature-bounded path to the
 // task's entry (free final heading at a visit point; the entry's pose on a line or sweep),
 // when `turns`. Each part holds for every allocation the vehicles can fly: the proofs are
-// in lower_bound.cpp. O(iterations N (N + A)) time for N = visit points + 2 x other travel
-// tasks (the turning forest: plus O(N (N + A) bins)), O(T A + N^2) memory.
+// in lower_bound.cpp and the files it names, one per part (lower_bound_graph.h lists
+// them). O(iterations N (N + A)) time for N = visit points + 2 x other travel tasks (the
+// turning forest: plus O(N (N + A) bins)), O(T A + N^2) memory.
 #include "sim/ccs/problem.h"
 
 namespace csl::ccs {

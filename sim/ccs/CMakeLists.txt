@@ -8,7 +8,7 @@ csl_library(csl_sim_ccs
     exact.cpp network.cpp plan_consensus.cpp protocol_agent.cpp distributed.cpp task_updates.cpp
     dubins_cost_model.cpp exact_dubins.cpp fleet_optimum.cpp turn_excess.cpp
     lower_bound.cpp lower_bound_nodes.cpp lower_bound_tree.cpp lower_bound_path_forest.cpp
-    lower_bound_turning.cpp travel_cost_lower_bound.cpp
+    lower_bound_turning.cpp lower_bound_arrivals.cpp fleet_arrival.cpp travel_cost_lower_bound.cpp
     construction.cpp ccs.cpp
     local_search_prepared_model.cpp local_search_state.cpp local_search_moves.cpp
     local_search_kicks.cpp local_search_ruin.cpp

@@ -81,6 +81,16 @@ struct LowerBoundOptions {
   int turn_neighbours = 16;
   int turning_iterations = 300;
   int turning_forest_max_nodes = 2000;
+  // With turns and the turning forest, for plans flown by DubinsCostModel only (not the
+  // heading-grid model nor the exact Dubins solver, nor any curvature-bounded flight): a
+  // leg into a visit point is that model's shortest path with free final heading, which
+  // for a leg longer than 2 turn radii (the fleet's largest) turns then flies straight, so
+  // its arrival heading is limited by its departure heading (fleet_arrival.h), and the
+  // vehicle leaves the point with it; a first leg arrives with the heading that path has.
+  // The turning forest then prices each leg between nearest points at the least of its
+  // two orientations over the pairs of bins its ends can take. Off by default: callers
+  // that bound DubinsCostModel's plans turn it on.
+  bool fleet_arrivals = false;
 };
 
 // Each part in seconds; 0 where it does not apply (no agents, no travel tasks).

@@ -33,6 +33,9 @@ struct Graph {
   std::vector<sim::Vec2> at;      // each node's position (its first, if it has several)
   std::vector<Role> role;
   std::vector<int> twin;          // an entry's exit and an exit's entry; -1 for a point
+  // A visit point (1), flown to with a free final heading, or a one-point line (0: its
+  // route's pose fixes the heading) or an entry or exit.
+  std::vector<unsigned char> free_arrival;
   // A sweep's entry and exit are each one of several positions (the ends of its four ways,
   // and in the straight-line bound the point-mass model's first vertex): a leg to it costs
   // the least over them. [more_begin[v], more_begin[v + 1]) in `more`; empty: just `at`.
@@ -42,10 +45,12 @@ struct Graph {
   std::vector<double> first_leg;  // [a * n + v]: metres of start a's first leg to node v
   [[nodiscard]] int size() const { return static_cast<int>(at.size()); }
 
-  int add(const sim::Vec2& position, Role r, const std::vector<sim::Vec2>& others = {}) {
+  int add(const sim::Vec2& position, Role r, const std::vector<sim::Vec2>& others = {},
+          bool free = false) {
     at.push_back(position);
     role.push_back(r);
     twin.push_back(-1);
+    free_arrival.push_back(free ? 1 : 0);
     more.insert(more.end(), others.begin(), others.end());
     more_begin.push_back(static_cast<int>(more.size()));
     poses.emplace_back();

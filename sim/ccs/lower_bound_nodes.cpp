@@ -37,7 +37,7 @@ TaskNodes task_nodes(const Problem& problem, const LowerBoundOptions& options) {
                                 : (p - agent.pose.position).norm();
         soonest = std::min(soonest, legs[a] / agent.speed);
       }
-      g.add(p, Role::Point);
+      g.add(p, Role::Point, {}, t.kind == ir::PrimitiveKind::VisitPoint);
       first_leg.push_back(std::move(legs));
       soonest_latest = std::max(soonest_latest, soonest);
       continue;

@@ -1,4 +1,4 @@
-#include "sim/ccs/lower_bound_graph.h"
+#include "sim/ccs/lower_bound_turning.h"
 
 #include <algorithm>
 #include <cmath>
@@ -32,24 +32,6 @@
 
 namespace csl::ccs::lower_bound_internal {
 namespace {
-
-// The points' heading bins and nearest ends, fixed over the steps. Ids of a point's
-// neighbours: nodes, n + a for agent a's start; slots: [j * near + e] for point j's e-th
-// nearest.
-struct TurningEnds {
-  int n = 0, agents = 0, bins = 0, half = 0;
-  int near = 0;           // neighbours priced per bin at each point
-  bool all_near = false;  // every other point and start is among each point's nearest
-  std::vector<int> point_nodes;  // point j's node
-  std::vector<int> point_index;  // a node's point, -1 for an entry or exit
-  std::vector<int> neighbours;   // [slot]: the neighbour's id
-  std::vector<double> rows;      // [slot * bins + b]: turn_excess_row of the slot's leg at j
-  // [slot]: the slot of j among that neighbour's nearest (a point's), -1 if not there.
-  std::vector<int> reverse;
-  std::vector<int> start_slot;   // [j * agents + a]: the slot of start a at j, or -1
-  [[nodiscard]] int points() const { return static_cast<int>(point_nodes.size()); }
-  [[nodiscard]] std::size_t slot(int j, int e) const { return static_cast<std::size_t>(j) * near + e; }
-};
 
 // Each point's nearest points and starts with their rows, and where each pair is seen
 // from its other end.
@@ -127,29 +109,10 @@ std::vector<double> start_halves(const Graph& g, const TurningEnds& t, const Pro
   return start_half;
 }
 
-// The antisymmetric multipliers: lambda_j(k) for k < half stored, lambda_j(k + half) =
-// -lambda_j(k).
-struct Multipliers {
-  int half = 0;
-  std::vector<double> stored;  // [j * half + k]
-  [[nodiscard]] double at(int j, int k) const {
-    return k < half ? stored[static_cast<std::size_t>(j) * half + k]
-                    : -stored[static_cast<std::size_t>(j) * half + k - half];
-  }
-};
-
-// Each point end's term under the multipliers, and the bins that reach it.
-struct EndTerms {
-  std::vector<double> end;     // [slot]: min over the bins of row + lambda
-  std::vector<int> choice;     // [slot]: that bin
-  std::vector<double> lowest;  // [j]: lambda_j's least (the term of an end beyond the nearest)
-  std::vector<int> lowest_bin; // [j]: its bin
-  std::vector<double> floor;   // [node or n + a]: max(0, F_j) at point j's node, else 0
-};
-
 // The terms: min over the bins of row + lambda; beyond the nearest, at least lambda's
 // least (rows are >= 0), at most its largest (the own bin's row is 0).
-void price_ends(const TurningEnds& t, const Multipliers& lambda, EndTerms& terms,
+// With the fleet's arrivals the floor is at least lambda's largest (lower_bound_arrivals.cpp).
+void price_ends(const TurningEnds& t, const Multipliers& lambda, bool fleet, EndTerms& terms,
                 std::vector<double>& lam_j) {
   const int bins = t.bins, near = t.near;
   for (int j = 0; j < t.points(); ++j) {
@@ -164,7 +127,7 @@ void price_ends(const TurningEnds& t, const Multipliers& lambda, EndTerms& terms
       hi = std::max(hi, l);
     }
     terms.lowest[j] = lo;
-    double largest = t.all_near ? -kInfinity : hi;
+    double largest = t.all_near && !fleet ? -kInfinity : hi;
     for (int e = 0; e < near; ++e) {
       const std::size_t slot = t.slot(j, e);
       const double* row = &t.rows[slot * bins];
@@ -183,11 +146,6 @@ void price_ends(const TurningEnds& t, const Multipliers& lambda, EndTerms& terms
     }
     terms.floor[t.point_nodes[j]] = std::max(0.0, largest);
   }
-}
-
-// A float below d (float rounding is within 6e-8 of it; the infinite stays infinite).
-float below(double d) {
-  return d == kInfinity ? std::numeric_limits<float>::infinity() : static_cast<float>(d - 1e-6 * std::abs(d));
 }
 
 // The legs under the terms: straight or tabled (`base`), plus each point end's term
@@ -271,13 +229,28 @@ double turning_forest(Graph g, const Problem& problem, double radius, const Lowe
   std::vector<double> grad(lambda.stored.size());
   std::vector<int> degree, parents;
   g.legs.resize(base.size());
+  // With the fleet's arrivals (lower_bound_arrivals.cpp): the limits, and the bins the
+  // legs take at their ends.
+  const bool fleet = options.fleet_arrivals;
+  FleetArrivals arrivals;
+  std::vector<std::int16_t> bin_at;
+  std::vector<int> first_bin;
+  if (fleet) {
+    arrivals = fleet_arrivals(g, t, problem, radius);
+    bin_at.resize(base.size());
+    first_bin.resize(g.first_leg.size());
+  }
   double best = -kInfinity, step = 0;
   constexpr int kPatience = 10;
   int since_improved = 0;
   const int iterations = options.turning_iterations;
   for (int k = 0; k <= iterations; ++k) {
-    price_ends(t, lambda, terms, lam_j);
-    price_turning_legs(t, terms, base, dubins_first, start_half, offset, g);
+    price_ends(t, lambda, fleet, terms, lam_j);
+    if (fleet) {
+      price_fleet_legs(t, arrivals, lambda, terms, base, dubins_first, start_half, offset, g, bin_at, first_bin);
+    } else {
+      price_turning_legs(t, terms, base, dubins_first, start_half, offset, g);
+    }
     for (int v = 0; v < n + agents; ++v) used[v] = terms.floor[v] + pi[v];
     double value = spanning_tree(g, used, degree, &parents);
     for (int v = 0; v < n + agents; ++v) value -= 2 * used[v];
@@ -292,7 +265,11 @@ double turning_forest(Graph g, const Problem& problem, double radius, const Lowe
     if (k == iterations) break;
     // Subgradients: the degrees' excess over 2, and the ends' bins.
     for (int v = 0; v < n + agents; ++v) pi[v] = std::max(0.0, pi[v] + step * (degree[v] - 2));
-    multipliers_subgradient(t, terms, parents, grad);
+    if (fleet) {
+      fleet_subgradient(t, bin_at, first_bin, parents, grad);
+    } else {
+      multipliers_subgradient(t, terms, parents, grad);
+    }
     // (A fifth of the penalties' step: after 300 steps at 100 x 10 / 1,000 x 100, 0.1 of
     // it gives 0.1 % / 0.3 % less, 0.5 0.3 % less / the same, 1 0.7 % / 0.1 % less.)
     for (std::size_t i = 0; i < grad.size(); ++i) lambda.stored[i] += 0.2 * step * grad[i];

@@ -175,6 +175,10 @@ RC_GTEST_PROP(LowerBound, NeverAboveTheFleetModelOptimumOfRandomSmallFleets, ())
   const LowerBoundParts parts = makespan_lower_bound_parts(p);
   RC_ASSERT(parts.turning_forest <= optimum.makespan);
   RC_ASSERT(parts.makespan() <= optimum.makespan);
+  // With the fleet's arrival headings (the optimum is DubinsCostModel's).
+  const LowerBoundParts fleet = makespan_lower_bound_parts(p, {.fleet_arrivals = true});
+  RC_ASSERT(fleet.turning_forest <= optimum.makespan);
+  RC_ASSERT(fleet.makespan() <= optimum.makespan);
 }
 
 TEST(LowerBound, TurningForestKnowsAVehicleMustTurnBackThroughTwoPoints) {

@@ -1,0 +1,273 @@
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "sim/ccs/fleet_arrival.h"
+#include "sim/ccs/lower_bound_turning.h"
+#include "sim/ccs/turn_excess.h"
+#include "sim/geometry/dubins.h"
+
+// Why the turning forest with the fleet's arrivals is a bound of plans DubinsCostModel
+// flies (LowerBoundOptions::fleet_arrivals; lower_bound_turning.cpp for the rest):
+//   Under that model a leg into a visit point j is the shortest path with free final
+//   heading from the pose the vehicle has (sim::task_cost), and the vehicle leaves j with
+//   the heading it arrived with (a task without points leaves the pose as it is). So a
+//   route's heading at j, theta_j, is the one bin k_j both of j's ends see: the leg out
+//   departs in bin k_j, the leg in arrives in k_j (its end's bin, the heading turned by pi,
+//   is k_j + bins / 2). For a leg u -> v between points, d = |u v| > 2 R (R the fleet's
+//   largest turn radius) and v a visit point, its departure bin at u and arrival bin at v
+//   are a pair fleet_arrival_possible allows (fleet_arrival.cpp; the bins widened by 1e-9
+//   for the headings' rounding), and the leg flies at least d + row_uv(k_u) + row_vu(m_v)
+//   (the bisector halves, as without the option). So its price
+//     min over the allowed pairs (k, m) of row_uv(k) + lambda_u(k) + row_vu(m) + lambda_v(m)
+//   is at most its metres (less the straight d) plus lambda at its two ends' bins; without
+//   the limit (d <= 2 R, or v a one-point line) the pairs are all pairs. The tree prices
+//   the leg {u, v} at the least of its two orientations, at most the one flown. A first
+//   leg to a visit point arrives with exactly the heading of dubins_to_point from the
+//   agent's pose with its radius (the bins within 1e-9 of it): it flies the Dubins length
+//   D, so D + lambda_j at those bins is a price too, and the more of it and the other
+//   prices (lower_bound_turning.cpp) is. Every leg's price is then at most its metres plus
+//   lambda at its ends' bins (a point end of a leg to an entry or exit, or beyond the
+//   nearest, at lambda's least; a first leg at D - F_j: -F_j <= lambda_j(any bin), F_j
+//   being at least lambda_j's largest), so over a route the multipliers cancel at every
+//   point it passes and what is left at its last point, at most lambda's largest, is taken
+//   back by its floor: here max(0, lambda_j's largest) at every point.
+
+namespace csl::ccs::lower_bound_internal {
+namespace {
+
+constexpr double kTwoPi = 2 * std::numbers::pi;
+constexpr double kWiden = 1e-9;  // radians: a bin's range widened for the headings' rounding
+
+// The direction of q - p in [0, 2 pi).
+double direction(const sim::Vec2& p, const sim::Vec2& q) {
+  const double u = std::atan2(q.y() - p.y(), q.x() - p.x());
+  return u < 0 ? u + kTwoPi : u;
+}
+
+void no_limit(int bins, std::int16_t* first, std::int16_t* count) {
+  std::fill(first, first + bins, std::int16_t{0});
+  std::fill(count, count + bins, static_cast<std::int16_t>(bins));
+}
+
+// For the leg from `from` to `to` (d > 2 radius, `to` a visit point), for each departure
+// bin k the arrival end's bins (the arrival heading's bin + bins / 2) that
+// fleet_arrival_possible allows, as one range first[k], ..., first[k] + count[k] - 1.
+void limit_arrivals(const sim::Vec2& from, const sim::Vec2& to, double radius, int bins,
+                    std::int16_t* first, std::int16_t* count) {
+  const double w = kTwoPi / bins;
+  const double d = (to - from).norm();
+  const double c = direction(from, to);
+  // The arrival heading is within asin(2 r / d) of the chord: scan the bins that far.
+  const double beta = std::asin(std::min(1.0, 2 * radius / d));
+  const int chord_bin = std::min(bins - 1, static_cast<int>(c / w));
+  const int reach = static_cast<int>(std::ceil(beta / w)) + 1;
+  if (reach > bins / 2 - 1) {  // coarse bins: every arrival bin within reach (no limit)
+    no_limit(bins, first, count);
+    return;
+  }
+  std::fill(first, first + bins, std::int16_t{-1});
+  std::fill(count, count + bins, std::int16_t{0});
+  for (int o = -reach; o <= reach; ++o) {
+    const int a = ((chord_bin + o) % bins + bins) % bins;  // the arrival heading's bin
+    // Offsets from the chord, unwrapped around it (the lemma compares modulo 2 pi).
+    const double arrival_low = (chord_bin + o) * w - kWiden - c;
+    const double arrival_high = (chord_bin + o + 1) * w + kWiden - c;
+    for (int k = 0; k < bins; ++k) {
+      const double departure_low = k * w - kWiden - c, departure_high = (k + 1) * w + kWiden - c;
+      if (!fleet_arrival_possible(departure_low, departure_high, arrival_low, arrival_high, d, radius)) continue;
+      const auto end_bin = static_cast<std::int16_t>((a + bins / 2) % bins);
+      if (count[k] == 0) {
+        first[k] = end_bin;
+        count[k] = 1;
+      } else {
+        // Offsets scanned in order: the range grows to this bin.
+        count[k] = static_cast<std::int16_t>(((end_bin - first[k]) % bins + bins) % bins + 1);
+      }
+    }
+  }
+  for (int k = 0; k < bins; ++k) {
+    if (count[k] == 0) {  // cannot happen (the flown heading passes); no limit then
+      first[k] = 0;
+      count[k] = static_cast<std::int16_t>(bins);
+    }
+  }
+}
+
+// The least of a[k] + b[m] over the pairs the ranges allow (k: a's bin, the leaving end).
+struct Pair {
+  double value = kInfinity;
+  int at_from = -1, at_to = -1;
+};
+Pair least_pair(const double* a, const double* b, const std::int16_t* first, const std::int16_t* count,
+                int bins, double least_b) {
+  Pair best;
+  for (int k = 0; k < bins; ++k) {
+    if (a[k] + least_b >= best.value) continue;
+    int m = first[k];
+    for (int i = 0; i < count[k]; ++i, ++m) {
+      if (m == bins) m = 0;
+      const double v = a[k] + b[m];
+      if (v < best.value) best = {v, k, m};
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+FleetArrivals fleet_arrivals(const Graph& g, const TurningEnds& t, const Problem& problem, double radius) {
+  double largest = 0;
+  for (const Agent& a : problem.agents) largest = std::max(largest, a.turn_radius);
+  const int bins = t.bins;
+  FleetArrivals f;
+  f.far_rows.assign(t.rows.size(), 0.0);
+  f.first.assign(t.neighbours.size() * 2 * bins, 0);
+  f.count.assign(t.neighbours.size() * 2 * bins, 0);
+  for (int j = 0; j < t.points(); ++j) {
+    const int u = t.point_nodes[j];
+    for (int e = 0; e < t.near; ++e) {
+      const std::size_t slot = t.slot(j, e);
+      const int v = t.neighbours[slot];
+      if (v >= t.n) continue;
+      turn_excess_row(g.at[v], g.at[u], radius, bins, &f.far_rows[slot * bins]);
+      const double d = (g.at[v] - g.at[u]).norm();
+      std::int16_t* out_first = &f.first[slot * 2 * bins];
+      std::int16_t* out_count = &f.count[slot * 2 * bins];
+      if (g.free_arrival[v] && d > 2 * largest) {
+        limit_arrivals(g.at[u], g.at[v], largest, bins, out_first, out_count);
+      } else {
+        no_limit(bins, out_first, out_count);
+      }
+      if (g.free_arrival[u] && d > 2 * largest) {
+        limit_arrivals(g.at[v], g.at[u], largest, bins, out_first + bins, out_count + bins);
+      } else {
+        no_limit(bins, out_first + bins, out_count + bins);
+      }
+    }
+  }
+  // The first legs' arrival headings, exactly as the model flies them.
+  const double w = kTwoPi / bins;
+  f.start_bins.assign(static_cast<std::size_t>(t.agents) * t.points() * 2, -1);
+  for (int a = 0; a < t.agents; ++a) {
+    const Agent& agent = problem.agents[a];
+    for (int j = 0; j < t.points(); ++j) {
+      const int u = t.point_nodes[j];
+      if (!g.free_arrival[u]) continue;
+      const double psi = sim::normalize_angle(sim::dubins_to_point(agent.pose, g.at[u], agent.turn_radius).end.heading);
+      std::int16_t* out = &f.start_bins[(static_cast<std::size_t>(a) * t.points() + j) * 2];
+      int found = 0;
+      for (int k = 0; k < bins && found < 2; ++k) {
+        // psi (or psi - 2 pi, near 2 pi) within the bin widened.
+        for (const double h : {psi, psi - kTwoPi}) {
+          if (h >= k * w - kWiden && h <= (k + 1) * w + kWiden && found < 2) {
+            out[found++] = static_cast<std::int16_t>((k + bins / 2) % bins);
+            break;
+          }
+        }
+      }
+    }
+  }
+  return f;
+}
+
+void price_fleet_legs(const TurningEnds& t, const FleetArrivals& f, const Multipliers& lambda,
+                      const EndTerms& terms, const std::vector<double>& base,
+                      const std::vector<double>& dubins_first, const std::vector<double>& start_half,
+                      std::vector<double>& offset, Graph& g, std::vector<std::int16_t>& bin_at,
+                      std::vector<int>& first_bin) {
+  const int n = t.n, near = t.near, agents = t.agents, bins = t.bins;
+  // Beyond the nearest, and to entries and exits: lambda's least at a point end.
+  for (int v = 0; v < n; ++v) offset[v] = t.point_index[v] >= 0 ? terms.lowest[t.point_index[v]] : 0.0;
+  for (int u = 0; u < n; ++u) {
+    const std::size_t row = static_cast<std::size_t>(u) * n;
+    const auto at_u = static_cast<std::int16_t>(t.point_index[u] >= 0 ? terms.lowest_bin[t.point_index[u]] : -1);
+    for (int v = 0; v < n; ++v) {
+      g.legs[row + v] = below(base[row + v] + offset[u] + offset[v]);
+      bin_at[row + v] = at_u;
+    }
+  }
+  std::vector<double> a(bins), b(bins);
+  for (int j = 0; j < t.points(); ++j) {
+    const int u = t.point_nodes[j];
+    for (int e = 0; e < near; ++e) {
+      const std::size_t slot = t.slot(j, e);
+      const int v = t.neighbours[slot];
+      if (v >= n) continue;
+      const int i = t.point_index[v];
+      if (t.reverse[slot] >= 0 && i < j) continue;  // priced from i's slot
+      double least_a = kInfinity, least_b = kInfinity;
+      for (int k = 0; k < bins; ++k) {
+        a[k] = t.rows[slot * bins + k] + lambda.at(j, k);
+        b[k] = f.far_rows[slot * bins + k] + lambda.at(i, k);
+        least_a = std::min(least_a, a[k]);
+        least_b = std::min(least_b, b[k]);
+      }
+      const std::int16_t* first = &f.first[slot * 2 * bins];
+      const std::int16_t* count = &f.count[slot * 2 * bins];
+      Pair best;  // at_from: the bin at u, at_to: at v
+      if (count[0] == bins && count[bins] == bins) {  // no limit either way
+        best.value = least_a + least_b;
+        best.at_from = static_cast<int>(std::min_element(a.begin(), a.end()) - a.begin());
+        best.at_to = static_cast<int>(std::min_element(b.begin(), b.end()) - b.begin());
+      } else {
+        if (count[0] < bins) best = least_pair(a.data(), b.data(), first, count, bins, least_b);
+        if (count[bins] < bins) {
+          const Pair back = least_pair(b.data(), a.data(), first + bins, count + bins, bins, least_a);
+          if (back.value < best.value) best = {back.value, back.at_to, back.at_from};
+        }
+      }
+      const std::size_t uv = static_cast<std::size_t>(u) * n + v, vu = static_cast<std::size_t>(v) * n + u;
+      g.legs[uv] = g.legs[vu] = below(base[uv] + best.value);
+      bin_at[uv] = static_cast<std::int16_t>(best.at_from);
+      bin_at[vu] = static_cast<std::int16_t>(best.at_to);
+    }
+    for (int ag = 0; ag < agents; ++ag) {
+      const int slot = t.start_slot[static_cast<std::size_t>(j) * agents + ag];
+      const double term = slot >= 0 ? terms.end[static_cast<std::size_t>(slot)] : terms.lowest[j];
+      const std::size_t leg = static_cast<std::size_t>(ag) * n + u;
+      double price = dubins_first[leg] - terms.floor[u];
+      int bin = -1;
+      if (start_half[leg] + term > price) {
+        price = start_half[leg] + term;
+        bin = slot >= 0 ? terms.choice[static_cast<std::size_t>(slot)] : terms.lowest_bin[j];
+      }
+      const std::int16_t* arrival = &f.start_bins[(static_cast<std::size_t>(ag) * t.points() + j) * 2];
+      if (arrival[0] >= 0) {  // the bin (or the two) the arrival heading is in
+        int m = arrival[0];
+        if (arrival[1] >= 0 && lambda.at(j, arrival[1]) < lambda.at(j, m)) m = arrival[1];
+        const double exact = dubins_first[leg] + lambda.at(j, m);
+        if (exact > price) {
+          price = exact;
+          bin = m;
+        }
+      }
+      g.first_leg[leg] = price;
+      first_bin[leg] = bin;
+    }
+  }
+}
+
+void fleet_subgradient(const TurningEnds& t, const std::vector<std::int16_t>& bin_at,
+                       const std::vector<int>& first_bin, const std::vector<int>& parents,
+                       std::vector<double>& grad) {
+  const int n = t.n, half = t.half;
+  std::fill(grad.begin(), grad.end(), 0.0);
+  auto count = [&](int j, int b) {
+    if (j < 0 || b < 0) return;
+    if (b < half) grad[static_cast<std::size_t>(j) * half + b] += 1;
+    else grad[static_cast<std::size_t>(j) * half + b - half] -= 1;
+  };
+  for (int v = 0; v < n; ++v) {
+    const int p = parents[v];
+    if (p < 0) continue;
+    if (p >= n) {
+      count(t.point_index[v], first_bin[static_cast<std::size_t>(p - n) * n + v]);
+      continue;
+    }
+    count(t.point_index[v], bin_at[static_cast<std::size_t>(v) * n + p]);
+    count(t.point_index[p], bin_at[static_cast<std::size_t>(p) * n + v]);
+  }
+}
+
+}  // namespace csl::ccs::lower_bound_internal

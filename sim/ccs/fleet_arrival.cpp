@@ -28,6 +28,18 @@
 //   the range). A pair that satisfies the condition passes the relaxed test, so false
 //   means no path. The bound grows with r, so a smaller radius passes too (and d > 2 r
 //   holds for it).
+//   fleet_leg_least: the same path's length, over a range of departure headings. Put the
+//   chord along +x; the right turn's path (centre o = p + r (sin theta, -cos theta)) leaves
+//   its circle at t along psi, q - o = S u(psi) + r (sin psi, -cos psi) (t - o is across psi),
+//   and turns alpha = theta - psi (mod 2 pi), L_R = r alpha + S. Differentiating q - o in
+//   theta (do / dtheta = r u(theta), q fixed) and projecting on u(psi) and its normal gives
+//   S' - r psi' = -r cos(alpha) and S psi' = -r sin(alpha), so L_R' = r (1 - psi') + S' =
+//   r (1 - cos alpha) >= 0: L_R grows with phi = theta - c on (0, 2 pi) (alpha wraps only
+//   at phi = 0, heading at q along the tangent from p), and by symmetry L_L falls. The
+//   shortest path with free final heading is the shorter of the two (CS, above), so over
+//   [phi_low, phi_high] inside (0, 2 pi) its least is min(L_R(phi_low), L_L(phi_high)), and
+//   d (the straight) when the range holds 0. A path with a larger radius is a path with
+//   this one's, so the least bounds every vehicle with a radius at least this.
 
 namespace csl::ccs {
 namespace {
@@ -35,7 +47,31 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
+// The length of the turn-then-straight path from (p = 0, heading theta) to q = (d, 0)
+// turning to `side` (+1 left, -1 right); q is outside the circle (d > 2 r).
+double turn_then_straight(double theta, double d, double r, int side) {
+  // The circle's centre, and q from it.
+  const double ox = -side * r * std::sin(theta), oy = side * r * std::cos(theta);
+  const double vx = d - ox, vy = -oy;
+  const double s = std::sqrt(std::max(0.0, vx * vx + vy * vy - r * r));
+  // The straight's direction: q - o is s along it and r across it, towards the circle's
+  // outside (right of it turning left, left of it turning right).
+  const double psi = std::atan2(vy, vx) + side * std::atan2(r, s);
+  const double turn = side > 0 ? psi - theta : theta - psi;
+  return r * (turn - kTwoPi * std::floor(turn / kTwoPi)) + s;
+}
+
 }  // namespace
+
+double fleet_leg_least(double departure_low, double departure_high, double distance, double radius) {
+  // The range shifted by whole turns to start in [0, 2 pi).
+  const double shift = -kTwoPi * std::floor(departure_low / kTwoPi);
+  const double low = departure_low + shift, high = departure_high + shift;
+  if (low <= 0 || high >= kTwoPi) return distance;  // holds the chord's direction
+  const double least = std::min(turn_then_straight(low, distance, radius, -1),
+                                turn_then_straight(high, distance, radius, 1));
+  return std::max(distance, least) * (1 - 1e-9);
+}
 
 bool fleet_arrival_possible(double departure_low, double departure_high, double arrival_low,
                             double arrival_high, double distance, double radius) {

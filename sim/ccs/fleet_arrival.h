@@ -17,4 +17,12 @@ namespace csl::ccs {
                                           double arrival_low, double arrival_high,
                                           double distance, double radius);
 
+// A lower bound of the shortest path with free final heading and turn radius `radius`
+// from a point to a visit point `distance` metres away (> 2 radius) over the departure
+// headings off the chord in [departure_low, departure_high] (radians, narrower than
+// pi): the exact least of that path's length over the range (less a hair for rounding);
+// `distance` when the range holds the chord's direction. Not for distance <= 2 radius.
+[[nodiscard]] double fleet_leg_least(double departure_low, double departure_high, double distance,
+                                     double radius);
+
 }  // namespace csl::ccs

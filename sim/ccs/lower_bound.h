@@ -88,9 +88,14 @@ struct LowerBoundOptions {
   // its arrival heading is limited by its departure heading (fleet_arrival.h), and the
   // vehicle leaves the point with it; a first leg arrives with the heading that path has.
   // The turning forest then prices each leg between nearest points at the least of its
-  // two orientations over the pairs of bins its ends can take. Off by default: callers
-  // that bound DubinsCostModel's plans turn it on.
+  // two orientations over the pairs of bins its ends can take, the leg at least the least
+  // such path over its departure bin's headings (fleet_arrival.h), for the legs from each
+  // point to its fleet_arrival_neighbours nearest (8 give what 16 give at 100 x 10 and
+  // 1,000 x 100, 4 0.1 % less; the rest as without the option). Off by default: callers
+  // that bound DubinsCostModel's plans turn it on. +1.7 % to the turning forest at
+  // 100 x 10, +0.8 % at 1,000 x 100, for ~7 x / ~3 x its CPU (docs/CCS.md).
   bool fleet_arrivals = false;
+  int fleet_arrival_neighbours = 8;
 };
 
 // Each part in seconds; 0 where it does not apply (no agents, no travel tasks).

@@ -94,20 +94,40 @@ void limit_arrivals(const sim::Vec2& from, const sim::Vec2& to, double radius, i
   }
 }
 
-// The least of a[k] + b[m] over the pairs the ranges allow (k: a's bin, the leaving end).
+// excess[k]: the least over bin k's departure headings (widened) of the leg's
+// fleet_leg_least, less the straight line (d > 2 radius).
+void leg_excess(const sim::Vec2& from, const sim::Vec2& to, double radius, int bins, double* excess) {
+  const double w = kTwoPi / bins;
+  const double d = (to - from).norm();
+  const double c = direction(from, to);
+  for (int k = 0; k < bins; ++k) {
+    excess[k] = std::max(0.0, fleet_leg_least(k * w - kWiden - c, (k + 1) * w + kWiden - c, d, radius) - d);
+  }
+}
+
+// The least over the pairs the ranges allow (k: the leaving end's bin, m: the arriving
+// end's) of max(dep[k] + la[k] + lb[m], a[k] + b[m]): a, b the rows plus the multipliers
+// at each end, la, lb the multipliers, dep the least leg over k's headings less the
+// straight line.
 struct Pair {
   double value = kInfinity;
   int at_from = -1, at_to = -1;
 };
-Pair least_pair(const double* a, const double* b, const std::int16_t* first, const std::int16_t* count,
-                int bins, double least_b) {
+struct End {
+  const double* row_and_lambda;
+  const double* lambda;
+  double least_row_and_lambda, least_lambda;
+};
+Pair least_pair(const End& from, const End& to, const double* dep, const std::int16_t* first,
+                const std::int16_t* count, int bins) {
   Pair best;
   for (int k = 0; k < bins; ++k) {
-    if (a[k] + least_b >= best.value) continue;
+    const double a = from.row_and_lambda[k], whole = dep[k] + from.lambda[k];
+    if (std::max(whole + to.least_lambda, a + to.least_row_and_lambda) >= best.value) continue;
     int m = first[k];
     for (int i = 0; i < count[k]; ++i, ++m) {
       if (m == bins) m = 0;
-      const double v = a[k] + b[m];
+      const double v = std::max(whole + to.lambda[m], a + to.row_and_lambda[m]);
       if (v < best.value) best = {v, k, m};
     }
   }
@@ -116,7 +136,8 @@ Pair least_pair(const double* a, const double* b, const std::int16_t* first, con
 
 }  // namespace
 
-FleetArrivals fleet_arrivals(const Graph& g, const TurningEnds& t, const Problem& problem, double radius) {
+FleetArrivals fleet_arrivals(const Graph& g, const TurningEnds& t, const Problem& problem, double radius,
+                             int limited) {
   double largest = 0;
   for (const Agent& a : problem.agents) largest = std::max(largest, a.turn_radius);
   const int bins = t.bins;
@@ -124,26 +145,30 @@ FleetArrivals fleet_arrivals(const Graph& g, const TurningEnds& t, const Problem
   f.far_rows.assign(t.rows.size(), 0.0);
   f.first.assign(t.neighbours.size() * 2 * bins, 0);
   f.count.assign(t.neighbours.size() * 2 * bins, 0);
+  f.departure_excess.assign(t.neighbours.size() * 2 * bins, 0.0);
   for (int j = 0; j < t.points(); ++j) {
     const int u = t.point_nodes[j];
     for (int e = 0; e < t.near; ++e) {
       const std::size_t slot = t.slot(j, e);
       const int v = t.neighbours[slot];
       if (v >= t.n) continue;
-      turn_excess_row(g.at[v], g.at[u], radius, bins, &f.far_rows[slot * bins]);
+      if (t.reverse[slot] >= 0 && t.point_index[v] < j) continue;  // priced from v's slot
       const double d = (g.at[v] - g.at[u]).norm();
       std::int16_t* out_first = &f.first[slot * 2 * bins];
       std::int16_t* out_count = &f.count[slot * 2 * bins];
-      if (g.free_arrival[v] && d > 2 * largest) {
+      double* out_excess = &f.departure_excess[slot * 2 * bins];
+      // Limited both ways or not at all (a leg is priced at its cheaper orientation).
+      if (g.free_arrival[u] && g.free_arrival[v] && d > 2 * largest && e < limited) {
         limit_arrivals(g.at[u], g.at[v], largest, bins, out_first, out_count);
+        leg_excess(g.at[u], g.at[v], radius, bins, out_excess);
+        limit_arrivals(g.at[v], g.at[u], largest, bins, out_first + bins, out_count + bins);
+        leg_excess(g.at[v], g.at[u], radius, bins, out_excess + bins);
       } else {
         no_limit(bins, out_first, out_count);
-      }
-      if (g.free_arrival[u] && d > 2 * largest) {
-        limit_arrivals(g.at[v], g.at[u], largest, bins, out_first + bins, out_count + bins);
-      } else {
         no_limit(bins, out_first + bins, out_count + bins);
+        if (t.reverse[slot] >= 0) continue;  // the far end's row is v's own slot's
       }
+      turn_excess_row(g.at[v], g.at[u], radius, bins, &f.far_rows[slot * bins]);
     }
   }
   // The first legs' arrival headings, exactly as the model flies them.
@@ -187,7 +212,11 @@ void price_fleet_legs(const TurningEnds& t, const FleetArrivals& f, const Multip
       bin_at[row + v] = at_u;
     }
   }
-  std::vector<double> a(bins), b(bins);
+  std::vector<double> a(bins), b(bins), la(bins), lb(bins);
+  std::vector<double> lambdas(static_cast<std::size_t>(t.points()) * bins);  // [j * bins + k]
+  for (int j = 0; j < t.points(); ++j) {
+    for (int k = 0; k < bins; ++k) lambdas[static_cast<std::size_t>(j) * bins + k] = lambda.at(j, k);
+  }
   for (int j = 0; j < t.points(); ++j) {
     const int u = t.point_nodes[j];
     for (int e = 0; e < near; ++e) {
@@ -196,25 +225,35 @@ void price_fleet_legs(const TurningEnds& t, const FleetArrivals& f, const Multip
       if (v >= n) continue;
       const int i = t.point_index[v];
       if (t.reverse[slot] >= 0 && i < j) continue;  // priced from i's slot
-      double least_a = kInfinity, least_b = kInfinity;
-      for (int k = 0; k < bins; ++k) {
-        a[k] = t.rows[slot * bins + k] + lambda.at(j, k);
-        b[k] = f.far_rows[slot * bins + k] + lambda.at(i, k);
-        least_a = std::min(least_a, a[k]);
-        least_b = std::min(least_b, b[k]);
-      }
       const std::int16_t* first = &f.first[slot * 2 * bins];
       const std::int16_t* count = &f.count[slot * 2 * bins];
+      const bool limited = count[0] < bins;  // both ways or neither
       Pair best;  // at_from: the bin at u, at_to: at v
-      if (count[0] == bins && count[bins] == bins) {  // no limit either way
-        best.value = least_a + least_b;
-        best.at_from = static_cast<int>(std::min_element(a.begin(), a.end()) - a.begin());
-        best.at_to = static_cast<int>(std::min_element(b.begin(), b.end()) - b.begin());
+      const int back = t.reverse[slot];
+      if (!limited && back >= 0) {  // the ends apart, as without the option
+        best = {terms.end[slot] + terms.end[static_cast<std::size_t>(back)], terms.choice[slot],
+                terms.choice[static_cast<std::size_t>(back)]};
       } else {
-        if (count[0] < bins) best = least_pair(a.data(), b.data(), first, count, bins, least_b);
-        if (count[bins] < bins) {
-          const Pair back = least_pair(b.data(), a.data(), first + bins, count + bins, bins, least_a);
-          if (back.value < best.value) best = {back.value, back.at_to, back.at_from};
+        double least_a = kInfinity, least_b = kInfinity;
+        for (int k = 0; k < bins; ++k) {
+          la[k] = lambdas[static_cast<std::size_t>(j) * bins + k];
+          lb[k] = lambdas[static_cast<std::size_t>(i) * bins + k];
+          a[k] = t.rows[slot * bins + k] + la[k];
+          b[k] = f.far_rows[slot * bins + k] + lb[k];
+          least_a = std::min(least_a, a[k]);
+          least_b = std::min(least_b, b[k]);
+        }
+        if (!limited) {
+          best.value = least_a + least_b;
+          best.at_from = static_cast<int>(std::min_element(a.begin(), a.end()) - a.begin());
+          best.at_to = static_cast<int>(std::min_element(b.begin(), b.end()) - b.begin());
+        } else {
+          const double* excess = &f.departure_excess[slot * 2 * bins];
+          const End at_u{a.data(), la.data(), least_a, *std::min_element(la.begin(), la.end())};
+          const End at_v{b.data(), lb.data(), least_b, *std::min_element(lb.begin(), lb.end())};
+          best = least_pair(at_u, at_v, excess, first, count, bins);
+          const Pair other = least_pair(at_v, at_u, excess + bins, first + bins, count + bins, bins);
+          if (other.value < best.value) best = {other.value, other.at_to, other.at_from};
         }
       }
       const std::size_t uv = static_cast<std::size_t>(u) * n + v, vu = static_cast<std::size_t>(v) * n + u;

@@ -236,7 +236,7 @@ double turning_forest(Graph g, const Problem& problem, double radius, const Lowe
   std::vector<std::int16_t> bin_at;
   std::vector<int> first_bin;
   if (fleet) {
-    arrivals = fleet_arrivals(g, t, problem, radius);
+    arrivals = fleet_arrivals(g, t, problem, radius, options.fleet_arrival_neighbours);
     bin_at.resize(base.size());
     first_bin.resize(g.first_leg.size());
   }

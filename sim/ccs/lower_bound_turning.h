@@ -63,13 +63,17 @@ struct FleetArrivals {
   // departure bin k at the leaving end, the arrival end's bins first, ..., first + count - 1
   // (mod bins); count = bins where the arrival is not limited.
   std::vector<std::int16_t> first, count;
+  // [(slot * 2 + o) * bins + k]: where limited, the least leg over departure bin k
+  // (fleet_leg_least) less the straight line; 0 elsewhere.
+  std::vector<double> departure_excess;
   std::vector<std::int16_t> start_bins;  // [(a * points + j) * 2 + i]: up to 2 bins, -1 none
 };
 
 // `radius`: the fleet's least turn radius (the rows'); the arrivals are limited with its
-// largest (fleet_arrival_possible covers every smaller one).
+// largest (fleet_arrival_possible covers every smaller one), on the legs from each point to
+// its `limited` nearest (the others' ends apart, as without the option).
 [[nodiscard]] FleetArrivals fleet_arrivals(const Graph& g, const TurningEnds& t, const Problem& problem,
-                                           double radius);
+                                           double radius, int limited);
 
 // The legs and first legs under the multipliers with the fleet's arrivals (in place of
 // price_turning_legs); bin_at[u * n + v]: the bin the price of leg {u, v} takes at u (for

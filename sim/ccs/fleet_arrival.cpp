@@ -67,7 +67,7 @@ double fleet_leg_least(double departure_low, double departure_high, double dista
   // The range shifted by whole turns to start in [0, 2 pi).
   const double shift = -kTwoPi * std::floor(departure_low / kTwoPi);
   const double low = departure_low + shift, high = departure_high + shift;
-  if (low <= 0 || high >= kTwoPi) return distance;  // holds the chord's direction
+  if (low <= 0 || high >= kTwoPi) return distance * (1 - 1e-9);  // holds the chord's direction
   const double least = std::min(turn_then_straight(low, distance, radius, -1),
                                 turn_then_straight(high, distance, radius, 1));
   return std::max(distance, least) * (1 - 1e-9);

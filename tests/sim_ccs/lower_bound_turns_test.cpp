@@ -105,6 +105,8 @@ TEST(LowerBound, TurningForestBelowTheFleetModelOptimumAndAboveThePathForest) {
     EXPECT_GT(parts.turning_forest, 0) << seed;
     EXPECT_LE(parts.turning_forest, optimum.makespan) << seed;
     EXPECT_LE(parts.makespan(), optimum.makespan) << seed;
+    EXPECT_LE(makespan_lower_bound(p, {.forest_iterations = 300, .fleet_arrivals = true}), optimum.makespan)
+        << seed;
     gained += parts.turning_forest / parts.path_forest / 8;
   }
   EXPECT_GT(gained, 1.0);  // on average it sees something the path forest does not
@@ -123,6 +125,7 @@ TEST(LowerBound, TurningForestBelowTheFleetModelOptimumWithPointsCloserThanTwoRa
     const FleetOptimum optimum = proven_optimum(p, model);
     ASSERT_TRUE(optimum.proven);
     EXPECT_LE(makespan_lower_bound_parts(p).turning_forest, optimum.makespan) << seed;
+    EXPECT_LE(makespan_lower_bound(p, {.fleet_arrivals = true}), optimum.makespan) << seed;
   }
 }
 
@@ -150,6 +153,7 @@ TEST(LowerBound, TurningForestBelowTheFleetModelOptimumWithALine) {
     const LowerBoundParts parts = makespan_lower_bound_parts(p);
     EXPECT_GT(parts.turning_forest, 0) << seed;
     EXPECT_LE(parts.turning_forest, optimum.makespan) << seed;
+    EXPECT_LE(makespan_lower_bound(p, {.fleet_arrivals = true}), optimum.makespan) << seed;
   }
 }
 
@@ -196,26 +200,45 @@ TEST(LowerBound, NoPlanOfAnyAllocatorBelowTheTurningBound) {
   const DubinsCostModel model;
   LocalSearchOptions quick;
   quick.max_evaluations = 20'000;
+  const LowerBoundOptions fleet{.fleet_arrivals = true};
   for (unsigned seed = 1; seed <= 4; ++seed) {
     const Problem p = random_problem(10, 100, seed);
-    const double bound = makespan_lower_bound(p);
+    const double bound = std::max(makespan_lower_bound(p), makespan_lower_bound(p, fleet));
     EXPECT_GE(objective(greedy_allocate(p, model)).makespan, bound) << seed;
     EXPECT_GE(objective(improved_allocate(p, model, {}, quick)).makespan, bound) << seed;
   }
-  // The benchmark's 1,000 x 100 (BM_ImprovedScale, seed 11: ~2.5 s of CPU for the bound).
+  // The benchmark's 1,000 x 100 (BM_ImprovedScale, seed 11: ~2.5 s of CPU for the bound,
+  // ~4.5 s with the fleet's arrivals).
   {
     const Problem p = random_problem(100, 1000, 11);
     const LowerBoundParts parts = makespan_lower_bound_parts(p);
+    const LowerBoundParts with_arrivals = makespan_lower_bound_parts(p, fleet);
     EXPECT_GT(parts.turning_forest, parts.path_forest);
-    EXPECT_GE(objective(greedy_allocate(p, model)).makespan, parts.makespan());
-    EXPECT_GE(objective(improved_allocate(p, model, {}, quick)).makespan, parts.makespan());
+    EXPECT_GT(with_arrivals.turning_forest, parts.turning_forest);
+    const double bound = std::max(parts.makespan(), with_arrivals.makespan());
+    EXPECT_GE(objective(greedy_allocate(p, model)).makespan, bound);
+    EXPECT_GE(objective(improved_allocate(p, model, {}, quick)).makespan, bound);
   }
   // Denser: 30 points in a 2 km square.
   for (unsigned seed = 1; seed <= 4; ++seed) {
     const Problem p = random_problem(3, 30, seed, 2000);
     const LowerBoundParts parts = makespan_lower_bound_parts(p);
     EXPECT_GT(parts.turning_forest, parts.path_forest) << seed;
-    EXPECT_GE(objective(improved_allocate(p, model, {}, quick)).makespan, parts.makespan()) << seed;
+    const double bound = std::max(parts.makespan(), makespan_lower_bound(p, fleet));
+    EXPECT_GE(objective(improved_allocate(p, model, {}, quick)).makespan, bound) << seed;
+  }
+}
+
+// With DubinsCostModel's arrival headings the turning forest sees more of the turns: at
+// 100 x 10 (legs mostly longer than 2 turn radii) over 1 % more.
+TEST(LowerBound, FleetArrivalsRaiseTheTurningForestAtOneHundredPoints) {
+  for (unsigned seed = 1; seed <= 4; ++seed) {
+    const Problem p = random_problem(10, 100, seed);
+    const double plain = makespan_lower_bound_parts(p).turning_forest;
+    EXPECT_GT(makespan_lower_bound_parts(p, {.fleet_arrivals = true}).turning_forest, 1.01 * plain) << seed;
+    // The first legs' arrivals alone.
+    EXPECT_GT(makespan_lower_bound_parts(p, {.fleet_arrivals = true, .fleet_arrival_neighbours = 0})
+                  .turning_forest, plain) << seed;
   }
 }
 

@@ -201,30 +201,38 @@ BENCHMARK(BM_ImprovedScale)
 
 // The improved allocator with `options` on seeds 1-5 of random_problem(A, T) (T, A: the
 // benchmark's first two arguments); the bounds are computed before the timed loop.
-// Counters: the mean makespan, the mean and worst makespan / lower bound.
+// Counters: the mean makespan, the mean and worst makespan / lower bound, and the same
+// against the bound with the fleet's arrival headings (fleet_arrivals: the plans are
+// DubinsCostModel's; the more of the two bounds).
 void improve_over_seeds(benchmark::State& state, const LocalSearchOptions& options) {
   constexpr unsigned kSeeds = 5;
   std::vector<Problem> problems;
-  std::vector<double> bounds;
+  std::vector<double> bounds, fleet_bounds;
   for (unsigned seed = 1; seed <= kSeeds; ++seed) {
     problems.push_back(random_problem(static_cast<int>(state.range(1)),
                                       static_cast<int>(state.range(0)), seed));
     bounds.push_back(makespan_lower_bound(problems.back()));
+    fleet_bounds.push_back(
+        std::max(bounds.back(), makespan_lower_bound(problems.back(), {.fleet_arrivals = true})));
   }
-  double makespan = 0, to_bound = 0, worst = 0;
+  double makespan = 0, to_bound = 0, worst = 0, to_fleet = 0, worst_fleet = 0;
   for (auto _ : state) {
-    makespan = to_bound = worst = 0;
+    makespan = to_bound = worst = to_fleet = worst_fleet = 0;
     for (unsigned i = 0; i < kSeeds; ++i) {
       const double m =
           objective(improved_allocate(problems[i], DubinsCostModel{}, {}, options)).makespan;
       makespan += m / kSeeds;
       to_bound += m / bounds[i] / kSeeds;
       worst = std::max(worst, m / bounds[i]);
+      to_fleet += m / fleet_bounds[i] / kSeeds;
+      worst_fleet = std::max(worst_fleet, m / fleet_bounds[i]);
     }
   }
   state.counters["mean_makespan_s"] = makespan;
   state.counters["mean_to_bound"] = to_bound;
   state.counters["worst_to_bound"] = worst;
+  state.counters["mean_to_fleet_bound"] = to_fleet;
+  state.counters["worst_to_fleet_bound"] = worst_fleet;
 }
 
 // The anytime search over seeds 1-5 of the same instances (docs/CCS.md, "The improved
@@ -346,12 +354,23 @@ BENCHMARK(BM_ImprovedEvaluations)->Args({100, 10})->Args({1000, 100})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The lower bound's own cost (lower_bound.h): the path forest's 100 subgradient steps.
+// /T/A/F: F = 1 with the fleet's arrival headings (LowerBoundOptions::fleet_arrivals, for
+// DubinsCostModel's plans). Counters: the bound and its turning forest.
 void BM_LowerBound(benchmark::State& state) {
   const Problem p = random_problem(static_cast<int>(state.range(1)),
                                    static_cast<int>(state.range(0)), 11);
-  for (auto _ : state) benchmark::DoNotOptimize(makespan_lower_bound(p));
+  const LowerBoundOptions options{.fleet_arrivals = state.range(2) != 0};
+  LowerBoundParts parts;
+  for (auto _ : state) {
+    parts = makespan_lower_bound_parts(p, options);
+    benchmark::DoNotOptimize(parts);
+  }
+  state.counters["bound_s"] = parts.makespan();
+  state.counters["bound_turning_s"] = parts.turning_forest;
 }
-BENCHMARK(BM_LowerBound)->Args({100, 10})->Args({1000, 100})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_LowerBound)
+    ->Args({100, 10, 0})->Args({100, 10, 1})->Args({1000, 100, 0})->Args({1000, 100, 1})
+    ->Unit(benchmark::kMillisecond);
 
 // The improved allocator on the mixed workload (mixed_workload.h; docs/CCS.md, "A mixed
 // workload"): /T/A/M/MS over seeds 1-5, mix M = 0 visit points only, 1 two points to a

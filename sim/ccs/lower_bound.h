@@ -34,6 +34,11 @@
 //     penalties; a route's last point turns for nothing, so its penalty is floored at its
 //     largest end term. A first leg: the more of its start's half plus the point's end, and
 //     the Dubins path less that floor.
+//   - with fleet_arrivals (plans DubinsCostModel flies, and no others): the turning forest
+//     with that model's arrival headings: a leg longer than 2 turn radii into a visit point
+//     turns then flies straight, so its arrival bin is limited by its departure bin
+//     (fleet_arrival.h); each leg between nearest points priced at its cheaper orientation
+//     over the pairs of bins its ends can take, and a first leg at its exact arrival bin.
 // Legs between tasks are priced as straight lines (a flown path is never shorter), with
 // turns those into an entry or out of an exit as Dubins paths onto or from its heading; a
 // leg never joins two entries or two exits (no route does). The first leg of a route (from the

@@ -97,8 +97,10 @@ struct LowerBoundOptions {
   // such path over its departure bin's headings (fleet_arrival.h), for the legs from each
   // point to its fleet_arrival_neighbours nearest (8 give what 16 give at 100 x 10 and
   // 1,000 x 100, 4 0.1 % less; the rest as without the option). Off by default: callers
-  // that bound DubinsCostModel's plans turn it on. +1.7 % to the turning forest at
-  // 100 x 10, +0.8 % at 1,000 x 100, for ~7 x / ~3 x its CPU (docs/CCS.md).
+  // that bound DubinsCostModel's plans turn it on. +1.8 % to the turning forest at
+  // 100 x 10, +0.8 % at 1,000 x 100, for ~6 x / ~2 x the bound's CPU (docs/CCS.md), and
+  // ~28 N x turn_neighbours x turn_headings bytes more (56 MB at 2,000 points); with at
+  // most 4,096 heading bins (more: as without the option).
   bool fleet_arrivals = false;
   int fleet_arrival_neighbours = 8;
 };

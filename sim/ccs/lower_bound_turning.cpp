@@ -231,7 +231,8 @@ double turning_forest(Graph g, const Problem& problem, double radius, const Lowe
   g.legs.resize(base.size());
   // With the fleet's arrivals (lower_bound_arrivals.cpp): the limits, and the bins the
   // legs take at their ends.
-  const bool fleet = options.fleet_arrivals;
+  // (The bins are kept as 16-bit numbers there: up to 4,096 bins, else without the option.)
+  const bool fleet = options.fleet_arrivals && t.bins <= 4096;
   FleetArrivals arrivals;
   std::vector<std::int16_t> bin_at;
   std::vector<int> first_bin;

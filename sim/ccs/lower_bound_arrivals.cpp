@@ -18,11 +18,15 @@
 //   largest turn radius) and v a visit point, its departure bin at u and arrival bin at v
 //   are a pair fleet_arrival_possible allows (fleet_arrival.cpp; the bins widened by 1e-9
 //   for the headings' rounding), and the leg flies at least d + row_uv(k_u) + row_vu(m_v)
-//   (the bisector halves, as without the option). So its price
-//     min over the allowed pairs (k, m) of row_uv(k) + lambda_u(k) + row_vu(m) + lambda_v(m)
-//   is at most its metres (less the straight d) plus lambda at its two ends' bins; without
-//   the limit (d <= 2 R, or v a one-point line) the pairs are all pairs. The tree prices
-//   the leg {u, v} at the least of its two orientations, at most the one flown. A first
+//   (the bisector halves, as without the option) and at least fleet_leg_least over bin
+//   k_u (the least such path over its headings, with the least radius: a larger one's
+//   paths are paths of it). So its price
+//     min over the allowed pairs (k, m) of max(least_uv(k), d + row_uv(k) + row_vu(m))
+//                                          + lambda_u(k) + lambda_v(m)
+//   is at most its metres plus lambda at its two ends' bins; without the limit (d <= 2 R,
+//   u or v a one-point line, or beyond the fleet_arrival_neighbours nearest: then both
+//   ways) the pairs are all pairs and the max its second term. The tree prices the leg
+//   {u, v} at the least of its two orientations, at most the one flown. A first
 //   leg to a visit point arrives with exactly the heading of dubins_to_point from the
 //   agent's pose with its radius (the bins within 1e-9 of it): it flies the Dubins length
 //   D, so D + lambda_j at those bins is a price too, and the more of it and the other

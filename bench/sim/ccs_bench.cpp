@@ -16,6 +16,7 @@
 #include "sim/ccs/exact.h"
 #include "sim/ccs/exact_dubins.h"
 #include "sim/ccs/fleet_optimum.h"
+#include "sim/ccs/giant_route.h"
 #include "sim/ccs/greedy.h"
 #include "sim/ccs/local_search.h"
 #include "sim/ccs/lower_bound.h"
@@ -247,26 +248,40 @@ BENCHMARK(BM_ImprovedSeeds)
     ->Args({1000, 100, 1000, 0})->Args({1000, 100, 1000, 1})->Args({1000, 100, 1000, 2})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// The starts of the search (LocalSearchOptions::construction; docs/CCS.md, "A partition
-// construction"): /T/A/MS/C, C = 0 greedy, 1 partition, 2 better of both (the default),
-// with MS milliseconds of CPU (0: best_allocate's evaluation budget, no clock). Counters:
-// the start's makespan (start_s: the construction alone) and the search's.
-void BM_ConstructionScale(benchmark::State& state) {
+// The start of a benchmark argument (LocalSearchOptions::construction): 0 the greedy, 1
+// the partition, 2 the better of both, 3 the giant route, 4 the best of all three.
+LocalSearchOptions::Construction construction_of(std::int64_t c) {
   using Construction = LocalSearchOptions::Construction;
+  switch (c) {
+    case 1: return Construction::Partition;
+    case 2: return Construction::Better;
+    case 3: return Construction::GiantRoute;
+    case 4: return Construction::Best;
+    default: return Construction::Greedy;
+  }
+}
+
+// The anytime search's options: `ms` milliseconds of CPU, evaluations and kicks unbounded
+// (0: the defaults, best_allocate's evaluation budget, no clock).
+void cpu_budget(LocalSearchOptions& options, std::int64_t ms) {
+  if (ms <= 0) return;
+  options.time_budget_seconds = static_cast<double>(ms) / 1000;
+  options.max_evaluations = std::int64_t{1} << 60;
+  options.kicks = 1'000'000'000;
+  options.time_budget_cpu = true;
+}
+
+// The starts of the search (LocalSearchOptions::construction; docs/CCS.md, "A partition
+// construction", "A giant route construction"): /T/A/MS/C, C as construction_of, with MS
+// milliseconds of CPU (0: best_allocate's evaluation budget, no clock). Counters: the
+// start's makespan (start_s: the construction alone) and the search's.
+void BM_ConstructionScale(benchmark::State& state) {
   const Problem p = random_problem(static_cast<int>(state.range(1)),
                                    static_cast<int>(state.range(0)), 11);
   const DubinsCostModel model;
-  const Construction construction = state.range(3) == 0   ? Construction::Greedy
-                                    : state.range(3) == 1 ? Construction::Partition
-                                                          : Construction::Better;
   LocalSearchOptions options;
-  options.construction = construction;
-  if (state.range(2) > 0) {
-    options.time_budget_seconds = static_cast<double>(state.range(2)) / 1000;
-    options.max_evaluations = std::int64_t{1} << 60;
-    options.kicks = 1'000'000'000;
-    options.time_budget_cpu = true;
-  }
+  options.construction = construction_of(state.range(3));
+  cpu_budget(options, state.range(2));
   LocalSearchOptions start_only = options;
   start_only.max_evaluations = 0;
   start_only.time_budget_seconds = 0;
@@ -289,21 +304,25 @@ BENCHMARK(BM_ConstructionScale)
     ->Args({100, 10, 0, 0})->Args({100, 10, 0, 2})
     ->Args({1000, 100, 1000, 0})->Args({1000, 100, 1000, 1})->Args({1000, 100, 1000, 2})
     ->Args({1000, 100, 0, 0})->Args({1000, 100, 0, 2})
+    ->Args({100, 10, 50, 3})->Args({100, 10, 50, 4})->Args({100, 10, 0, 3})
+    ->Args({1000, 100, 1000, 3})->Args({1000, 100, 1000, 4})->Args({1000, 100, 0, 3})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// The same comparison over seeds 1-5 with the deterministic evaluation budget (the plans
-// do not depend on the machine): /T/A/C, the mean makespan and its ratio to the bound.
+// The same comparison over seeds 1-5: /T/A/C/MS, C as construction_of, MS milliseconds of
+// CPU per instance (0: the deterministic evaluation budget, so the plans do not depend on
+// the machine). Counters: the mean makespan and its ratio to the bound.
 void BM_ConstructionSeeds(benchmark::State& state) {
-  using Construction = LocalSearchOptions::Construction;
   LocalSearchOptions options;
-  options.construction = state.range(2) == 0   ? Construction::Greedy
-                         : state.range(2) == 1 ? Construction::Partition
-                                               : Construction::Better;
+  options.construction = construction_of(state.range(2));
+  cpu_budget(options, state.range(3));
   improve_over_seeds(state, options);
 }
 BENCHMARK(BM_ConstructionSeeds)
-    ->Args({100, 10, 0})->Args({100, 10, 1})->Args({100, 10, 2})
-    ->Args({1000, 100, 0})->Args({1000, 100, 1})->Args({1000, 100, 2})
+    ->Args({100, 10, 0, 0})->Args({100, 10, 1, 0})->Args({100, 10, 2, 0})
+    ->Args({1000, 100, 0, 0})->Args({1000, 100, 1, 0})->Args({1000, 100, 2, 0})
+    ->Args({100, 10, 3, 0})->Args({1000, 100, 3, 0})
+    ->Args({100, 10, 0, 50})->Args({100, 10, 3, 50})->Args({100, 10, 4, 50})
+    ->Args({1000, 100, 0, 1000})->Args({1000, 100, 3, 1000})->Args({1000, 100, 4, 1000})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The partition construction alone (construction.h), against the greedy on the same
@@ -324,6 +343,26 @@ void BM_PartitionConstruct(benchmark::State& state) {
   state.counters["evaluations"] = static_cast<double>(evaluations);
 }
 BENCHMARK(BM_PartitionConstruct)->Args({100, 10})->Args({1000, 100})
+    ->Unit(benchmark::kMillisecond);
+
+// The giant route construction alone (giant_route.h), against the greedy on the same
+// instance: its CPU, and the start's makespan (counters).
+void BM_GiantRouteConstruct(benchmark::State& state) {
+  const Problem p = random_problem(static_cast<int>(state.range(1)),
+                                   static_cast<int>(state.range(0)), 11);
+  const DubinsCostModel model;
+  std::int64_t evaluations = 0;
+  std::optional<TaskOrders> orders;
+  for (auto _ : state) {
+    evaluations = 0;
+    orders = giant_route_construct(p, model, {}, &evaluations);
+    benchmark::DoNotOptimize(orders);
+  }
+  state.counters["start_s"] = objective(cost_orders(p, model, *orders)).makespan;
+  state.counters["greedy_s"] = objective(greedy_allocate(p, model)).makespan;
+  state.counters["evaluations"] = static_cast<double>(evaluations);
+}
+BENCHMARK(BM_GiantRouteConstruct)->Args({100, 10})->Args({1000, 100})
     ->Unit(benchmark::kMillisecond);
 
 // The local search's work for a fixed 300,000 evaluations (the greedy included), once: for

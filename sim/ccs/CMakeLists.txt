@@ -7,7 +7,7 @@ csl_library(csl_sim_ccs
     problem.cpp cost_model.cpp plan.cpp greedy.cpp local_search.cpp replan.cpp route_dp.cpp
     exact.cpp network.cpp plan_consensus.cpp protocol_agent.cpp distributed.cpp task_updates.cpp
     dubins_cost_model.cpp exact_dubins.cpp fleet_optimum.cpp lower_bound.cpp turn_excess.cpp
-    construction.cpp ccs.cpp
+    construction.cpp giant_route.cpp ccs.cpp
     local_search_prepared_model.cpp local_search_state.cpp local_search_moves.cpp
     local_search_kicks.cpp local_search_ruin.cpp
   PUBLIC_DEPS csl_ir Eigen3::Eigen csl_sim_geometry)

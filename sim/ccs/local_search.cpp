@@ -10,6 +10,7 @@
 
 #include "sim/ccs/construction.h"
 #include "sim/ccs/fleet_optimum.h"
+#include "sim/ccs/giant_route.h"
 #include "sim/ccs/greedy.h"
 #include "sim/ccs/local_search_deadline.h"
 #include "sim/ccs/local_search_prepared_model.h"
@@ -63,28 +64,60 @@ Allocation improve_allocation(const Problem& problem, const CostModel& model,
 
 namespace {
 
-Allocation improved_allocate_with(const Problem& problem, const CostModel& model,
-                                  const TaskOrders& prefixes, const LocalSearchOptions& options,
-                                  const Deadline& deadline, LocalSearchStats* stats) {
+// The start options.construction asks for where a construction applies (nothing pinned,
+// above the size it asks for; construction.h, giant_route.h), the best of its candidates;
+// nothing for the greedy's start (with the prefixes pinned).
+std::optional<Allocation> constructed_start(const Problem& problem, const CostModel& model,
+                                            const TaskOrders& prefixes,
+                                            const LocalSearchOptions& options,
+                                            std::int64_t& evaluations) {
   using Construction = LocalSearchOptions::Construction;
   const bool nothing_pinned = std::all_of(prefixes.begin(), prefixes.end(),
                                           [](const std::vector<int>& p) { return p.empty(); });
-  const bool partition =
-      nothing_pinned && (options.construction == Construction::Partition ||
-                         (options.construction == Construction::Better &&
-                          static_cast<int>(problem.tasks.size()) > options.partition_above));
+  if (!nothing_pinned) return std::nullopt;
+  const int tasks = static_cast<int>(problem.tasks.size());
+  const Construction construction = options.construction;
+  const bool large = tasks > options.partition_above;
+  const bool partition = construction == Construction::Partition ||
+                         ((construction == Construction::Better ||
+                           construction == Construction::Best) && large);
+  const bool giant = construction == Construction::GiantRoute ||
+                     (construction == Construction::Best && large);
+  if (!partition && !giant) return std::nullopt;
+  std::vector<Allocation> starts;  // the first of equal ones is kept: the greedy's first
+  if (construction == Construction::Better || construction == Construction::Best) {
+    starts.push_back(greedy_allocate(problem, model));
+  }
   if (partition) {
-    LocalSearchStats local;
-    LocalSearchStats& s = stats ? *stats : local;
-    if (const std::optional<TaskOrders> orders =
-            partition_construct(problem, model, {}, &s.evaluations)) {
-      Allocation start = cost_orders(problem, model, *orders);
-      if (options.construction == Construction::Better) {
-        Allocation greedy = greedy_allocate(problem, model);
-        if (!better(objective(start), objective(greedy))) start = std::move(greedy);
-      }
-      return improve_until(problem, model, start, {}, options, deadline, &s);
+    if (std::optional<TaskOrders> orders = partition_construct(problem, model, {}, &evaluations)) {
+      starts.push_back(cost_orders(problem, model, *orders));
     }
+  }
+  if (giant) {
+    if (std::optional<TaskOrders> orders =
+            giant_route_construct(problem, model, {}, &evaluations)) {
+      starts.push_back(cost_orders(problem, model, *orders));
+    }
+  }
+  const bool with_greedy =
+      construction == Construction::Better || construction == Construction::Best;
+  if (starts.size() == (with_greedy ? 1u : 0u)) return std::nullopt;  // not all visit points
+  std::size_t best = 0;
+  for (std::size_t k = 1; k < starts.size(); ++k) {
+    if (better(objective(starts[k]), objective(starts[best]))) best = k;
+  }
+  return std::move(starts[best]);
+}
+
+Allocation improved_allocate_with(const Problem& problem, const CostModel& model,
+                                  const TaskOrders& prefixes, const LocalSearchOptions& options,
+                                  const Deadline& deadline, LocalSearchStats* stats) {
+  // The construction's evaluations count in the search's budget.
+  LocalSearchStats local;
+  LocalSearchStats& s = stats ? *stats : local;
+  if (std::optional<Allocation> start =
+          constructed_start(problem, model, prefixes, options, s.evaluations)) {
+    return improve_until(problem, model, *start, {}, options, deadline, &s);
   }
   const Allocation greedy = greedy_allocate(problem, model, prefixes);
   // The pinned steps are the prefix tasks the greedy kept (valid, not duplicated).
@@ -97,7 +130,7 @@ Allocation improved_allocate_with(const Problem& problem, const CostModel& model
     }
     pinned[a] = k;
   }
-  return improve_until(problem, model, greedy, pinned, options, deadline, stats);
+  return improve_until(problem, model, greedy, pinned, options, deadline, &s);
 }
 
 }  // namespace

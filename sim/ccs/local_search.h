@@ -66,14 +66,16 @@ struct LocalSearchOptions {
   // Count the budget in this thread's CPU time instead of the wall clock: for measuring
   // the search on a shared machine (the wall clock is what a cycle has).
   bool time_budget_cpu = false;
-  // improved_allocate's start (docs/CCS.md, "A partition construction"): Greedy (the
-  // default), the multi-step greedy; Partition, construction.h's cluster-first
-  // route-second where it applies (every task a visit point, no prefixes; else the
-  // greedy); Better: above partition_above tasks, both, and the search starts from the
-  // better of the two (at or below it, the greedy alone). Greedy is the default because
-  // the searches from the partition were not consistently better at 100 x 10 and
-  // 1,000 x 100 (measured there).
-  enum class Construction { Greedy, Partition, Better };
+  // improved_allocate's start (docs/CCS.md, "A partition construction" and "A giant route
+  // construction"), where a construction applies (every task a visit point, no prefixes;
+  // else the greedy): Greedy (the default), the multi-step greedy; Partition,
+  // construction.h's cluster-first route-second; Better: above partition_above tasks,
+  // both, and the search starts from the better of the two (at or below it, the greedy
+  // alone); GiantRoute, giant_route.h's route-first cluster-second; Best: above
+  // partition_above tasks, the best of the greedy, the partition and the giant route.
+  // Greedy is the default because the searches from the partition were not consistently
+  // better at 100 x 10 and 1,000 x 100 (measured there).
+  enum class Construction { Greedy, Partition, Better, GiantRoute, Best };
   Construction construction = Construction::Greedy;
   int partition_above = 40;
   // The kick (docs/CCS.md, "The improved allocator at scale"): Moves (the default), the

@@ -3,6 +3,6 @@ set(sim_ccs_tests greedy_test.cpp replan_test.cpp distributed_test.cpp exact_tes
     protocol_agent_timeout_test.cpp)
 if(TARGET csl_sim_geometry)
   list(APPEND sim_ccs_tests dubins_test.cpp ccs_test.cpp local_search_test.cpp scale_test.cpp
-       construction_test.cpp local_search_kicks_test.cpp lower_bound_turns_test.cpp)
+       construction_test.cpp giant_route_test.cpp local_search_kicks_test.cpp lower_bound_turns_test.cpp)
 endif()
 csl_test(sim_ccs_tests SOURCES ${sim_ccs_tests} DEPS csl_sim_ccs rapidcheck rapidcheck_gtest)

@@ -9,13 +9,14 @@
 #   BM_LowerBound/T/A          the bound's own cost
 #   BM_MixedScale/T/A/M/MS     the mixed workload (bench/sim/mixed_workload.h: visit points,
 #                              lines, sweeps; mix M = 0..3), seeds 1-5, MS ms of CPU each
-#   BM_ConstructionScale, BM_ConstructionSeeds, BM_PartitionConstruct
-#                              the partition construction against the greedy start
+#   BM_ConstructionScale, BM_ConstructionSeeds, BM_PartitionConstruct, BM_GiantRouteConstruct
+#                              the partition and giant route constructions against the
+#                              greedy start
 #   BM_LongSearchReference     the visit-point search for 30 s / 60 s of CPU: the best plans found
 #   BM_MixedLongSearch         the mixes with areas at 100 x 10, 5 s of CPU per instance
 # LONG=0 skips the references (140 s of CPU; minutes of wall clock on a loaded machine);
 # MIXED=0 skips the mixed workload (~1 minute of CPU); CONSTRUCTION=0 the construction
-# rows (~1 minute). BUILD=dir (default build). Prints the benchmark's tables (counters:
+# rows (~2 minutes). BUILD=dir (default build). Prints the benchmark's tables (counters:
 # makespan_s, lower_bound_s and its parts, to_bound, mean_to_bound, worst_to_bound, ...)
 # and the load average, which wall-clock times depend on (the budgets that matter are CPU).
 set -euo pipefail
@@ -26,7 +27,7 @@ echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 "$BENCH" --benchmark_filter='BM_ImprovedScale/|BM_LowerBound'
 if [ "${MIXED:-1}" != 0 ]; then "$BENCH" --benchmark_filter='BM_MixedScale'; fi
 if [ "${CONSTRUCTION:-1}" != 0 ]; then
-  "$BENCH" --benchmark_filter='BM_ConstructionScale|BM_ConstructionSeeds|BM_PartitionConstruct'
+  "$BENCH" --benchmark_filter='BM_ConstructionScale|BM_ConstructionSeeds|BM_PartitionConstruct|BM_GiantRouteConstruct'
 fi
 if [ "${LONG:-1}" != 0 ]; then "$BENCH" --benchmark_filter='BM_LongSearchReference|BM_MixedLongSearch'; fi
 echo "load average after: $(cut -d' ' -f1-3 /proc/loadavg)"

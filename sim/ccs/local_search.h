@@ -1,6 +1,7 @@
 #pragma once
 // An improved allocator: the multi-step greedy (greedy.h; optionally the partition
-// construction of construction.h, LocalSearchOptions::construction) followed by a local search on
+// construction of construction.h or the giant route of giant_route.h,
+// LocalSearchOptions::construction) followed by a local search on
 // the same objective (plan.h: minimise the makespan, then the total cost), costed by the
 // same CostModel, so with DubinsCostModel it improves what the vehicles actually fly.
 //
@@ -73,8 +74,9 @@ struct LocalSearchOptions {
   // both, and the search starts from the better of the two (at or below it, the greedy
   // alone); GiantRoute, giant_route.h's route-first cluster-second; Best: above
   // partition_above tasks, the best of the greedy, the partition and the giant route.
-  // Greedy is the default because the searches from the partition were not consistently
-  // better at 100 x 10 and 1,000 x 100 (measured there).
+  // Greedy is the default because the searches from the partition and from the giant
+  // route were not better on the mean over 5 instances at 100 x 10 and 1,000 x 100
+  // (measured there).
   enum class Construction { Greedy, Partition, Better, GiantRoute, Best };
   Construction construction = Construction::Greedy;
   int partition_above = 40;

@@ -3,9 +3,11 @@
 // construction"): route first, cluster second, the counterpart of construction.h's
 // cluster-first start.
 //
-//  1. Route. One closed tour through every visit point (giant_tour): nearest neighbour
-//     from the first task, then 2-opt with neighbour lists, priced on straight lines plus
-//     turn_weight x the turn radius x the heading change at every corner, so that it
+//  1. Route. One closed tour through every visit point (giant_tour; with
+//     through_vehicles, through the vehicles' positions too, dropped after, so that the
+//     route passes every vehicle): nearest neighbour from the first point, then 2-opt
+//     with neighbour lists, priced on straight lines plus turn_weight x the turn radius
+//     x the heading change at every corner, so that it
 //     prefers straight-ish chains (with points ~300 m apart and a 150 m turn radius, a
 //     zigzag costs Dubins loops). A 2-opt move reverses a run, which keeps the corners
 //     inside it: only the four corners at its two ends change, so a move is priced in O(1).
@@ -16,12 +18,18 @@
 //     vehicle's pose plus the model's cost of flying it (the legs of the whole path flown
 //     once each way, so the first leg's heading is the path's, not the approach's), over
 //     the vehicle's speed. The least makespan is searched by bisection on a time T with a
-//     greedy feasibility check (below); the best split over the openings and the two rules
-//     is kept.
+//     greedy feasibility check (giant_route.cpp); of the openings and the check's two
+//     rules, the split whose plans cost least as flown (cost_orders) is kept.
+//
+// Measured (docs/CCS.md, "A giant route construction"): a better start than the greedy at
+// 100 x 10 (557 s against 617 s), a worse one at 1,000 x 100 (466 s against 340 s: the
+// route flown in Dubins is 2.9 times its straight length, and the vehicles lie unevenly
+// along it); the search from it is worse on the mean over 5 instances at both sizes
+// (0.3-1.1 % and 1.0-2.3 %), so it is not the default.
 //
 // Deterministic (no clock, no random numbers). Only for batches whose tasks are all visit
-// points and with no prefixes (nothing pinned): otherwise it returns nothing, and the
-// caller uses the greedy.
+// points (otherwise it returns nothing) and with no prefixes (nothing pinned: the caller,
+// improved_allocate, checks); else the caller uses the greedy.
 #include <cstdint>
 #include <optional>
 #include <vector>

@@ -153,7 +153,7 @@ struct Piece {
 // T lies earliest: earliest deadline first, which is exact for matching points to
 // intervals, and keeps the vehicles that can serve later points) or the one that reaches
 // farthest, and lets it take the longest piece it can. Neither rule is exact, so both run
-// and the bisection keeps the least T either passes.
+// and the split with the least estimated makespan either finds is kept.
 class SplitCheck {
  public:
   SplitCheck(const Problem& problem, const SplitCosts& costs)

@@ -18,8 +18,13 @@
 //     vehicle's pose plus the model's cost of flying it (the legs of the whole path flown
 //     once each way, so the first leg's heading is the path's, not the approach's), over
 //     the vehicle's speed. The least makespan is searched by bisection on a time T with a
-//     greedy feasibility check (giant_route.cpp); of the openings and the check's two
-//     rules, the split whose plans cost least as flown (cost_orders) is kept.
+//     greedy feasibility check with two rules (giant_route.cpp), the better by the
+//     estimate kept per opening; of the openings, the split whose plans cost least as
+//     flown (cost_orders) is kept.
+//
+// Work: O(n^2) for the tour's nearest neighbour and neighbour lists (n points), A x n cost
+// evaluations and doubles for the approaches (A vehicles), and per opening and bisection
+// step a sweep of O(A) candidates per piece, each scanning the points its budget reaches.
 //
 // Measured (docs/CCS.md, "A giant route construction"): a better start than the greedy at
 // 100 x 10 (557 s against 617 s), a worse one at 1,000 x 100 (466 s against 340 s: the

@@ -334,9 +334,10 @@ BENCHMARK(BM_ConstructionSeeds)
     ->Args({1000, 100, 0, 1000})->Args({1000, 100, 3, 1000})->Args({1000, 100, 4, 1000})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
-// The partition construction alone (construction.h), against the greedy on the same
-// instance: its CPU, and the start's makespan (counters).
-void BM_PartitionConstruct(benchmark::State& state) {
+// A construction alone, against the greedy on the same instance (seed 11): its CPU, and
+// the start's makespan (counters).
+template <typename Construct>
+void construction_alone(benchmark::State& state, Construct construct) {
   const Problem p = random_problem(static_cast<int>(state.range(1)),
                                    static_cast<int>(state.range(0)), 11);
   const DubinsCostModel model;
@@ -344,32 +345,28 @@ void BM_PartitionConstruct(benchmark::State& state) {
   std::optional<TaskOrders> orders;
   for (auto _ : state) {
     evaluations = 0;
-    orders = partition_construct(p, model, {}, &evaluations);
+    orders = construct(p, model, &evaluations);
     benchmark::DoNotOptimize(orders);
   }
   state.counters["start_s"] = objective(cost_orders(p, model, *orders)).makespan;
   state.counters["greedy_s"] = objective(greedy_allocate(p, model)).makespan;
   state.counters["evaluations"] = static_cast<double>(evaluations);
 }
+
+// The partition construction (construction.h).
+void BM_PartitionConstruct(benchmark::State& state) {
+  construction_alone(state, [](const Problem& p, const CostModel& m, std::int64_t* e) {
+    return partition_construct(p, m, {}, e);
+  });
+}
 BENCHMARK(BM_PartitionConstruct)->Args({100, 10})->Args({1000, 100})
     ->Unit(benchmark::kMillisecond);
 
-// The giant route construction alone (giant_route.h), against the greedy on the same
-// instance: its CPU, and the start's makespan (counters).
+// The giant route construction (giant_route.h).
 void BM_GiantRouteConstruct(benchmark::State& state) {
-  const Problem p = random_problem(static_cast<int>(state.range(1)),
-                                   static_cast<int>(state.range(0)), 11);
-  const DubinsCostModel model;
-  std::int64_t evaluations = 0;
-  std::optional<TaskOrders> orders;
-  for (auto _ : state) {
-    evaluations = 0;
-    orders = giant_route_construct(p, model, {}, &evaluations);
-    benchmark::DoNotOptimize(orders);
-  }
-  state.counters["start_s"] = objective(cost_orders(p, model, *orders)).makespan;
-  state.counters["greedy_s"] = objective(greedy_allocate(p, model)).makespan;
-  state.counters["evaluations"] = static_cast<double>(evaluations);
+  construction_alone(state, [](const Problem& p, const CostModel& m, std::int64_t* e) {
+    return giant_route_construct(p, m, {}, e);
+  });
 }
 BENCHMARK(BM_GiantRouteConstruct)->Args({100, 10})->Args({1000, 100})
     ->Unit(benchmark::kMillisecond);

@@ -6,6 +6,7 @@
 #include <algorithm>
 
 #include "instances.h"
+#include "task_orders_check.h"
 #include "sim/ccs/construction.h"
 #include "sim/ccs/dubins_cost_model.h"
 #include "sim/ccs/greedy.h"
@@ -14,23 +15,10 @@
 namespace csl::ccs {
 namespace {
 
+using testing::expect_every_task_once;
 using testing::random_problem;
 using testing::visit;
 using Construction = LocalSearchOptions::Construction;
-
-// Every task in exactly one order, every order of an agent of the problem.
-void expect_every_task_once(const Problem& p, const TaskOrders& orders) {
-  ASSERT_EQ(orders.size(), p.agents.size());
-  std::vector<int> seen(p.tasks.size(), 0);
-  for (const std::vector<int>& order : orders) {
-    for (int t : order) {
-      ASSERT_GE(t, 0);
-      ASSERT_LT(t, static_cast<int>(p.tasks.size()));
-      ++seen[t];
-    }
-  }
-  for (std::size_t t = 0; t < seen.size(); ++t) EXPECT_EQ(seen[t], 1) << "task " << t;
-}
 
 TEST(PartitionConstruction, GivesEveryTaskToExactlyOneVehicle) {
   const DubinsCostModel model;
@@ -119,20 +107,25 @@ TEST(ImprovedAllocateConstruction, PartitionIsAValidCompleteAllocation) {
 }
 
 TEST(ImprovedAllocateConstruction, KeepsThePrefixesWithTheGreedyStart) {
-  // With something pinned the partition does not apply: the greedy's start, as before.
+  // With something pinned no construction applies (the partition, the giant route of
+  // giant_route.h, the best of them): the greedy's start, as before.
   const DubinsCostModel model;
   const Problem p = random_problem(5, 50, 11);
   TaskOrders prefixes(p.agents.size());
   prefixes[2] = {7};
-  LocalSearchOptions partition;
-  partition.max_evaluations = 20'000;
-  partition.construction = Construction::Partition;
-  LocalSearchOptions greedy = partition;
+  LocalSearchOptions greedy;
+  greedy.max_evaluations = 20'000;
   greedy.construction = Construction::Greedy;
-  const Allocation a = improved_allocate(p, model, prefixes, partition);
-  ASSERT_FALSE(a.plans[2].steps.empty());
-  EXPECT_EQ(a.plans[2].steps.front().task, 7);
-  EXPECT_EQ(task_orders(a), task_orders(improved_allocate(p, model, prefixes, greedy)));
+  const TaskOrders from_greedy = task_orders(improved_allocate(p, model, prefixes, greedy));
+  for (const Construction c : {Construction::Partition, Construction::Better,
+                               Construction::GiantRoute, Construction::Best}) {
+    LocalSearchOptions constructed = greedy;
+    constructed.construction = c;
+    const Allocation a = improved_allocate(p, model, prefixes, constructed);
+    ASSERT_FALSE(a.plans[2].steps.empty());
+    EXPECT_EQ(a.plans[2].steps.front().task, 7);
+    EXPECT_EQ(task_orders(a), from_greedy) << "construction " << static_cast<int>(c);
+  }
 }
 
 }  // namespace

@@ -8,6 +8,7 @@
 #include <numeric>
 
 #include "instances.h"
+#include "task_orders_check.h"
 #include "sim/ccs/dubins_cost_model.h"
 #include "sim/ccs/giant_route.h"
 #include "sim/ccs/greedy.h"
@@ -16,23 +17,10 @@
 namespace csl::ccs {
 namespace {
 
+using testing::expect_every_task_once;
 using testing::random_problem;
 using testing::visit;
 using Construction = LocalSearchOptions::Construction;
-
-// Every task in exactly one order, every order of an agent of the problem.
-void expect_every_task_once(const Problem& p, const TaskOrders& orders) {
-  ASSERT_EQ(orders.size(), p.agents.size());
-  std::vector<int> seen(p.tasks.size(), 0);
-  for (const std::vector<int>& order : orders) {
-    for (int t : order) {
-      ASSERT_GE(t, 0);
-      ASSERT_LT(t, static_cast<int>(p.tasks.size()));
-      ++seen[t];
-    }
-  }
-  for (std::size_t t = 0; t < seen.size(); ++t) EXPECT_EQ(seen[t], 1) << "task " << t;
-}
 
 // Ten points 200 m apart on the x axis, a vehicle 400 m beyond each end facing the line.
 Problem line_between_two_vehicles() {
@@ -161,23 +149,6 @@ TEST(ImprovedAllocateGiantRoute, BestIsNoWorseThanTheGreedyOrTheGiantRouteStart)
   EXPECT_LE(best, objective(greedy_allocate(p, model)).makespan * (1 + kObjectiveEpsilon));
   EXPECT_LE(best, objective(cost_orders(p, model, *giant_route_construct(p, model))).makespan *
                       (1 + kObjectiveEpsilon));
-}
-
-TEST(ImprovedAllocateGiantRoute, KeepsThePrefixesWithTheGreedyStart) {
-  // With something pinned the giant route does not apply: the greedy's start, as before.
-  const DubinsCostModel model;
-  const Problem p = random_problem(5, 50, 11);
-  TaskOrders prefixes(p.agents.size());
-  prefixes[2] = {7};
-  LocalSearchOptions giant;
-  giant.max_evaluations = 20'000;
-  giant.construction = Construction::GiantRoute;
-  LocalSearchOptions greedy = giant;
-  greedy.construction = Construction::Greedy;
-  const Allocation a = improved_allocate(p, model, prefixes, giant);
-  ASSERT_FALSE(a.plans[2].steps.empty());
-  EXPECT_EQ(a.plans[2].steps.front().task, 7);
-  EXPECT_EQ(task_orders(a), task_orders(improved_allocate(p, model, prefixes, greedy)));
 }
 
 }  // namespace

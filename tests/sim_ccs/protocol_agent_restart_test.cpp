@@ -87,9 +87,7 @@ TEST_P(ProtocolAgentRestart, AProposerRestartedAfterProposingIsPlannedFromWhereI
 INSTANTIATE_TEST_SUITE_P(Drivers, ProtocolAgentRestart,
                          ::testing::Values(Driver::EveryRound, Driver::OnChange),
                          [](const ::testing::TestParamInfo<Driver>& param) {
-                           return std::string(param.param == Driver::EveryRound
-                                                  ? "SetTasksEveryRound"
-                                                  : "SetTasksOnChange");
+                           return testing::name(param.param);
                          });
 
 }  // namespace

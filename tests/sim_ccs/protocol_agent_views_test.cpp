@@ -144,11 +144,7 @@ INSTANTIATE_TEST_SUITE_P(
                       FleetSetup{AllocatorKind::Greedy, Driver::OnChange},
                       FleetSetup{AllocatorKind::Improved, Driver::EveryRound},
                       FleetSetup{AllocatorKind::Improved, Driver::OnChange}),
-    [](const ::testing::TestParamInfo<FleetSetup>& param) {
-      return std::string(param.param.allocator == AllocatorKind::Greedy ? "Greedy"
-                                                                        : "PlanConsensus") +
-             (param.param.driver == Driver::EveryRound ? "SetTasksEveryRound" : "SetTasksOnChange");
-    });
+    [](const ::testing::TestParamInfo<FleetSetup>& param) { return testing::name(param.param); });
 
 }  // namespace
 }  // namespace csl::ccs

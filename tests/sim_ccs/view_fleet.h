@@ -8,6 +8,7 @@
 #include <map>
 #include <memory>
 #include <optional>
+#include <ostream>
 #include <random>
 #include <set>
 #include <string>
@@ -26,6 +27,17 @@ struct FleetSetup {
   AllocatorKind allocator;
   Driver driver;
 };
+
+// The parameters' names, in the test names and in gtest's messages.
+inline std::string name(Driver driver) {
+  return driver == Driver::EveryRound ? "SetTasksEveryRound" : "SetTasksOnChange";
+}
+inline std::string name(const FleetSetup& setup) {
+  return (setup.allocator == AllocatorKind::Greedy ? "Greedy" : "PlanConsensus") +
+         name(setup.driver);
+}
+inline void PrintTo(Driver driver, std::ostream* out) { *out << name(driver); }
+inline void PrintTo(const FleetSetup& setup, std::ostream* out) { *out << name(setup); }
 
 constexpr double kRoundSeconds = 0.25;
 constexpr double kTimeoutSeconds = 5;  // 20 rounds

@@ -4,42 +4,52 @@
 #include <cmath>
 #include <numbers>
 
-// Why (r: the turn radius, d: the distance from p to q, d > 2 r):
-//   The shortest path with free final heading from (p, theta) to q is a turn then a
-//   straight (CS) when q lies outside both turning circles (Bui, Soueres, Boissonnat and
-//   Laumond 1994, the result sim/geometry/dubins_point.cpp builds on; the two-turn paths
-//   are shorter only inside a circle), and q is: each centre is r from p, so at least
-//   d - r > r from q. The turn is an arc of angle alpha (0 <= alpha < 2 pi) from p to its
-//   tangent point t, |p t| = 2 r |sin(alpha / 2)| (a chord of the circle), and the path
-//   arrives along the straight t -> q (of positive length: |q - centre| > r), so its
-//   arrival heading psi is the direction of q - t. The heading turns by +alpha (left) or
-//   -alpha (right): psi - theta = +-alpha (mod 2 pi). Offsets from the chord c (the
-//   direction of q - p): phi = theta - c, delta = psi - c, so delta - phi = +-alpha and
-//   |p t| = 2 r |sin((delta - phi) / 2)| either way.
-//   In the triangle p t q the angle at q is |delta| (mod 2 pi, taken in [0, pi]: the angle
-//   between q - p and q - t), opposite the side p t, and the side opposite t is p q, so by
-//   the law of sines sin |delta| = |p t| sin(angle at t) / d <= |p t| / d; as
-//   |p t| <= 2 r < d, the angle at q is smaller than the one at t, so below pi / 2. Hence
-//     |delta| < pi / 2 and sin |delta| <= (2 r / d) |sin((delta - phi) / 2)|.
-//   For ranges of phi and delta the test relaxes the pair: the least sin |delta| over the
-//   arrival range (clipped to |delta| < pi / 2) against the largest |sin(x / 2)| over
-//   x = delta - phi in [arrival_low - departure_high, arrival_high - departure_low]
-//   (|sin(x / 2)| peaks at x = pi mod 2 pi; away from the peaks its largest is at an end of
-//   the range). A pair that satisfies the condition passes the relaxed test, so false
-//   means no path. The bound grows with r, so a smaller radius passes too (and d > 2 r
-//   holds for it).
+// Why (r: a turn radius, d: the distance from p to q, phi and delta: the departure and
+// arrival headings' offsets off the chord c, the direction of q - p; u(a) = (cos a, sin a),
+// n(a) = (sin a, -cos a) the right normal):
+//   Turns then straight. The turning circles of (p, theta) have their centres r from p
+//   across theta, so |q - centre|^2 = d^2 + r^2 -+ 2 r d sin phi (right, left): q is
+//   outside both iff |sin phi| < d / (2 r), always for d > 2 r, and for every r <= R if
+//   for R. fleet_departure_turns_then_straight checks it over the whole range: the largest
+//   |sin phi| there is 1 if the range holds a peak pi / 2 + n pi, else at one of its ends
+//   (|sin| is monotone between a zero and a peak), with a margin of 1e-6. Then the
+//   shortest path with free final heading is a turn then a straight (CS: Bui, Soueres,
+//   Boissonnat and Laumond 1994, the result sim/geometry/dubins_point.cpp builds on; the
+//   two-turn paths are shorter only inside a circle), of whatever length (a turn of up to
+//   2 pi, a straight S >= 0 however short), and so is what dubins_to_point returns.
+//   The arrival, exactly. Turning left the centre is o = p - r n(theta), the vehicle
+//   leaves the circle at t = o + r n(psi) along psi (the arrival heading) and flies S to
+//   q: q - p = r (n(psi) - n(theta)) + S u(psi). Projected on n(psi) and u(psi), with
+//   q - p = d u(c), n(theta).n(psi) = cos(psi - theta), n(theta).u(psi) = -sin(psi - theta)
+//   and x = delta - phi = psi - theta:
+//     left:  d sin delta =  r (1 - cos x),  S = d cos delta - r sin x >= 0;
+//     right: d sin delta = -r (1 - cos x),  S = d cos delta + r sin x >= 0
+//   (turning right o = p + r n(theta), t = o - r n(psi)). No step needs d > 2 r, the
+//   turn's size or |delta| < pi / 2 (a short leg may turn more than pi and arrive more
+//   than pi / 2 off the chord); only the path being CS. fleet_arrival_possible relaxes the
+//   pair: over ranges of phi and delta, x is in [arrival_low - departure_high,
+//   arrival_high - departure_low] (a representative of it: only sin x and cos x appear),
+//   r in [least, largest] (each side linear in r: its extremes at the ends), and each
+//   function's exact range over its interval (sin: 1 where it holds a peak pi / 2 + 2 pi n,
+//   else at an end; likewise its least, cos and 1 - cos); a side is possible only if its
+//   two sides' ranges meet and S's largest is >= 0 (a tolerance of 1e-9 (d + r) for
+//   rounding). A flown pair passes, so false means no path with a radius in the range.
+//   (It implies the former law-of-sines limit |sin delta| <= (2 r / d) |sin(x / 2)|.)
 //   fleet_leg_least: the same path's length, over a range of departure headings. Put the
 //   chord along +x; the right turn's path (centre o = p + r (sin theta, -cos theta)) leaves
 //   its circle at t along psi, q - o = S u(psi) + r (sin psi, -cos psi) (t - o is across psi),
 //   and turns alpha = theta - psi (mod 2 pi), L_R = r alpha + S. Differentiating q - o in
 //   theta (do / dtheta = r u(theta), q fixed) and projecting on u(psi) and its normal gives
 //   S' - r psi' = -r cos(alpha) and S psi' = -r sin(alpha), so L_R' = r (1 - psi') + S' =
-//   r (1 - cos alpha) >= 0: L_R grows with phi = theta - c on (0, 2 pi) (alpha wraps only
-//   at phi = 0, heading at q along the tangent from p), and by symmetry L_L falls. The
-//   shortest path with free final heading is the shorter of the two (CS, above), so over
-//   [phi_low, phi_high] inside (0, 2 pi) its least is min(L_R(phi_low), L_L(phi_high)), and
-//   d (the straight) when the range holds 0. A path with a larger radius is a path with
-//   this one's, so the least bounds every vehicle with a radius at least this.
+//   r (1 - cos alpha) >= 0 wherever q is outside the circle (S > 0): L_R grows with
+//   phi = theta - c on any range of (0, 2 pi) where it is (alpha wraps only at phi = 0,
+//   heading at q), and by symmetry L_L falls. Where the range passes
+//   fleet_departure_turns_then_straight (every leg of d > 2 r; a short leg near the chord
+//   or its reverse) the shortest path with free final heading is the shorter of the two
+//   (CS, above), so over [phi_low, phi_high] inside (0, 2 pi) its least is
+//   min(L_R(phi_low), L_L(phi_high)), and d (the straight) when the range holds 0. A path
+//   with a larger radius is a path with this one's, so the least bounds every vehicle
+//   with a radius at least this.
 
 namespace csl::ccs {
 namespace {
@@ -47,8 +57,13 @@ namespace {
 constexpr double kPi = std::numbers::pi;
 constexpr double kTwoPi = 2 * std::numbers::pi;
 
+// Whether [low, high] holds peak + 2 pi n for some n.
+bool holds(double low, double high, double peak) {
+  return peak + kTwoPi * std::ceil((low - peak) / kTwoPi) <= high;
+}
+
 // The length of the turn-then-straight path from (p = 0, heading theta) to q = (d, 0)
-// turning to `side` (+1 left, -1 right); q is outside the circle (d > 2 r).
+// turning to `side` (+1 left, -1 right); q is outside the circle.
 double turn_then_straight(double theta, double d, double r, int side) {
   // The circle's centre, and q from it.
   const double ox = -side * r * std::sin(theta), oy = side * r * std::cos(theta);
@@ -63,34 +78,61 @@ double turn_then_straight(double theta, double d, double r, int side) {
 
 }  // namespace
 
+bool fleet_departure_turns_then_straight(double departure_low, double departure_high, double distance,
+                                         double radius) {
+  if (!(distance > 0) || !(radius > 0)) return false;
+  const double largest = holds(departure_low, departure_high, kPi / 2) || holds(departure_low, departure_high, -kPi / 2)
+                             ? 1.0
+                             : std::max(std::abs(std::sin(departure_low)), std::abs(std::sin(departure_high)));
+  return 2 * radius * largest < distance * (1 - 1e-6);
+}
+
+ArrivalRange arrival_range(double arrival_low, double arrival_high) {
+  const double sl = std::sin(arrival_low), sh = std::sin(arrival_high);
+  return {holds(arrival_low, arrival_high, -kPi / 2) ? -1.0 : std::min(sl, sh),
+          holds(arrival_low, arrival_high, kPi / 2) ? 1.0 : std::max(sl, sh),
+          holds(arrival_low, arrival_high, 0) ? 1.0 : std::max(std::cos(arrival_low), std::cos(arrival_high))};
+}
+
+TurnRange turn_range(double departure_low, double departure_high, double arrival_low, double arrival_high) {
+  const double low = arrival_low - departure_high, high = arrival_high - departure_low;
+  const double vl = 1 - std::cos(low), vh = 1 - std::cos(high);
+  const double sl = std::sin(low), sh = std::sin(high);
+  return {holds(low, high, 0) ? 0.0 : std::min(vl, vh), holds(low, high, kPi) ? 2.0 : std::max(vl, vh),
+          holds(low, high, -kPi / 2) ? -1.0 : std::min(sl, sh), holds(low, high, kPi / 2) ? 1.0 : std::max(sl, sh)};
+}
+
+bool fleet_arrival_possible(const ArrivalRange& arrival, const TurnRange& turn, double distance,
+                            double least_radius, double largest_radius) {
+  const double d = distance, r0 = least_radius, r1 = largest_radius;
+  const double tol = 1e-9 * (d + r1);
+  const double sin_low = d * arrival.sin_low, sin_high = d * arrival.sin_high, cos_high = d * arrival.cos_high;
+  // Left: d sin delta = r (1 - cos x), d cos delta - r sin x >= 0.
+  const bool left = sin_high >= r0 * turn.versine_low - tol && r1 * turn.versine_high >= sin_low - tol &&
+                    cos_high - std::min(r0 * turn.sin_low, r1 * turn.sin_low) >= -tol;
+  if (left) return true;
+  // Right: d sin delta = -r (1 - cos x), d cos delta + r sin x >= 0.
+  return sin_high >= -r1 * turn.versine_high - tol && -r0 * turn.versine_low >= sin_low - tol &&
+         cos_high + std::max(r0 * turn.sin_high, r1 * turn.sin_high) >= -tol;
+}
+
+bool fleet_arrival_possible(double departure_low, double departure_high, double arrival_low,
+                            double arrival_high, double distance, double least_radius, double largest_radius) {
+  if (!fleet_departure_turns_then_straight(departure_low, departure_high, distance, largest_radius)) return true;
+  return fleet_arrival_possible(arrival_range(arrival_low, arrival_high),
+                                turn_range(departure_low, departure_high, arrival_low, arrival_high), distance,
+                                least_radius, largest_radius);
+}
+
 double fleet_leg_least(double departure_low, double departure_high, double distance, double radius) {
   // The range shifted by whole turns to start in [0, 2 pi).
   const double shift = -kTwoPi * std::floor(departure_low / kTwoPi);
   const double low = departure_low + shift, high = departure_high + shift;
   if (low <= 0 || high >= kTwoPi) return distance * (1 - 1e-9);  // holds the chord's direction
+  if (!fleet_departure_turns_then_straight(low, high, distance, radius)) return distance * (1 - 1e-9);
   const double least = std::min(turn_then_straight(low, distance, radius, -1),
                                 turn_then_straight(high, distance, radius, 1));
   return std::max(distance, least) * (1 - 1e-9);
-}
-
-bool fleet_arrival_possible(double departure_low, double departure_high, double arrival_low,
-                            double arrival_high, double distance, double radius) {
-  if (!(distance > 2 * radius) || radius <= 0) return true;
-  // The arrival range shifted by whole turns so that its middle is in [-pi, pi].
-  const double middle = (arrival_low + arrival_high) / 2;
-  const double shift = std::remainder(middle, kTwoPi) - middle;
-  const double low = arrival_low + shift, high = arrival_high + shift;
-  // The least |delta| over it (a range narrower than pi / 2 around a middle in [-pi, pi]
-  // holds 0 or none of its other multiples of 2 pi; its ends' offsets wrapped).
-  const double least = low <= 0 && high >= 0
-                           ? 0.0
-                           : std::min(std::abs(std::remainder(low, kTwoPi)), std::abs(std::remainder(high, kTwoPi)));
-  if (least >= kPi / 2) return false;
-  const double x_low = low - departure_high, x_high = high - departure_low;
-  double largest = std::max(std::abs(std::sin(x_low / 2)), std::abs(std::sin(x_high / 2)));
-  // A peak x = pi + 2 pi n inside the range.
-  if (kPi + kTwoPi * std::ceil((x_low - kPi) / kTwoPi) <= x_high) largest = 1;
-  return std::sin(least) <= 2 * radius / distance * largest + 1e-9;
 }
 
 }  // namespace csl::ccs

@@ -2,26 +2,51 @@
 // Where a leg flown as DubinsCostModel flies it can arrive at a visit point (docs/CCS.md,
 // "A lower bound": the fleet's arrivals), for the turning forest with
 // LowerBoundOptions::fleet_arrivals (lower_bound.h). Proof in fleet_arrival.cpp.
+//
+// Angles are offsets off the chord (the direction from the start to the point), radians,
+// counter-clockwise, compared modulo 2 pi.
 
 namespace csl::ccs {
 
-// Whether the shortest path with free final heading (sim::dubins_to_point, turn radius
-// `radius`) from a point to a visit point `distance` metres away can leave with its heading
-// off the chord (the direction from the start to the point) by an angle in
-// [departure_low, departure_high] and arrive with its heading off the chord by one in
-// [arrival_low, arrival_high] (radians, counter-clockwise, compared modulo 2 pi; each
-// range narrower than pi/2). false only when no such path exists; always true when
-// distance <= 2 radius (the arrival heading is then not limited here). A path with any
-// radius up to `radius` is covered (the limit grows with the radius).
+// Whether the point `distance` metres away lies outside both turning circles of every
+// departure heading in [departure_low, departure_high] for every turn radius up to
+// `radius` (then the shortest path with free final heading is a turn then a straight).
+[[nodiscard]] bool fleet_departure_turns_then_straight(double departure_low, double departure_high,
+                                                       double distance, double radius);
+
+// What fleet_arrival_possible needs of an arrival range (delta) and of the range of
+// x = delta - phi over a departure and an arrival range: exact ranges over the interval.
+struct ArrivalRange {
+  double sin_low, sin_high, cos_high;  // of sin delta, the largest cos delta
+};
+struct TurnRange {
+  double versine_low, versine_high;  // of 1 - cos x
+  double sin_low, sin_high;          // of sin x
+};
+[[nodiscard]] ArrivalRange arrival_range(double arrival_low, double arrival_high);
+[[nodiscard]] TurnRange turn_range(double departure_low, double departure_high, double arrival_low,
+                                   double arrival_high);
+
+// Whether the shortest path with free final heading (sim::dubins_to_point) with a turn
+// radius in [least_radius, largest_radius] from a point to a visit point `distance` metres
+// away can leave with its heading's offset in the departure range and arrive with it in
+// the arrival range. false only when no such path exists; always true when the departure
+// range fails fleet_departure_turns_then_straight with largest_radius (the arrival is not
+// limited there: the path may be two turns).
 [[nodiscard]] bool fleet_arrival_possible(double departure_low, double departure_high,
-                                          double arrival_low, double arrival_high,
-                                          double distance, double radius);
+                                          double arrival_low, double arrival_high, double distance,
+                                          double least_radius, double largest_radius);
+// The same on the ranges' parts, for a departure range that passes
+// fleet_departure_turns_then_straight with largest_radius (the caller checks it).
+[[nodiscard]] bool fleet_arrival_possible(const ArrivalRange& arrival, const TurnRange& turn,
+                                          double distance, double least_radius, double largest_radius);
 
 // A lower bound of the shortest path with free final heading and turn radius `radius`
-// from a point to a visit point `distance` metres away (> 2 radius) over the departure
-// headings off the chord in [departure_low, departure_high] (radians, narrower than
-// pi): the exact least of that path's length over the range (less a hair for rounding);
-// `distance` when the range holds the chord's direction. Not for distance <= 2 radius.
+// from a point to a visit point `distance` metres away over the departure headings off the
+// chord in [departure_low, departure_high] (narrower than pi): the exact least of that
+// path's length over the range (less a hair for rounding) when the range passes
+// fleet_departure_turns_then_straight with `radius`; otherwise, or when the range holds
+// the chord's direction, `distance` (less the hair).
 [[nodiscard]] double fleet_leg_least(double departure_low, double departure_high, double distance,
                                      double radius);
 

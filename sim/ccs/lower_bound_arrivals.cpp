@@ -1,6 +1,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <vector>
 
 #include "sim/ccs/fleet_arrival.h"
 #include "sim/ccs/lower_bound_turning.h"
@@ -14,18 +15,20 @@
 //   the heading it arrived with (a task without points leaves the pose as it is). So a
 //   route's heading at j, theta_j, is the one bin k_j both of j's ends see: the leg out
 //   departs in bin k_j, the leg in arrives in k_j (its end's bin, the heading turned by pi,
-//   is k_j + bins / 2). For a leg u -> v between points, d = |u v| > 2 R (R the fleet's
-//   largest turn radius) and v a visit point, its departure bin at u and arrival bin at v
-//   are a pair fleet_arrival_possible allows (fleet_arrival.cpp; the bins widened by 1e-9
-//   for the headings' rounding), and the leg flies at least d + row_uv(k_u) + row_vu(m_v)
+//   is k_j + bins / 2). For a leg u -> v between points (v a visit point) whose departure
+//   bin at u passes fleet_departure_turns_then_straight with R (the fleet's largest turn
+//   radius; every bin when d = |u v| > 2 R), its departure bin at u and arrival bin at v
+//   are a pair fleet_arrival_possible allows with the fleet's radii (fleet_arrival.cpp; the
+//   bins widened by 1e-9 for the headings' rounding; other departure bins allow every
+//   arrival bin), and the leg flies at least d + row_uv(k_u) + row_vu(m_v)
 //   (the bisector halves, as without the option) and at least fleet_leg_least over bin
 //   k_u (the least such path over its headings, with the least radius: a larger one's
 //   paths are paths of it). So its price
 //     min over the allowed pairs (k, m) of max(least_uv(k), d + row_uv(k) + row_vu(m))
 //                                          + lambda_u(k) + lambda_v(m)
-//   is at most its metres plus lambda at its two ends' bins; without the limit (d <= 2 R,
-//   u or v a one-point line, or beyond the fleet_arrival_neighbours nearest: then both
-//   ways) the pairs are all pairs and the max its second term. The tree prices the leg
+//   is at most its metres plus lambda at its two ends' bins; without the limit (no bin
+//   limited either way, u or v a one-point line, or beyond the fleet_arrival_neighbours
+//   nearest: then both ways) the pairs are all pairs and the max its second term. The tree prices the leg
 //   {u, v} at the least of its two orientations, at most the one flown. A first
 //   leg to a visit point arrives with exactly the heading of dubins_to_point from the
 //   agent's pose with its radius (the bins within 1e-9 of it): it flies the Dubins length
@@ -54,52 +57,52 @@ void no_limit(int bins, std::int16_t* first, std::int16_t* count) {
   std::fill(count, count + bins, static_cast<std::int16_t>(bins));
 }
 
-// For the leg from `from` to `to` (d > 2 radius, `to` a visit point), for each departure
-// bin k the arrival end's bins (the arrival heading's bin + bins / 2) that
-// fleet_arrival_possible allows, as one range first[k], ..., first[k] + count[k] - 1.
-void limit_arrivals(const sim::Vec2& from, const sim::Vec2& to, double radius, int bins,
+// For the leg from `from` to `to` (`to` a visit point), for each departure bin k the
+// arrival end's bins (the arrival heading's bin + bins / 2) that fleet_arrival_possible
+// allows with the fleet's radii [least, largest], as the shortest circular range
+// first[k], ..., first[k] + count[k] - 1 holding them all; every bin where the departure
+// bin fails fleet_departure_turns_then_straight (a short leg: the path may be two turns).
+void limit_arrivals(const sim::Vec2& from, const sim::Vec2& to, double least, double largest, int bins,
                     std::int16_t* first, std::int16_t* count) {
   const double w = kTwoPi / bins;
   const double d = (to - from).norm();
   const double c = direction(from, to);
-  // The arrival heading is within asin(2 r / d) of the chord: scan the bins that far.
-  const double beta = std::asin(std::min(1.0, 2 * radius / d));
-  const int chord_bin = std::min(bins - 1, static_cast<int>(c / w));
-  const int reach = static_cast<int>(std::ceil(beta / w)) + 1;
-  if (reach > bins / 2 - 1) {  // coarse bins: every arrival bin within reach (no limit)
-    no_limit(bins, first, count);
-    return;
+  // The arrival bins' ranges, and x = delta - phi's by the bins' difference (the chord's
+  // direction cancels).
+  std::vector<ArrivalRange> arrival(bins);
+  std::vector<TurnRange> turn(bins);
+  for (int a = 0; a < bins; ++a) {
+    arrival[a] = arrival_range(a * w - kWiden - c, (a + 1) * w + kWiden - c);
+    turn[a] = turn_range(-kWiden, w + kWiden, a * w - kWiden, (a + 1) * w + kWiden);
   }
-  std::fill(first, first + bins, std::int16_t{-1});
-  std::fill(count, count + bins, std::int16_t{0});
-  for (int o = -reach; o <= reach; ++o) {
-    const int a = ((chord_bin + o) % bins + bins) % bins;  // the arrival heading's bin
-    // Offsets from the chord, unwrapped around it (the lemma compares modulo 2 pi).
-    const double arrival_low = (chord_bin + o) * w - kWiden - c;
-    const double arrival_high = (chord_bin + o + 1) * w + kWiden - c;
-    for (int k = 0; k < bins; ++k) {
-      const double departure_low = k * w - kWiden - c, departure_high = (k + 1) * w + kWiden - c;
-      if (!fleet_arrival_possible(departure_low, departure_high, arrival_low, arrival_high, d, radius)) continue;
-      const auto end_bin = static_cast<std::int16_t>((a + bins / 2) % bins);
-      if (count[k] == 0) {
-        first[k] = end_bin;
-        count[k] = 1;
-      } else {
-        // Offsets scanned in order: the range grows to this bin.
-        count[k] = static_cast<std::int16_t>(((end_bin - first[k]) % bins + bins) % bins + 1);
+  std::vector<char> allowed(bins);
+  for (int k = 0; k < bins; ++k) {
+    first[k] = 0;
+    count[k] = static_cast<std::int16_t>(bins);
+    if (!fleet_departure_turns_then_straight(k * w - kWiden - c, (k + 1) * w + kWiden - c, d, largest)) continue;
+    int allowed_bins = 0;
+    for (int a = 0; a < bins; ++a) {
+      const bool possible = fleet_arrival_possible(arrival[a], turn[((a - k) % bins + bins) % bins], d, least, largest);
+      allowed[(a + bins / 2) % bins] = possible;
+      allowed_bins += possible;
+    }
+    if (allowed_bins == 0 || allowed_bins == bins) continue;  // none cannot happen (the flown one passes)
+    // The longest circular run of refused bins; the range is the rest.
+    int gap = 0, gap_end = 0, run = 0;
+    for (int i = 0; i < 2 * bins; ++i) {
+      run = allowed[i % bins] ? 0 : run + 1;
+      if (run > gap) {
+        gap = std::min(run, bins);
+        gap_end = i % bins;
       }
     }
-  }
-  for (int k = 0; k < bins; ++k) {
-    if (count[k] == 0) {  // cannot happen (the flown heading passes); no limit then
-      first[k] = 0;
-      count[k] = static_cast<std::int16_t>(bins);
-    }
+    first[k] = static_cast<std::int16_t>((gap_end + 1) % bins);
+    count[k] = static_cast<std::int16_t>(bins - gap);
   }
 }
 
 // excess[k]: the least over bin k's departure headings (widened) of the leg's
-// fleet_leg_least, less the straight line (d > 2 radius).
+// fleet_leg_least, less the straight line (0 where it does not apply).
 void leg_excess(const sim::Vec2& from, const sim::Vec2& to, double radius, int bins, double* excess) {
   const double w = kTwoPi / bins;
   const double d = (to - from).norm();
@@ -141,7 +144,7 @@ Pair least_pair(const End& from, const End& to, const double* dep, const std::in
 }  // namespace
 
 FleetArrivals fleet_arrivals(const Graph& g, const TurningEnds& t, const Problem& problem, double radius,
-                             int limited) {
+                             int limited_nearest) {
   double largest = 0;
   for (const Agent& a : problem.agents) largest = std::max(largest, a.turn_radius);
   const int bins = t.bins;
@@ -161,11 +164,15 @@ FleetArrivals fleet_arrivals(const Graph& g, const TurningEnds& t, const Problem
       std::int16_t* out_first = &f.first[slot * 2 * bins];
       std::int16_t* out_count = &f.count[slot * 2 * bins];
       double* out_excess = &f.departure_excess[slot * 2 * bins];
-      // Limited both ways or not at all (a leg is priced at its cheaper orientation).
-      if (g.free_arrival[u] && g.free_arrival[v] && d > 2 * largest && e < limited) {
-        limit_arrivals(g.at[u], g.at[v], largest, bins, out_first, out_count);
+      // Limited in either way or in none (a leg is priced at its cheaper orientation).
+      bool limited = false;
+      if (g.free_arrival[u] && g.free_arrival[v] && d > 0 && e < limited_nearest) {
+        limit_arrivals(g.at[u], g.at[v], radius, largest, bins, out_first, out_count);
+        limit_arrivals(g.at[v], g.at[u], radius, largest, bins, out_first + bins, out_count + bins);
+        limited = std::any_of(out_count, out_count + 2 * bins, [&](std::int16_t k) { return k < bins; });
+      }
+      if (limited) {
         leg_excess(g.at[u], g.at[v], radius, bins, out_excess);
-        limit_arrivals(g.at[v], g.at[u], largest, bins, out_first + bins, out_count + bins);
         leg_excess(g.at[v], g.at[u], radius, bins, out_excess + bins);
       } else {
         no_limit(bins, out_first, out_count);
@@ -231,7 +238,7 @@ void price_fleet_legs(const TurningEnds& t, const FleetArrivals& f, const Multip
       if (t.reverse[slot] >= 0 && i < j) continue;  // priced from i's slot
       const std::int16_t* first = &f.first[slot * 2 * bins];
       const std::int16_t* count = &f.count[slot * 2 * bins];
-      const bool limited = count[0] < bins;  // both ways or neither
+      const bool limited = std::any_of(count, count + 2 * bins, [&](std::int16_t k) { return k < bins; });
       Pair best;  // at_from: the bin at u, at_to: at v
       const int back = t.reverse[slot];
       if (!limited && back >= 0) {  // the ends apart, as without the option

@@ -69,11 +69,11 @@ struct FleetArrivals {
   std::vector<std::int16_t> start_bins;  // [(a * points + j) * 2 + i]: up to 2 bins, -1 none
 };
 
-// `radius`: the fleet's least turn radius (the rows'); the arrivals are limited with its
-// largest (fleet_arrival_possible covers every smaller one), on the legs from each point to
-// its `limited` nearest (the others' ends apart, as without the option).
+// `radius`: the fleet's least turn radius (the rows'); the arrivals are limited with the
+// fleet's radii from it to its largest, on the legs from each point to its
+// `limited_nearest` nearest (the others' ends apart, as without the option).
 [[nodiscard]] FleetArrivals fleet_arrivals(const Graph& g, const TurningEnds& t, const Problem& problem,
-                                           double radius, int limited);
+                                           double radius, int limited_nearest);
 
 // The legs and first legs under the multipliers with the fleet's arrivals (in place of
 // price_turning_legs); bin_at[u * n + v]: the bin the price of leg {u, v} takes at u (for

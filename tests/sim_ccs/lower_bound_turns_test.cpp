@@ -185,6 +185,29 @@ RC_GTEST_PROP(LowerBound, NeverAboveTheFleetModelOptimumOfRandomSmallFleets, ())
   RC_ASSERT(fleet.makespan() <= optimum.makespan);
 }
 
+// The same, dense (1-6 points in a 100 m to 600 m square at radii of 50-250 m: most legs
+// shorter than two radii, where the arrival is limited per departure bin).
+RC_GTEST_PROP(LowerBound, NeverAboveTheFleetModelOptimumOfRandomDenseSmallFleets, ()) {
+  const int agents = *rc::gen::inRange(1, 4);
+  const int tasks = *rc::gen::inRange(1, 7);
+  const double side = *rc::gen::inRange(100, 601);
+  std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
+  std::uniform_real_distribution<double> coord(0, side), unit(0, 1);
+  std::vector<Agent> as;
+  for (int i = 0; i < agents; ++i) {
+    as.push_back(Agent{testing::numbered('a', i), {sim::Vec2(coord(rng), coord(rng)), 6.3 * unit(rng)},
+                       10 + 20 * unit(rng), 50 + 200 * unit(rng)});
+  }
+  std::vector<Task> ts;
+  for (int i = 0; i < tasks; ++i) ts.push_back(Task{testing::numbered('t', i), visit(coord(rng), coord(rng))});
+  const Problem p = make_problem(std::move(as), std::move(ts));
+  const FleetOptimum optimum = proven_optimum(p, DubinsCostModel{});
+  RC_ASSERT(optimum.proven);
+  const LowerBoundParts fleet = makespan_lower_bound_parts(p, {.fleet_arrivals = true});
+  RC_ASSERT(fleet.turning_forest <= optimum.makespan);
+  RC_ASSERT(fleet.makespan() <= optimum.makespan);
+}
+
 TEST(LowerBound, TurningForestKnowsAVehicleMustTurnBackThroughTwoPoints) {
   // One vehicle, two points on either side of it 400 m away: out to one, turn back through
   // the start, to the other. The straight legs are 400 + 800 m; the turn at the first point

@@ -33,8 +33,21 @@
 //   function's exact range over its interval (sin: 1 where it holds a peak pi / 2 + 2 pi n,
 //   else at an end; likewise its least, cos and 1 - cos); a side is possible only if its
 //   two sides' ranges meet and S's largest is >= 0 (a tolerance of 1e-9 (d + r) for
-//   rounding). A flown pair passes, so false means no path with a radius in the range.
-//   (It implies the former law-of-sines limit |sin delta| <= (2 r / d) |sin(x / 2)|.)
+//   rounding). (It implies the former law-of-sines limit |sin delta| <= (2 r / d)
+//   |sin(x / 2)|.)
+//   Two turns. Where the departure range fails the check the path may also be two turns
+//   (sim::dubins_to_point builds only turn-straight and turn-turn paths, and takes the
+//   shortest). Left by some psi_1 - theta then right to psi: q - p = r (n(psi_1) - n(theta))
+//   - r (n(psi) - n(psi_1)), so |q - p + r n(theta) + r n(psi)| = 2 r (the second circle's
+//   centre q + r n(psi) is 2 r from the first's), which expands (u(c).n(a) = sin(a - c)) to
+//     left-right: d^2 + 2 d r (sin phi + sin delta) = 2 r^2 (1 - cos x),
+//     right-left: d^2 - 2 d r (sin phi + sin delta) = 2 r^2 (1 - cos x).
+//   Relaxed likewise (sin phi + sin delta in the sum of the two ranges; for each r the
+//   difference of the sides lies in a range whose ends are concave in r, so their extremes
+//   over [least, largest] are at an end or the clamped vertex; tolerance 1e-3 (d + r)^2:
+//   dubins_to_point clamps the turn-turn triangle within its existence tolerance, which
+//   moves the path's end by up to ~1e-5 r). There a pair is possible if any of the four
+//   is. A flown pair passes, so false means no path with a radius in the range.
 //   fleet_leg_least: the same path's length, over a range of departure headings. Put the
 //   chord along +x; the right turn's path (centre o = p + r (sin theta, -cos theta)) leaves
 //   its circle at t along psi, q - o = S u(psi) + r (sin psi, -cos psi) (t - o is across psi),
@@ -87,11 +100,10 @@ bool fleet_departure_turns_then_straight(double departure_low, double departure_
   return 2 * radius * largest < distance * (1 - 1e-6);
 }
 
-ArrivalRange arrival_range(double arrival_low, double arrival_high) {
-  const double sl = std::sin(arrival_low), sh = std::sin(arrival_high);
-  return {holds(arrival_low, arrival_high, -kPi / 2) ? -1.0 : std::min(sl, sh),
-          holds(arrival_low, arrival_high, kPi / 2) ? 1.0 : std::max(sl, sh),
-          holds(arrival_low, arrival_high, 0) ? 1.0 : std::max(std::cos(arrival_low), std::cos(arrival_high))};
+HeadingRange heading_range(double low, double high) {
+  const double sl = std::sin(low), sh = std::sin(high);
+  return {holds(low, high, -kPi / 2) ? -1.0 : std::min(sl, sh), holds(low, high, kPi / 2) ? 1.0 : std::max(sl, sh),
+          holds(low, high, 0) ? 1.0 : std::max(std::cos(low), std::cos(high))};
 }
 
 TurnRange turn_range(double departure_low, double departure_high, double arrival_low, double arrival_high) {
@@ -102,26 +114,56 @@ TurnRange turn_range(double departure_low, double departure_high, double arrival
           holds(low, high, -kPi / 2) ? -1.0 : std::min(sl, sh), holds(low, high, kPi / 2) ? 1.0 : std::max(sl, sh)};
 }
 
-bool fleet_arrival_possible(const ArrivalRange& arrival, const TurnRange& turn, double distance,
-                            double least_radius, double largest_radius) {
+namespace {
+
+// Whether d^2 + 2 d r s - 2 r^2 v = 0 for some r in [r0, r1], s in [s_low, s_high] and v in
+// [v_low, v_high] (v >= 0), within tol: for each r its range is [d^2 + 2 d r s_low -
+// 2 r^2 v_high, d^2 + 2 d r s_high - 2 r^2 v_low]; the lower end is concave in r (its least
+// at an end of [r0, r1]), the upper one too (its largest at its vertex, clamped, or an end).
+bool two_turns_meet(double d, double r0, double r1, double s_low, double s_high, double v_low, double v_high,
+                    double tol) {
+  const auto lower = [&](double r) { return d * d + 2 * d * r * s_low - 2 * r * r * v_high; };
+  const auto upper = [&](double r) { return d * d + 2 * d * r * s_high - 2 * r * r * v_low; };
+  double most = std::max(upper(r0), upper(r1));
+  if (v_low > 0) most = std::max(most, upper(std::clamp(d * s_high / (2 * v_low), r0, r1)));
+  return most >= -tol && std::min(lower(r0), lower(r1)) <= tol;
+}
+
+}  // namespace
+
+bool fleet_arrival_possible(const HeadingRange& departure, const HeadingRange& arrival, const TurnRange& turn,
+                            double distance, double least_radius, double largest_radius, bool turns_then_straight) {
   const double d = distance, r0 = least_radius, r1 = largest_radius;
-  const double tol = 1e-9 * (d + r1);
+  const double tol = 1e-7 * (d + r1);
   const double sin_low = d * arrival.sin_low, sin_high = d * arrival.sin_high, cos_high = d * arrival.cos_high;
-  // Left: d sin delta = r (1 - cos x), d cos delta - r sin x >= 0.
-  const bool left = sin_high >= r0 * turn.versine_low - tol && r1 * turn.versine_high >= sin_low - tol &&
-                    cos_high - std::min(r0 * turn.sin_low, r1 * turn.sin_low) >= -tol;
-  if (left) return true;
-  // Right: d sin delta = -r (1 - cos x), d cos delta + r sin x >= 0.
-  return sin_high >= -r1 * turn.versine_high - tol && -r0 * turn.versine_low >= sin_low - tol &&
-         cos_high + std::max(r0 * turn.sin_high, r1 * turn.sin_high) >= -tol;
+  // Left then straight: d sin delta = r (1 - cos x), d cos delta - r sin x >= 0.
+  if (sin_high >= r0 * turn.versine_low - tol && r1 * turn.versine_high >= sin_low - tol &&
+      cos_high - std::min(r0 * turn.sin_low, r1 * turn.sin_low) >= -tol) {
+    return true;
+  }
+  // Right then straight: d sin delta = -r (1 - cos x), d cos delta + r sin x >= 0.
+  if (sin_high >= -r1 * turn.versine_high - tol && -r0 * turn.versine_low >= sin_low - tol &&
+      cos_high + std::max(r0 * turn.sin_high, r1 * turn.sin_high) >= -tol) {
+    return true;
+  }
+  if (turns_then_straight) return false;
+  // Two turns, left then right: d^2 + 2 d r (sin phi + sin delta) = 2 r^2 (1 - cos x); right
+  // then left: the same with -(sin phi + sin delta). A looser tolerance: dubins_to_point
+  // clamps the two-turn triangle within its existence tolerance.
+  const double tol2 = 1e-3 * (d + r1) * (d + r1);
+  const double s_low = departure.sin_low + arrival.sin_low, s_high = departure.sin_high + arrival.sin_high;
+  return two_turns_meet(d, r0, r1, s_low, s_high, turn.versine_low, turn.versine_high, tol2) ||
+         two_turns_meet(d, r0, r1, -s_high, -s_low, turn.versine_low, turn.versine_high, tol2);
 }
 
 bool fleet_arrival_possible(double departure_low, double departure_high, double arrival_low,
                             double arrival_high, double distance, double least_radius, double largest_radius) {
-  if (!fleet_departure_turns_then_straight(departure_low, departure_high, distance, largest_radius)) return true;
-  return fleet_arrival_possible(arrival_range(arrival_low, arrival_high),
+  if (!(distance > 0) || !(largest_radius > 0)) return true;
+  return fleet_arrival_possible(heading_range(departure_low, departure_high), heading_range(arrival_low, arrival_high),
                                 turn_range(departure_low, departure_high, arrival_low, arrival_high), distance,
-                                least_radius, largest_radius);
+                                least_radius, largest_radius,
+                                fleet_departure_turns_then_straight(departure_low, departure_high, distance,
+                                                                    largest_radius));
 }
 
 double fleet_leg_least(double departure_low, double departure_high, double distance, double radius) {

@@ -14,32 +14,33 @@ namespace csl::ccs {
 [[nodiscard]] bool fleet_departure_turns_then_straight(double departure_low, double departure_high,
                                                        double distance, double radius);
 
-// What fleet_arrival_possible needs of an arrival range (delta) and of the range of
+// What fleet_arrival_possible needs of a heading range (phi or delta) and of the range of
 // x = delta - phi over a departure and an arrival range: exact ranges over the interval.
-struct ArrivalRange {
-  double sin_low, sin_high, cos_high;  // of sin delta, the largest cos delta
+struct HeadingRange {
+  double sin_low, sin_high, cos_high;  // of the sine, the largest cosine
 };
 struct TurnRange {
   double versine_low, versine_high;  // of 1 - cos x
   double sin_low, sin_high;          // of sin x
 };
-[[nodiscard]] ArrivalRange arrival_range(double arrival_low, double arrival_high);
+[[nodiscard]] HeadingRange heading_range(double low, double high);
 [[nodiscard]] TurnRange turn_range(double departure_low, double departure_high, double arrival_low,
                                    double arrival_high);
 
 // Whether the shortest path with free final heading (sim::dubins_to_point) with a turn
 // radius in [least_radius, largest_radius] from a point to a visit point `distance` metres
 // away can leave with its heading's offset in the departure range and arrive with it in
-// the arrival range. false only when no such path exists; always true when the departure
-// range fails fleet_departure_turns_then_straight with largest_radius (the arrival is not
-// limited there: the path may be two turns).
+// the arrival range. false only when no such path exists. Where the departure range
+// passes fleet_departure_turns_then_straight with largest_radius the path is a turn then
+// a straight; elsewhere it may also be two turns (a looser limit).
 [[nodiscard]] bool fleet_arrival_possible(double departure_low, double departure_high,
                                           double arrival_low, double arrival_high, double distance,
                                           double least_radius, double largest_radius);
-// The same on the ranges' parts, for a departure range that passes
-// fleet_departure_turns_then_straight with largest_radius (the caller checks it).
-[[nodiscard]] bool fleet_arrival_possible(const ArrivalRange& arrival, const TurnRange& turn,
-                                          double distance, double least_radius, double largest_radius);
+// The same on the ranges' parts; `turns_then_straight`: fleet_departure_turns_then_straight
+// of the departure range with largest_radius.
+[[nodiscard]] bool fleet_arrival_possible(const HeadingRange& departure, const HeadingRange& arrival,
+                                          const TurnRange& turn, double distance, double least_radius,
+                                          double largest_radius, bool turns_then_straight);
 
 // A lower bound of the shortest path with free final heading and turn radius `radius`
 // from a point to a visit point `distance` metres away over the departure headings off the

@@ -60,29 +60,29 @@ void no_limit(int bins, std::int16_t* first, std::int16_t* count) {
 // For the leg from `from` to `to` (`to` a visit point), for each departure bin k the
 // arrival end's bins (the arrival heading's bin + bins / 2) that fleet_arrival_possible
 // allows with the fleet's radii [least, largest], as the shortest circular range
-// first[k], ..., first[k] + count[k] - 1 holding them all; every bin where the departure
-// bin fails fleet_departure_turns_then_straight (a short leg: the path may be two turns).
+// first[k], ..., first[k] + count[k] - 1 holding them all.
 void limit_arrivals(const sim::Vec2& from, const sim::Vec2& to, double least, double largest, int bins,
                     std::int16_t* first, std::int16_t* count) {
   const double w = kTwoPi / bins;
   const double d = (to - from).norm();
   const double c = direction(from, to);
-  // The arrival bins' ranges, and x = delta - phi's by the bins' difference (the chord's
+  // The bins' heading ranges, and x = delta - phi's by the bins' difference (the chord's
   // direction cancels).
-  std::vector<ArrivalRange> arrival(bins);
+  std::vector<HeadingRange> heading(bins);
   std::vector<TurnRange> turn(bins);
   for (int a = 0; a < bins; ++a) {
-    arrival[a] = arrival_range(a * w - kWiden - c, (a + 1) * w + kWiden - c);
+    heading[a] = heading_range(a * w - kWiden - c, (a + 1) * w + kWiden - c);
     turn[a] = turn_range(-kWiden, w + kWiden, a * w - kWiden, (a + 1) * w + kWiden);
   }
   std::vector<char> allowed(bins);
   for (int k = 0; k < bins; ++k) {
     first[k] = 0;
     count[k] = static_cast<std::int16_t>(bins);
-    if (!fleet_departure_turns_then_straight(k * w - kWiden - c, (k + 1) * w + kWiden - c, d, largest)) continue;
+    const bool straight = fleet_departure_turns_then_straight(k * w - kWiden - c, (k + 1) * w + kWiden - c, d, largest);
     int allowed_bins = 0;
     for (int a = 0; a < bins; ++a) {
-      const bool possible = fleet_arrival_possible(arrival[a], turn[((a - k) % bins + bins) % bins], d, least, largest);
+      const bool possible = fleet_arrival_possible(heading[k], heading[a], turn[((a - k) % bins + bins) % bins], d,
+                                                   least, largest, straight);
       allowed[(a + bins / 2) % bins] = possible;
       allowed_bins += possible;
     }

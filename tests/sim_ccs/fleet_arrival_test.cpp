@@ -50,11 +50,16 @@ TEST(FleetArrival, RefusesArrivalsTheTurnCannotMake) {
   EXPECT_FALSE(fleet_arrival_possible(-kPi, kPi, kPi - 0.4, kPi + 0.4, 1000, 50, 150));
   // ...but within it a heading turned away from the point can arrive there.
   EXPECT_TRUE(fleet_arrival_possible(kPi - 0.1, kPi + 0.1, 0.25, 0.3, 1000, 150, 150));
-  // Two radii or less: not limited where the point is inside a turning circle of some
-  // departure heading (pi / 2 off the chord, 200 m at 150 m: the centre is 250 m away on
-  // one side, 50 m on the other)...
+  // Two radii or less: where the point is inside a turning circle of some departure
+  // heading (pi / 2 off the chord, 200 m at 150 m: the centre is 250 m away on one side,
+  // 50 m on the other) the path may be two turns, still limited...
   EXPECT_FALSE(fleet_departure_turns_then_straight(kPi / 2 - 0.05, kPi / 2 + 0.05, 200, 150));
-  EXPECT_TRUE(fleet_arrival_possible(kPi / 2 - 0.05, kPi / 2 + 0.05, 2, 2.1, 200, 150, 150));
+  const sim::PointPath side = sim::dubins_to_point(sim::Pose{sim::Vec2(0, 0), kPi / 2}, sim::Vec2(200, 0), 150);
+  EXPECT_TRUE(side.path.word == sim::DubinsWord::LRL || side.path.word == sim::DubinsWord::RLR);
+  const double turned = offset(0, side.end.heading);
+  EXPECT_TRUE(fleet_arrival_possible(kPi / 2 - 0.05, kPi / 2 + 0.05, turned - 0.05, turned + 0.05, 200, 150, 150));
+  EXPECT_FALSE(fleet_arrival_possible(kPi / 2 - 0.05, kPi / 2 + 0.05, turned + kPi / 2 - 0.05, turned + kPi / 2 + 0.05,
+                                      200, 150, 150));
   // ...but limited near the chord (|sin phi| < 200 / 300; heading at the point, straight)...
   EXPECT_FALSE(fleet_arrival_possible(0, 0, 2, 2.1, 300, 150, 150));
   EXPECT_TRUE(fleet_departure_turns_then_straight(-0.05, 0.05, 200, 150));
@@ -71,15 +76,15 @@ TEST(FleetArrival, RefusesArrivalsTheTurnCannotMake) {
   EXPECT_FALSE(fleet_arrival_possible(kPi - 0.05, kPi + 0.05, kPi - 0.05, kPi + 0.05, 200, 150, 150));
 }
 
-// The bins the bound uses on a leg of d <= 2 R, R the fleet's largest radius: where the
-// departure bin keeps the point outside both turning circles, every sampled shortest
-// path is a turn then a straight whose arrival bin the limit allows, with any radius of
-// the fleet's.
-TEST(FleetArrival, EveryShortestPathOfAtMostTwoRadiiFromALimitedDepartureBinArrivesAsAllowed) {
+// The bins the bound uses on a leg of d <= 2 R, R the fleet's largest radius: every
+// sampled shortest path, with any radius of the fleet's, arrives in a bin the limit allows
+// from its departure bin, and where that bin keeps the point outside both turning circles
+// it is a turn then a straight.
+TEST(FleetArrival, EveryShortestPathOfAtMostTwoRadiiArrivesAsAllowed) {
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> unit(0, 1);
   constexpr double kBin = 2 * kPi / 64;
-  int limited = 0, refused = 0;
+  int straight = 0, refused = 0, two_turns_refused = 0;
   for (int i = 0; i < 40000; ++i) {
     const double least = 50 + 200 * unit(rng), largest = least * (1 + (i % 2) * unit(rng));
     const double r = least + (largest - least) * unit(rng);
@@ -95,19 +100,21 @@ TEST(FleetArrival, EveryShortestPathOfAtMostTwoRadiiFromALimitedDepartureBinArri
     // The bins holding the two headings (offsets from the chord), widened as the bound does.
     const double dep_low = phi - kBin * unit(rng), arr_low = delta - kBin * unit(rng);
     const double dep_high = dep_low + kBin + 2e-9, arr_high = arr_low + kBin + 2e-9;
-    if (!fleet_departure_turns_then_straight(dep_low - 1e-9, dep_high, d, largest)) {
-      EXPECT_TRUE(fleet_arrival_possible(dep_low - 1e-9, dep_high, arr_low - 1e-9, arr_high, d, least, largest));
-      continue;
-    }
-    ++limited;
-    ASSERT_TRUE(path.path.word == sim::DubinsWord::LSL || path.path.word == sim::DubinsWord::RSR) << i;
     EXPECT_TRUE(fleet_arrival_possible(dep_low - 1e-9, dep_high, arr_low - 1e-9, arr_high, d, least, largest)) << i;
     EXPECT_TRUE(fleet_arrival_possible(phi, phi, delta, delta, d, r, r)) << i;
     // A bin a quarter turn away is refused now and then (the limit limits).
-    refused += !fleet_arrival_possible(dep_low, dep_high, arr_low + kPi / 2, arr_high + kPi / 2, d, least, largest);
+    const bool refuses = !fleet_arrival_possible(dep_low, dep_high, arr_low + kPi / 2, arr_high + kPi / 2, d, least, largest);
+    if (!fleet_departure_turns_then_straight(dep_low - 1e-9, dep_high, d, largest)) {
+      two_turns_refused += refuses;  // the path may be two turns
+      continue;
+    }
+    ++straight;
+    ASSERT_TRUE(path.path.word == sim::DubinsWord::LSL || path.path.word == sim::DubinsWord::RSR) << i;
+    refused += refuses;
   }
-  EXPECT_GT(limited, 10000);
-  EXPECT_GT(refused, limited / 4);
+  EXPECT_GT(straight, 10000);
+  EXPECT_GT(refused, straight / 4);
+  EXPECT_GT(two_turns_refused, 1000);
 }
 
 TEST(FleetLegLeast, IsTheShortestPathAtOneHeadingAndNeverAboveItOverARange) {

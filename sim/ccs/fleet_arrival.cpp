@@ -34,7 +34,11 @@
 //   else at an end; likewise its least, cos and 1 - cos); a side is possible only if its
 //   two sides' ranges meet and S's largest is >= 0 (a tolerance of 1e-9 (d + r) for
 //   rounding). (It implies the former law-of-sines limit |sin delta| <= (2 r / d)
-//   |sin(x / 2)|.)
+//   |sin(x / 2)|.) For d > 2 r, moreover, in the triangle p t q the angle at q is |delta|
+//   (taken in [0, pi]) and opposite p t, |p t| = 2 r |sin(x / 2)| <= 2 r < d = |p q|, the
+//   side opposite t, so that angle is the smaller, below pi / 2, and by the law of sines
+//   sin |delta| <= 2 r / d: no arrival more than asin(2 r / d) off the chord (the bound
+//   tests only the bins that near, lower_bound_arrivals.cpp).
 //   Two turns. Where the departure range fails the check the path may also be two turns
 //   (sim::dubins_to_point builds only turn-straight and turn-turn paths, and takes the
 //   shortest). Left by some psi_1 - theta then right to psi: q - p = r (n(psi_1) - n(theta))

@@ -37,10 +37,10 @@
 //   - with fleet_arrivals (plans DubinsCostModel flies, and no others): the turning forest
 //     with that model's arrival headings: a leg into a visit point turns then flies
 //     straight where the point is outside both turning circles (a leg longer than 2 turn
-//     radii, a shorter one's departures near its chord or its reverse), so its arrival bin
-//     is limited by its departure bin there (fleet_arrival.h); each leg between nearest
-//     points priced at its cheaper orientation over the pairs of bins its ends can take,
-//     and a first leg at its exact arrival bin.
+//     radii, a shorter one's departures near its chord or its reverse) and otherwise may
+//     turn twice, so its arrival bin is limited by its departure bin (fleet_arrival.h);
+//     each leg between nearest points priced at its cheaper orientation over the pairs of
+//     bins its ends can take, and a first leg at its exact arrival bin.
 // Legs between tasks are priced as straight lines (a flown path is never shorter), with
 // turns those into an entry or out of an exit as Dubins paths onto or from its heading; a
 // leg never joins two entries or two exits (no route does). The first leg of a route (from the
@@ -93,15 +93,16 @@ struct LowerBoundOptions {
   // leg into a visit point is that model's shortest path with free final heading, which
   // turns then flies straight where the point is outside both turning circles (every
   // departure heading of a leg longer than 2 turn radii, the fleet's largest; a shorter
-  // leg's near its chord or its reverse), so its arrival heading is limited by its
-  // departure heading there (fleet_arrival.h), and the vehicle leaves the point with it; a first leg arrives with the heading that path has.
+  // leg's near its chord or its reverse) and otherwise may turn twice, so its arrival
+  // heading is limited by its departure heading (fleet_arrival.h), and the vehicle leaves
+  // the point with it; a first leg arrives with the heading that path has.
   // The turning forest then prices each leg between nearest points at the least of its
   // two orientations over the pairs of bins its ends can take, the leg at least the least
   // such path over its departure bin's headings (fleet_arrival.h), for the legs from each
   // point to its fleet_arrival_neighbours nearest (8 give what 16 give at 100 x 10 and
   // 1,000 x 100, 4 0.1 % less; the rest as without the option). Off by default: callers
-  // that bound DubinsCostModel's plans turn it on. +2.3 % to the turning forest at
-  // 100 x 10, +1.4 % at 1,000 x 100, for ~6 x / ~2.5 x the bound's CPU (docs/CCS.md), and
+  // that bound DubinsCostModel's plans turn it on. +2.5 % to the turning forest at
+  // 100 x 10, +1.8 % at 1,000 x 100, for ~6 x / ~2.5 x the bound's CPU (docs/CCS.md), and
   // ~28 N x turn_neighbours x turn_headings bytes more (56 MB at 2,000 points); with at
   // most 4,096 heading bins (more: as without the option).
   bool fleet_arrivals = false;

@@ -74,6 +74,11 @@ void limit_arrivals(const sim::Vec2& from, const sim::Vec2& to, double least, do
     heading[a] = heading_range(a * w - kWiden - c, (a + 1) * w + kWiden - c);
     turn[a] = turn_range(-kWiden, w + kWiden, a * w - kWiden, (a + 1) * w + kWiden);
   }
+  // Longer than 2 R the arrival is within asin(2 R / d) of the chord (fleet_arrival.cpp,
+  // the law of sines): only the bins that near are tested (the others refused), and fewer
+  // tests take less time.
+  const int chord_bin = std::min(bins - 1, static_cast<int>(c / w));
+  const int reach = d > 2 * largest ? static_cast<int>(std::ceil(std::asin(2 * largest / d) / w)) + 1 : bins;
   std::vector<char> allowed(bins);
   for (int k = 0; k < bins; ++k) {
     first[k] = 0;
@@ -81,8 +86,10 @@ void limit_arrivals(const sim::Vec2& from, const sim::Vec2& to, double least, do
     const bool straight = fleet_departure_turns_then_straight(k * w - kWiden - c, (k + 1) * w + kWiden - c, d, largest);
     int allowed_bins = 0;
     for (int a = 0; a < bins; ++a) {
-      const bool possible = fleet_arrival_possible(heading[k], heading[a], turn[((a - k) % bins + bins) % bins], d,
-                                                   least, largest, straight);
+      const int off = ((a - chord_bin) % bins + bins) % bins;  // from the chord's bin, counter-clockwise
+      const bool near = std::min(off, bins - off) <= reach;
+      const bool possible = near && fleet_arrival_possible(heading[k], heading[a], turn[((a - k) % bins + bins) % bins],
+                                                           d, least, largest, straight);
       allowed[(a + bins / 2) % bins] = possible;
       allowed_bins += possible;
     }

@@ -102,7 +102,7 @@ struct LowerBoundOptions {
   // point to its fleet_arrival_neighbours nearest (8 give what 16 give at 100 x 10 and
   // 1,000 x 100, 4 0.1 % less; the rest as without the option). Off by default: callers
   // that bound DubinsCostModel's plans turn it on. +2.5 % to the turning forest at
-  // 100 x 10, +1.8 % at 1,000 x 100, for ~6 x / ~2.5 x the bound's CPU (docs/CCS.md), and
+  // 100 x 10, +1.8 % at 1,000 x 100, for ~6 x / ~3 x the bound's CPU (docs/CCS.md), and
   // ~28 N x turn_neighbours x turn_headings bytes more (56 MB at 2,000 points); with at
   // most 4,096 heading bins (more: as without the option).
   bool fleet_arrivals = false;

@@ -67,7 +67,7 @@ TEST(FleetArrival, RefusesArrivalsTheTurnCannotMake) {
   EXPECT_FALSE(fleet_arrival_possible(-0.05, 0.05, 0.5, 0.6, 200, 150, 150));
   EXPECT_FALSE(fleet_arrival_possible(-0.05, 0.05, kPi - 0.1, kPi + 0.1, 200, 150, 150));
   // ...and near its reverse, where the turn is more than a half circle: at pi the path
-  // turns 1.3 pi to arrive 0.3 pi to the side (as flown below), not along the chord.
+  // turns 1.4 pi to arrive 0.4 pi to the side (as flown below), not along the chord.
   const sim::PointPath back = sim::dubins_to_point(sim::Pose{sim::Vec2(0, 0), kPi}, sim::Vec2(200, 0), 150);
   const double arrival = offset(0, back.end.heading);
   EXPECT_GT(std::abs(arrival), 0.5);
@@ -90,8 +90,8 @@ TEST(FleetArrival, EveryShortestPathOfAtMostTwoRadiiArrivesAsAllowed) {
     const double r = least + (largest - least) * unit(rng);
     const double d = 2 * largest * unit(rng);
     // Half the headings near the chord or its reverse (where the limit applies).
-    const double phi = i % 4 < 2 ? 2 * kPi * unit(rng)
-                                 : (i % 4 == 2 ? 0 : kPi) + (2 * unit(rng) - 1) * std::asin(std::min(1.0, d / (2 * largest)));
+    const double beta = std::asin(std::min(1.0, d / (2 * largest)));
+    const double phi = i % 4 < 2 ? 2 * kPi * unit(rng) : (i % 4 == 2 ? 0 : kPi) + (2 * unit(rng) - 1) * beta;
     const double chord = 2 * kPi * unit(rng);
     const sim::Vec2 from(1000 * unit(rng), 1000 * unit(rng));
     const sim::Vec2 to = from + d * sim::Vec2(std::cos(chord), std::sin(chord));
@@ -103,7 +103,8 @@ TEST(FleetArrival, EveryShortestPathOfAtMostTwoRadiiArrivesAsAllowed) {
     EXPECT_TRUE(fleet_arrival_possible(dep_low - 1e-9, dep_high, arr_low - 1e-9, arr_high, d, least, largest)) << i;
     EXPECT_TRUE(fleet_arrival_possible(phi, phi, delta, delta, d, r, r)) << i;
     // A bin a quarter turn away is refused now and then (the limit limits).
-    const bool refuses = !fleet_arrival_possible(dep_low, dep_high, arr_low + kPi / 2, arr_high + kPi / 2, d, least, largest);
+    const bool refuses =
+        !fleet_arrival_possible(dep_low, dep_high, arr_low + kPi / 2, arr_high + kPi / 2, d, least, largest);
     if (!fleet_departure_turns_then_straight(dep_low - 1e-9, dep_high, d, largest)) {
       two_turns_refused += refuses;  // the path may be two turns
       continue;

@@ -231,7 +231,7 @@ TEST(LowerBound, NoPlanOfAnyAllocatorBelowTheTurningBound) {
     EXPECT_GE(objective(improved_allocate(p, model, {}, quick)).makespan, bound) << seed;
   }
   // The benchmark's 1,000 x 100 (BM_ImprovedScale, seed 11: ~2.5 s of CPU for the bound,
-  // ~4.5 s with the fleet's arrivals).
+  // ~6 s with the fleet's arrivals).
   {
     const Problem p = random_problem(100, 1000, 11);
     const LowerBoundParts parts = makespan_lower_bound_parts(p);

@@ -15,12 +15,12 @@
 //   the heading it arrived with (a task without points leaves the pose as it is). So a
 //   route's heading at j, theta_j, is the one bin k_j both of j's ends see: the leg out
 //   departs in bin k_j, the leg in arrives in k_j (its end's bin, the heading turned by pi,
-//   is k_j + bins / 2). For a leg u -> v between points (v a visit point) whose departure
-//   bin at u passes fleet_departure_turns_then_straight with R (the fleet's largest turn
-//   radius; every bin when d = |u v| > 2 R), its departure bin at u and arrival bin at v
-//   are a pair fleet_arrival_possible allows with the fleet's radii (fleet_arrival.cpp; the
-//   bins widened by 1e-9 for the headings' rounding; other departure bins allow every
-//   arrival bin), and the leg flies at least d + row_uv(k_u) + row_vu(m_v)
+//   is k_j + bins / 2). For a leg u -> v between points (v a visit point, d = |u v| > 0),
+//   its departure bin at u and arrival bin at v are a pair fleet_arrival_possible allows
+//   with the fleet's radii [least, R] (fleet_arrival.cpp: a turn then a straight where
+//   the bin passes fleet_departure_turns_then_straight with R, every bin when d > 2 R;
+//   elsewhere possibly two turns; the bins widened by 1e-9 for the headings' rounding),
+//   and the leg flies at least d + row_uv(k_u) + row_vu(m_v)
 //   (the bisector halves, as without the option) and at least fleet_leg_least over bin
 //   k_u (the least such path over its headings, with the least radius: a larger one's
 //   paths are paths of it). So its price
@@ -28,10 +28,11 @@
 //                                          + lambda_u(k) + lambda_v(m)
 //   is at most its metres plus lambda at its two ends' bins; without the limit (no bin
 //   limited either way, u or v a one-point line, or beyond the fleet_arrival_neighbours
-//   nearest: then both ways) the pairs are all pairs and the max its second term. The tree prices the leg
-//   {u, v} at the least of its two orientations, at most the one flown. A first
-//   leg to a visit point arrives with exactly the heading of dubins_to_point from the
-//   agent's pose with its radius (the bins within 1e-9 of it): it flies the Dubins length
+//   nearest: then both ways) the pairs are all pairs and the max its second term. The
+//   tree prices the leg {u, v} at the least of its two orientations, at most the one
+//   flown. A first leg to a visit point arrives with exactly the heading of
+//   dubins_to_point from the agent's pose with its radius (the bins within 1e-9 of it):
+//   it flies the Dubins length
 //   D, so D + lambda_j at those bins is a price too, and the more of it and the other
 //   prices (lower_bound_turning.cpp) is. Every leg's price is then at most its metres plus
 //   lambda at its ends' bins (a point end of a leg to an entry or exit, or beyond the

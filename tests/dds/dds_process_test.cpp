@@ -253,26 +253,43 @@ TEST(DdsProcesses, Fig5WithTwoVehicleProcessesFliesTasksOneAndTwoAtOnceThenMissi
 }
 
 // The vehicle flying task 1 fails (`signal`): within the lease and a cycle the engine has
-// it back to todo; the other vehicle does it, and it is done exactly once.
+// it back to todo; the other vehicle does it, and it is done exactly once. The engine
+// starts once the vehicles share an epoch: vehicles that have not heard each other yet
+// plan alone (docs/DDS.md, "Start-up") and may both start task 1, and then "the vehicle
+// flying task 1" is not one vehicle (on a loaded machine discovery can lag the engine).
 void lose_the_vehicle_flying_task_1(int index, int signal) {
   World w(index);
   w.vehicle(kUav1);
   w.vehicle(kUav2);
+  std::string error;
+  const auto watch = EpochWatch::open(w.domain(), localhost_config(), error);
+  ASSERT_TRUE(watch) << error;
+  ASSERT_TRUE(wait_until([&] { return watch->share_an_epoch({"uav1", "uav2"}); }))
+      << w.log("uav1") << w.log("uav2");
   w.engine(example("fig5-constrained-concurrency.xml"));
   const std::string flier = w.flier_of("1");
   ASSERT_FALSE(flier.empty()) << w.log("engine");
   const std::string other = flier == "uav1" ? "uav2" : "uav1";
   const auto failed = Clock::now();
   w.vehicle_process(flier).kill(signal);
-  ASSERT_TRUE(wait_until([&] { return w.logged("engine", "vehicle " + flier + " lost"); }));
+  // Every failure below shows what the processes said and the journal's task events.
+  const auto logs = [&] { return w.log("engine") + w.log("uav1") + w.log("uav2"); };
+  ASSERT_TRUE(wait_until([&] { return w.logged("engine", "vehicle " + flier + " lost"); }))
+      << logs();
   const double noticed = std::chrono::duration<double>(Clock::now() - failed).count();
-  EXPECT_LT(noticed, 1.5 + 2.0) << "the lease is 1.5 s (and a loaded machine)";
-  ASSERT_EQ(w.engine_end(), 0) << w.log("engine");
-  const TaskLog t1 = of(w.history(), "1");
-  EXPECT_EQ(t1.count(TaskStatus::Done), 1);
-  EXPECT_EQ(t1.agent_of(TaskStatus::Done), other);
-  EXPECT_GE(t1.count(TaskStatus::Todo), 2);  // created, and back when its vehicle was lost
-  EXPECT_EQ(w.flown("1"), 1);
+  EXPECT_LT(noticed, 1.5 + 2.0) << "the lease is 1.5 s (and a loaded machine)\n" << logs();
+  ASSERT_EQ(w.engine_end(), 0) << logs();
+  const auto h = w.history();
+  std::string events;
+  for (const auto& e : h) {
+    events += fmt::format("{} {} -> {} {}\n", e.time, e.task, ir::to_string(e.to), e.agent);
+  }
+  const TaskLog t1 = of(h, "1");
+  EXPECT_EQ(t1.count(TaskStatus::Done), 1) << logs() << events;
+  EXPECT_EQ(t1.agent_of(TaskStatus::Done), other) << logs() << events;
+  // Created, and back when its vehicle was lost.
+  EXPECT_GE(t1.count(TaskStatus::Todo), 2) << logs() << events;
+  EXPECT_EQ(w.flown("1"), 1) << logs() << events;
   w.vehicle_process(flier).kill(SIGKILL);  // a stopped one, too
 }
 

@@ -48,6 +48,10 @@ async function open(args, who) {
   page.on("pageerror", (e) => errors.push(e.message));
   await page.goto(`${server.base}/?token=${users.tokens[who]}`);
   assert.equal(new URL(page.url()).search, "", "the token left the address");
+  // A cslrun built without the page's libraries (server/page/node_modules) serves a page
+  // that says so and draws nothing: fail now with its words, not after every wait's bound.
+  const fatal = await page.evaluate(() => document.querySelector("p.fatal")?.textContent ?? "");
+  assert.equal(fatal, "", "the page cannot start");
   return { server, page, errors, context };
 }
 

@@ -1,7 +1,7 @@
 # The operator page in a real browser (docs/PAGE.md): tests/page/page.test.mjs drives
 # Debian's chromium with playwright-core (tests/page/node_modules, from `npm ci` in
 # scripts/setup.sh). Not skipped when either is missing: the test fails and says how to
-# install them. Each wait in a test is bounded (15 s), the suite by its own timeout and
+# install them. Each wait in a test is bounded (30 s), the suite by its own timeout and
 # ctest's (node's --test-timeout would bound the whole file as one test).
 find_program(CSL_NODE node)
 if(CSL_NODE)

@@ -20,7 +20,11 @@ const fig5Fast = fig5.map((a, i) => (fig5[i - 1] === "--speed" ? "100" : a));
 const fig5Slow = fig5.map((a, i) => (fig5[i - 1] === "--speed" ? "2" : a));
 const zones = ["--fleet", join(source, "examples/fleets/two-uavs.xml"),
                "--initial", join(source, "tests/server/data/zones.csl"), "--speed", "5"];
-const kWait = 15000;  // generous: the machine may be loaded
+// Generous: the machine may be loaded. 15 s was not enough for Figure 5's first
+// assignment at speed 5 to show (#tasks ... [data-status='assigned']) while the DDS
+// process tests ran beside it on two busy cores (2026-12-16); a wait ends when its
+// condition holds, so this costs nothing when the page is on time.
+const kWait = 30000;
 
 let dir, browser, users;
 const servers = [];

@@ -157,12 +157,13 @@ TEST(LowerBound, TurningForestBelowTheFleetModelOptimumWithALine) {
   }
 }
 
-// Random small fleets (1-3 vehicles, each its own pose, speed and turn radius, 1-6 points
-// in a 200 m to 5 km square): the bound is never above the fleet-model optimum.
-RC_GTEST_PROP(LowerBound, NeverAboveTheFleetModelOptimumOfRandomSmallFleets, ()) {
+// A random small fleet for the properties below (drawn with rapidcheck's generators: 1-3
+// vehicles, each its own pose, speed of 10-30 m/s and turn radius of 50-250 m; 1-6 points
+// in a square of side drawn from [min_side, max_side] metres).
+Problem random_small_fleet(int min_side, int max_side) {
   const int agents = *rc::gen::inRange(1, 4);
   const int tasks = *rc::gen::inRange(1, 7);
-  const double side = *rc::gen::inRange(200, 5001);
+  const double side = *rc::gen::inRange(min_side, max_side + 1);
   std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
   std::uniform_real_distribution<double> coord(0, side), unit(0, 1);
   std::vector<Agent> as;
@@ -172,40 +173,31 @@ RC_GTEST_PROP(LowerBound, NeverAboveTheFleetModelOptimumOfRandomSmallFleets, ())
   }
   std::vector<Task> ts;
   for (int i = 0; i < tasks; ++i) ts.push_back(Task{testing::numbered('t', i), visit(coord(rng), coord(rng))});
-  const Problem p = make_problem(std::move(as), std::move(ts));
-  const DubinsCostModel model;
-  const FleetOptimum optimum = proven_optimum(p, model);
+  return make_problem(std::move(as), std::move(ts));
+}
+
+// The bound, with and without the fleet's arrival headings (the optimum is
+// DubinsCostModel's), is never above the fleet-model optimum.
+void check_below_the_fleet_model_optimum(const Problem& p) {
+  const FleetOptimum optimum = proven_optimum(p, DubinsCostModel{});
   RC_ASSERT(optimum.proven);
   const LowerBoundParts parts = makespan_lower_bound_parts(p);
   RC_ASSERT(parts.turning_forest <= optimum.makespan);
   RC_ASSERT(parts.makespan() <= optimum.makespan);
-  // With the fleet's arrival headings (the optimum is DubinsCostModel's).
   const LowerBoundParts fleet = makespan_lower_bound_parts(p, {.fleet_arrivals = true});
   RC_ASSERT(fleet.turning_forest <= optimum.makespan);
   RC_ASSERT(fleet.makespan() <= optimum.makespan);
 }
 
-// The same, dense (1-6 points in a 100 m to 600 m square at radii of 50-250 m: most legs
-// shorter than two radii, where the arrival is limited per departure bin).
+// Points in a 200 m to 5 km square.
+RC_GTEST_PROP(LowerBound, NeverAboveTheFleetModelOptimumOfRandomSmallFleets, ()) {
+  check_below_the_fleet_model_optimum(random_small_fleet(200, 5000));
+}
+
+// Dense: points in a 100 m to 600 m square, so most legs are shorter than two radii,
+// where the arrival is limited per departure bin.
 RC_GTEST_PROP(LowerBound, NeverAboveTheFleetModelOptimumOfRandomDenseSmallFleets, ()) {
-  const int agents = *rc::gen::inRange(1, 4);
-  const int tasks = *rc::gen::inRange(1, 7);
-  const double side = *rc::gen::inRange(100, 601);
-  std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
-  std::uniform_real_distribution<double> coord(0, side), unit(0, 1);
-  std::vector<Agent> as;
-  for (int i = 0; i < agents; ++i) {
-    as.push_back(Agent{testing::numbered('a', i), {sim::Vec2(coord(rng), coord(rng)), 6.3 * unit(rng)},
-                       10 + 20 * unit(rng), 50 + 200 * unit(rng)});
-  }
-  std::vector<Task> ts;
-  for (int i = 0; i < tasks; ++i) ts.push_back(Task{testing::numbered('t', i), visit(coord(rng), coord(rng))});
-  const Problem p = make_problem(std::move(as), std::move(ts));
-  const FleetOptimum optimum = proven_optimum(p, DubinsCostModel{});
-  RC_ASSERT(optimum.proven);
-  const LowerBoundParts fleet = makespan_lower_bound_parts(p, {.fleet_arrivals = true});
-  RC_ASSERT(fleet.turning_forest <= optimum.makespan);
-  RC_ASSERT(fleet.makespan() <= optimum.makespan);
+  check_below_the_fleet_model_optimum(random_small_fleet(100, 600));
 }
 
 TEST(LowerBound, TurningForestKnowsAVehicleMustTurnBackThroughTwoPoints) {

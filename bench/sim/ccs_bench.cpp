@@ -237,6 +237,16 @@ void improve_over_seeds(benchmark::State& state, const LocalSearchOptions& optio
   state.counters["worst_to_fleet_bound"] = worst_fleet;
 }
 
+// The anytime search's options: `ms` milliseconds of CPU, evaluations and kicks unbounded
+// (0: the defaults, best_allocate's evaluation budget, no clock).
+void cpu_budget(LocalSearchOptions& options, std::int64_t ms) {
+  if (ms <= 0) return;
+  options.time_budget_seconds = static_cast<double>(ms) / 1000;
+  options.max_evaluations = std::int64_t{1} << 60;
+  options.kicks = 1'000'000'000;
+  options.time_budget_cpu = true;
+}
+
 // The anytime search over seeds 1-5 of the same instances (docs/CCS.md, "The improved
 // allocator at scale"; one instance says little: which kick pays off is luck):
 // /T/A/MS/V, MS milliseconds of CPU per instance; V = 0 the search before its two savings
@@ -244,10 +254,7 @@ void improve_over_seeds(benchmark::State& state, const LocalSearchOptions& optio
 // ruin-and-recreate kick. Counters: the mean and worst makespan / lower bound.
 void BM_ImprovedSeeds(benchmark::State& state) {
   LocalSearchOptions options;
-  options.time_budget_seconds = static_cast<double>(state.range(2)) / 1000;
-  options.max_evaluations = std::int64_t{1} << 60;
-  options.kicks = 1'000'000'000;
-  options.time_budget_cpu = true;
+  cpu_budget(options, state.range(2));
   options.only_changed_plans = options.early_exit = state.range(3) != 0;
   if (state.range(3) == 2) options.kick = LocalSearchOptions::Kick::RuinRecreate;
   improve_over_seeds(state, options);
@@ -268,16 +275,6 @@ LocalSearchOptions::Construction construction_of(std::int64_t c) {
     case 4: return Construction::Best;
     default: return Construction::Greedy;
   }
-}
-
-// The anytime search's options: `ms` milliseconds of CPU, evaluations and kicks unbounded
-// (0: the defaults, best_allocate's evaluation budget, no clock).
-void cpu_budget(LocalSearchOptions& options, std::int64_t ms) {
-  if (ms <= 0) return;
-  options.time_budget_seconds = static_cast<double>(ms) / 1000;
-  options.max_evaluations = std::int64_t{1} << 60;
-  options.kicks = 1'000'000'000;
-  options.time_budget_cpu = true;
 }
 
 // The starts of the search (LocalSearchOptions::construction; docs/CCS.md, "A partition
@@ -425,12 +422,7 @@ void BM_MixedScale(benchmark::State& state) {
   const csl::bench::Mix mix = kMixes[state.range(2)];
   const DubinsCostModel model;
   LocalSearchOptions options;
-  if (state.range(3) > 0) {
-    options.time_budget_seconds = static_cast<double>(state.range(3)) / 1000;
-    options.max_evaluations = std::int64_t{1} << 60;
-    options.kicks = 1'000'000'000;
-    options.time_budget_cpu = true;
-  }
+  cpu_budget(options, state.range(3));
   constexpr int kSeeds = 5;
   double to_bound = 0, worst = 0, greedy = 0, makespan = 0, bound_mean = 0, work = 0,
          visit = 0, forest = 0, turning = 0, search_cpu = 0, bound_cpu = 0, mean_plan = 0;
@@ -541,12 +533,7 @@ void BM_MixedPinned(benchmark::State& state) {
   const DubinsCostModel model;
   LocalSearchOptions options;
   options.max_evaluations = 100'000;
-  if (state.range(3) > 0) {
-    options.time_budget_seconds = static_cast<double>(state.range(3)) / 1000;
-    options.max_evaluations = std::int64_t{1} << 60;
-    options.kicks = 1'000'000'000;
-    options.time_budget_cpu = true;
-  }
+  cpu_budget(options, state.range(3));
   constexpr int kSeeds = 5;
   std::vector<Problem> problems;
   std::vector<Flown> flown;

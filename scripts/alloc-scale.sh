@@ -10,6 +10,8 @@
 #                              before the search's two savings, 1 the defaults, 2 with ruin
 #                              and recreate): mean and worst makespan / lower bound
 #   BM_LowerBound/T/A          the bound's own cost
+#   BM_RouteCover/T/A/I/S/R    the bound's route cover (I steps, seed S, R = 1 with turns)
+#   BM_ImprovedSeedsCover/T/A/MS  BM_ImprovedSeeds/T/A/MS/1 against the route cover too
 #   BM_MixedScale/T/A/M/MS     the mixed workload (bench/sim/mixed_workload.h: visit points,
 #                              lines, sweeps; mix M = 0..3), seeds 1-5, MS ms of CPU each
 #   BM_MixedPinned/T/A/M/MS/V  the same with every vehicle flying a line or sweep (pinned)
@@ -18,9 +20,11 @@
 #                              greedy start
 #   BM_LongSearchReference     the visit-point search for 30 s / 60 s of CPU: the best plans found
 #   BM_MixedLongSearch         the mixes with areas at 100 x 10, 5 s of CPU per instance
-# The whole run takes about 7-8 minutes of one core (6 min 39 s at load average 1-3,
-# 2026-12-16, before the giant route's rows; more of wall clock on a loaded machine):
+# The whole run takes about 7-8 minutes of one core without the route cover (6 min 39 s
+# at load average 1-3, 2026-12-16, before the giant route's rows; more of wall clock on a
+# loaded machine), about 20 with it:
 # BM_ImprovedScale and BM_LowerBound ~15 s; SEEDS=0 skips BM_ImprovedSeeds (~45 s);
+# COVER=0 the route cover's rows (~12 minutes, 10 of them the 1,000 x 100 rows);
 # MIXED=0 the mixed workload (~2 minutes); CONSTRUCTION=0 the construction rows (~2
 # minutes); LONG=0 the references (~2.5 minutes, 140 s of them the searches' budgets).
 # BUILD=dir (default build). Prints the benchmark's tables (counters: makespan_s,
@@ -32,7 +36,8 @@ BENCH=${BUILD:-build}/bench/sim/csl_bench_ccs
 [ -x "$BENCH" ] || { echo "build it first: cmake --build ${BUILD:-build} --target csl_bench_ccs" >&2; exit 1; }
 echo "load average before: $(cut -d' ' -f1-3 /proc/loadavg)"
 "$BENCH" --benchmark_filter='BM_ImprovedScale/|BM_LowerBound'
-if [ "${SEEDS:-1}" != 0 ]; then "$BENCH" --benchmark_filter='BM_ImprovedSeeds'; fi
+if [ "${SEEDS:-1}" != 0 ]; then "$BENCH" --benchmark_filter='BM_ImprovedSeeds/'; fi
+if [ "${COVER:-1}" != 0 ]; then "$BENCH" --benchmark_filter='BM_RouteCover|BM_ImprovedSeedsCover'; fi
 if [ "${MIXED:-1}" != 0 ]; then "$BENCH" --benchmark_filter='BM_MixedScale|BM_MixedPinned'; fi
 if [ "${CONSTRUCTION:-1}" != 0 ]; then
   "$BENCH" --benchmark_filter='BM_ConstructionScale|BM_ConstructionSeeds|BM_PartitionConstruct|BM_GiantRouteConstruct'

@@ -206,35 +206,53 @@ BENCHMARK(BM_ImprovedScale)
 // Counters: the mean makespan, the mean and worst makespan / lower bound, and the same
 // against the bound with the fleet's arrival headings (fleet_arrivals: the plans are
 // DubinsCostModel's; the more of the two bounds).
-void improve_over_seeds(benchmark::State& state, const LocalSearchOptions& options) {
+// With cover_iterations > 0, also against the more of that bound and the route cover of
+// that many steps (mean_to_cover_bound, worst_to_cover_bound).
+void improve_over_seeds(benchmark::State& state, const LocalSearchOptions& options,
+                        int cover_iterations = 0) {
   constexpr unsigned kSeeds = 5;
   std::vector<Problem> problems;
-  std::vector<double> bounds, fleet_bounds;
+  std::vector<double> bounds, fleet_bounds, cover_bounds;
   for (unsigned seed = 1; seed <= kSeeds; ++seed) {
     problems.push_back(random_problem(static_cast<int>(state.range(1)),
                                       static_cast<int>(state.range(0)), seed));
     bounds.push_back(makespan_lower_bound(problems.back()));
     fleet_bounds.push_back(
         std::max(bounds.back(), makespan_lower_bound(problems.back(), {.fleet_arrivals = true})));
+    cover_bounds.push_back(std::max(
+        fleet_bounds.back(),
+        cover_iterations > 0
+            ? makespan_lower_bound_parts(problems.back(), {.route_cover_iterations = cover_iterations})
+                  .route_cover
+            : 0.0));
   }
-  double makespan = 0, to_bound = 0, worst = 0, to_fleet = 0, worst_fleet = 0;
+  struct Ratios {
+    double mean = 0, worst = 0;
+    void add(double r) { mean += r / kSeeds, worst = std::max(worst, r); }
+  };
+  double makespan = 0;
+  Ratios to_bound, to_fleet, to_cover;
   for (auto _ : state) {
-    makespan = to_bound = worst = to_fleet = worst_fleet = 0;
+    makespan = 0;
+    to_bound = to_fleet = to_cover = {};
     for (unsigned i = 0; i < kSeeds; ++i) {
       const double m =
           objective(improved_allocate(problems[i], DubinsCostModel{}, {}, options)).makespan;
       makespan += m / kSeeds;
-      to_bound += m / bounds[i] / kSeeds;
-      worst = std::max(worst, m / bounds[i]);
-      to_fleet += m / fleet_bounds[i] / kSeeds;
-      worst_fleet = std::max(worst_fleet, m / fleet_bounds[i]);
+      to_bound.add(m / bounds[i]);
+      to_fleet.add(m / fleet_bounds[i]);
+      to_cover.add(m / cover_bounds[i]);
     }
   }
   state.counters["mean_makespan_s"] = makespan;
-  state.counters["mean_to_bound"] = to_bound;
-  state.counters["worst_to_bound"] = worst;
-  state.counters["mean_to_fleet_bound"] = to_fleet;
-  state.counters["worst_to_fleet_bound"] = worst_fleet;
+  state.counters["mean_to_bound"] = to_bound.mean;
+  state.counters["worst_to_bound"] = to_bound.worst;
+  state.counters["mean_to_fleet_bound"] = to_fleet.mean;
+  state.counters["worst_to_fleet_bound"] = to_fleet.worst;
+  if (cover_iterations > 0) {
+    state.counters["mean_to_cover_bound"] = to_cover.mean;
+    state.counters["worst_to_cover_bound"] = to_cover.worst;
+  }
 }
 
 // The anytime search's options: `ms` milliseconds of CPU, evaluations and kicks unbounded
@@ -262,6 +280,16 @@ void BM_ImprovedSeeds(benchmark::State& state) {
 BENCHMARK(BM_ImprovedSeeds)
     ->Args({100, 10, 50, 0})->Args({100, 10, 50, 1})->Args({100, 10, 50, 2})
     ->Args({1000, 100, 1000, 0})->Args({1000, 100, 1000, 1})->Args({1000, 100, 1000, 2})
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// The defaults (BM_ImprovedSeeds/T/A/MS/1) against the route cover too (100 steps, before
+// the timed loop: ~25 s at 100 x 10, ~7 minutes at 1,000 x 100): /T/A/MS.
+void BM_ImprovedSeedsCover(benchmark::State& state) {
+  LocalSearchOptions options;
+  cpu_budget(options, state.range(2));
+  improve_over_seeds(state, options, 100);
+}
+BENCHMARK(BM_ImprovedSeedsCover)->Args({100, 10, 50})->Args({100, 10, 1000})->Args({1000, 100, 1000})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The start of a benchmark argument (LocalSearchOptions::construction): 0 the greedy, 1
@@ -405,6 +433,32 @@ void BM_LowerBound(benchmark::State& state) {
 BENCHMARK(BM_LowerBound)
     ->Args({100, 10, 0})->Args({100, 10, 1})->Args({1000, 100, 0})->Args({1000, 100, 1})
     ->Unit(benchmark::kMillisecond);
+
+// The route cover (LowerBoundOptions::route_cover_iterations; docs/CCS.md, "The routes'
+// cover"): /T/A/I/S/R, I subgradient steps on random_problem(A, T) of seed S, R = 1 with
+// the turns at the points, 0 straight legs (route_cover_turns). Its own CPU is the
+// benchmark's time (the other parts take ~0.05 s / ~2 s of it). Counters: the cover, the
+// bound without it (lower_bound_s) and the bound for DubinsCostModel's plans
+// (fleet_bound_s: with fleet_arrivals).
+void BM_RouteCover(benchmark::State& state) {
+  const Problem p = random_problem(static_cast<int>(state.range(1)),
+                                   static_cast<int>(state.range(0)), static_cast<unsigned>(state.range(3)));
+  LowerBoundOptions options{.route_cover_iterations = static_cast<int>(state.range(2)),
+                            .route_cover_turns = state.range(4) != 0};
+  LowerBoundParts parts;
+  for (auto _ : state) {
+    parts = makespan_lower_bound_parts(p, options);
+    benchmark::DoNotOptimize(parts);
+  }
+  state.counters["cover_s"] = parts.route_cover;
+  state.counters["lower_bound_s"] = makespan_lower_bound(p);
+  state.counters["fleet_bound_s"] = makespan_lower_bound(p, {.fleet_arrivals = true});
+}
+BENCHMARK(BM_RouteCover)
+    ->Args({100, 10, 100, 11, 1})->Args({100, 10, 300, 11, 1})->Args({100, 10, 20, 11, 1})
+    ->Args({100, 10, 100, 11, 0})->Args({1000, 100, 100, 11, 1})->Args({1000, 100, 100, 11, 0})
+    ->ArgsProduct({{100}, {10}, {100}, {1, 2, 3, 4, 5}, {1}})
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The improved allocator on the mixed workload (mixed_workload.h; docs/CCS.md, "A mixed
 // workload"): /T/A/M/MS over seeds 1-5, mix M = 0 visit points only, 1 two points to a

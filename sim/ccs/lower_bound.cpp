@@ -20,7 +20,8 @@
 //     (the execution depends only on the task and the turn radius: sim::task_route), so
 //     sum M_a >= W, the sum of those least executions.
 //   - spanning tree, path forest: lower_bound_tree.cpp, lower_bound_path_forest.cpp;
-//   - turning forest: lower_bound_turning.cpp.
+//   - turning forest: lower_bound_turning.cpp;
+//   - route cover: lower_bound_route_cover.cpp.
 // Every part is scaled by 1 - 1e-9 for rounding.
 
 namespace csl::ccs {
@@ -34,7 +35,7 @@ using lower_bound_internal::spanning_tree;
 using lower_bound_internal::turning_forest;
 
 double LowerBoundParts::makespan() const {
-  return std::max({nearest_visit, total_work, spanning_tree, path_forest, turning_forest});
+  return std::max({nearest_visit, total_work, spanning_tree, path_forest, turning_forest, route_cover});
 }
 
 LowerBoundParts makespan_lower_bound_parts(const Problem& problem,
@@ -64,6 +65,9 @@ LowerBoundParts makespan_lower_bound_parts(const Problem& problem,
     parts.path_forest =
         (path_forest(g, options.forest_iterations, tree, degree) + work) / speeds;
   }
+  parts.route_cover = lower_bound_internal::route_cover(
+      g, problem, std::max({parts.nearest_visit, parts.spanning_tree, parts.path_forest}),
+      options.turns && least_radius > 0 && options.route_cover_turns ? least_radius : 0, options);
   const bool points = std::any_of(g.role.begin(), g.role.end(), [](Role r) { return r == Role::Point; });
   if (options.turns && least_radius > 0 && options.turn_headings > 0 && points &&
       n <= options.turning_forest_max_nodes) {
@@ -77,6 +81,7 @@ LowerBoundParts makespan_lower_bound_parts(const Problem& problem,
   parts.spanning_tree *= kMargin;
   parts.path_forest *= kMargin;
   parts.turning_forest *= kMargin;
+  parts.route_cover *= kMargin;
   return parts;
 }
 

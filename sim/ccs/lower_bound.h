@@ -41,6 +41,17 @@
 //     turn twice, so its arrival bin is limited by its departure bin (fleet_arrival.h);
 //     each leg between nearest points priced at its cheaper orientation over the pairs of
 //     bins its ends can take, and a first leg at its exact arrival bin.
+//   - the route cover (with route_cover_iterations > 0, on visit points; for every model):
+//     where the others see one forest for the whole fleet, it sees that each agent flies
+//     one route of at most its speed x T. Prizes u >= 0 on the points summing to 1: a
+//     plan of makespan T collects 1 on its routes, so T is too short if the most each
+//     agent can collect within v_a T metres sums to less. That most is a table over
+//     (point, metres left) of routes that pass a point again only not straight back
+//     (first legs as above, the others straight, rounded down to buckets; with turns, the
+//     turn at each point passed between nearest points as in the turning forest: both
+//     legs' halves next to it); the bound is the least T that reaches 1, for the best u
+//     subgradient steps find (the Lagrangian dual of the set-partitioning LP over such
+//     routes).
 // Legs between tasks are priced as straight lines (a flown path is never shorter), with
 // turns those into an entry or out of an exit as Dubins paths onto or from its heading; a
 // leg never joins two entries or two exits (no route does). The first leg of a route (from the
@@ -107,6 +118,29 @@ struct LowerBoundOptions {
   // most 4,096 heading bins (more: as without the option).
   bool fleet_arrivals = false;
   int fleet_arrival_neighbours = 8;
+  // The route cover (above): route_cover_iterations subgradient steps on the prizes (0,
+  // the default: no route cover; 100 reach within 0.2 % of what 300 reach at 100 x 10,
+  // 20 within 3 %), each one table of route_cover_buckets + 2 budgets by the points:
+  // metres rounded down to buckets of the fastest agent's flight in 1.5 x the other
+  // parts' bound over that number (~5 m at 100 x 10, ~2 m at 1,000 x 100: a route of ten
+  // legs loses under 1 %). Each point's legs to its route_cover_neighbours nearest are
+  // priced exactly (a leg beyond them at the nearest beyond, going on from the best
+  // point: 24 give 2 % less at 100 x 10, 99 what 64 give). With turns
+  // (route_cover_turns, and `turns` and a turn radius) a leg into a point from a point it
+  // is among the route_cover_turn_neighbours nearest of pays the turn at it (turn_headings
+  // bins) on to its own turning nearest, and the least such turn on to the rest of its
+  // nearest (4 give within 0.3 % of 8 and 12 there, for 0.6 x and 0.4 x the time). At
+  // most route_cover_max_points visit points (more: the part is 0). Time O(iterations x
+  // buckets x points x (2 neighbours + turn neighbours^2)), memory ~5 bytes x buckets x
+  // points x (3 + turn neighbours) (70 MB at 1,000 points): ~3 s of CPU for 100 steps at
+  // 100 x 10 (2.5 s with straight legs), ~90 s at 1,000 x 100 (61 s straight;
+  // docs/CCS.md), so it is for benchmarks and tests.
+  int route_cover_iterations = 0;
+  int route_cover_buckets = 2000;
+  int route_cover_neighbours = 48;
+  int route_cover_turn_neighbours = 4;
+  int route_cover_max_points = 1000;
+  bool route_cover_turns = true;
 };
 
 // Each part in seconds; 0 where it does not apply (no agents, no travel tasks).
@@ -116,6 +150,7 @@ struct LowerBoundParts {
   double spanning_tree = 0;
   double path_forest = 0;
   double turning_forest = 0;  // 0 without visit points, turns or a turn radius
+  double route_cover = 0;  // 0 unless LowerBoundOptions::route_cover_iterations > 0
   [[nodiscard]] double makespan() const;
 };
 

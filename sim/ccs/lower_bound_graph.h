@@ -8,6 +8,8 @@
 //   lower_bound_tree.cpp          the legs priced with turns, the spanning tree;
 //   lower_bound_path_forest.cpp   the path forest's degree penalties;
 //   lower_bound_turning.cpp       the turning forest's heading bins and multipliers;
+//   lower_bound_route_cover.cpp   the route cover's points and prizes (its tables:
+//                                 lower_bound_route_cover.h);
 //   lower_bound.cpp               the parts put together, and why each is a bound;
 //   travel_cost_lower_bound.cpp   the cost model's cheap bound of one step (no graph).
 #include <limits>
@@ -119,6 +121,12 @@ void price_legs_with_turns(Graph& g, double radius, double within);
 // The turning forest (lower_bound.h), metres of legs, with the fleet's least turn radius.
 [[nodiscard]] double turning_forest(Graph g, const Problem& problem, double radius,
                                     const LowerBoundOptions& options);
+
+// The route cover (lower_bound.h), seconds, 0 where it does not apply; `known`: a bound
+// already found (seconds; the first ceiling of the times tried), `radius`: the fleet's
+// least turn radius for the turns at the points (0: straight legs). With Graph::first_leg.
+[[nodiscard]] double route_cover(const Graph& g, const Problem& problem, double known,
+                                 double radius, const LowerBoundOptions& options);
 
 // The metres of a route's straight lines between its poses.
 [[nodiscard]] double straight_length(const sim::Route& route);

@@ -177,7 +177,7 @@ Problem random_small_fleet(int min_side, int max_side) {
 }
 
 // The bound, with and without the fleet's arrival headings (the optimum is
-// DubinsCostModel's), is never above the fleet-model optimum.
+// DubinsCostModel's), and its route cover are never above the fleet-model optimum.
 void check_below_the_fleet_model_optimum(const Problem& p) {
   const FleetOptimum optimum = proven_optimum(p, DubinsCostModel{});
   RC_ASSERT(optimum.proven);
@@ -187,6 +187,8 @@ void check_below_the_fleet_model_optimum(const Problem& p) {
   const LowerBoundParts fleet = makespan_lower_bound_parts(p, {.fleet_arrivals = true});
   RC_ASSERT(fleet.turning_forest <= optimum.makespan);
   RC_ASSERT(fleet.makespan() <= optimum.makespan);
+  // The route cover (lower_bound_route_cover_test.cpp).
+  RC_ASSERT(makespan_lower_bound_parts(p, {.route_cover_iterations = 50}).route_cover <= optimum.makespan);
 }
 
 // Points in a 200 m to 5 km square.

@@ -1,0 +1,181 @@
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <vector>
+
+#include "sim/ccs/lower_bound_route_cover.h"
+
+// Why the route cover is a bound (lower_bound.h; lower_bound.cpp for the notation):
+//   A plan of makespan T gives each agent one route from its pose, of at most v_a T
+//   metres to its last visit point, and every visit point is on some route. Give the
+//   points prizes u >= 0 summing to 1: the routes then collect at least 1 in all. So if
+//   P_a(u, T), the most agent a can collect on a route of at most v_a T metres, sums over
+//   the agents to less than 1, no plan has makespan T, and T* > T.
+//   P_a is computed over a superset of those routes, so it is never below the true most:
+//   - a route's first leg is at least its pose's Dubins path with a free final heading
+//     (Graph::first_leg, as in the other parts), every other leg at least the straight
+//     line, with turns (lower_bound_cover_turning.cpp) plus the turn at the points it
+//     passes between two of their nearest;
+//   - every leg but the first is rounded down to whole buckets, and the budget v_a T less
+//     the first leg is rounded down too: a sum of legs rounded down is at most the sum
+//     rounded down, so every route within the budget is within the bucketed one;
+//   - a route may pass a point again (and collect its prize again), except straight back
+//     to the point it came from: every route that passes each point once is among them;
+//   - a leg from j to a point beyond j's nearest is priced at the straight line to the
+//     nearest of those beyond (never more than its own) and may go on from any point:
+//     the best from any point with that budget (the prizes only grow with the budget);
+//   - points within a bucket of a kept point are left out (a bound of the rest: leaving
+//     a point out of a route never lengthens it: a flown path through the points it keeps
+//     is no shorter than the legs priced between them), so every leg is at least a bucket
+//     and the tables fill budget by budget.
+//   The bound is the least T whose routes reach 1 (bisection, keeping its lower end), for
+//   the best u found: any u gives a bound, and subgradient steps on u (multiplicative: the
+//   points the best routes miss gain, those they pass twice lose) find a good one.
+
+namespace csl::ccs::lower_bound_internal {
+
+std::int32_t CoverGraph::buckets(double metres) const {
+  return static_cast<std::int32_t>(std::min(std::floor(metres / bucket), 1e9));
+}
+
+CoverGraph cover_graph(const Graph& g, double bucket, int neighbours) {
+  CoverGraph c;
+  c.bucket = bucket;
+  for (int v = 0; v < g.size(); ++v) {
+    if (g.role[v] != Role::Point) continue;
+    const bool near = std::any_of(c.node.begin(), c.node.end(),
+                                  [&](int w) { return (g.at[w] - g.at[v]).norm() < bucket; });
+    if (!near) c.node.push_back(v);
+  }
+  const int p = c.size();
+  const int k = std::clamp(std::min(neighbours, p - 1), 0, 100);
+  c.neighbours = k;
+  c.near_to.resize(static_cast<std::size_t>(p) * k);
+  c.near_metres.resize(c.near_to.size());
+  c.near_w.resize(c.near_to.size());
+  c.far_w.assign(p, std::numeric_limits<std::int32_t>::max());
+  std::vector<std::pair<double, int>> by_distance;
+  for (int j = 0; j < p; ++j) {
+    by_distance.clear();
+    for (int i = 0; i < p; ++i) {
+      if (i != j) by_distance.emplace_back((g.at[c.node[i]] - g.at[c.node[j]]).norm(), i);
+    }
+    const auto kept = by_distance.begin() + std::min<std::ptrdiff_t>(k + 1, by_distance.size());
+    std::partial_sort(by_distance.begin(), kept, by_distance.end());
+    for (int i = 0; i < k; ++i) {
+      const std::size_t s = static_cast<std::size_t>(j) * k + i;
+      c.near_to[s] = by_distance[i].second;
+      c.near_metres[s] = by_distance[i].first;
+      c.near_w[s] = c.buckets(by_distance[i].first);
+    }
+    if (static_cast<int>(by_distance.size()) > k) c.far_w[j] = c.buckets(by_distance[k].first);
+  }
+  return c;
+}
+
+namespace {
+
+// The bound with times in [0, ceiling]; none if the routes cannot collect every point
+// within the ceiling under equal prizes (the caller raises it).
+std::optional<double> cover_within(const Graph& g, const Problem& problem, double ceiling,
+                                   double radius, const LowerBoundOptions& options) {
+  const int agents = static_cast<int>(problem.agents.size());
+  double fastest = 0;
+  for (const Agent& a : problem.agents) fastest = std::max(fastest, a.speed);
+  const CoverGraph c =
+      cover_graph(g, fastest * ceiling / options.route_cover_buckets, options.route_cover_neighbours);
+  const int p = c.size();
+  if (p == 0 || p > options.route_cover_max_points) return 0.0;
+  // Two rows more than the budget at the ceiling, for rounding.
+  const int rows = options.route_cover_buckets + 2;
+  const std::unique_ptr<PrizeTable> table =
+      radius > 0 ? turning_table(g, c, rows, options.route_cover_turn_neighbours, radius,
+                                           options.turn_headings)
+                 : straight_table(c, rows);
+  const int n = g.size();
+
+  // The most agent a collects within `time` seconds, and where that route starts.
+  auto most = [&](int a, double time, int* row, int* start) {
+    double value = 0;
+    const double metres = problem.agents[a].speed * time;
+    for (int j = 0; j < p; ++j) {
+      const double left = metres - g.first_leg[static_cast<std::size_t>(a) * n + c.node[j]];
+      if (!(left >= 0)) continue;
+      const int m = std::min(rows - 1, static_cast<int>(std::floor(left / c.bucket)));
+      const double v = table->most(m, j);
+      if (v > value) {
+        value = v;
+        if (row != nullptr) *row = m, *start = j;
+      }
+    }
+    return value;
+  };
+  // sum u = 1 up to rounding (the tables round up); a sum below this is short of it.
+  constexpr double kShort = 1 - 1e-9;
+  auto short_of_one = [&](double time) {
+    double sum = 0;
+    for (int a = 0; a < agents && sum < kShort; ++a) sum += most(a, time, nullptr, nullptr);
+    return sum < kShort;
+  };
+
+  std::vector<double> u(p, 1.0 / p);
+  std::vector<int> cover(p);
+  double bound = 0;
+  // Steps from 0.2 down to 0.01, geometrically (measured on the benchmark's instances:
+  // larger first steps only scatter the prizes, smaller last ones gain under 0.2 %).
+  constexpr double kFirstStep = 0.2, kLastStep = 0.01;
+  const int iterations = options.route_cover_iterations;
+  const double shrink = std::pow(kLastStep / kFirstStep, 1.0 / std::max(1, iterations - 1));
+  double step = kFirstStep;
+  for (int it = 0; it < iterations; ++it, step *= shrink) {
+    table->fill(u);
+    if (short_of_one(ceiling)) {
+      if (it == 0) return std::nullopt;
+      return ceiling;
+    }
+    // The least time whose routes reach 1: below `low` they do not.
+    double low = 0, high = ceiling;
+    for (int s = 0; s < 60 && high - low > 1e-9 * ceiling; ++s) {
+      const double mid = (low + high) / 2;
+      (short_of_one(mid) ? low : high) = mid;
+    }
+    bound = std::max(bound, low);
+    // The points the best routes at `high` miss gain, those they pass twice lose.
+    std::fill(cover.begin(), cover.end(), 0);
+    for (int a = 0; a < agents; ++a) {
+      int row = 0, start = -1;
+      if (most(a, high, &row, &start) > 0) table->route(row, start, cover);
+    }
+    double sum = 0;
+    for (int j = 0; j < p; ++j) sum += (u[j] *= std::exp(step * (1 - cover[j])));
+    for (double& x : u) x /= sum;
+  }
+  return bound;
+}
+
+}  // namespace
+
+double route_cover(const Graph& g, const Problem& problem, double known, double radius,
+                   const LowerBoundOptions& options) {
+  const bool moving = std::any_of(problem.agents.begin(), problem.agents.end(),
+                                  [](const Agent& a) { return a.speed > 0; });
+  if (!(known > 0) || !moving || options.route_cover_iterations <= 0 ||
+      options.route_cover_buckets <= 0) {
+    return 0;
+  }
+  // The times tried lie in [0, ceiling], in buckets of the fastest agent's metres over
+  // it: 1.5 x the bound known (the cover is rarely above), doubled while the routes
+  // cannot collect every point even then under equal prizes (if they cannot under later
+  // prizes, the ceiling is the bound); at most 2^20 x.
+  constexpr int kRaises = 20;
+  double ceiling = 1.5 * known;
+  for (int raised = 0; raised < kRaises; ++raised, ceiling *= 2) {
+    if (const std::optional<double> found = cover_within(g, problem, ceiling, radius, options)) {
+      return *found;
+    }
+  }
+  return ceiling / 2;
+}
+
+}  // namespace csl::ccs::lower_bound_internal

@@ -93,6 +93,24 @@ TEST(RouteCover, PricesTheTurnsAtThePointsItPasses) {
   }
 }
 
+// Two vehicles, seven points in a 10 km square (legs long against the turns): the cover is
+// within 5 % of the fleet-model optimum on each of ten seeds, 2 % on the mean (the turning
+// forest: 0.84 of it on the mean). Closer points lose more (3 km: 0.91; docs/CCS.md).
+TEST(RouteCover, IsNearTheOptimumOfSmallFleetsWhosePointsAreFarApart) {
+  const DubinsCostModel model;
+  double mean = 0;
+  for (unsigned seed = 1; seed <= 10; ++seed) {
+    const Problem p = random_problem(2, 7, seed, 10000);
+    const FleetOptimum optimum = proven_optimum(p, model);
+    ASSERT_TRUE(optimum.proven);
+    const double ratio = makespan_lower_bound_parts(p, kCover).route_cover / optimum.makespan;
+    EXPECT_LE(ratio, 1) << seed;
+    EXPECT_GE(ratio, 0.95) << seed;
+    mean += ratio / 10;
+  }
+  EXPECT_GE(mean, 0.98);
+}
+
 // The benchmark's 100 x 10 (seeds 1-2, 20 steps): over 2 % above the forests with the
 // fleet's arrivals, and no plan below it.
 TEST(RouteCover, RaisesTheBoundAtOneHundredPointsAndNoPlanIsBelowIt) {

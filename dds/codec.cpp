@@ -233,7 +233,7 @@ void encode(const AgentWire& wire, const sim::LocalFrame& frame, AgentMessageMsg
   out.epoch_number = m.epoch->number;
   encode_strings(m.epoch->members, out.epoch_members);
   encode_strings(m.epoch->tasks, out.epoch_tasks);
-  encode(m.claims, out.claims);
+  encode(m.claims ? m.claims->claims : std::vector<ccs::Claim>{}, out.claims);
   resize(out.bids, m.bids.size());
   for (std::size_t i = 0; i < m.bids.size(); ++i) {
     auto& b = out.bids._buffer[i];
@@ -270,7 +270,8 @@ AgentWire decode(const AgentMessageMsg& in, const sim::LocalFrame& frame) {
   std::sort(epoch.members.begin(), epoch.members.end());
   std::sort(epoch.tasks.begin(), epoch.tasks.end());
   m.epoch = std::make_shared<const ccs::Epoch>(std::move(epoch));
-  m.claims = decode(in.claims);
+  m.claims =
+      std::make_shared<const ccs::ClaimList>(ccs::ClaimList{decode(in.claims), false, {}});
   for (std::uint32_t i = 0; i < in.bids._length; ++i) {
     const auto& b = in.bids._buffer[i];
     m.bids.push_back(ccs::Bid{str(b.agent), str(b.task), b.bid});

@@ -1,6 +1,7 @@
 #include "sim/ccs/protocol_agent.h"
 
 #include <algorithm>
+#include <compare>
 #include <functional>
 #include <limits>
 
@@ -36,7 +37,7 @@ void ProtocolAgent::adopt(SharedEpoch epoch, double now) {
   }
   epoch_ = std::move(epoch);
   if (epoch_->members.size() > 1) fresh_ = false;
-  claims_.clear();
+  claims_ = std::make_shared<const ClaimList>();
   bids_.clear();
   all_empty_ = false;
   lacking_since_.reset();
@@ -142,16 +143,32 @@ void ProtocolAgent::receive(const AgentMessage& m, double now) {
     receive_plans(m);
     return;
   }
-  if (m.claims.size() > claims_.size()) {
-    claims_ = m.claims;
-    bids_.clear();
-    all_empty_ = false;
-  }
-  if (m.claims.size() == claims_.size()) {
-    for (const Bid& b : m.bids) {
-      if (bids_.size() == epoch_->members.size()) break;  // nothing left to learn
-      if (is_member(b.agent)) bids_.emplace(b.agent, b);
+  // A message's bids are for the stage after its claims: they are taken only from a
+  // sender whose claims are this agent's, claim for claim (the same length is not enough:
+  // bids made after other claims would be mixed into this stage). Of two different lists
+  // the one first in claims_order wins: the longer, or at one length the least; the agent
+  // whose list loses adopts the sender's and drops its bids (for a stage it no longer
+  // holds); the sender's list loses and its bids are ignored. This cannot oscillate: an
+  // agent's list only ever moves to a longer one or, at its length, to a lesser one, so
+  // it never returns to a list it left; the length is bounded (no stage is decided past
+  // the epoch's tasks), so once no agent decides more, all that hear each other hold the
+  // least of the longest lists. (Within one epoch two lists of one length do not differ
+  // unless some member bid twice for one stage: docs/CCS.md, "Greedy consensus".)
+  if (m.claims == nullptr) return;  // (never null)
+  if (m.claims != claims_) {
+    const std::strong_ordering order = claims_order(*m.claims, *claims_);  // mostly O(1)
+    if (order > 0) return;
+    if (order < 0) {
+      claims_ = m.claims;
+      bids_.clear();
+      all_empty_ = false;
+    } else if (std::less<>{}(m.claims.get(), claims_.get())) {
+      claims_ = m.claims;  // equal lists made by two agents: hold one of them, as epochs
     }
+  }
+  for (const Bid& b : m.bids) {
+    if (bids_.size() == epoch_->members.size()) break;  // nothing left to learn
+    if (is_member(b.agent)) bids_.emplace(b.agent, b);
   }
 }
 
@@ -268,16 +285,20 @@ void ProtocolAgent::update(double now) {
       all_empty_ = true;
       break;
     }
+    const std::vector<Claim>& agreed = claims_->claims;
     const int step = static_cast<int>(std::count_if(
-        claims_.begin(), claims_.end(), [&](const Claim& c) { return c.agent == winner->agent; }));
-    claims_.push_back(Claim{winner->task, winner->agent, winner->bid, step});
+        agreed.begin(), agreed.end(), [&](const Claim& c) { return c.agent == winner->agent; }));
+    // A new object (claims_ may be shared) that names the one it extends.
+    auto next = std::make_shared<ClaimList>(ClaimList{agreed, true, claims_});
+    next->claims.push_back(Claim{winner->task, winner->agent, winner->bid, step});
+    claims_ = std::move(next);
     bids_.clear();
   }
 }
 
 std::vector<std::string> ProtocolAgent::unclaimed_tasks() const {
   std::set<std::string> claimed;
-  for (const Claim& c : claims_) claimed.insert(c.task);
+  for (const Claim& c : claims_->claims) claimed.insert(c.task);
   std::vector<std::string> open;
   for (const std::string& t : epoch_->tasks) {
     if (!claimed.contains(t)) open.push_back(t);
@@ -293,7 +314,7 @@ std::vector<std::string> ProtocolAgent::open_tasks() const {
 
 bool ProtocolAgent::plan_closed() const {
   if (epoch_started_ && epoch_started_->closed) return true;
-  return std::any_of(claims_.begin(), claims_.end(), [&](const Claim& c) {
+  return std::any_of(claims_->claims.begin(), claims_->claims.end(), [&](const Claim& c) {
     const auto it = c.agent == self_.id ? tasks_.find(c.task) : tasks_.end();
     return it != tasks_.end() && never_ends(it->second.kind);
   });
@@ -318,8 +339,9 @@ bool ProtocolAgent::may_bid(double now) {
   if (view_ && *view_ != epoch_->tasks) return false;
   const auto known = [&](const std::string& t) { return tasks_.contains(t); };
   const std::vector<std::string> open = unclaimed_tasks();
+  const std::vector<Claim>& claims = claims_->claims;
   const bool knows = std::all_of(open.begin(), open.end(), known) &&
-                     std::all_of(claims_.begin(), claims_.end(), [&](const Claim& c) {
+                     std::all_of(claims.begin(), claims.end(), [&](const Claim& c) {
                        return c.agent != self_.id || known(c.task);
                      });
   if (knows || plan_closed()) return true;
@@ -336,7 +358,7 @@ Bid ProtocolAgent::own_bid() const {
     end = epoch_started_->end;
     time = epoch_started_->busy_seconds;
   }
-  for (const Claim& c : claims_) {
+  for (const Claim& c : claims_->claims) {
     if (c.agent != self_.id) continue;
     const auto task = tasks_.find(c.task);
     if (task == tasks_.end()) return Bid{self_.id, {}, 0};  // its plan cannot be costed
@@ -357,7 +379,7 @@ Bid ProtocolAgent::own_bid() const {
 bool ProtocolAgent::complete() const {
   if (options_.allocator == AllocatorKind::Improved) return decided_ || epoch_->tasks.empty();
   // Not open_tasks(): tasks this agent has no definition of are still to allocate.
-  return all_empty_ || claims_.size() >= epoch_->tasks.size() || unclaimed_tasks().empty();
+  return all_empty_ || claims_->claims.size() >= epoch_->tasks.size() || unclaimed_tasks().empty();
 }
 
 AgentMessage ProtocolAgent::message(double now) const {
@@ -366,12 +388,12 @@ AgentMessage ProtocolAgent::message(double now) const {
   m.send_time = now;
   m.epoch = epoch_;
   m.member_index = self_index_;
+  m.claims = claims_;
   if (options_.allocator == AllocatorKind::Improved) {
     m.start = own_start();
     m.best = best_;
     m.proposals_seen = seen_;
   } else {
-    m.claims = claims_;
     for (const auto& [agent, bid] : bids_) m.bids.push_back(bid);
   }
   m.pose = self_.pose;

@@ -103,7 +103,7 @@ class ProtocolAgent {
   [[nodiscard]] const SharedEpoch& shared_epoch() const { return epoch_; }
   // Greedy: the claims agreed so far. Improved: the decided proposal's (none before).
   [[nodiscard]] const std::vector<Claim>& claims() const {
-    return decided_ ? best_->claims : claims_;
+    return decided_ ? best_->claims : claims_->claims;
   }
   // Greedy: every task of the epoch is claimed, or no member can take more. Improved:
   // decided (or the epoch has no task).
@@ -145,8 +145,8 @@ class ProtocolAgent {
   // it adopted, so, an epoch that names it, and starts the next one in update().
   bool fresh_ = true;
   bool renew_ = false;
-  std::vector<Claim> claims_;
-  std::map<std::string, Bid> bids_;  // for stage claims_.size()
+  SharedClaims claims_;              // never null
+  std::map<std::string, Bid> bids_;  // for the stage after claims_
   bool all_empty_ = false;           // the last stage's bids were all empty
   std::optional<double> lacking_since_;  // it first lacked an open task's definition
   struct Heard {

@@ -3,6 +3,8 @@
 // Every agent broadcasts one AgentMessage per round: the Task_State part (the epoch's
 // tasks and the claims agreed so far, with bids) and the Resource_State part (the
 // sender's heartbeat: pose and how long its current task should still take).
+#include <algorithm>
+#include <compare>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -32,7 +34,52 @@ struct Claim {
   std::string agent;
   double bid = 0;
   int step = 0;
+  friend bool operator==(const Claim&, const Claim&) = default;
 };
+
+// A total order on claims: by step, task, agent, then bid (exactly; bids are finite, so
+// two claims are equal in it exactly when they are ==).
+inline std::strong_ordering claim_order(const Claim& a, const Claim& b) {
+  if (a.step != b.step) return a.step <=> b.step;
+  if (const auto c = a.task <=> b.task; c != 0) return c;
+  if (const auto c = a.agent <=> b.agent; c != 0) return c;
+  if (a.bid < b.bid) return std::strong_ordering::less;
+  if (b.bid < a.bid) return std::strong_ordering::greater;
+  return std::strong_ordering::equal;
+}
+
+// Greedy consensus: which of two claim lists of one epoch wins (less: `a`) when two agents
+// hold different ones: the longer, then, at one length, the first claim by claim, in
+// claim_order. Equal only when the lists are equal (docs/CCS.md, "Greedy consensus").
+inline std::strong_ordering claims_order(const std::vector<Claim>& a, const std::vector<Claim>& b) {
+  if (a.size() != b.size()) return b.size() <=> a.size();
+  return std::lexicographical_compare_three_way(a.begin(), a.end(), b.begin(), b.end(),
+                                                claim_order);
+}
+
+// A greedy consensus claim list, shared as an epoch is: a message holds its sender's
+// object, and agents whose lists are equal end up holding one (the one at the lower
+// address), so that comparing a message's list with an agent's is mostly comparing two
+// pointers, and otherwise mostly comparing two claims: a list an agent made by deciding a
+// stage names the list it extended, and two lists that extend one object differ at most
+// in their last claims (docs/CCS.md, "Scale"). The prefix is a weak pointer: a list does
+// not keep the lists before it alive, and an expired one still names its object (its
+// control block lives while it is named, so no other list can take its place).
+struct ClaimList {
+  std::vector<Claim> claims;
+  bool extends = false;                    // claims = prefix's claims + one claim
+  std::weak_ptr<const ClaimList> prefix;   // if extends
+};
+using SharedClaims = std::shared_ptr<const ClaimList>;
+
+// claims_order of two lists.
+inline std::strong_ordering claims_order(const ClaimList& a, const ClaimList& b) {
+  if (a.claims.size() == b.claims.size() && a.extends && b.extends &&
+      !a.prefix.owner_before(b.prefix) && !b.prefix.owner_before(a.prefix)) {
+    return claim_order(a.claims.back(), b.claims.back());
+  }
+  return claims_order(a.claims, b.claims);
+}
 
 // An agent's bid for a stage: its least completion time over the open tasks and for
 // which task; task empty = the agent cannot take more (no open task, or plan closed).
@@ -88,8 +135,8 @@ struct AgentMessage {
   std::string sender;
   double send_time = 0;  // seconds
   SharedEpoch epoch;     // never null
-  std::vector<Claim> claims;  // the agreed stages 0 .. claims.size()-1
-  std::vector<Bid> bids;      // bids the sender knows for stage claims.size() (relayed)
+  SharedClaims claims;    // never null: the agreed stages (greedy), claims->claims
+  std::vector<Bid> bids;  // bids the sender knows for the stage after them (relayed)
   // Plan consensus: the sender's index in the epoch's members (-1: not a member), its
   // start state, the best proposal it knows and which proposers' proposals that covers
   // (bit k: proposer rank k).

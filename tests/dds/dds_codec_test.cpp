@@ -61,7 +61,8 @@ TEST(DdsCodec, AgentMessageCarriesTheEpochClaimsBidsAndWhatTheSenderFlies) {
   AgentWire w;
   w.message.sender = "uav2";
   w.message.epoch = std::make_shared<const ccs::Epoch>(ccs::Epoch{3, {"uav1", "uav2"}, {"1", "2"}});
-  w.message.claims = {ccs::Claim{"1", "uav1", 40.0, 0}};
+  w.message.claims = std::make_shared<const ccs::ClaimList>(
+      ccs::ClaimList{{ccs::Claim{"1", "uav1", 40.0, 0}}, false, {}});
   w.message.bids = {ccs::Bid{"uav2", "2", 55.0}};
   w.flying = "4";
   w.done = {"3"};
@@ -70,8 +71,8 @@ TEST(DdsCodec, AgentMessageCarriesTheEpochClaimsBidsAndWhatTheSenderFlies) {
   encode(w, frame, *sample);
   const AgentWire back = decode(sample.value(), frame);
   EXPECT_EQ(*back.message.epoch, *w.message.epoch);
-  ASSERT_EQ(back.message.claims.size(), 1u);
-  EXPECT_EQ(back.message.claims[0].agent, "uav1");
+  ASSERT_EQ(back.message.claims->claims.size(), 1u);
+  EXPECT_EQ(back.message.claims->claims[0].agent, "uav1");
   ASSERT_EQ(back.message.bids.size(), 1u);
   EXPECT_EQ(back.message.bids[0].bid, 55.0);
   EXPECT_EQ(back.flying, "4");

@@ -20,6 +20,9 @@
 // all members it decides stage k: the least bid wins, ties by agent id then task id.
 // Every agent that decides stage k decides the same claim, since the bids are fixed
 // functions of the agreed prefix; agents that lag adopt longer claim lists they receive.
+// Bids are taken only from a sender whose claims are the agent's; of two lists of one
+// length (which that induction rules out, but two processes under one id would make)
+// the lesser in claims_order wins, so they meet.
 // With no loss the claims are exactly greedy_allocate's steps (same cost model, poses).
 // A member bids only once it has the definition of every open task (and of its own
 // claims): one that adopted the epoch of an agent that read a newer Task_State first

@@ -5,6 +5,7 @@
 // lists (having heard different bids for a stage) end on one.
 #include <gtest/gtest.h>
 
+#include <compare>
 #include <cstdint>
 #include <map>
 #include <memory>
@@ -132,6 +133,49 @@ TEST(ProtocolAgentClaims, TwoAgentsHoldingDifferentClaimListsOfOneLengthAgreeOnO
   EXPECT_EQ(f[0].claims().front(), kToA.front()) << "the lesser list did not win";
   expect_each_task_once(f[0]);
   expect_each_task_once(f[1]);
+  // And they hold one object (the Scale rule: comparing their lists is comparing pointers).
+  EXPECT_EQ(f[0].message(round).claims, f[1].message(round).claims);
+}
+
+constexpr std::strong_ordering kLess = std::strong_ordering::less;
+constexpr std::strong_ordering kEqual = std::strong_ordering::equal;
+constexpr std::strong_ordering kGreater = std::strong_ordering::greater;
+
+TEST(ClaimsOrder, PutsTheLongerListFirstThenTheLesserClaimByClaim) {
+  const ClaimList to_a{kToA, false, {}}, to_b{kToB, false, {}}, none{{}, false, {}};
+  EXPECT_EQ(claims_order(to_a, to_b), kLess);
+  EXPECT_EQ(claims_order(to_b, to_a), kGreater);
+  EXPECT_EQ(claims_order(to_a, ClaimList{kToA, false, {}}), kEqual);
+  EXPECT_EQ(claims_order(to_b, none), kLess) << "the longer list first";
+  // The step comes before the task: t001 as a's first step is before t000 as its second.
+  EXPECT_EQ(claims_order(std::vector<Claim>{Claim{"t001", "a", 99, 0}},
+                         std::vector<Claim>{Claim{"t000", "a", 1, 1}}), kLess);
+  // The bid last, exactly.
+  EXPECT_EQ(claims_order(std::vector<Claim>{Claim{"t000", "a", 50, 0}},
+                         std::vector<Claim>{Claim{"t000", "a", 50.000001, 0}}), kLess);
+}
+
+TEST(ClaimsOrder, OrdersTwoListsThatExtendOneListByTheirLastClaimsAndOthersClaimByClaim) {
+  const auto prefix = std::make_shared<const ClaimList>(ClaimList{kToA, false, {}});
+  auto extended = [&](const Claim& last, const std::shared_ptr<const ClaimList>& from) {
+    ClaimList l{from->claims, true, from};
+    l.claims.push_back(last);
+    return l;
+  };
+  // t001 as b's first step (step 0) comes before t001 as a's second.
+  const Claim to_a{"t001", "a", 100, 1}, to_b{"t001", "b", 150, 0};
+  EXPECT_EQ(claims_order(extended(to_a, prefix), extended(to_a, prefix)), kEqual);
+  EXPECT_EQ(claims_order(extended(to_b, prefix), extended(to_a, prefix)), kLess);
+  EXPECT_EQ(claims_order(extended(to_a, prefix), extended(to_b, prefix)), kGreater);
+  // Lists that extend two objects (here of different claims) are compared claim by claim:
+  // their first claims decide, not their last.
+  const auto other = std::make_shared<const ClaimList>(ClaimList{kToB, false, {}});
+  EXPECT_EQ(claims_order(extended(to_a, prefix), extended(to_b, other)), kLess);
+  EXPECT_EQ(claims_order(extended(to_b, other), extended(to_a, prefix)), kGreater);
+  // As is one that extends nothing (a list read from DDS).
+  ClaimList read{kToB, false, {}};
+  read.claims.push_back(to_a);
+  EXPECT_EQ(claims_order(extended(to_a, prefix), read), kLess);
 }
 
 // Whether the delivery of `from`'s message to `to` in `round` is lost (30 %): splitmix64.

@@ -20,6 +20,9 @@
 // all members it decides stage k: the least bid wins, ties by agent id then task id.
 // Every agent that decides stage k decides the same claim, since the bids are fixed
 // functions of the agreed prefix; agents that lag adopt longer claim lists they receive.
+// Bids are taken only from a sender whose claims are the agent's; of two lists of one
+// length (which that induction rules out, but two processes under one id would make)
+// the lesser in claims_order wins, so they meet.
 // With no loss the claims are exactly greedy_allocate's steps (same cost model, poses).
 // A member bids only once it has the definition of every open task (and of its own
 // claims): one that adopted the epoch of an agent that read a newer Task_State first
@@ -103,7 +106,7 @@ class ProtocolAgent {
   [[nodiscard]] const SharedEpoch& shared_epoch() const { return epoch_; }
   // Greedy: the claims agreed so far. Improved: the decided proposal's (none before).
   [[nodiscard]] const std::vector<Claim>& claims() const {
-    return decided_ ? best_->claims : claims_;
+    return decided_ ? best_->claims : claims_->claims;
   }
   // Greedy: every task of the epoch is claimed, or no member can take more. Improved:
   // decided (or the epoch has no task).
@@ -145,8 +148,8 @@ class ProtocolAgent {
   // it adopted, so, an epoch that names it, and starts the next one in update().
   bool fresh_ = true;
   bool renew_ = false;
-  std::vector<Claim> claims_;
-  std::map<std::string, Bid> bids_;  // for stage claims_.size()
+  SharedClaims claims_;              // never null
+  std::map<std::string, Bid> bids_;  // for the stage after claims_
   bool all_empty_ = false;           // the last stage's bids were all empty
   std::optional<double> lacking_since_;  // it first lacked an open task's definition
   struct Heard {

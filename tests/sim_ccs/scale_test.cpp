@@ -268,7 +268,10 @@ TEST(LowerBound, EachPartBelowTheFleetModelOptimumWithLinesAndSweeps) {
     const Problem p = mixed_problem(seed);
     for (const bool turns : {true, false}) {
       // turns: the Dubins model's bound; straight lines: a bound of both models.
-      const LowerBoundParts parts = makespan_lower_bound_parts(p, {.turns = turns});
+      // (With the route cover, of the visit points alone: lower_bound_route_cover_test.cpp.)
+      const LowerBoundParts parts =
+          makespan_lower_bound_parts(p, {.turns = turns, .route_cover_iterations = 50});
+      EXPECT_GT(parts.route_cover, 0) << seed;
       EXPECT_GT(parts.total_work, 0) << seed;
       EXPECT_GE(parts.spanning_tree, parts.total_work) << seed;
       EXPECT_GE(parts.path_forest, parts.spanning_tree) << seed;
@@ -282,6 +285,7 @@ TEST(LowerBound, EachPartBelowTheFleetModelOptimumWithLinesAndSweeps) {
         EXPECT_LE(parts.spanning_tree, optimum.makespan) << seed << turns;
         EXPECT_LE(parts.path_forest, optimum.makespan) << seed << turns;
         EXPECT_LE(parts.turning_forest, optimum.makespan) << seed << turns;
+        EXPECT_LE(parts.route_cover, optimum.makespan) << seed << turns;
       }
     }
   }

@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "instances.h"
+#include "proven_optimum.h"
 #include "sim/ccs/cost_model.h"
 #include "sim/ccs/dubins_cost_model.h"
 #include "sim/ccs/fleet_optimum.h"
@@ -18,15 +19,11 @@
 namespace csl::ccs {
 namespace {
 
+using testing::proven_optimum;
 using testing::random_problem;
 using testing::visit;
 
 constexpr LowerBoundOptions kCover{.route_cover_iterations = 100};
-
-FleetOptimum proven_optimum(const Problem& p, const CostModel& model) {
-  return fleet_optimum(p, model, objective(greedy_allocate(p, model)).makespan * (1 + 1e-9),
-                       1'000'000'000);
-}
 
 // Six points on a circle of 1 km around vehicle a; vehicle b is 20 km away. The forests
 // share the points' 6 km of legs between the two vehicles; a must fly them alone (twice

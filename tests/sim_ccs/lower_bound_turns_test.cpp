@@ -9,6 +9,7 @@
 #include <random>
 
 #include "instances.h"
+#include "proven_optimum.h"
 #include "sim/ccs/dubins_cost_model.h"
 #include "sim/ccs/fleet_optimum.h"
 #include "sim/ccs/greedy.h"
@@ -20,15 +21,9 @@
 namespace csl::ccs {
 namespace {
 
+using testing::proven_optimum;
 using testing::random_problem;
 using testing::visit;
-
-// The fleet-model optimum, searched from just above the greedy's makespan with a budget
-// that small instances never reach (callers assert `proven`).
-FleetOptimum proven_optimum(const Problem& p, const CostModel& model) {
-  return fleet_optimum(p, model, objective(greedy_allocate(p, model)).makespan * (1 + 1e-9),
-                       1'000'000'000);
-}
 
 constexpr double kPi = std::numbers::pi;
 

@@ -5,6 +5,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <ctime>
 #include <map>
 #include <optional>
@@ -28,9 +29,10 @@ namespace {
 
 using namespace csl::ccs;
 
-Problem random_problem(int agents, int tasks, unsigned seed) {
+// `side`: of the square the starts and the points are drawn in (metres).
+Problem random_problem(int agents, int tasks, unsigned seed, double side = 10000) {
   std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> coord(0, 10000);
+  std::uniform_real_distribution<double> coord(0, side);
   std::uniform_real_distribution<double> angle(0, 6.283185307179586);
   std::vector<Agent> as;
   for (int i = 0; i < agents; ++i) {
@@ -290,6 +292,52 @@ void BM_ImprovedSeedsCover(benchmark::State& state) {
   improve_over_seeds(state, options, 100);
 }
 BENCHMARK(BM_ImprovedSeedsCover)->Args({100, 10, 50})->Args({100, 10, 1000})->Args({1000, 100, 1000})
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// Where the gap to the route cover lies (docs/CCS.md, "Where the gap lies"): /T/A/MS/D/M,
+// the defaults with MS milliseconds of CPU on seeds 1-5, in the 10 km square (D = 0) or
+// at the paper's density (D = 1: each vehicle the paper's 100 km^2 / 3, a square of
+// 10 km x sqrt(A / 3)), flown by DubinsCostModel (M = 0; bound: the fleet bound and the
+// cover, 100 steps) or by PointMassCostModel (M = 1: no turns; bound: the straight-line
+// bound and cover; the ratios do not depend on the square's size, since every length
+// scales with it). Counters: the mean and worst makespan / that bound.
+void BM_GapDecomposition(benchmark::State& state) {
+  constexpr unsigned kSeeds = 5;
+  const int tasks = static_cast<int>(state.range(0)), agents = static_cast<int>(state.range(1));
+  const double side = state.range(3) == 0 ? 10000 : 10000 * std::sqrt(agents / 3.0);
+  const bool point_mass = state.range(4) != 0;
+  const DubinsCostModel dubins;
+  const PointMassCostModel straight;
+  const CostModel& model = point_mass ? static_cast<const CostModel&>(straight) : dubins;
+  LocalSearchOptions options;
+  cpu_budget(options, state.range(2));
+  std::vector<Problem> problems;
+  std::vector<double> bounds;
+  for (unsigned seed = 1; seed <= kSeeds; ++seed) {
+    problems.push_back(random_problem(agents, tasks, seed, side));
+    const LowerBoundOptions plain{.turns = !point_mass, .fleet_arrivals = !point_mass};
+    LowerBoundOptions cover = plain;
+    cover.route_cover_iterations = 100;
+    bounds.push_back(std::max(makespan_lower_bound(problems.back(), plain),
+                              makespan_lower_bound_parts(problems.back(), cover).route_cover));
+  }
+  double mean = 0, worst = 0;
+  for (auto _ : state) {
+    mean = worst = 0;
+    for (unsigned i = 0; i < kSeeds; ++i) {
+      const double r =
+          objective(improved_allocate(problems[i], model, {}, options)).makespan / bounds[i];
+      mean += r / kSeeds;
+      worst = std::max(worst, r);
+    }
+  }
+  state.counters["mean_to_cover_bound"] = mean;
+  state.counters["worst_to_cover_bound"] = worst;
+}
+BENCHMARK(BM_GapDecomposition)
+    ->Args({100, 10, 50, 0, 0})->Args({100, 10, 50, 1, 0})->Args({100, 10, 50, 0, 1})
+    ->Args({100, 10, 1000, 0, 1})->Args({30, 3, 50, 1, 0})->Args({30, 3, 50, 0, 1})
+    ->Args({1000, 100, 1000, 1, 0})->Args({1000, 100, 1000, 0, 1})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The start of a benchmark argument (LocalSearchOptions::construction): 0 the greedy, 1

@@ -18,7 +18,7 @@ set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS cyclonedds-localh
 
 csl_library(csl_dds
   SOURCES entity.cpp topics.cpp config.cpp codec.cpp engine_port.cpp vehicle_node.cpp
-    signal_message.cpp signal_reader.cpp epoch_watch.cpp
+    signal_message.cpp signal_reader.cpp epoch_watch.cpp duplicate_watch.cpp
   PUBLIC_DEPS csl_dds_msgs csl_runtime_engine csl_sim_runner csl_sim_fleet csl_sim_ccs
   PRIVATE_DEPS fmt::fmt)
 target_include_directories(csl_dds PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/generated)

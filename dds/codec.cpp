@@ -258,6 +258,8 @@ void encode(const AgentWire& wire, const sim::LocalFrame& frame, AgentMessageMsg
     encode(m.best->claims, p.claims);
   }
   out.proposals_seen = m.proposals_seen;
+  out.incarnation_start = wire.incarnation.start_ns;
+  out.incarnation_random = wire.incarnation.random;
 }
 
 AgentWire decode(const AgentMessageMsg& in, const sim::LocalFrame& frame) {
@@ -298,6 +300,7 @@ AgentWire decode(const AgentMessageMsg& in, const sim::LocalFrame& frame) {
         decode(p.claims)});
   }
   m.proposals_seen = in.proposals_seen;
+  wire.incarnation = Incarnation{in.incarnation_start, in.incarnation_random};
   return wire;
 }
 
@@ -315,6 +318,8 @@ void encode(const TaskReport& report, TaskReportMsg& out) {
     s.cost = report.plan[i].cost;
   }
   encode_strings(report.done, out.done);
+  out.incarnation_start = report.incarnation.start_ns;
+  out.incarnation_random = report.incarnation.random;
 }
 
 TaskReport decode(const TaskReportMsg& in) {
@@ -329,6 +334,7 @@ TaskReport decode(const TaskReportMsg& in) {
     report.plan.push_back(PlanStep{str(s.task), s.step, s.cost});
   }
   report.done = strings(in.done);
+  report.incarnation = Incarnation{in.incarnation_start, in.incarnation_random};
   return report;
 }
 

@@ -32,9 +32,21 @@ Qos resource_state_qos() {
 
 Qos agent_message_qos() { return resource_state_qos(); }
 
+Qos agent_message_reader_qos() {
+  Qos q = agent_message_qos();
+  dds_qset_ignorelocal(q.get(), DDS_IGNORELOCAL_PARTICIPANT);
+  return q;
+}
+
 Qos task_report_qos(double lease_seconds) {
   Qos q = latest_state_qos();
   dds_qset_liveliness(q.get(), DDS_LIVELINESS_MANUAL_BY_TOPIC, seconds(lease_seconds));
+  return q;
+}
+
+Qos task_report_writer_qos(double lease_seconds) {
+  Qos q = task_report_qos(lease_seconds);
+  dds_qset_writer_data_lifecycle(q.get(), false);
   return q;
 }
 

@@ -23,11 +23,23 @@ Qos task_state_qos();
 Qos resource_state_qos();
 // Between vehicles: BEST_EFFORT, KEEP_LAST 1 per sender; the protocol tolerates loss.
 Qos agent_message_qos();
+// A vehicle's reader of the protocol messages: agent_message_qos(), and the participant's
+// own writer is not matched (DDS_IGNORELOCAL_PARTICIPANT). A vehicle never needed its own
+// messages; and with KEEP_LAST 1 per sender its own sample, written each round, would
+// replace one of another process using its id that arrived since the last take
+// (docs/DDS.md, "One process per vehicle id").
+Qos agent_message_reader_qos();
 // A vehicle's task report: RELIABLE, TRANSIENT_LOCAL (a restarted engine gets every
 // vehicle's latest at once), KEEP_LAST 1 per vehicle, liveliness MANUAL_BY_TOPIC with
 // `lease_seconds`: every report asserts it; a vehicle that stops reporting for a lease is
 // not alive, and its instance shows NOT_ALIVE_NO_WRITERS to the engine.
 Qos task_report_qos(double lease_seconds);
+// A vehicle's writer of its reports: task_report_qos(), and its instance is not disposed
+// when the writer is deleted (autodispose_unregistered_instances false). Deleted, the
+// writer unregisters it: with no other writer the engine sees NOT_ALIVE_NO_WRITERS at once,
+// as before; a second process of the same id that stops (docs/DDS.md, "One process per
+// vehicle id") leaves the instance alive for the one that goes on.
+Qos task_report_writer_qos(double lease_seconds);
 // External signals (docs/DDS.md, "Signals"): RELIABLE (a change must not be lost: it may
 // be the one sighting), TRANSIENT_LOCAL with KEEP_LAST 1 per name and the durability
 // service at the same depth, so that an engine started or restarted while a detector is

@@ -30,13 +30,14 @@ std::unique_ptr<VehicleNode> VehicleNode::open(VehicleNodeOptions options, std::
                                           task_state_qos(), error);
   if (!tasks) return nullptr;
   auto in = Reader<AgentMessageMsg>::open(*participant, kAgentMessageType, kAgentMessageTopic,
-                                          agent_message_qos(), error);
+                                          agent_message_reader_qos(), error);
   if (!in) return nullptr;
   auto out = Writer<AgentMessageMsg>::open(*participant, kAgentMessageType, kAgentMessageTopic,
                                            agent_message_qos(), error);
   if (!out) return nullptr;
   auto reports = Writer<TaskReportMsg>::open(*participant, kTaskReportType, kTaskReportTopic,
-                                             task_report_qos(options.lease_seconds), error);
+                                             task_report_writer_qos(options.lease_seconds),
+                                             error);
   if (!reports) return nullptr;
   auto resources = Writer<ResourceStateMsg>::open(*participant, kResourceStateType,
                                                   kResourceStateTopic, resource_state_qos(), error);
@@ -51,6 +52,7 @@ VehicleNode::VehicleNode(VehicleNodeOptions options, std::unique_ptr<Endpoints> 
     : options_(std::move(options)),
       endpoints_(std::move(endpoints)),
       start_(std::chrono::steady_clock::now()),
+      duplicates_(start_incarnation(), options_.duplicate_confirm_seconds, options_.lease_seconds),
       rng_(options_.seed),
       fleet_(sim::LocalFrame(options_.vehicle.position.lat, options_.vehicle.position.lon, 0)) {
   const sim_runner::VehicleSpec& v = options_.vehicle;
@@ -69,9 +71,10 @@ VehicleNode::VehicleNode(VehicleNodeOptions options, std::unique_ptr<Endpoints> 
 
 VehicleNode::~VehicleNode() = default;
 
-double VehicleNode::now() const {
-  return options_.speed *
-         std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+double VehicleNode::now() const { return options_.speed * wall_seconds(); }
+
+double VehicleNode::wall_seconds() const {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
 }
 
 double VehicleNode::agent_timeout() const { return options_.lease_seconds * options_.speed; }
@@ -131,10 +134,14 @@ void VehicleNode::fly(double now) {
 
 std::vector<AgentWire> VehicleNode::read_messages(double now) {
   std::vector<AgentWire> messages;
+  const double wall = wall_seconds();
   endpoints_->messages_in.take([&](const AgentMessageMsg& msg, const dds_sample_info_t& info) {
     if (!info.valid_data || dropped()) return;
     AgentWire wire = decode(msg, fleet_.frame());
-    if (wire.message.sender == id()) return;
+    if (wire.message.sender == id()) {  // another process with this id (its own are not read)
+      duplicates_.heard(wire.incarnation, wall);
+      return;
+    }
     peers_[wire.message.sender] = Peer{now, wire.flying, wire.done};
     messages.push_back(std::move(wire));
   });
@@ -217,6 +224,7 @@ void VehicleNode::bid(double now, const std::vector<AgentWire>& messages) {
   wire.yaw_degrees = sim::yaw_degrees_from_heading(self.pose().heading);
   wire.flying = flying.value_or("");
   wire.done.assign(done_.begin(), done_.end());
+  wire.incarnation = incarnation();
   OwnedSample<AgentMessageMsg> sample(kAgentMessageType);
   encode(wire, fleet_.frame(), *sample);
   endpoints_->messages_out.write(sample.value());
@@ -276,8 +284,12 @@ void VehicleNode::report(double now) {
     r.plan.push_back(PlanStep{s.task, static_cast<int>(r.plan.size()), s.cost});
   }
   r.done.assign(done_.begin(), done_.end());
+  r.incarnation = incarnation();
 
   // Written when it changes and at least every half lease; liveliness asserted each round.
+  // While a later process with this id is heard, every round (report and RESOURCE), so
+  // that the latest sample of this id the engine has is this process's.
+  const bool rewrite = duplicates_.later_heard(wall_seconds());
   const auto wall = std::chrono::steady_clock::now();
   const bool same = r.epoch == last_report_.epoch && r.settled == last_report_.settled &&
                     r.flying == last_report_.flying && r.done == last_report_.done &&
@@ -286,8 +298,9 @@ void VehicleNode::report(double now) {
                                [](const PlanStep& a, const PlanStep& b) {
                                  return a.task == b.task && a.step == b.step;
                                });
-  if (!same || std::chrono::duration<double>(wall - last_report_write_).count() >=
-                   options_.lease_seconds / 2) {
+  if (rewrite || !same ||
+      std::chrono::duration<double>(wall - last_report_write_).count() >=
+          options_.lease_seconds / 2) {
     OwnedSample<TaskReportMsg> sample(kTaskReportType);
     encode(r, *sample);
     endpoints_->reports.write(sample.value());
@@ -297,7 +310,7 @@ void VehicleNode::report(double now) {
     dds_assert_liveliness(endpoints_->reports.get());
   }
 
-  if (task_changed_ || now >= next_resource_) {
+  if (rewrite || task_changed_ || now >= next_resource_) {
     ir::ResourceState state{id(), now, {self.resource_record(fleet_.frame())}};
     OwnedSample<ResourceStateMsg> sample(kResourceStateType);
     encode(state, *sample);
@@ -308,10 +321,13 @@ void VehicleNode::report(double now) {
 }
 
 void VehicleNode::round() {
+  if (yielded_to_) return;
   const double t = now();
   read_tasks();
   fly(t);
   const std::vector<AgentWire> messages = read_messages(t);
+  yielded_to_ = duplicates_.earlier_alive(wall_seconds());
+  if (yielded_to_) return;  // writes nothing more
   bid(t, messages);
   assign_plan(t);
   report(t);
@@ -320,7 +336,7 @@ void VehicleNode::round() {
 void VehicleNode::run(const std::atomic<bool>& stop) {
   const double wall_round = std::max(kMinRoundWallSeconds, options_.round_seconds / options_.speed);
   auto next = std::chrono::steady_clock::now();
-  while (!stop.load()) {
+  while (!stop.load() && !yielded_to_) {
     round();
     next += std::chrono::duration_cast<std::chrono::steady_clock::duration>(
         std::chrono::duration<double>(wall_round));

@@ -14,7 +14,10 @@
 //   - flies the task it started, then its own agreed claims in order;
 //   - reports to the engine (rt/csl/ccs/task_report; its liveliness is the heartbeat)
 //     and, once per simulated second or on a change of task, its RESOURCE.
-// A peer not heard for the lease has left, as the engine decides for vehicles.
+// A peer not heard for the lease has left, as the engine decides for vehicles. Another
+// process with this vehicle's id (dds/duplicate_watch.h): if it started earlier and is
+// heard for the confirm time, this one stops (writes nothing more); if later, this one
+// goes on and re-writes its report and RESOURCE every round while it hears it.
 #include <atomic>
 #include <chrono>
 #include <iosfwd>
@@ -27,6 +30,7 @@
 #include <vector>
 
 #include "dds/codec.h"
+#include "dds/duplicate_watch.h"
 #include "dds/endpoint.h"
 #include "dds/entity.h"
 #include "sim/ccs/dubins_cost_model.h"
@@ -48,6 +52,9 @@ struct VehicleNodeOptions {
   // The distributed protocol (docs/CCS.md): plan consensus (Improved, the default, as
   // in-process) or the paper's greedy consensus (docs/DDS.md, "Allocators").
   ccs::AllocatorKind allocator = ccs::AllocatorKind::Improved;
+  // Wall seconds over which another process with this id that started earlier must be
+  // heard before this one stops (docs/DDS.md, "One process per vehicle id").
+  double duplicate_confirm_seconds = kDefaultDuplicateConfirmSeconds;
   std::ostream* log = nullptr; // a line per task started and done
 };
 
@@ -59,17 +66,22 @@ class VehicleNode {
   static std::unique_ptr<VehicleNode> open(VehicleNodeOptions options, std::string& error);
   ~VehicleNode();
 
-  // Runs rounds until `stop` becomes true.
+  // Runs rounds until `stop` becomes true or this process has yielded its id.
   void run(const std::atomic<bool>& stop);
-  // One round now.
+  // One round now (none once it has yielded its id).
   void round();
 
   [[nodiscard]] const std::string& id() const { return options_.vehicle.id; }
+  [[nodiscard]] const Incarnation& incarnation() const { return duplicates_.self(); }
+  // Set once another process with this id, started earlier, has been heard for the
+  // confirm time: this one has stopped and writes nothing more. That process.
+  [[nodiscard]] const std::optional<Incarnation>& yielded_to() const { return yielded_to_; }
 
  private:
   struct Endpoints;
   VehicleNode(VehicleNodeOptions options, std::unique_ptr<Endpoints> endpoints);
   [[nodiscard]] double now() const;
+  [[nodiscard]] double wall_seconds() const;  // since the start, for the duplicate watch
   // Simulated seconds without a peer's message after which the agent drops it: the lease.
   [[nodiscard]] double agent_timeout() const;
   [[nodiscard]] bool dropped();
@@ -89,6 +101,8 @@ class VehicleNode {
   VehicleNodeOptions options_;
   std::unique_ptr<Endpoints> endpoints_;
   std::chrono::steady_clock::time_point start_;
+  DuplicateWatch duplicates_;
+  std::optional<Incarnation> yielded_to_;
   std::mt19937_64 rng_;
   sim::Fleet fleet_;  // this one vehicle, in a frame at its start
   ccs::DubinsCostModel model_;

@@ -18,3 +18,6 @@ int32 member_index      # the sender's index in epoch_members; -1: none
 StartState start
 Proposal[<=1] best      # the best proposal it knows; empty: none
 uint64 proposals_seen   # the proposers that proposal covers (bit k: rank k)
+# Which process sent it (docs/DDS.md, "One process per vehicle id"):
+int64 incarnation_start     # when it started: wall clock, ns since 1970
+uint64 incarnation_random   # a random number drawn when it started

@@ -8,3 +8,6 @@ bool settled        # the plan is of a complete allocation
 string flying       # empty: none
 PlanStep[] plan
 string[] done
+# The writing process's incarnation, as in AgentMessage (informative):
+int64 incarnation_start
+uint64 incarnation_random

@@ -19,6 +19,11 @@ int run_cslvehicle(int argc, const char* const* argv, std::ostream& out, std::os
                    const std::atomic<bool>& stop) {
   CLI::App app{"cslvehicle: one simulated vehicle as its own process, its side of the "
                "distributed CCS over DDS (docs/DDS.md)"};
+  app.footer(fmt::format(
+      "Exit status: 0 stopped by SIGINT/SIGTERM, 1 errors, 2 usage, {} another vehicle "
+      "process, started earlier, uses this id on the domain (this one stops: docs/DDS.md, "
+      "\"One process per vehicle id\")",
+      kExitDuplicateId));
   std::string id;
   double lat = 0, lon = 0, alt = 100, yaw = 0, velocity = 20;
   std::optional<double> turn_radius;
@@ -65,6 +70,11 @@ int run_cslvehicle(int argc, const char* const* argv, std::ostream& out, std::os
       ->default_val(0.25)
       ->check(number_in(0.01, 60));
   app.add_option("--seed", o.seed, "Seed of --drop")->default_val(1);
+  app.add_option("--duplicate-confirm", o.duplicate_confirm_seconds,
+                 "Wall seconds over which another process with this id, started earlier, "
+                 "must be heard before this one stops (exit 3)")
+      ->default_val(dds::kDefaultDuplicateConfirmSeconds)
+      ->check(number_in(0.01, 60));
   std::string allocator = "improved";
   app.add_option("--allocator", allocator,
                  "The distributed protocol: improved (plan consensus, the default) or greedy "
@@ -103,6 +113,15 @@ int run_cslvehicle(int argc, const char* const* argv, std::ostream& out, std::os
   }
   if (!quiet) out << fmt::format("{}: up in domain {}\n", id, domain) << std::flush;
   node->run(stop);
+  if (const auto& other = node->yielded_to()) {
+    const double before = static_cast<double>(node->incarnation().start_ns - other->start_ns) / 1e9;
+    err << fmt::format(
+               "cslvehicle: another vehicle process uses the id '{}' on domain {} (started {:.1f} "
+               "s before this one); this one stops\n",
+               id, domain, before)
+        << std::flush;
+    return kExitDuplicateId;
+  }
   if (!quiet) out << fmt::format("{}: stopped\n", id) << std::flush;
   return kExitOk;
 }

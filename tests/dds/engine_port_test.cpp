@@ -41,7 +41,7 @@ class FakeVehicle {
     EXPECT_TRUE(participant_) << error;
     if (participant_) {
       writer_ = Writer<TaskReportMsg>::open(*participant_, kTaskReportType, kTaskReportTopic,
-                                            task_report_qos(kLease), error);
+                                            task_report_writer_qos(kLease), error);
     }
     EXPECT_TRUE(writer_) << error;
   }
@@ -50,7 +50,9 @@ class FakeVehicle {
     encode(r, *s);
     if (writer_) writer_->write(s.value());
   }
-  void leave() {  // its entities deleted: the engine's reader sees it gone at once
+  // Its entities deleted: the engine's reader sees it gone at once (the vehicle's writer
+  // QoS: not disposed, unregistered, and no other writer: NOT_ALIVE_NO_WRITERS).
+  void leave() {
     writer_.reset();
     participant_.reset();
   }
@@ -92,7 +94,7 @@ TEST(DdsEnginePort, AVehiclesAgreedPlanAssignsItsTaskThenItsDoneMakesItDone) {
   auto port = open_port(domain);
   port->publish(one_task());
   FakeVehicle uav(domain);
-  TaskReport r{"uav7", 0, 1, true, "1", {PlanStep{"1", 0, 500}}, {}};
+  TaskReport r{"uav7", 0, 1, true, "1", {PlanStep{"1", 0, 500}}, {}, {}};
   auto assigned = cycle_until(*port, ir::TaskStatus::Assigned, [&] { uav.report(r); });
   ASSERT_TRUE(assigned);
   EXPECT_EQ(assigned->agent_id, "uav7");
@@ -111,7 +113,7 @@ TEST(DdsEnginePort, AVehicleThatLeavesHasItsTaskBackToTodoAndCountsAsLost) {
   auto port = open_port(domain);
   port->publish(one_task());
   FakeVehicle uav(domain);
-  const TaskReport r{"uav7", 0, 1, true, "1", {PlanStep{"1", 0, 500}}, {}};
+  const TaskReport r{"uav7", 0, 1, true, "1", {PlanStep{"1", 0, 500}}, {}, {}};
   ASSERT_TRUE(cycle_until(*port, ir::TaskStatus::Assigned, [&] { uav.report(r); }));
   uav.leave();
   auto todo = cycle_until(*port, ir::TaskStatus::Todo);

@@ -25,9 +25,9 @@ Qos resource_state_qos();
 Qos agent_message_qos();
 // A vehicle's reader of the protocol messages: agent_message_qos(), and the participant's
 // own writer is not matched (DDS_IGNORELOCAL_PARTICIPANT). A vehicle never needed its own
-// messages; and with KEEP_LAST 1 per sender its own sample, written each round, would
-// replace one of another process using its id that arrived since the last take
-// (docs/DDS.md, "One process per vehicle id").
+// messages; and with KEEP_LAST 1 per sender its own sample, delivered as it is written,
+// would replace one of another process using its id that arrived between the round's take
+// and its write (docs/DDS.md, "One process per vehicle id").
 Qos agent_message_reader_qos();
 // A vehicle's task report: RELIABLE, TRANSIENT_LOCAL (a restarted engine gets every
 // vehicle's latest at once), KEEP_LAST 1 per vehicle, liveliness MANUAL_BY_TOPIC with
@@ -35,10 +35,13 @@ Qos agent_message_reader_qos();
 // not alive, and its instance shows NOT_ALIVE_NO_WRITERS to the engine.
 Qos task_report_qos(double lease_seconds);
 // A vehicle's writer of its reports: task_report_qos(), and its instance is not disposed
-// when the writer is deleted (autodispose_unregistered_instances false). Deleted, the
-// writer unregisters it: with no other writer the engine sees NOT_ALIVE_NO_WRITERS at once,
-// as before; a second process of the same id that stops (docs/DDS.md, "One process per
-// vehicle id") leaves the instance alive for the one that goes on.
+// when the writer is deleted (autodispose_unregistered_instances false): deleted, the
+// writer only unregisters it, so with no other writer the engine sees NOT_ALIVE_NO_WRITERS
+// at once, and a second process of the same id that stops (docs/DDS.md, "One process per
+// vehicle id") leaves the instance alive for the one that goes on. (CycloneDDS 0.10 does
+// not dispose a deleted writer's instances whatever the policy: tried, NOT_ALIVE_NO_WRITERS
+// either way; the DDS specification has a deleted writer dispose them when the policy is
+// set, its default, so it is cleared here rather than left to the implementation.)
 Qos task_report_writer_qos(double lease_seconds);
 // External signals (docs/DDS.md, "Signals"): RELIABLE (a change must not be lost: it may
 // be the one sighting), TRANSIENT_LOCAL with KEEP_LAST 1 per name and the durability

@@ -140,6 +140,37 @@ TEST(DdsCodec, AgentMessageWithAMemberIndexNotAtTheSendersNameIsLookedUpByName) 
   EXPECT_EQ(decode(sample.value(), frame).message.best, nullptr);
 }
 
+// Which process sent a message or a report (two may use one id: dds/duplicate_watch.h),
+// every bit of both numbers.
+TEST(DdsCodec, AgentMessageAndTaskReportCarryTheIncarnationOfTheSendingProcess) {
+  const Incarnation incarnation{1'765'880'000'123'456'789, 0xfedc'ba98'7654'3210};
+  const sim::LocalFrame frame(35.69, -120.79);
+  AgentWire w;
+  w.message.sender = "uav2";
+  w.message.epoch = std::make_shared<const ccs::Epoch>(ccs::Epoch{3, {"uav2"}, {}});
+  w.incarnation = incarnation;
+  OwnedSample<AgentMessageMsg> message(kAgentMessageType);
+  encode(w, frame, *message);
+  EXPECT_EQ(decode(message.value(), frame).incarnation, incarnation);
+
+  TaskReport r{"uav2", 4.5, 3, true, "1", {PlanStep{"1", 0, 500}, PlanStep{"3", 1, 250}}, {"2"},
+               incarnation};
+  OwnedSample<TaskReportMsg> report(kTaskReportType);
+  encode(r, *report);
+  const TaskReport back = decode(report.value());
+  EXPECT_EQ(back.incarnation, incarnation);
+  EXPECT_EQ(back.vehicle, "uav2");
+  EXPECT_EQ(back.send_time, 4.5);
+  EXPECT_EQ(back.epoch, 3);
+  EXPECT_TRUE(back.settled);
+  EXPECT_EQ(back.flying, "1");
+  ASSERT_EQ(back.plan.size(), 2u);
+  EXPECT_EQ(back.plan[1].task, "3");
+  EXPECT_EQ(back.plan[1].step, 1);
+  EXPECT_EQ(back.plan[1].cost, 250);
+  EXPECT_EQ(back.done, std::vector<std::string>{"2"});
+}
+
 TEST(DdsCodec, TypesHaveRos2Names) {
   EXPECT_STREQ(kTaskStateType.m_typename, "csl_msgs::msg::dds_::TaskState_");
   EXPECT_STREQ(kResourceStateType.m_typename, "csl_msgs::msg::dds_::ResourceState_");

@@ -1,9 +1,9 @@
 #pragma once
 // Two vehicle processes with one id over DDS (docs/DDS.md, "One process per vehicle id"):
 // each process has an incarnation, sent with its messages, and the process started later
-// stops once it has kept hearing the earlier one. In-process (cslrun --fleet) the fleet
-// reader refuses duplicate ids; this is the DDS transport's matter only, so the protocol
-// (sim/ccs) knows nothing of it.
+// stops once it has kept hearing the earlier one. In-process (cslrun --sim --fleet) the
+// fleet reader refuses duplicate ids; this is the DDS transport's matter only, so the
+// protocol (sim/ccs) knows nothing of it.
 #include <compare>
 #include <cstdint>
 #include <map>

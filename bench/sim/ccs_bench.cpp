@@ -300,7 +300,8 @@ BENCHMARK(BM_ImprovedSeedsCover)->Args({100, 10, 50})->Args({100, 10, 1000})->Ar
 // 10 km x sqrt(A / 3)), flown by DubinsCostModel (M = 0; bound: the fleet bound and the
 // cover, 100 steps) or by PointMassCostModel (M = 1: no turns; bound: the straight-line
 // bound and cover; the ratios do not depend on the square's size, since every length
-// scales with it). Counters: the mean and worst makespan / that bound.
+// scales with it). Counters: the mean and worst makespan / that bound. All rows: ~35
+// minutes, most of it the covers at 1,000 x 100 and the 30 s searches.
 void BM_GapDecomposition(benchmark::State& state) {
   constexpr unsigned kSeeds = 5;
   const int tasks = static_cast<int>(state.range(0)), agents = static_cast<int>(state.range(1));
@@ -338,6 +339,7 @@ BENCHMARK(BM_GapDecomposition)
     ->Args({100, 10, 50, 0, 0})->Args({100, 10, 50, 1, 0})->Args({100, 10, 50, 0, 1})
     ->Args({100, 10, 1000, 0, 1})->Args({30, 3, 50, 1, 0})->Args({30, 3, 50, 0, 1})
     ->Args({1000, 100, 1000, 1, 0})->Args({1000, 100, 1000, 0, 1})
+    ->Args({100, 10, 30'000, 0, 1})->Args({1000, 100, 30'000, 0, 1})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The start of a benchmark argument (LocalSearchOptions::construction): 0 the greedy, 1

@@ -210,9 +210,15 @@ BENCHMARK(BM_ImprovedScale)
 // DubinsCostModel's; the more of the two bounds).
 // With cover_iterations > 0, also against the more of that bound and the route cover of
 // that many steps (mean_to_cover_bound, worst_to_cover_bound).
+// The seeds the allocation benchmarks average over, and their mean and worst ratio.
+constexpr unsigned kSeeds = 5;
+struct Ratios {
+  double mean = 0, worst = 0;
+  void add(double r) { mean += r / kSeeds, worst = std::max(worst, r); }
+};
+
 void improve_over_seeds(benchmark::State& state, const LocalSearchOptions& options,
                         int cover_iterations = 0) {
-  constexpr unsigned kSeeds = 5;
   std::vector<Problem> problems;
   std::vector<double> bounds, fleet_bounds, cover_bounds;
   for (unsigned seed = 1; seed <= kSeeds; ++seed) {
@@ -228,10 +234,6 @@ void improve_over_seeds(benchmark::State& state, const LocalSearchOptions& optio
                   .route_cover
             : 0.0));
   }
-  struct Ratios {
-    double mean = 0, worst = 0;
-    void add(double r) { mean += r / kSeeds, worst = std::max(worst, r); }
-  };
   double makespan = 0;
   Ratios to_bound, to_fleet, to_cover;
   for (auto _ : state) {
@@ -303,7 +305,6 @@ BENCHMARK(BM_ImprovedSeedsCover)->Args({100, 10, 50})->Args({100, 10, 1000})->Ar
 // scales with it). Counters: the mean and worst makespan / that bound. All rows: ~35
 // minutes, most of it the covers at 1,000 x 100 and the 30 s searches.
 void BM_GapDecomposition(benchmark::State& state) {
-  constexpr unsigned kSeeds = 5;
   const int tasks = static_cast<int>(state.range(0)), agents = static_cast<int>(state.range(1));
   const double side = state.range(3) == 0 ? 10000 : 10000 * std::sqrt(agents / 3.0);
   const bool point_mass = state.range(4) != 0;
@@ -322,18 +323,16 @@ void BM_GapDecomposition(benchmark::State& state) {
     bounds.push_back(std::max(makespan_lower_bound(problems.back(), plain),
                               makespan_lower_bound_parts(problems.back(), cover).route_cover));
   }
-  double mean = 0, worst = 0;
+  Ratios to_cover;
   for (auto _ : state) {
-    mean = worst = 0;
+    to_cover = {};
     for (unsigned i = 0; i < kSeeds; ++i) {
-      const double r =
-          objective(improved_allocate(problems[i], model, {}, options)).makespan / bounds[i];
-      mean += r / kSeeds;
-      worst = std::max(worst, r);
+      to_cover.add(objective(improved_allocate(problems[i], model, {}, options)).makespan /
+                   bounds[i]);
     }
   }
-  state.counters["mean_to_cover_bound"] = mean;
-  state.counters["worst_to_cover_bound"] = worst;
+  state.counters["mean_to_cover_bound"] = to_cover.mean;
+  state.counters["worst_to_cover_bound"] = to_cover.worst;
 }
 BENCHMARK(BM_GapDecomposition)
     ->Args({100, 10, 50, 0, 0})->Args({100, 10, 50, 1, 0})->Args({100, 10, 50, 0, 1})
@@ -527,7 +526,6 @@ void BM_MixedScale(benchmark::State& state) {
   const DubinsCostModel model;
   LocalSearchOptions options;
   cpu_budget(options, state.range(3));
-  constexpr int kSeeds = 5;
   double to_bound = 0, worst = 0, greedy = 0, makespan = 0, bound_mean = 0, work = 0,
          visit = 0, forest = 0, turning = 0, search_cpu = 0, bound_cpu = 0, mean_plan = 0;
   for (auto _ : state) {
@@ -638,7 +636,6 @@ void BM_MixedPinned(benchmark::State& state) {
   LocalSearchOptions options;
   options.max_evaluations = 100'000;
   cpu_budget(options, state.range(3));
-  constexpr int kSeeds = 5;
   std::vector<Problem> problems;
   std::vector<Flown> flown;
   for (unsigned seed = 1; seed <= kSeeds; ++seed) {
@@ -648,7 +645,7 @@ void BM_MixedPinned(benchmark::State& state) {
   double makespan = 0, evaluations = 0, cpu = 0;
   for (auto _ : state) {
     makespan = evaluations = cpu = 0;
-    for (int i = 0; i < kSeeds; ++i) {
+    for (unsigned i = 0; i < kSeeds; ++i) {
       const Problem& p = problems[i];
       const Flown& f = flown[i];
       LocalSearchStats stats;

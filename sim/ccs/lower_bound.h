@@ -46,10 +46,12 @@
 //     one route of at most its speed x T. Prizes u >= 0 on the points summing to 1: a
 //     plan of makespan T collects 1 on its routes, so T is too short if the most each
 //     agent can collect within v_a T metres sums to less. That most is a table over
-//     (point, metres left) of routes that pass a point again only not straight back
-//     (first legs as above, the others straight, rounded down to buckets; with turns, the
-//     turn at each point passed between nearest points as in the turning forest: both
-//     legs' halves next to it); the bound is the least T that reaches 1, for the best u
+//     (point, the route's memory there, metres left) of routes that pass a point again
+//     only when it is not in their memory (ng-routes: the points near the point they are
+//     at that they passed since they last left their neighbourhood) and, with turns, not
+//     straight back (first legs as above, the others straight, rounded down to buckets;
+//     with turns, the turn at each point passed between nearest points as in the turning
+//     forest: both legs' halves next to it); the bound is the least T that reaches 1, for the best u
 //     subgradient steps find (the Lagrangian dual of the set-partitioning LP over such
 //     routes).
 // Legs between tasks are priced as straight lines (a flown path is never shorter), with
@@ -131,16 +133,25 @@ struct LowerBoundOptions {
   // bins) on to its own turning nearest, and the least such turn on to the rest of its
   // nearest (4 give within 0.3 % of 8 and 12 there, for 0.6 x and 0.4 x the time). At
   // most route_cover_max_points visit points (more: the part is 0). Time O(iterations x
-  // buckets x points x (2 neighbours + turn neighbours^2)), memory ~5 bytes x buckets x
-  // points x (3 + turn neighbours) (70 MB at 1,000 points): ~3 s of CPU for 100 steps at
-  // 100 x 10 (2.5 s with straight legs), ~90 s at 1,000 x 100 (61 s straight;
-  // docs/CCS.md), so it is for benchmarks and tests.
+  // buckets x points x masks x (2 neighbours + turn neighbours^2)), masks =
+  // 2^(route_cover_memory - 1) (below), memory ~5 bytes x buckets x points x masks x
+  // (2 + turn neighbours) with turns (480 MB at 1,000 points), x masks without: ~20 s of
+  // CPU for 100 steps at 100 x 10 (4 s with straight legs), TBD at 1,000 x 100
+  // (docs/CCS.md), so it is for benchmarks and tests.
   int route_cover_iterations = 0;
   int route_cover_buckets = 2000;
   int route_cover_neighbours = 48;
   int route_cover_turn_neighbours = 4;
   int route_cover_max_points = 1000;
   bool route_cover_turns = true;
+  // A route of the cover cannot go to a point among the route_cover_memory - 1 nearest of
+  // the point it is at that it passed since it last left their neighbourhood (ng-routes:
+  // the state holds that memory; 1: none, so with straight legs a route may even go
+  // straight back; at most 9). 4 at 100 x 10 (seed 1): +1.4 % with turns, +7.8 % with
+  // straight legs on no memory (+1.0 % on forbidding only going straight back); 5 adds
+  // 0.2 % for 2-5 x the time (docs/CCS.md, "The routes' memory"). The tables grow by
+  // 2^(memory - 1): time and memory x ~4 with turns, x ~2.5 with straight legs.
+  int route_cover_memory = 4;
 };
 
 // Each part in seconds; 0 where it does not apply (no agents, no travel tasks).

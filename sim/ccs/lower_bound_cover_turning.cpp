@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -14,7 +15,8 @@
 // nearest, arrived from k with m buckets left; its next leg to l' among l's nearest costs
 // |l l'| plus that term (rounded down together); a leg beyond them, or a route's first
 // point (F(m, y): no leg before it), pays no turn. A route cannot go straight back (the
-// state knows where it came from).
+// state knows where it came from), nor to a point in its memory (CoverGraph::memory: each
+// state also holds the route's memory at the point it is at).
 // Values are kept as floats rounded up (never below the most they stand for).
 
 namespace csl::ccs::lower_bound_internal {
@@ -23,18 +25,12 @@ namespace {
 
 constexpr std::int32_t kNever = std::numeric_limits<std::int32_t>::max();
 
-// A float at least v.
-float up(double v) {
-  float f = static_cast<float>(v);
-  if (static_cast<double>(f) < v) f = std::nextafter(f, std::numeric_limits<float>::infinity());
-  return f;
-}
-
 class TurningTable final : public PrizeTable {
  public:
   TurningTable(const Graph& g, const CoverGraph& c, int rows, int turning, double radius,
                int headings)
       : c_(c), rows_(rows), p_(c.size()), k_(c.neighbours), t_(std::min(turning, c.neighbours)),
+        masks_(c.masks()),
         leg_(static_cast<std::size_t>(p_) * t_ * t_),
         onward_w_(static_cast<std::size_t>(p_) * (k_ - t_), kNever),
         s_(states()), s_next_(states()), g_(cells()), g_next_(cells()), f_(cells()),
@@ -45,16 +41,16 @@ class TurningTable final : public PrizeTable {
     };
     for (int k = 0; k < p_; ++k) {
       for (int i = 0; i < t_; ++i) {
-        const int l = c_.near_to[slot(k, i)];
+        const int l = c_.near_to[c_.slot(k, i)];
         for (int e = 0; e < k_; ++e) {
-          const int next = c_.near_to[slot(l, e)];
+          const int next = c_.near_to[c_.slot(l, e)];
           if (e < t_) {
             leg_[turning_slot(k, i) * t_ + e] =
-                next == k ? kNever : c_.buckets(c_.near_metres[slot(l, e)] + turn(k, l, next));
+                next == k ? kNever : c_.buckets(c_.near_metres[c_.slot(l, e)] + turn(k, l, next));
           } else {
             // Shared by every leg that arrives at l: the least turn over them.
             std::int32_t& w = onward_w_[static_cast<std::size_t>(l) * (k_ - t_) + (e - t_)];
-            w = std::min(w, c_.buckets(c_.near_metres[slot(l, e)] + (next == k ? 0 : turn(k, l, next))));
+            w = std::min(w, c_.buckets(c_.near_metres[c_.slot(l, e)] + (next == k ? 0 : turn(k, l, next))));
           }
         }
       }
@@ -62,67 +58,102 @@ class TurningTable final : public PrizeTable {
   }
 
   [[nodiscard]] int rows() const override { return rows_; }
-  [[nodiscard]] double most(int m, int j) const override { return f_[cell(m, j)]; }
+  // A route starts with nothing in its memory but its first point.
+  [[nodiscard]] double most(int m, int j) const override { return f_[cell(m, j, 0)]; }
 
   void fill(const std::vector<double>& u) override {
     const int onward = k_ - t_;
+    // Per mask, the best so far and its next step (the masks innermost: the states of one
+    // point at one budget lie together, so one read of them serves every mask); the legs
+    // whose memory after does not depend on the mask, once for all masks (`same`).
+    std::array<float, kMostMasks> best{};
+    std::array<std::int8_t, kMostMasks> next{};
+    float same = 0;
+    std::int8_t same_next = kEnd;
+    const int masks = masks_;
+    auto start = [&](std::int8_t none) {
+      std::fill_n(best.begin(), masks, 0.0F);
+      std::fill_n(next.begin(), masks, none);
+      same = 0;
+      same_next = none;
+    };
+    auto offer = [&](const float* values, int j, int e) {
+      const auto step = static_cast<std::int8_t>(e);
+      if (const int after = c_.same_after[c_.slot(j, e)]; after >= 0) {
+        if (values[after] > same) same = values[after], same_next = step;
+        return;
+      }
+      const std::int16_t* after = &c_.remembered[c_.slot(j, e) * masks];
+      for (int mask = 0; mask < masks; ++mask) {
+        if (after[mask] < 0) continue;  // in the memory
+        const float v = values[after[mask]];
+        if (v > best[mask]) best[mask] = v, next[mask] = step;
+      }
+    };
+    auto offer_far = [&](int at, int m) {
+      if (c_.far_w[at] <= m && f_best_[m - c_.far_w[at]] > same) {
+        same = f_best_[m - c_.far_w[at]];
+        same_next = kFar;
+      }
+    };
+    auto finish = [&]() {
+      for (int mask = 0; mask < masks; ++mask) {
+        if (same > best[mask]) best[mask] = same, next[mask] = same_next;
+      }
+    };
     for (int m = 0; m < rows_; ++m) {
-      // G(m, l): on from l, arrived from some point, to one of l's nearest beyond its
+      // G(m, l, mask): on from l, arrived from some point, to one of l's nearest beyond its
       // turning nearest (the least turn at l over the legs that arrive), or beyond them all.
       for (int l = 0; l < p_; ++l) {
-        double best = 0;
-        std::int8_t next = kEnd;
+        start(kEnd);
         const std::int32_t* legs = &onward_w_[static_cast<std::size_t>(l) * onward];
         for (int e = 0; e < onward; ++e) {
-          if (legs[e] > m) continue;
-          const double v = f_[cell(m - legs[e], c_.near_to[slot(l, t_ + e)])];
-          if (v > best) best = v, next = static_cast<std::int8_t>(t_ + e);
+          if (legs[e] <= m) offer(&f_[cell(m - legs[e], c_.near_to[c_.slot(l, t_ + e)], 0)], l, t_ + e);
         }
-        if (c_.far_w[l] <= m && f_best_[m - c_.far_w[l]] > best) {
-          best = f_best_[m - c_.far_w[l]];
-          next = kFar;
+        offer_far(l, m);
+        finish();
+        for (int mask = 0; mask < masks; ++mask) {
+          g_[cell(m, l, mask)] = best[mask];  // a table value
+          g_next_[cell(m, l, mask)] = next[mask];
         }
-        g_[cell(m, l)] = static_cast<float>(best);  // a table value: a float already
-        g_next_[cell(m, l)] = next;
       }
-      // S(m, k, i): arrived at l from k; ending there, on to one of l's turning nearest
-      // (the turn at l for this leg), or G.
+      // S(m, k, i, mask): arrived at l from k; ending there, on to one of l's turning
+      // nearest (the turn at l for this leg), or G.
       for (int k = 0; k < p_; ++k) {
         for (int i = 0; i < t_; ++i) {
-          const int l = c_.near_to[slot(k, i)];
-          double best = g_[cell(m, l)];
-          std::int8_t next = kOnward;
+          const int l = c_.near_to[c_.slot(k, i)];
+          start(kOnward);
+          for (int mask = 0; mask < masks; ++mask) best[mask] = g_[cell(m, l, mask)];
           const std::int32_t* legs = &leg_[turning_slot(k, i) * t_];
           for (int e = 0; e < t_; ++e) {
-            if (legs[e] > m) continue;
-            const double v = s_[state(m - legs[e], l, e)];
-            if (v > best) best = v, next = static_cast<std::int8_t>(e);
+            if (legs[e] <= m) offer(&s_[state(m - legs[e], l, e, 0)], l, e);
           }
-          s_[state(m, k, i)] = up(u[l] + best);
-          s_next_[state(m, k, i)] = next;
+          finish();
+          for (int mask = 0; mask < masks; ++mask) {
+            s_[state(m, k, i, mask)] = float_at_least(u[l] + best[mask]);
+            s_next_[state(m, k, i, mask)] = next[mask];
+          }
         }
       }
-      // F(m, y): a route's first point y, or one reached by a leg whose end turns for
-      // nothing.
+      // F(m, y, mask): a route's first point y, or one reached by a leg whose end turns
+      // for nothing.
       double row_best = -1;
       int row_best_at = 0;
       for (int y = 0; y < p_; ++y) {
-        double best = 0;
-        std::int8_t next = kEnd;
+        start(kEnd);
         for (int i = 0; i < k_; ++i) {
-          const int w = c_.near_w[slot(y, i)];
+          const int w = c_.near_w[c_.slot(y, i)];
           if (w > m) break;  // ascending
-          const double v = i < t_ ? s_[state(m - w, y, i)] : f_[cell(m - w, c_.near_to[slot(y, i)])];
-          if (v > best) best = v, next = static_cast<std::int8_t>(i);
+          offer(i < t_ ? &s_[state(m - w, y, i, 0)] : &f_[cell(m - w, c_.near_to[c_.slot(y, i)], 0)], y, i);
         }
-        if (c_.far_w[y] <= m && f_best_[m - c_.far_w[y]] > best) {
-          best = f_best_[m - c_.far_w[y]];
-          next = kFar;
+        offer_far(y, m);
+        finish();
+        for (int mask = 0; mask < masks; ++mask) {
+          const float value = float_at_least(u[y] + best[mask]);
+          f_[cell(m, y, mask)] = value;
+          f_next_[cell(m, y, mask)] = next[mask];
         }
-        const float value = up(u[y] + best);
-        f_[cell(m, y)] = value;
-        f_next_[cell(m, y)] = next;
-        if (value > row_best) row_best = value, row_best_at = y;
+        if (f_[cell(m, y, 0)] > row_best) row_best = f_[cell(m, y, 0)], row_best_at = y;
       }
       f_best_[m] = static_cast<float>(row_best);
       f_best_at_[m] = row_best_at;
@@ -130,31 +161,34 @@ class TurningTable final : public PrizeTable {
   }
 
   void route(int m, int j, std::vector<int>& cover) const override {
-    // The state S(m, from, i) (at l = from's i-th nearest), or F(m, j) while from < 0.
-    int from = -1, i = -1;
+    // The state S(m, from, i, mask) (at l = from's i-th nearest), or F(m, j, mask) while
+    // from < 0.
+    int from = -1, i = -1, mask = 0;
     for (int guard = 0; guard <= 2 * rows_; ++guard) {
-      const int at = from < 0 ? j : c_.near_to[slot(from, i)];
+      const int at = from < 0 ? j : c_.near_to[c_.slot(from, i)];
       ++cover[at];
-      std::int8_t next = from < 0 ? f_next_[cell(m, j)] : s_next_[state(m, from, i)];
+      std::int8_t next = from < 0 ? f_next_[cell(m, j, mask)] : s_next_[state(m, from, i, mask)];
       std::int32_t w = 0;
       if (next == kOnward) {
-        next = g_next_[cell(m, at)];
+        next = g_next_[cell(m, at, mask)];
         if (next >= 0) w = onward_w_[static_cast<std::size_t>(at) * (k_ - t_) + (next - t_)];
       } else if (next >= 0) {
-        w = from < 0 ? c_.near_w[slot(at, next)] : leg_[turning_slot(from, i) * t_ + next];
+        w = from < 0 ? c_.near_w[c_.slot(at, next)] : leg_[turning_slot(from, i) * t_ + next];
       }
       if (next == kEnd) return;
       if (next == kFar) {
         m -= c_.far_w[at];
         j = f_best_at_[m];
         from = -1;
+        mask = 0;
         continue;
       }
       m -= w;
+      mask = c_.after(at, next, mask);
       if (next < t_) {
         from = at, i = next;
       } else {
-        j = c_.near_to[slot(at, next)];
+        j = c_.near_to[c_.slot(at, next)];
         from = -1;
       }
     }
@@ -164,28 +198,32 @@ class TurningTable final : public PrizeTable {
   static constexpr std::int8_t kOnward = -3;  // S's next: as G says
 
   using Index = std::size_t;
-  [[nodiscard]] Index slot(int j, int i) const { return static_cast<Index>(j) * k_ + i; }
   [[nodiscard]] Index turning_slot(int j, int i) const { return static_cast<Index>(j) * t_ + i; }
-  [[nodiscard]] Index cells() const { return static_cast<Index>(rows_) * p_; }
+  [[nodiscard]] Index cells() const { return static_cast<Index>(rows_) * p_ * masks_; }
   [[nodiscard]] Index states() const { return cells() * t_; }
-  [[nodiscard]] Index cell(int m, int j) const { return static_cast<Index>(m) * p_ + j; }
-  [[nodiscard]] Index state(int m, int k, int i) const { return cell(m, k) * t_ + i; }
+  [[nodiscard]] Index cell(int m, int j, int mask) const {
+    return (static_cast<Index>(m) * p_ + j) * masks_ + mask;
+  }
+  [[nodiscard]] Index state(int m, int k, int i, int mask) const {
+    return ((static_cast<Index>(m) * p_ + k) * t_ + i) * masks_ + mask;
+  }
 
   const CoverGraph& c_;
   int rows_, p_, k_, t_;  // t_: the turning nearest (the first t_ of the k_ nearest)
+  int masks_;             // of the routes' memory (CoverGraph::memory)
   // [turning_slot(k, i) * t_ + e], e < t_: buckets on from l = N_k[i] to N_l[e], the turn
   // at l included.
   std::vector<std::int32_t> leg_;
   // [l * (k_ - t_) + e - t_], e >= t_: buckets on from l to N_l[e], the least turn at l
   // over the legs that arrive from the points l is a turning nearest of.
   std::vector<std::int32_t> onward_w_;
-  std::vector<float> s_;  // [state(m, k, i)], i < t_
+  std::vector<float> s_;  // [state(m, k, i, mask)], i < t_
   std::vector<std::int8_t> s_next_;  // e < t_, kOnward or kEnd
-  std::vector<float> g_;  // [cell(m, l)]
+  std::vector<float> g_;  // [cell(m, l, mask)]
   std::vector<std::int8_t> g_next_;
-  std::vector<float> f_;  // [cell(m, y)]
+  std::vector<float> f_;  // [cell(m, y, mask)]
   std::vector<std::int8_t> f_next_;
-  std::vector<float> f_best_;  // [m]: the most over the first points, and where
+  std::vector<float> f_best_;  // [m]: the most over the first points (empty memory), and where
   std::vector<int> f_best_at_;
 };
 

@@ -21,7 +21,10 @@
 //     the first leg is rounded down too: a sum of legs rounded down is at most the sum
 //     rounded down, so every route within the budget is within the bucketed one;
 //   - a route may pass a point again (and collect its prize again), except straight back
-//     to the point it came from: every route that passes each point once is among them;
+//     to the point it came from (with turns) or to a point in its memory (CoverGraph::
+//     memory: points near where it is that it passed since it last left their
+//     neighbourhood): every route that passes each point once is among them (its memory
+//     holds only points it passed);
 //   - a leg from j to a point beyond j's nearest is priced at the straight line to the
 //     nearest of those beyond (never more than its own) and may go on from any point:
 //     the best from any point with that budget (the prizes only grow with the budget);
@@ -39,7 +42,7 @@ std::int32_t CoverGraph::buckets(double metres) const {
   return static_cast<std::int32_t>(std::min(std::floor(metres / bucket), 1e9));
 }
 
-CoverGraph cover_graph(const Graph& g, double bucket, int neighbours) {
+CoverGraph cover_graph(const Graph& g, double bucket, int neighbours, int memory) {
   CoverGraph c;
   c.bucket = bucket;
   for (int v = 0; v < g.size(); ++v) {
@@ -71,6 +74,39 @@ CoverGraph cover_graph(const Graph& g, double bucket, int neighbours) {
     }
     if (static_cast<int>(by_distance.size()) > k) c.far_w[j] = c.buckets(by_distance[k].first);
   }
+  // The memory's masks: bit b of a mask at j is j's b-th nearest.
+  c.memory = std::clamp(memory, 1, std::min(kMostMemory, k + 1));
+  const int bits = c.memory - 1, masks = c.masks();
+  auto bit_at = [&](int l, int x) {  // x's bit in l's masks, or -1
+    for (int b = 0; b < bits; ++b) {
+      if (c.near_to[c.slot(l, b)] == x) return b;
+    }
+    return -1;
+  };
+  c.remembered.assign(c.near_to.size() * masks, 0);
+  c.same_after.assign(c.near_to.size(), -1);
+  for (int j = 0; j < p; ++j) {
+    for (int e = 0; e < k; ++e) {
+      const int l = c.near_to[c.slot(j, e)];
+      std::vector<int> bit_in_l(bits + 1);  // j's nearest (and j itself, last) in l's masks
+      for (int b = 0; b < bits; ++b) bit_in_l[b] = bit_at(l, c.near_to[c.slot(j, b)]);
+      bit_in_l[bits] = bit_at(l, j);
+      for (int mask = 0; mask < masks; ++mask) {
+        int next = bit_in_l[bits] >= 0 ? 1 << bit_in_l[bits] : 0;
+        bool passed = false;
+        for (int b = 0; b < bits; ++b) {
+          if ((mask >> b & 1) == 0) continue;
+          passed = passed || b == e;  // l is j's e-th nearest
+          if (bit_in_l[b] >= 0) next |= 1 << bit_in_l[b];
+        }
+        c.remembered[c.slot(j, e) * masks + mask] = static_cast<std::int16_t>(passed ? -1 : next);
+      }
+      const std::int16_t* after = &c.remembered[c.slot(j, e) * masks];
+      c.same_after[c.slot(j, e)] = std::all_of(after, after + masks, [&](std::int16_t a) { return a == after[0]; })
+                                       ? after[0]
+                                       : std::int16_t{-1};
+    }
+  }
   return c;
 }
 
@@ -84,7 +120,8 @@ std::optional<double> cover_within(const Graph& g, const Problem& problem, doubl
   double fastest = 0;
   for (const Agent& a : problem.agents) fastest = std::max(fastest, a.speed);
   const CoverGraph c =
-      cover_graph(g, fastest * ceiling / options.route_cover_buckets, options.route_cover_neighbours);
+      cover_graph(g, fastest * ceiling / options.route_cover_buckets, options.route_cover_neighbours,
+                  options.route_cover_memory);
   const int p = c.size();
   if (p == 0 || p > options.route_cover_max_points) return 0.0;
   // Two rows more than the budget at the ceiling, for rounding.

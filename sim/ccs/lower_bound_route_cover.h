@@ -3,7 +3,9 @@
 // lower_bound_route_cover.cpp), shared by its parts: lower_bound_route_cover.cpp (the
 // points, the prizes' steps, the bound), lower_bound_cover_straight.cpp (straight legs)
 // and lower_bound_cover_turning.cpp (the turn at each point priced). Internal.
+#include <cmath>
 #include <cstdint>
+#include <limits>
 #include <memory>
 #include <vector>
 
@@ -22,10 +24,38 @@ struct CoverGraph {
   std::vector<std::int32_t> near_w;   // in buckets
   // The straight leg to the nearest beyond them, in buckets (int32 max: none beyond).
   std::vector<std::int32_t> far_w;
+  // A route's memory at a point j (ng-routes: Baldacci, Mingozzi and Roberti 2011): the
+  // points among j's memory - 1 nearest that it passed since it last left their
+  // neighbourhood, as a mask (bit b: j's b-th nearest; j itself is always in it). A route
+  // cannot go to a point in its memory, so it passes no point twice within a few legs.
+  int memory = 1;
+  // [slot(j, e) * masks() + mask]: the memory at j's e-th nearest after the leg from j
+  // with `mask`, or -1 if that point is in it.
+  std::vector<std::int16_t> remembered;
+  // [slot(j, e)]: the memory after that leg if it is the same for every mask (none of
+  // j's memory - 1 nearest is that point or among its memory - 1 nearest), else -1. The
+  // tables take such a leg once for all masks.
+  std::vector<std::int16_t> same_after;
   [[nodiscard]] int size() const { return static_cast<int>(node.size()); }
+  [[nodiscard]] int masks() const { return 1 << (memory - 1); }
+  [[nodiscard]] std::size_t slot(int j, int e) const { return static_cast<std::size_t>(j) * neighbours + e; }
+  [[nodiscard]] std::int16_t after(int j, int e, int mask) const {
+    return remembered[slot(j, e) * masks() + mask];
+  }
   [[nodiscard]] std::int32_t buckets(double metres) const;
 };
-[[nodiscard]] CoverGraph cover_graph(const Graph& g, double bucket, int neighbours);
+// `memory`: 1 to kMostMemory (clamped, and to the neighbours + 1).
+constexpr int kMostMemory = 9;
+constexpr int kMostMasks = 1 << (kMostMemory - 1);
+[[nodiscard]] CoverGraph cover_graph(const Graph& g, double bucket, int neighbours, int memory);
+
+// A float at least v (the tables keep their values as floats rounded up: never below the
+// most they stand for).
+inline float float_at_least(double v) {
+  float f = static_cast<float>(v);
+  if (static_cast<double>(f) < v) f = std::nextafter(f, std::numeric_limits<float>::infinity());
+  return f;
+}
 
 // Where a route's next leg goes: a point (its slot among the nearest), beyond the nearest,
 // or nowhere.

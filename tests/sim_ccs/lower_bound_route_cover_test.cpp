@@ -3,9 +3,14 @@
 // Never above a plan (the properties with the other parts are in
 // lower_bound_turns_test.cpp), and above the forests where they miss the balance.
 #include <gtest/gtest.h>
+#include <rapidcheck/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
+#include <random>
+#include <vector>
 
 #include "instances.h"
 #include "proven_optimum.h"
@@ -84,7 +89,8 @@ TEST(RouteCover, PricesTheTurnsAtThePointsItPasses) {
     const double straight =
         makespan_lower_bound_parts(p, {.route_cover_iterations = 30, .route_cover_turns = false})
             .route_cover;
-    EXPECT_GT(turning, 1.02 * straight) << seed << " " << turning << " " << straight;
+    // 1.1-2.8 % with the routes' memory (2-5 % without it, which the straight legs gain more).
+    EXPECT_GT(turning, 1.005 * straight) << seed << " " << turning << " " << straight;
     const DubinsCostModel model;
     EXPECT_GE(objective(improved_allocate(p, model)).makespan, turning) << seed;
   }
@@ -106,6 +112,102 @@ TEST(RouteCover, IsNearTheOptimumOfSmallFleetsWhosePointsAreFarApart) {
     mean += ratio / 10;
   }
   EXPECT_GE(mean, 0.98);
+}
+
+// The point-mass optimum of a few points by dynamic programming (Held and Karp): for each
+// agent and set of points the shortest open path from its start through them, then the
+// least over the splits of the points among the agents of the longest path's time.
+// O(A 2^n n^2 + A 3^n); n <= 20.
+double point_mass_optimum(const Problem& p) {
+  const int n = static_cast<int>(p.tasks.size()), sets = 1 << n;
+  std::vector<sim::Vec2> at;
+  for (const Task& t : p.tasks) at.push_back(t.geometry.points.front());
+  std::vector<double> best;  // [set]: the least makespan of the agents so far over it
+  std::vector<double> path(static_cast<std::size_t>(sets) * n);  // [set * n + last]: metres
+  for (const Agent& agent : p.agents) {
+    std::fill(path.begin(), path.end(), std::numeric_limits<double>::infinity());
+    for (int j = 0; j < n; ++j) path[(std::size_t{1} << j) * n + j] = (at[j] - agent.pose.position).norm();
+    std::vector<double> time(sets, 0.0);  // [set]: this agent's least time through it
+    for (int set = 1; set < sets; ++set) {
+      double least = std::numeric_limits<double>::infinity();
+      for (int j = 0; j < n; ++j) {
+        const double here = path[static_cast<std::size_t>(set) * n + j];
+        if ((set >> j & 1) == 0 || here == std::numeric_limits<double>::infinity()) continue;
+        least = std::min(least, here);
+        for (int k = 0; k < n; ++k) {
+          if ((set >> k & 1) != 0) continue;
+          double& there = path[static_cast<std::size_t>(set | 1 << k) * n + k];
+          there = std::min(there, here + (at[k] - at[j]).norm());
+        }
+      }
+      time[set] = least / agent.speed;
+    }
+    if (best.empty()) {
+      best = time;
+      continue;
+    }
+    std::vector<double> joined(sets);
+    for (int set = 0; set < sets; ++set) {
+      double least = std::numeric_limits<double>::infinity();
+      for (int mine = set;; mine = (mine - 1) & set) {  // every subset of set
+        least = std::min(least, std::max(time[mine], best[set ^ mine]));
+        if (mine == 0) break;
+      }
+      joined[set] = least;
+    }
+    best = std::move(joined);
+  }
+  return best[sets - 1];
+}
+
+// 18 points, 3 vehicles, point mass (straight legs): the cover is within 1 % of the
+// optimum where a route's memory keeps it from passing points again, and several percent
+// below it without (2: only its nearest).
+TEST(RouteCover, WithTheRoutesMemoryIsWithinOnePercentOfTheOptimumOfEighteenPoints) {
+  const PointMassCostModel model;
+  for (const unsigned seed : {1U, 4U}) {
+    const Problem p = random_problem(3, 18, seed);
+    const double optimum = point_mass_optimum(p);
+    ASSERT_LE(optimum, objective(improved_allocate(p, model)).makespan * (1 + 1e-9)) << seed;
+    LowerBoundOptions straight{.turns = false, .route_cover_iterations = 100};
+    const double cover = makespan_lower_bound_parts(p, straight).route_cover;
+    EXPECT_LE(cover, optimum) << seed;
+    EXPECT_GE(cover, 0.99 * optimum) << seed;
+    straight.route_cover_memory = 2;
+    EXPECT_LT(makespan_lower_bound_parts(p, straight).route_cover, 0.97 * optimum) << seed;
+  }
+}
+
+// Random fleets of 1-3 vehicles (own speeds of 10-30 m/s) and 2-11 points in a square of
+// 300 m to 10 km, some points in clusters of 2-4 within 5 % of the side (where a route
+// could pass points again within a few legs): the cover with straight legs and the
+// routes' memory (4 and 6) is never above the point-mass optimum.
+RC_GTEST_PROP(RouteCover, WithTheRoutesMemoryNeverAboveThePointMassOptimumOfRandomFleets, ()) {
+  const int agents = *rc::gen::inRange(1, 4);
+  const int tasks = *rc::gen::inRange(2, 12);
+  const double side = *rc::gen::inRange(300, 10001);
+  std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
+  std::uniform_real_distribution<double> coord(0, side), unit(0, 1);
+  std::vector<Agent> as;
+  for (int i = 0; i < agents; ++i) {
+    as.push_back(Agent{testing::numbered('a', i), {sim::Vec2(coord(rng), coord(rng)), 6.3 * unit(rng)},
+                       10 + 20 * unit(rng), 150});
+  }
+  std::vector<Task> ts;
+  while (static_cast<int>(ts.size()) < tasks) {
+    const sim::Vec2 centre(coord(rng), coord(rng));
+    const int cluster = std::min(tasks - static_cast<int>(ts.size()), 1 + static_cast<int>(4 * unit(rng)));
+    for (int i = 0; i < cluster; ++i) {
+      const sim::Vec2 at = centre + 0.05 * side * sim::Vec2(unit(rng), unit(rng));
+      ts.push_back(Task{testing::numbered('t', static_cast<int>(ts.size())), visit(at.x(), at.y())});
+    }
+  }
+  const Problem p = make_problem(std::move(as), std::move(ts));
+  const double optimum = point_mass_optimum(p);
+  for (const int memory : {4, 6}) {
+    const LowerBoundOptions straight{.turns = false, .route_cover_iterations = 20, .route_cover_memory = memory};
+    RC_ASSERT(makespan_lower_bound_parts(p, straight).route_cover <= optimum * (1 + 1e-9));
+  }
 }
 
 // The benchmark's 100 x 10 (seeds 1-2, 20 steps): over 2 % above the forests with the

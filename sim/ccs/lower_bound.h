@@ -117,7 +117,11 @@ struct LowerBoundOptions {
   // that bound DubinsCostModel's plans turn it on. +2.5 % to the turning forest at
   // 100 x 10, +1.8 % at 1,000 x 100, for ~6 x / ~3 x the bound's CPU (docs/CCS.md), and
   // ~28 N x turn_neighbours x turn_headings bytes more (56 MB at 2,000 points); with at
-  // most 4,096 heading bins (more: as without the option).
+  // most 4,096 heading bins (more: as without the option). With the route cover and
+  // route_cover_turns, on visit points alone (none within a bucket of another) and most
+  // points' nearest more than 2 turn radii away (the fleet's largest), it also prices
+  // each leg longer than that whole where it leaves, over the headings the leg before it
+  // arrives with (within asin(2 R / d) of its chord; docs/CCS.md, "The routes' memory").
   bool fleet_arrivals = false;
   int fleet_arrival_neighbours = 8;
   // The route cover (above): route_cover_iterations subgradient steps on the prizes (0,
@@ -135,9 +139,9 @@ struct LowerBoundOptions {
   // most route_cover_max_points visit points (more: the part is 0). Time O(iterations x
   // buckets x points x masks x (2 neighbours + turn neighbours^2)), masks =
   // 2^(route_cover_memory - 1) (below), memory ~5 bytes x buckets x points x masks x
-  // (2 + turn neighbours) with turns (480 MB at 1,000 points), x masks without: ~20 s of
-  // CPU for 100 steps at 100 x 10 (4 s with straight legs), TBD at 1,000 x 100
-  // (docs/CCS.md), so it is for benchmarks and tests.
+  // (2 + turn neighbours) with turns (480 MB at 1,000 points), x masks without: ~25 s of
+  // CPU for 100 steps at 100 x 10 (4 s with straight legs), ~13 minutes at 1,000 x 100
+  // (~5-8 minutes straight; docs/CCS.md), so it is for benchmarks and tests.
   int route_cover_iterations = 0;
   int route_cover_buckets = 2000;
   int route_cover_neighbours = 48;

@@ -109,17 +109,6 @@ void limit_arrivals(const sim::Vec2& from, const sim::Vec2& to, double least, do
   }
 }
 
-// excess[k]: the least over bin k's departure headings (widened) of the leg's
-// fleet_leg_least, less the straight line (0 where it does not apply).
-void leg_excess(const sim::Vec2& from, const sim::Vec2& to, double radius, int bins, double* excess) {
-  const double w = kTwoPi / bins;
-  const double d = (to - from).norm();
-  const double c = direction(from, to);
-  for (int k = 0; k < bins; ++k) {
-    excess[k] = std::max(0.0, fleet_leg_least(k * w - kWiden - c, (k + 1) * w + kWiden - c, d, radius) - d);
-  }
-}
-
 // The least over the pairs the ranges allow (k: the leaving end's bin, m: the arriving
 // end's) of max(dep[k] + la[k] + lb[m], a[k] + b[m]): a, b the rows plus the multipliers
 // at each end, la, lb the multipliers, dep the least leg over k's headings less the
@@ -150,6 +139,15 @@ Pair least_pair(const End& from, const End& to, const double* dep, const std::in
 }
 
 }  // namespace
+
+void leg_excess(const sim::Vec2& from, const sim::Vec2& to, double radius, int bins, double* excess) {
+  const double w = kTwoPi / bins;
+  const double d = (to - from).norm();
+  const double c = direction(from, to);
+  for (int k = 0; k < bins; ++k) {
+    excess[k] = std::max(0.0, fleet_leg_least(k * w - kWiden - c, (k + 1) * w + kWiden - c, d, radius) - d);
+  }
+}
 
 FleetArrivals fleet_arrivals(const Graph& g, const TurningEnds& t, const Problem& problem, double radius,
                              int limited_nearest) {

@@ -2,9 +2,11 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <vector>
 
 #include "sim/ccs/lower_bound_route_cover.h"
+#include "sim/ccs/lower_bound_turning.h"
 #include "sim/ccs/turn_excess.h"
 
 // The route cover's table with the turns priced (lower_bound_route_cover.cpp for why it
@@ -25,10 +27,46 @@ namespace {
 
 constexpr std::int32_t kNever = std::numeric_limits<std::int32_t>::max();
 
+// With the fleet's arrivals (plans DubinsCostModel flies), the turn at l between legs
+// k -> l and l -> l', each leg priced by one of two rules that depend on the leg alone, so
+// that both of its ends apply the same one: a leg of more than 2 R (R: the fleet's largest
+// turn radius) flies at least its whole fleet_leg_least over the heading it leaves with
+// (and at least its bisector half there: the more of both), priced where it leaves; a
+// shorter one its two bisector halves, one at each end (turn_excess.h). The heading at l
+// is the one the leg k -> l arrives with and l -> l' leaves with; when k -> l is longer
+// than 2 R it is a turn then a straight (DubinsCostModel flies the shortest path with free
+// final heading), so it arrives within asin(2 R / d) of its chord (fleet_arrival.cpp, the
+// law of sines). The term: the least over the heading bins at l that range allows of
+// both legs' parts at l (the lower ends of each bin, as turn_excess_lower_bound). Through
+// two short legs it is turn_excess_lower_bound's.
+double arrival_turn_excess(const sim::Vec2& from, const sim::Vec2& at, const sim::Vec2& to,
+                           double least, double largest, int headings) {
+  const int bins = std::max(2, headings + headings % 2);
+  const double in = (at - from).norm(), out = (to - at).norm();
+  const bool long_in = in > 2 * largest, long_out = out > 2 * largest;
+  std::vector<double> arrival(bins), departure(bins), whole(bins, 0.0);
+  turn_excess_row(at, from, least, bins, arrival.data());  // turned by pi: arriving from `from`
+  turn_excess_row(at, to, least, bins, departure.data());
+  if (long_out) leg_excess(at, to, least, bins, whole.data());
+  constexpr double kTwoPi = 2 * std::numbers::pi, kWiden = 1e-9;
+  const double w = kTwoPi / bins;
+  const double chord_in = std::atan2(at.y() - from.y(), at.x() - from.x());
+  const double reach = long_in ? std::asin(2 * largest / in) + w / 2 + kWiden : kTwoPi;
+  double term = std::numeric_limits<double>::infinity();
+  for (int b = 0; b < bins; ++b) {
+    const double off = std::remainder((b + 0.5) * w - chord_in, kTwoPi);  // the bin's centre
+    if (std::abs(off) > reach) continue;
+    const double in_part = long_in ? 0.0 : arrival[(b + bins / 2) % bins];
+    const double out_part = long_out ? std::max(whole[b], departure[b]) : departure[b];
+    term = std::min(term, in_part + out_part);
+  }
+  return term == std::numeric_limits<double>::infinity() ? 0.0 : term;
+}
+
 class TurningTable final : public PrizeTable {
  public:
   TurningTable(const Graph& g, const CoverGraph& c, int rows, int turning, double radius,
-               int headings)
+               int headings, double arrival_radius)
       : c_(c), rows_(rows), p_(c.size()), k_(c.neighbours), t_(std::min(turning, c.neighbours)),
         masks_(c.masks()),
         leg_(static_cast<std::size_t>(p_) * t_ * t_),
@@ -36,8 +74,9 @@ class TurningTable final : public PrizeTable {
         s_(states()), s_next_(states()), g_(cells()), g_next_(cells()), f_(cells()),
         f_next_(cells()), f_best_(rows), f_best_at_(rows) {
     auto turn = [&](int k, int l, int next) {
-      return turn_excess_lower_bound(g.at[c_.node[k]], g.at[c_.node[l]], g.at[c_.node[next]],
-                                     radius, headings);
+      const sim::Vec2 &from = g.at[c_.node[k]], &at = g.at[c_.node[l]], &to = g.at[c_.node[next]];
+      if (arrival_radius > 0) return arrival_turn_excess(from, at, to, radius, arrival_radius, headings);
+      return turn_excess_lower_bound(from, at, to, radius, headings);
     };
     for (int k = 0; k < p_; ++k) {
       for (int i = 0; i < t_; ++i) {
@@ -230,8 +269,9 @@ class TurningTable final : public PrizeTable {
 }  // namespace
 
 std::unique_ptr<PrizeTable> turning_table(const Graph& g, const CoverGraph& c, int rows,
-                                          int turning, double radius, int headings) {
-  return std::make_unique<TurningTable>(g, c, rows, turning, radius, headings);
+                                          int turning, double radius, int headings,
+                                          double arrival_radius) {
+  return std::make_unique<TurningTable>(g, c, rows, turning, radius, headings, arrival_radius);
 }
 
 }  // namespace csl::ccs::lower_bound_internal

@@ -112,6 +112,26 @@ CoverGraph cover_graph(const Graph& g, double bucket, int neighbours, int memory
 
 namespace {
 
+// The fleet's largest turn radius where the turning table prices each turn by the
+// headings legs arrive with (plans DubinsCostModel flies, LowerBoundOptions::
+// fleet_arrivals): when every node is a visit point and none is left out (a leg passing a
+// point left out, or a line or sweep, could arrive with any heading), and the points are
+// far apart: most nearest points more than 2 R away, where its rule prices more (measured:
+// +0.3 % to +2 % at 100 x 10 and 30 x 3 in a 10 km square, -0.3 % at 1,000 x 100 there,
+// points ~160 m apart against 2 R = 300 m); else 0.
+double arrival_radius(const Graph& g, const CoverGraph& c, const Problem& problem,
+                      const LowerBoundOptions& options) {
+  if (!options.fleet_arrivals || c.size() != g.size() || c.neighbours == 0 ||
+      !std::all_of(g.free_arrival.begin(), g.free_arrival.end(), [](unsigned char f) { return f != 0; })) {
+    return 0;
+  }
+  double largest = 0;
+  for (const Agent& a : problem.agents) largest = std::max(largest, a.turn_radius);
+  int far_apart = 0;
+  for (int j = 0; j < c.size(); ++j) far_apart += c.near_metres[c.slot(j, 0)] > 2 * largest;
+  return 2 * far_apart > c.size() ? largest : 0;
+}
+
 // The bound with times in [0, ceiling]; none if the routes cannot collect every point
 // within the ceiling under equal prizes (the caller raises it).
 std::optional<double> cover_within(const Graph& g, const Problem& problem, double ceiling,
@@ -128,7 +148,7 @@ std::optional<double> cover_within(const Graph& g, const Problem& problem, doubl
   const int rows = options.route_cover_buckets + 2;
   const std::unique_ptr<PrizeTable> table =
       radius > 0 ? turning_table(g, c, rows, options.route_cover_turn_neighbours, radius,
-                                           options.turn_headings)
+                                 options.turn_headings, arrival_radius(g, c, problem, options))
                  : straight_table(c, rows);
   const int n = g.size();
 

@@ -80,8 +80,12 @@ class PrizeTable {
 // nearest and leaves to one of its nearest (turn_excess_lower_bound with `radius` and
 // `headings` bins: both legs' halves next to it); a route's first and last points and
 // points reached otherwise turn for nothing.
+// With `arrival_radius` > 0 (the fleet's largest turn radius R; for plans DubinsCostModel
+// flies, on visit points alone, none left out) a leg longer than 2 R is priced whole where
+// it leaves, over the headings the leg before it can arrive with (arrival_turn_excess in
+// lower_bound_cover_turning.cpp).
 [[nodiscard]] std::unique_ptr<PrizeTable> turning_table(const Graph& g, const CoverGraph& c,
                                                         int rows, int turning, double radius,
-                                                        int headings);
+                                                        int headings, double arrival_radius);
 
 }  // namespace csl::ccs::lower_bound_internal

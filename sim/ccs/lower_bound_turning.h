@@ -69,6 +69,11 @@ struct FleetArrivals {
   std::vector<std::int16_t> start_bins;  // [(a * points + j) * 2 + i]: up to 2 bins, -1 none
 };
 
+// excess[k]: the least over departure heading bin k's headings (bins of 2 pi / bins from
+// heading 0, widened) of the leg's fleet_leg_least with `radius`, less the straight line
+// (0 where it does not apply).
+void leg_excess(const sim::Vec2& from, const sim::Vec2& to, double radius, int bins, double* excess);
+
 // `radius`: the fleet's least turn radius (the rows'); the arrivals are limited with the
 // fleet's radii from it to its largest, on the legs from each point to its
 // `limited_nearest` nearest (the others' ends apart, as without the option).

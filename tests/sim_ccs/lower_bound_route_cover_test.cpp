@@ -210,6 +210,52 @@ RC_GTEST_PROP(RouteCover, WithTheRoutesMemoryNeverAboveThePointMassOptimumOfRand
   }
 }
 
+// With the fleet's arrivals (plans DubinsCostModel flies) each turn is priced by the
+// headings the leg before can arrive with: never above the fleet-model optimum of 1-2
+// vehicles (their own turn radii of 50-250 m) and 3-8 points in a square of 1-10 km, where
+// most legs are longer than two radii (the cover is near the optimum there).
+RC_GTEST_PROP(RouteCover, WithTheFleetsArrivalsNeverAboveTheFleetModelOptimum, ()) {
+  const int agents = *rc::gen::inRange(1, 3);
+  const int tasks = *rc::gen::inRange(3, 9);
+  const double side = *rc::gen::inRange(1000, 10001);
+  std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
+  std::uniform_real_distribution<double> coord(0, side), unit(0, 1);
+  std::vector<Agent> as;
+  for (int i = 0; i < agents; ++i) {
+    as.push_back(Agent{testing::numbered('a', i), {sim::Vec2(coord(rng), coord(rng)), 6.3 * unit(rng)}, 20,
+                       50 + 200 * unit(rng)});
+  }
+  std::vector<Task> ts;
+  for (int i = 0; i < tasks; ++i) ts.push_back(Task{testing::numbered('t', i), visit(coord(rng), coord(rng))});
+  const Problem p = make_problem(std::move(as), std::move(ts));
+  const FleetOptimum optimum = proven_optimum(p, DubinsCostModel{});
+  RC_ASSERT(optimum.proven);
+  const LowerBoundOptions fleet{.fleet_arrivals = true, .route_cover_iterations = 30};
+  RC_ASSERT(makespan_lower_bound_parts(p, fleet).route_cover <= optimum.makespan);
+}
+
+// A staircase of 2 km legs with a quarter turn at every step: flown as DubinsCostModel
+// flies it, each leg arrives along its chord, so the vehicle turns a quarter turn after
+// it; with the fleet's arrivals the cover prices those turns whole where each leg
+// leaves, where the bisector halves see only what turning partly before the point saves.
+TEST(RouteCover, WithTheFleetsArrivalsPricesTheQuarterTurnsOfAStaircase) {
+  std::vector<Task> steps;
+  for (int i = 1; i <= 6; ++i) {
+    steps.push_back(Task{testing::numbered('t', i - 1), visit(2000.0 * ((i + 1) / 2), 2000.0 * (i / 2))});
+  }
+  const Problem p = make_problem({Agent{"a", sim::Pose{sim::Vec2(0, 0), 0}, 20, 150}}, std::move(steps));
+  const FleetOptimum optimum = proven_optimum(p, DubinsCostModel{});
+  ASSERT_TRUE(optimum.proven);
+  const double halves = makespan_lower_bound_parts(p, {.route_cover_iterations = 30}).route_cover;
+  const double arrivals =
+      makespan_lower_bound_parts(p, {.fleet_arrivals = true, .route_cover_iterations = 30}).route_cover;
+  // 12 km of straight legs take 600 s; the turns: 3.1 s by the halves, 12.1 s with the
+  // arrivals, 25.8 s flown.
+  constexpr double kStraight = 12000.0 / 20;
+  EXPECT_LE(arrivals, optimum.makespan);
+  EXPECT_GT(arrivals - kStraight, 3 * (halves - kStraight));
+}
+
 // The benchmark's 100 x 10 (seeds 1-2, 20 steps): over 2 % above the forests with the
 // fleet's arrivals, and no plan below it.
 TEST(RouteCover, RaisesTheBoundAtOneHundredPointsAndNoPlanIsBelowIt) {

@@ -182,8 +182,10 @@ void check_below_the_fleet_model_optimum(const Problem& p) {
   const LowerBoundParts fleet = makespan_lower_bound_parts(p, {.fleet_arrivals = true});
   RC_ASSERT(fleet.turning_forest <= optimum.makespan);
   RC_ASSERT(fleet.makespan() <= optimum.makespan);
-  // The route cover (lower_bound_route_cover_test.cpp).
+  // The route cover (lower_bound_route_cover_test.cpp), also with the fleet's arrivals.
   RC_ASSERT(makespan_lower_bound_parts(p, {.route_cover_iterations = 50}).route_cover <= optimum.makespan);
+  RC_ASSERT(makespan_lower_bound_parts(p, {.fleet_arrivals = true, .route_cover_iterations = 50}).route_cover <=
+            optimum.makespan);
 }
 
 // Points in a 200 m to 5 km square.

@@ -10,6 +10,7 @@
 #include <limits>
 #include <numbers>
 #include <random>
+#include <utility>
 #include <vector>
 
 #include "instances.h"
@@ -178,6 +179,22 @@ TEST(RouteCover, WithTheRoutesMemoryIsWithinOnePercentOfTheOptimumOfEighteenPoin
   }
 }
 
+// `count` vehicles anywhere in a square of `side` metres, each its own heading, speed and
+// turn radius drawn from the ranges (m/s, metres).
+std::vector<Agent> random_agents(std::mt19937& rng, int count, double side, std::pair<double, double> speed,
+                                 std::pair<double, double> radius) {
+  std::uniform_real_distribution<double> coord(0, side), unit(0, 1);
+  std::vector<Agent> agents;
+  for (int i = 0; i < count; ++i) {
+    const sim::Vec2 at(coord(rng), coord(rng));
+    const double heading = 6.3 * unit(rng);
+    const double v = speed.first + (speed.second - speed.first) * unit(rng);
+    const double r = radius.first + (radius.second - radius.first) * unit(rng);
+    agents.push_back(Agent{testing::numbered('a', i), {at, heading}, v, r});
+  }
+  return agents;
+}
+
 // Random fleets of 1-3 vehicles (own speeds of 10-30 m/s) and 2-11 points in a square of
 // 300 m to 10 km, some points in clusters of 2-4 within 5 % of the side (where a route
 // could pass points again within a few legs): the cover with straight legs and the
@@ -188,11 +205,7 @@ RC_GTEST_PROP(RouteCover, WithTheRoutesMemoryNeverAboveThePointMassOptimumOfRand
   const double side = *rc::gen::inRange(300, 10001);
   std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
   std::uniform_real_distribution<double> coord(0, side), unit(0, 1);
-  std::vector<Agent> as;
-  for (int i = 0; i < agents; ++i) {
-    as.push_back(Agent{testing::numbered('a', i), {sim::Vec2(coord(rng), coord(rng)), 6.3 * unit(rng)},
-                       10 + 20 * unit(rng), 150});
-  }
+  std::vector<Agent> as = random_agents(rng, agents, side, {10, 30}, {150, 150});
   std::vector<Task> ts;
   while (static_cast<int>(ts.size()) < tasks) {
     const sim::Vec2 centre(coord(rng), coord(rng));
@@ -219,12 +232,8 @@ RC_GTEST_PROP(RouteCover, WithTheFleetsArrivalsNeverAboveTheFleetModelOptimum, (
   const int tasks = *rc::gen::inRange(3, 9);
   const double side = *rc::gen::inRange(1000, 10001);
   std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
-  std::uniform_real_distribution<double> coord(0, side), unit(0, 1);
-  std::vector<Agent> as;
-  for (int i = 0; i < agents; ++i) {
-    as.push_back(Agent{testing::numbered('a', i), {sim::Vec2(coord(rng), coord(rng)), 6.3 * unit(rng)}, 20,
-                       50 + 200 * unit(rng)});
-  }
+  std::uniform_real_distribution<double> coord(0, side);
+  std::vector<Agent> as = random_agents(rng, agents, side, {20, 20}, {50, 250});
   std::vector<Task> ts;
   for (int i = 0; i < tasks; ++i) ts.push_back(Task{testing::numbered('t', i), visit(coord(rng), coord(rng))});
   const Problem p = make_problem(std::move(as), std::move(ts));

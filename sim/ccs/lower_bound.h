@@ -151,10 +151,11 @@ struct LowerBoundOptions {
   // A route of the cover cannot go to a point among the route_cover_memory - 1 nearest of
   // the point it is at that it passed since it last left their neighbourhood (ng-routes:
   // the state holds that memory; 1: none, so with straight legs a route may even go
-  // straight back; at most 9). 4 at 100 x 10 (seed 1): +1.4 % with turns, +7.8 % with
-  // straight legs on no memory (+1.0 % on forbidding only going straight back); 5 adds
-  // 0.2 % for 2-5 x the time (docs/CCS.md, "The routes' memory"). The tables grow by
-  // 2^(memory - 1): time and memory x ~4 with turns, x ~2.5 with straight legs.
+  // straight back; values outside 1-9 are clamped). 4 at 100 x 10 (seed 1): +1.4 % with
+  // turns, +7.8 % with straight legs on no memory (+1.0 % on forbidding only going
+  // straight back); 5 adds 0.2 % for 2-5 x the time (docs/CCS.md, "The routes' memory").
+  // The tables grow by 2^(memory - 1): time and memory x ~4 with turns, x ~2.5 with
+  // straight legs.
   int route_cover_memory = 4;
 };
 

@@ -1,5 +1,3 @@
-#include <algorithm>
-#include <array>
 #include <vector>
 
 #include "sim/ccs/lower_bound_route_cover.h"
@@ -25,44 +23,23 @@ class StraightTable final : public PrizeTable {
 
   void fill(const std::vector<double>& u) override {
     const int k = c_.neighbours;
-    // Per mask, the best so far and its next step (the masks innermost: the states of one
-    // point at one budget lie together, so one read of them serves every mask); the legs
-    // whose memory after does not depend on the mask, once for all masks (`same`).
-    std::array<float, kMostMasks> best{};
-    std::array<std::int8_t, kMostMasks> next{};
-    const int masks = masks_;
+    BestPerMask step(c_);
     for (int m = 0; m < rows_; ++m) {
       float row_best = -1;
       std::int32_t row_best_at = 0;
       for (int j = 0; j < p_; ++j) {
-        std::fill_n(best.begin(), masks, 0.0F);  // ending at j collects nothing more
-        std::fill_n(next.begin(), masks, kEnd);
-        float same = 0;
-        std::int8_t same_next = kEnd;
+        step.start(kEnd);
         for (int e = 0; e < k; ++e) {
           const int w = c_.near_w[c_.slot(j, e)];
           if (w > m) break;  // ascending
-          const float* values = &best_[state(m - w, c_.near_to[c_.slot(j, e)], 0)];
-          if (const int after = c_.same_after[c_.slot(j, e)]; after >= 0) {
-            if (values[after] > same) same = values[after], same_next = static_cast<std::int8_t>(e);
-            continue;
-          }
-          const std::int16_t* after = &c_.remembered[c_.slot(j, e) * masks];
-          for (int mask = 0; mask < masks; ++mask) {
-            if (after[mask] < 0) continue;  // in the memory
-            const float v = values[after[mask]];
-            if (v > best[mask]) best[mask] = v, next[mask] = static_cast<std::int8_t>(e);
-          }
+          step.offer(&best_[state(m - w, c_.near_to[c_.slot(j, e)], 0)], j, e);
         }
         // Beyond the nearest: on from the best point, with the least memory.
-        if (c_.far_w[j] <= m && row_best_[m - c_.far_w[j]] > same) {
-          same = row_best_[m - c_.far_w[j]];
-          same_next = kFar;
-        }
-        for (int mask = 0; mask < masks; ++mask) {
-          if (same > best[mask]) best[mask] = same, next[mask] = same_next;
-          best_[state(m, j, mask)] = float_at_least(u[j] + best[mask]);
-          next_[state(m, j, mask)] = next[mask];
+        if (c_.far_w[j] <= m) step.offer_every_mask(row_best_[m - c_.far_w[j]], kFar);
+        step.finish();
+        for (int mask = 0; mask < masks_; ++mask) {
+          best_[state(m, j, mask)] = float_at_least(u[j] + step.best(mask));
+          next_[state(m, j, mask)] = step.next(mask);
         }
         if (best_[state(m, j, 0)] > row_best) row_best = best_[state(m, j, 0)], row_best_at = j;
       }

@@ -1,5 +1,4 @@
 #include <algorithm>
-#include <array>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -102,58 +101,20 @@ class TurningTable final : public PrizeTable {
 
   void fill(const std::vector<double>& u) override {
     const int onward = k_ - t_;
-    // Per mask, the best so far and its next step (the masks innermost: the states of one
-    // point at one budget lie together, so one read of them serves every mask); the legs
-    // whose memory after does not depend on the mask, once for all masks (`same`).
-    std::array<float, kMostMasks> best{};
-    std::array<std::int8_t, kMostMasks> next{};
-    float same = 0;
-    std::int8_t same_next = kEnd;
-    const int masks = masks_;
-    auto start = [&](std::int8_t none) {
-      std::fill_n(best.begin(), masks, 0.0F);
-      std::fill_n(next.begin(), masks, none);
-      same = 0;
-      same_next = none;
-    };
-    auto offer = [&](const float* values, int j, int e) {
-      const auto step = static_cast<std::int8_t>(e);
-      if (const int after = c_.same_after[c_.slot(j, e)]; after >= 0) {
-        if (values[after] > same) same = values[after], same_next = step;
-        return;
-      }
-      const std::int16_t* after = &c_.remembered[c_.slot(j, e) * masks];
-      for (int mask = 0; mask < masks; ++mask) {
-        if (after[mask] < 0) continue;  // in the memory
-        const float v = values[after[mask]];
-        if (v > best[mask]) best[mask] = v, next[mask] = step;
-      }
-    };
-    auto offer_far = [&](int at, int m) {
-      if (c_.far_w[at] <= m && f_best_[m - c_.far_w[at]] > same) {
-        same = f_best_[m - c_.far_w[at]];
-        same_next = kFar;
-      }
-    };
-    auto finish = [&]() {
-      for (int mask = 0; mask < masks; ++mask) {
-        if (same > best[mask]) best[mask] = same, next[mask] = same_next;
-      }
-    };
+    BestPerMask step(c_);
     for (int m = 0; m < rows_; ++m) {
       // G(m, l, mask): on from l, arrived from some point, to one of l's nearest beyond its
       // turning nearest (the least turn at l over the legs that arrive), or beyond them all.
       for (int l = 0; l < p_; ++l) {
-        start(kEnd);
+        step.start(kEnd);
         const std::int32_t* legs = &onward_w_[static_cast<std::size_t>(l) * onward];
         for (int e = 0; e < onward; ++e) {
-          if (legs[e] <= m) offer(&f_[cell(m - legs[e], c_.near_to[c_.slot(l, t_ + e)], 0)], l, t_ + e);
+          if (legs[e] <= m) step.offer(&f_[cell(m - legs[e], c_.near_to[c_.slot(l, t_ + e)], 0)], l, t_ + e);
         }
-        offer_far(l, m);
-        finish();
-        for (int mask = 0; mask < masks; ++mask) {
-          g_[cell(m, l, mask)] = best[mask];  // a table value
-          g_next_[cell(m, l, mask)] = next[mask];
+        offer_far(step, l, m);
+        for (int mask = 0; mask < masks_; ++mask) {
+          g_[cell(m, l, mask)] = step.best(mask);  // a table value
+          g_next_[cell(m, l, mask)] = step.next(mask);
         }
       }
       // S(m, k, i, mask): arrived at l from k; ending there, on to one of l's turning
@@ -161,16 +122,16 @@ class TurningTable final : public PrizeTable {
       for (int k = 0; k < p_; ++k) {
         for (int i = 0; i < t_; ++i) {
           const int l = c_.near_to[c_.slot(k, i)];
-          start(kOnward);
-          for (int mask = 0; mask < masks; ++mask) best[mask] = g_[cell(m, l, mask)];
+          step.start(kOnward);
+          for (int mask = 0; mask < masks_; ++mask) step.set(mask, g_[cell(m, l, mask)]);
           const std::int32_t* legs = &leg_[turning_slot(k, i) * t_];
           for (int e = 0; e < t_; ++e) {
-            if (legs[e] <= m) offer(&s_[state(m - legs[e], l, e, 0)], l, e);
+            if (legs[e] <= m) step.offer(&s_[state(m - legs[e], l, e, 0)], l, e);
           }
-          finish();
-          for (int mask = 0; mask < masks; ++mask) {
-            s_[state(m, k, i, mask)] = float_at_least(u[l] + best[mask]);
-            s_next_[state(m, k, i, mask)] = next[mask];
+          step.finish();
+          for (int mask = 0; mask < masks_; ++mask) {
+            s_[state(m, k, i, mask)] = float_at_least(u[l] + step.best(mask));
+            s_next_[state(m, k, i, mask)] = step.next(mask);
           }
         }
       }
@@ -179,18 +140,16 @@ class TurningTable final : public PrizeTable {
       double row_best = -1;
       int row_best_at = 0;
       for (int y = 0; y < p_; ++y) {
-        start(kEnd);
+        step.start(kEnd);
         for (int i = 0; i < k_; ++i) {
           const int w = c_.near_w[c_.slot(y, i)];
           if (w > m) break;  // ascending
-          offer(i < t_ ? &s_[state(m - w, y, i, 0)] : &f_[cell(m - w, c_.near_to[c_.slot(y, i)], 0)], y, i);
+          step.offer(i < t_ ? &s_[state(m - w, y, i, 0)] : &f_[cell(m - w, c_.near_to[c_.slot(y, i)], 0)], y, i);
         }
-        offer_far(y, m);
-        finish();
-        for (int mask = 0; mask < masks; ++mask) {
-          const float value = float_at_least(u[y] + best[mask]);
-          f_[cell(m, y, mask)] = value;
-          f_next_[cell(m, y, mask)] = next[mask];
+        offer_far(step, y, m);
+        for (int mask = 0; mask < masks_; ++mask) {
+          f_[cell(m, y, mask)] = float_at_least(u[y] + step.best(mask));
+          f_next_[cell(m, y, mask)] = step.next(mask);
         }
         if (f_[cell(m, y, 0)] > row_best) row_best = f_[cell(m, y, 0)], row_best_at = y;
       }
@@ -235,6 +194,12 @@ class TurningTable final : public PrizeTable {
 
  private:
   static constexpr std::int8_t kOnward = -3;  // S's next: as G says
+
+  // Beyond the nearest: on from the best first point (empty memory); then the step is done.
+  void offer_far(BestPerMask& step, int at, int m) const {
+    if (c_.far_w[at] <= m) step.offer_every_mask(f_best_[m - c_.far_w[at]], kFar);
+    step.finish();
+  }
 
   using Index = std::size_t;
   [[nodiscard]] Index turning_slot(int j, int i) const { return static_cast<Index>(j) * t_ + i; }

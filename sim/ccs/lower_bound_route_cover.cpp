@@ -85,10 +85,10 @@ CoverGraph cover_graph(const Graph& g, double bucket, int neighbours, int memory
   };
   c.remembered.assign(c.near_to.size() * masks, 0);
   c.same_after.assign(c.near_to.size(), -1);
+  std::vector<int> bit_in_l(bits + 1);  // j's nearest (and j itself, last) in l's masks
   for (int j = 0; j < p; ++j) {
     for (int e = 0; e < k; ++e) {
       const int l = c.near_to[c.slot(j, e)];
-      std::vector<int> bit_in_l(bits + 1);  // j's nearest (and j itself, last) in l's masks
       for (int b = 0; b < bits; ++b) bit_in_l[b] = bit_at(l, c.near_to[c.slot(j, b)]);
       bit_in_l[bits] = bit_at(l, j);
       for (int mask = 0; mask < masks; ++mask) {

@@ -3,6 +3,8 @@
 // lower_bound_route_cover.cpp), shared by its parts: lower_bound_route_cover.cpp (the
 // points, the prizes' steps, the bound), lower_bound_cover_straight.cpp (straight legs)
 // and lower_bound_cover_turning.cpp (the turn at each point priced). Internal.
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdint>
 #include <limits>
@@ -61,6 +63,55 @@ inline float float_at_least(double v) {
 // or nowhere.
 constexpr std::int8_t kEnd = -2;
 constexpr std::int8_t kFar = -1;
+
+// The tables' inner step: the best way on from one state per mask of the route's memory,
+// and its next step. The masks are innermost in the tables (the states of one point at
+// one budget lie together, so one read of them serves every mask), and a leg whose memory
+// after does not depend on the mask counts once for all masks until finish().
+class BestPerMask {
+ public:
+  explicit BestPerMask(const CoverGraph& c) : c_(c), masks_(c.masks()) {}
+
+  // Every mask at `value` (0: ending here collects nothing more) with next step `none`.
+  void start(std::int8_t none, float value = 0) {
+    std::fill_n(best_.begin(), masks_, value);
+    std::fill_n(next_.begin(), masks_, none);
+    same_ = 0;
+    same_next_ = none;
+  }
+  void set(int mask, float value) { best_[mask] = value; }
+  // The leg from j to its e-th nearest, `values` that point's states at the budget left.
+  void offer(const float* values, int j, int e) {
+    const auto step = static_cast<std::int8_t>(e);
+    if (const int after = c_.same_after[c_.slot(j, e)]; after >= 0) {
+      offer_every_mask(values[after], step);
+      return;
+    }
+    const std::int16_t* after = &c_.remembered[c_.slot(j, e) * masks_];
+    for (int mask = 0; mask < masks_; ++mask) {
+      if (after[mask] < 0) continue;  // in the memory
+      if (values[after[mask]] > best_[mask]) best_[mask] = values[after[mask]], next_[mask] = step;
+    }
+  }
+  void offer_every_mask(float value, std::int8_t step) {
+    if (value > same_) same_ = value, same_next_ = step;
+  }
+  void finish() {
+    for (int mask = 0; mask < masks_; ++mask) {
+      if (same_ > best_[mask]) best_[mask] = same_, next_[mask] = same_next_;
+    }
+  }
+  [[nodiscard]] float best(int mask) const { return best_[mask]; }
+  [[nodiscard]] std::int8_t next(int mask) const { return next_[mask]; }
+
+ private:
+  const CoverGraph& c_;
+  int masks_;
+  std::array<float, kMostMasks> best_{};
+  std::array<std::int8_t, kMostMasks> next_{};
+  float same_ = 0;
+  std::int8_t same_next_ = kEnd;
+};
 
 // For every budget m (rows, buckets) and point j, the most a route that starts at j
 // collects under the prizes u (relaxed as lower_bound_route_cover.cpp says), and the

@@ -10,7 +10,7 @@
 #                              before the search's two savings, 1 the defaults, 2 with ruin
 #                              and recreate): mean and worst makespan / lower bound
 #   BM_LowerBound/T/A          the bound's own cost
-#   BM_RouteCover/T/A/I/S/R/M  the bound's route cover (I steps, seed S, R = 1 with turns, M its memory)
+#   BM_RouteCover/T/A/I/S/R/M/H  the bound's route cover (I steps, seed S, R = 1 with turns, M its memory, H 1-2 for DubinsCostModel's plans, 2 with the turn history)
 #   BM_ImprovedSeedsCover/T/A/MS  BM_ImprovedSeeds/T/A/MS/1 against the route cover too
 #   BM_MixedScale/T/A/M/MS     the mixed workload (bench/sim/mixed_workload.h: visit points,
 #                              lines, sweeps; mix M = 0..3), seeds 1-5, MS ms of CPU each
@@ -24,7 +24,7 @@
 # at load average 1-3, 2026-12-16, before the giant route's rows; more of wall clock on a
 # loaded machine), about 20 with it:
 # BM_ImprovedScale and BM_LowerBound ~15 s; SEEDS=0 skips BM_ImprovedSeeds (~45 s);
-# COVER=0 the route cover's rows (~90 minutes, 80 of them the 1,000 x 100 rows);
+# COVER=0 the route cover's rows (~92 minutes, 80 of them the 1,000 x 100 rows);
 # MIXED=0 the mixed workload (~2 minutes); CONSTRUCTION=0 the construction rows (~2
 # minutes); LONG=0 the references (~2.5 minutes, 140 s of them the searches' budgets).
 # BUILD=dir (default build). Prints the benchmark's tables (counters: makespan_s,

@@ -484,9 +484,11 @@ BENCHMARK(BM_LowerBound)
     ->Unit(benchmark::kMillisecond);
 
 // The route cover (LowerBoundOptions::route_cover_iterations; docs/CCS.md, "The routes'
-// cover"): /T/A/I/S/R/M, I subgradient steps on random_problem(A, T) of seed S, R = 1 with
-// the turns at the points, 0 straight legs (route_cover_turns), M the routes' memory
-// (route_cover_memory; 1: none). Its own CPU is the
+// cover"): /T/A/I/S/R/M/H, I subgradient steps on random_problem(A, T) of seed S, R = 1
+// with the turns at the points, 0 straight legs (route_cover_turns), M the routes' memory
+// (route_cover_memory; 1: none), H = 0 for any plan (the default options), 1 for
+// DubinsCostModel's plans (fleet_arrivals) without the turn history, 2 with it
+// (route_cover_turn_history; docs/CCS.md, "The turn history"). Its own CPU is the
 // benchmark's time (the other parts take ~0.05 s / ~2 s of it). Counters: the cover, the
 // bound without it (lower_bound_s) and the bound for DubinsCostModel's plans
 // (fleet_bound_s: with fleet_arrivals).
@@ -496,6 +498,8 @@ void BM_RouteCover(benchmark::State& state) {
   LowerBoundOptions options{.route_cover_iterations = static_cast<int>(state.range(2)),
                             .route_cover_turns = state.range(4) != 0,
                             .route_cover_memory = static_cast<int>(state.range(5))};
+  options.fleet_arrivals = state.range(6) > 0;
+  options.route_cover_turn_history = state.range(6) > 1 ? 2 : 1;
   LowerBoundParts parts;
   for (auto _ : state) {
     parts = makespan_lower_bound_parts(p, options);
@@ -506,10 +510,11 @@ void BM_RouteCover(benchmark::State& state) {
   state.counters["fleet_bound_s"] = makespan_lower_bound(p, {.fleet_arrivals = true});
 }
 BENCHMARK(BM_RouteCover)
-    ->Args({100, 10, 100, 11, 1, 4})->Args({100, 10, 300, 11, 1, 4})->Args({100, 10, 20, 11, 1, 4})
-    ->Args({100, 10, 100, 11, 0, 4})->Args({1000, 100, 100, 11, 1, 4})->Args({1000, 100, 100, 11, 0, 4})
-    ->ArgsProduct({{100}, {10}, {100}, {1, 2, 3, 4, 5}, {1}, {4}})
-    ->ArgsProduct({{100}, {10}, {100}, {11}, {0, 1}, {1, 2, 3, 5}})
+    ->Args({100, 10, 100, 11, 1, 4, 0})->Args({100, 10, 300, 11, 1, 4, 0})->Args({100, 10, 20, 11, 1, 4, 0})
+    ->Args({100, 10, 100, 11, 0, 4, 0})->Args({1000, 100, 100, 11, 1, 4, 0})->Args({1000, 100, 100, 11, 0, 4, 0})
+    ->ArgsProduct({{100}, {10}, {100}, {1, 2, 3, 4, 5}, {1}, {4}, {0}})
+    ->ArgsProduct({{100}, {10}, {100}, {11}, {0, 1}, {1, 2, 3, 5}, {0}})
+    ->ArgsProduct({{100}, {10}, {100}, {1}, {1}, {4}, {1, 2}})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The improved allocator on the mixed workload (mixed_workload.h; docs/CCS.md, "A mixed

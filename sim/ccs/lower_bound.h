@@ -121,7 +121,8 @@ struct LowerBoundOptions {
   // route_cover_turns, on visit points alone (none within a bucket of another) and most
   // points' nearest more than 2 turn radii away (the fleet's largest), it also prices
   // each leg longer than that whole where it leaves, over the headings the leg before it
-  // arrives with (within asin(2 R / d) of its chord; docs/CCS.md, "The routes' memory").
+  // arrives with (within asin(2 R / d) of its chord; docs/CCS.md, "The routes' memory"),
+  // and with route_cover_turn_history (below) from those the one before it arrives with.
   bool fleet_arrivals = false;
   int fleet_arrival_neighbours = 8;
   // The route cover (above): route_cover_iterations subgradient steps on the prizes (0,
@@ -157,6 +158,16 @@ struct LowerBoundOptions {
   // The tables grow by 2^(memory - 1): time and memory x ~4 with turns, x ~2.5 with
   // straight legs.
   int route_cover_memory = 4;
+  // The turn history, where the fleet's arrivals price the turns (above): 2 (the
+  // default), a route's state after two legs in a row to turning nearest also holds the
+  // point before the last, and the turn after them is priced over the headings the last
+  // leg arrives with from those the one before arrives with (fewer than after it from any
+  // heading); 1, not. On at most route_cover_history_max_points points (more: 1), as the
+  // table grows by x route_cover_turn_neighbours: ~130 MB at 100 points (4 turning
+  // nearest, memory 4), ~3 x the CPU; +0.34-0.90 % at 100 x 10 (docs/CCS.md, "The turn
+  // history").
+  int route_cover_turn_history = 2;
+  int route_cover_history_max_points = 200;
 };
 
 // Each part in seconds; 0 where it does not apply (no agents, no travel tasks).

@@ -58,10 +58,9 @@ void no_limit(int bins, std::int16_t* first, std::int16_t* count) {
   std::fill(count, count + bins, static_cast<std::int16_t>(bins));
 }
 
-// For the leg from `from` to `to` (`to` a visit point), for each departure bin k the
-// arrival end's bins (the arrival heading's bin + bins / 2) that fleet_arrival_possible
-// allows with the fleet's radii [least, largest], as the shortest circular range
-// first[k], ..., first[k] + count[k] - 1 holding them all.
+}  // namespace
+
+// (lower_bound_turning.h; also the route cover's turn history)
 void limit_arrivals(const sim::Vec2& from, const sim::Vec2& to, double least, double largest, int bins,
                     std::int16_t* first, std::int16_t* count) {
   const double w = kTwoPi / bins;
@@ -108,6 +107,8 @@ void limit_arrivals(const sim::Vec2& from, const sim::Vec2& to, double least, do
     count[k] = static_cast<std::int16_t>(bins - gap);
   }
 }
+
+namespace {
 
 // The least over the pairs the ranges allow (k: the leaving end's bin, m: the arriving
 // end's) of max(dep[k] + la[k] + lb[m], a[k] + b[m]): a, b the rows plus the multipliers

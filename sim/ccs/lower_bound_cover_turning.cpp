@@ -18,9 +18,46 @@
 // point (F(m, y): no leg before it), pays no turn. A route cannot go straight back (the
 // state knows where it came from), nor to a point in its memory (CoverGraph::memory: each
 // state also holds the route's memory at the point it is at).
+// With the turn history (LowerBoundOptions::route_cover_turn_history, with the fleet's
+// arrivals) a leg from S to one of l's turning nearest l' leads to H(m, k, i, e): at
+// l' = N_l[e], arrived from l, which was reached from k. DubinsCostModel's vehicle passes
+// l with the heading k -> l arrives with (within reachable_bins) and l' with the one
+// l -> l' arrives with from it, so the turn at l' (l' -> l'' among its turning nearest) is
+// priced over arrival_bins at l', fewer than after l -> l' from any heading; H then goes
+// on to H(l, e, f). Every route S allowed is still there, priced no higher.
 // Values are kept as floats rounded up (never below the most they stand for).
 
 namespace csl::ccs::lower_bound_internal {
+
+namespace {
+constexpr double kTwoPi = 2 * std::numbers::pi, kWiden = 1e-9;
+}  // namespace
+
+void reachable_bins(const sim::Vec2& from, const sim::Vec2& at, double largest, int bins,
+                    unsigned char* allowed) {
+  const double in = (at - from).norm();
+  const double w = kTwoPi / bins;
+  const double chord = std::atan2(at.y() - from.y(), at.x() - from.x());
+  const double reach = in > 2 * largest ? std::asin(2 * largest / in) + w / 2 + kWiden : kTwoPi;
+  for (int b = 0; b < bins; ++b) {
+    allowed[b] = std::abs(std::remainder((b + 0.5) * w - chord, kTwoPi)) <= reach ? 1 : 0;
+  }
+}
+
+void arrival_bins(const sim::Vec2& from, const sim::Vec2& at, const unsigned char* leaving,
+                  const std::int16_t* first, const std::int16_t* count, double largest, int bins,
+                  unsigned char* allowed) {
+  reachable_bins(from, at, largest, bins, allowed);
+  for (int a = 0; a < bins; ++a) {
+    if (!allowed[a]) continue;
+    const int end = (a + bins / 2) % bins;  // limit_arrivals' bins are the arrival end's
+    bool possible = false;
+    for (int k = 0; k < bins && !possible; ++k) {
+      possible = leaving[k] && ((end - first[k]) % bins + bins) % bins < count[k];
+    }
+    allowed[a] = possible ? 1 : 0;
+  }
+}
 
 namespace {
 
@@ -35,26 +72,20 @@ constexpr std::int32_t kNever = std::numeric_limits<std::int32_t>::max();
 // is the one the leg k -> l arrives with and l -> l' leaves with; when k -> l is longer
 // than 2 R it is a turn then a straight (DubinsCostModel flies the shortest path with free
 // final heading), so it arrives within asin(2 R / d) of its chord (fleet_arrival.cpp, the
-// law of sines). The term: the least over the heading bins at l that range allows of
-// both legs' parts at l (the lower ends of each bin, as turn_excess_lower_bound). Through
-// two short legs it is turn_excess_lower_bound's.
+// law of sines; reachable_bins). The term: the least over the heading bins at l that
+// `allowed` keeps (reachable_bins', or arrival_bins' with the turn history) of both legs'
+// parts at l (the lower ends of each bin, as turn_excess_lower_bound). Through two short
+// legs it is turn_excess_lower_bound's.
 double arrival_turn_excess(const sim::Vec2& from, const sim::Vec2& at, const sim::Vec2& to,
-                           double least, double largest, int headings) {
-  const int bins = std::max(2, headings + headings % 2);
-  const double in = (at - from).norm(), out = (to - at).norm();
-  const bool long_in = in > 2 * largest, long_out = out > 2 * largest;
+                           double least, double largest, int bins, const unsigned char* allowed) {
+  const bool long_in = (at - from).norm() > 2 * largest, long_out = (to - at).norm() > 2 * largest;
   std::vector<double> arrival(bins), departure(bins), whole(bins, 0.0);
   turn_excess_row(at, from, least, bins, arrival.data());  // turned by pi: arriving from `from`
   turn_excess_row(at, to, least, bins, departure.data());
   if (long_out) leg_excess(at, to, least, bins, whole.data());
-  constexpr double kTwoPi = 2 * std::numbers::pi, kWiden = 1e-9;
-  const double w = kTwoPi / bins;
-  const double chord_in = std::atan2(at.y() - from.y(), at.x() - from.x());
-  const double reach = long_in ? std::asin(2 * largest / in) + w / 2 + kWiden : kTwoPi;
   double term = std::numeric_limits<double>::infinity();
   for (int b = 0; b < bins; ++b) {
-    const double off = std::remainder((b + 0.5) * w - chord_in, kTwoPi);  // the bin's centre
-    if (std::abs(off) > reach) continue;
+    if (!allowed[b]) continue;
     const double in_part = long_in ? 0.0 : arrival[(b + bins / 2) % bins];
     const double out_part = long_out ? std::max(whole[b], departure[b]) : departure[b];
     term = std::min(term, in_part + out_part);
@@ -65,17 +96,24 @@ double arrival_turn_excess(const sim::Vec2& from, const sim::Vec2& at, const sim
 class TurningTable final : public PrizeTable {
  public:
   TurningTable(const Graph& g, const CoverGraph& c, int rows, int turning, double radius,
-               int headings, double arrival_radius)
+               int headings, double arrival_radius, bool history)
       : c_(c), rows_(rows), p_(c.size()), k_(c.neighbours), t_(std::min(turning, c.neighbours)),
-        masks_(c.masks()),
+        masks_(c.masks()), history_(history && arrival_radius > 0),
         leg_(static_cast<std::size_t>(p_) * t_ * t_),
         onward_w_(static_cast<std::size_t>(p_) * (k_ - t_), kNever),
-        s_(states()), s_next_(states()), g_(cells()), g_next_(cells()), f_(cells()),
+        leg2_(history_ ? static_cast<std::size_t>(p_) * t_ * t_ * t_ : 0),
+        s_(states()), s_next_(states()), s2_(history_ ? states() * t_ : 0),
+        s2_next_(history_ ? states() * t_ : 0), g_(cells()), g_next_(cells()), f_(cells()),
         f_next_(cells()), f_best_(rows), f_best_at_(rows) {
+    const int bins = std::max(2, headings + headings % 2);
+    std::vector<unsigned char> at_l(bins), at_next(bins);
+    auto point = [&](int q) -> const sim::Vec2& { return g.at[c_.node[q]]; };
     auto turn = [&](int k, int l, int next) {
-      const sim::Vec2 &from = g.at[c_.node[k]], &at = g.at[c_.node[l]], &to = g.at[c_.node[next]];
-      if (arrival_radius > 0) return arrival_turn_excess(from, at, to, radius, arrival_radius, headings);
-      return turn_excess_lower_bound(from, at, to, radius, headings);
+      if (arrival_radius > 0) {
+        reachable_bins(point(k), point(l), arrival_radius, bins, at_l.data());
+        return arrival_turn_excess(point(k), point(l), point(next), radius, arrival_radius, bins, at_l.data());
+      }
+      return turn_excess_lower_bound(point(k), point(l), point(next), radius, headings);
     };
     for (int k = 0; k < p_; ++k) {
       for (int i = 0; i < t_; ++i) {
@@ -89,6 +127,42 @@ class TurningTable final : public PrizeTable {
             // Shared by every leg that arrives at l: the least turn over them.
             std::int32_t& w = onward_w_[static_cast<std::size_t>(l) * (k_ - t_) + (e - t_)];
             w = std::min(w, c_.buckets(c_.near_metres[c_.slot(l, e)] + (next == k ? 0 : turn(k, l, next))));
+          }
+        }
+      }
+    }
+    if (!history_) return;
+    // The turn history: at l' = N_l[e], arrived from l = N_k[i], which was reached from k;
+    // the heading at l' is one l -> l' arrives with from a heading k -> l arrives with.
+    // limit_arrivals of each leg to a turning nearest, once.
+    std::vector<std::int16_t> first(static_cast<std::size_t>(p_) * t_ * bins), count(first.size());
+    for (int l = 0; l < p_; ++l) {
+      for (int e = 0; e < t_; ++e) {
+        const std::size_t at = turning_slot(l, e) * bins;
+        limit_arrivals(point(l), point(c_.near_to[c_.slot(l, e)]), radius, arrival_radius, bins,
+                       &first[at], &count[at]);
+      }
+    }
+    for (int k = 0; k < p_; ++k) {
+      for (int i = 0; i < t_; ++i) {
+        const int l = c_.near_to[c_.slot(k, i)];
+        reachable_bins(point(k), point(l), arrival_radius, bins, at_l.data());
+        for (int e = 0; e < t_; ++e) {
+          const int at = c_.near_to[c_.slot(l, e)];
+          std::int32_t* legs = &leg2_[history_slot(k, i, e) * t_];
+          if (at == k) {  // straight back: never taken
+            std::fill_n(legs, t_, kNever);
+            continue;
+          }
+          const std::size_t limits = turning_slot(l, e) * bins;
+          arrival_bins(point(l), point(at), at_l.data(), &first[limits], &count[limits], arrival_radius,
+                       bins, at_next.data());
+          for (int f = 0; f < t_; ++f) {
+            const int next = c_.near_to[c_.slot(at, f)];
+            legs[f] = next == l ? kNever
+                                : c_.buckets(c_.near_metres[c_.slot(at, f)] +
+                                             arrival_turn_excess(point(l), point(at), point(next), radius,
+                                                                 arrival_radius, bins, at_next.data()));
           }
         }
       }
@@ -117,8 +191,30 @@ class TurningTable final : public PrizeTable {
           g_next_[cell(m, l, mask)] = step.next(mask);
         }
       }
+      // H(m, k, i, e, mask) (the turn history): at l' = N_l[e], arrived from l = N_k[i],
+      // reached from k; ending there, on to one of l's turning nearest (the turn at l' for
+      // these two legs), or G.
+      for (int k = 0; k < p_ && history_; ++k) {
+        for (int i = 0; i < t_; ++i) {
+          const int l = c_.near_to[c_.slot(k, i)];
+          for (int e = 0; e < t_; ++e) {
+            const int at = c_.near_to[c_.slot(l, e)];
+            step.start(kOnward);
+            for (int mask = 0; mask < masks_; ++mask) step.set(mask, g_[cell(m, at, mask)]);
+            const std::int32_t* legs = &leg2_[history_slot(k, i, e) * t_];
+            for (int f = 0; f < t_; ++f) {
+              if (legs[f] <= m) step.offer(&s2_[history_state(m - legs[f], l, e, f, 0)], at, f);
+            }
+            step.finish();
+            for (int mask = 0; mask < masks_; ++mask) {
+              s2_[history_state(m, k, i, e, mask)] = float_at_least(u[at] + step.best(mask));
+              s2_next_[history_state(m, k, i, e, mask)] = step.next(mask);
+            }
+          }
+        }
+      }
       // S(m, k, i, mask): arrived at l from k; ending there, on to one of l's turning
-      // nearest (the turn at l for this leg), or G.
+      // nearest (the turn at l for this leg; then H with the turn history), or G.
       for (int k = 0; k < p_; ++k) {
         for (int i = 0; i < t_; ++i) {
           const int l = c_.near_to[c_.slot(k, i)];
@@ -126,7 +222,9 @@ class TurningTable final : public PrizeTable {
           for (int mask = 0; mask < masks_; ++mask) step.set(mask, g_[cell(m, l, mask)]);
           const std::int32_t* legs = &leg_[turning_slot(k, i) * t_];
           for (int e = 0; e < t_; ++e) {
-            if (legs[e] <= m) step.offer(&s_[state(m - legs[e], l, e, 0)], l, e);
+            if (legs[e] > m) continue;
+            step.offer(history_ ? &s2_[history_state(m - legs[e], k, i, e, 0)] : &s_[state(m - legs[e], l, e, 0)],
+                       l, e);
           }
           step.finish();
           for (int mask = 0; mask < masks_; ++mask) {
@@ -159,41 +257,50 @@ class TurningTable final : public PrizeTable {
   }
 
   void route(int m, int j, std::vector<int>& cover) const override {
-    // The state S(m, from, i, mask) (at l = from's i-th nearest), or F(m, j, mask) while
-    // from < 0.
-    int from = -1, i = -1, mask = 0;
+    // The state: F(m, j, mask) while from < 0; S(m, from, i, mask) (at l = from's i-th
+    // nearest) while e < 0; else H(m, from, i, e, mask) (at l's e-th nearest).
+    int from = -1, i = -1, e = -1, mask = 0;
     for (int guard = 0; guard <= 2 * rows_; ++guard) {
-      const int at = from < 0 ? j : c_.near_to[c_.slot(from, i)];
+      const int l = from < 0 ? -1 : c_.near_to[c_.slot(from, i)];
+      const int at = from < 0 ? j : e < 0 ? l : c_.near_to[c_.slot(l, e)];
       ++cover[at];
-      std::int8_t next = from < 0 ? f_next_[cell(m, j, mask)] : s_next_[state(m, from, i, mask)];
+      std::int8_t next = from < 0 ? f_next_[cell(m, j, mask)]
+                         : e < 0  ? s_next_[state(m, from, i, mask)]
+                                  : s2_next_[history_state(m, from, i, e, mask)];
       std::int32_t w = 0;
       if (next == kOnward) {
         next = g_next_[cell(m, at, mask)];
         if (next >= 0) w = onward_w_[static_cast<std::size_t>(at) * (k_ - t_) + (next - t_)];
       } else if (next >= 0) {
-        w = from < 0 ? c_.near_w[c_.slot(at, next)] : leg_[turning_slot(from, i) * t_ + next];
+        w = from < 0 ? c_.near_w[c_.slot(at, next)]
+            : e < 0  ? leg_[turning_slot(from, i) * t_ + next]
+                     : leg2_[history_slot(from, i, e) * t_ + next];
       }
       if (next == kEnd) return;
       if (next == kFar) {
         m -= c_.far_w[at];
         j = f_best_at_[m];
-        from = -1;
+        from = -1, e = -1;
         mask = 0;
         continue;
       }
       m -= w;
       mask = c_.after(at, next, mask);
-      if (next < t_) {
-        from = at, i = next;
-      } else {
+      if (next >= t_) {  // beyond the turning nearest: F there
         j = c_.near_to[c_.slot(at, next)];
-        from = -1;
+        from = -1, e = -1;
+      } else if (from < 0 || (e < 0 && !history_)) {  // into S(at, next)
+        from = at, i = next, e = -1;
+      } else if (e < 0) {  // S into H(from, i, next)
+        e = next;
+      } else {  // H into H(l, e, next)
+        from = l, i = e, e = next;
       }
     }
   }
 
  private:
-  static constexpr std::int8_t kOnward = -3;  // S's next: as G says
+  static constexpr std::int8_t kOnward = -3;  // S's and H's next: as G says
 
   // Beyond the nearest: on from the best first point (empty memory); then the step is done.
   void offer_far(BestPerMask& step, int at, int m) const {
@@ -203,6 +310,7 @@ class TurningTable final : public PrizeTable {
 
   using Index = std::size_t;
   [[nodiscard]] Index turning_slot(int j, int i) const { return static_cast<Index>(j) * t_ + i; }
+  [[nodiscard]] Index history_slot(int k, int i, int e) const { return turning_slot(k, i) * t_ + e; }
   [[nodiscard]] Index cells() const { return static_cast<Index>(rows_) * p_ * masks_; }
   [[nodiscard]] Index states() const { return cells() * t_; }
   [[nodiscard]] Index cell(int m, int j, int mask) const {
@@ -211,18 +319,27 @@ class TurningTable final : public PrizeTable {
   [[nodiscard]] Index state(int m, int k, int i, int mask) const {
     return ((static_cast<Index>(m) * p_ + k) * t_ + i) * masks_ + mask;
   }
+  [[nodiscard]] Index history_state(int m, int k, int i, int e, int mask) const {
+    return (((static_cast<Index>(m) * p_ + k) * t_ + i) * t_ + e) * masks_ + mask;
+  }
 
   const CoverGraph& c_;
   int rows_, p_, k_, t_;  // t_: the turning nearest (the first t_ of the k_ nearest)
   int masks_;             // of the routes' memory (CoverGraph::memory)
+  bool history_;          // H's states (LowerBoundOptions::route_cover_turn_history)
   // [turning_slot(k, i) * t_ + e], e < t_: buckets on from l = N_k[i] to N_l[e], the turn
   // at l included.
   std::vector<std::int32_t> leg_;
   // [l * (k_ - t_) + e - t_], e >= t_: buckets on from l to N_l[e], the least turn at l
   // over the legs that arrive from the points l is a turning nearest of.
   std::vector<std::int32_t> onward_w_;
+  // [history_slot(k, i, e) * t_ + f]: buckets on from l' = N_l[e] (l = N_k[i]) to N_l'[f],
+  // the turn at l' by the headings l -> l' arrives with from those k -> l arrives with.
+  std::vector<std::int32_t> leg2_;
   std::vector<float> s_;  // [state(m, k, i, mask)], i < t_
   std::vector<std::int8_t> s_next_;  // e < t_, kOnward or kEnd
+  std::vector<float> s2_;  // [history_state(m, k, i, e, mask)]: H
+  std::vector<std::int8_t> s2_next_;
   std::vector<float> g_;  // [cell(m, l, mask)]
   std::vector<std::int8_t> g_next_;
   std::vector<float> f_;  // [cell(m, y, mask)]
@@ -235,8 +352,8 @@ class TurningTable final : public PrizeTable {
 
 std::unique_ptr<PrizeTable> turning_table(const Graph& g, const CoverGraph& c, int rows,
                                           int turning, double radius, int headings,
-                                          double arrival_radius) {
-  return std::make_unique<TurningTable>(g, c, rows, turning, radius, headings, arrival_radius);
+                                          double arrival_radius, bool history) {
+  return std::make_unique<TurningTable>(g, c, rows, turning, radius, headings, arrival_radius, history);
 }
 
 }  // namespace csl::ccs::lower_bound_internal

@@ -148,7 +148,9 @@ std::optional<double> cover_within(const Graph& g, const Problem& problem, doubl
   const int rows = options.route_cover_buckets + 2;
   const std::unique_ptr<PrizeTable> table =
       radius > 0 ? turning_table(g, c, rows, options.route_cover_turn_neighbours, radius,
-                                 options.turn_headings, arrival_radius(g, c, problem, options))
+                                 options.turn_headings, arrival_radius(g, c, problem, options),
+                                 options.route_cover_turn_history >= 2 &&
+                                     p <= options.route_cover_history_max_points)
                  : straight_table(c, rows);
   const int n = g.size();
 

@@ -113,6 +113,20 @@ class BestPerMask {
   std::int8_t same_next_ = kEnd;
 };
 
+// The heading bins (bins of 2 pi / bins from heading 0) at `at` that a leg from `from`
+// flown as DubinsCostModel flies it can arrive in with turn radius at most `largest`:
+// those within asin(2 largest / d) of its chord (a bin's centre within that plus half a
+// bin; fleet_arrival.cpp, the law of sines) when d > 2 largest, else every bin.
+void reachable_bins(const sim::Vec2& from, const sim::Vec2& at, double largest, int bins,
+                    unsigned char* allowed);
+// The turn history (LowerBoundOptions::route_cover_turn_history): the bins at `at` that a
+// leg from `from` can arrive in when it leaves `from` in a bin `leaving` allows: among
+// reachable_bins, those that limit_arrivals (lower_bound_turning.h; `first` and `count` of
+// this leg) allows after one of those departure bins.
+void arrival_bins(const sim::Vec2& from, const sim::Vec2& at, const unsigned char* leaving,
+                  const std::int16_t* first, const std::int16_t* count, double largest, int bins,
+                  unsigned char* allowed);
+
 // For every budget m (rows, buckets) and point j, the most a route that starts at j
 // collects under the prizes u (relaxed as lower_bound_route_cover.cpp says), and the
 // points of the best such route (each as often as it passes it).
@@ -134,9 +148,12 @@ class PrizeTable {
 // With `arrival_radius` > 0 (the fleet's largest turn radius R; for plans DubinsCostModel
 // flies, on visit points alone, none left out) a leg longer than 2 R is priced whole where
 // it leaves, over the headings the leg before it can arrive with (arrival_turn_excess in
-// lower_bound_cover_turning.cpp).
+// lower_bound_cover_turning.cpp); with `history` too, a leg out of a point reached by two
+// turning legs in a row over the headings the second arrives with from those the first
+// arrives with (LowerBoundOptions::route_cover_turn_history).
 [[nodiscard]] std::unique_ptr<PrizeTable> turning_table(const Graph& g, const CoverGraph& c,
                                                         int rows, int turning, double radius,
-                                                        int headings, double arrival_radius);
+                                                        int headings, double arrival_radius,
+                                                        bool history);
 
 }  // namespace csl::ccs::lower_bound_internal

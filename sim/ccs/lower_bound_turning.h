@@ -74,6 +74,13 @@ struct FleetArrivals {
 // (0 where it does not apply).
 void leg_excess(const sim::Vec2& from, const sim::Vec2& to, double radius, int bins, double* excess);
 
+// For the leg from `from` to `to` (`to` a visit point), for each departure bin k the
+// arrival end's bins (the arrival heading's bin + bins / 2) that fleet_arrival_possible
+// allows with the fleet's radii [least, largest], as the shortest circular range
+// first[k], ..., first[k] + count[k] - 1 holding them all.
+void limit_arrivals(const sim::Vec2& from, const sim::Vec2& to, double least, double largest, int bins,
+                    std::int16_t* first, std::int16_t* count);
+
 // `radius`: the fleet's least turn radius (the rows'); the arrivals are limited with the
 // fleet's radii from it to its largest, on the legs from each point to its
 // `limited_nearest` nearest (the others' ends apart, as without the option).

@@ -6,7 +6,9 @@
 #include <rapidcheck/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <numbers>
 #include <random>
@@ -21,6 +23,9 @@
 #include "sim/ccs/greedy.h"
 #include "sim/ccs/local_search.h"
 #include "sim/ccs/lower_bound.h"
+#include "sim/ccs/lower_bound_route_cover.h"
+#include "sim/ccs/lower_bound_turning.h"
+#include "sim/geometry/dubins.h"
 
 namespace csl::ccs {
 namespace {
@@ -241,6 +246,98 @@ RC_GTEST_PROP(RouteCover, WithTheFleetsArrivalsNeverAboveTheFleetModelOptimum, (
   RC_ASSERT(optimum.proven);
   const LowerBoundOptions fleet{.fleet_arrivals = true, .route_cover_iterations = 30};
   RC_ASSERT(makespan_lower_bound_parts(p, fleet).route_cover <= optimum.makespan);
+}
+
+// The turn history's bins (lower_bound_route_cover.h), against flown legs: a vehicle of
+// a radius in the fleet's range leaves k with any heading and flies to l, then on to l', as
+// DubinsCostModel flies (the shortest path with free final heading); the bin it arrives
+// in at l is among reachable_bins, and the one at l' among arrival_bins of those.
+TEST(RouteCover, TheTurnHistorysBinsHoldEveryHeadingTwoLegsInARowArriveWith) {
+  constexpr int kBins = 64;
+  constexpr double kTwoPi = 2 * std::numbers::pi;
+  auto bin = [](double heading) {
+    const double h = heading - kTwoPi * std::floor(heading / kTwoPi);
+    return std::min(kBins - 1, static_cast<int>(h / (kTwoPi / kBins)));
+  };
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::array<unsigned char, kBins> leaving{}, allowed{};
+  std::array<std::int16_t, kBins> first{}, count{};
+  std::array<unsigned char, kBins> one_leg{};
+  int narrower = 0;  // cases where the history keeps fewer bins than the last leg alone
+  constexpr int kCases = 5000;
+  for (int i = 0; i < kCases; ++i) {
+    const double least = 50 + 200 * unit(rng), largest = least * (1 + 0.5 * unit(rng) * unit(rng));
+    const double radius = least + (largest - least) * unit(rng);
+    const sim::Vec2 k(3000 * unit(rng), 3000 * unit(rng));
+    const double first_chord = kTwoPi * unit(rng), second_chord = kTwoPi * unit(rng);
+    const sim::Vec2 l = k + (100 + 3000 * unit(rng) * unit(rng)) * sim::Vec2(std::cos(first_chord), std::sin(first_chord));
+    const sim::Vec2 next = l + (100 + 3000 * unit(rng) * unit(rng)) * sim::Vec2(std::cos(second_chord), std::sin(second_chord));
+    const sim::PointPath to_l = sim::dubins_to_point(sim::Pose{k, kTwoPi * unit(rng)}, l, radius);
+    const sim::PointPath on = sim::dubins_to_point(to_l.end, next, radius);
+    lower_bound_internal::reachable_bins(k, l, largest, kBins, leaving.data());
+    ASSERT_TRUE(leaving[bin(to_l.end.heading)]) << i;
+    lower_bound_internal::limit_arrivals(l, next, least, largest, kBins, first.data(), count.data());
+    lower_bound_internal::arrival_bins(l, next, leaving.data(), first.data(), count.data(), largest, kBins,
+                                       allowed.data());
+    ASSERT_TRUE(allowed[bin(on.end.heading)]) << i;
+    lower_bound_internal::reachable_bins(l, next, largest, kBins, one_leg.data());
+    narrower += std::count(allowed.begin(), allowed.end(), 1) < std::count(one_leg.begin(), one_leg.end(), 1);
+  }
+  EXPECT_GT(narrower, kCases / 4);
+}
+
+// 4-7 points along a random walk (legs of 0.3-3 km, turns of up to 120 degrees either way)
+// and 1-2 vehicles of their own turn radii (50-250 m): routes that follow the walk fly two
+// legs to turning nearest in a row, where the turn history prices the next turn over the
+// headings the second leg arrives with from those the first arrives with. Never above the
+// fleet-model optimum.
+RC_GTEST_PROP(RouteCover, WithTheTurnHistoryNeverAboveTheFleetModelOptimumOfWalks, ()) {
+  const int agents = *rc::gen::inRange(1, 3);
+  const int tasks = *rc::gen::inRange(4, 8);
+  std::mt19937 rng(*rc::gen::arbitrary<unsigned>());
+  std::uniform_real_distribution<double> unit(0, 1);
+  std::vector<Agent> as = random_agents(rng, agents, 3000, {20, 20}, {50, 250});
+  std::vector<Task> ts;
+  sim::Vec2 at(1500, 1500);
+  double heading = 2 * std::numbers::pi * unit(rng);
+  for (int i = 0; i < tasks; ++i) {
+    heading += (2 * unit(rng) - 1) * 2 * std::numbers::pi / 3;
+    at += (300 + 2700 * unit(rng)) * sim::Vec2(std::cos(heading), std::sin(heading));
+    ts.push_back(Task{testing::numbered('t', i), visit(at.x(), at.y())});
+  }
+  const Problem p = make_problem(std::move(as), std::move(ts));
+  const FleetOptimum optimum = proven_optimum(p, DubinsCostModel{});
+  RC_ASSERT(optimum.proven);
+  const LowerBoundOptions history{.fleet_arrivals = true, .route_cover_iterations = 30};
+  RC_ASSERT(makespan_lower_bound_parts(p, history).route_cover <= optimum.makespan);
+}
+
+// A random walk of seven legs of 0.5-1.5 km turning up to 90 degrees either way: the turn
+// history closes 44 % of the cover's gap to the flown optimum (295.5 s; the cover 279.9 s
+// without it, 286.7 s with it) and stays below it.
+TEST(RouteCover, WithTheTurnHistoryPricesMoreOfTheTurnsOfAWalk) {
+  std::vector<Task> walk;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  double x = 0, y = 0, heading = 0;
+  for (int i = 0; i < 7; ++i) {
+    heading += std::numbers::pi / 2 * u(rng);
+    const double leg = 1000 * (1 + 0.5 * u(rng));
+    x += leg * std::cos(heading);
+    y += leg * std::sin(heading);
+    walk.push_back(Task{testing::numbered('t', i), visit(x, y)});
+  }
+  const Problem p = make_problem({Agent{"a", sim::Pose{sim::Vec2(0, 0), 0}, 20, 150}}, std::move(walk));
+  const FleetOptimum optimum = proven_optimum(p, DubinsCostModel{});
+  ASSERT_TRUE(optimum.proven);
+  LowerBoundOptions without{.fleet_arrivals = true, .route_cover_iterations = 30};
+  without.route_cover_turn_history = 1;
+  const LowerBoundOptions with{.fleet_arrivals = true, .route_cover_iterations = 30};
+  const double before = makespan_lower_bound_parts(p, without).route_cover;
+  const double after = makespan_lower_bound_parts(p, with).route_cover;
+  EXPECT_LE(after, optimum.makespan);
+  EXPECT_GT(after, before + 0.4 * (optimum.makespan - before));
 }
 
 // A staircase of 2 km legs with a quarter turn at every step: flown as DubinsCostModel

@@ -24,7 +24,8 @@
 // l with the heading k -> l arrives with (within reachable_bins) and l' with the one
 // l -> l' arrives with from it, so the turn at l' (l' -> l'' among its turning nearest) is
 // priced over arrival_bins at l', fewer than after l -> l' from any heading; H then goes
-// on to H(l, e, f). Every route S allowed is still there, priced no higher.
+// on to H(l, e, f). Every route S allowed is still there, priced no lower than S priced it
+// and never above what it flies.
 // Values are kept as floats rounded up (never below the most they stand for).
 
 namespace csl::ccs::lower_bound_internal {

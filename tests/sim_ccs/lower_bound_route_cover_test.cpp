@@ -309,7 +309,10 @@ RC_GTEST_PROP(RouteCover, WithTheTurnHistoryNeverAboveTheFleetModelOptimumOfWalk
   const Problem p = make_problem(std::move(as), std::move(ts));
   const FleetOptimum optimum = proven_optimum(p, DubinsCostModel{});
   RC_ASSERT(optimum.proven);
-  const LowerBoundOptions history{.fleet_arrivals = true, .route_cover_iterations = 30};
+  // 500 buckets (a quarter of the default: metres rounded down more coarsely) keep the
+  // cases quick.
+  const LowerBoundOptions history{.fleet_arrivals = true, .route_cover_iterations = 30,
+                                  .route_cover_buckets = 500};
   RC_ASSERT(makespan_lower_bound_parts(p, history).route_cover <= optimum.makespan);
 }
 

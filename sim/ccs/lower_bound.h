@@ -163,8 +163,8 @@ struct LowerBoundOptions {
   // point before the last, and the turn after them is priced over the headings the last
   // leg arrives with from those the one before arrives with (fewer than after it from any
   // heading); 1, not. On at most route_cover_history_max_points points (more: 1), as the
-  // table grows by x route_cover_turn_neighbours: ~130 MB at 100 points (4 turning
-  // nearest, memory 4), ~3 x the CPU; +0.34-0.90 % at 100 x 10 (docs/CCS.md, "The turn
+  // table grows by x route_cover_turn_neighbours: 125 MB more at 100 points (4 turning
+  // nearest, memory 4), ~3.7 x the CPU; +0.34-0.90 % at 100 x 10 (docs/CCS.md, "The turn
   // history").
   int route_cover_turn_history = 2;
   int route_cover_history_max_points = 200;

@@ -109,9 +109,10 @@ class TurningTable final : public PrizeTable {
     const int bins = std::max(2, headings + headings % 2);
     std::vector<unsigned char> at_l(bins), at_next(bins);
     auto point = [&](int q) -> const sim::Vec2& { return g.at[c_.node[q]]; };
+    // The turn at l between k -> l and l -> next; at_l: reachable_bins of k -> l (with the
+    // fleet's arrivals, set once per leg k -> l below).
     auto turn = [&](int k, int l, int next) {
       if (arrival_radius > 0) {
-        reachable_bins(point(k), point(l), arrival_radius, bins, at_l.data());
         return arrival_turn_excess(point(k), point(l), point(next), radius, arrival_radius, bins, at_l.data());
       }
       return turn_excess_lower_bound(point(k), point(l), point(next), radius, headings);
@@ -119,6 +120,7 @@ class TurningTable final : public PrizeTable {
     for (int k = 0; k < p_; ++k) {
       for (int i = 0; i < t_; ++i) {
         const int l = c_.near_to[c_.slot(k, i)];
+        if (arrival_radius > 0) reachable_bins(point(k), point(l), arrival_radius, bins, at_l.data());
         for (int e = 0; e < k_; ++e) {
           const int next = c_.near_to[c_.slot(l, e)];
           if (e < t_) {

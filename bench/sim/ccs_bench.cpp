@@ -302,8 +302,10 @@ BENCHMARK(BM_ImprovedSeedsCover)->Args({100, 10, 50})->Args({100, 10, 1000})->Ar
 // 10 km x sqrt(A / 3)), flown by DubinsCostModel (M = 0; bound: the fleet bound and the
 // cover, 100 steps) or by PointMassCostModel (M = 1: no turns; bound: the straight-line
 // bound and cover; the ratios do not depend on the square's size, since every length
-// scales with it). Counters: the mean and worst makespan / that bound. All rows: ~35
-// minutes, most of it the covers at 1,000 x 100 and the 30 s searches.
+// scales with it). /T/A/MS/D/M/O: O = 0 the defaults, 1 the defaults before the ninth
+// round (docs/CCS.md, "Idle vehicles": the greedy's start and the total cost's tie-break).
+// Counters: the mean and worst makespan / that bound. All rows: ~45 minutes, most of it
+// the covers at 1,000 x 100 and the 30 s searches.
 void BM_GapDecomposition(benchmark::State& state) {
   const int tasks = static_cast<int>(state.range(0)), agents = static_cast<int>(state.range(1));
   const double side = state.range(3) == 0 ? 10000 : 10000 * std::sqrt(agents / 3.0);
@@ -313,6 +315,10 @@ void BM_GapDecomposition(benchmark::State& state) {
   const CostModel& model = point_mass ? static_cast<const CostModel&>(straight) : dubins;
   LocalSearchOptions options;
   cpu_budget(options, state.range(2));
+  if (state.range(5) == 1) {
+    options.construction = LocalSearchOptions::Construction::Greedy;
+    options.tie_break = LocalSearchOptions::TieBreak::TotalCost;
+  }
   std::vector<Problem> problems;
   std::vector<double> bounds;
   for (unsigned seed = 1; seed <= kSeeds; ++seed) {
@@ -335,10 +341,12 @@ void BM_GapDecomposition(benchmark::State& state) {
   state.counters["worst_to_cover_bound"] = to_cover.worst;
 }
 BENCHMARK(BM_GapDecomposition)
-    ->Args({100, 10, 50, 0, 0})->Args({100, 10, 50, 1, 0})->Args({100, 10, 50, 0, 1})
-    ->Args({100, 10, 1000, 0, 1})->Args({30, 3, 50, 1, 0})->Args({30, 3, 50, 0, 1})
-    ->Args({1000, 100, 1000, 1, 0})->Args({1000, 100, 1000, 0, 1})
-    ->Args({100, 10, 30'000, 0, 1})->Args({1000, 100, 30'000, 0, 1})
+    ->Args({100, 10, 50, 0, 0, 0})->Args({100, 10, 50, 1, 0, 0})->Args({100, 10, 50, 0, 1, 0})
+    ->Args({100, 10, 1000, 0, 1, 0})->Args({30, 3, 50, 1, 0, 0})->Args({30, 3, 50, 0, 1, 0})
+    ->Args({1000, 100, 1000, 1, 0, 0})->Args({1000, 100, 1000, 0, 1, 0})
+    ->Args({100, 10, 30'000, 0, 1, 0})->Args({1000, 100, 30'000, 0, 1, 0})
+    ->Args({100, 10, 50, 1, 0, 1})->Args({100, 10, 50, 0, 1, 1})
+    ->Args({1000, 100, 1000, 1, 0, 1})->Args({1000, 100, 1000, 0, 1, 1})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The start of a benchmark argument (LocalSearchOptions::construction): 0 the greedy, 1

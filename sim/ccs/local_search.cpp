@@ -4,6 +4,9 @@
 #include "sim/ccs/local_search.h"
 
 #include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <limits>
 #include <optional>
 #include <random>
 #include <utility>
@@ -32,9 +35,10 @@ Allocation improve_until(const Problem& problem, const CostModel& model,
   if (problem.agents.empty()) return baseline;
   local_search_internal::LocalSearch search(problem, model, pinned, options, deadline, s);
   search.reset(task_orders(start));
+  const Objective start_rank = search.ranked();
   search.descend();
   TaskOrders best = search.orders();
-  Objective best_objective = search.current();
+  Objective best_objective = search.ranked();  // the makespan, then the tie-break
   std::mt19937 rng(options.seed);  // fixed: the search is deterministic
   for (int k = 0; k < options.kicks && !search.exhausted(); ++k) {
     search.reset(best);
@@ -44,14 +48,15 @@ Allocation improve_until(const Problem& problem, const CostModel& model,
                             : search.kick(rng, 1 + k % 3);
     if (!kicked) break;
     search.descend();
-    if (better(search.current(), best_objective)) {
+    if (better(search.ranked(), best_objective)) {
       best = search.orders();
-      best_objective = search.current();
+      best_objective = search.ranked();
       ++s.kicks_improved;
     }
   }
-  Allocation result = cost_orders(problem, model, best);
-  return better(objective(result), objective(baseline)) ? result : baseline;
+  // By the search's ranking (with the total cost's tie-break, the objective's own), so a
+  // same-makespan allocation that the longest plans' tie-break prefers is kept.
+  return better(best_objective, start_rank) ? cost_orders(problem, model, best) : baseline;
 }
 
 }  // namespace
@@ -60,6 +65,32 @@ Allocation improve_allocation(const Problem& problem, const CostModel& model,
                               const Allocation& start, const std::vector<int>& pinned,
                               const LocalSearchOptions& options, LocalSearchStats* stats) {
   return improve_until(problem, model, start, pinned, options, Deadline(options), stats);
+}
+
+bool tasks_spread_out(const Problem& problem) {
+  const std::vector<Task>& tasks = problem.tasks;
+  const int n = static_cast<int>(tasks.size());
+  if (n < 2 || problem.agents.empty()) return false;
+  for (const Task& t : tasks) {
+    if (t.geometry.kind != ir::PrimitiveKind::VisitPoint || t.geometry.points.empty()) return false;
+  }
+  double radius = 0;
+  for (const Agent& a : problem.agents) radius = std::max(radius, a.turn_radius);
+  const int sample = std::min(n, kSpreadSample);
+  std::vector<double> nearest;
+  nearest.reserve(static_cast<std::size_t>(sample));
+  for (int k = 0; k < sample; ++k) {
+    const int i = static_cast<int>(static_cast<std::int64_t>(k) * n / sample);
+    const sim::Vec2& p = tasks[i].geometry.points.front();
+    double least = std::numeric_limits<double>::infinity();
+    for (int j = 0; j < n; ++j) {
+      if (j != i) least = std::min(least, (tasks[j].geometry.points.front() - p).squaredNorm());
+    }
+    nearest.push_back(least);
+  }
+  const auto middle = nearest.begin() + sample / 2;
+  std::nth_element(nearest.begin(), middle, nearest.end());
+  return std::sqrt(*middle) >= kSpreadTurnRadii * radius;
 }
 
 namespace {
@@ -76,7 +107,10 @@ std::optional<Allocation> constructed_start(const Problem& problem, const CostMo
                                           [](const std::vector<int>& p) { return p.empty(); });
   if (!nothing_pinned) return std::nullopt;
   const int tasks = static_cast<int>(problem.tasks.size());
-  const Construction construction = options.construction;
+  const Construction construction =
+      options.construction != Construction::Auto ? options.construction
+      : tasks_spread_out(problem)                ? Construction::Better
+                                                 : Construction::Greedy;
   const bool large = tasks > options.partition_above;
   const bool partition = construction == Construction::Partition ||
                          ((construction == Construction::Better ||

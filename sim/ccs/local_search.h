@@ -2,7 +2,8 @@
 // An improved allocator: the multi-step greedy (greedy.h; optionally the partition
 // construction of construction.h or the giant route of giant_route.h,
 // LocalSearchOptions::construction) followed by a local search on
-// the same objective (plan.h: minimise the makespan, then the total cost), costed by the
+// the same objective (plan.h: minimise the makespan, then the total cost; or, with
+// LocalSearchOptions::tie_break, the makespan, then the longest plans), costed by the
 // same CostModel, so with DubinsCostModel it improves what the vehicles actually fly.
 //
 // Neighbourhoods, scanned in a fixed order (so the result is deterministic):
@@ -38,7 +39,8 @@
 //
 // Pinned steps (the first pinned[a] steps of agent a, e.g. the task it is flying) never
 // move and nothing is put before them. A track task (never ends) may only be last in its
-// plan. The result is never worse than the start (it is the start if nothing improves).
+// plan. The result is never worse than the start by the search's ranking (tie_break below: its
+// makespan is never longer), and it is the start if nothing improves.
 #include <cstdint>
 #include <vector>
 
@@ -69,17 +71,32 @@ struct LocalSearchOptions {
   bool time_budget_cpu = false;
   // improved_allocate's start (docs/CCS.md, "A partition construction" and "A giant route
   // construction"), where a construction applies (every task a visit point, no prefixes;
-  // else the greedy): Greedy (the default), the multi-step greedy; Partition,
-  // construction.h's cluster-first route-second; Better: above partition_above tasks,
-  // both, and the search starts from the better of the two (at or below it, the greedy
-  // alone); GiantRoute, giant_route.h's route-first cluster-second; Best: above
-  // partition_above tasks, the best of the greedy, the partition and the giant route.
-  // Greedy is the default because the searches from the partition and from the giant
-  // route were not better on the mean over 5 instances at 100 x 10 and 1,000 x 100
-  // (measured there).
-  enum class Construction { Greedy, Partition, Better, GiantRoute, Best };
-  Construction construction = Construction::Greedy;
+  // else the greedy): Greedy, the multi-step greedy; Partition, construction.h's
+  // cluster-first route-second; Better: above partition_above tasks, both, and the search
+  // starts from the better of the two (at or below it, the greedy alone); GiantRoute,
+  // giant_route.h's route-first cluster-second; Best: above partition_above tasks, the
+  // best of the greedy, the partition and the giant route; Auto (the default): Better
+  // where the tasks are spread out (tasks_spread_out below), else Greedy. Measured
+  // (docs/CCS.md, "Idle vehicles"): from the better start, with the longest plans' tie-break,
+  // the search at 1,000 x 100 in 1 s is ~5 % shorter where tasks are spread out and ~2 %
+  // longer where they lie about a turn radius apart.
+  enum class Construction { Greedy, Partition, Better, GiantRoute, Best, Auto };
+  Construction construction = Construction::Auto;
   int partition_above = 40;
+  // Of two allocations with the same makespan, which one the search prefers (docs/CCS.md,
+  // "Idle vehicles"): TotalCost, the lower total cost (plan.h's objective); LongestPlans,
+  // the lower sum of the plans' times to the 8th power, which the longest plans dominate
+  // (a smooth leximax: shortening the second longest plan counts, and a vehicle left idle
+  // takes work, where the total cost would keep it idle rather than pay the metres to
+  // reach a task); Auto (the default), LongestPlans above longest_plans_above tasks where
+  // they are spread out (tasks_spread_out), else TotalCost (on the paper's workload, a few
+  // tasks a batch, the total cost's tie-break gave shorter missions in cslexp table2).
+  // Descents, kicks and the final choice against the start rank by the same one, so the
+  // makespan is never longer than the start's; with LongestPlans the total cost may be
+  // higher at the same makespan.
+  enum class TieBreak { TotalCost, LongestPlans, Auto };
+  TieBreak tie_break = TieBreak::Auto;
+  int longest_plans_above = 40;
   // The kick (docs/CCS.md, "The improved allocator at scale"): Moves (the default), the
   // random runs of steps above; or RuinRecreate, strings of near tasks removed from a few
   // plans (about ruin_tasks tasks, strings of at most ruin_string steps, the first near a
@@ -101,6 +118,19 @@ struct LocalSearchOptions {
   bool only_changed_plans = true;
   bool early_exit = true;
 };
+
+// Whether the problem's tasks are spread out against the fleet's turns: every task a visit
+// point, and the median distance from a task to its nearest other task (over at most
+// kSpreadSample tasks taken evenly, so O(T)) at least kSpreadTurnRadii times the fleet's
+// largest turn radius. Where tasks lie nearer, much of a route is turns, and moving work
+// between vehicles costs turns. Past 2 R a leg is flown as a turn then a straight (the
+// lower bound's arrivals rule, lower_bound.h, draws that line); the 4 is measured
+// (docs/CCS.md, "Idle vehicles"): at 1 R (1,000 x 100 in the 10 km square) the longest
+// plans' tie-break and the better start made the search ~2 % worse, at 3.3 R (100 x 10
+// there) no better, at 6 R (the paper's density) 1-5 % better.
+inline constexpr int kSpreadSample = 256;
+inline constexpr double kSpreadTurnRadii = 4;
+[[nodiscard]] bool tasks_spread_out(const Problem& problem);
 
 // How often (in CostModel::append calls) the local search reads the clock.
 inline constexpr std::int64_t kTimeCheckEvaluations = 256;

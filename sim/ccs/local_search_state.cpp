@@ -11,6 +11,10 @@ LocalSearch::LocalSearch(const Problem& problem, const CostModel& model,
     : problem_(problem), model_(model), options_(options), stats_(stats),
       agents_(static_cast<int>(problem.agents.size())), deadline_(deadline) {
   tasks_ = static_cast<int>(problem.tasks.size());
+  using TieBreak = LocalSearchOptions::TieBreak;
+  longest_plans_ = options.tie_break == TieBreak::LongestPlans ||
+                   (options.tie_break == TieBreak::Auto &&
+                    tasks_ > options.longest_plans_above && tasks_spread_out(problem));
   bool all_points = true;
   for (const Task& t : problem.tasks) {
     all_points = all_points && t.geometry.kind == ir::PrimitiveKind::VisitPoint &&
@@ -58,6 +62,7 @@ LocalSearch::LocalSearch(const Problem& problem, const CostModel& model,
 }
 
 void LocalSearch::reset(const TaskOrders& orders) {
+  const bool first = values_.empty();
   orders_ = orders;
   orders_.resize(agents_);
   where_.assign(tasks_, {-1, 0});
@@ -70,6 +75,12 @@ void LocalSearch::reset(const TaskOrders& orders) {
   for (int a = 0; a < agents_; ++a) {
     pinned_[a] = std::min<int>(pinned_[a], static_cast<int>(orders_[a].size()));
     rebuild(a);
+  }
+  if (first) {  // the tie-break's scale, fixed for the whole search so that ranks compare
+    double makespan = 0;
+    for (const PlanValue& v : values_) makespan = std::max(makespan, v.time);
+    tie_scale_ = makespan > 0 ? 1 / makespan : 1;
+    dirty_ = true;
   }
 }
 
@@ -140,6 +151,12 @@ Objective LocalSearch::objective_of(const std::vector<PlanValue>& values, int a,
   return o;
 }
 
+double LocalSearch::longest_plans_term(double time) const {
+  const double x = time * tie_scale_;
+  const double x2 = x * x, x4 = x2 * x2;
+  return x4 * x4;
+}
+
 double LocalSearch::cost_bound(int a, const std::vector<int>& order, int first) const {
   double bound = cumulative_[a][first];
   const int n = static_cast<int>(order.size());
@@ -171,9 +188,16 @@ bool LocalSearch::offer(int a, std::vector<int>& order_a, int first_a, int b,
                      : cost_from(b, order_b, first_b);
     if (!vb.valid || vb.time > limit) return false;
   }
-  const Objective candidate{std::max({others, va.time, b >= 0 ? vb.time : 0.0}),
-                            rest + va.cost + (b >= 0 ? vb.cost : 0.0)};
-  if (!better(candidate, now)) return false;
+  const double makespan = std::max({others, va.time, b >= 0 ? vb.time : 0.0});
+  if (longest_plans_) {
+    const double before = longest_plans_term(values_[a].time) +
+                          (b >= 0 ? longest_plans_term(values_[b].time) : 0.0);
+    const double after =
+        longest_plans_term(va.time) + (b >= 0 ? longest_plans_term(vb.time) : 0.0);
+    if (!better(Objective{makespan, ranked().total_cost - before + after}, ranked())) return false;
+  } else if (!better(Objective{makespan, rest + va.cost + (b >= 0 ? vb.cost : 0.0)}, now)) {
+    return false;
+  }
   orders_[a].swap(order_a);
   rebuild(a);
   if (b >= 0) {

@@ -47,6 +47,14 @@ class LocalSearch {
     refresh();
     return cached_;
   }
+  // What the search ranks by: the makespan, then the tie-break (LocalSearchOptions::
+  // tie_break): the total cost, or with the longest plans' tie-break the sum of
+  // longest_plans_term over the plans (in total_cost's place), so that plan.h's better
+  // compares two rankings.
+  [[nodiscard]] Objective ranked() const {
+    refresh();
+    return longest_plans_ ? Objective{cached_.makespan, tie_sum_} : cached_;
+  }
 
   // Out of evaluations (checked between passes and kicks, so a pass that started within
   // the budget ends), or out of time.
@@ -96,6 +104,10 @@ class LocalSearch {
   void refresh() const {
     if (!dirty_) return;
     cached_ = objective_of(values_, -1, {}, -1, {});
+    tie_sum_ = 0;
+    if (longest_plans_) {
+      for (const PlanValue& v : values_) tie_sum_ += longest_plans_term(v.time);
+    }
     longest_.fill({-1, 0.0});
     for (int i = 0; i < agents_; ++i) {
       std::pair<int, double> entry{i, values_[i].time};
@@ -157,10 +169,20 @@ class LocalSearch {
     const double lb_time = std::max({others, lb_a / problem_.agents[a].speed,
                                      b >= 0 ? lb_b / problem_.agents[b].speed : 0.0});
     if (lb_time > limit) return true;
+    // The makespan cannot drop if a plan the move leaves alone already reaches it; then
+    // the tie-break decides, and plan times are at least their metres over the speed.
+    if (others < now.makespan * (1 - kObjectiveEpsilon)) return false;
+    if (longest_plans_) {
+      const double before = longest_plans_term(values_[a].time) +
+                            (b >= 0 ? longest_plans_term(values_[b].time) : 0.0);
+      const double least =
+          longest_plans_term(lb_a / problem_.agents[a].speed) +
+          (b >= 0 ? longest_plans_term(lb_b / problem_.agents[b].speed) : 0.0);
+      const double tie = ranked().total_cost;
+      return tie - before + least >= tie * (1 - kObjectiveEpsilon);
+    }
     const double rest = now.total_cost - values_[a].cost - (b >= 0 ? values_[b].cost : 0);
-    // The makespan cannot drop if a plan the move leaves alone already reaches it.
-    return others >= now.makespan * (1 - kObjectiveEpsilon) &&
-           rest + lb_a + lb_b >= now.total_cost * (1 - kObjectiveEpsilon);
+    return rest + lb_a + lb_b >= now.total_cost * (1 - kObjectiveEpsilon);
   }
 
   // cost_bound of plan b with segment_ (its inner legs: segment_legs) inserted before
@@ -263,6 +285,8 @@ class LocalSearch {
 
   [[nodiscard]] Objective objective_of(const std::vector<PlanValue>& values, int a,
                                        const PlanValue& va, int b, const PlanValue& vb) const;
+  // A plan's share of the longest plans' tie-break: (time / the start's makespan)^8.
+  [[nodiscard]] double longest_plans_term(double time) const;
 
   // A lower bound of order's cost for agent a, exact over the first `first` steps: the
   // model's bound for the next step, then straight lines between consecutive visit points
@@ -344,6 +368,9 @@ class LocalSearch {
   std::vector<std::pair<int, int>> positions_;  // reused buffer of (plan, position)
   std::vector<std::vector<double>> legs_;  // [a][k]: straight legs among a's first k steps
   std::vector<int> pinned_;
+  bool longest_plans_ = false;  // the tie-break (LocalSearchOptions::tie_break), resolved
+  double tie_scale_ = 1;        // 1 / the start's makespan
+  mutable double tie_sum_ = 0;  // the sum of longest_plans_term over the plans
   mutable bool dirty_ = true;
   mutable Objective cached_;
   mutable std::array<std::pair<int, double>, 3> longest_{};  // (agent, time), longest first

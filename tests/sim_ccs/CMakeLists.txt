@@ -4,7 +4,7 @@ set(sim_ccs_tests greedy_test.cpp replan_test.cpp distributed_test.cpp exact_tes
     protocol_agent_claims_test.cpp)
 if(TARGET csl_sim_geometry)
   list(APPEND sim_ccs_tests dubins_test.cpp ccs_test.cpp local_search_test.cpp scale_test.cpp
-       construction_test.cpp giant_route_test.cpp local_search_kicks_test.cpp lower_bound_turns_test.cpp
+       construction_test.cpp giant_route_test.cpp local_search_kicks_test.cpp local_search_tie_break_test.cpp lower_bound_turns_test.cpp
        lower_bound_route_cover_test.cpp
        pinned_search_test.cpp
        fleet_arrival_test.cpp)

@@ -60,20 +60,6 @@ TEST(PartitionConstruction, DoesNotApplyWithoutVehiclesOrToATaskThatIsNotAVisitP
   EXPECT_FALSE(partition_construct(Problem{{}, random_problem(1, 5, 8).tasks}, model));
 }
 
-TEST(ImprovedAllocateConstruction, StartsFromTheGreedyByDefault) {
-  // The paper's workload and every caller keep the greedy's start unless they ask.
-  EXPECT_EQ(LocalSearchOptions{}.construction, Construction::Greedy);
-  const DubinsCostModel model;
-  const Problem p = random_problem(6, 60, 9);
-  LocalSearchOptions greedy;
-  greedy.max_evaluations = 30'000;
-  greedy.construction = Construction::Greedy;
-  LocalSearchOptions defaults;
-  defaults.max_evaluations = 30'000;
-  EXPECT_EQ(task_orders(improved_allocate(p, model, {}, defaults)),
-            task_orders(improved_allocate(p, model, {}, greedy)));
-}
-
 TEST(ImprovedAllocateConstruction, FromTheBetterStartIsNoWorseThanEitherStart) {
   const DubinsCostModel model;
   for (unsigned seed = 1; seed <= 3; ++seed) {

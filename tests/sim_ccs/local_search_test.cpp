@@ -33,7 +33,7 @@ void expect_each_task_once(const Problem& p, const Allocation& a) {
   for (int t = 0; t < static_cast<int>(p.tasks.size()); ++t) EXPECT_EQ(seen.count(t), 1u);
 }
 
-TEST(LocalSearch, NeverWorseThanGreedyAndEveryTaskOnce) {
+TEST(LocalSearch, NeverALongerMakespanThanTheGreedyAndEveryTaskOnce) {
   const DubinsCostModel dubins;
   const PointMassCostModel point_mass;
   for (unsigned seed = 0; seed < 40; ++seed) {
@@ -43,7 +43,15 @@ TEST(LocalSearch, NeverWorseThanGreedyAndEveryTaskOnce) {
       const Allocation g = greedy_allocate(p, *model);
       const Allocation i = improved_allocate(p, *model);
       expect_each_task_once(p, i);
-      EXPECT_FALSE(better(objective(g), objective(i))) << "seed " << seed;
+      // Never a longer makespan; with the total cost's tie-break never worse at all (the
+      // longest plans' may pay metres for an equal makespan: local_search_tie_break_test).
+      EXPECT_LE(objective(i).makespan, objective(g).makespan * (1 + kObjectiveEpsilon))
+          << "seed " << seed;
+      LocalSearchOptions by_cost;
+      by_cost.tie_break = LocalSearchOptions::TieBreak::TotalCost;
+      const Allocation c = improved_allocate(p, *model, {}, by_cost);
+      expect_each_task_once(p, c);
+      EXPECT_FALSE(better(objective(g), objective(c))) << "seed " << seed;
     }
   }
 }

@@ -91,6 +91,7 @@ TEST(LocalSearchAtScale, AnExpiredBudgetReturnsTheGreedyUnsearched) {
   const DubinsCostModel model;
   const Problem p = random_problem(6, 60, 7);
   LocalSearchOptions options;
+  options.construction = LocalSearchOptions::Construction::Greedy;  // the start it returns
   options.time_budget_seconds = 1e-12;
   LocalSearchStats stats;
   const Allocation a = improved_allocate(p, model, {}, options, &stats);
@@ -158,7 +159,9 @@ TEST(LocalSearchAtScale, ItsQuickBoundsCostTheCandidatesTheFullBoundsCost) {
     LocalSearchOptions options;
     options.max_evaluations = 100'000;
     options.only_changed_plans = false;  // the search of those figures: every move scanned,
-    options.early_exit = false;          // every candidate that passes the bounds costed in full
+    options.early_exit = false;          // every candidate that passes the bounds costed in full,
+    options.construction = LocalSearchOptions::Construction::Greedy;  // from the greedy,
+    options.tie_break = LocalSearchOptions::TieBreak::TotalCost;      // ties by the total cost
     LocalSearchStats stats;
     const Allocation a = improved_allocate(p, model, {}, options, &stats);
     EXPECT_EQ(stats.evaluations, c.evaluations) << c.tasks;

@@ -107,11 +107,12 @@ std::optional<Allocation> constructed_start(const Problem& problem, const CostMo
                                           [](const std::vector<int>& p) { return p.empty(); });
   if (!nothing_pinned) return std::nullopt;
   const int tasks = static_cast<int>(problem.tasks.size());
+  const bool large = tasks > options.partition_above;
+  // Auto: Better where it applies (large) and the tasks are spread out, else the greedy.
   const Construction construction =
       options.construction != Construction::Auto ? options.construction
-      : tasks_spread_out(problem)                ? Construction::Better
+      : large && tasks_spread_out(problem)       ? Construction::Better
                                                  : Construction::Greedy;
-  const bool large = tasks > options.partition_above;
   const bool partition = construction == Construction::Partition ||
                          ((construction == Construction::Better ||
                            construction == Construction::Best) && large);

@@ -194,7 +194,10 @@ bool LocalSearch::offer(int a, std::vector<int>& order_a, int first_a, int b,
                           (b >= 0 ? longest_plans_term(values_[b].time) : 0.0);
     const double after =
         longest_plans_term(va.time) + (b >= 0 ? longest_plans_term(vb.time) : 0.0);
-    if (!better(Objective{makespan, ranked().total_cost - before + after}, ranked())) return false;
+    const Objective now_ranked = ranked();
+    if (!better(Objective{makespan, now_ranked.total_cost - before + after}, now_ranked)) {
+      return false;
+    }
   } else if (!better(Objective{makespan, rest + va.cost + (b >= 0 ? vb.cost : 0.0)}, now)) {
     return false;
   }

@@ -1,6 +1,7 @@
 // The local search's savings and its kicks (docs/CCS.md, "The improved allocator at
 // scale"): early_exit takes the moves of costing every candidate in full; a descent that
-// scans only the changed plans ends where the full scan finds nothing more; the
+// scans only the changed plans ends where the full scan finds nothing more (both with
+// either tie-break, "Idle vehicles"); the
 // ruin-and-recreate kick returns valid allocations, keeps pinned steps and a last track
 // task, and is deterministic; no move or kick puts a step after a track task.
 #include <gtest/gtest.h>
@@ -44,19 +45,24 @@ TEST(LocalSearchSavings, EarlyExitTakesTheMovesOfCostingEveryCandidateInFull) {
     unsigned seed;
     TaskOrders prefixes;
   };
-  for (const Case& c : {Case{6, 60, 8, {}}, Case{3, 12, 4, {}}, Case{4, 30, 9, {{3}, {}, {7, 8}}}}) {
-    const Problem p = random_problem(c.agents, c.tasks, c.seed);
-    LocalSearchOptions in_full = unbudgeted(5);
-    in_full.early_exit = false;
-    LocalSearchOptions exiting = in_full;
-    exiting.early_exit = true;
-    LocalSearchStats full_stats, exit_stats;
-    const Allocation a = improved_allocate(p, model, c.prefixes, in_full, &full_stats);
-    const Allocation b = improved_allocate(p, model, c.prefixes, exiting, &exit_stats);
-    EXPECT_EQ(task_orders(a), task_orders(b)) << c.tasks;
-    EXPECT_EQ(full_stats.moves, exit_stats.moves) << c.tasks;
-    EXPECT_EQ(full_stats.passes, exit_stats.passes) << c.tasks;
-    EXPECT_LT(exit_stats.evaluations, full_stats.evaluations) << c.tasks;
+  for (const auto tie : {LocalSearchOptions::TieBreak::TotalCost,
+                         LocalSearchOptions::TieBreak::LongestPlans}) {
+    for (const Case& c :
+         {Case{6, 60, 8, {}}, Case{3, 12, 4, {}}, Case{4, 30, 9, {{3}, {}, {7, 8}}}}) {
+      const Problem p = random_problem(c.agents, c.tasks, c.seed);
+      LocalSearchOptions in_full = unbudgeted(5);
+      in_full.tie_break = tie;  // either tie-break's bounds skip only what it rejects
+      in_full.early_exit = false;
+      LocalSearchOptions exiting = in_full;
+      exiting.early_exit = true;
+      LocalSearchStats full_stats, exit_stats;
+      const Allocation a = improved_allocate(p, model, c.prefixes, in_full, &full_stats);
+      const Allocation b = improved_allocate(p, model, c.prefixes, exiting, &exit_stats);
+      EXPECT_EQ(task_orders(a), task_orders(b)) << c.tasks;
+      EXPECT_EQ(full_stats.moves, exit_stats.moves) << c.tasks;
+      EXPECT_EQ(full_stats.passes, exit_stats.passes) << c.tasks;
+      EXPECT_LT(exit_stats.evaluations, full_stats.evaluations) << c.tasks;
+    }
   }
 }
 
@@ -65,19 +71,24 @@ TEST(LocalSearchSavings, ADescentOverTheChangedPlansEndsWhereTheFullScanFindsNoM
   // longest, was rejected then and would be again (the makespan only falls in a descent):
   // so the focused descent's end is a local optimum of every neighbourhood.
   const DubinsCostModel model;
-  for (unsigned seed = 1; seed <= 3; ++seed) {
-    const Problem p = random_problem(6, 60, 30 + seed);  // above candidate_list_above
-    LocalSearchOptions focused = unbudgeted(0);
-    focused.only_changed_plans = true;
-    LocalSearchStats focused_stats;
-    const Allocation a = improved_allocate(p, model, {}, focused, &focused_stats);
-    EXPECT_GT(focused_stats.moves, 0) << seed;
-    LocalSearchOptions full = unbudgeted(0);
-    full.only_changed_plans = false;
-    LocalSearchStats full_stats;
-    const Allocation b = improve_allocation(p, model, a, {}, full, &full_stats);
-    EXPECT_EQ(full_stats.moves, 0) << seed;
-    EXPECT_EQ(task_orders(a), task_orders(b)) << seed;
+  for (const auto tie : {LocalSearchOptions::TieBreak::TotalCost,
+                         LocalSearchOptions::TieBreak::LongestPlans}) {
+    for (unsigned seed = 1; seed <= 3; ++seed) {
+      const Problem p = random_problem(6, 60, 30 + seed);  // above candidate_list_above
+      LocalSearchOptions focused = unbudgeted(0);
+      focused.tie_break = tie;  // either tie-break is separable by plan
+      focused.only_changed_plans = true;
+      LocalSearchStats focused_stats;
+      const Allocation a = improved_allocate(p, model, {}, focused, &focused_stats);
+      EXPECT_GT(focused_stats.moves, 0) << seed;
+      LocalSearchOptions full = unbudgeted(0);
+      full.tie_break = tie;
+      full.only_changed_plans = false;
+      LocalSearchStats full_stats;
+      const Allocation b = improve_allocation(p, model, a, {}, full, &full_stats);
+      EXPECT_EQ(full_stats.moves, 0) << seed;
+      EXPECT_EQ(task_orders(a), task_orders(b)) << seed;
+    }
   }
 }
 

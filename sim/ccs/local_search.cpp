@@ -59,12 +59,33 @@ Allocation improve_until(const Problem& problem, const CostModel& model,
   return better(best_objective, start_rank) ? cost_orders(problem, model, best) : baseline;
 }
 
+// The options with Auto resolved for this problem (tasks_spread_out computed once): the
+// search and the start read only Greedy / Better and TotalCost / LongestPlans.
+LocalSearchOptions resolved(const Problem& problem, LocalSearchOptions options) {
+  using Construction = LocalSearchOptions::Construction;
+  using TieBreak = LocalSearchOptions::TieBreak;
+  const int tasks = static_cast<int>(problem.tasks.size());
+  const bool construct =
+      options.construction == Construction::Auto && tasks > options.partition_above;
+  const bool tie = options.tie_break == TieBreak::Auto && tasks > options.longest_plans_above;
+  const bool spread = (construct || tie) && tasks_spread_out(problem);
+  if (options.construction == Construction::Auto) {
+    options.construction = construct && spread ? Construction::Better : Construction::Greedy;
+  }
+  if (options.tie_break == TieBreak::Auto) {
+    options.tie_break = tie && spread ? TieBreak::LongestPlans : TieBreak::TotalCost;
+  }
+  return options;
+}
+
 }  // namespace
 
 Allocation improve_allocation(const Problem& problem, const CostModel& model,
                               const Allocation& start, const std::vector<int>& pinned,
                               const LocalSearchOptions& options, LocalSearchStats* stats) {
-  return improve_until(problem, model, start, pinned, options, Deadline(options), stats);
+  const Deadline deadline(options);
+  return improve_until(problem, model, start, pinned, resolved(problem, options), deadline,
+                       stats);
 }
 
 bool tasks_spread_out(const Problem& problem) {
@@ -107,12 +128,8 @@ std::optional<Allocation> constructed_start(const Problem& problem, const CostMo
                                           [](const std::vector<int>& p) { return p.empty(); });
   if (!nothing_pinned) return std::nullopt;
   const int tasks = static_cast<int>(problem.tasks.size());
+  const Construction construction = options.construction;  // resolved: never Auto
   const bool large = tasks > options.partition_above;
-  // Auto: Better where it applies (large) and the tasks are spread out, else the greedy.
-  const Construction construction =
-      options.construction != Construction::Auto ? options.construction
-      : large && tasks_spread_out(problem)       ? Construction::Better
-                                                 : Construction::Greedy;
   const bool partition = construction == Construction::Partition ||
                          ((construction == Construction::Better ||
                            construction == Construction::Best) && large);
@@ -177,7 +194,7 @@ Allocation improved_allocate(const Problem& problem, const CostModel& model,
   // Lines and sweeps priced with their executions computed once (the same prices).
   const PreparedTravelModel prepared(problem, model);
   return improved_allocate_with(problem, prepared.active() ? prepared : model, prefixes,
-                                options, deadline, stats);
+                                resolved(problem, options), deadline, stats);
 }
 
 Allocation best_allocate(const Problem& problem, const CostModel& model,

@@ -11,10 +11,8 @@ LocalSearch::LocalSearch(const Problem& problem, const CostModel& model,
     : problem_(problem), model_(model), options_(options), stats_(stats),
       agents_(static_cast<int>(problem.agents.size())), deadline_(deadline) {
   tasks_ = static_cast<int>(problem.tasks.size());
-  using TieBreak = LocalSearchOptions::TieBreak;
-  longest_plans_ = options.tie_break == TieBreak::LongestPlans ||
-                   (options.tie_break == TieBreak::Auto &&
-                    tasks_ > options.longest_plans_above && tasks_spread_out(problem));
+  // Auto is resolved before the search (local_search.cpp, resolved).
+  longest_plans_ = options.tie_break == LocalSearchOptions::TieBreak::LongestPlans;
   bool all_points = true;
   for (const Task& t : problem.tasks) {
     all_points = all_points && t.geometry.kind == ir::PrimitiveKind::VisitPoint &&

@@ -188,12 +188,8 @@ bool LocalSearch::offer(int a, std::vector<int>& order_a, int first_a, int b,
   }
   const double makespan = std::max({others, va.time, b >= 0 ? vb.time : 0.0});
   if (longest_plans_) {
-    const double before = longest_plans_term(values_[a].time) +
-                          (b >= 0 ? longest_plans_term(values_[b].time) : 0.0);
-    const double after =
-        longest_plans_term(va.time) + (b >= 0 ? longest_plans_term(vb.time) : 0.0);
-    const Objective now_ranked = ranked();
-    if (!better(Objective{makespan, now_ranked.total_cost - before + after}, now_ranked)) {
+    const double tie = ranked().total_cost - pair_term_now(a, b) + pair_term(b, va.time, vb.time);
+    if (!better(Objective{makespan, tie}, ranked())) {
       return false;
     }
   } else if (!better(Objective{makespan, rest + va.cost + (b >= 0 ? vb.cost : 0.0)}, now)) {

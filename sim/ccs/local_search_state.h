@@ -173,13 +173,10 @@ class LocalSearch {
     // the tie-break decides, and plan times are at least their metres over the speed.
     if (others < now.makespan * (1 - kObjectiveEpsilon)) return false;
     if (longest_plans_) {
-      const double before = longest_plans_term(values_[a].time) +
-                            (b >= 0 ? longest_plans_term(values_[b].time) : 0.0);
-      const double least =
-          longest_plans_term(lb_a / problem_.agents[a].speed) +
-          (b >= 0 ? longest_plans_term(lb_b / problem_.agents[b].speed) : 0.0);
+      const double least = pair_term(b, lb_a / problem_.agents[a].speed,
+                                     b >= 0 ? lb_b / problem_.agents[b].speed : 0.0);
       const double tie = ranked().total_cost;
-      return tie - before + least >= tie * (1 - kObjectiveEpsilon);
+      return tie - pair_term_now(a, b) + least >= tie * (1 - kObjectiveEpsilon);
     }
     const double rest = now.total_cost - values_[a].cost - (b >= 0 ? values_[b].cost : 0);
     return rest + lb_a + lb_b >= now.total_cost * (1 - kObjectiveEpsilon);
@@ -287,6 +284,13 @@ class LocalSearch {
                                        const PlanValue& va, int b, const PlanValue& vb) const;
   // A plan's share of the longest plans' tie-break: (time / the start's makespan)^8.
   [[nodiscard]] double longest_plans_term(double time) const;
+  // The shares of plans a and (if b >= 0) b at these times, and at their current times.
+  [[nodiscard]] double pair_term(int b, double time_a, double time_b) const {
+    return longest_plans_term(time_a) + (b >= 0 ? longest_plans_term(time_b) : 0.0);
+  }
+  [[nodiscard]] double pair_term_now(int a, int b) const {
+    return pair_term(b, values_[a].time, b >= 0 ? values_[b].time : 0.0);
+  }
 
   // A lower bound of order's cost for agent a, exact over the first `first` steps: the
   // model's bound for the next step, then straight lines between consecutive visit points

@@ -42,10 +42,18 @@ after(async () => {
 });
 
 // A fresh server and a page logged in as `who` through /?token=.
-async function open(args, who) {
+// `slowControllerMs`: every answer of GET /api/v1/documents/controller.xml comes that much
+// later, so the drawing (its own DOT) is ahead of the document the tools read.
+async function open(args, who, { slowControllerMs = 0 } = {}) {
   const server = await startServer(cslrun, dir, [...args, "--users", users.file]);
   servers.push(server);
   const context = await browser.newContext();  // a cookie jar of its own
+  if (slowControllerMs > 0) {
+    await context.route("**/api/v1/documents/controller.xml", async (route) => {
+      await new Promise((resolve) => setTimeout(resolve, slowControllerMs));
+      await route.continue().catch(() => {});  // the page may be closed by then
+    });
+  }
   const page = await context.newPage();
   page.setDefaultTimeout(kWait);
   const errors = [];
@@ -390,11 +398,12 @@ test("as an admin: the visit point tool and a click in the middle of the map put
   await finish(run);
 });
 
-test("the token tool on a token deletes it; the group tool puts a live mission and a transition into a new composite as deletes and adds with their arcs, " +
+test("the token tool on a token deletes it, also when the drawing shows the token before the tools' document does; the group tool puts a live mission and a transition into a new composite as deletes and adds with their arcs, " +
      "the controller's drawing marks what the draft deletes and moves, Check shows the cancelled tasks and Apply makes the composite", { timeout: kTestTimeout }, async () => {
-  const run = await open(fig5Slow, "ann");
+  const run = await open(fig5Slow, "ann", { slowControllerMs: 800 });
   const { page } = run;
   // Mission 1 holds the tokens of tasks 1 and 2 until T1 fires (after about 90 s here).
+  // The click comes before the tools' first controller document arrives.
   await page.waitForSelector("#net [data-token-id='2'][data-token-mission='1']");
   await page.click("#tool-token");
   await clickNet(page, "[data-token-id='2']");

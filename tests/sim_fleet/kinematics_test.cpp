@@ -37,6 +37,19 @@ TEST(Kinematics, StraightAndExactArc) {
   EXPECT_NEAR(q.heading, kPi / 2, 1e-12);
 }
 
+// The case the property once failed on (a fast vehicle on a tight circle): the step is
+// an exact arc, so its chord is the arc's, below speed * dt by more than 0.1 %.
+TEST(Kinematics, AFastTightTurnMovesAlongTheArcNotItsChordLength) {
+  VehicleParams p;
+  p.speed = 55;
+  p.turn_radius = 30;
+  const Pose next = integrate_pose({Vec2(0, 0), 0}, p.speed, p.max_turn_rate(), kIntegrationStep);
+  const double turned = p.max_turn_rate() * kIntegrationStep;
+  EXPECT_NEAR(next.position.norm(), 2 * p.turn_radius * std::sin(turned / 2), 1e-9);
+  EXPECT_LT(next.position.norm(), 0.999 * p.speed * kIntegrationStep);
+  EXPECT_NEAR(next.heading, turned, 1e-12);
+}
+
 TEST(Kinematics, ClampTurnRate) {
   const VehicleParams p;
   EXPECT_DOUBLE_EQ(clamp_turn_rate(5, p), 0.2);
@@ -45,7 +58,9 @@ TEST(Kinematics, ClampTurnRate) {
 }
 
 // Whatever the target, the command respects the limit and one step moves exactly
-// speed * dt along an arc (so the chord is at most that, and close to it).
+// speed * dt along an arc of the commanded rate: its chord is 2 (v / w) sin(w dt / 2),
+// which for a tight turn at a high speed is well below speed * dt (55 m/s on a 30 m
+// radius: 0.9986 of it).
 RC_GTEST_PROP(KinematicsProperty, TurnRateLimitedAndSpeedConstant, ()) {
   VehicleParams params;
   params.speed = *rc::gen::inRange(5, 60);
@@ -57,8 +72,11 @@ RC_GTEST_PROP(KinematicsProperty, TurnRateLimitedAndSpeedConstant, ()) {
   RC_ASSERT(std::abs(rate) <= params.max_turn_rate() * (1 + 1e-12));
   const Pose next = integrate_pose(pose, params.speed, rate, kIntegrationStep);
   const double chord = (next.position - pose.position).norm();
-  RC_ASSERT(chord <= params.speed * kIntegrationStep + 1e-9);
-  RC_ASSERT(chord >= params.speed * kIntegrationStep * 0.999);
+  const double arc = params.speed * kIntegrationStep;
+  const double turned = std::abs(rate) * kIntegrationStep;
+  const double arc_chord = turned < 1e-9 ? arc : 2 * (arc / turned) * std::sin(turned / 2);
+  RC_ASSERT(chord <= arc + 1e-9);
+  RC_ASSERT(std::abs(chord - arc_chord) <= 1e-9 * arc);
 }
 
 TEST(Guidance, PursuitTurnsTowardsTheTarget) {

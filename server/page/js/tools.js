@@ -35,6 +35,8 @@ export class Tools {
     this.editor = editor;
     this.draft = draft;
     this.controller = emptyController();
+    this.controllerAsked = 0;  // loads of the controller document started
+    this.controllerRead = 0;   // the newest of them that has been read
     this.tool = null;
     this.progress = [];   // the points of the line or area being drawn
     this.first = null;    // an arc's first end: {kind, id}
@@ -73,14 +75,26 @@ export class Tools {
     this.showArcFields();
   }
 
+  // The drawing (net.js) fetches its own DOT on the same "controller" event, so for the
+  // length of one fetch it can show a token or an arc this document does not have yet: a
+  // click on one reads the document again before it refuses (`knownAfterReload`). Loads
+  // can overlap; an older answer never replaces a newer one.
   async loadController() {
+    const asked = ++this.controllerAsked;
     try {
-      this.controller = readControllerXml(await getText("/api/v1/documents/controller.xml"));
+      const doc = readControllerXml(await getText("/api/v1/documents/controller.xml"));
+      if (asked > this.controllerRead) { this.controller = doc; this.controllerRead = asked; }
     } catch (e) {
       console.error(e);
     }
     this.fillInto();
     this.propose();
+  }
+
+  async knownAfterReload(known) {
+    if (known()) return true;
+    await this.loadController();
+    return known();
   }
 
   roles() {
@@ -320,10 +334,17 @@ export class Tools {
       const [arcKind, mission, transition] = hit.arc === "iarc" ? ["iarc", hit.from, hit.to] : ["oarc", hit.to, hit.from];
       const inDraft = this.draft.commands().find((c) => c.op === "add" && c.element.type === arcKind && String(c.element.mission) === mission && String(c.element.transition) === transition);
       if (inDraft) { this.draft.replace(inDraft, null); this.status("added", `Took ${arcKind} ${inDraft.element.id} out of the draft.`); return; }
-      const live = [...this.controller[arcKind + "s"].values()].find((a) => a.mission === mission && a.transition === transition);
-      if (!live) { this.status("hint", "That arc is not in the controller."); return; }
-      kind = arcKind; id = live.id;
+      const live = () => [...this.controller[arcKind + "s"].values()].find((a) => a.mission === mission && a.transition === transition);
+      this.knownAfterReload(live).then((known) => {
+        if (!known) { this.status("hint", "That arc is not in the controller."); return; }
+        this.deleteLive(arcKind, live().id);
+      });
+      return;
     }
+    this.deleteLive(kind, id);
+  }
+
+  deleteLive(kind, id) {
     const added = this.draft.commands().find((c) => c.op === "add" && c.element.type === kind && String(c.element.id) === id);
     if (added) { this.draft.replace(added, null); this.status("added", `Took ${kind} ${id} out of the draft.`); return; }
     this.commit({ op: "delete", kind, id }, `Added delete ${kind} ${id}: Check shows what it cancels.`);
@@ -332,10 +353,13 @@ export class Tools {
   // A token clicked (token or delete tool): one the draft adds is taken out of the draft;
   // a live one gets `delete token ID` (docs/SEMANTICS.md section 5: the token goes, its
   // task stays with its status).
-  deleteToken(hit) {
+  async deleteToken(hit) {
     const added = this.draft.commands().find((c) => c.op === "add" && c.element.type === "token" && String(c.element.id) === hit.id);
     if (added) { this.draft.replace(added, null); this.status("added", `Took token ${hit.id} out of the draft.`); return; }
-    if (!this.controller.tokened.has(hit.id)) { this.status("hint", `Task ${hit.id} holds no token of the controller.`); return; }
+    if (!await this.knownAfterReload(() => this.controller.tokened.has(hit.id))) {
+      this.status("hint", `Task ${hit.id} holds no token of the controller.`);
+      return;
+    }
     if (this.draft.commands().some((c) => c.op === "delete" && c.kind === "token" && String(c.id) === hit.id)) {
       this.status("hint", `The draft already deletes token ${hit.id}.`);
       return;

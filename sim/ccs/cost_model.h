@@ -24,6 +24,9 @@ class CostModel {
                                            const sim::TaskGeometry& /*task*/) const {
     return 0;
   }
+  // The radius of the turns `agent` flies under this model (0: it turns on the spot), which
+  // tells the search how much of a route is turns (tasks_spread_out, local_search.h).
+  [[nodiscard]] virtual double turn_radius(const Agent& agent) const { return agent.turn_radius; }
 };
 
 // Straight lines, no turn dynamics, headings ignored:
@@ -43,6 +46,7 @@ class PointMassCostModel final : public CostModel {
                                    const sim::TaskGeometry& task) const override {
     return task.points.empty() ? 0 : (task.points.front() - from.position).norm() * (1 - 1e-12);
   }
+  [[nodiscard]] double turn_radius(const Agent& /*agent*/) const override { return 0; }
 };
 
 }  // namespace csl::ccs

@@ -61,14 +61,15 @@ Allocation improve_until(const Problem& problem, const CostModel& model,
 
 // The options with Auto resolved for this problem (tasks_spread_out computed once): the
 // search and the start read only Greedy / Better and TotalCost / LongestPlans.
-LocalSearchOptions resolved(const Problem& problem, LocalSearchOptions options) {
+LocalSearchOptions resolved(const Problem& problem, const CostModel& model,
+                            LocalSearchOptions options) {
   using Construction = LocalSearchOptions::Construction;
   using TieBreak = LocalSearchOptions::TieBreak;
   const int tasks = static_cast<int>(problem.tasks.size());
   const bool construct =
       options.construction == Construction::Auto && tasks > options.partition_above;
   const bool tie = options.tie_break == TieBreak::Auto && tasks > options.longest_plans_above;
-  const bool spread = (construct || tie) && tasks_spread_out(problem);
+  const bool spread = (construct || tie) && tasks_spread_out(problem, model);
   if (options.construction == Construction::Auto) {
     options.construction = construct && spread ? Construction::Better : Construction::Greedy;
   }
@@ -84,11 +85,11 @@ Allocation improve_allocation(const Problem& problem, const CostModel& model,
                               const Allocation& start, const std::vector<int>& pinned,
                               const LocalSearchOptions& options, LocalSearchStats* stats) {
   const Deadline deadline(options);
-  return improve_until(problem, model, start, pinned, resolved(problem, options), deadline,
+  return improve_until(problem, model, start, pinned, resolved(problem, model, options), deadline,
                        stats);
 }
 
-bool tasks_spread_out(const Problem& problem) {
+bool tasks_spread_out(const Problem& problem, const CostModel& model) {
   const std::vector<Task>& tasks = problem.tasks;
   const int n = static_cast<int>(tasks.size());
   if (n < 2 || problem.agents.empty()) return false;
@@ -96,7 +97,7 @@ bool tasks_spread_out(const Problem& problem) {
     if (t.geometry.kind != ir::PrimitiveKind::VisitPoint || t.geometry.points.empty()) return false;
   }
   double radius = 0;
-  for (const Agent& a : problem.agents) radius = std::max(radius, a.turn_radius);
+  for (const Agent& a : problem.agents) radius = std::max(radius, model.turn_radius(a));
   const int sample = std::min(n, kSpreadSample);
   std::vector<double> nearest;
   nearest.reserve(static_cast<std::size_t>(sample));
@@ -194,7 +195,7 @@ Allocation improved_allocate(const Problem& problem, const CostModel& model,
   // Lines and sweeps priced with their executions computed once (the same prices).
   const PreparedTravelModel prepared(problem, model);
   return improved_allocate_with(problem, prepared.active() ? prepared : model, prefixes,
-                                resolved(problem, options), deadline, stats);
+                                resolved(problem, model, options), deadline, stats);
 }
 
 Allocation best_allocate(const Problem& problem, const CostModel& model,

@@ -122,15 +122,17 @@ struct LocalSearchOptions {
 // Whether the problem's tasks are spread out against the fleet's turns: every task a visit
 // point, and the median distance from a task to its nearest other task (over at most
 // kSpreadSample tasks taken evenly, so O(T)) at least kSpreadTurnRadii times the fleet's
-// largest turn radius. Where tasks lie nearer, much of a route is turns, and moving work
-// between vehicles costs turns. Past 2 R a leg is flown as a turn then a straight (the
-// lower bound's arrivals rule, lower_bound.h, draws that line); the 4 is measured
-// (docs/CCS.md, "Idle vehicles"): at 1 R (1,000 x 100 in the 10 km square) the longest
-// plans' tie-break and the better start made the search ~2 % worse, at 3.3 R (100 x 10
-// there) no better, at 6 R (the paper's density) 1-5 % better.
+// largest turn radius under `model` (CostModel::turn_radius: a point mass has none, so its
+// visit points are always spread out). Where tasks lie nearer, much of a route is turns,
+// and moving work between vehicles costs turns. Past 2 R a leg is flown as a turn then a
+// straight (the lower bound's arrivals rule, lower_bound.h, draws that line); the 4 is
+// measured (docs/CCS.md, "Idle vehicles"): at 1 R (1,000 x 100 in the 10 km square) the
+// longest plans' tie-break and the better start made the search ~2 % worse, at 3.3 R
+// (100 x 10 there) no better, at 6 R (the paper's density) 1-5 % better; without turns
+// (PointMassCostModel) 5 % better at 1,000 x 100 in the 10 km square and the same at 100 x 10.
 inline constexpr int kSpreadSample = 256;
 inline constexpr double kSpreadTurnRadii = 4;
-[[nodiscard]] bool tasks_spread_out(const Problem& problem);
+[[nodiscard]] bool tasks_spread_out(const Problem& problem, const CostModel& model);
 
 // How often (in CostModel::append calls) the local search reads the clock.
 inline constexpr std::int64_t kTimeCheckEvaluations = 256;

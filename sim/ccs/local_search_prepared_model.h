@@ -29,6 +29,9 @@ class PreparedTravelModel final : public CostModel {
                                    const sim::TaskGeometry& task) const override {
     return base_.lower_bound(agent, from, task);
   }
+  [[nodiscard]] double turn_radius(const Agent& agent) const override {
+    return base_.turn_radius(agent);
+  }
 
  private:
   struct Prepared {

@@ -28,6 +28,9 @@ class StartedStepModel final : public CostModel {
     }
     return base_.lower_bound(agent, from, task);
   }
+  [[nodiscard]] double turn_radius(const Agent& agent) const override {
+    return base_.turn_radius(agent);
+  }
 
  private:
   const CostModel& base_;

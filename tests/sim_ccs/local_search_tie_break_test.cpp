@@ -25,6 +25,11 @@ Agent agent(const char* id, double x, double y, double turn_radius = 150) {
   return Agent{id, sim::Pose{sim::Vec2(x, y), 0}, 20, turn_radius};
 }
 
+// Whether the tasks are spread out for vehicles that fly Dubins paths.
+bool spread_for_dubins(const Problem& problem) {
+  return tasks_spread_out(problem, DubinsCostModel{});
+}
+
 // Visit points along the x axis from `from`, `spacing` metres apart.
 std::vector<Task> row(int count, double from, double spacing) {
   std::vector<Task> tasks;
@@ -35,30 +40,43 @@ std::vector<Task> row(int count, double from, double spacing) {
 }
 
 TEST(TasksSpreadOut, WhenTheMedianTaskLiesFourTurnRadiiFromItsNearest) {
-  EXPECT_TRUE(tasks_spread_out(make_problem({agent("a", 0, 0)}, row(5, 0, 600))));
-  EXPECT_FALSE(tasks_spread_out(make_problem({agent("a", 0, 0)}, row(5, 0, 599))));
+  EXPECT_TRUE(spread_for_dubins(make_problem({agent("a", 0, 0)}, row(5, 0, 600))));
+  EXPECT_FALSE(spread_for_dubins(make_problem({agent("a", 0, 0)}, row(5, 0, 599))));
   // The fleet's largest radius counts.
-  EXPECT_FALSE(tasks_spread_out(
+  EXPECT_FALSE(spread_for_dubins(
       make_problem({agent("a", 0, 0, 100), agent("b", 0, 0, 200)}, row(5, 0, 600))));
   // The median, not the nearest pair: one close pair among spread tasks.
   std::vector<Task> tasks = row(5, 0, 1000);
   tasks.push_back(Task{"close", visit(10, 0)});
-  EXPECT_TRUE(tasks_spread_out(make_problem({agent("a", 0, 0)}, tasks)));
+  EXPECT_TRUE(spread_for_dubins(make_problem({agent("a", 0, 0)}, tasks)));
 }
 
 TEST(TasksSpreadOut, NotWithALineOrSweepNorWithoutTwoTasksOrAVehicle) {
   std::vector<Task> tasks = row(5, 0, 1000);
   tasks[2].geometry.kind = ir::PrimitiveKind::VisitLine;
   tasks[2].geometry.points.push_back(sim::Vec2(2000, 500));
-  EXPECT_FALSE(tasks_spread_out(make_problem({agent("a", 0, 0)}, tasks)));
-  EXPECT_FALSE(tasks_spread_out(make_problem({agent("a", 0, 0)}, row(1, 0, 1000))));
-  EXPECT_FALSE(tasks_spread_out(make_problem({}, row(5, 0, 1000))));
+  EXPECT_FALSE(spread_for_dubins(make_problem({agent("a", 0, 0)}, tasks)));
+  EXPECT_FALSE(spread_for_dubins(make_problem({agent("a", 0, 0)}, row(1, 0, 1000))));
+  EXPECT_FALSE(spread_for_dubins(make_problem({}, row(5, 0, 1000))));
   // The 1,000 x 100 in the 10 km square lies about a turn radius apart, 100 x 10
   // there about 3 R; at the paper's density (each vehicle 100 km^2 / 3) about 6 R.
-  EXPECT_FALSE(tasks_spread_out(random_problem(100, 1000, 1)));
-  EXPECT_FALSE(tasks_spread_out(random_problem(10, 100, 1)));
-  EXPECT_TRUE(tasks_spread_out(random_problem(10, 100, 1, 18'257)));
-  EXPECT_TRUE(tasks_spread_out(random_problem(100, 1000, 1, 57'735)));
+  EXPECT_FALSE(spread_for_dubins(random_problem(100, 1000, 1)));
+  EXPECT_FALSE(spread_for_dubins(random_problem(10, 100, 1)));
+  EXPECT_TRUE(spread_for_dubins(random_problem(10, 100, 1, 18'257)));
+  EXPECT_TRUE(spread_for_dubins(random_problem(100, 1000, 1, 57'735)));
+}
+
+TEST(TasksSpreadOut, AlwaysForAPointMassWhichHasNoTurns) {
+  const PointMassCostModel point_mass;
+  EXPECT_TRUE(tasks_spread_out(make_problem({agent("a", 0, 0)}, row(5, 0, 10)), point_mass));
+  EXPECT_TRUE(tasks_spread_out(random_problem(100, 1000, 1), point_mass));
+  // Still only visit points, at least two of them and a vehicle.
+  std::vector<Task> tasks = row(5, 0, 1000);
+  tasks[2].geometry.kind = ir::PrimitiveKind::VisitLine;
+  tasks[2].geometry.points.push_back(sim::Vec2(2000, 500));
+  EXPECT_FALSE(tasks_spread_out(make_problem({agent("a", 0, 0)}, tasks), point_mass));
+  EXPECT_FALSE(tasks_spread_out(make_problem({agent("a", 0, 0)}, row(1, 0, 1000)), point_mass));
+  EXPECT_FALSE(tasks_spread_out(make_problem({}, row(5, 0, 1000)), point_mass));
 }
 
 // Vehicle a flies four points east of it, vehicle c sits idle 1 km north of the last one
@@ -95,10 +113,27 @@ TEST(LocalSearchTieBreak, TheLongestPlansGiveAnIdleVehicleWorkTheTotalCostLeaves
   EXPECT_EQ(task_orders(improve_allocation(p, model, start, {})), task_orders(kept));
 }
 
-TEST(LocalSearchTieBreak, AutoKeepsTheTotalCostWhereTasksLieWithinTwoTurnRadii) {
+// Prices of a point mass from a model whose vehicles turn on their agents' radii (the
+// CostModel default): Auto reads the model's turns, not its prices.
+class PointMassPricesWithTurns final : public CostModel {
+ public:
+  [[nodiscard]] StepCost append(const Agent& agent, const sim::Pose& from,
+                                const sim::TaskGeometry& task) const override {
+    return point_mass_.append(agent, from, task);
+  }
+  [[nodiscard]] double lower_bound(const Agent& agent, const sim::Pose& from,
+                                   const sim::TaskGeometry& task) const override {
+    return point_mass_.lower_bound(agent, from, task);
+  }
+
+ private:
+  PointMassCostModel point_mass_;
+};
+
+TEST(LocalSearchTieBreak, AutoKeepsTheTotalCostWhereTasksLieWithinFourTurnRadii) {
   Problem p = idle_vehicle();
   for (Agent& a : p.agents) a.turn_radius = 300;  // 4 R = 1.2 km, above the 1 km spacing
-  const PointMassCostModel model;
+  const PointMassPricesWithTurns model;
   const Allocation start = cost_orders(p, model, {{0, 1, 2, 3}, {4}, {}});
   LocalSearchOptions automatic;
   automatic.longest_plans_above = 4;
@@ -120,7 +155,7 @@ TEST(LocalSearchTieBreak, EitherTieBreakIsNeverWorseThanItsStartByTheObjective) 
   }
 }
 
-TEST(ImprovedAllocateConstruction, ByDefaultStartsFromTheBetterStartWhereTasksAreSpreadOut) {
+TEST(ImprovedAllocateConstruction, ByDefaultStartsFromTheBetterStartWhereTasksAreSpreadOutForTheModelsTurns) {
   const DubinsCostModel model;
   LocalSearchOptions defaults;
   defaults.max_evaluations = 30'000;
@@ -129,13 +164,21 @@ TEST(ImprovedAllocateConstruction, ByDefaultStartsFromTheBetterStartWhereTasksAr
   LocalSearchOptions better = defaults;
   better.construction = Construction::Better;
   const Problem spread = random_problem(6, 60, 9, 20'000);  // ~1.3 km apart, 4 R = 600 m
-  ASSERT_TRUE(tasks_spread_out(spread));
+  ASSERT_TRUE(spread_for_dubins(spread));
   EXPECT_EQ(task_orders(improved_allocate(spread, model, {}, defaults)),
             task_orders(improved_allocate(spread, model, {}, better)));
   const Problem near = random_problem(6, 60, 9, 1500);  // ~100 m apart
-  ASSERT_FALSE(tasks_spread_out(near));
+  ASSERT_FALSE(spread_for_dubins(near));
   EXPECT_EQ(task_orders(improved_allocate(near, model, {}, defaults)),
             task_orders(improved_allocate(near, model, {}, greedy)));
+  // A point mass has no turns: the near tasks are spread out for it, and it starts from the
+  // better start with the longest plans' tie-break.
+  const PointMassCostModel point_mass;
+  LocalSearchOptions greedy_total_cost = greedy;
+  greedy_total_cost.tie_break = TieBreak::TotalCost;
+  const TaskOrders by_default = task_orders(improved_allocate(near, point_mass, {}, defaults));
+  EXPECT_EQ(by_default, task_orders(improved_allocate(near, point_mass, {}, better)));
+  EXPECT_NE(by_default, task_orders(improved_allocate(near, point_mass, {}, greedy_total_cost)));
 }
 
 }  // namespace

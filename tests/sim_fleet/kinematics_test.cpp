@@ -38,8 +38,8 @@ TEST(Kinematics, StraightAndExactArc) {
 }
 
 // The case the property once failed on (a fast vehicle on a tight circle): the step is
-// an exact arc, so its chord is the arc's, below speed * dt by more than 0.1 %.
-TEST(Kinematics, AFastTightTurnMovesAlongTheArcNotItsChordLength) {
+// an exact arc, and its chord is more than 0.1 % shorter than speed * dt.
+TEST(Kinematics, AFastTightTurnIsAnExactArcWhoseChordIsShorterThanSpeedTimesStep) {
   VehicleParams p;
   p.speed = 55;
   p.turn_radius = 30;

@@ -327,24 +327,17 @@ export class Tools {
 
   // Deleting what the draft adds takes its command out of the draft; deleting a live
   // element adds `delete KIND ID` (Check then shows the cascade and the cancelled tasks).
-  deleteElement(hit) {
-    if (hit.kind === "token") { this.deleteToken(hit); return; }
+  async deleteElement(hit) {
+    if (hit.kind === "token") { await this.deleteToken(hit); return; }
     let kind = hit.kind, id = hit.id;
     if (kind === "edge") {
       const [arcKind, mission, transition] = hit.arc === "iarc" ? ["iarc", hit.from, hit.to] : ["oarc", hit.to, hit.from];
       const inDraft = this.draft.commands().find((c) => c.op === "add" && c.element.type === arcKind && String(c.element.mission) === mission && String(c.element.transition) === transition);
       if (inDraft) { this.draft.replace(inDraft, null); this.status("added", `Took ${arcKind} ${inDraft.element.id} out of the draft.`); return; }
       const live = () => [...this.controller[arcKind + "s"].values()].find((a) => a.mission === mission && a.transition === transition);
-      this.knownAfterReload(live).then((known) => {
-        if (!known) { this.status("hint", "That arc is not in the controller."); return; }
-        this.deleteLive(arcKind, live().id);
-      });
-      return;
+      if (!await this.knownAfterReload(() => live() != null)) { this.status("hint", "That arc is not in the controller."); return; }
+      kind = arcKind; id = live().id;
     }
-    this.deleteLive(kind, id);
-  }
-
-  deleteLive(kind, id) {
     const added = this.draft.commands().find((c) => c.op === "add" && c.element.type === kind && String(c.element.id) === id);
     if (added) { this.draft.replace(added, null); this.status("added", `Took ${kind} ${id} out of the draft.`); return; }
     this.commit({ op: "delete", kind, id }, `Added delete ${kind} ${id}: Check shows what it cancels.`);

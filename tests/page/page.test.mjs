@@ -447,7 +447,7 @@ test("the token tool on a token deletes it, also when the drawing shows the toke
   await finish(run);
 });
 
-test("dragging a point of a running mission puts one update in the draft, and Apply keeps its tasks and their vehicles; deleting a mission that feeds an arc shows the cascade and the cancelled tasks at Check", { timeout: kTestTimeout }, async () => {
+test("dragging a point of a running mission puts one update in the draft, and Apply keeps its tasks and their vehicles; deleting a mission that feeds an arc shows the cascade and the cancelled tasks at Check, and deleting the arc's edge deletes the arc", { timeout: kTestTimeout }, async () => {
   const run = await open(fig5, "ann");
   const { page } = run;
   // Mission 1, Figure 5's border (a visit line): tasks 1 and 2, flown from the start.
@@ -494,6 +494,10 @@ test("dragging a point of a running mission puts one update in the draft, and Ap
   assert.equal(checked.state, "warned", checked.text);
   assert.match(checked.text, /IARC A1 \(cascade\)/);
   assert.match(checked.text, /cancelled tasks: 1, 2/);
+  // The delete tool on a live arc's edge in the controller: `delete iarc A1`.
+  await page.click("#draft-new");
+  await clickNet(page, "g.edge[data-edge='iarc'][data-from='1'][data-to='T1']");
+  assert.equal(await page.inputValue("#patch-editor"), "rpl {\n  delete iarc A1;\n}\n");
   await finish(run);
 });
 });

@@ -10,6 +10,25 @@
 
 namespace csl::ccs::testing {
 
+// `Model`'s prices under another type, with CostModel's default turn radius (the agent's):
+// what a search does only for the real type (preparing a DubinsCostModel's lines and
+// sweeps, a point mass counting as having no turns) it does not do through this one.
+template <class Model>
+class PricesOf final : public CostModel {
+ public:
+  [[nodiscard]] StepCost append(const Agent& agent, const sim::Pose& from,
+                                const sim::TaskGeometry& task) const override {
+    return model_.append(agent, from, task);
+  }
+  [[nodiscard]] double lower_bound(const Agent& agent, const sim::Pose& from,
+                                   const sim::TaskGeometry& task) const override {
+    return model_.lower_bound(agent, from, task);
+  }
+
+ private:
+  Model model_;
+};
+
 inline std::string numbered(char prefix, int i) {
   std::string s(1, prefix);
   if (i < 100) s += '0';

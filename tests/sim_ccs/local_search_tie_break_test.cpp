@@ -113,22 +113,9 @@ TEST(LocalSearchTieBreak, TheLongestPlansGiveAnIdleVehicleWorkTheTotalCostLeaves
   EXPECT_EQ(task_orders(improve_allocation(p, model, start, {})), task_orders(kept));
 }
 
-// Prices of a point mass from a model whose vehicles turn on their agents' radii (the
+// A point mass's prices from a model whose vehicles turn on their agents' radii (the
 // CostModel default): Auto reads the model's turns, not its prices.
-class PointMassPricesWithTurns final : public CostModel {
- public:
-  [[nodiscard]] StepCost append(const Agent& agent, const sim::Pose& from,
-                                const sim::TaskGeometry& task) const override {
-    return point_mass_.append(agent, from, task);
-  }
-  [[nodiscard]] double lower_bound(const Agent& agent, const sim::Pose& from,
-                                   const sim::TaskGeometry& task) const override {
-    return point_mass_.lower_bound(agent, from, task);
-  }
-
- private:
-  PointMassCostModel point_mass_;
-};
+using PointMassPricesWithTurns = testing::PricesOf<PointMassCostModel>;
 
 TEST(LocalSearchTieBreak, AutoKeepsTheTotalCostWhereTasksLieWithinFourTurnRadii) {
   Problem p = idle_vehicle();

@@ -75,20 +75,7 @@ std::vector<int> flown_lines(const Problem& p) {
 
 // The Dubins model under another type: improved_allocate prepares lines and sweeps only
 // for a DubinsCostModel, so through this one every price is sim::task_cost's own.
-class Unprepared final : public CostModel {
- public:
-  [[nodiscard]] StepCost append(const Agent& agent, const sim::Pose& from,
-                                const sim::TaskGeometry& task) const override {
-    return dubins_.append(agent, from, task);
-  }
-  [[nodiscard]] double lower_bound(const Agent& agent, const sim::Pose& from,
-                                   const sim::TaskGeometry& task) const override {
-    return dubins_.lower_bound(agent, from, task);
-  }
-
- private:
-  DubinsCostModel dubins_;
-};
+using Unprepared = testing::PricesOf<DubinsCostModel>;
 
 TEST(PinnedSearch, AProposalPricesLinesAndSweepsPreparedAndIsTheSameToTheLastBit) {
   // Every vehicle flies a line or a sweep (a started step: where and when it ends); the

@@ -1,5 +1,6 @@
 #pragma once
-// Random problems for the CCS tests: visit points in a square, agents with random poses.
+// For the CCS tests: random problems (visit points in a square, agents with random poses)
+// and a model's prices under another type (PricesOf).
 #include <limits>
 #include <random>
 #include <string>

@@ -98,6 +98,7 @@ bool tasks_spread_out(const Problem& problem, const CostModel& model) {
   }
   double radius = 0;
   for (const Agent& a : problem.agents) radius = std::max(radius, model.turn_radius(a));
+  if (radius <= 0) return true;  // no turns: any spacing is spread out, nothing to sample
   const int sample = std::min(n, kSpreadSample);
   std::vector<double> nearest;
   nearest.reserve(static_cast<std::size_t>(sample));

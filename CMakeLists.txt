@@ -28,6 +28,12 @@ option(CSL_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 # its own configuration has sloppiness=pch_defines,time_macros, which a project cannot set.
 set(CSL_PCH AUTO CACHE STRING "Precompiled headers for the tests: AUTO (on without a compiler launcher), ON or OFF")
 set_property(CACHE CSL_PCH PROPERTY STRINGS AUTO ON OFF)
+# The command-line libraries (driver/) as one translation unit each: every one of their
+# files builds CLI11 options, and CLI11 is header-only, so each file compiled its own copy
+# of CLI11's code (most of its ~15 s). One unit per library compiles it once: a third of
+# the CPU time (docs/PERFORMANCE.md). OFF compiles file by file (quicker rebuilds after
+# editing one file of a library).
+option(CSL_UNITY_DRIVER "Compile each command-line library (driver/) as one translation unit" ON)
 
 include(cmake/CslWarnings.cmake)
 include(cmake/CslDependencies.cmake)

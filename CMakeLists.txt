@@ -28,12 +28,15 @@ option(CSL_BUILD_FUZZ "Build the libFuzzer targets (needs clang)" OFF)
 # its own configuration has sloppiness=pch_defines,time_macros, which a project cannot set.
 set(CSL_PCH AUTO CACHE STRING "Precompiled headers for the tests: AUTO (on without a compiler launcher), ON or OFF")
 set_property(CACHE CSL_PCH PROPERTY STRINGS AUTO ON OFF)
-# The command-line libraries (driver/) as one translation unit each: every one of their
-# files builds CLI11 options, and CLI11 is header-only, so each file compiled its own copy
-# of CLI11's code (most of its ~15 s). One unit per library compiles it once: a third of
-# the CPU time (docs/PERFORMANCE.md). OFF compiles file by file (quicker rebuilds after
-# editing one file of a library).
-option(CSL_UNITY_DRIVER "Compile each command-line library (driver/) as one translation unit" ON)
+# Unity builds of the libraries (CMake's UNITY_BUILD): each library's files compiled in
+# batches of 8 as one translation unit, the command-line libraries (driver/) whole, so the
+# headers they share (Eigen, nlohmann/json, libxml2, CLI11's header-only code) are parsed
+# and compiled once per batch instead of once per file: about a third of the CPU time
+# (docs/PERFORMANCE.md). OFF by default, so that a developer's build compiles every file
+# on its own (which checks that each includes what it uses, and rebuilds only the file
+# edited); scripts/test.sh turns it on in the build folders it creates (CI's). Files of
+# one library therefore share no name in their anonymous namespaces.
+option(CSL_UNITY "Compile the libraries as unity builds (batches of 8 files)" OFF)
 
 include(cmake/CslWarnings.cmake)
 include(cmake/CslDependencies.cmake)

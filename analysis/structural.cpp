@@ -3,19 +3,21 @@
 namespace csl::analysis {
 namespace {
 
-constexpr unsigned bit(ir::TaskStatus s) { return 1U << static_cast<unsigned>(status_index(s)); }
-constexpr unsigned kOpen = bit(ir::TaskStatus::Todo) | bit(ir::TaskStatus::Assigned);
+constexpr unsigned status_bit(ir::TaskStatus s) {
+  return 1U << static_cast<unsigned>(status_index(s));
+}
+constexpr unsigned kOpen = status_bit(ir::TaskStatus::Todo) | status_bit(ir::TaskStatus::Assigned);
 
 unsigned close(unsigned mask, bool track, bool allow_cancel) {
   if ((mask & kOpen) == 0) return mask;
   mask |= kOpen;
-  if (!track) mask |= bit(ir::TaskStatus::Done);
-  if (allow_cancel) mask |= bit(ir::TaskStatus::Cancelled);
+  if (!track) mask |= status_bit(ir::TaskStatus::Done);
+  if (allow_cancel) mask |= status_bit(ir::TaskStatus::Cancelled);
   return mask;
 }
 
 bool may_hold(const ModelArc& arc, unsigned mask) {
-  return arc.timer || (mask & bit(arc.status)) != 0;
+  return arc.timer || (mask & status_bit(arc.status)) != 0;
 }
 
 }  // namespace
@@ -50,7 +52,7 @@ StructuralResult structural(const Component& comp, bool allow_cancel) {
     r.may_fire[t] = 1;
     for (int m : tr.output_missions) {
       const auto mi = static_cast<std::size_t>(m);
-      unsigned next = close(r.statuses[mi] | bit(ir::TaskStatus::Todo), comp.missions[mi].track, allow_cancel);
+      unsigned next = close(r.statuses[mi] | status_bit(ir::TaskStatus::Todo), comp.missions[mi].track, allow_cancel);
       if (next == r.statuses[mi]) continue;
       r.statuses[mi] = next;
       for (int a : comp.missions[mi].input_arcs) {

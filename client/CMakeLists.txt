@@ -6,3 +6,6 @@ csl_library(csl_client
   SOURCES connection.cpp token.cpp server_diagnostics.cpp event_stream.cpp state_text.cpp
   PUBLIC_DEPS csl_support
   PRIVATE_DEPS csl_sim_runner csl_ir PkgConfig::HTTPLIB nlohmann_json::nlohmann_json fmt::fmt)
+# cpp-httplib includes <resolv.h>, whose `_res` macro breaks Eigen's headers (parameters
+# named _res) in any file compiled after it: under CSL_UNITY this file stays on its own.
+set_source_files_properties(connection.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

@@ -11,7 +11,7 @@ namespace {
 
 using nlohmann::json;
 
-std::string text(const json& j, const char* key) {
+std::string string_or_empty(const json& j, const char* key) {
   const auto it = j.find(key);
   return it != j.end() && it->is_string() ? it->get<std::string>() : std::string();
 }
@@ -27,10 +27,11 @@ std::string line(double time, const std::string& what, const std::string& who) {
 }
 
 std::string patch_line(double time, const json& p) {
-  const std::string author = text(p, "author");
-  return line(time,
-              fmt::format("patch {} {}", p.value("number", std::int64_t{0}), text(p, "status")),
-              author.empty() ? "(the RPL folder)" : author);
+  const std::string author = string_or_empty(p, "author");
+  return line(
+      time,
+      fmt::format("patch {} {}", p.value("number", std::int64_t{0}), string_or_empty(p, "status")),
+      author.empty() ? "(the RPL folder)" : author);
 }
 
 std::string firing_line(double time, const std::string& transition) {
@@ -38,14 +39,14 @@ std::string firing_line(double time, const std::string& transition) {
 }
 
 std::string task_line(double time, const json& t) {
-  const std::string from = text(t, "from");
+  const std::string from = string_or_empty(t, "from");
   const std::string what =
-      from.empty() ? fmt::format("task {} ({}) created {}", text(t, "task"), text(t, "mission"),
-                                 text(t, "to"))
-                   : fmt::format("task {} ({}) {} -> {}", text(t, "task"), text(t, "mission"), from,
-                                 text(t, "to"));
-  const std::string agent = text(t, "agent");
-  const std::string cause = text(t, "cause");
+      from.empty() ? fmt::format("task {} ({}) created {}", string_or_empty(t, "task"),
+                                 string_or_empty(t, "mission"), string_or_empty(t, "to"))
+                   : fmt::format("task {} ({}) {} -> {}", string_or_empty(t, "task"),
+                                 string_or_empty(t, "mission"), from, string_or_empty(t, "to"));
+  const std::string agent = string_or_empty(t, "agent");
+  const std::string cause = string_or_empty(t, "cause");
   return line(time, what, agent.empty() ? cause : fmt::format("{} ({})", agent, cause));
 }
 
@@ -132,7 +133,9 @@ std::optional<std::string> history_text(std::string_view body, std::string& erro
     }
   };
   each("patches", 0, [](const json& r) { return patch_line(number(r, "time"), r); });
-  each("firings", 1, [](const json& r) { return firing_line(number(r, "time"), text(r, "transition")); });
+  each("firings", 1, [](const json& r) {
+    return firing_line(number(r, "time"), string_or_empty(r, "transition"));
+  });
   each("task_events", 2, [](const json& r) { return task_line(number(r, "time"), r); });
   std::stable_sort(rows.begin(), rows.end());
   std::string out;

@@ -1,6 +1,6 @@
-# CSL_UNITY_DRIVER (top-level CMakeLists.txt): this folder's libraries, each as one
-# translation unit (batch size 0: all of a library's files in one).
-set(CMAKE_UNITY_BUILD ${CSL_UNITY_DRIVER})
+# Under CSL_UNITY (top-level CMakeLists.txt) each of this folder's libraries is one
+# translation unit (batch size 0: all its files): every file defines CLI11 options, and
+# CLI11 is header-only, so each compiled its own copy of CLI11's code.
 set(CMAKE_UNITY_BUILD_BATCH_SIZE 0)
 # The command-line code of every program, as libraries so tests run it in-process;
 # tools/ holds only the mains. csl_driver is what the programs share (exit codes, parse

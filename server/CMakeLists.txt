@@ -46,3 +46,6 @@ csl_library(csl_server
   PUBLIC_DEPS csl_runtime_engine csl_runtime_core csl_ir csl_support
   PRIVATE_DEPS csl_analysis csl_frontend csl_frontend_xml csl_frontend_text csl_sim_fleet PkgConfig::HTTPLIB
                OpenSSL::Crypto nlohmann_json::nlohmann_json fmt::fmt)
+# cpp-httplib includes <resolv.h>, whose `_res` macro breaks Eigen's headers (parameters
+# named _res) in any file compiled after it: under CSL_UNITY this file stays on its own.
+set_source_files_properties(server.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)

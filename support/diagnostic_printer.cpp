@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <optional>
 #include <ostream>
+#include <sstream>
 #include <string_view>
 
 namespace csl {
@@ -121,6 +122,13 @@ void print_diagnostics(std::ostream& out, const SourceManager& sources, const Di
   for (const Diagnostic& d : ds.sorted()) print_diagnostic(out, sources, d, options);
   std::string summary = summary_line(ds);
   if (!summary.empty()) out << summary << '\n';
+}
+
+std::string diagnostics_text(const SourceManager& sources, const Diagnostics& ds,
+                             const PrintOptions& options) {
+  std::ostringstream out;
+  print_diagnostics(out, sources, ds, options);
+  return out.str();
 }
 
 }  // namespace csl

@@ -22,5 +22,8 @@ void print_diagnostic(std::ostream& out, const SourceManager& sources, const Dia
 void print_diagnostics(std::ostream& out, const SourceManager& sources, const Diagnostics& ds,
                        const PrintOptions& options = {});
 std::string summary_line(const Diagnostics& ds);
+// What print_diagnostics prints, as a string.
+std::string diagnostics_text(const SourceManager& sources, const Diagnostics& ds,
+                             const PrintOptions& options = {});
 
 }  // namespace csl

@@ -18,4 +18,8 @@ std::string escape_xml_text(std::string_view text) {
   return out;
 }
 
+bool is_xml_blank(std::string_view text) {
+  return text.find_first_not_of(" \t\r\n") == std::string_view::npos;
+}
+
 }  // namespace csl

@@ -9,5 +9,7 @@ namespace csl {
 
 // & < > " ' as &amp; &lt; &gt; &quot; &#39; (numeric, so Graphviz accepts it too).
 std::string escape_xml_text(std::string_view text);
+// Whether `text` is only XML white space (spaces, tabs, line ends), or empty.
+bool is_xml_blank(std::string_view text);
 
 }  // namespace csl

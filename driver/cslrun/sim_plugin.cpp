@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <limits>
 #include <ostream>
-#include <sstream>
 #include <utility>
 
 #include "driver/command_line.h"
@@ -223,9 +222,8 @@ std::optional<std::vector<VehicleSpec>> SimPlugin::vehicles(const CcsContext& co
   const auto* controller =
       document ? std::get_if<ast::MclDocument>(&document->body) : nullptr;
   if (controller == nullptr) {
-    std::ostringstream out;
-    print_diagnostics(out, sources, diags);
-    error = out.str() + fmt::format("cslrun: {}: not a controller (MCL) to fly", *context.initial_path);
+    error = diagnostics_text(sources, diags) +
+            fmt::format("cslrun: {}: not a controller (MCL) to fly", *context.initial_path);
     return std::nullopt;
   }
   const std::optional<sim::GeoPosition> centre = sim_runner::centre_of_points(*controller);

@@ -2,7 +2,6 @@
 
 #include <CLI/CLI.hpp>
 
-#include <sstream>
 
 #include "frontend/load.h"
 #include "runtime/engine/test_ccs.h"
@@ -29,9 +28,7 @@ class TestCcsPlugin final : public CcsPlugin {
     std::optional<runtime::TestCcsScript> script;
     if (id) script = runtime::parse_test_ccs_script(sources, *id, diags);
     if (!script) {
-      std::ostringstream out;
-      print_diagnostics(out, sources, diags);
-      error = out.str() + "cslrun: --test-ccs: the script is not valid";
+      error = diagnostics_text(sources, diags) + "cslrun: --test-ccs: the script is not valid";
       return nullptr;
     }
     return std::make_unique<runtime::TestCcs>(std::move(*script), context.period);

@@ -8,6 +8,7 @@
 
 #include "frontend/xml/dtd_precheck.h"
 #include "frontend/xml/limits.h"
+#include "support/xml_text.h"
 
 namespace csl::frontend::xml_detail {
 namespace {
@@ -155,10 +156,6 @@ void on_start_element(void* ctx, const xmlChar* localname, const xmlChar* prefix
                         nb_defaulted, attributes);
 }
 
-bool blank(std::string_view text) {
-  return text.find_first_not_of(" \t\r\n") == std::string_view::npos;
-}
-
 DocPtr parse(const SourceFile& source, ErrorSink& sink) {
   ParserCtxtPtr ctxt(xmlNewParserCtxt());
   if (!ctxt) return nullptr;
@@ -200,7 +197,7 @@ std::optional<ParsedXml> parse_xml(const SourceManager& sources, SourceId file,
                                          text.size(), limits.max_bytes));
     return std::nullopt;
   }
-  if (blank(text)) {
+  if (is_xml_blank(text)) {
     diagnostics.error(start, fmt::format("empty document: expected a {} root element",
                                          what_roots));
     return std::nullopt;

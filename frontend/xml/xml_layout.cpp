@@ -15,7 +15,6 @@ std::string_view chars(const xmlChar* text) {
   return text != nullptr ? std::string_view(reinterpret_cast<const char*>(text)) : std::string_view();
 }
 
-bool blank(std::string_view text) { return text.find_first_not_of(" \t\r\n") == std::string_view::npos; }
 
 std::string qualified(const xmlNode* node) {
   std::string name;
@@ -38,7 +37,7 @@ class Layout {
 
   // The children that are written: blank text between elements is layout, not content.
   static bool written(const xmlNode* child) {
-    return !(child->type == XML_TEXT_NODE && blank(chars(child->content)));
+    return !(child->type == XML_TEXT_NODE && is_xml_blank(chars(child->content)));
   }
 
   void node(xmlNode* n, int depth) {

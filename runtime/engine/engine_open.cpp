@@ -5,7 +5,6 @@
 
 #include <cmath>
 #include <filesystem>
-#include <sstream>
 
 #include "runtime/engine/content_hash.h"
 #include "runtime/engine/core_records.h"
@@ -35,12 +34,6 @@ std::string absolute_dir(const std::string& dir) {
   std::error_code ec;
   fs::path p = fs::weakly_canonical(fs::absolute(dir, ec), ec);
   return ec ? dir : p.string();
-}
-
-std::string render(const SourceManager& sources, const Diagnostics& diags) {
-  std::ostringstream out;
-  print_diagnostics(out, sources, diags);
-  return out.str();
 }
 
 // The port's setup as the journal keeps it: a JSON object, option -> value.
@@ -127,7 +120,7 @@ bool Engine::start(std::string& error) {
     std::optional<SourceId> read =
         frontend::read_source(scratch, *config_.initial_path, diags, config_.input);
     if (!read) {
-      error = render(scratch, diags) + "cslrun: the initial controller cannot be read";
+      error = diagnostics_text(scratch, diags) + "cslrun: the initial controller cannot be read";
       return false;
     }
     given.initial_name = *config_.initial_path;
@@ -185,7 +178,7 @@ bool Engine::start(std::string& error) {
   Diagnostics diags;
   auto initial = load_initial(sources_, setup, diags, config_.input);
   if (!initial) {
-    error = render(sources_, diags) + "cslrun: the initial controller is not valid";
+    error = diagnostics_text(sources_, diags) + "cslrun: the initial controller is not valid";
     return false;
   }
   state_ = std::move(*initial);

@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <optional>
-#include <sstream>
 
 #include "runtime/core/patch.h"
 #include "runtime/engine/content_hash.h"
@@ -14,12 +13,6 @@
 
 namespace csl::runtime {
 namespace {
-
-std::string render(const SourceManager& sources, const Diagnostics& diags) {
-  std::ostringstream out;
-  print_diagnostics(out, sources, diags);
-  return out.str();
-}
 
 // The 1-based index of the command the first error lies in: the last command that
 // starts at or before the error. Errors before the first command (the core's summary at
@@ -71,7 +64,7 @@ PatchIntake take_patch(CslState& state, SourceManager& sources, const RplPoll& p
   Diagnostics diags;
   auto program = parse_rpl(sources, poll.path, poll.text, diags, state.net().max_depth());
   if (!program) {
-    r.diagnostics = render(sources, diags);
+    r.diagnostics = diagnostics_text(sources, diags);
     out.rejection_text = rejection_header(r) + r.diagnostics;
     return out;
   }
@@ -83,14 +76,14 @@ PatchIntake take_patch(CslState& state, SourceManager& sources, const RplPoll& p
     PatchReview review = reviewer->review(state, *after, *program, result, now);
     diags.append(review.diagnostics);
     if (!review.accept) {
-      r.diagnostics = render(sources, diags);
+      r.diagnostics = diagnostics_text(sources, diags);
       out.rejection_text = rejection_header(r) + r.diagnostics;
       return out;
     }
     state = std::move(*after);
   }
   diags.append(result.diagnostics);
-  r.diagnostics = render(sources, diags);
+  r.diagnostics = diagnostics_text(sources, diags);
   if (!result.applied) {
     r.failed_command = failed_command(*program, diags);
     out.rejection_text = rejection_header(r) + r.diagnostics;

@@ -2,7 +2,6 @@
 
 #include <fmt/format.h>
 
-#include <sstream>
 
 #include "runtime/core/ccs.h"
 #include "runtime/core/firing.h"
@@ -100,10 +99,8 @@ bool replay_journal(Journal& journal, CslState& state, SourceManager& sources,
         Diagnostics diags;
         auto program = parse_rpl(sources, std::move(name), s.text, diags, state.net().max_depth());
         if (!program) {
-          std::ostringstream text;
-          print_diagnostics(text, sources, diags);
           error = fmt::format("recovery: {} (applied in cycle {}) no longer parses:\n{}", s.file,
-                              s.cycle, text.str());
+                              s.cycle, diagnostics_text(sources, diags));
           return false;
         }
         PatchResult result = apply_patch(state, *program, s.time);

@@ -6,7 +6,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <sstream>
 #include <system_error>
 
 #include "frontend/xml/signal_xml.h"
@@ -36,9 +35,7 @@ std::optional<SignalUpdate> parse_xml_signal(const std::string& path, const std:
   const SourceId id = sources.add(path, text);
   auto doc = frontend::read_signal_xml(sources, id, diags);
   if (!doc) {
-    std::ostringstream out;
-    print_diagnostics(out, sources, diags);
-    error = out.str();
+    error = diagnostics_text(sources, diags);
     return std::nullopt;
   }
   SignalUpdate update{name, doc->value, std::nullopt, "folder", {}};

@@ -2,19 +2,10 @@
 
 #include <cmath>
 
+#include "sim/geometry/route.h"
 #include "sim/geometry/sweep_lanes.h"
 
 namespace csl::ccs {
-namespace {
-
-double polyline_length(const std::vector<sim::Vec2>& points) {
-  double length = 0;
-  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
-  return length;
-}
-
-}  // namespace
-
 StepCost PointMassCostModel::append(const Agent& /*agent*/, const sim::Pose& from,
                                     const sim::TaskGeometry& task) const {
   if (task.points.empty()) return StepCost{0, from};
@@ -28,7 +19,7 @@ StepCost PointMassCostModel::append(const Agent& /*agent*/, const sim::Pose& fro
     case ir::PrimitiveKind::PatrolArea:
       break;
     case ir::PrimitiveKind::VisitLine:
-      execution = polyline_length(task.points);
+      execution = sim::polyline_length(task.points);
       end.position = task.points.back();
       break;
     case ir::PrimitiveKind::SweepArea: {

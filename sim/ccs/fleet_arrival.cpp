@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "sim/geometry/pose.h"
+
 // Why (r: a turn radius, d: the distance from p to q, phi and delta: the departure and
 // arrival headings' offsets off the chord c, the direction of q - p; u(a) = (cos a, sin a),
 // n(a) = (sin a, -cos a) the right normal):
@@ -72,7 +74,7 @@ namespace csl::ccs {
 namespace {
 
 constexpr double kPi = std::numbers::pi;
-constexpr double kTwoPi = 2 * std::numbers::pi;
+using sim::kTwoPi;
 
 // Whether [low, high] holds peak + 2 pi n for some n.
 bool holds(double low, double high, double peak) {

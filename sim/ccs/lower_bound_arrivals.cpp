@@ -7,6 +7,7 @@
 #include "sim/ccs/lower_bound_turning.h"
 #include "sim/ccs/turn_excess.h"
 #include "sim/geometry/dubins.h"
+#include "sim/geometry/pose.h"
 
 // Why the turning forest with the fleet's arrivals is a bound of plans DubinsCostModel
 // flies (LowerBoundOptions::fleet_arrivals; lower_bound_turning.cpp for the rest):
@@ -44,8 +45,7 @@
 namespace csl::ccs::lower_bound_internal {
 namespace {
 
-constexpr double kTwoPi = 2 * std::numbers::pi;
-constexpr double kWiden = 1e-9;  // radians: a bin's range widened for the headings' rounding
+using sim::kTwoPi;
 
 // The direction of q - p in [0, 2 pi).
 double direction(const sim::Vec2& p, const sim::Vec2& q) {

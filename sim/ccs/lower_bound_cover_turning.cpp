@@ -7,6 +7,7 @@
 #include "sim/ccs/lower_bound_route_cover.h"
 #include "sim/ccs/lower_bound_turning.h"
 #include "sim/ccs/turn_excess.h"
+#include "sim/geometry/pose.h"
 
 // The route cover's table with the turns priced (lower_bound_route_cover.cpp for why it
 // is a relaxation). A route passes a point l between k and l' with one heading; the halves
@@ -31,7 +32,7 @@
 namespace csl::ccs::lower_bound_internal {
 
 namespace {
-constexpr double kTwoPi = 2 * std::numbers::pi, kWiden = 1e-9;
+using sim::kTwoPi;
 }  // namespace
 
 void reachable_bins(const sim::Vec2& from, const sim::Vec2& at, double largest, int bins,

@@ -11,6 +11,9 @@
 
 namespace csl::ccs::lower_bound_internal {
 
+// Radians: a heading bin's range widened for the headings' rounding.
+inline constexpr double kWiden = 1e-9;
+
 // The points' heading bins and nearest ends, fixed over the steps. Ids of a point's
 // neighbours: nodes, n + a for agent a's start; slots: [j * near + e] for point j's e-th
 // nearest.

@@ -11,18 +11,10 @@
 namespace csl::ccs {
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
-
-double polyline_length(const std::vector<sim::Vec2>& points) {
-  double length = 0;
-  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
-  return length;
-}
-
 // The distance from p to the filled polygon (0 inside, by the even-odd rule).
 double distance_to_polygon(const sim::Vec2& p, const std::vector<sim::Vec2>& polygon) {
   bool inside = false;
-  double least = kInfinity;
+  double least = std::numeric_limits<double>::infinity();
   for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
     const sim::Vec2& a = polygon[j];
     const sim::Vec2& b = polygon[i];
@@ -47,14 +39,15 @@ double travel_cost_lower_bound(const sim::Pose& from, const sim::TaskGeometry& t
   if (task.kind == ir::PrimitiveKind::VisitLine ||
       (task.kind == ir::PrimitiveKind::SweepArea && !lanes)) {
     // Flown as the line of its points (sim::task_route).
-    return ((task.points.front() - from.position).norm() + polyline_length(task.points)) * (1 - 1e-9);
+    return ((task.points.front() - from.position).norm() + sim::polyline_length(task.points)) * (1 - 1e-9);
   }
   if (!lanes) return 0;
   // The strips as sim::sweep_passes cuts them: across the longest edge, ceil(extent / width)
   // of them (at most the lane limit), each crossed by the polygon, which is connected.
   const sim::Vec2 along = sim::lane_direction(task.points);
   const sim::Vec2 across(-along.y(), along.x());
-  double low = kInfinity, high = -kInfinity;
+  double low = std::numeric_limits<double>::infinity();
+  double high = -low;
   for (const sim::Vec2& v : task.points) {
     low = std::min(low, across.dot(v));
     high = std::max(high, across.dot(v));

@@ -5,6 +5,8 @@
 #include <limits>
 #include <numbers>
 
+#include "sim/geometry/pose.h"
+
 // Why these are lower bounds (r: the turn radius; a path: continuous heading, curvature at
 // most 1 / r, so its heading turns at most s / r radians in s metres):
 //   line_reach_excess: put the line at y = h, the path's heading psi(s) measured from the
@@ -35,8 +37,7 @@
 namespace csl::ccs {
 namespace {
 
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
-constexpr double kTwoPi = 2 * std::numbers::pi;
+using sim::kTwoPi;
 
 int even_bins(int headings) { return std::max(2, headings + (headings % 2)); }
 
@@ -80,7 +81,7 @@ double turn_excess_lower_bound(const sim::Vec2& a, const sim::Vec2& j, const sim
   std::vector<double> from_a(bins), to_b(bins);
   turn_excess_row(j, a, radius, bins, from_a.data());
   turn_excess_row(j, b, radius, bins, to_b.data());
-  double least = kInfinity;
+  double least = std::numeric_limits<double>::infinity();
   for (int k = 0; k < bins; ++k) least = std::min(least, from_a[(k + bins / 2) % bins] + to_b[k]);
   return least;
 }

@@ -31,11 +31,9 @@ using dubins_detail::kExistenceTolerance;
 using dubins_detail::mod_two_pi;
 using dubins_detail::wrap_two_pi;
 
-constexpr double kTwoPi = 2 * std::numbers::pi;
 constexpr double kTolerance = 1e-12;
-constexpr double kNone = std::numeric_limits<double>::infinity();
-
-double cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
+using dubins_detail::cross;
+using dubins_detail::kNone;
 
 // Whether direction (wx, wy) lies on the counter-clockwise arc of size m (< 2 pi) that
 // starts at unit direction a and ends at unit direction b. Boundary cases count as

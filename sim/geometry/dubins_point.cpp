@@ -21,15 +21,13 @@ namespace {
 
 using angle_pairs::Pair;
 
-constexpr double kNone = std::numeric_limits<double>::infinity();
-
-double cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
+using dubins_detail::cross;
+using dubins_detail::kNone;
 
 // An atan2 result (in [-pi, pi]) as a turn in [0, 2 pi), "2 pi minus rounding" as 0.
 // Unlike dubins_length's wrap_two_pi this keeps the ternaries: with this kernel's few
 // angles their branches are cheaper than the arithmetic (80 against 87 ns a path).
 double as_turn(double radians) {
-  constexpr double kTwoPi = 2 * std::numbers::pi;
   const double a = radians < 0 ? radians + kTwoPi : radians;
   return a >= kTwoPi - dubins_detail::kFullTurnTolerance ? 0.0 : a;
 }

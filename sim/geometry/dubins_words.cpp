@@ -6,7 +6,6 @@
 
 namespace csl::sim::dubins_detail {
 namespace {
-constexpr double kTwoPi = 2 * std::numbers::pi;
 
 // The direction of an LSL/RSR straight, the vector (x, y) between the circles' centres.
 // When the centres coincide (up to rounding) the straight has length 0 and no direction

@@ -4,6 +4,7 @@
 // "Classification of the Dubins set". Internal to dubins.cpp and dubins_point.cpp.
 #include <array>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 
@@ -44,7 +45,6 @@ inline constexpr double kFullTurnTolerance = 1e-9;
 
 // An angle into [0, 2*pi), with values within kFullTurnTolerance of 2*pi mapped to 0.
 inline double mod_two_pi(double radians) {
-  constexpr double kTwoPi = 2 * std::numbers::pi;
   double a = radians - kTwoPi * std::floor(radians * (1 / kTwoPi));
   if (a >= kTwoPi - kFullTurnTolerance || a < 0) a = 0;
   return a;
@@ -52,13 +52,17 @@ inline double mod_two_pi(double radians) {
 
 // "b ? 1.0 : 0.0" as a conversion: GCC compiles the ternary into a branch, which the
 // Dubins kernels' random configurations mispredict.
+// No path (a length that loses every comparison).
+inline constexpr double kNone = std::numeric_limits<double>::infinity();
+
+inline double cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
+
 inline double as_double(bool b) { return static_cast<double>(static_cast<int>(b)); }
 
 // mod_two_pi for an angle known to lie in (-2 pi, 4 pi): one wrap, as arithmetic, no
 // floor (which x86-64 without SSE4.1 has no instruction for) and no branch. The form
 // dubins_length uses.
 inline double wrap_two_pi(double radians) {
-  constexpr double kTwoPi = 2 * std::numbers::pi;
   const double a = radians + kTwoPi * (as_double(radians < 0) - as_double(radians >= kTwoPi));
   return as_double((a >= 0) & (a < kTwoPi - kFullTurnTolerance)) * a;
 }

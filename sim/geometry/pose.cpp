@@ -6,7 +6,6 @@
 namespace csl::sim {
 
 double normalize_angle(double radians) {
-  constexpr double kTwoPi = 2 * std::numbers::pi;
   double a = std::fmod(radians, kTwoPi);
   if (a < 0) a += kTwoPi;
   // fmod of a tiny negative number plus 2*pi rounds to exactly 2*pi.

@@ -5,9 +5,13 @@
 // heading_from_yaw_degrees / yaw_degrees_from_heading at that boundary only.
 #include <Eigen/Core>
 
+#include <numbers>
+
 namespace csl::sim {
 
 using Vec2 = Eigen::Vector2d;
+
+inline constexpr double kTwoPi = 2 * std::numbers::pi;  // a full turn, radians
 
 struct Pose {
   Vec2 position = Vec2::Zero();

@@ -83,6 +83,12 @@ double sweep_width(const TaskGeometry& task) {
   return task.width.value_or(kDefaultSweepWidth);
 }
 
+double polyline_length(const std::vector<Vec2>& points) {
+  double length = 0;
+  for (std::size_t i = 1; i < points.size(); ++i) length += (points[i] - points[i - 1]).norm();
+  return length;
+}
+
 double route_length(const Route& route, double turn_radius) {
   double total = 0;
   for (std::size_t i = 1; i < route.waypoints.size(); ++i) {
@@ -134,7 +140,6 @@ LoiterEntry loiter_entry(const Vec2& centre, double radius, const Pose& from,
                          double turn_radius) {
   constexpr int kSamples = 24;
   constexpr int kRefinements = 24;
-  constexpr double kTwoPi = 2 * std::numbers::pi;
   auto entry_pose = [&](double angle, bool ccw) {
     return Pose{centre + radius * Vec2(std::cos(angle), std::sin(angle)),
                 normalize_angle(angle + (ccw ? 1 : -1) * std::numbers::pi / 2)};

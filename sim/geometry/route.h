@@ -41,6 +41,8 @@ std::vector<Route> sweep_routes(const TaskGeometry& task);
 
 // The sum of the Dubins lengths between consecutive waypoints (one pass, no cycle).
 double route_length(const Route& route, double turn_radius);
+// The length of the straight legs through `points` in order (0 for fewer than two).
+double polyline_length(const std::vector<Vec2>& points);
 
 // Loiter: the circle the vehicle holds, and the shortest way onto it found by sampling
 // the entry point around the circle in both directions and refining the best.

@@ -5,7 +5,6 @@
 #include <charconv>
 #include <cmath>
 #include <numbers>
-#include <sstream>
 
 #include "frontend/load.h"
 #include "frontend/xml/state_xml.h"
@@ -76,10 +75,9 @@ std::optional<std::vector<VehicleSpec>> read_fleet_file(const std::string& path,
                                                frontend::ResourceStateRules{kFleetSpeedRange});
   }
   if (!state || diags.has_errors()) {
-    std::ostringstream out;
-    print_diagnostics(out, sources, diags);
-    error = out.str() + fmt::format("cslrun: --fleet {}: not a valid fleet file (a "
-                                    "Resource_State document, docs/SIMULATOR.md)", path);
+    error = diagnostics_text(sources, diags) +
+            fmt::format("cslrun: --fleet {}: not a valid fleet file (a Resource_State document, "
+                        "docs/SIMULATOR.md)", path);
     return std::nullopt;
   }
   std::vector<VehicleSpec> fleet;

@@ -27,7 +27,7 @@ struct Keyword {
   std::string_view word;
   T type;
 };
-constexpr std::array<Keyword, 37> kKeywords = {{
+constexpr std::array<Keyword, 37> kKeywordTokens = {{
     {"mcl", T::Mcl}, {"rpl", T::Rpl}, {"mission", T::Mission}, {"transition", T::Transition},
     {"iarc", T::Iarc}, {"oarc", T::Oarc}, {"token", T::Token}, {"task", T::Task},
     {"visit", T::Visit}, {"sweep", T::Sweep}, {"loiter", T::Loiter}, {"patrol", T::Patrol},
@@ -40,8 +40,6 @@ constexpr std::array<Keyword, 37> kKeywords = {{
     {"clear", T::Clear},
 }};
 
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
-bool is_ident_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 bool is_ident_part(char c) { return is_ident_start(c) || is_digit(c); }
 bool is_blank(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\f'; }
 
@@ -137,7 +135,7 @@ class Lexer {
   // length and first letter before any comparison.
   static T keyword(std::string_view word) {
     if (word.size() < 2 || word.size() > 10 || word[0] < 'a' || word[0] > 'z') return T::Ident;
-    for (const Keyword& k : kKeywords) {
+    for (const Keyword& k : kKeywordTokens) {
       if (k.word.size() == word.size() && k.word[0] == word[0] && k.word == word) return k.type;
     }
     return T::Ident;

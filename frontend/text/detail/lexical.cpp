@@ -16,8 +16,6 @@ constexpr std::array<std::string_view, 37> kKeywords = {
     "timer",  "remove", "one",     "all",        "todo",     "assigned", "done",
     "cancelled", "in",  "add",     "into",       "delete",   "update", "signal", "at", "clear"};
 
-bool is_digit(char c) { return c >= '0' && c <= '9'; }
-bool is_ident_start(char c) { return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 
 // Consumes DIGIT+ at `i`; false when there is none.
 bool digits(std::string_view s, std::size_t& i) {

@@ -11,6 +11,12 @@
 
 namespace csl::frontend::detail {
 
+// The characters of NUMBER and IDENT tokens (inline: the fast reader tests every byte).
+[[nodiscard]] inline bool is_digit(char c) { return c >= '0' && c <= '9'; }
+[[nodiscard]] inline bool is_ident_start(char c) {
+  return (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_';
+}
+
 // Every reserved word of the syntax, in grammar order.
 std::span<const std::string_view> keywords();
 [[nodiscard]] bool is_keyword(std::string_view word);

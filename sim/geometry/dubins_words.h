@@ -50,13 +50,13 @@ inline double mod_two_pi(double radians) {
   return a;
 }
 
-// "b ? 1.0 : 0.0" as a conversion: GCC compiles the ternary into a branch, which the
-// Dubins kernels' random configurations mispredict.
 // No path (a length that loses every comparison).
 inline constexpr double kNone = std::numeric_limits<double>::infinity();
 
 inline double cross(double ax, double ay, double bx, double by) { return ax * by - ay * bx; }
 
+// "b ? 1.0 : 0.0" as a conversion: GCC compiles the ternary into a branch, which the
+// Dubins kernels' random configurations mispredict.
 inline double as_double(bool b) { return static_cast<double>(static_cast<int>(b)); }
 
 // mod_two_pi for an angle known to lie in (-2 pi, 4 pi): one wrap, as arithmetic, no

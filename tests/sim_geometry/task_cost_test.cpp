@@ -25,6 +25,12 @@ TaskGeometry task(PrimitiveKind kind, std::vector<Vec2> points) {
 
 const Pose kStart{Vec2(-500, -300), 0};
 
+TEST(PolylineLength, SumsTheStraightLegsInOrder) {
+  EXPECT_EQ(polyline_length({}), 0);
+  EXPECT_EQ(polyline_length({Vec2(5, 5)}), 0);
+  EXPECT_DOUBLE_EQ(polyline_length({Vec2(0, 0), Vec2(3, 4), Vec2(3, 10)}), 11);
+}
+
 TEST(TaskCost, VisitPointIsTheFreeHeadingApproach) {
   const auto t = task(PrimitiveKind::VisitPoint, {{800, 400}});
   const TaskCost c = task_cost(t, kStart, kR);

@@ -91,5 +91,18 @@ TEST(DiagnosticPrinter, ShortLinesArePrintedWholeWithTheirCaret) {
   EXPECT_THAT(out.str(), Not(HasSubstr("...")));
 }
 
+TEST(DiagnosticPrinter, DiagnosticsTextIsWhatPrintDiagnosticsPrints) {
+  SourceManager sources;
+  SourceId id = sources.add("a.csl", "mission 1 = visit point;\n");
+  Diagnostics ds;
+  ds.error(Location{id, 1, 9}, "first");
+  ds.warning(Location{id, 1, 1}, "second");
+  std::ostringstream out;
+  print_diagnostics(out, sources, ds);
+  EXPECT_EQ(diagnostics_text(sources, ds), out.str());
+  EXPECT_THAT(diagnostics_text(sources, ds), HasSubstr("1 error and 1 warning"));
+  EXPECT_EQ(diagnostics_text(sources, Diagnostics{}), "");
+}
+
 }  // namespace
 }  // namespace csl

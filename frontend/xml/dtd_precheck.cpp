@@ -5,6 +5,8 @@
 #include <cstring>
 #include <utility>
 
+#include "support/xml_text.h"
+
 namespace csl::frontend::xml_detail {
 namespace {
 
@@ -14,12 +16,7 @@ bool same(const xmlChar* a, const xmlChar* b) {
 }
 
 // xmlIsBlankNode's test: only 0x20, 0x9, 0xA, 0xD.
-bool blank(const xmlChar* text) {
-  for (; *text != 0; ++text) {
-    if (*text != 0x20 && *text != 0x9 && *text != 0xA && *text != 0xD) return false;
-  }
-  return true;
-}
+bool blank(const xmlChar* text) { return is_xml_blank(reinterpret_cast<const char*>(text)); }
 
 // The element children of an element-content element, blank text skipped (the caller
 // has checked that every other child is a blank text node).

@@ -16,7 +16,6 @@
 //    pair and one atan2 pair, only then.
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 #include "sim/geometry/angle_pairs.h"

@@ -9,8 +9,6 @@
 // trigonometry is one atan2 per arc, evaluated in pairs (angle_pairs.h).
 #include <algorithm>
 #include <cmath>
-#include <limits>
-#include <numbers>
 
 #include "sim/geometry/angle_pairs.h"
 #include "sim/geometry/dubins.h"

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <limits>
 #include <map>
 #include <optional>
 #include <random>
@@ -29,20 +30,29 @@ namespace {
 
 using namespace csl::ccs;
 
-// `side`: of the square the starts and the points are drawn in (metres).
+// `side`: of the square the starts and the points are drawn in (metres). Named draws, y
+// then x: the order GCC evaluated the Vec2(coord(rng), coord(rng)) these instances were
+// first drawn with (the arguments of one call are evaluated in an unspecified order), so
+// the recorded figures stand and another compiler draws the same instances (with
+// libstdc++'s uniform_real_distribution: another standard library may still draw others).
 Problem random_problem(int agents, int tasks, unsigned seed, double side = 10000) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> coord(0, side);
   std::uniform_real_distribution<double> angle(0, 6.283185307179586);
   std::vector<Agent> as;
   for (int i = 0; i < agents; ++i) {
+    const double y = coord(rng);
+    const double x = coord(rng);
+    const double heading = angle(rng);
     as.push_back(Agent{"a" + std::to_string(1000 + i),
-                       csl::sim::Pose{csl::sim::Vec2(coord(rng), coord(rng)), angle(rng)}, 20, 150});
+                       csl::sim::Pose{csl::sim::Vec2(x, y), heading}, 20, 150});
   }
   std::vector<Task> ts;
   for (int i = 0; i < tasks; ++i) {
+    const double y = coord(rng);
+    const double x = coord(rng);
     csl::sim::TaskGeometry g;
-    g.points = {csl::sim::Vec2(coord(rng), coord(rng))};
+    g.points = {csl::sim::Vec2(x, y)};
     ts.push_back(Task{"t" + std::to_string(10000 + i), g});
   }
   return make_problem(std::move(as), std::move(ts));
@@ -523,6 +533,52 @@ BENCHMARK(BM_RouteCover)
     ->ArgsProduct({{100}, {10}, {100}, {1, 2, 3, 4, 5}, {1}, {4}, {0}})
     ->ArgsProduct({{100}, {10}, {100}, {11}, {0, 1}, {1, 2, 3, 5}, {0}})
     ->ArgsProduct({{100}, {10}, {100}, {1}, {1}, {4}, {1, 2}})
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// How far the bound BM_GapDecomposition divides by (the more of the fleet bound and the
+// routes' cover, with the fleet's arrivals and the turn history) lies below the exact
+// fleet-model optimum (fleet_optimum, proven) on small fleets: /A/T/S, A vehicles and T
+// visit points in a square of S metres, seeds 1-10 (docs/CCS.md, "The bound against the
+// optimum"). About 1 point a km^2 (2 x 7 in 2,650 m, 2 x 9 and 3 x 8 in 3 km) is the
+// spacing of the 100 x 10 benchmark's 10 km square; 2 x 9 in 7,750 m that of the paper's
+// density (each vehicle 100 km^2 / 3, BM_GapDecomposition's D = 1). Counters: the mean
+// and least cover / optimum, the mean fleet bound / optimum, and how many optima were
+// proven within the evaluation budget (all of them, or the ratios are not of optima).
+constexpr unsigned kOptimumSeeds = 10;
+
+void BM_CoverToOptimum(benchmark::State& state) {
+  const int agents = static_cast<int>(state.range(0)), tasks = static_cast<int>(state.range(1));
+  const double side = static_cast<double>(state.range(2));
+  const DubinsCostModel model;
+  const LowerBoundOptions plain{.turns = true, .fleet_arrivals = true};
+  LowerBoundOptions cover = plain;
+  cover.route_cover_iterations = 100;
+  double mean = 0, least = std::numeric_limits<double>::infinity(), fleet_mean = 0;
+  int proven = 0;
+  for (auto _ : state) {
+    mean = fleet_mean = 0;
+    least = std::numeric_limits<double>::infinity();
+    proven = 0;
+    for (unsigned seed = 1; seed <= kOptimumSeeds; ++seed) {
+      const Problem p = random_problem(agents, tasks, seed, side);
+      const FleetOptimum optimum = fleet_optimum(
+          p, model, objective(greedy_allocate(p, model)).makespan * (1 + 1e-9), 1'000'000'000);
+      proven += optimum.proven ? 1 : 0;
+      const double fleet = makespan_lower_bound(p, plain);
+      const double bound = std::max(fleet, makespan_lower_bound_parts(p, cover).route_cover);
+      mean += bound / optimum.makespan / kOptimumSeeds;
+      least = std::min(least, bound / optimum.makespan);
+      fleet_mean += fleet / optimum.makespan / kOptimumSeeds;
+    }
+  }
+  state.counters["mean_cover_to_optimum"] = mean;
+  state.counters["least_cover_to_optimum"] = least;
+  state.counters["mean_fleet_to_optimum"] = fleet_mean;
+  state.counters["proven"] = proven;
+}
+BENCHMARK(BM_CoverToOptimum)
+    ->Args({2, 7, 10000})->Args({2, 7, 2650})->Args({2, 9, 3000})->Args({3, 8, 3000})
+    ->Args({2, 9, 7750})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The improved allocator on the mixed workload (mixed_workload.h; docs/CCS.md, "A mixed

@@ -543,37 +543,50 @@ BENCHMARK(BM_RouteCover)
 // spacing of the 100 x 10 benchmark's 10 km square; 2 x 9 in 7,750 m that of the paper's
 // density (each vehicle 100 km^2 / 3, BM_GapDecomposition's D = 1). Counters: the mean
 // and least cover / optimum, the mean fleet bound / optimum, and how many optima were
-// proven within the evaluation budget (all of them, or the ratios are not of optima).
+// proven within the evaluation budget (all of them, or the ratios are not of optima), and
+// the mean point-mass optimum (the same points without turns) / the optimum: what the
+// turns leave between the two, of which the cover prices the part above it.
 constexpr unsigned kOptimumSeeds = 10;
+
+// The fleet-model optimum under `model`, searched from just above the greedy's makespan
+// with a budget small instances never reach.
+FleetOptimum proven_optimum(const Problem& p, const CostModel& model) {
+  return fleet_optimum(p, model, objective(greedy_allocate(p, model)).makespan * (1 + 1e-9),
+                       1'000'000'000);
+}
 
 void BM_CoverToOptimum(benchmark::State& state) {
   const int agents = static_cast<int>(state.range(0)), tasks = static_cast<int>(state.range(1));
   const double side = static_cast<double>(state.range(2));
   const DubinsCostModel model;
+  const PointMassCostModel straight;
   const LowerBoundOptions plain{.turns = true, .fleet_arrivals = true};
   LowerBoundOptions cover = plain;
   cover.route_cover_iterations = 100;
-  double mean = 0, least = std::numeric_limits<double>::infinity(), fleet_mean = 0;
+  double mean = 0, least = std::numeric_limits<double>::infinity(), fleet_mean = 0,
+         straight_mean = 0;
   int proven = 0;
   for (auto _ : state) {
-    mean = fleet_mean = 0;
+    mean = fleet_mean = straight_mean = 0;
     least = std::numeric_limits<double>::infinity();
     proven = 0;
     for (unsigned seed = 1; seed <= kOptimumSeeds; ++seed) {
       const Problem p = random_problem(agents, tasks, seed, side);
-      const FleetOptimum optimum = fleet_optimum(
-          p, model, objective(greedy_allocate(p, model)).makespan * (1 + 1e-9), 1'000'000'000);
-      proven += optimum.proven ? 1 : 0;
+      const FleetOptimum optimum = proven_optimum(p, model);
+      const FleetOptimum straight_optimum = proven_optimum(p, straight);
+      proven += optimum.proven && straight_optimum.proven ? 1 : 0;
       const double fleet = makespan_lower_bound(p, plain);
       const double bound = std::max(fleet, makespan_lower_bound_parts(p, cover).route_cover);
       mean += bound / optimum.makespan / kOptimumSeeds;
       least = std::min(least, bound / optimum.makespan);
       fleet_mean += fleet / optimum.makespan / kOptimumSeeds;
+      straight_mean += straight_optimum.makespan / optimum.makespan / kOptimumSeeds;
     }
   }
   state.counters["mean_cover_to_optimum"] = mean;
   state.counters["least_cover_to_optimum"] = least;
   state.counters["mean_fleet_to_optimum"] = fleet_mean;
+  state.counters["mean_point_mass_optimum_to_optimum"] = straight_mean;
   state.counters["proven"] = proven;
 }
 BENCHMARK(BM_CoverToOptimum)

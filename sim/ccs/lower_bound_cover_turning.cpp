@@ -6,6 +6,7 @@
 #include "sim/ccs/lower_bound_route_cover.h"
 #include "sim/ccs/lower_bound_turning.h"
 #include "sim/ccs/turn_excess.h"
+#include "sim/geometry/dubins.h"
 #include "sim/geometry/pose.h"
 
 // The route cover's table with the turns priced (lower_bound_route_cover.cpp for why it
@@ -97,8 +98,8 @@ double arrival_turn_excess(const sim::Vec2& from, const sim::Vec2& at, const sim
 class TurningTable final : public PrizeTable {
  public:
   TurningTable(const Graph& g, const CoverGraph& c, int rows, int turning, double radius,
-               int headings, double arrival_radius, bool history)
-      : c_(c), rows_(rows), p_(c.size()), k_(c.neighbours), t_(std::min(turning, c.neighbours)),
+               int headings, double arrival_radius, bool history, const FirstTurns* first_points)
+      : c_(c), first_(first_points), rows_(rows), p_(c.size()), k_(c.neighbours), t_(std::min(turning, c.neighbours)),
         masks_(c.masks()), history_(history && arrival_radius > 0),
         leg_(static_cast<std::size_t>(p_) * t_ * t_),
         onward_w_(static_cast<std::size_t>(p_) * (k_ - t_), kNever),
@@ -106,6 +107,11 @@ class TurningTable final : public PrizeTable {
         s_(states()), s_next_(states()), s2_(history_ ? states() * t_ : 0),
         s2_next_(history_ ? states() * t_ : 0), g_(cells()), g_next_(cells()), f_(cells()),
         f_next_(cells()), f_best_(rows), f_best_at_(rows) {
+    if (first_ != nullptr) {
+      u_.resize(p_);
+      f_onward_.resize(static_cast<Index>(rows_) * p_);
+      f_onward_next_.resize(f_onward_.size());
+    }
     const int bins = std::max(2, headings + headings % 2);
     std::vector<unsigned char> at_l(bins), at_next(bins);
     auto point = [&](int q) -> const sim::Vec2& { return g.at[c_.node[q]]; };
@@ -177,6 +183,7 @@ class TurningTable final : public PrizeTable {
   [[nodiscard]] double most(int m, int j) const override { return f_[cell(m, j, 0)]; }
 
   void fill(const std::vector<double>& u) override {
+    if (first_ != nullptr) u_ = u;
     const int onward = k_ - t_;
     BestPerMask step(c_);
     for (int m = 0; m < rows_; ++m) {
@@ -256,13 +263,59 @@ class TurningTable final : public PrizeTable {
       }
       f_best_[m] = static_cast<float>(row_best);
       f_best_at_[m] = row_best_at;
+      if (first_ != nullptr) fill_onward(u, m);
     }
   }
 
+  // An agent's first point j: the legs to j's turning nearest by FirstTurns (the turn at j
+  // flown as its first leg arrives), then S; or F's other ways on (onward).
+  [[nodiscard]] double most_from(int a, int j, double left, int m) const override {
+    if (first_ == nullptr) return most(m, j);
+    double best = f_onward_[onward_cell(m, j)];
+    for (int e = 0; e < t_; ++e) {
+      const int row = second_row(a, j, e, left);
+      if (row >= 0) best = std::max(best, u_[j] + s_[state(row, j, e, c_.after(j, e, 0))]);
+    }
+    return best;
+  }
+
+  void route_from(int a, int j, double left, int m, std::vector<int>& cover) const override {
+    if (first_ == nullptr) return route(m, j, cover);
+    double best = f_onward_[onward_cell(m, j)];
+    int via = -1;  // the turning nearest the best route goes to, or -1: onward
+    for (int e = 0; e < t_; ++e) {
+      const int row = second_row(a, j, e, left);
+      if (row < 0) continue;
+      const double v = u_[j] + s_[state(row, j, e, c_.after(j, e, 0))];
+      if (v > best) best = v, via = e;
+    }
+    ++cover[j];
+    if (via >= 0) {
+      trace(second_row(a, j, via, left), j, j, via, -1, c_.after(j, via, 0), cover);
+      return;
+    }
+    const std::int8_t next = f_onward_next_[onward_cell(m, j)];
+    if (next == kEnd) return;
+    if (next == kFar) {
+      m -= c_.far_w[j];
+      trace(m, f_best_at_[m], -1, -1, -1, 0, cover);
+      return;
+    }
+    trace(m - c_.near_w[c_.slot(j, next)], c_.near_to[c_.slot(j, next)], -1, -1, -1,
+          c_.after(j, next, 0), cover);
+  }
+
   void route(int m, int j, std::vector<int>& cover) const override {
-    // The state: F(m, j, mask) while from < 0; S(m, from, i, mask) (at l = from's i-th
-    // nearest) while e < 0; else H(m, from, i, e, mask) (at l's e-th nearest).
-    int from = -1, i = -1, e = -1, mask = 0;
+    trace(m, j, -1, -1, -1, 0, cover);
+  }
+
+ private:
+  static constexpr std::int8_t kOnward = -3;  // S's and H's next: as G says
+
+  // The points of the best route on from a state: F(m, j, mask) while from < 0;
+  // S(m, from, i, mask) (at l = from's i-th nearest) while e < 0; else
+  // H(m, from, i, e, mask) (at l's e-th nearest).
+  void trace(int m, int j, int from, int i, int e, int mask, std::vector<int>& cover) const {
     for (int guard = 0; guard <= 2 * rows_; ++guard) {
       const int l = from < 0 ? -1 : c_.near_to[c_.slot(from, i)];
       const int at = from < 0 ? j : e < 0 ? l : c_.near_to[c_.slot(l, e)];
@@ -302,8 +355,34 @@ class TurningTable final : public PrizeTable {
     }
   }
 
- private:
-  static constexpr std::int8_t kOnward = -3;  // S's and H's next: as G says
+  // F(m, y) of a route's first point without its legs to y's turning nearest (mask 0: a
+  // first point's memory), for most_from: ending at y, a leg beyond the turning nearest
+  // (turning for nothing at y, as F), or beyond them all.
+  void fill_onward(const std::vector<double>& u, int m) {
+    for (int y = 0; y < p_; ++y) {
+      float best = 0;
+      std::int8_t next = kEnd;
+      for (int i = t_; i < k_; ++i) {
+        const int w = c_.near_w[c_.slot(y, i)];
+        if (w > m) break;  // ascending
+        const float v = f_[cell(m - w, c_.near_to[c_.slot(y, i)], c_.after(y, i, 0))];
+        if (v > best) best = v, next = static_cast<std::int8_t>(i);
+      }
+      if (c_.far_w[y] <= m && f_best_[m - c_.far_w[y]] > best) {
+        best = f_best_[m - c_.far_w[y]], next = kFar;
+      }
+      f_onward_[onward_cell(m, y)] = float_at_least(u[y] + best);
+      f_onward_next_[onward_cell(m, y)] = next;
+    }
+  }
+
+  // The row S is read at after agent a's first point j and the leg to j's e-th nearest
+  // with `left` metres before it, or -1 if it does not fit.
+  [[nodiscard]] int second_row(int a, int j, int e, double left) const {
+    const double rest = left - first_->second[(static_cast<Index>(a) * first_->points + j) * first_->turning + e];
+    if (!(rest >= 0)) return -1;
+    return std::min(rows_ - 1, static_cast<int>(std::floor(rest / c_.bucket)));
+  }
 
   // Beyond the nearest: on from the best first point (empty memory); then the step is done.
   void offer_far(BestPerMask& step, int at, int m) const {
@@ -315,6 +394,7 @@ class TurningTable final : public PrizeTable {
   [[nodiscard]] Index turning_slot(int j, int i) const { return static_cast<Index>(j) * t_ + i; }
   [[nodiscard]] Index history_slot(int k, int i, int e) const { return turning_slot(k, i) * t_ + e; }
   [[nodiscard]] Index cells() const { return static_cast<Index>(rows_) * p_ * masks_; }
+  [[nodiscard]] Index onward_cell(int m, int j) const { return static_cast<Index>(m) * p_ + j; }
   [[nodiscard]] Index states() const { return cells() * t_; }
   [[nodiscard]] Index cell(int m, int j, int mask) const {
     return (static_cast<Index>(m) * p_ + j) * masks_ + mask;
@@ -327,6 +407,7 @@ class TurningTable final : public PrizeTable {
   }
 
   const CoverGraph& c_;
+  const FirstTurns* first_;  // null: a route's first point turns for nothing
   int rows_, p_, k_, t_;  // t_: the turning nearest (the first t_ of the k_ nearest)
   int masks_;             // of the routes' memory (CoverGraph::memory)
   bool history_;          // H's states (LowerBoundOptions::route_cover_turn_history)
@@ -349,14 +430,61 @@ class TurningTable final : public PrizeTable {
   std::vector<std::int8_t> f_next_;
   std::vector<float> f_best_;  // [m]: the most over the first points (empty memory), and where
   std::vector<int> f_best_at_;
+  // With first_: the prizes, and F without the legs to the turning nearest (mask 0).
+  std::vector<double> u_;
+  std::vector<float> f_onward_;  // [onward_cell(m, y)]
+  std::vector<std::int8_t> f_onward_next_;
 };
 
 }  // namespace
 
 std::unique_ptr<PrizeTable> turning_table(const Graph& g, const CoverGraph& c, int rows,
                                           int turning, double radius, int headings,
-                                          double arrival_radius, bool history) {
-  return std::make_unique<TurningTable>(g, c, rows, turning, radius, headings, arrival_radius, history);
+                                          double arrival_radius, bool history,
+                                          const FirstTurns* first) {
+  return std::make_unique<TurningTable>(g, c, rows, turning, radius, headings, arrival_radius,
+                                        history, first);
+}
+
+FirstTurns first_turns(const Graph& g, const CoverGraph& c, const Problem& problem, int turning,
+                       double radius, int headings, double arrival_radius) {
+  FirstTurns f;
+  f.points = c.size();
+  f.turning = std::min(turning, c.neighbours);
+  const int agents = static_cast<int>(problem.agents.size());
+  f.second.resize(static_cast<std::size_t>(agents) * f.points * f.turning);
+  const int bins = std::max(2, headings + headings % 2);
+  const double w = kTwoPi / bins;
+  std::vector<double> row(bins);
+  auto point = [&](int q) -> const sim::Vec2& { return g.at[c.node[q]]; };
+  for (int a = 0; a < agents; ++a) {
+    const Agent& agent = problem.agents[a];
+    const sim::PreparedPose start(agent.pose);
+    for (int j = 0; j < f.points; ++j) {
+      // The pose the first leg arrives with (Graph::first_leg is this path's length).
+      const sim::Pose at = agent.turn_radius > 0
+                               ? sim::dubins_to_point(start, point(j), agent.turn_radius).end
+                               : sim::Pose{};
+      for (int e = 0; e < f.turning; ++e) {
+        const std::size_t s = c.slot(j, e);
+        const int l = c.near_to[s];
+        double metres = c.near_metres[s];  // without a radius: the straight leg, as F
+        if (agent.turn_radius > 0) {
+          const sim::PointPath second = sim::dubins_to_point(at, point(l), agent.turn_radius);
+          double priced_at_end = 0;  // what the table prices at l for this leg
+          if (c.near_metres[s] <= 2 * arrival_radius) {
+            turn_excess_row(point(l), point(j), radius, bins, row.data());
+            const double heading = std::remainder(second.end.heading, kTwoPi);
+            const int b = std::min(bins - 1, static_cast<int>((heading < 0 ? heading + kTwoPi : heading) / w));
+            priced_at_end = row[(b + bins / 2) % bins];
+          }
+          metres = std::max(metres, second.length - priced_at_end);
+        }
+        f.second[(static_cast<std::size_t>(a) * f.points + j) * f.turning + e] = metres * (1 - 1e-9);
+      }
+    }
+  }
+  return f;
 }
 
 }  // namespace csl::ccs::lower_bound_internal

@@ -146,26 +146,34 @@ std::optional<double> cover_within(const Graph& g, const Problem& problem, doubl
   if (p == 0 || p > options.route_cover_max_points) return 0.0;
   // Two rows more than the budget at the ceiling, for rounding.
   const int rows = options.route_cover_buckets + 2;
+  const double arrivals = radius > 0 ? arrival_radius(g, c, problem, options) : 0;
+  // With the fleet's arrivals each first leg's heading is known: the turn at a route's
+  // first point is priced too (FirstTurns).
+  const FirstTurns first =
+      arrivals > 0 ? first_turns(g, c, problem, options.route_cover_turn_neighbours, radius,
+                                 options.turn_headings, arrivals)
+                   : FirstTurns{};
   const std::unique_ptr<PrizeTable> table =
       radius > 0 ? turning_table(g, c, rows, options.route_cover_turn_neighbours, radius,
-                                 options.turn_headings, arrival_radius(g, c, problem, options),
+                                 options.turn_headings, arrivals,
                                  options.route_cover_turn_history >= 2 &&
-                                     p <= options.route_cover_history_max_points)
+                                     p <= options.route_cover_history_max_points,
+                                 arrivals > 0 ? &first : nullptr)
                  : straight_table(c, rows);
   const int n = g.size();
 
   // The most agent a collects within `time` seconds, and where that route starts.
-  auto most = [&](int a, double time, int* row, int* start) {
+  auto most = [&](int a, double time, int* row, int* start, double* start_left) {
     double value = 0;
     const double metres = problem.agents[a].speed * time;
     for (int j = 0; j < p; ++j) {
       const double left = metres - g.first_leg[static_cast<std::size_t>(a) * n + c.node[j]];
       if (!(left >= 0)) continue;
       const int m = std::min(rows - 1, static_cast<int>(std::floor(left / c.bucket)));
-      const double v = table->most(m, j);
+      const double v = table->most_from(a, j, left, m);
       if (v > value) {
         value = v;
-        if (row != nullptr) *row = m, *start = j;
+        if (row != nullptr) *row = m, *start = j, *start_left = left;
       }
     }
     return value;
@@ -174,7 +182,7 @@ std::optional<double> cover_within(const Graph& g, const Problem& problem, doubl
   constexpr double kShort = 1 - 1e-9;
   auto short_of_one = [&](double time) {
     double sum = 0;
-    for (int a = 0; a < agents && sum < kShort; ++a) sum += most(a, time, nullptr, nullptr);
+    for (int a = 0; a < agents && sum < kShort; ++a) sum += most(a, time, nullptr, nullptr, nullptr);
     return sum < kShort;
   };
 
@@ -204,7 +212,8 @@ std::optional<double> cover_within(const Graph& g, const Problem& problem, doubl
     std::fill(cover.begin(), cover.end(), 0);
     for (int a = 0; a < agents; ++a) {
       int row = 0, start = -1;
-      if (most(a, high, &row, &start) > 0) table->route(row, start, cover);
+      double left = 0;
+      if (most(a, high, &row, &start, &left) > 0) table->route_from(a, start, left, row, cover);
     }
     double sum = 0;
     for (int j = 0; j < p; ++j) sum += (u[j] *= std::exp(step * (1 - cover[j])));

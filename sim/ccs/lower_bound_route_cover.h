@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "sim/ccs/lower_bound_graph.h"
+#include "sim/ccs/problem.h"
 
 namespace csl::ccs::lower_bound_internal {
 
@@ -137,7 +138,34 @@ class PrizeTable {
   [[nodiscard]] virtual double most(int m, int j) const = 0;
   virtual void route(int m, int j, std::vector<int>& cover) const = 0;
   [[nodiscard]] virtual int rows() const = 0;
+  // The same for agent a's route whose first point is j, reached with `left` metres of
+  // its budget (m: `left` in buckets, rounded down): a table that knows the heading each
+  // agent's first leg arrives with (the turning table with FirstTurns) prices the turn
+  // there; by default the agent does not matter.
+  [[nodiscard]] virtual double most_from(int /*a*/, int j, double /*left*/, int m) const {
+    return most(m, j);
+  }
+  virtual void route_from(int /*a*/, int j, double /*left*/, int m, std::vector<int>& cover) const {
+    route(m, j, cover);
+  }
 };
+
+// The turn at each agent's first point, for plans DubinsCostModel flies (the fleet's
+// arrivals, on visit points alone, none left out): the first leg is the shortest path with
+// free final heading from the agent's pose, so the heading it arrives with is known, and so
+// is the second leg's whole flight from there. second[(a * points + j) * turning + e]: the
+// metres the turning table counts for agent a's leg from j, its first point, to j's e-th
+// nearest (e < turning): that leg as flown, less what the table prices at its end for it
+// (the bisector half of a leg of at most 2 R at the heading it arrives with), so that with
+// the table's terms after it the route is never priced above its flight.
+struct FirstTurns {
+  int points = 0;
+  int turning = 0;
+  std::vector<double> second;
+};
+[[nodiscard]] FirstTurns first_turns(const Graph& g, const CoverGraph& c, const Problem& problem,
+                                     int turning, double radius, int headings,
+                                     double arrival_radius);
 
 // Straight legs (2-cycles eliminated).
 [[nodiscard]] std::unique_ptr<PrizeTable> straight_table(const CoverGraph& c, int rows);
@@ -151,9 +179,12 @@ class PrizeTable {
 // lower_bound_cover_turning.cpp); with `history` too, a leg out of a point reached by two
 // turning legs in a row over the headings the second arrives with from those the first
 // arrives with (LowerBoundOptions::route_cover_turn_history).
+// With `first` (not null; it must outlive the table), each agent's route prices the turn
+// at its first point by it (most_from, route_from).
 [[nodiscard]] std::unique_ptr<PrizeTable> turning_table(const Graph& g, const CoverGraph& c,
                                                         int rows, int turning, double radius,
                                                         int headings, double arrival_radius,
-                                                        bool history);
+                                                        bool history,
+                                                        const FirstTurns* first = nullptr);
 
 }  // namespace csl::ccs::lower_bound_internal

@@ -16,7 +16,11 @@
 // first leg. So the state is the leg a route has just flown: S(m, k, i), at l = k's i-th
 // nearest, arrived from k with m buckets left; its next leg to l' among l's nearest costs
 // |l l'| plus that term (rounded down together); a leg beyond them, or a route's first
-// point (F(m, y): no leg before it), pays no turn. A route cannot go straight back (the
+// point (F(m, y): no leg before it), pays no turn, except an agent's first point with
+// FirstTurns (most_from): its leg to one of that point's turning nearest is the leg as the
+// agent flies it from the heading its first leg arrives with, less what S then prices at
+// the leg's end (the bisector half of a leg of at most 2 R, at the bin it arrives in: so
+// the leg is counted once), into S there. A route cannot go straight back (the
 // state knows where it came from), nor to a point in its memory (CoverGraph::memory: each
 // state also holds the route's memory at the point it is at).
 // With the turn history (LowerBoundOptions::route_cover_turn_history, with the fleet's

@@ -317,8 +317,9 @@ RC_GTEST_PROP(RouteCover, WithTheTurnHistoryNeverAboveTheFleetModelOptimumOfWalk
 }
 
 // A random walk of seven legs of 0.5-1.5 km turning up to 90 degrees either way: the turn
-// history closes 44 % of the cover's gap to the flown optimum (295.5 s; the cover 279.9 s
-// without it, 286.7 s with it) and stays below it.
+// history closes 49 % of the cover's gap to the flown optimum (295.5 s; the cover 281.6 s
+// without it, 288.4 s with it; before the first point's turn was priced, 279.9 s and
+// 286.7 s, 44 %) and stays below it.
 TEST(RouteCover, WithTheTurnHistoryPricesMoreOfTheTurnsOfAWalk) {
   std::vector<Task> walk;
   std::mt19937 rng(3);
@@ -358,11 +359,30 @@ TEST(RouteCover, WithTheFleetsArrivalsPricesTheQuarterTurnsOfAStaircase) {
   const double halves = makespan_lower_bound_parts(p, {.route_cover_iterations = 30}).route_cover;
   const double arrivals =
       makespan_lower_bound_parts(p, {.fleet_arrivals = true, .route_cover_iterations = 30}).route_cover;
-  // 12 km of straight legs take 600 s; the turns: 3.1 s by the halves, 12.1 s with the
-  // arrivals, 25.8 s flown.
+  // 12 km of straight legs take 600 s; the turns: 3.1 s by the halves, 18.1 s with the
+  // arrivals (12.1 s with the turn at the first point free), 25.8 s flown.
   constexpr double kStraight = 12000.0 / 20;
   EXPECT_LE(arrivals, optimum.makespan);
   EXPECT_GT(arrivals - kStraight, 3 * (halves - kStraight));
+}
+
+// With the fleet's arrivals the heading a vehicle reaches its first point with is known
+// (its first leg is DubinsCostModel's shortest path with free final heading), so the turn
+// there is priced (FirstTurns): a vehicle heading east flies 3 km to its first point ahead
+// and turns back to the second, 3 km behind where it started (the other way round it would
+// turn back twice), and the cover is the flown optimum (up to a bucket); before, that turn
+// was free and the cover was the straight legs' time.
+TEST(RouteCover, WithTheFleetsArrivalsPricesTheTurnAtTheFirstPoint) {
+  const Problem p = make_problem({Agent{"a", sim::Pose{sim::Vec2(0, 0), 0}, 20, 150}},
+                                 {Task{"t0", visit(3000, 0)}, Task{"t1", visit(-3000, 0)}});
+  const FleetOptimum optimum = proven_optimum(p, DubinsCostModel{});
+  ASSERT_TRUE(optimum.proven);
+  const double cover =
+      makespan_lower_bound_parts(p, {.fleet_arrivals = true, .route_cover_iterations = 30}).route_cover;
+  constexpr double kStraight = 9000.0 / 20;
+  EXPECT_GT(optimum.makespan, kStraight + 10);  // the turn back
+  EXPECT_LE(cover, optimum.makespan);
+  EXPECT_GE(cover, optimum.makespan * 0.995);
 }
 
 // The benchmark's 100 x 10 (seeds 1-2, 20 steps): over 2 % above the forests with the

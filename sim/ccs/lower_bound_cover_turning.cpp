@@ -271,28 +271,16 @@ class TurningTable final : public PrizeTable {
     }
   }
 
-  // An agent's first point j: the legs to j's turning nearest by FirstTurns (the turn at j
-  // flown as its first leg arrives), then S; or F's other ways on (onward).
   [[nodiscard]] double most_from(int a, int j, double left, int m) const override {
     if (first_ == nullptr) return most(m, j);
-    double best = f_onward_[onward_cell(m, j)];
-    for (int e = 0; e < t_; ++e) {
-      const int row = second_row(a, j, e, left);
-      if (row >= 0) best = std::max(best, u_[j] + s_[state(row, j, e, c_.after(j, e, 0))]);
-    }
-    return best;
+    int via = -1;
+    return best_start(a, j, left, m, via);
   }
 
   void route_from(int a, int j, double left, int m, std::vector<int>& cover) const override {
     if (first_ == nullptr) return route(m, j, cover);
-    double best = f_onward_[onward_cell(m, j)];
-    int via = -1;  // the turning nearest the best route goes to, or -1: onward
-    for (int e = 0; e < t_; ++e) {
-      const int row = second_row(a, j, e, left);
-      if (row < 0) continue;
-      const double v = u_[j] + s_[state(row, j, e, c_.after(j, e, 0))];
-      if (v > best) best = v, via = e;
-    }
+    int via = -1;
+    best_start(a, j, left, m, via);
     ++cover[j];
     if (via >= 0) {
       trace(second_row(a, j, via, left), j, j, via, -1, c_.after(j, via, 0), cover);
@@ -378,6 +366,21 @@ class TurningTable final : public PrizeTable {
       f_onward_[onward_cell(m, y)] = float_at_least(u[y] + best);
       f_onward_next_[onward_cell(m, y)] = next;
     }
+  }
+
+  // The most agent a's route collects from its first point j: on to one of j's turning
+  // nearest by FirstTurns (the turn at j flown as its first leg arrives), then S there
+  // (via: that nearest); or F's other ways on (via -1: onward).
+  double best_start(int a, int j, double left, int m, int& via) const {
+    double best = f_onward_[onward_cell(m, j)];
+    via = -1;
+    for (int e = 0; e < t_; ++e) {
+      const int row = second_row(a, j, e, left);
+      if (row < 0) continue;
+      const double v = u_[j] + s_[state(row, j, e, c_.after(j, e, 0))];
+      if (v > best) best = v, via = e;
+    }
+    return best;
   }
 
   // The row S is read at after agent a's first point j and the leg to j's e-th nearest

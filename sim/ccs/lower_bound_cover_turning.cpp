@@ -273,17 +273,24 @@ class TurningTable final : public PrizeTable {
 
   [[nodiscard]] double most_from(int a, int j, double left, int m) const override {
     if (first_ == nullptr) return most(m, j);
-    int via = -1;
-    return best_start(a, j, left, m, via);
+    return best_start(a, j, left, m).value;
   }
 
   void route_from(int a, int j, double left, int m, std::vector<int>& cover) const override {
     if (first_ == nullptr) return route(m, j, cover);
-    int via = -1;
-    best_start(a, j, left, m, via);
+    const Start best = best_start(a, j, left, m);
     ++cover[j];
-    if (via >= 0) {
-      trace(second_row(a, j, via, left), j, j, via, -1, c_.after(j, via, 0), cover);
+    if (best.e >= 0) {
+      const int l = c_.near_to[c_.slot(j, best.e)];
+      const int at_l = c_.after(j, best.e, 0);
+      ++cover[l];
+      if (best.f < 0) {
+        trace_onward(best.row, l, at_l, cover);
+      } else if (history_) {
+        trace(best.row, l, j, best.e, best.f, c_.after(l, best.f, at_l), cover);
+      } else {
+        trace(best.row, l, l, best.f, -1, c_.after(l, best.f, at_l), cover);
+      }
       return;
     }
     const std::int8_t next = f_onward_next_[onward_cell(m, j)];
@@ -368,27 +375,63 @@ class TurningTable final : public PrizeTable {
     }
   }
 
-  // The most agent a's route collects from its first point j: on to one of j's turning
-  // nearest by FirstTurns (the turn at j flown as its first leg arrives), then S there
-  // (via: that nearest); or F's other ways on (via -1: onward).
-  double best_start(int a, int j, double left, int m, int& via) const {
-    double best = f_onward_[onward_cell(m, j)];
-    via = -1;
+  // Where agent a's best route from its first point j goes (best_start): on from j as F
+  // goes beyond j's turning nearest (e < 0); to l = N_j[e] and on from l as G goes, or
+  // ending there (f < 0); or on to N_l[f], into the state there.
+  struct Start {
+    double value = 0;
+    int e = -1, f = -1;
+    int row = 0;  // the budget at the point the state is read at
+  };
+
+  // The most agent a's route collects from its first point j, the turns at j and at the
+  // next point l = N_j[e] (one of j's turning nearest) flown as its first leg arrives
+  // (FirstTurns), then S (or H) at l's turning nearest; or from l as G goes (its least turn
+  // at l over the legs that arrive, j -> l among them); or F's ways on from j beyond its
+  // turning nearest.
+  [[nodiscard]] Start best_start(int a, int j, double left, int m) const {
+    Start best{f_onward_[onward_cell(m, j)], -1, -1, m};
+    const Index seconds = (static_cast<Index>(a) * first_->points + j) * first_->turning;
     for (int e = 0; e < t_; ++e) {
-      const int row = second_row(a, j, e, left);
-      if (row < 0) continue;
-      const double v = u_[j] + s_[state(row, j, e, c_.after(j, e, 0))];
-      if (v > best) best = v, via = e;
+      const int l = c_.near_to[c_.slot(j, e)];
+      const int at_l = c_.after(j, e, 0);
+      const double rest = left - first_->second[seconds + e];
+      if (!(rest >= 0)) continue;
+      const int row = bucket_row(rest);
+      const double onward = u_[j] + u_[l] + g_[cell(row, l, at_l)];
+      if (onward > best.value) best = {onward, e, -1, row};
+      const double rest2 = left - first_->second_flown[seconds + e];
+      for (int f = 0; f < t_; ++f) {
+        const int next = c_.near_to[c_.slot(l, f)];
+        const int at_next = c_.after(l, f, at_l);
+        if (next == j || at_next < 0) continue;  // straight back, or in the memory
+        const double rest3 = rest2 - first_->third[(seconds + e) * first_->turning + f];
+        if (!(rest3 >= 0)) continue;
+        const int row3 = bucket_row(rest3);
+        const double v = u_[j] + u_[l] +
+                         (history_ ? s2_[history_state(row3, j, e, f, at_next)]
+                                   : s_[state(row3, l, f, at_next)]);
+        if (v > best.value) best = {v, e, f, row3};
+      }
     }
     return best;
   }
 
-  // The row S is read at after agent a's first point j and the leg to j's e-th nearest
-  // with `left` metres before it, or -1 if it does not fit.
-  [[nodiscard]] int second_row(int a, int j, int e, double left) const {
-    const double rest = left - first_->second[(static_cast<Index>(a) * first_->points + j) * first_->turning + e];
-    if (!(rest >= 0)) return -1;
-    return std::min(rows_ - 1, static_cast<int>(std::floor(rest / c_.bucket)));
+  [[nodiscard]] int bucket_row(double metres) const {
+    return std::min(rows_ - 1, static_cast<int>(std::floor(metres / c_.bucket)));
+  }
+
+  // The points of the best route on from l as G goes (the route's memory `mask` there).
+  void trace_onward(int m, int l, int mask, std::vector<int>& cover) const {
+    const std::int8_t next = g_next_[cell(m, l, mask)];
+    if (next == kEnd) return;
+    if (next == kFar) {
+      m -= c_.far_w[l];
+      trace(m, f_best_at_[m], -1, -1, -1, 0, cover);
+      return;
+    }
+    trace(m - onward_w_[static_cast<Index>(l) * (k_ - t_) + (next - t_)],
+          c_.near_to[c_.slot(l, next)], -1, -1, -1, c_.after(l, next, mask), cover);
   }
 
   // Beyond the nearest: on from the best first point (empty memory); then the step is done.
@@ -459,35 +502,53 @@ FirstTurns first_turns(const Graph& g, const CoverGraph& c, const Problem& probl
   f.points = c.size();
   f.turning = std::min(turning, c.neighbours);
   const int agents = static_cast<int>(problem.agents.size());
-  f.second.resize(static_cast<std::size_t>(agents) * f.points * f.turning);
+  const std::size_t seconds = static_cast<std::size_t>(agents) * f.points * f.turning;
+  f.second.resize(seconds);
+  f.second_flown.resize(seconds);
+  f.third.resize(seconds * f.turning);
   const int bins = std::max(2, headings + headings % 2);
   const double w = kTwoPi / bins;
   std::vector<double> row(bins);
   auto point = [&](int q) -> const sim::Vec2& { return g.at[c.node[q]]; };
+  // The leg from `from` (the point `at` is at) to `to` as flown from `at`: its metres,
+  // those less what the table prices at its end for it, and the pose it arrives with.
+  struct Leg {
+    double flown, counted;
+    sim::Pose end;
+  };
+  auto fly = [&](const Agent& agent, const sim::Pose& at, int from, int to, double straight) {
+    if (agent.turn_radius <= 0) return Leg{straight, straight, sim::Pose{point(to), 0}};
+    const sim::PointPath path = sim::dubins_to_point(at, point(to), agent.turn_radius);
+    double priced_at_end = 0;
+    if (straight <= 2 * arrival_radius) {
+      turn_excess_row(point(to), point(from), radius, bins, row.data());
+      const double heading = std::remainder(path.end.heading, kTwoPi);
+      const int b = std::min(bins - 1, static_cast<int>((heading < 0 ? heading + kTwoPi : heading) / w));
+      priced_at_end = row[(b + bins / 2) % bins];
+    }
+    // Never below the straight leg (up to rounding), which the table would count.
+    return Leg{path.length * (1 - 1e-9), std::max(straight, path.length - priced_at_end) * (1 - 1e-9),
+               path.end};
+  };
   for (int a = 0; a < agents; ++a) {
     const Agent& agent = problem.agents[a];
     const sim::PreparedPose start(agent.pose);
     for (int j = 0; j < f.points; ++j) {
       // The pose the first leg arrives with (Graph::first_leg is this path's length).
-      const sim::Pose at = agent.turn_radius > 0
-                               ? sim::dubins_to_point(start, point(j), agent.turn_radius).end
-                               : sim::Pose{};
+      const sim::Pose at_j = agent.turn_radius > 0
+                                 ? sim::dubins_to_point(start, point(j), agent.turn_radius).end
+                                 : sim::Pose{point(j), 0};
       for (int e = 0; e < f.turning; ++e) {
-        const std::size_t s = c.slot(j, e);
-        const int l = c.near_to[s];
-        double metres = c.near_metres[s];  // without a radius: the straight leg, as F
-        if (agent.turn_radius > 0) {
-          const sim::PointPath second = sim::dubins_to_point(at, point(l), agent.turn_radius);
-          double priced_at_end = 0;  // what the table prices at l for this leg
-          if (c.near_metres[s] <= 2 * arrival_radius) {
-            turn_excess_row(point(l), point(j), radius, bins, row.data());
-            const double heading = std::remainder(second.end.heading, kTwoPi);
-            const int b = std::min(bins - 1, static_cast<int>((heading < 0 ? heading + kTwoPi : heading) / w));
-            priced_at_end = row[(b + bins / 2) % bins];
-          }
-          metres = std::max(metres, second.length - priced_at_end);
+        const std::size_t s2 = (static_cast<std::size_t>(a) * f.points + j) * f.turning + e;
+        const int l = c.near_to[c.slot(j, e)];
+        const Leg second = fly(agent, at_j, j, l, c.near_metres[c.slot(j, e)]);
+        f.second[s2] = second.counted;
+        f.second_flown[s2] = second.flown;
+        for (int k = 0; k < f.turning; ++k) {
+          const int next = c.near_to[c.slot(l, k)];
+          f.third[s2 * f.turning + k] =
+              fly(agent, second.end, l, next, c.near_metres[c.slot(l, k)]).counted;
         }
-        f.second[(static_cast<std::size_t>(a) * f.points + j) * f.turning + e] = metres * (1 - 1e-9);
       }
     }
   }

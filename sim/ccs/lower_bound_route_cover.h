@@ -150,18 +150,24 @@ class PrizeTable {
   }
 };
 
-// The turn at each agent's first point, for plans DubinsCostModel flies (the fleet's
+// The turns at each agent's first two points, for plans DubinsCostModel flies (the fleet's
 // arrivals, on visit points alone, none left out): the first leg is the shortest path with
 // free final heading from the agent's pose, so the heading it arrives with is known, and so
-// is the second leg's whole flight from there. second[(a * points + j) * turning + e]: the
-// metres the turning table counts for agent a's leg from j, its first point, to j's e-th
-// nearest (e < turning): that leg as flown, less what the table prices at its end for it
-// (the bisector half of a leg of at most 2 R at the heading it arrives with), so that with
-// the table's terms after it the route is never priced above its flight.
+// are the second leg's whole flight from there and the third's after it. For agent a's
+// first point j, its e-th nearest l = N_j[e] and l's f-th nearest l' (e, f < turning):
+//   second[s2], s2 = (a * points + j) * turning + e: the leg j -> l as flown, less what the
+//     table prices at its end for it (the bisector half of a leg of at most 2 R at the
+//     heading it arrives with), so that with the table's terms after it (the route going
+//     on beyond l's turning nearest, or ending at l) it is never priced above its flight;
+//   second_flown[s2]: that leg as flown;
+//   third[s2 * turning + f]: the leg l -> l' as flown after it, less what the table prices
+//     at its end.
 struct FirstTurns {
   int points = 0;
   int turning = 0;
   std::vector<double> second;
+  std::vector<double> second_flown;
+  std::vector<double> third;
 };
 [[nodiscard]] FirstTurns first_turns(const Graph& g, const CoverGraph& c, const Problem& problem,
                                      int turning, double radius, int headings,

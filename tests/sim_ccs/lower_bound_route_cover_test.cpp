@@ -317,8 +317,8 @@ RC_GTEST_PROP(RouteCover, WithTheTurnHistoryNeverAboveTheFleetModelOptimumOfWalk
 }
 
 // A random walk of seven legs of 0.5-1.5 km turning up to 90 degrees either way: the turn
-// history closes 49 % of the cover's gap to the flown optimum (295.5 s; the cover 281.6 s
-// without it, 288.4 s with it; before the first point's turn was priced, 279.9 s and
+// history closes 52 % of the cover's gap to the flown optimum (295.5 s; the cover 282.2 s
+// without it, 289.1 s with it; before the first two points' turns were flown, 279.9 s and
 // 286.7 s, 44 %) and stays below it.
 TEST(RouteCover, WithTheTurnHistoryPricesMoreOfTheTurnsOfAWalk) {
   std::vector<Task> walk;
@@ -359,8 +359,9 @@ TEST(RouteCover, WithTheFleetsArrivalsPricesTheQuarterTurnsOfAStaircase) {
   const double halves = makespan_lower_bound_parts(p, {.route_cover_iterations = 30}).route_cover;
   const double arrivals =
       makespan_lower_bound_parts(p, {.fleet_arrivals = true, .route_cover_iterations = 30}).route_cover;
-  // 12 km of straight legs take 600 s; the turns: 3.1 s by the halves, 18.1 s with the
-  // arrivals (12.1 s with the turn at the first point free), 25.8 s flown.
+  // 12 km of straight legs take 600 s; the turns: 3.1 s by the halves, 20.4 s with the
+  // arrivals (12.1 s with the turns at the first two points priced by the table, 18.1 s
+  // with the second's), 25.8 s flown.
   constexpr double kStraight = 12000.0 / 20;
   EXPECT_LE(arrivals, optimum.makespan);
   EXPECT_GT(arrivals - kStraight, 3 * (halves - kStraight));
@@ -381,6 +382,25 @@ TEST(RouteCover, WithTheFleetsArrivalsPricesTheTurnAtTheFirstPoint) {
       makespan_lower_bound_parts(p, {.fleet_arrivals = true, .route_cover_iterations = 30}).route_cover;
   constexpr double kStraight = 9000.0 / 20;
   EXPECT_GT(optimum.makespan, kStraight + 10);  // the turn back
+  EXPECT_LE(cover, optimum.makespan);
+  EXPECT_GE(cover, optimum.makespan * 0.995);
+}
+
+// And the turn at the second point: from there the leg to the third is flown too. A
+// vehicle heading east flies 3 km to its first point, turns left for 400 m to the second
+// (a leg short enough that the heading it arrives with could lie within 49 degrees either
+// side of its chord) and right again for 3 km to the third: the cover is the flown optimum
+// (337.7 s; with the second point's turn priced by the table, 326.9 s).
+TEST(RouteCover, WithTheFleetsArrivalsPricesTheTurnsAtTheFirstTwoPoints) {
+  const Problem p = make_problem(
+      {Agent{"a", sim::Pose{sim::Vec2(0, 0), 0}, 20, 150}},
+      {Task{"t0", visit(3000, 0)}, Task{"t1", visit(3000, 400)}, Task{"t2", visit(6000, 400)}});
+  const FleetOptimum optimum = proven_optimum(p, DubinsCostModel{});
+  ASSERT_TRUE(optimum.proven);
+  const double cover =
+      makespan_lower_bound_parts(p, {.fleet_arrivals = true, .route_cover_iterations = 30}).route_cover;
+  constexpr double kStraight = 6400.0 / 20;
+  EXPECT_GT(optimum.makespan, kStraight + 10);  // two quarter turns
   EXPECT_LE(cover, optimum.makespan);
   EXPECT_GE(cover, optimum.makespan * 0.995);
 }

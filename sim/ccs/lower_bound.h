@@ -123,8 +123,9 @@ struct LowerBoundOptions {
   // each leg longer than that whole where it leaves, over the headings the leg before it
   // arrives with (within asin(2 R / d) of its chord; docs/CCS.md, "The routes' memory"),
   // and with route_cover_turn_history (below) from those the one before it arrives with;
-  // and the turn at each route's first point, which the first leg reaches with the heading
-  // that path has (its second leg as flown; docs/CCS.md, "The first point's turn").
+  // and the turns at each route's first two points, which the first leg reaches with the
+  // heading that path has (its second and third legs as flown; docs/CCS.md, "The first
+  // two points' turns").
   bool fleet_arrivals = false;
   int fleet_arrival_neighbours = 8;
   // The route cover (above): route_cover_iterations subgradient steps on the prizes (0,

@@ -17,10 +17,12 @@
 // nearest, arrived from k with m buckets left; its next leg to l' among l's nearest costs
 // |l l'| plus that term (rounded down together); a leg beyond them, or a route's first
 // point (F(m, y): no leg before it), pays no turn, except an agent's first point with
-// FirstTurns (most_from): its leg to one of that point's turning nearest is the leg as the
-// agent flies it from the heading its first leg arrives with, less what S then prices at
-// the leg's end (the bisector half of a leg of at most 2 R, at the bin it arrives in: so
-// the leg is counted once), into S there. A route cannot go straight back (the
+// FirstTurns (most_from): its legs to one of that point's turning nearest l and on to one
+// of l's are the legs as the agent flies them from the heading its first leg arrives with,
+// the last less what S (or H) then prices at its end (the bisector half of a leg of at
+// most 2 R, at the bin it arrives in: so the leg is counted once), into S (H) there; or
+// the leg to l so, and on from l as G goes (its least turn at l, over the legs that
+// arrive, is at most what l's part of the leg to l and the next one's fly). A route cannot go straight back (the
 // state knows where it came from), nor to a point in its memory (CoverGraph::memory: each
 // state also holds the route's memory at the point it is at).
 // With the turn history (LowerBoundOptions::route_cover_turn_history, with the fleet's

@@ -18,8 +18,9 @@
 //     line, with turns (lower_bound_cover_turning.cpp) plus the turn at the points it
 //     passes between two of their nearest; for plans DubinsCostModel flies (the fleet's
 //     arrivals) the first leg arrives with the heading its path has, so the second leg to
-//     one of the first point's turning nearest is its flight from there, less what the
-//     turning table prices at its end (FirstTurns);
+//     one of the first point's turning nearest, and the third to one of the second's, are
+//     their flights from there, less what the turning table prices at the last one's end
+//     (FirstTurns);
 //   - every leg but the first is rounded down to whole buckets, and the budget v_a T less
 //     the first leg is rounded down too: a sum of legs rounded down is at most the sum
 //     rounded down, so every route within the budget is within the bucketed one;

@@ -367,42 +367,41 @@ TEST(RouteCover, WithTheFleetsArrivalsPricesTheQuarterTurnsOfAStaircase) {
   EXPECT_GT(arrivals - kStraight, 3 * (halves - kStraight));
 }
 
-// With the fleet's arrivals the heading a vehicle reaches its first point with is known
-// (its first leg is DubinsCostModel's shortest path with free final heading), so the turn
-// there is priced (FirstTurns): a vehicle heading east flies 3 km to its first point ahead
-// and turns back to the second, 3 km behind where it started (the other way round it would
-// turn back twice), and the cover is the flown optimum (up to a bucket); before, that turn
-// was free and the cover was the straight legs' time.
-TEST(RouteCover, WithTheFleetsArrivalsPricesTheTurnAtTheFirstPoint) {
-  const Problem p = make_problem({Agent{"a", sim::Pose{sim::Vec2(0, 0), 0}, 20, 150}},
-                                 {Task{"t0", visit(3000, 0)}, Task{"t1", visit(-3000, 0)}});
+// One vehicle at the origin heading east (20 m/s, 150 m radius) visiting `points`, whose
+// optimum turns for at least `turns` seconds beyond `straight` metres of legs: the cover
+// with the fleet's arrivals is that optimum, up to its buckets' rounding.
+void expect_the_cover_is_the_flown_optimum(std::vector<Task> points, double straight, double turns) {
+  const Problem p =
+      make_problem({Agent{"a", sim::Pose{sim::Vec2(0, 0), 0}, 20, 150}}, std::move(points));
   const FleetOptimum optimum = proven_optimum(p, DubinsCostModel{});
   ASSERT_TRUE(optimum.proven);
   const double cover =
       makespan_lower_bound_parts(p, {.fleet_arrivals = true, .route_cover_iterations = 30}).route_cover;
-  constexpr double kStraight = 9000.0 / 20;
-  EXPECT_GT(optimum.makespan, kStraight + 10);  // the turn back
+  EXPECT_GT(optimum.makespan, straight / 20 + turns);
   EXPECT_LE(cover, optimum.makespan);
   EXPECT_GE(cover, optimum.makespan * 0.995);
+}
+
+// With the fleet's arrivals the heading a vehicle reaches its first point with is known
+// (its first leg is DubinsCostModel's shortest path with free final heading), so the turn
+// there is priced (FirstTurns): a vehicle heading east flies 3 km to its first point ahead
+// and turns back to the second, 3 km behind where it started (the other way round it would
+// turn back twice); before, that turn was free and the cover was the straight legs' time
+// (449.7 s, the optimum 471.6 s).
+TEST(RouteCover, WithTheFleetsArrivalsPricesTheTurnAtTheFirstPoint) {
+  expect_the_cover_is_the_flown_optimum({Task{"t0", visit(3000, 0)}, Task{"t1", visit(-3000, 0)}},
+                                        9000, 10);
 }
 
 // And the turn at the second point: from there the leg to the third is flown too. A
 // vehicle heading east flies 3 km to its first point, turns left for 400 m to the second
 // (a leg short enough that the heading it arrives with could lie within 49 degrees either
-// side of its chord) and right again for 3 km to the third: the cover is the flown optimum
-// (337.7 s; with the second point's turn priced by the table, 326.9 s).
+// side of its chord) and right again for 3 km to the third (337.7 s; with the second
+// point's turn priced by the table, the cover was 326.9 s).
 TEST(RouteCover, WithTheFleetsArrivalsPricesTheTurnsAtTheFirstTwoPoints) {
-  const Problem p = make_problem(
-      {Agent{"a", sim::Pose{sim::Vec2(0, 0), 0}, 20, 150}},
-      {Task{"t0", visit(3000, 0)}, Task{"t1", visit(3000, 400)}, Task{"t2", visit(6000, 400)}});
-  const FleetOptimum optimum = proven_optimum(p, DubinsCostModel{});
-  ASSERT_TRUE(optimum.proven);
-  const double cover =
-      makespan_lower_bound_parts(p, {.fleet_arrivals = true, .route_cover_iterations = 30}).route_cover;
-  constexpr double kStraight = 6400.0 / 20;
-  EXPECT_GT(optimum.makespan, kStraight + 10);  // two quarter turns
-  EXPECT_LE(cover, optimum.makespan);
-  EXPECT_GE(cover, optimum.makespan * 0.995);
+  expect_the_cover_is_the_flown_optimum(
+      {Task{"t0", visit(3000, 0)}, Task{"t1", visit(3000, 400)}, Task{"t2", visit(6000, 400)}},
+      6400, 10);
 }
 
 // The benchmark's 100 x 10 (seeds 1-2, 20 steps): over 2 % above the forests with the

@@ -1,16 +1,16 @@
 // CCS allocation benchmarks (docs/CCS.md, "Complexity"): the incremental greedy on
 // 1,000 tasks x 100 vehicles (target < 100 ms), with Dubins and point-mass costs; the
 // exact solvers on 10 tasks x 3 vehicles; re-planning; the distributed protocol, also at
-// fleet scale (100 to 1,000 vehicles x 100 tasks).
+// fleet scale (100 to 1,000 vehicles x 100 tasks); the improved allocator at scale. The
+// lower bound's own benchmarks: ccs_bound_bench.cpp (the same executable); the instances:
+// ccs_instances.h.
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
 #include <cmath>
 #include <ctime>
-#include <limits>
 #include <map>
 #include <optional>
-#include <random>
 
 #include "sim/ccs/construction.h"
 #include "sim/ccs/distributed.h"
@@ -24,39 +24,13 @@
 #include "sim/ccs/lower_bound.h"
 #include "sim/ccs/plan_consensus.h"
 #include "sim/ccs/replan.h"
+#include "ccs_instances.h"
 #include "mixed_workload.h"
 
 namespace {
 
 using namespace csl::ccs;
-
-// `side`: of the square the starts and the points are drawn in (metres). Named draws, y
-// then x: the order GCC evaluated the Vec2(coord(rng), coord(rng)) these instances were
-// first drawn with (the arguments of one call are evaluated in an unspecified order), so
-// the recorded figures stand and another compiler draws the same instances (with
-// libstdc++'s uniform_real_distribution: another standard library may still draw others).
-Problem random_problem(int agents, int tasks, unsigned seed, double side = 10000) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> coord(0, side);
-  std::uniform_real_distribution<double> angle(0, 6.283185307179586);
-  std::vector<Agent> as;
-  for (int i = 0; i < agents; ++i) {
-    const double y = coord(rng);
-    const double x = coord(rng);
-    const double heading = angle(rng);
-    as.push_back(Agent{"a" + std::to_string(1000 + i),
-                       csl::sim::Pose{csl::sim::Vec2(x, y), heading}, 20, 150});
-  }
-  std::vector<Task> ts;
-  for (int i = 0; i < tasks; ++i) {
-    const double y = coord(rng);
-    const double x = coord(rng);
-    csl::sim::TaskGeometry g;
-    g.points = {csl::sim::Vec2(x, y)};
-    ts.push_back(Task{"t" + std::to_string(10000 + i), g});
-  }
-  return make_problem(std::move(as), std::move(ts));
-}
+using csl::bench::random_problem;
 
 void BM_GreedyDubins(benchmark::State& state) {
   const Problem p = random_problem(static_cast<int>(state.range(1)), static_cast<int>(state.range(0)), 1);
@@ -480,118 +454,6 @@ void BM_ImprovedEvaluations(benchmark::State& state) {
   state.counters["makespan_s"] = makespan;
 }
 BENCHMARK(BM_ImprovedEvaluations)->Args({100, 10})->Args({1000, 100})
-    ->Unit(benchmark::kMillisecond)->Iterations(1);
-
-// The lower bound's own cost (lower_bound.h): the path forest's 100 subgradient steps.
-// /T/A/F: F = 1 with the fleet's arrival headings (LowerBoundOptions::fleet_arrivals, for
-// DubinsCostModel's plans). Counters: the bound and its turning forest.
-void BM_LowerBound(benchmark::State& state) {
-  const Problem p = random_problem(static_cast<int>(state.range(1)),
-                                   static_cast<int>(state.range(0)), 11);
-  const LowerBoundOptions options{.fleet_arrivals = state.range(2) != 0};
-  LowerBoundParts parts;
-  for (auto _ : state) {
-    parts = makespan_lower_bound_parts(p, options);
-    benchmark::DoNotOptimize(parts);
-  }
-  state.counters["bound_s"] = parts.makespan();
-  state.counters["bound_turning_s"] = parts.turning_forest;
-}
-BENCHMARK(BM_LowerBound)
-    ->Args({100, 10, 0})->Args({100, 10, 1})->Args({1000, 100, 0})->Args({1000, 100, 1})
-    ->Unit(benchmark::kMillisecond);
-
-// The route cover (LowerBoundOptions::route_cover_iterations; docs/CCS.md, "The routes'
-// cover"): /T/A/I/S/R/M/H, I subgradient steps on random_problem(A, T) of seed S, R = 1
-// with the turns at the points, 0 straight legs (route_cover_turns), M the routes' memory
-// (route_cover_memory; 1: none), H = 0 for any plan (the default options), 1 for
-// DubinsCostModel's plans (fleet_arrivals) without the turn history, 2 with it
-// (route_cover_turn_history; docs/CCS.md, "The turn history"). Its own CPU is the
-// benchmark's time (the other parts take ~0.05 s / ~2 s of it). Counters: the cover, the
-// bound without it (lower_bound_s) and the bound for DubinsCostModel's plans
-// (fleet_bound_s: with fleet_arrivals).
-void BM_RouteCover(benchmark::State& state) {
-  const Problem p = random_problem(static_cast<int>(state.range(1)),
-                                   static_cast<int>(state.range(0)), static_cast<unsigned>(state.range(3)));
-  LowerBoundOptions options{.route_cover_iterations = static_cast<int>(state.range(2)),
-                            .route_cover_turns = state.range(4) != 0,
-                            .route_cover_memory = static_cast<int>(state.range(5))};
-  options.fleet_arrivals = state.range(6) > 0;
-  options.route_cover_turn_history = state.range(6) > 1 ? 2 : 1;
-  LowerBoundParts parts;
-  for (auto _ : state) {
-    parts = makespan_lower_bound_parts(p, options);
-    benchmark::DoNotOptimize(parts);
-  }
-  state.counters["cover_s"] = parts.route_cover;
-  state.counters["lower_bound_s"] = makespan_lower_bound(p);
-  state.counters["fleet_bound_s"] = makespan_lower_bound(p, {.fleet_arrivals = true});
-}
-BENCHMARK(BM_RouteCover)
-    ->Args({100, 10, 100, 11, 1, 4, 0})->Args({100, 10, 300, 11, 1, 4, 0})->Args({100, 10, 20, 11, 1, 4, 0})
-    ->Args({100, 10, 100, 11, 0, 4, 0})->Args({1000, 100, 100, 11, 1, 4, 0})->Args({1000, 100, 100, 11, 0, 4, 0})
-    ->ArgsProduct({{100}, {10}, {100}, {1, 2, 3, 4, 5}, {1}, {4}, {0}})
-    ->ArgsProduct({{100}, {10}, {100}, {11}, {0, 1}, {1, 2, 3, 5}, {0}})
-    ->ArgsProduct({{100}, {10}, {100}, {1}, {1}, {4}, {1, 2}})
-    ->Unit(benchmark::kMillisecond)->Iterations(1);
-
-// How far the bound BM_GapDecomposition divides by (the more of the fleet bound and the
-// routes' cover, with the fleet's arrivals and the turn history) lies below the exact
-// fleet-model optimum (fleet_optimum, proven) on small fleets: /A/T/S, A vehicles and T
-// visit points in a square of S metres, seeds 1-10 (docs/CCS.md, "The bound against the
-// optimum"). About 1 point a km^2 (2 x 7 in 2,650 m, 2 x 9 and 3 x 8 in 3 km) is the
-// spacing of the 100 x 10 benchmark's 10 km square; 2 x 9 in 7,750 m that of the paper's
-// density (each vehicle 100 km^2 / 3, BM_GapDecomposition's D = 1). Counters: the mean
-// and least cover / optimum, the mean fleet bound / optimum, and how many optima were
-// proven within the evaluation budget (all of them, or the ratios are not of optima), and
-// the mean point-mass optimum (the same points without turns) / the optimum: what the
-// turns leave between the two, of which the cover prices the part above it.
-constexpr unsigned kOptimumSeeds = 10;
-
-// The fleet-model optimum under `model`, searched from just above the greedy's makespan
-// with a budget small instances never reach.
-FleetOptimum proven_optimum(const Problem& p, const CostModel& model) {
-  return fleet_optimum(p, model, objective(greedy_allocate(p, model)).makespan * (1 + 1e-9),
-                       1'000'000'000);
-}
-
-void BM_CoverToOptimum(benchmark::State& state) {
-  const int agents = static_cast<int>(state.range(0)), tasks = static_cast<int>(state.range(1));
-  const double side = static_cast<double>(state.range(2));
-  const DubinsCostModel model;
-  const PointMassCostModel straight;
-  const LowerBoundOptions plain{.turns = true, .fleet_arrivals = true};
-  LowerBoundOptions cover = plain;
-  cover.route_cover_iterations = 100;
-  double mean = 0, least = std::numeric_limits<double>::infinity(), fleet_mean = 0,
-         straight_mean = 0;
-  int proven = 0;
-  for (auto _ : state) {
-    mean = fleet_mean = straight_mean = 0;
-    least = std::numeric_limits<double>::infinity();
-    proven = 0;
-    for (unsigned seed = 1; seed <= kOptimumSeeds; ++seed) {
-      const Problem p = random_problem(agents, tasks, seed, side);
-      const FleetOptimum optimum = proven_optimum(p, model);
-      const FleetOptimum straight_optimum = proven_optimum(p, straight);
-      proven += optimum.proven && straight_optimum.proven ? 1 : 0;
-      const double fleet = makespan_lower_bound(p, plain);
-      const double bound = std::max(fleet, makespan_lower_bound_parts(p, cover).route_cover);
-      mean += bound / optimum.makespan / kOptimumSeeds;
-      least = std::min(least, bound / optimum.makespan);
-      fleet_mean += fleet / optimum.makespan / kOptimumSeeds;
-      straight_mean += straight_optimum.makespan / optimum.makespan / kOptimumSeeds;
-    }
-  }
-  state.counters["mean_cover_to_optimum"] = mean;
-  state.counters["least_cover_to_optimum"] = least;
-  state.counters["mean_fleet_to_optimum"] = fleet_mean;
-  state.counters["mean_point_mass_optimum_to_optimum"] = straight_mean;
-  state.counters["proven"] = proven;
-}
-BENCHMARK(BM_CoverToOptimum)
-    ->Args({2, 7, 10000})->Args({2, 7, 2650})->Args({2, 9, 3000})->Args({3, 8, 3000})
-    ->Args({2, 9, 7750})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The improved allocator on the mixed workload (mixed_workload.h; docs/CCS.md, "A mixed

@@ -22,9 +22,10 @@
 // the last less what S (or H) then prices at its end (the bisector half of a leg of at
 // most 2 R, at the bin it arrives in: so the leg is counted once), into S (H) there; or
 // the leg to l so, and on from l as G goes (its least turn at l, over the legs that
-// arrive, is at most what l's part of the leg to l and the next one's fly). A route cannot go straight back (the
-// state knows where it came from), nor to a point in its memory (CoverGraph::memory: each
-// state also holds the route's memory at the point it is at).
+// arrive, is at most what l's part of the leg to l and the next one's fly). A route
+// cannot go straight back (the state knows where it came from), nor to a point in its
+// memory (CoverGraph::memory: each state also holds the route's memory at the point it
+// is at).
 // With the turn history (LowerBoundOptions::route_cover_turn_history, with the fleet's
 // arrivals) a leg from S to one of l's turning nearest l' leads to H(m, k, i, e): at
 // l' = N_l[e], arrived from l, which was reached from k. DubinsCostModel's vehicle passes
@@ -105,7 +106,8 @@ class TurningTable final : public PrizeTable {
  public:
   TurningTable(const Graph& g, const CoverGraph& c, int rows, int turning, double radius,
                int headings, double arrival_radius, bool history, const FirstTurns* first_points)
-      : c_(c), first_(first_points), rows_(rows), p_(c.size()), k_(c.neighbours), t_(std::min(turning, c.neighbours)),
+      : c_(c), first_(first_points), rows_(rows), p_(c.size()), k_(c.neighbours),
+        t_(std::min(turning, c.neighbours)),
         masks_(c.masks()), history_(history && arrival_radius > 0),
         leg_(static_cast<std::size_t>(p_) * t_ * t_),
         onward_w_(static_cast<std::size_t>(p_) * (k_ - t_), kNever),

@@ -116,7 +116,6 @@ class TurningTable final : public PrizeTable {
         s2_next_(history_ ? states() * t_ : 0), g_(cells()), g_next_(cells()), f_(cells()),
         f_next_(cells()), f_best_(rows), f_best_at_(rows) {
     if (first_ != nullptr) {
-      u_.resize(p_);
       f_onward_.resize(static_cast<Index>(rows_) * p_);
       f_onward_next_.resize(f_onward_.size());
     }
@@ -271,7 +270,7 @@ class TurningTable final : public PrizeTable {
       }
       f_best_[m] = static_cast<float>(row_best);
       f_best_at_[m] = row_best_at;
-      if (first_ != nullptr) fill_onward(u, m);
+      if (first_ != nullptr) fill_onward(m);
     }
   }
 
@@ -361,7 +360,7 @@ class TurningTable final : public PrizeTable {
   // F(m, y) of a route's first point without its legs to y's turning nearest (mask 0: a
   // first point's memory), for most_from: ending at y, a leg beyond the turning nearest
   // (turning for nothing at y, as F), or beyond them all.
-  void fill_onward(const std::vector<double>& u, int m) {
+  void fill_onward(int m) {
     for (int y = 0; y < p_; ++y) {
       float best = 0;
       std::int8_t next = kEnd;
@@ -374,7 +373,7 @@ class TurningTable final : public PrizeTable {
       if (c_.far_w[y] <= m && f_best_[m - c_.far_w[y]] > best) {
         best = f_best_[m - c_.far_w[y]], next = kFar;
       }
-      f_onward_[onward_cell(m, y)] = float_at_least(u[y] + best);
+      f_onward_[onward_cell(m, y)] = float_at_least(u_[y] + best);
       f_onward_next_[onward_cell(m, y)] = next;
     }
   }

@@ -151,8 +151,8 @@ std::optional<double> cover_within(const Graph& g, const Problem& problem, doubl
   // Two rows more than the budget at the ceiling, for rounding.
   const int rows = options.route_cover_buckets + 2;
   const double arrivals = radius > 0 ? arrival_radius(g, c, problem, options) : 0;
-  // With the fleet's arrivals each first leg's heading is known: the turn at a route's
-  // first point is priced too (FirstTurns).
+  // With the fleet's arrivals each first leg's heading is known: the turns at a route's
+  // first two points are flown too (FirstTurns).
   const FirstTurns first =
       arrivals > 0 ? first_turns(g, c, problem, options.route_cover_turn_neighbours, radius,
                                  options.turn_headings, arrivals)

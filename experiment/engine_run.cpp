@@ -6,6 +6,8 @@
 #include <system_error>
 #include <thread>
 
+#include <fmt/format.h>
+
 #include "analysis/prepatch_reviewer.h"
 #include "runtime/engine/rpl_folder.h"
 #include "runtime/engine/engine.h"
@@ -76,6 +78,32 @@ ccs::Problem problem_of(std::vector<ccs::Agent> agents, const Batch& batch) {
 }
 
 // The three times of every mission from the journal's task history.
+// What a batch that did not finish left: each of its submitted missions' tasks that is
+// not done, with its status and agent (e.g. "b01-03 assigned to uav2, b01-04 todo"), and
+// the missions not submitted yet.
+std::string unfinished_tasks(const runtime::Engine& engine, const Batch& batch,
+                             std::size_t submitted) {
+  std::string text;
+  const auto add = [&text](const std::string& part) {
+    text += (text.empty() ? "" : ", ") + part;
+  };
+  for (std::size_t i = 0; i < submitted; ++i) {
+    const std::string& task = batch.arrivals[i].task;
+    const runtime::TaskId id = engine.state().find_task(task);
+    if (!id.valid()) {
+      add(task + " not created");
+      continue;
+    }
+    const runtime::TaskEntry& t = engine.state().task(id);
+    if (t.status == ir::TaskStatus::Done) continue;
+    add(task + " " + std::string(ir::to_string(t.status)) +
+        (t.agent.empty() ? "" : " to " + t.agent));
+  }
+  if (submitted < batch.arrivals.size())
+    add(std::to_string(batch.arrivals.size() - submitted) + " missions not submitted");
+  return text.empty() ? "every task done, a patch not applied" : text;
+}
+
 bool read_times(runtime::Engine& engine, std::vector<MissionRecord>& missions,
                 std::string& error) {
   const auto history = sim_runner::read_task_history(engine.journal().database(), error);
@@ -212,8 +240,8 @@ std::optional<EngineRun> run_engine_experiment(const Workload& workload,
     for (;;) {
       const double now = static_cast<double>(engine.next_cycle()) * options.period;
       if (now - record.start > options.max_batch_seconds) {
-        error = "batch " + std::to_string(batch.index + 1) + " not done after " +
-                std::to_string(options.max_batch_seconds) + " s";
+        error = fmt::format("batch {} not done after {:g} s ({})", batch.index + 1,
+                            options.max_batch_seconds, unfinished_tasks(engine, batch, next));
         return std::nullopt;
       }
       while (next < batch.arrivals.size() && record.start + batch.arrivals[next].offset <= now) {

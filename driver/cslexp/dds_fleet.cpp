@@ -150,7 +150,6 @@ experiment::ExternalFleetFactory dds_fleet(DdsFleetOptions o) {
                                      fmt::format("{:.12g}", o.lease_seconds),
                                      "--turn-radius",
                                      fmt::format("{:.12g}", vehicles.front().params.turn_radius),
-                                     "--quiet",
                                      "--exit-with-parent"};
     if (o.config) {
       args.push_back("--dds-config");

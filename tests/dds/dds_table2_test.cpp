@@ -45,7 +45,9 @@ TEST(CslexpDds, Table2WithVehicleProcessesOverDdsDoesEveryMissionAndReportsTheTh
   EngineRunOptions o;
   o.external = driver::dds_fleet(fleet);
   o.dir = dir / "run";
-  o.max_batch_seconds = 3600;
+  // The batch is done by ~76 s; a run that hangs fails in 15 wall seconds, naming the
+  // tasks it left and their state, with the vehicles' flying/done lines in fleet.log.
+  o.max_batch_seconds = 600;
   const Workload workload = generate_workload(small_workload());
   ASSERT_GE(workload.missions(), 2);
   std::string error;

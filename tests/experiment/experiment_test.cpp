@@ -140,6 +140,26 @@ std::vector<std::string> texts(xmlNode* node) {
   return out;
 }
 
+TEST(EngineRun, ABatchNotDoneInTimeIsAnErrorNamingEachTaskLeftAndItsState) {
+  WorkloadOptions w;
+  w.seed = 7;
+  w.batches = 1;
+  const Workload workload = generate_workload(w);
+  EngineRunOptions o;
+  o.kind = RunKind::Greedy;
+  o.dir = fresh_dir("run-timeout").string();
+  // 2 s: the first mission arrives at its offset and is assigned, none is flown yet.
+  o.max_batch_seconds = workload.batches.front().arrivals.front().offset + 2;
+  std::string error;
+  EXPECT_FALSE(run_engine_experiment(workload, o, error));
+  EXPECT_NE(error.find("batch 1 not done after"), std::string::npos) << error;
+  const std::string& first = workload.batches.front().arrivals.front().task;
+  EXPECT_NE(error.find(first + " assigned to uav"), std::string::npos) << error;
+  if (workload.batches.front().arrivals.size() > 1) {
+    EXPECT_NE(error.find("missions not submitted"), std::string::npos) << error;
+  }
+}
+
 TEST(Experiment, WritesTheTableTheCsvAndTheFigures) {
   ExperimentOptions o;
   o.workload.seed = 2;

@@ -142,10 +142,27 @@ std::vector<AgentWire> VehicleNode::read_messages(double now) {
       duplicates_.heard(wire.incarnation, wall);
       return;
     }
-    peers_[wire.message.sender] = Peer{now, wire.flying, wire.done};
+    Peer& peer = peers_[wire.message.sender];
+    peer.heard = now;
+    peer.flying = wire.flying;
+    peer.done = wire.done;
     messages.push_back(std::move(wire));
   });
   return messages;
+}
+
+void VehicleNode::log_peers(double now) {
+  if (options_.log == nullptr) return;
+  bool wrote = false;
+  for (auto& [peer_id, peer] : peers_) {
+    const bool hearing = heard_lately(peer, now);
+    if (hearing == peer.hearing) continue;
+    peer.hearing = hearing;
+    *options_.log << fmt::format("{}: {} {}\n", id(), hearing ? "hears" : "no longer hears",
+                                 peer_id);
+    wrote = true;
+  }
+  if (wrote) options_.log->flush();
 }
 
 // Within the agent's own timeout, so a dead peer's task reopens here in the round its
@@ -326,6 +343,7 @@ void VehicleNode::round() {
   read_tasks();
   fly(t);
   const std::vector<AgentWire> messages = read_messages(t);
+  log_peers(t);
   yielded_to_ = duplicates_.earlier_alive(wall_seconds());
   if (yielded_to_) return;  // writes nothing more
   bid(t, messages);

@@ -91,6 +91,9 @@ class VehicleNode {
   void bid(double now, const std::vector<AgentWire>& messages);
   void assign_plan(double now);
   void report(double now);
+  // The log's line when a peer is first heard, heard again after the lease, or not heard
+  // for the lease (so a log shows which vehicles heard which).
+  void log_peers(double now);
   [[nodiscard]] std::vector<std::string> open_view(double now) const;
   [[nodiscard]] bool engine_open(const std::string& task) const;
   struct Peer;
@@ -113,6 +116,7 @@ class VehicleNode {
     double heard = 0;
     std::string flying;
     std::vector<std::string> done;
+    bool hearing = false;  // what the log last said: "hears" (true) or "no longer hears"
   };
   std::map<std::string, Peer> peers_;
   std::unique_ptr<ccs::ProtocolAgent> agent_;

@@ -34,6 +34,7 @@ class AsyncFleet {
     double stale = 0.1;
     int book_lag = 20;  // the Task_State reaches each agent 0..book_lag rounds late
     AllocatorKind allocator = AllocatorKind::Improved;
+    std::set<std::pair<int, int>> cut;  // (from, to): every message of one to the other lost
   };
   AsyncFleet(Options options, unsigned seed) : options_(options), rng_(seed) {
     for (int i = 0; i < options_.agents; ++i) {
@@ -83,6 +84,7 @@ class AsyncFleet {
         const auto m = std::make_shared<const AgentMessage>(n.agent->message(now));
         for (std::size_t j = 0; j < nodes_.size(); ++j) {
           if (j == i || chance(options_.loss)) continue;
+          if (options_.cut.contains({static_cast<int>(i), static_cast<int>(j)})) continue;
           Slot& slot = nodes_[j]->inbox[m->sender];
           slot.latest = m;  // overwrites one not read yet
           slot.due = round_ + 1 + pick(options_.jitter);
@@ -107,6 +109,8 @@ class AsyncFleet {
     return true;
   }
   [[nodiscard]] int round() const { return round_; }
+  // From now on every message of agent `from` to agent `to` is lost (a one-way link).
+  void cut(int from, int to) { options_.cut.insert({from, to}); }
   // Agent i as the fleet starts it: 3 km apart on the x axis, heading east.
   [[nodiscard]] static Agent agent(int i) {
     return Agent{numbered('a', i), sim::Pose{sim::Vec2(3000.0 * i, 0), 0}, 20, 100};

@@ -77,7 +77,6 @@ ccs::Problem problem_of(std::vector<ccs::Agent> agents, const Batch& batch) {
   return ccs::make_problem(std::move(agents), std::move(tasks));
 }
 
-// The three times of every mission from the journal's task history.
 // What a batch that did not finish left: each of its submitted missions' tasks that is
 // not done, with its status and agent (e.g. "b01-03 assigned to uav2, b01-04 todo"), and
 // the missions not submitted yet.
@@ -104,6 +103,7 @@ std::string unfinished_tasks(const runtime::Engine& engine, const Batch& batch,
   return text.empty() ? "every task done, a patch not applied" : text;
 }
 
+// The three times of every mission from the journal's task history.
 bool read_times(runtime::Engine& engine, std::vector<MissionRecord>& missions,
                 std::string& error) {
   const auto history = sim_runner::read_task_history(engine.journal().database(), error);

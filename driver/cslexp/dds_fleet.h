@@ -2,8 +2,8 @@
 // cslexp table2 --transport dds (docs/EXPERIMENTS.md): the workload's vehicles as
 // cslvehicle processes, started by one `cslfleet up` (docs/DDS.md) on a fleet file
 // written into the run's folder (fleet.xml; its output and the vehicles' status lines,
-// flying and done, go to fleet.log there), and the
-// engine's CCS port to them (dds::EnginePort). The fleet is ready when every vehicle's
+// whom each hears, what it flies and has done, go to fleet.log there), and the engine's
+// CCS port to them (dds::EnginePort). The fleet is ready when every vehicle's
 // heartbeat has reached the port and the vehicles share an epoch (dds/epoch_watch.h);
 // it ends (SIGTERM to cslfleet, which stops its vehicles;
 // SIGKILL after kStopSeconds) when the run drops it.

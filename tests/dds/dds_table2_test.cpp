@@ -46,7 +46,8 @@ TEST(CslexpDds, Table2WithVehicleProcessesOverDdsDoesEveryMissionAndReportsTheTh
   o.external = driver::dds_fleet(fleet);
   o.dir = dir / "run";
   // The batch is done by ~76 s; a run that hangs fails in 15 wall seconds, naming the
-  // tasks it left and their state, with the vehicles' flying/done lines in fleet.log.
+  // tasks it left and their state, with fleet.log (whom each vehicle hears, what it
+  // flies and has done).
   o.max_batch_seconds = 600;
   const Workload workload = generate_workload(small_workload());
   ASSERT_GE(workload.missions(), 2);

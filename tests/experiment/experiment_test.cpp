@@ -145,6 +145,7 @@ TEST(EngineRun, ABatchNotDoneInTimeIsAnErrorNamingEachTaskLeftAndItsState) {
   w.seed = 7;
   w.batches = 1;
   const Workload workload = generate_workload(w);
+  ASSERT_GT(workload.batches.front().arrivals.size(), 1u);
   EngineRunOptions o;
   o.kind = RunKind::Greedy;
   o.dir = fresh_dir("run-timeout").string();
@@ -155,9 +156,7 @@ TEST(EngineRun, ABatchNotDoneInTimeIsAnErrorNamingEachTaskLeftAndItsState) {
   EXPECT_NE(error.find("batch 1 not done after"), std::string::npos) << error;
   const std::string& first = workload.batches.front().arrivals.front().task;
   EXPECT_NE(error.find(first + " assigned to uav"), std::string::npos) << error;
-  if (workload.batches.front().arrivals.size() > 1) {
-    EXPECT_NE(error.find("missions not submitted"), std::string::npos) << error;
-  }
+  EXPECT_NE(error.find("missions not submitted"), std::string::npos) << error;
 }
 
 TEST(Experiment, WritesTheTableTheCsvAndTheFigures) {

@@ -155,6 +155,7 @@ runtime::CcsReport EnginePort::collect() {
   }
   read_reports();
   decide(now);
+  warn_todo();
   runtime::CcsReport report;
   report.task_updates = forwarded_.forward(updates_.take());
 
@@ -174,6 +175,47 @@ runtime::CcsReport EnginePort::collect() {
     resources_changed_ = false;
   }
   return report;
+}
+
+void EnginePort::warn_todo() {
+  if (options_.log == nullptr || options_.todo_warning_seconds <= 0) return;
+  const auto wall = std::chrono::steady_clock::now();
+  const std::vector<std::string> live = live_vehicles();
+  for (auto it = todo_.begin(); it != todo_.end();) {
+    const auto task = tasks_.find(it->first);
+    const bool still = !live.empty() && task != tasks_.end() &&
+                       task->second.status == ir::TaskStatus::Todo;
+    if (still) {
+      ++it;
+      continue;
+    }
+    if (it->second.logged && task != tasks_.end() &&
+        task->second.status == ir::TaskStatus::Assigned) {
+      *options_.log << fmt::format(
+          "cslrun: task {} assigned to {} after {:.1f} s todo\n", it->first,
+          task->second.agent_id, std::chrono::duration<double>(wall - it->second.since).count());
+      options_.log->flush();
+    }
+    it = todo_.erase(it);
+  }
+  if (live.empty()) return;
+  bool wrote = false;
+  for (const auto& [id, r] : tasks_) {
+    if (r.status != ir::TaskStatus::Todo) continue;
+    Todo& t = todo_.try_emplace(id, Todo{wall}).first->second;
+    const double seconds = std::chrono::duration<double>(wall - t.since).count();
+    if (t.logged || seconds < options_.todo_warning_seconds) continue;
+    t.logged = true;
+    std::string epochs;
+    for (const std::string& v : live) {
+      epochs += fmt::format("{}{} {}", epochs.empty() ? "" : ", ", v, vehicles_.at(v).report.epoch);
+    }
+    *options_.log << fmt::format(
+        "cslrun: task {} todo for {:.1f} s with {} vehicle{} alive (epochs: {})\n", id, seconds,
+        live.size(), live.size() == 1 ? "" : "s", epochs);
+    wrote = true;
+  }
+  if (wrote) options_.log->flush();
 }
 
 std::vector<std::string> EnginePort::live_vehicles() const {

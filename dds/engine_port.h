@@ -40,7 +40,12 @@ struct EnginePortOptions {
   double lease_seconds = 1.5;     // wall seconds; as the vehicles' (kDefaultLeaseSeconds)
   double resend_seconds = 1.0;    // wall seconds between writes of an unchanged Task_State
   double resource_period = 1.0;   // engine seconds between Resource_State reports
-  std::ostream* log = nullptr;    // one line per vehicle seen, lost, back
+  std::ostream* log = nullptr;    // one line per vehicle seen, lost, back, and per task
+                                  // left todo (below)
+  // Wall seconds a task may stay todo while a vehicle is alive before the log says so,
+  // with each live vehicle's epoch (vehicles whose epochs differ have not agreed on a
+  // plan; docs/DDS.md, "The engine's port"); and again when it is assigned. 0: never.
+  double todo_warning_seconds = 10;
 };
 
 // A vehicle whose liveliness was lost, for measurements.
@@ -70,6 +75,7 @@ class EnginePort final : public runtime::CcsPort {
   void write_tasks();
   void read_reports();
   void decide(double now);
+  void warn_todo();  // options_.todo_warning_seconds
   [[nodiscard]] bool may_be_alive(const std::string& vehicle) const;
 
   EnginePortOptions options_;
@@ -80,6 +86,11 @@ class EnginePort final : public runtime::CcsPort {
   std::unique_ptr<SignalReader> signals_;  // deleted before the participant
   std::chrono::steady_clock::time_point opened_, last_write_;
   std::map<std::string, ir::TaskRecord> tasks_;  // the whole Task_State, by id
+  struct Todo {  // a task todo while a vehicle is alive: since when, and whether logged
+    std::chrono::steady_clock::time_point since;
+    bool logged = false;
+  };
+  std::map<std::string, Todo> todo_;
   double now_ = 0;
   bool written_ = false;
   struct Vehicle {

@@ -63,8 +63,15 @@ class DdsFleet final : public experiment::ExternalFleet {
     ::waitpid(fleet_, nullptr, 0);
   }
 
-  bool open(const dds::EnginePortOptions& options, std::string& error) {
-    port_ = dds::EnginePort::open(options, error);
+  // The port's log (vehicles joined and lost, tasks left todo) goes to `log_path`.
+  bool open(dds::EnginePortOptions options, const fs::path& log_path, std::string& error) {
+    port_log_.open(log_path, std::ios::binary | std::ios::trunc);
+    if (!port_log_) {
+      error = log_path.string() + ": cannot write";
+      return false;
+    }
+    options.log = &port_log_;
+    port_ = dds::EnginePort::open(std::move(options), error);
     if (port_ == nullptr) return false;
     // No configuration: the domain exists in this process already (the port's), and
     // CycloneDDS refuses to configure it again.
@@ -118,6 +125,7 @@ class DdsFleet final : public experiment::ExternalFleet {
   double speed_;
   bool ended_ = false;
   std::string ended_how_;
+  std::ofstream port_log_;  // outlives port_
   std::unique_ptr<dds::EnginePort> port_;
   std::unique_ptr<dds::EpochWatch> watch_;  // until the fleet has joined
 };
@@ -162,7 +170,7 @@ experiment::ExternalFleetFactory dds_fleet(DdsFleetOptions o) {
     port.domain = o.domain;
     port.config_xml = *xml;
     port.lease_seconds = o.lease_seconds;
-    if (!fleet->open(port, error)) return nullptr;
+    if (!fleet->open(std::move(port), fs::path(dir) / "port.log", error)) return nullptr;
     std::vector<std::string> ids;
     for (const sim_runner::VehicleSpec& v : vehicles) ids.push_back(v.id);
     if (!fleet->join(std::move(ids), o.join_seconds, error)) return nullptr;

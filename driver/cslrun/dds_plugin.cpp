@@ -23,6 +23,7 @@ struct DdsPlugin::Options {
   int domain = 0;
   std::optional<std::string> config;
   double lease = dds::kDefaultLeaseSeconds;
+  double todo_warning = dds::EnginePortOptions{}.todo_warning_seconds;
 };
 
 DdsPlugin::DdsPlugin() : o_(std::make_unique<Options>()) {}
@@ -46,6 +47,11 @@ void DdsPlugin::add_options(CLI::App& app) {
                 "tasks go back to todo")
       ->check(number_in(0.05, 3600))
       ->default_val(dds::kDefaultLeaseSeconds);
+  g->add_option("--todo-warning", o_->todo_warning,
+                "Wall seconds a task may stay todo while a vehicle is alive before a line "
+                "says so, with the vehicles' epochs (0: never)")
+      ->check(number_in(0, 86400))
+      ->default_val(o_->todo_warning);
 }
 
 std::unique_ptr<runtime::CcsPort> DdsPlugin::make(const CcsContext& context, std::string& error) {
@@ -58,6 +64,7 @@ std::unique_ptr<runtime::CcsPort> DdsPlugin::make(const CcsContext& context, std
   options.domain = o_->domain;
   options.config_xml = std::move(*config);
   options.lease_seconds = o_->lease;
+  options.todo_warning_seconds = o_->todo_warning;
   options.log = &std::cerr;
   auto port = dds::EnginePort::open(std::move(options), error);
   if (!port) {

@@ -1,6 +1,6 @@
 #pragma once
 // The DDS transport's cslrun plugin (ccs_plugin.h): `--dds [--domain N] [--dds-config FILE]
-// [--lease S]`. The engine's CCS port is dds::EnginePort (dds/engine_port.h): one process
+// [--lease S] [--todo-warning S]`. The engine's CCS port is dds::EnginePort (dds/engine_port.h): one process
 // per vehicle (cslvehicle, cslfleet), found by DDS discovery in domain N. The run is
 // paced by the wall clock (--speed X: X simulated seconds per wall second, as the
 // vehicles' --speed); it can end with --until done, and a restart on the same --out

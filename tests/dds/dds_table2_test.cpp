@@ -47,13 +47,15 @@ TEST(CslexpDds, Table2WithVehicleProcessesOverDdsDoesEveryMissionAndReportsTheTh
   o.dir = dir / "run";
   // The batch is done by ~76 s; a run that hangs fails in 15 wall seconds, naming the
   // tasks it left and their state, with fleet.log (whom each vehicle hears, what it
-  // flies and has done).
+  // flies and has done) and port.log (tasks left todo, with the vehicles' epochs).
   o.max_batch_seconds = 600;
   const Workload workload = generate_workload(small_workload());
   ASSERT_GE(workload.missions(), 2);
   std::string error;
   const std::optional<EngineRun> run = run_engine_experiment(workload, o, error);
-  ASSERT_TRUE(run) << error << "\n" << read(dir / "run/fleet.log");
+  ASSERT_TRUE(run) << error << "\nfleet.log:\n"
+                   << read(dir / "run/fleet.log") << "port.log:\n"
+                   << read(dir / "run/port.log");
   EXPECT_EQ(run->allocator, "distributed-dds");
   ASSERT_EQ(static_cast<int>(run->missions.size()), workload.missions());
   for (const MissionRecord& m : run->missions) {

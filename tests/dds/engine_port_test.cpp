@@ -3,8 +3,10 @@
 #include <gtest/gtest.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <functional>
+#include <sstream>
 #include <thread>
 
 #include "dds/config.h"
@@ -122,6 +124,47 @@ TEST(DdsEnginePort, AVehicleThatLeavesHasItsTaskBackToTodoAndCountsAsLost) {
   EXPECT_TRUE(port->live_vehicles().empty());
   ASSERT_EQ(port->losses().size(), 1u);
   EXPECT_EQ(port->losses()[0].vehicle, "uav7");
+}
+
+// A fleet that does not agree (docs/CCS.md, "A one-way link") leaves tasks todo with
+// every vehicle alive: the log says so, with the epochs they report, and when it ends.
+TEST(DdsEnginePort, ATaskLeftTodoWhileAVehicleLivesIsLoggedWithTheEpochsThenItsAssignment) {
+  const int domain = 230 + static_cast<int>(::getpid() % 2);  // tests/dds/test_domain.h
+  std::ostringstream log;
+  EnginePortOptions o;
+  o.domain = domain;
+  o.config_xml = localhost_config();
+  o.lease_seconds = kLease;
+  o.log = &log;
+  o.todo_warning_seconds = 0.3;
+  std::string error;
+  auto port = EnginePort::open(o, error);
+  ASSERT_TRUE(port) << error;
+  port->publish(one_task());
+  FakeVehicle uav(domain);
+  TaskReport undecided{"uav7", 0, 4, false, "", {}, {}, {}};
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(10);
+  double t = 0;
+  while (log.str().find("todo for") == std::string::npos &&
+         std::chrono::steady_clock::now() < deadline) {
+    uav.report(undecided);
+    port->publish(ir::TaskState{"publisher", t += 0.25, {}});
+    EXPECT_TRUE(port->collect().task_updates.empty());
+    std::this_thread::sleep_for(std::chrono::milliseconds(20));
+  }
+  EXPECT_NE(log.str().find("cslrun: task 1 todo for "), std::string::npos) << log.str();
+  EXPECT_NE(log.str().find(" s with 1 vehicle alive (epochs: uav7 4)\n"), std::string::npos)
+      << log.str();
+  const TaskReport decided{"uav7", 0, 5, true, "1", {PlanStep{"1", 0, 500}}, {}, {}};
+  auto assigned = cycle_until(*port, ir::TaskStatus::Assigned, [&] { uav.report(decided); });
+  ASSERT_TRUE(assigned);
+  EXPECT_EQ(log.str().find("assigned to"), std::string::npos) << log.str();
+  port->publish(ir::TaskState{"publisher", t += 0.25, {*assigned}});  // as the engine does
+  (void)port->collect();
+  EXPECT_NE(log.str().find("cslrun: task 1 assigned to uav7 after "), std::string::npos)
+      << log.str();
+  const std::string lines = log.str();
+  EXPECT_EQ(std::count(lines.begin(), lines.end(), '\n'), 3) << lines;  // and "joined"
 }
 
 }  // namespace

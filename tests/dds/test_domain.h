@@ -4,7 +4,7 @@
 // by the pid, so the same test run by two builds at once shares a domain with odds 1 in
 // 14 (indices 0..11: domains 1..168, 14 each) or 1 in 10 (12..15: domains 190..229, 10
 // each) (several worktrees' suites at once; CI runs one). The engine port tests,
-// engine_port_test.cpp, use 170..189. CycloneDDS allows 0..232; 232 is
+// engine_port_test.cpp, use 170..189 and 230..231. CycloneDDS allows 0..232; 232 is
 // scripts/dds-failover.sh's (so a measurement does not meet a test's processes).
 // In use: 0..7 and 10..12 the process tests (dds_process_test.cpp), 8 plan consensus,
 // 9 cslexp table2 (dds_table2_test.cpp), 13 a hung vehicle that resumes, 14 a second

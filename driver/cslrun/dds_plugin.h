@@ -1,12 +1,12 @@
 #pragma once
 // The DDS transport's cslrun plugin (ccs_plugin.h): `--dds [--domain N] [--dds-config FILE]
-// [--lease S] [--todo-warning S]`. The engine's CCS port is dds::EnginePort (dds/engine_port.h): one process
-// per vehicle (cslvehicle, cslfleet), found by DDS discovery in domain N. The run is
-// paced by the wall clock (--speed X: X simulated seconds per wall second, as the
-// vehicles' --speed); it can end with --until done, and a restart on the same --out
-// resumes (the vehicles keep flying). After the run: summary.txt in --out. External
-// signals on rt/csl/signal (the port's SignalReader) are one more signal source of the
-// run. docs/DDS.md.
+// [--lease S] [--todo-warning S]`. The engine's CCS port is dds::EnginePort
+// (dds/engine_port.h): one process per vehicle (cslvehicle, cslfleet), found by DDS
+// discovery in domain N. The run is paced by the wall clock (--speed X: X simulated
+// seconds per wall second, as the vehicles' --speed); it can end with --until done, and a
+// restart on the same --out resumes (the vehicles keep flying). After the run:
+// summary.txt in --out. External signals on rt/csl/signal (the port's SignalReader) are
+// one more signal source of the run. docs/DDS.md.
 #include <memory>
 #include <optional>
 #include <string>

@@ -141,6 +141,13 @@ TEST(DdsProcesses, AHungVehicleThatResumesAndTheOneThatTookItsTaskOverLeaveItToT
   w.vehicle(kUav1);
   w.vehicle(kUav2);
   w.vehicle({"uav3", 35.6945, -120.7950, 90});
+  // Once they share an epoch, as above: a run on a busy machine had uav2 and uav3 each
+  // take task 1 before they heard each other (their logs: "flying 1", then "hears").
+  std::string error;
+  const auto watch = EpochWatch::open(w.domain(), localhost_config(), error);
+  ASSERT_TRUE(watch) << error;
+  ASSERT_TRUE(wait_until([&] { return watch->share_an_epoch({"uav1", "uav2", "uav3"}); }))
+      << w.log("uav1") << w.log("uav2") << w.log("uav3");
   w.engine(example("fig5-constrained-concurrency.xml"));
   const std::string flier = w.flier_of("1");
   ASSERT_FALSE(flier.empty()) << w.log("engine");

@@ -60,7 +60,8 @@ Allocation improve_until(const Problem& problem, const CostModel& model,
 }
 
 // The options with Auto resolved for this problem (tasks_spread_out computed once): the
-// search and the start read only Greedy / Better and TotalCost / LongestPlans.
+// search and the start read only Greedy / Better, TotalCost / LongestPlans and Moves /
+// RuinRecreate.
 LocalSearchOptions resolved(const Problem& problem, const CostModel& model,
                             LocalSearchOptions options) {
   using Construction = LocalSearchOptions::Construction;
@@ -69,12 +70,16 @@ LocalSearchOptions resolved(const Problem& problem, const CostModel& model,
   const bool construct =
       options.construction == Construction::Auto && tasks > options.partition_above;
   const bool tie = options.tie_break == TieBreak::Auto && tasks > options.longest_plans_above;
-  const bool spread = (construct || tie) && tasks_spread_out(problem, model);
+  const bool kick = options.kick == LocalSearchOptions::Kick::Auto;
+  const bool spread = (construct || tie || kick) && tasks_spread_out(problem, model);
   if (options.construction == Construction::Auto) {
     options.construction = construct && spread ? Construction::Better : Construction::Greedy;
   }
   if (options.tie_break == TieBreak::Auto) {
     options.tie_break = tie && spread ? TieBreak::LongestPlans : TieBreak::TotalCost;
+  }
+  if (kick) {
+    options.kick = spread ? LocalSearchOptions::Kick::RuinRecreate : LocalSearchOptions::Kick::Moves;
   }
   return options;
 }

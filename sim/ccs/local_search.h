@@ -29,8 +29,9 @@
 // only while it can still be better (early_exit: the same decisions, fewer evaluations).
 // Then, `kicks` times, the best allocation is perturbed (1 to 3 runs of steps moved,
 // the first from the longest plan, by a generator with a fixed seed, so the result is
-// deterministic; or, with Kick::RuinRecreate, strings of near tasks removed and put back
-// where they cost least) and searched again from the kicked plans; the best is kept.
+// deterministic; or, with Kick::RuinRecreate, the default where tasks are spread out,
+// strings of near tasks removed and put back where they cost least) and searched again
+// from the kicked plans; the best is kept.
 //
 // Budgets: max_evaluations (deterministic: the same inputs give the same result on every
 // machine) and, optionally, time_budget_seconds of wall clock (anytime: the search stops
@@ -97,14 +98,17 @@ struct LocalSearchOptions {
   enum class TieBreak { TotalCost, LongestPlans, Auto };
   TieBreak tie_break = TieBreak::Auto;
   int longest_plans_above = 40;
-  // The kick (docs/CCS.md, "The improved allocator at scale"): Moves (the default), the
-  // random runs of steps above; or RuinRecreate, strings of near tasks removed from a few
+  // The kick (docs/CCS.md, "Ruin and recreate where tasks are spread out"): Moves, the
+  // random runs of steps above; RuinRecreate, strings of near tasks removed from a few
   // plans (about ruin_tasks tasks, strings of at most ruin_string steps, the first near a
   // task of the longest plan every other kick) and put back one by one where they cost
-  // least (slack induction by string removals, SISR). Measured no better than Moves
-  // within the budgets, so not the default.
-  enum class Kick { Moves, RuinRecreate };
-  Kick kick = Kick::Moves;
+  // least (slack induction by string removals, SISR); Auto (the default), RuinRecreate
+  // where the tasks are spread out (tasks_spread_out below), else Moves. Measured
+  // (2026-12-17): at the paper's density 0.3-2.6 % shorter makespans from 30 to 1,000
+  // tasks; where tasks lie nearer, better on some instances and worse on others (and 3 %
+  // worse at 1,000 x 100 a turn radius apart).
+  enum class Kick { Moves, RuinRecreate, Auto };
+  Kick kick = Kick::Auto;
   int ruin_tasks = 30;
   int ruin_string = 10;
   // Two ways of saving work, both on by default (off: the search as it was before them,

@@ -3,7 +3,8 @@
 // scans only the changed plans ends where the full scan finds nothing more (both with
 // either tie-break, "Idle vehicles"); the
 // ruin-and-recreate kick returns valid allocations, keeps pinned steps and a last track
-// task, and is deterministic; no move or kick puts a step after a track task.
+// task, and is deterministic; no move or kick puts a step after a track task; the kick's
+// Auto ruins and recreates where the tasks are spread out.
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -137,6 +138,28 @@ TEST(RuinRecreateKick, TheSameSeedGivesTheSameAllocation) {
     const TaskOrders first = task_orders(improved_allocate(p, model, {}, options));
     EXPECT_EQ(task_orders(improved_allocate(p, model, {}, options)), first) << tasks;
     expect_each_task_once(p, improved_allocate(p, model, {}, options));
+  }
+}
+
+TEST(LocalSearchKicks, AutoRuinsAndRecreatesWhereTheTasksAreSpreadOutAndMovesRunsElsewhere) {
+  // 30 points in a 10 km square lie ~900 m apart, 6 turn radii (tasks_spread_out); in a
+  // 2 km square ~180 m, about one.
+  const DubinsCostModel model;
+  for (const double side : {10000.0, 2000.0}) {
+    const Problem p = random_problem(3, 30, 2, side);
+    const bool spread = tasks_spread_out(p, model);
+    EXPECT_EQ(spread, side > 5000) << side;
+    LocalSearchOptions options;
+    options.max_evaluations = 60'000;
+    LocalSearchOptions moves = options;
+    moves.kick = LocalSearchOptions::Kick::Moves;
+    LocalSearchOptions ruin = options;
+    ruin.kick = LocalSearchOptions::Kick::RuinRecreate;
+    const TaskOrders by_moves = task_orders(improved_allocate(p, model, {}, moves));
+    const TaskOrders by_ruin = task_orders(improved_allocate(p, model, {}, ruin));
+    ASSERT_NE(by_moves, by_ruin) << side;  // so the check below tells them apart
+    EXPECT_EQ(task_orders(improved_allocate(p, model, {}, options)), spread ? by_ruin : by_moves)
+        << side;
   }
 }
 

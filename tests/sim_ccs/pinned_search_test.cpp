@@ -146,6 +146,7 @@ TEST(PinnedSearch, BoundsTheLegsAfterAPinnedLineOrSweepAndTakesTheSameMoves) {
     LocalSearchOptions options;
     options.max_evaluations = std::int64_t{1} << 60;
     options.kicks = 5;
+    options.kick = LocalSearchOptions::Kick::Moves;  // the kicks of those figures
     LocalSearchStats stats;
     const Allocation a = improved_allocate(p, model, prefixes, options, &stats);
     for (std::size_t i = 0; i < p.agents.size(); ++i) {

@@ -161,7 +161,8 @@ TEST(LocalSearchAtScale, ItsQuickBoundsCostTheCandidatesTheFullBoundsCost) {
     options.only_changed_plans = false;  // the search of those figures: every move scanned,
     options.early_exit = false;          // every candidate that passes the bounds costed in full,
     options.construction = LocalSearchOptions::Construction::Greedy;  // from the greedy,
-    options.tie_break = LocalSearchOptions::TieBreak::TotalCost;      // ties by the total cost
+    options.tie_break = LocalSearchOptions::TieBreak::TotalCost;      // ties by the total cost,
+    options.kick = LocalSearchOptions::Kick::Moves;                    // runs of steps moved
     LocalSearchStats stats;
     const Allocation a = improved_allocate(p, model, {}, options, &stats);
     EXPECT_EQ(stats.evaluations, c.evaluations) << c.tasks;

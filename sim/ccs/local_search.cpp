@@ -66,11 +66,12 @@ LocalSearchOptions resolved(const Problem& problem, const CostModel& model,
                             LocalSearchOptions options) {
   using Construction = LocalSearchOptions::Construction;
   using TieBreak = LocalSearchOptions::TieBreak;
+  using Kick = LocalSearchOptions::Kick;
   const int tasks = static_cast<int>(problem.tasks.size());
   const bool construct =
       options.construction == Construction::Auto && tasks > options.partition_above;
   const bool tie = options.tie_break == TieBreak::Auto && tasks > options.longest_plans_above;
-  const bool kick = options.kick == LocalSearchOptions::Kick::Auto;
+  const bool kick = options.kick == Kick::Auto;
   const bool spread = (construct || tie || kick) && tasks_spread_out(problem, model);
   if (options.construction == Construction::Auto) {
     options.construction = construct && spread ? Construction::Better : Construction::Greedy;
@@ -78,9 +79,7 @@ LocalSearchOptions resolved(const Problem& problem, const CostModel& model,
   if (options.tie_break == TieBreak::Auto) {
     options.tie_break = tie && spread ? TieBreak::LongestPlans : TieBreak::TotalCost;
   }
-  if (kick) {
-    options.kick = spread ? LocalSearchOptions::Kick::RuinRecreate : LocalSearchOptions::Kick::Moves;
-  }
+  if (kick) options.kick = spread ? Kick::RuinRecreate : Kick::Moves;
   return options;
 }
 

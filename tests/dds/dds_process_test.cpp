@@ -44,6 +44,21 @@ namespace {
 
 using namespace process_test;
 
+// Whether the vehicles `ids` of `w` come to share an epoch (heard each other) within the
+// wait: tests start the engine after it, so that no vehicle plans alone (docs/DDS.md,
+// "Start-up"); a failure shows the vehicles' logs. (A test whose process has the domain
+// open already, e.g. a PlanWatch's, opens its own EpochWatch before: CycloneDDS takes a
+// domain's configuration once.)
+::testing::AssertionResult share_an_epoch(const World& w, const std::vector<std::string>& ids) {
+  std::string error;
+  const auto watch = EpochWatch::open(w.domain(), localhost_config(), error);
+  if (!watch) return ::testing::AssertionFailure() << error;
+  if (wait_until([&] { return watch->share_an_epoch(ids); })) return ::testing::AssertionSuccess();
+  auto failure = ::testing::AssertionFailure() << "no shared epoch\n";
+  for (const std::string& id : ids) failure << w.log(id);
+  return failure;
+}
+
 TEST(DdsProcesses, Fig5WithTwoVehicleProcessesFliesTasksOneAndTwoAtOnceThenMissionsTwoAndThree) {
   World w(0);
   Child fleet(CSLFLEET_PATH,
@@ -91,11 +106,7 @@ void lose_the_vehicle_flying_task_1(int index, int signal) {
   World w(index);
   w.vehicle(kUav1);
   w.vehicle(kUav2);
-  std::string error;
-  const auto watch = EpochWatch::open(w.domain(), localhost_config(), error);
-  ASSERT_TRUE(watch) << error;
-  ASSERT_TRUE(wait_until([&] { return watch->share_an_epoch({"uav1", "uav2"}); }))
-      << w.log("uav1") << w.log("uav2");
+  ASSERT_TRUE(share_an_epoch(w, {"uav1", "uav2"}));
   w.engine(example("fig5-constrained-concurrency.xml"));
   const std::string flier = w.flier_of("1");
   ASSERT_FALSE(flier.empty()) << w.log("engine");
@@ -143,11 +154,7 @@ TEST(DdsProcesses, AHungVehicleThatResumesAndTheOneThatTookItsTaskOverLeaveItToT
   w.vehicle({"uav3", 35.6945, -120.7950, 90});
   // Once they share an epoch, as above: a run on a busy machine had uav2 and uav3 each
   // take task 1 before they heard each other (their logs: "flying 1", then "hears").
-  std::string error;
-  const auto watch = EpochWatch::open(w.domain(), localhost_config(), error);
-  ASSERT_TRUE(watch) << error;
-  ASSERT_TRUE(wait_until([&] { return watch->share_an_epoch({"uav1", "uav2", "uav3"}); }))
-      << w.log("uav1") << w.log("uav2") << w.log("uav3");
+  ASSERT_TRUE(share_an_epoch(w, {"uav1", "uav2", "uav3"}));
   w.engine(example("fig5-constrained-concurrency.xml"));
   const std::string flier = w.flier_of("1");
   ASSERT_FALSE(flier.empty()) << w.log("engine");

@@ -122,9 +122,9 @@ TEST(PlanConsensusViews, AgreesOnEveryTaskOnceWithOwnBooksLossLastSampleOnlyReor
 // (start states are not relayed), could not propose in one that names a0. Nothing is
 // decided for as long as the link stays one-way (traced: epochs past 70 in 150 s, none
 // decided for more than a moment). The greedy consensus (its claims are relayed) agrees
-// within the lease, then churns alike once a1 has timed a0 out. What it needs: start
-// states and liveness relayed (a member's age as its relayer heard it, not a time: no
-// clocks are compared), so that a fleet connected through a third vehicle plans as one.
+// within the lease, then churns alike once a1 has timed a0 out. What it needs (docs/CCS.md,
+// "A one-way link"): start states and liveness (heartbeat counters) relayed, so that a
+// fleet connected through a third vehicle plans as one.
 TEST(PlanConsensusViews, DISABLED_AgreesOnEveryTaskOnceWhenOneLinkBecomesOneWay) {
   TaskBook first;
   for (int i = 0; i < 6; ++i) first[testing::numbered('t', i)] = testing::visit(1000.0 * i, 2000);

@@ -258,6 +258,24 @@ void encode(const AgentWire& wire, const sim::LocalFrame& frame, AgentMessageMsg
     encode(m.best->claims, p.claims);
   }
   out.proposals_seen = m.proposals_seen;
+  const std::vector<std::uint64_t> none;
+  const std::vector<std::uint64_t>& lacks = m.links ? m.links->lacks : none;
+  resize(out.lacks, lacks.size());
+  std::copy(lacks.begin(), lacks.end(), out.lacks._buffer);
+  const std::size_t relays = m.links ? m.links->relays.size() : 0;
+  resize(out.relays, relays);
+  for (std::size_t i = 0; i < relays; ++i) {
+    const ccs::Relay& r = m.links->relays[i];
+    auto& o = out.relays._buffer[i];
+    o.member_index = r.member_index;
+    o.age_seconds = r.age_seconds;
+    o.current_task_seconds = r.current_task_seconds;
+    resize(o.start, r.has_start ? 1 : 0);
+    if (r.has_start) encode(r.start, frame, o.start._buffer[0]);
+    o.flying = dup(i < wire.relayed.size() ? wire.relayed[i].flying : std::string());
+    encode_strings(i < wire.relayed.size() ? wire.relayed[i].done : std::vector<std::string>{},
+                   o.done);
+  }
   out.incarnation_start = wire.incarnation.start_ns;
   out.incarnation_random = wire.incarnation.random;
 }
@@ -300,6 +318,30 @@ AgentWire decode(const AgentMessageMsg& in, const sim::LocalFrame& frame) {
         decode(p.claims)});
   }
   m.proposals_seen = in.proposals_seen;
+  // Links: from a member only, the bits as many words as its members need and none past
+  // them, at most one relay per other member; otherwise none are taken.
+  const std::size_t members = m.epoch->members.size();
+  const std::size_t words = (members + 63) / 64;
+  const bool lacks_fit =
+      in.lacks._length == words && words > 0 &&
+      (members % 64 == 0 || (in.lacks._buffer[words - 1] >> (members % 64)) == 0);
+  if (m.member_index >= 0 && (in.lacks._length == 0 || lacks_fit) && in.relays._length < members &&
+      (in.lacks._length > 0 || in.relays._length > 0)) {
+    ccs::Links links;
+    links.lacks.assign(in.lacks._buffer, in.lacks._buffer + in.lacks._length);
+    for (std::uint32_t i = 0; i < in.relays._length; ++i) {
+      const auto& r = in.relays._buffer[i];
+      ccs::Relay relay;
+      relay.member_index = r.member_index;  // checked by the agent, as the numbers are
+      relay.age_seconds = r.age_seconds;
+      relay.current_task_seconds = r.current_task_seconds;
+      relay.has_start = r.start._length == 1;
+      if (relay.has_start) relay.start = decode(r.start._buffer[0], frame);
+      links.relays.push_back(relay);
+      wire.relayed.push_back(AgentWire::RelayedFlight{str(r.flying), strings(r.done)});
+    }
+    m.links = std::make_shared<const ccs::Links>(std::move(links));
+  }
   wire.incarnation = Incarnation{in.incarnation_start, in.incarnation_random};
   return wire;
 }

@@ -38,6 +38,13 @@ struct AgentWire {
   double lat = 0, lon = 0, yaw_degrees = 0;
   std::string flying;
   std::vector<std::string> done;
+  // For each of message.links's relays, in order, the relayed member's flying and done as
+  // the sender last heard them (docs/CCS.md, "Network and membership"; fewer: none).
+  struct RelayedFlight {
+    std::string flying;
+    std::vector<std::string> done;
+  };
+  std::vector<RelayedFlight> relayed;
   // The sending process (a DDS matter: two processes may use one id; dds/duplicate_watch.h).
   Incarnation incarnation;
 };

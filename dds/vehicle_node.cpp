@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 #include <ostream>
 #include <thread>
 
@@ -138,6 +139,7 @@ std::vector<AgentWire> VehicleNode::read_messages(double now) {
   endpoints_->messages_in.take([&](const AgentMessageMsg& msg, const dds_sample_info_t& info) {
     if (!info.valid_data || dropped()) return;
     AgentWire wire = decode(msg, fleet_.frame());
+    if (options_.deaf_to.contains(wire.message.sender)) return;
     if (wire.message.sender == id()) {  // another process with this id (its own are not read)
       duplicates_.heard(wire.incarnation, wall);
       return;
@@ -146,9 +148,33 @@ std::vector<AgentWire> VehicleNode::read_messages(double now) {
     peer.heard = now;
     peer.flying = wire.flying;
     peer.done = wire.done;
+    read_relays(wire, now);
     messages.push_back(std::move(wire));
   });
   return messages;
+}
+
+// What a peer relays of the members it hears that some member does not: their flights,
+// as of `age_seconds` ago, for the open view (every vehicle's must agree). The agent
+// takes the rest of each relay.
+void VehicleNode::read_relays(const AgentWire& wire, double now) {
+  if (wire.message.links == nullptr) return;
+  const std::vector<std::string>& members = wire.message.epoch->members;
+  const std::vector<ccs::Relay>& relays = wire.message.links->relays;
+  for (std::size_t k = 0; k < relays.size() && k < wire.relayed.size(); ++k) {
+    const ccs::Relay& r = relays[k];
+    const auto index = static_cast<std::size_t>(r.member_index);
+    if (r.member_index < 0 || index >= members.size() || members[index] == id() ||
+        !std::isfinite(r.age_seconds) || r.age_seconds < 0) {
+      continue;
+    }
+    Peer& peer = peers_[members[index]];
+    const double at = now - r.age_seconds;
+    if (at <= std::max(peer.heard, peer.relayed)) continue;
+    peer.relayed = at;
+    peer.flying = wire.relayed[k].flying;
+    peer.done = wire.relayed[k].done;
+  }
 }
 
 void VehicleNode::log_peers(double now) {
@@ -173,6 +199,10 @@ bool VehicleNode::heard_lately(const Peer& peer, double now) const {
   return now - peer.heard <= agent_timeout();
 }
 
+bool VehicleNode::known_lately(const Peer& peer, double now) const {
+  return now - std::max(peer.heard, peer.relayed) <= agent_timeout();
+}
+
 // Two vehicles fly one task only when each took it before hearing that the other had (a
 // vehicle that planned alone before it discovered the others, or one that was silent
 // for the lease and resumed); the one of the lesser id keeps it, and a task a peer has
@@ -181,7 +211,7 @@ std::optional<std::string> VehicleNode::own_flight(double now) const {
   const auto flying = fleet_.vehicles().front().current_task();
   if (!flying || !engine_open(*flying) || done_.contains(*flying)) return std::nullopt;
   for (const auto& [peer, p] : peers_) {
-    if (!heard_lately(p, now)) continue;
+    if (!known_lately(p, now)) continue;
     const bool done = std::find(p.done.begin(), p.done.end(), *flying) != p.done.end();
     if (done || (p.flying == *flying && peer < id())) return std::nullopt;
   }
@@ -195,7 +225,7 @@ std::vector<std::string> VehicleNode::open_view(double now) const {
   const sim::Vehicle& self = fleet_.vehicles().front();
   if (const auto flying = self.current_task()) taken.insert(*flying);
   for (const auto& [peer, p] : peers_) {
-    if (!heard_lately(p, now)) continue;
+    if (!known_lately(p, now)) continue;
     if (!p.flying.empty()) taken.insert(p.flying);
     taken.insert(p.done.begin(), p.done.end());
   }
@@ -241,6 +271,14 @@ void VehicleNode::bid(double now, const std::vector<AgentWire>& messages) {
   wire.yaw_degrees = sim::yaw_degrees_from_heading(self.pose().heading);
   wire.flying = flying.value_or("");
   wire.done.assign(done_.begin(), done_.end());
+  if (wire.message.links != nullptr) {
+    for (const ccs::Relay& r : wire.message.links->relays) {
+      const auto peer = peers_.find(wire.message.epoch->members[r.member_index]);
+      wire.relayed.push_back(peer == peers_.end() ? AgentWire::RelayedFlight{}
+                                                  : AgentWire::RelayedFlight{peer->second.flying,
+                                                                             peer->second.done});
+    }
+  }
   wire.incarnation = incarnation();
   OwnedSample<AgentMessageMsg> sample(kAgentMessageType);
   encode(wire, fleet_.frame(), *sample);

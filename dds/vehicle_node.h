@@ -21,6 +21,7 @@
 #include <atomic>
 #include <chrono>
 #include <iosfwd>
+#include <limits>
 #include <map>
 #include <memory>
 #include <optional>
@@ -46,6 +47,9 @@ struct VehicleNodeOptions {
   std::string config_xml;
   double speed = 1;            // simulated seconds per wall second
   double drop = 0;             // probability that a received sample is dropped
+  // Test knob: every protocol message from these vehicles is dropped (a one-way link:
+  // they still hear this one; docs/CCS.md, "Network and membership").
+  std::set<std::string> deaf_to;
   double lease_seconds = 1.5;  // wall seconds
   double round_seconds = 0.25; // simulated seconds per protocol round
   std::uint64_t seed = 1;      // of the drops
@@ -112,12 +116,17 @@ class VehicleNode {
   ccs::TaskBook book_;  // definitions are added or replaced, never removed (the agent's)
   std::map<std::string, ir::TaskRecord> tasks_;  // the latest Task_State
   std::set<std::string> done_;  // done here, not yet done in the Task_State
-  struct Peer {  // what the latest message heard from a peer said
-    double heard = 0;
+  // What the latest message heard from a peer said, or, when newer, what a vehicle that
+  // hears it relayed of it (a one-way link: docs/CCS.md, "Network and membership").
+  struct Peer {
+    double heard = -std::numeric_limits<double>::infinity();    // its own last message
+    double relayed = -std::numeric_limits<double>::infinity();  // a relay, if newer
     std::string flying;
     std::vector<std::string> done;
     bool hearing = false;  // what the log last said: "hears" (true) or "no longer hears"
   };
+  void read_relays(const AgentWire& wire, double now);
+  [[nodiscard]] bool known_lately(const Peer& peer, double now) const;  // directly or relayed
   std::map<std::string, Peer> peers_;
   std::unique_ptr<ccs::ProtocolAgent> agent_;
   struct Started {

@@ -92,7 +92,7 @@ void BM_DistributedLoss30(benchmark::State& state) {
 BENCHMARK(BM_DistributedLoss30)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // The distributed protocol at fleet scale: N vehicles x 100 tasks, no loss, from the
-// first round until every agent agrees, then 10 more rounds. Second argument: 0 the
+// first round until every agent agrees, then 100 more rounds. Second argument: 0 the
 // paper's greedy consensus, 1 plan consensus. Counters: the rounds it took to agree; the
 // CPU time of one round of the whole simulation (every vehicle's agent, and every
 // delivery, in this process) averaged over those rounds (round_ms), and of a round once
@@ -115,8 +115,8 @@ void BM_DistributedFleet(benchmark::State& state) {
     converge += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
     rounds = run.round();
     start = std::clock();
-    for (int i = 0; i < 10; ++i) run.run_round();
-    steady += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC / 10;
+    for (int i = 0; i < 100; ++i) run.run_round();
+    steady += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC / 100;
   }
   const double n = static_cast<double>(state.iterations());
   state.counters["rounds"] = rounds;

@@ -18,6 +18,9 @@ int32 member_index      # the sender's index in epoch_members; -1: none
 StartState start
 Proposal[<=1] best      # the best proposal it knows; empty: none
 uint64 proposals_seen   # the proposers that proposal covers (bit k: rank k)
+# Both protocols (docs/CCS.md, "Network and membership"):
+uint64[] lacks          # members not heard directly lately (bit i of word i / 64); empty: none
+Relay[] relays          # what it relays for members some member it hears does not hear
 # Which process sent it (docs/DDS.md, "One process per vehicle id"):
 int64 incarnation_start     # when it started: wall clock, ns since 1970
 uint64 incarnation_random   # a random number drawn when it started

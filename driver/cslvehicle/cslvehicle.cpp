@@ -59,6 +59,9 @@ int run_cslvehicle(int argc, const char* const* argv, std::ostream& out, std::os
                  "Test knob: drop each received sample with this probability")
       ->default_val(0)
       ->check(number_in(0, 0.95));
+  app.add_option("--deaf-to", o.deaf_to,
+                 "Test knob: drop every protocol message from this vehicle id (repeatable): "
+                 "a one-way link, as it still hears this one");
   app.add_option("--lease", o.lease_seconds,
                  "Wall seconds of the heartbeat's lease (as the engine's --lease)")
       ->default_val(dds::kDefaultLeaseSeconds)

@@ -1,11 +1,19 @@
 #include "sim/ccs/protocol_agent.h"
 
 #include <algorithm>
+#include <bit>
+#include <cmath>
 #include <compare>
 #include <functional>
 #include <limits>
+#include <map>
 
 namespace csl::ccs {
+namespace {
+
+constexpr double kNever = -std::numeric_limits<double>::infinity();
+
+}  // namespace
 
 ProtocolAgent::ProtocolAgent(Agent self, const TaskBook& tasks, const CostModel& model,
                              ProtocolOptions options, Epoch initial, double now)
@@ -28,13 +36,17 @@ void ProtocolAgent::adopt(SharedEpoch epoch, double now) {
   // from now (it may not have reached this agent yet); one heard before keeps its time,
   // so its silence counts from when it was last heard: a fresh grace at every epoch
   // would keep a dead member in for as long as epochs follow each other within a
-  // timeout (a Task_State that changes, a peer's task that reopens).
+  // timeout (a Task_State that changes, a peer's task that reopens). The times members
+  // were last heard through a relay (rare: a one-way link) are kept likewise.
+  std::map<std::string, double> relayed;
   if (epoch_) {
     for (std::size_t i = 0; i < member_heard_.size() && i < epoch_->members.size(); ++i) {
       Heard& h = heard_[epoch_->members[i]];
       if (member_heard_[i].last >= h.last) h = member_heard_[i];
+      if (i < relayed_.size() && relayed_[i] > h.last) relayed[epoch_->members[i]] = relayed_[i];
     }
   }
+  relayed_.clear();
   epoch_ = std::move(epoch);
   if (epoch_->members.size() > 1) fresh_ = false;
   claims_ = std::make_shared<const ClaimList>();
@@ -55,6 +67,10 @@ void ProtocolAgent::adopt(SharedEpoch epoch, double now) {
       member_heard_[i].last = now;
     }
     joiners_.erase(m);
+    if (const auto r = relayed.find(m); r != relayed.end()) {
+      if (relayed_.empty()) relayed_.assign(epoch_->members.size(), kNever);
+      relayed_[i] = r->second;
+    }
   }
   // Only proposers collect start states (N of them each: kept to a few agents, so the
   // fleet's memory stays linear in N).
@@ -70,6 +86,14 @@ void ProtocolAgent::adopt(SharedEpoch epoch, double now) {
   best_.reset();
   seen_ = 0;
   decided_ = false;
+  const std::size_t words = (epoch_->members.size() + 63) / 64;
+  lacking_.assign(self_index_ >= 0 ? words : 0, 0);
+  lacking_before_ = lacking_;
+  any_lacking_ = false;
+  link_window_start_ = now;
+  relay_starts_.clear();
+  scan_members(now);
+  refresh_relays(now);
 }
 
 StartState ProtocolAgent::own_start() const {
@@ -138,6 +162,9 @@ void ProtocolAgent::receive(const AgentMessage& m, double now) {
     // Equal epochs made by two agents: hold one of the two objects (the one at the lower
     // address, so that all agents end up sharing one), which only saves comparisons.
     if (std::less<>{}(m.epoch.get(), epoch_.get())) epoch_ = m.epoch;
+  }
+  if (any_lacking_ || m.links != nullptr) [[unlikely]] {
+    receive_links(m, now);
   }
   if (options_.allocator == AllocatorKind::Improved) {
     receive_plans(m);
@@ -217,8 +244,129 @@ bool ProtocolAgent::knows_every_task() const {
                      [&](const std::string& t) { return tasks_.contains(t); });
 }
 
+double ProtocolAgent::timeout_seconds(const Heard& heard) const {
+  return options_.timeout_factor * heard.seconds + options_.timeout_margin_seconds;
+}
+
 bool ProtocolAgent::timed_out(const Heard& heard, double now) const {
-  return now - heard.last > options_.timeout_factor * heard.seconds + options_.timeout_margin_seconds;
+  return now - heard.last > timeout_seconds(heard);
+}
+
+double ProtocolAgent::last_heard(std::size_t index) const {
+  const double direct = member_heard_[index].last;
+  return relayed_.empty() ? direct : std::max(direct, relayed_[index]);
+}
+
+bool ProtocolAgent::lacked(std::size_t index) const {
+  const std::size_t w = index / 64;
+  const std::uint64_t bit = 1ull << (index % 64);
+  return any_lacking_ && w < lacking_.size() && ((lacking_[w] | lacking_before_[w]) & bit) != 0;
+}
+
+// One-way links. A member that stops hearing another directly keeps it while a member
+// it hears relays it; the relays carry how long ago the relayer heard it (not a time,
+// since clocks differ, and one hop only, so an age never grows by going round). So a
+// member that some member cannot hear stays in the epoch for as long as a third hears
+// both, and a dead one times out as it would (one latency later at most). On a fleet
+// where every member hears every other, a round costs one O(N) pass here and nothing
+// per message.
+bool ProtocolAgent::scan_members(double now) {
+  lacks_.clear();
+  bool timed_out_any = false;
+  const std::size_t n = member_heard_.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (static_cast<int>(i) == self_index_) continue;
+    const Heard& h = member_heard_[i];
+    const double timeout = timeout_seconds(h);
+    if (now - h.last <= 0.5 * timeout) continue;  // heard directly lately: the common case
+    timed_out_any = timed_out_any || now - last_heard(i) > timeout;
+    if (lacks_.empty()) lacks_.assign((n + 63) / 64, 0);
+    lacks_[i / 64] |= 1ull << (i % 64);
+  }
+  if (self_index_ < 0) lacks_.clear();
+  return timed_out_any;
+}
+
+void ProtocolAgent::refresh_relays(double now) {
+  links_.reset();
+  if (self_index_ < 0) return;
+  std::vector<Relay> relays;
+  // A lacking bit is relayed for one to two windows after it was last told.
+  if (now - link_window_start_ >= 0.5 * options_.timeout_margin_seconds) {
+    lacking_before_.swap(lacking_);
+    std::fill(lacking_.begin(), lacking_.end(), 0);
+    any_lacking_ = std::any_of(lacking_before_.begin(), lacking_before_.end(),
+                               [](std::uint64_t w) { return w != 0; });
+    link_window_start_ = now;
+  }
+  if (!any_lacking_) {
+    if (!lacks_.empty()) links_ = std::make_shared<const Links>(Links{lacks_, {}});
+    return;
+  }
+  for (std::size_t w = 0; w < lacking_.size(); ++w) {
+    std::uint64_t bits = lacking_[w] | lacking_before_[w];
+    if (!lacks_.empty()) bits &= ~lacks_[w];
+    for (; bits != 0; bits &= bits - 1) {
+      const std::size_t i = w * 64 + static_cast<std::size_t>(std::countr_zero(bits));
+      if (static_cast<int>(i) == self_index_) continue;
+      Relay r;
+      r.member_index = static_cast<int>(i);
+      r.age_seconds = std::max(0.0, now - member_heard_[i].last);
+      r.current_task_seconds = member_heard_[i].seconds;
+      if (const auto it = relay_starts_.find(i); it != relay_starts_.end()) {
+        r.has_start = true;
+        r.start = it->second;
+      }
+      relays.push_back(r);
+    }
+  }
+  if (!lacks_.empty() || !relays.empty()) {
+    links_ = std::make_shared<const Links>(Links{lacks_, std::move(relays)});
+  }
+}
+
+// A message of this agent's epoch from one of its members: whom the sender does not hear
+// that this agent does, and what it relays.
+void ProtocolAgent::receive_links(const AgentMessage& m, double now) {
+  const std::size_t n = epoch_->members.size();
+  const auto sender = static_cast<std::size_t>(m.member_index);
+  if (self_index_ < 0 || m.member_index < 0 || sender >= n || epoch_->members[sender] != m.sender) {
+    return;
+  }
+  static const Links kNone;
+  const Links& links = m.links != nullptr ? *m.links : kNone;
+  if (links.lacks.size() == lacking_.size()) {
+    for (std::size_t w = 0; w < lacking_.size(); ++w) {
+      const std::uint64_t own = w == static_cast<std::size_t>(self_index_) / 64
+                                    ? 1ull << (self_index_ % 64)
+                                    : 0;
+      const std::uint64_t bits = links.lacks[w] & ~own & (lacks_.empty() ? ~0ull : ~lacks_[w]);
+      lacking_[w] |= bits;
+      any_lacking_ = any_lacking_ || bits != 0;
+    }
+  }
+  if (options_.allocator == AllocatorKind::Improved && lacked(sender)) {
+    relay_starts_[sender] = m.start;
+  }
+  const bool proposer = self_index_ < proposers() && !decided_;
+  for (const Relay& r : links.relays) {
+    const auto i = static_cast<std::size_t>(r.member_index);
+    if (r.member_index < 0 || i >= n || r.member_index == self_index_ ||
+        !std::isfinite(r.age_seconds) || r.age_seconds < 0 ||
+        !std::isfinite(r.current_task_seconds) || r.current_task_seconds < 0) {
+      continue;
+    }
+    if (const double last = now - r.age_seconds; last > last_heard(i)) {
+      if (relayed_.empty()) relayed_.assign(n, kNever);
+      relayed_[i] = last;
+      member_heard_[i].seconds = r.current_task_seconds;
+    }
+    if (proposer && r.has_start && i < state_known_.size() && !state_known_[i]) {
+      states_[i] = r.start;
+      state_known_[i] = true;
+      ++states_known_;
+    }
+  }
 }
 
 void ProtocolAgent::update(double now) {
@@ -237,11 +385,8 @@ void ProtocolAgent::update(double now) {
           now);
   }
   // Membership: rebuilt only when a member timed out or someone joins (an O(N) scan of
-  // numbers otherwise).
-  bool changed = self_index_ < 0;
-  for (std::size_t i = 0; i < member_heard_.size() && !changed; ++i) {
-    changed = static_cast<int>(i) != self_index_ && timed_out(member_heard_[i], now);
-  }
+  // numbers otherwise, which also finds the members not heard directly lately).
+  bool changed = scan_members(now) || self_index_ < 0;
   for (auto j = joiners_.begin(); j != joiners_.end() && !changed; ++j) {
     const auto h = heard_.find(*j);
     changed = h != heard_.end() && !timed_out(h->second, now);
@@ -249,7 +394,8 @@ void ProtocolAgent::update(double now) {
   if (changed) {
     std::vector<std::string> view;
     for (std::size_t i = 0; i < epoch_->members.size(); ++i) {
-      if (static_cast<int>(i) == self_index_ || !timed_out(member_heard_[i], now)) {
+      const bool alive = now - last_heard(i) <= timeout_seconds(member_heard_[i]);
+      if (static_cast<int>(i) == self_index_ || alive) {
         view.push_back(epoch_->members[i]);
       }
     }
@@ -265,6 +411,7 @@ void ProtocolAgent::update(double now) {
             now);
     }
   }
+  refresh_relays(now);
   if (options_.allocator == AllocatorKind::Improved) {
     update_plans();
     return;
@@ -396,6 +543,7 @@ AgentMessage ProtocolAgent::message(double now) const {
   } else {
     for (const auto& [agent, bid] : bids_) m.bids.push_back(bid);
   }
+  m.links = links_;
   m.pose = self_.pose;
   m.current_task_seconds = current_task_seconds();
   return m;

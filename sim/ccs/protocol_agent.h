@@ -11,8 +11,8 @@
 // that set covers, and relays both; once that set is every proposer, the agent has
 // decided: the claims are the best proposal's. Every agent that decides picks the same
 // proposal (the minimum over the same proposals), so the fleet agrees without a central
-// planner, at the improved allocator's quality, within a few rounds (no relaying of
-// start states: each is heard directly from its member; proposals are relayed).
+// planner, at the improved allocator's quality, within a few rounds (proposals are
+// relayed; a start state is heard from its member, or relayed over a one-way link).
 //
 // Greedy (the paper's): a consensus on the centralised greedy's steps. For stage k of an epoch every member
 // computes its own bid from the k agreed claims (its least completion time over the open
@@ -31,7 +31,8 @@
 // bid in an epoch whose tasks are not the open tasks it was last given (as a proposer
 // does not propose there): no stage of it is decided.
 //
-// Membership: a member that has not been heard for
+// Membership: a member that has not been heard (directly, or through a member that
+// relays it: a one-way link) for
 //   timeout_factor * (its reported current_task_seconds) + timeout_margin_seconds
 // has left; an agent heard that is not a member has joined. Either starts a new epoch
 // (number + 1), whose allocation starts again with every task of the epoch open, so the
@@ -39,7 +40,9 @@
 // held no epoch with another member: a process that restarted within the timeout) that
 // adopts an epoch naming it starts the next one too: its former self's bids, start state
 // or proposal may still be held there, and its own now differ.
+#include <cstdint>
 #include <map>
+#include <memory>
 #include <optional>
 #include <set>
 #include <string>
@@ -162,6 +165,28 @@ class ProtocolAgent {
   std::map<std::string, Heard> heard_;  // non-members, and members of earlier epochs
   std::set<std::string> joiners_;
   [[nodiscard]] bool timed_out(const Heard& heard, double now) const;
+  [[nodiscard]] double timeout_seconds(const Heard& heard) const;
+  // One-way links (docs/CCS.md, "Network and membership"): a member is heard directly
+  // while its own last message is less than half its timeout old. lacks_: the members
+  // this agent does not hear so (bit per member index; empty: none); lacking_: those
+  // that a member told it it lacks, in this window and the one before (a window is half
+  // the timeout margin); it relays those it hears (links_), with their start states
+  // (plan consensus) once it has them.
+  //
+  // Whether a member (not itself) timed out; fills lacks_.
+  bool scan_members(double now);
+  [[nodiscard]] double last_heard(std::size_t index) const;  // directly or through a relay
+  // By member index, when it was last heard through a relay (-infinity: never; empty:
+  // none in this epoch). Kept out of Heard, which a round of N agents writes N^2 times.
+  std::vector<double> relayed_;
+  void refresh_relays(double now);
+  void receive_links(const AgentMessage& message, double now);
+  [[nodiscard]] bool lacked(std::size_t index) const;
+  std::vector<std::uint64_t> lacks_, lacking_, lacking_before_;
+  bool any_lacking_ = false;  // some bit of lacking_ or lacking_before_
+  double link_window_start_ = 0;
+  std::map<std::size_t, StartState> relay_starts_;
+  std::shared_ptr<const Links> links_;  // what its message says of them (null: nothing)
   [[nodiscard]] double current_task_seconds() const;  // as its heartbeat reports it
   // Plan consensus.
   int self_index_ = -1;                     // in epoch_->members

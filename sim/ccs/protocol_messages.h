@@ -131,22 +131,48 @@ inline bool proposal_before(const Proposal& a, const Proposal& b) {
   return a.proposer < b.proposer;
 }
 
+// What a member relays for another member of their epoch that some member it hears
+// does not hear itself (a one-way link: docs/CCS.md, "Network and membership"): that it
+// heard it directly `age_seconds` ago, what it reported, and (plan consensus) its start
+// state in the epoch once it has it. Relayed one hop only: a relay is of a member heard
+// directly, so a dead member's relays stop when it stops being heard.
+struct Relay {
+  int member_index = 0;             // in the epoch's members
+  double age_seconds = 0;           // since the relayer last heard it directly, >= 0
+  double current_task_seconds = 0;  // as it last reported
+  bool has_start = false;
+  StartState start;
+};
+
+// A member's one-way links (docs/CCS.md, "Network and membership"): the members it has
+// not heard directly lately (bit i of word i / 64: member index i; empty: none) and its
+// relays.
+struct Links {
+  std::vector<std::uint64_t> lacks;
+  std::vector<Relay> relays;
+};
+
+// Its fields are in the order a receiver reads them: what every message is read for
+// comes first, so that it spans few cache lines (a round of N agents reads N^2 messages).
 struct AgentMessage {
   std::string sender;
   double send_time = 0;  // seconds
   SharedEpoch epoch;     // never null
   SharedClaims claims;    // never null: the agreed stages (greedy), claims->claims
-  std::vector<Bid> bids;  // bids the sender knows for the stage after them (relayed)
-  // Plan consensus: the sender's index in the epoch's members (-1: not a member), its
-  // start state, the best proposal it knows and which proposers' proposals that covers
-  // (bit k: proposer rank k).
+  // The sender's index in the epoch's members (-1: not a member; both protocols).
   int member_index = -1;
+  // Resource_State: the expected time to finish its first step (0: idle).
+  double current_task_seconds = 0;
+  // Both protocols, from a member: whom it lacks and what it relays; null (the common
+  // case) when it hears every member directly and relays nothing.
+  std::shared_ptr<const Links> links;
+  std::vector<Bid> bids;  // bids the sender knows for the stage after them (relayed)
+  // Plan consensus: its start state, the best proposal it knows and which proposers'
+  // proposals that covers (bit k: proposer rank k).
   StartState start;
   SharedProposal best;
   std::uint64_t proposals_seen = 0;
-  // Resource_State part.
-  sim::Pose pose;
-  double current_task_seconds = 0;  // expected time to finish its first step; 0: idle
+  sim::Pose pose;  // Resource_State
 };
 
 }  // namespace csl::ccs

@@ -5,6 +5,8 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "dds/codec.h"
 #include "dds/config.h"
@@ -138,6 +140,70 @@ TEST(DdsCodec, AgentMessageWithAMemberIndexNotAtTheSendersNameIsLookedUpByName) 
   encode(w, frame, *sample);
   EXPECT_EQ(decode(sample.value(), frame).message.member_index, -1);
   EXPECT_EQ(decode(sample.value(), frame).message.best, nullptr);
+}
+
+// A one-way link (docs/CCS.md, "Network and membership"): whom the sender lacks, and its
+// relays with the relayed member's start state (across frames) and flights.
+TEST(DdsCodec, AgentMessageCarriesWhomTheSenderLacksAndItsRelaysWithTheirFlights) {
+  const sim::LocalFrame sender(35.69, -120.79);
+  const sim::LocalFrame receiver(35.70, -120.80);
+  AgentWire w;
+  w.message.sender = "uav2";
+  w.message.epoch =
+      std::make_shared<const ccs::Epoch>(ccs::Epoch{3, {"uav1", "uav2", "uav3"}, {"1", "2"}});
+  w.message.member_index = 1;
+  ccs::Relay relayed;
+  relayed.member_index = 0;
+  relayed.age_seconds = 0.75;
+  relayed.current_task_seconds = 42;
+  relayed.has_start = true;
+  relayed.start.pose = sim::Pose{sim::Vec2(500, -200), 0.5};
+  relayed.start.speed = 18;
+  ccs::Relay bare;
+  bare.member_index = 2;
+  w.message.links = std::make_shared<const ccs::Links>(ccs::Links{{0b100}, {relayed, bare}});
+  w.relayed = {{"1", {"7", "8"}}};  // the second relay's flight: none
+  OwnedSample<AgentMessageMsg> sample(kAgentMessageType);
+  encode(w, sender, *sample);
+  const AgentWire back = decode(sample.value(), receiver);
+  ASSERT_NE(back.message.links, nullptr);
+  EXPECT_EQ(back.message.links->lacks, std::vector<std::uint64_t>{0b100});
+  ASSERT_EQ(back.message.links->relays.size(), 2u);
+  const ccs::Relay& r = back.message.links->relays[0];
+  EXPECT_EQ(r.member_index, 0);
+  EXPECT_EQ(r.age_seconds, 0.75);
+  EXPECT_EQ(r.current_task_seconds, 42);
+  ASSERT_TRUE(r.has_start);
+  EXPECT_EQ(r.start.speed, 18);
+  const sim::Vec2 expected = receiver.to_local(sender.to_geo(relayed.start.pose.position).lat,
+                                               sender.to_geo(relayed.start.pose.position).lon);
+  EXPECT_NEAR(r.start.pose.position.x(), expected.x(), 1e-6);
+  EXPECT_FALSE(back.message.links->relays[1].has_start);
+  ASSERT_EQ(back.relayed.size(), 2u);
+  EXPECT_EQ(back.relayed[0].flying, "1");
+  EXPECT_EQ(back.relayed[0].done, (std::vector<std::string>{"7", "8"}));
+  EXPECT_TRUE(back.relayed[1].flying.empty());
+}
+
+// What does not fit the sender's epoch is not taken: bits past its members, another
+// number of words, as many relays as members, or links from a non-member.
+TEST(DdsCodec, AgentMessageLinksThatDoNotFitTheEpochAreDropped) {
+  const sim::LocalFrame frame(35.69, -120.79);
+  const auto links_of = [&](ccs::Links links, int member_index) {
+    AgentWire w;
+    w.message.sender = "uav2";
+    w.message.epoch = std::make_shared<const ccs::Epoch>(ccs::Epoch{3, {"uav1", "uav2"}, {"1"}});
+    w.message.member_index = member_index;
+    w.message.links = std::make_shared<const ccs::Links>(std::move(links));
+    OwnedSample<AgentMessageMsg> sample(kAgentMessageType);
+    encode(w, frame, *sample);
+    return decode(sample.value(), frame).message.links;
+  };
+  EXPECT_NE(links_of({{0b01}, {}}, 1), nullptr);
+  EXPECT_EQ(links_of({{0b101}, {}}, 1), nullptr);     // a bit past the two members
+  EXPECT_EQ(links_of({{0b01, 0}, {}}, 1), nullptr);   // two words for two members
+  EXPECT_EQ(links_of({{}, {ccs::Relay{}, ccs::Relay{}}}, 1), nullptr);  // a relay per member
+  EXPECT_EQ(links_of({{0b01}, {}}, -1), nullptr);     // not a member
 }
 
 // Which process sent a message or a report (two may use one id: dds/duplicate_watch.h),

@@ -262,6 +262,28 @@ TEST(DdsProcesses, ThirtyPercentLossOnTheVehiclesReceiveSideEveryTaskDoneExactly
   }
 }
 
+// A one-way link (docs/CCS.md, "Network and membership"): uav2 drops every message of
+// uav1 (--deaf-to), while uav1 still hears uav2 and uav3 hears both. uav3 relays uav1 to
+// uav2 (that it lives, its start state and what it flies and has done), so the three
+// plan as one fleet past the lease: every task is done once and flown once. (Without
+// the relays uav2 timed uav1 out and the epochs churned: nothing was decided.)
+TEST(DdsProcesses, AOneWayLinkBetweenTwoVehiclesIsBridgedByAThirdThatHearsBoth) {
+  World w(16);
+  w.vehicle(kUav1);
+  w.vehicle(kUav2, {"--deaf-to", "uav1"});
+  w.vehicle(VehicleAt{"uav3", 35.6945, -120.7990, 90});
+  ASSERT_TRUE(share_an_epoch(w, {"uav1", "uav2", "uav3"}));
+  w.engine(example("fig5-constrained-concurrency.xml"));
+  const int code = w.engine_end();
+  ASSERT_EQ(code, 0) << w.log("engine") << w.log("uav1") << w.log("uav2") << w.log("uav3");
+  const auto h = w.history();
+  for (const char* task : {"1", "2", "3", "4"}) {
+    EXPECT_EQ(of(h, task).count(TaskStatus::Done), 1) << task;
+    EXPECT_EQ(w.flown(task), 1) << task;
+  }
+  EXPECT_EQ(w.log("uav2").find("uav2: hears uav1"), std::string::npos) << w.log("uav2");
+}
+
 TEST(DdsProcesses, Fig8PatchesThroughTheRplFolderWhileTheVehicleFlies) {
   World w(7);
   w.vehicle({"uav1", 35.6970, -120.7950, 90});

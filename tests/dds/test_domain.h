@@ -8,12 +8,14 @@
 // scripts/dds-failover.sh's (so a measurement does not meet a test's processes).
 // In use: 0..7 and 10..12 the process tests (dds_process_test.cpp), 8 plan consensus,
 // 9 cslexp table2 (dds_table2_test.cpp), 13 a hung vehicle that resumes, 14 a second
-// process with a vehicle's id, 15 a vehicle restarted after kill -9.
+// process with a vehicle's id, 15 a vehicle restarted after kill -9, 16 a one-way link
+// (domain 169 alone: the one left between the ranges, so two builds' runs of it share it).
 #include <unistd.h>
 
 namespace csl::dds::testing {
 
 inline int test_domain(int index) {
+  if (index == 16) return 169;
   if (index < 12) return 1 + 14 * index + static_cast<int>(::getpid() % 14);
   return 190 + 10 * (index - 12) + static_cast<int>(::getpid() % 10);
 }

@@ -83,6 +83,7 @@ class AsyncFleet {
         }
         n.agent->update(now);
         const auto m = std::make_shared<const AgentMessage>(n.agent->message(now));
+        if (m->links != nullptr) relays_ += m->links->relays.size();
         for (std::size_t j = 0; j < nodes_.size(); ++j) {
           if (j == i || chance(options_.loss)) continue;
           if (options_.cut.contains({static_cast<int>(i), static_cast<int>(j)})) continue;
@@ -110,6 +111,9 @@ class AsyncFleet {
     return true;
   }
   [[nodiscard]] int round() const { return round_; }
+  [[nodiscard]] const ProtocolAgent& node(int i) const { return *nodes_.at(i)->agent; }
+  // Relays sent so far, over every message (docs/CCS.md, "A one-way link").
+  [[nodiscard]] std::size_t relays() const { return relays_; }
   // From now on every message of agent `from` to agent `to` is lost (a one-way link).
   void cut(int from, int to) { options_.cut.insert({from, to}); }
   // Agent i as the fleet starts it: 3 km apart on the x axis, heading east.
@@ -162,6 +166,7 @@ class AsyncFleet {
   PointMassCostModel model_;
   std::vector<std::unique_ptr<Node>> nodes_;
   int round_ = 0;
+  std::size_t relays_ = 0;
 };
 
 }  // namespace csl::ccs::testing

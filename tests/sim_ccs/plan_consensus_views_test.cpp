@@ -115,33 +115,5 @@ TEST(PlanConsensusViews, AgreesOnEveryTaskOnceWithOwnBooksLossLastSampleOnlyReor
   }
 }
 
-// Known to fail (docs/DDS.md, "Allocators": a one-way link): a0's messages stop reaching
-// a1, while a1 still reaches a0 and a2 hears both. a1 times a0 out after the lease and
-// starts epochs without it; a0, which hears a1 and a2, starts epochs naming itself, which
-// a2 adopts; so the three never share an epoch, and a1, which never has a0's start state
-// (start states are not relayed), could not propose in one that names a0. Nothing is
-// decided for as long as the link stays one-way (traced: epochs past 70 in 150 s, none
-// decided for more than a moment). The greedy consensus (its claims are relayed) agrees
-// within the lease, then churns alike once a1 has timed a0 out. What it needs (docs/CCS.md,
-// "A one-way link"): start states and liveness (heartbeat counters) relayed, so that a
-// fleet connected through a third vehicle plans as one.
-TEST(PlanConsensusViews, DISABLED_AgreesOnEveryTaskOnceWhenOneLinkBecomesOneWay) {
-  TaskBook first;
-  for (int i = 0; i < 6; ++i) first[testing::numbered('t', i)] = testing::visit(1000.0 * i, 2000);
-  for (unsigned seed = 1; seed <= 5; ++seed) {
-    AsyncFleet::Options o;
-    o.loss = 0;
-    o.duplicate = 0;
-    o.stale = 0;
-    AsyncFleet fleet(o, seed);
-    fleet.run(20);  // they hear each other
-    fleet.cut(0, 1);
-    fleet.publish(first);
-    // The lease (60 s, 240 rounds) and as long again.
-    for (int k = 0; k < 480 && !fleet.agreed_on(first); ++k) fleet.run(1);
-    EXPECT_TRUE(fleet.agreed_on(first)) << "seed " << seed << "\n" << fleet.describe();
-  }
-}
-
 }  // namespace
 }  // namespace csl::ccs

@@ -1,0 +1,120 @@
+// One-way links (docs/CCS.md, "Network and membership"): a member that no longer hears
+// another directly keeps it in the epoch while a member it hears relays it, for both
+// protocols, over the fleet the vehicle processes make (consensus_async_fleet.h: own
+// books, loss, reordering, no lock-step). The lease there is 60 s (240 rounds).
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "consensus_async_fleet.h"
+#include "instances.h"
+#include "sim/ccs/protocol_agent.h"
+
+namespace csl::ccs {
+namespace {
+
+using testing::AsyncFleet;
+
+TaskBook six_tasks() {
+  TaskBook book;
+  for (int i = 0; i < 6; ++i) book[testing::numbered('t', i)] = testing::visit(1000.0 * i, 2000);
+  return book;
+}
+
+AsyncFleet::Options lossy(AllocatorKind allocator) {
+  AsyncFleet::Options o;  // 30 % loss, jitter, skipped rounds, duplicates, stale samples
+  o.allocator = allocator;
+  return o;
+}
+
+class ProtocolAgentLinks : public ::testing::TestWithParam<AllocatorKind> {};
+
+// a0's messages stop reaching a1; a1 still reaches a0, and a2 hears both. Without relays
+// a1 timed a0 out and started epochs without it while a0 started epochs naming itself,
+// which a2 adopted: they never shared an epoch again and nothing was decided.
+TEST_P(ProtocolAgentLinks, AgreesOnEveryTaskOnceWhenOneLinkBecomesOneWayAndKeepsTheEpoch) {
+  const TaskBook tasks = six_tasks();
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    AsyncFleet fleet(lossy(GetParam()), seed);
+    fleet.run(40);  // they hear each other
+    fleet.cut(0, 1);
+    fleet.publish(tasks);
+    // Half the lease (when a1 stops counting a0 as heard directly) and as long again.
+    for (int k = 0; k < 480 && !fleet.agreed_on(tasks); ++k) fleet.run(1);
+    ASSERT_TRUE(fleet.agreed_on(tasks)) << "seed " << seed << "\n" << fleet.describe();
+    const int epoch = fleet.node(1).epoch().number;
+    fleet.run(960);  // four leases: a1 never times a0 out
+    EXPECT_TRUE(fleet.agreed_on(tasks)) << "seed " << seed << "\n" << fleet.describe();
+    EXPECT_EQ(fleet.node(1).epoch().number, epoch) << "seed " << seed;
+    EXPECT_GT(fleet.relays(), 0u);
+  }
+}
+
+// The link is one-way before a0 is heard at all: a1 learns of a0 only from the epoch a2
+// starts with it, and keeps it only through a2's relays.
+TEST_P(ProtocolAgentLinks, AMemberNeverHeardDirectlyJoinsThroughAThirdAndIsPlannedFor) {
+  const TaskBook tasks = six_tasks();
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    AsyncFleet fleet(lossy(GetParam()), seed);
+    fleet.cut(0, 1);
+    fleet.publish(tasks);
+    for (int k = 0; k < 960 && !fleet.agreed_on(tasks); ++k) fleet.run(1);
+    ASSERT_TRUE(fleet.agreed_on(tasks)) << "seed " << seed << "\n" << fleet.describe();
+    const int epoch = fleet.node(1).epoch().number;
+    fleet.run(960);
+    EXPECT_EQ(fleet.node(1).epoch().number, epoch) << "seed " << seed << "\n" << fleet.describe();
+  }
+}
+
+// Relays are of members heard directly, so they stop when the member falls silent: a0,
+// heard by a1 only through a2, goes silent to everyone and is timed out by both.
+TEST_P(ProtocolAgentLinks, AMemberHeardOnlyThroughARelayTimesOutWhenItFallsSilent) {
+  const TaskBook tasks = six_tasks();
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    AsyncFleet fleet(lossy(GetParam()), seed);
+    fleet.run(40);
+    fleet.cut(0, 1);
+    fleet.publish(tasks);
+    for (int k = 0; k < 480 && !fleet.agreed_on(tasks); ++k) fleet.run(1);
+    ASSERT_TRUE(fleet.agreed_on(tasks)) << "seed " << seed << "\n" << fleet.describe();
+    fleet.cut(0, 2);  // a0 is heard by nobody now
+    const std::vector<std::string> rest = {testing::numbered('a', 1), testing::numbered('a', 2)};
+    int rounds = 0;
+    for (; rounds < 480; ++rounds) {
+      fleet.run(1);
+      if (fleet.node(1).epoch().members == rest && fleet.node(2).epoch().members == rest) break;
+    }
+    // The lease from a0's last message, a relay's latency and skipped rounds later (the
+    // relays carry how long ago the relayer heard a0, so they add no time of their own;
+    // measured 241-248 rounds).
+    EXPECT_LE(rounds, 240 + 20) << "seed " << seed << "\n" << fleet.describe();
+    EXPECT_GE(rounds, 200) << "seed " << seed;  // not before the lease
+  }
+}
+
+// On a fleet where every member hears every other, nothing is relayed: the 1,000-vehicle
+// benchmarks pay only each message's bits.
+TEST_P(ProtocolAgentLinks, NothingIsRelayedWhileEveryMemberHearsEveryOther) {
+  const TaskBook tasks = six_tasks();
+  AsyncFleet::Options o = lossy(GetParam());
+  o.loss = 0.1;
+  AsyncFleet fleet(o, 1);
+  fleet.run(40);
+  fleet.publish(tasks);
+  for (int k = 0; k < 480 && !fleet.agreed_on(tasks); ++k) fleet.run(1);
+  ASSERT_TRUE(fleet.agreed_on(tasks)) << fleet.describe();
+  fleet.run(480);
+  EXPECT_EQ(fleet.relays(), 0u);
+}
+
+INSTANTIATE_TEST_SUITE_P(BothProtocols, ProtocolAgentLinks,
+                         ::testing::Values(AllocatorKind::Improved, AllocatorKind::Greedy),
+                         [](const ::testing::TestParamInfo<AllocatorKind>& param) {
+                           return std::string(param.param == AllocatorKind::Improved
+                                                  ? "PlanConsensus"
+                                                  : "GreedyConsensus");
+                         });
+
+}  // namespace
+}  // namespace csl::ccs

@@ -93,6 +93,10 @@ int run_cslvehicle(int argc, const char* const* argv, std::ostream& out, std::os
   app.add_flag("--exit-with-parent", with_parent,
                "Stop (SIGTERM) when the process that started this one ends (cslfleet passes it)");
   if (auto code = parse_command_line(app, argc, argv, out, err)) return *code;
+  if (o.deaf_to.contains(id)) {
+    err << "cslvehicle: --deaf-to names the vehicle itself (" << id << ")\n";
+    return kExitUsage;
+  }
   if (with_parent && !exit_with_parent()) {
     err << "cslvehicle: the process that started it has ended\n";
     return kExitErrors;

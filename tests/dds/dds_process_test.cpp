@@ -284,6 +284,21 @@ TEST(DdsProcesses, AOneWayLinkBetweenTwoVehiclesIsBridgedByAThirdThatHearsBoth) 
   EXPECT_EQ(w.log("uav2").find("uav2: hears uav1"), std::string::npos) << w.log("uav2");
 }
 
+// Its own messages are not read anyway, and another process with its id must still be
+// heard (docs/DDS.md, "One process per vehicle id").
+TEST(DdsProcesses, AVehicleDeafToItselfIsAUsageError) {
+  const std::string log = (std::filesystem::temp_directory_path() /
+                           fmt::format("csl-deaf-to-self-{}.log", ::getpid()))
+                              .string();
+  Child vehicle(CSLVEHICLE_PATH,
+                {"--id", "uav1", "--lat", "35.69", "--lon", "-120.79", "--deaf-to", "uav1"}, log);
+  EXPECT_EQ(vehicle.wait(), 2);
+  EXPECT_NE(read(log).find("cslvehicle: --deaf-to names the vehicle itself (uav1)"),
+            std::string::npos)
+      << read(log);
+  std::filesystem::remove(log);
+}
+
 TEST(DdsProcesses, Fig8PatchesThroughTheRplFolderWhileTheVehicleFlies) {
   World w(7);
   w.vehicle({"uav1", 35.6970, -120.7950, 90});

@@ -51,6 +51,25 @@ TEST_P(ProtocolAgentLinks, AgreesOnEveryTaskOnceWhenOneLinkBecomesOneWayAndKeeps
   }
 }
 
+// Both ways cut: a0 and a1 reach each other only through a2 (a line, as radios of short
+// range in a row), and still plan as one fleet.
+TEST_P(ProtocolAgentLinks, TwoMembersThatHearOnlyAThirdPlanAsOneFleetThroughIt) {
+  const TaskBook tasks = six_tasks();
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    AsyncFleet fleet(lossy(GetParam()), seed);
+    fleet.run(40);
+    fleet.cut(0, 1);
+    fleet.cut(1, 0);
+    fleet.publish(tasks);
+    for (int k = 0; k < 480 && !fleet.agreed_on(tasks); ++k) fleet.run(1);
+    ASSERT_TRUE(fleet.agreed_on(tasks)) << "seed " << seed << "\n" << fleet.describe();
+    const int epoch = fleet.node(0).epoch().number;
+    fleet.run(960);
+    EXPECT_TRUE(fleet.agreed_on(tasks)) << "seed " << seed << "\n" << fleet.describe();
+    EXPECT_EQ(fleet.node(0).epoch().number, epoch) << "seed " << seed;
+  }
+}
+
 // The link is one-way before a0 is heard at all: a1 learns of a0 only from the epoch a2
 // starts with it, and keeps it only through a2's relays.
 TEST_P(ProtocolAgentLinks, AMemberNeverHeardDirectlyJoinsThroughAThirdAndIsPlannedFor) {

@@ -1,6 +1,6 @@
 #pragma once
 // The DDS domain of a test that starts processes (tests/dds), so that tests run at once
-// (ctest -j2) never share one: test `index` (0..15) gets domains of its own and picks one
+// (ctest -j2) never share one: test `index` (0..16) gets domains of its own and picks one
 // by the pid, so the same test run by two builds at once shares a domain with odds 1 in
 // 14 (indices 0..11: domains 1..168, 14 each) or 1 in 10 (12..15: domains 190..229, 10
 // each) (several worktrees' suites at once; CI runs one). The engine port tests,

@@ -4,6 +4,7 @@
 // books, loss, reordering, no lock-step). The lease there is 60 s (240 rounds).
 #include <gtest/gtest.h>
 
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -28,7 +29,18 @@ AsyncFleet::Options lossy(AllocatorKind allocator) {
   return o;
 }
 
-class ProtocolAgentLinks : public ::testing::TestWithParam<AllocatorKind> {};
+// The protocol a test runs, named in ctest's listing.
+struct Protocol {
+  AllocatorKind kind;
+};
+std::string name(const Protocol& p) {
+  return p.kind == AllocatorKind::Improved ? "PlanConsensus" : "GreedyConsensus";
+}
+void PrintTo(const Protocol& p, std::ostream* out) { *out << name(p); }
+
+AsyncFleet::Options lossy(const Protocol& p) { return lossy(p.kind); }
+
+class ProtocolAgentLinks : public ::testing::TestWithParam<Protocol> {};
 
 // a0's messages stop reaching a1; a1 still reaches a0, and a2 hears both. Without relays
 // a1 timed a0 out and started epochs without it while a0 started epochs naming itself,
@@ -128,11 +140,10 @@ TEST_P(ProtocolAgentLinks, NothingIsRelayedWhileEveryMemberHearsEveryOther) {
 }
 
 INSTANTIATE_TEST_SUITE_P(BothProtocols, ProtocolAgentLinks,
-                         ::testing::Values(AllocatorKind::Improved, AllocatorKind::Greedy),
-                         [](const ::testing::TestParamInfo<AllocatorKind>& param) {
-                           return std::string(param.param == AllocatorKind::Improved
-                                                  ? "PlanConsensus"
-                                                  : "GreedyConsensus");
+                         ::testing::Values(Protocol{AllocatorKind::Improved},
+                                           Protocol{AllocatorKind::Greedy}),
+                         [](const ::testing::TestParamInfo<Protocol>& param) {
+                           return name(param.param);
                          });
 
 }  // namespace

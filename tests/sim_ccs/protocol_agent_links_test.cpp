@@ -42,6 +42,14 @@ AsyncFleet::Options lossy(const Protocol& p) { return lossy(p.kind); }
 
 class ProtocolAgentLinks : public ::testing::TestWithParam<Protocol> {};
 
+// Runs `fleet` until it agrees on `tasks`, for at most `rounds` rounds.
+::testing::AssertionResult agrees_within(AsyncFleet& fleet, const TaskBook& tasks, int rounds) {
+  for (int k = 0; k < rounds && !fleet.agreed_on(tasks); ++k) fleet.run(1);
+  if (fleet.agreed_on(tasks)) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "not agreed after " << rounds << " rounds\n"
+                                       << fleet.describe();
+}
+
 // a0's messages stop reaching a1; a1 still reaches a0, and a2 hears both. Without relays
 // a1 timed a0 out and started epochs without it while a0 started epochs naming itself,
 // which a2 adopted: they never shared an epoch again and nothing was decided.
@@ -53,8 +61,7 @@ TEST_P(ProtocolAgentLinks, AgreesOnEveryTaskOnceWhenOneLinkBecomesOneWayAndKeeps
     fleet.cut(0, 1);
     fleet.publish(tasks);
     // Half the lease (when a1 stops counting a0 as heard directly) and as long again.
-    for (int k = 0; k < 480 && !fleet.agreed_on(tasks); ++k) fleet.run(1);
-    ASSERT_TRUE(fleet.agreed_on(tasks)) << "seed " << seed << "\n" << fleet.describe();
+    ASSERT_TRUE(agrees_within(fleet, tasks, 480)) << "seed " << seed;
     const int epoch = fleet.node(1).epoch().number;
     fleet.run(960);  // four leases: a1 never times a0 out
     EXPECT_TRUE(fleet.agreed_on(tasks)) << "seed " << seed << "\n" << fleet.describe();
@@ -73,8 +80,7 @@ TEST_P(ProtocolAgentLinks, TwoMembersThatHearOnlyAThirdPlanAsOneFleetThroughIt) 
     fleet.cut(0, 1);
     fleet.cut(1, 0);
     fleet.publish(tasks);
-    for (int k = 0; k < 480 && !fleet.agreed_on(tasks); ++k) fleet.run(1);
-    ASSERT_TRUE(fleet.agreed_on(tasks)) << "seed " << seed << "\n" << fleet.describe();
+    ASSERT_TRUE(agrees_within(fleet, tasks, 480)) << "seed " << seed;
     const int epoch = fleet.node(0).epoch().number;
     fleet.run(960);
     EXPECT_TRUE(fleet.agreed_on(tasks)) << "seed " << seed << "\n" << fleet.describe();
@@ -90,8 +96,7 @@ TEST_P(ProtocolAgentLinks, AMemberNeverHeardDirectlyJoinsThroughAThirdAndIsPlann
     AsyncFleet fleet(lossy(GetParam()), seed);
     fleet.cut(0, 1);
     fleet.publish(tasks);
-    for (int k = 0; k < 960 && !fleet.agreed_on(tasks); ++k) fleet.run(1);
-    ASSERT_TRUE(fleet.agreed_on(tasks)) << "seed " << seed << "\n" << fleet.describe();
+    ASSERT_TRUE(agrees_within(fleet, tasks, 960)) << "seed " << seed;
     const int epoch = fleet.node(1).epoch().number;
     fleet.run(960);
     EXPECT_EQ(fleet.node(1).epoch().number, epoch) << "seed " << seed << "\n" << fleet.describe();
@@ -107,8 +112,7 @@ TEST_P(ProtocolAgentLinks, AMemberHeardOnlyThroughARelayTimesOutWhenItFallsSilen
     fleet.run(40);
     fleet.cut(0, 1);
     fleet.publish(tasks);
-    for (int k = 0; k < 480 && !fleet.agreed_on(tasks); ++k) fleet.run(1);
-    ASSERT_TRUE(fleet.agreed_on(tasks)) << "seed " << seed << "\n" << fleet.describe();
+    ASSERT_TRUE(agrees_within(fleet, tasks, 480)) << "seed " << seed;
     fleet.cut(0, 2);  // a0 is heard by nobody now
     const std::vector<std::string> rest = {testing::numbered('a', 1), testing::numbered('a', 2)};
     int rounds = 0;
@@ -133,8 +137,7 @@ TEST_P(ProtocolAgentLinks, NothingIsRelayedWhileEveryMemberHearsEveryOther) {
   AsyncFleet fleet(o, 1);
   fleet.run(40);
   fleet.publish(tasks);
-  for (int k = 0; k < 480 && !fleet.agreed_on(tasks); ++k) fleet.run(1);
-  ASSERT_TRUE(fleet.agreed_on(tasks)) << fleet.describe();
+  ASSERT_TRUE(agrees_within(fleet, tasks, 480));
   fleet.run(480);
   EXPECT_EQ(fleet.relays(), 0u);
 }

@@ -1,6 +1,7 @@
 #include "dds/codec.h"
 
 #include <algorithm>
+#include <cmath>
 #include <memory>
 
 #include "ir/state_vocabulary.h"
@@ -319,7 +320,8 @@ AgentWire decode(const AgentMessageMsg& in, const sim::LocalFrame& frame) {
   }
   m.proposals_seen = in.proposals_seen;
   // Links: from a member only, the bits as many words as its members need and none past
-  // them, at most one relay per other member; otherwise none are taken.
+  // them, at most one relay per other member; otherwise none are taken. A relay not of
+  // another member, or whose numbers are not finite and >= 0, is dropped.
   const std::size_t members = m.epoch->members.size();
   const std::size_t words = (members + 63) / 64;
   const bool lacks_fit =
@@ -331,8 +333,13 @@ AgentWire decode(const AgentMessageMsg& in, const sim::LocalFrame& frame) {
     links.lacks.assign(in.lacks._buffer, in.lacks._buffer + in.lacks._length);
     for (std::uint32_t i = 0; i < in.relays._length; ++i) {
       const auto& r = in.relays._buffer[i];
+      const bool fits = r.member_index >= 0 && r.member_index != m.member_index &&
+                        static_cast<std::size_t>(r.member_index) < members &&
+                        std::isfinite(r.age_seconds) && r.age_seconds >= 0 &&
+                        std::isfinite(r.current_task_seconds) && r.current_task_seconds >= 0;
+      if (!fits) continue;
       ccs::Relay relay;
-      relay.member_index = r.member_index;  // checked by the agent, as the numbers are
+      relay.member_index = r.member_index;
       relay.age_seconds = r.age_seconds;
       relay.current_task_seconds = r.current_task_seconds;
       relay.has_start = r.start._length == 1;

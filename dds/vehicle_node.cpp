@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cmath>
 #include <ostream>
 #include <thread>
 
@@ -156,19 +155,16 @@ std::vector<AgentWire> VehicleNode::read_messages(double now) {
 
 // What a peer relays of the members it hears that some member does not: their flights,
 // as of `age_seconds` ago, for the open view (every vehicle's must agree). The agent
-// takes the rest of each relay.
+// takes the rest of each relay. (decode has dropped relays that do not fit the epoch.)
 void VehicleNode::read_relays(const AgentWire& wire, double now) {
   if (wire.message.links == nullptr) return;
   const std::vector<std::string>& members = wire.message.epoch->members;
   const std::vector<ccs::Relay>& relays = wire.message.links->relays;
   for (std::size_t k = 0; k < relays.size() && k < wire.relayed.size(); ++k) {
     const ccs::Relay& r = relays[k];
-    const auto index = static_cast<std::size_t>(r.member_index);
-    if (r.member_index < 0 || index >= members.size() || members[index] == id() ||
-        !std::isfinite(r.age_seconds) || r.age_seconds < 0) {
-      continue;
-    }
-    Peer& peer = peers_[members[index]];
+    const std::string& member = members[static_cast<std::size_t>(r.member_index)];
+    if (member == id()) continue;
+    Peer& peer = peers_[member];
     const double at = now - r.age_seconds;
     if (at <= std::max(peer.heard, peer.relayed)) continue;
     peer.relayed = at;

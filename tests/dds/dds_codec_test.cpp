@@ -186,7 +186,8 @@ TEST(DdsCodec, AgentMessageCarriesWhomTheSenderLacksAndItsRelaysWithTheirFlights
 }
 
 // What does not fit the sender's epoch is not taken: bits past its members, another
-// number of words, as many relays as members, or links from a non-member.
+// number of words, as many relays as members, or links from a non-member; and a relay
+// of the sender itself or with a number not finite and >= 0.
 TEST(DdsCodec, AgentMessageLinksThatDoNotFitTheEpochAreDropped) {
   const sim::LocalFrame frame(35.69, -120.79);
   const auto links_of = [&](ccs::Links links, int member_index) {
@@ -204,6 +205,16 @@ TEST(DdsCodec, AgentMessageLinksThatDoNotFitTheEpochAreDropped) {
   EXPECT_EQ(links_of({{0b01, 0}, {}}, 1), nullptr);   // two words for two members
   EXPECT_EQ(links_of({{}, {ccs::Relay{}, ccs::Relay{}}}, 1), nullptr);  // a relay per member
   EXPECT_EQ(links_of({{0b01}, {}}, -1), nullptr);     // not a member
+  ccs::Relay of_itself;  // the sender's own index, then a NaN age: both dropped
+  of_itself.member_index = 1;
+  ccs::Relay nan_age;
+  nan_age.age_seconds = std::numeric_limits<double>::quiet_NaN();
+  const auto kept = links_of({{0b01}, {of_itself}}, 1);
+  ASSERT_NE(kept, nullptr);
+  EXPECT_TRUE(kept->relays.empty());
+  const auto nan_kept = links_of({{0b01}, {nan_age}}, 1);
+  ASSERT_NE(nan_kept, nullptr);
+  EXPECT_TRUE(nan_kept->relays.empty());
 }
 
 // Which process sent a message or a report (two may use one id: dds/duplicate_watch.h),

@@ -23,12 +23,6 @@ TaskBook six_tasks() {
   return book;
 }
 
-AsyncFleet::Options lossy(AllocatorKind allocator) {
-  AsyncFleet::Options o;  // 30 % loss, jitter, skipped rounds, duplicates, stale samples
-  o.allocator = allocator;
-  return o;
-}
-
 // The protocol a test runs, named in ctest's listing.
 struct Protocol {
   AllocatorKind kind;
@@ -38,7 +32,11 @@ std::string name(const Protocol& p) {
 }
 void PrintTo(const Protocol& p, std::ostream* out) { *out << name(p); }
 
-AsyncFleet::Options lossy(const Protocol& p) { return lossy(p.kind); }
+AsyncFleet::Options lossy(const Protocol& p) {
+  AsyncFleet::Options o;  // 30 % loss, jitter, skipped rounds, duplicates, stale samples
+  o.allocator = p.kind;
+  return o;
+}
 
 class ProtocolAgentLinks : public ::testing::TestWithParam<Protocol> {};
 

@@ -284,11 +284,12 @@ BENCHMARK(BM_ImprovedSeedsCover)->Args({100, 10, 50})->Args({100, 10, 1000})->Ar
 // the defaults with MS milliseconds of CPU on seeds 1-5, in the 10 km square (D = 0) or
 // at the paper's density (D = 1: each vehicle the paper's 100 km^2 / 3, a square of
 // 10 km x sqrt(A / 3)), flown by DubinsCostModel (M = 0; bound: the fleet bound and the
-// cover, 100 steps) or by PointMassCostModel (M = 1: no turns; bound: the straight-line
-// bound and cover; the ratios do not depend on the square's size, since every length
-// scales with it). /T/A/MS/D/M/O: O = 0 the defaults, 1 the defaults before the ninth
+// cover, 100 steps and, since 2026-12-17, column generation: docs/CCS.md, "The cover's
+// LP") or by PointMassCostModel (M = 1: no turns; bound: the straight-line bound and
+// cover; the ratios do not depend on the square's size, since every length scales with
+// it). /T/A/MS/D/M/O: O = 0 the defaults, 1 the defaults before the ninth
 // round (docs/CCS.md, "Idle vehicles": the greedy's start and the total cost's tie-break).
-// Counters: the mean and worst makespan / that bound. All rows: ~45 minutes, most of it
+// Counters: the mean and worst makespan / that bound. All rows: over an hour, most of it
 // the covers at 1,000 x 100 and the 30 s searches.
 void BM_GapDecomposition(benchmark::State& state) {
   const int tasks = static_cast<int>(state.range(0)), agents = static_cast<int>(state.range(1));
@@ -310,6 +311,7 @@ void BM_GapDecomposition(benchmark::State& state) {
     const LowerBoundOptions plain{.turns = !point_mass, .fleet_arrivals = !point_mass};
     LowerBoundOptions cover = plain;
     cover.route_cover_iterations = 100;
+    cover.route_cover_lp_steps = 7;
     bounds.push_back(std::max(makespan_lower_bound(problems.back(), plain),
                               makespan_lower_bound_parts(problems.back(), cover).route_cover));
   }

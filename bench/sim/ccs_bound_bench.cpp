@@ -4,6 +4,7 @@
 #include <benchmark/benchmark.h>
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 #include "ccs_instances.h"
@@ -72,8 +73,32 @@ BENCHMARK(BM_RouteCover)
     ->ArgsProduct({{100}, {10}, {100}, {1}, {1}, {4}, {1, 2}})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
+// The cover's LP (LowerBoundOptions::route_cover_lp_steps; docs/CCS.md, "The cover's
+// LP"): /T/A/D/S/L, 100 subgradient steps and then L bisection steps of column
+// generation on random_problem(A, T) of seed S, with the fleet's arrivals (the bound
+// BM_GapDecomposition divides by), D = 0 in the 10 km square, 1 at the paper's density
+// (each vehicle 100 km^2 / 3, as BM_GapDecomposition). Its CPU is the benchmark's time.
+// Counter: the cover.
+void BM_RouteCoverLp(benchmark::State& state) {
+  const int tasks = static_cast<int>(state.range(0)), agents = static_cast<int>(state.range(1));
+  const double side = state.range(2) == 0 ? 10000 : 10000 * std::sqrt(agents / 3.0);
+  const Problem p = random_problem(agents, tasks, static_cast<unsigned>(state.range(3)), side);
+  LowerBoundOptions options{.fleet_arrivals = true, .route_cover_iterations = 100};
+  options.route_cover_lp_steps = static_cast<int>(state.range(4));
+  LowerBoundParts parts;
+  for (auto _ : state) {
+    parts = makespan_lower_bound_parts(p, options);
+    benchmark::DoNotOptimize(parts);
+  }
+  state.counters["cover_s"] = parts.route_cover;
+}
+BENCHMARK(BM_RouteCoverLp)
+    ->ArgsProduct({{30}, {3}, {1}, {1}, {0, 7}})->ArgsProduct({{100}, {10}, {1}, {5}, {0, 7}})
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
+
 // How far the bound BM_GapDecomposition divides by (the more of the fleet bound and the
-// routes' cover, with the fleet's arrivals and the turn history) lies below the exact
+// routes' cover, with the fleet's arrivals, the turn history and, since 2026-12-17,
+// column generation: docs/CCS.md, "The cover's LP") lies below the exact
 // fleet-model optimum (fleet_optimum, proven) on small fleets: /A/T/S, A vehicles and T
 // visit points in a square of S metres, seeds 1-10 (docs/CCS.md, "The bound against the
 // optimum"). About 1 point a km^2 (2 x 7 in 2,650 m, 2 x 9 and 3 x 8 in 3 km) is the
@@ -100,6 +125,7 @@ void BM_CoverToOptimum(benchmark::State& state) {
   const LowerBoundOptions plain{.turns = true, .fleet_arrivals = true};
   LowerBoundOptions cover = plain;
   cover.route_cover_iterations = 100;
+  cover.route_cover_lp_steps = 7;
   double mean = 0, least = std::numeric_limits<double>::infinity(), fleet_mean = 0,
          straight_mean = 0;
   int proven = 0;

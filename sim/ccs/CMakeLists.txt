@@ -9,7 +9,7 @@ csl_library(csl_sim_ccs
     dubins_cost_model.cpp exact_dubins.cpp fleet_optimum.cpp turn_excess.cpp
     lower_bound.cpp lower_bound_nodes.cpp lower_bound_tree.cpp lower_bound_path_forest.cpp
     lower_bound_turning.cpp lower_bound_arrivals.cpp fleet_arrival.cpp travel_cost_lower_bound.cpp
-    lower_bound_route_cover.cpp lower_bound_cover_straight.cpp lower_bound_cover_turning.cpp
+    lower_bound_route_cover.cpp lower_bound_cover_master.cpp lower_bound_cover_straight.cpp lower_bound_cover_turning.cpp
     construction.cpp giant_route.cpp ccs.cpp
     local_search_prepared_model.cpp local_search_state.cpp local_search_moves.cpp
     local_search_kicks.cpp local_search_ruin.cpp

@@ -147,6 +147,15 @@ struct LowerBoundOptions {
   // CPU for 100 steps at 100 x 10 (4 s with straight legs), ~13 minutes at 1,000 x 100
   // (~5-8 minutes straight; docs/CCS.md), so it is for benchmarks and tests.
   int route_cover_iterations = 0;
+  // Column generation after those steps (docs/CCS.md, "The cover's LP"):
+  // route_cover_lp_steps bisection steps on times up to 8 % above their bound, each of at
+  // most route_cover_lp_rounds tables priced under the prizes the routes found so far
+  // collect least under; a time priced short of 1 is the bound. 0 (the default): none.
+  // 7 steps (a bracket of 0.06 %) take the benchmark's 100 x 10 at the paper's density
+  // from the steps' 655.1 s to 661.6 s (seed 5, +1.0 %; what an LP solver, CLP, gave
+  // there: 662.0 s), for 1.3 x the CPU of 100 steps alone (91 s against 70 s).
+  int route_cover_lp_steps = 0;
+  int route_cover_lp_rounds = 30;
   int route_cover_buckets = 2000;
   int route_cover_neighbours = 48;
   int route_cover_turn_neighbours = 4;

@@ -190,7 +190,35 @@ std::optional<double> cover_within(const Graph& g, const Problem& problem, doubl
     return sum < kShort;
   };
 
-  std::vector<double> u(p, 1.0 / p);
+  // The least time whose routes under the filled table reach 1 (below `*low` they do not).
+  auto least_time = [&](double* low) {
+    double lo = 0, high = ceiling;
+    for (int s = 0; s < 60 && high - lo > 1e-9 * ceiling; ++s) {
+      const double mid = (lo + high) / 2;
+      (short_of_one(mid) ? lo : high) = mid;
+    }
+    *low = lo;
+    return high;
+  };
+  // Each agent's best route within `time` under the filled table, kept for the column
+  // generation below (if it runs); `cover` counts their visits.
+  const bool generating = options.route_cover_lp_steps > 0;
+  CoverRoutes found(p, agents);
+  std::vector<int> visits(p);
+  auto best_routes = [&](double time, std::vector<int>& cover) {
+    std::fill(cover.begin(), cover.end(), 0);
+    for (int a = 0; a < agents; ++a) {
+      int row = 0, start = -1;
+      double left = 0;
+      if (!(most(a, time, &row, &start, &left) > 0)) continue;
+      std::fill(visits.begin(), visits.end(), 0);
+      table->route_from(a, start, left, row, visits);
+      for (int j = 0; j < p; ++j) cover[j] += visits[j];
+      if (generating) found.add(a, time, visits);
+    }
+  };
+
+  std::vector<double> u(p, 1.0 / p), best_u = u;
   std::vector<int> cover(p);
   double bound = 0;
   // Steps from 0.2 down to 0.01, geometrically (measured on the benchmark's instances:
@@ -205,23 +233,61 @@ std::optional<double> cover_within(const Graph& g, const Problem& problem, doubl
       if (it == 0) return std::nullopt;
       return ceiling;
     }
-    // The least time whose routes reach 1: below `low` they do not.
-    double low = 0, high = ceiling;
-    for (int s = 0; s < 60 && high - low > 1e-9 * ceiling; ++s) {
-      const double mid = (low + high) / 2;
-      (short_of_one(mid) ? low : high) = mid;
-    }
-    bound = std::max(bound, low);
+    double low = 0;
+    const double high = least_time(&low);
+    if (low > bound) bound = low, best_u = u;
     // The points the best routes at `high` miss gain, those they pass twice lose.
-    std::fill(cover.begin(), cover.end(), 0);
-    for (int a = 0; a < agents; ++a) {
-      int row = 0, start = -1;
-      double left = 0;
-      if (most(a, high, &row, &start, &left) > 0) table->route_from(a, start, left, row, cover);
-    }
+    best_routes(high, cover);
     double sum = 0;
     for (int j = 0; j < p; ++j) sum += (u[j] *= std::exp(step * (1 - cover[j])));
     for (double& x : u) x /= sum;
+  }
+  if (iterations <= 0 || !generating) return bound;
+
+  // Column generation (docs/CCS.md, "The cover's LP"): the steps above stop short of the
+  // prizes the LP over these routes would choose. Bisect on times above the bound: at T,
+  // the prizes under which the routes found so far collect least (CoverRoutes: the
+  // restricted master), moved half way from the best prizes yet at T (Wentges'
+  // smoothing), are priced by the table; routes short of 1 make T the bound, else their
+  // best routes join the others, and when those would not change what the master's
+  // prizes collect the master's prizes are priced themselves. When the routes found
+  // reach 1 under every prize the master tries, or after route_cover_lp_rounds rounds, T
+  // is taken as reachable (the upper end): never the bound, which only ever is a time
+  // the table priced short of 1.
+  constexpr double kBracket = 0.08;  // the LP was 1-2 % above the steps' bound (docs/CCS.md)
+  constexpr int kMasterSteps = 2000;
+  // Within the ceiling: the table's rows end there (a time beyond it would be priced at
+  // the ceiling's budget, too little).
+  double reachable = std::min(bound * (1 + kBracket), ceiling);
+  std::vector<double> centre = best_u, tried(p);
+  // The table's sum at T under `prizes`, their routes joining the master's.
+  auto price = [&](double time, const std::vector<double>& prizes) {
+    table->fill(prizes);
+    double collects = 0;
+    for (int a = 0; a < agents; ++a) collects += most(a, time, nullptr, nullptr, nullptr);
+    best_routes(time, cover);
+    return collects;
+  };
+  for (int halving = 0; halving < options.route_cover_lp_steps && bound > 0; ++halving) {
+    const double time = (bound + reachable) / 2;
+    bool short_of = false;
+    double centre_collects = std::numeric_limits<double>::infinity();
+    for (int round = 0; round < options.route_cover_lp_rounds && !short_of; ++round) {
+      double master = 0;
+      const std::vector<double> least = found.least_prizes(time, centre, kMasterSteps, &master);
+      if (!(master < kShort)) break;
+      for (int j = 0; j < p; ++j) tried[j] = (centre[j] + least[j]) / 2;
+      const double collects = price(time, tried);
+      if (collects < centre_collects) centre = tried, centre_collects = collects;
+      if (collects < kShort) {
+        short_of = true;
+      } else if (!(found.collects(time, least) > master * (1 + 1e-9))) {
+        const double at_least = price(time, least);
+        if (at_least < centre_collects) centre = least, centre_collects = at_least;
+        short_of = at_least < kShort;
+      }
+    }
+    (short_of ? bound : reachable) = time;
   }
   return bound;
 }

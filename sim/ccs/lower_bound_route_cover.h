@@ -1,8 +1,9 @@
 #pragma once
 // The route cover's points and prize tables (lower_bound.h; the proof in
 // lower_bound_route_cover.cpp), shared by its parts: lower_bound_route_cover.cpp (the
-// points, the prizes' steps, the bound), lower_bound_cover_straight.cpp (straight legs)
-// and lower_bound_cover_turning.cpp (the turn at each point priced). Internal.
+// points, the prizes' steps, the bound), lower_bound_cover_straight.cpp (straight legs),
+// lower_bound_cover_turning.cpp (the turn at each point priced) and
+// lower_bound_cover_master.cpp (the routes found, for column generation). Internal.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -192,5 +193,40 @@ struct FirstTurns {
                                                         int headings, double arrival_radius,
                                                         bool history,
                                                         const FirstTurns* first = nullptr);
+
+// The routes the cover's prizes were priced with (column generation's restricted master;
+// lower_bound_cover_master.cpp, docs/CCS.md "The cover's LP"): each agent's best routes
+// as the tables found them, with the time they were found within (a route found within T
+// is within every longer time).
+class CoverRoutes {
+ public:
+  CoverRoutes(int points, int agents) : points_(points), agents_(agents) {}
+  // `visits`: how often the route passes each point (`points` entries).
+  void add(int agent, double time, const std::vector<int>& visits);
+  // Prizes (>= 0, summing to 1) under which the routes found within `time` collect least:
+  // the sum over the agents of the most one of its routes collects, approximately
+  // minimised by `steps` steps of entropic mirror descent from `start` (a heuristic: any
+  // prizes give a bound once the tables price them). *value: that sum at the prizes
+  // returned.
+  [[nodiscard]] std::vector<double> least_prizes(double time, std::vector<double> start, int steps,
+                                                 double* value) const;
+  // The sum over the agents of the most one of its routes found within `time` collects.
+  [[nodiscard]] double collects(double time, const std::vector<double>& u) const {
+    return collected(time, u, nullptr);
+  }
+
+ private:
+  struct Route {
+    int agent;
+    double time;
+    std::size_t first, end;  // its visits in visits_
+  };
+  // The sum over the agents of their best route's prizes; with `counts`, those routes'
+  // visits per point.
+  double collected(double time, const std::vector<double>& u, std::vector<double>* counts) const;
+  int points_, agents_;
+  std::vector<Route> routes_;
+  std::vector<std::pair<std::int32_t, std::int32_t>> visits_;  // (point, times)
+};
 
 }  // namespace csl::ccs::lower_bound_internal

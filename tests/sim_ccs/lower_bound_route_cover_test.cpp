@@ -184,6 +184,26 @@ TEST(RouteCover, WithTheRoutesMemoryIsWithinOnePercentOfTheOptimumOfEighteenPoin
   }
 }
 
+// 30 points, 3 vehicles, point mass (straight legs): 20 steps on the prizes and then
+// column generation over the routes they found (docs/CCS.md, "The cover's LP") reach at
+// least what 100 steps alone reach, above the 20 steps alone, and no plan is below it.
+TEST(RouteCover, WithColumnGenerationTwentyStepsReachWhatAHundredReachAndNoPlanIsBelow) {
+  const PointMassCostModel model;
+  for (const unsigned seed : {1U, 2U}) {
+    const Problem p = random_problem(3, 30, seed);
+    const LowerBoundOptions twenty{.turns = false, .route_cover_iterations = 20};
+    LowerBoundOptions hundred = twenty, generated = twenty;
+    hundred.route_cover_iterations = 100;
+    generated.route_cover_lp_steps = 7;
+    const double steps = makespan_lower_bound_parts(p, twenty).route_cover;
+    const double more_steps = makespan_lower_bound_parts(p, hundred).route_cover;
+    const double lp = makespan_lower_bound_parts(p, generated).route_cover;
+    EXPECT_GT(lp, 1.005 * steps) << seed;
+    EXPECT_GE(lp, more_steps) << seed;
+    EXPECT_LE(lp, objective(improved_allocate(p, model)).makespan) << seed;
+  }
+}
+
 // `count` vehicles anywhere in a square of `side` metres, each its own heading, speed and
 // turn radius drawn from the ranges (m/s, metres).
 std::vector<Agent> random_agents(std::mt19937& rng, int count, double side, std::pair<double, double> speed,
@@ -203,7 +223,9 @@ std::vector<Agent> random_agents(std::mt19937& rng, int count, double side, std:
 // Random fleets of 1-3 vehicles (own speeds of 10-30 m/s) and 2-11 points in a square of
 // 300 m to 10 km, some points in clusters of 2-4 within 5 % of the side (where a route
 // could pass points again within a few legs): the cover with straight legs and the
-// routes' memory (4 and 6) is never above the point-mass optimum.
+// routes' memory (4 and 6, and 4 with column generation after 2 steps, so that it prices
+// tables: after 20 the routes found already reach 1 on such few points) is never above
+// the point-mass optimum.
 RC_GTEST_PROP(RouteCover, WithTheRoutesMemoryNeverAboveThePointMassOptimumOfRandomFleets, ()) {
   const int agents = *rc::gen::inRange(1, 4);
   const int tasks = *rc::gen::inRange(2, 12);
@@ -226,12 +248,15 @@ RC_GTEST_PROP(RouteCover, WithTheRoutesMemoryNeverAboveThePointMassOptimumOfRand
     const LowerBoundOptions straight{.turns = false, .route_cover_iterations = 20, .route_cover_memory = memory};
     RC_ASSERT(makespan_lower_bound_parts(p, straight).route_cover <= optimum * (1 + 1e-9));
   }
+  const LowerBoundOptions generated{.turns = false, .route_cover_iterations = 2, .route_cover_lp_steps = 7};
+  RC_ASSERT(makespan_lower_bound_parts(p, generated).route_cover <= optimum * (1 + 1e-9));
 }
 
 // With the fleet's arrivals (plans DubinsCostModel flies) each turn is priced by the
 // headings the leg before can arrive with: never above the fleet-model optimum of 1-2
 // vehicles (their own turn radii of 50-250 m) and 3-8 points in a square of 1-10 km, where
-// most legs are longer than two radii (the cover is near the optimum there).
+// most legs are longer than two radii (the cover is near the optimum there); with
+// column generation too (after 2 steps, so that it prices tables).
 RC_GTEST_PROP(RouteCover, WithTheFleetsArrivalsNeverAboveTheFleetModelOptimum, ()) {
   const int agents = *rc::gen::inRange(1, 3);
   const int tasks = *rc::gen::inRange(3, 9);
@@ -246,6 +271,8 @@ RC_GTEST_PROP(RouteCover, WithTheFleetsArrivalsNeverAboveTheFleetModelOptimum, (
   RC_ASSERT(optimum.proven);
   const LowerBoundOptions fleet{.fleet_arrivals = true, .route_cover_iterations = 30};
   RC_ASSERT(makespan_lower_bound_parts(p, fleet).route_cover <= optimum.makespan);
+  const LowerBoundOptions generated{.fleet_arrivals = true, .route_cover_iterations = 2, .route_cover_lp_steps = 7};
+  RC_ASSERT(makespan_lower_bound_parts(p, generated).route_cover <= optimum.makespan);
 }
 
 // The turn history's bins (lower_bound_route_cover.h), against flown legs: a vehicle of

@@ -201,21 +201,25 @@ std::optional<double> cover_within(const Graph& g, const Problem& problem, doubl
     return high;
   };
   // Each agent's best route within `time` under the filled table, kept for the column
-  // generation below (if it runs); `cover` counts their visits.
+  // generation below (if it runs); `cover` counts their visits. Returns what they collect.
   const bool generating = options.route_cover_lp_steps > 0;
   CoverRoutes found(p, agents);
   std::vector<int> visits(p);
   auto best_routes = [&](double time, std::vector<int>& cover) {
     std::fill(cover.begin(), cover.end(), 0);
+    double collects = 0;
     for (int a = 0; a < agents; ++a) {
       int row = 0, start = -1;
       double left = 0;
-      if (!(most(a, time, &row, &start, &left) > 0)) continue;
+      const double value = most(a, time, &row, &start, &left);
+      if (!(value > 0)) continue;
+      collects += value;
       std::fill(visits.begin(), visits.end(), 0);
       table->route_from(a, start, left, row, visits);
       for (int j = 0; j < p; ++j) cover[j] += visits[j];
       if (generating) found.add(a, time, visits);
     }
+    return collects;
   };
 
   std::vector<double> u(p, 1.0 / p), best_u = u;
@@ -263,10 +267,7 @@ std::optional<double> cover_within(const Graph& g, const Problem& problem, doubl
   // The table's sum at T under `prizes`, their routes joining the master's.
   auto price = [&](double time, const std::vector<double>& prizes) {
     table->fill(prizes);
-    double collects = 0;
-    for (int a = 0; a < agents; ++a) collects += most(a, time, nullptr, nullptr, nullptr);
-    best_routes(time, cover);
-    return collects;
+    return best_routes(time, cover);
   };
   for (int halving = 0; halving < options.route_cover_lp_steps && bound > 0; ++halving) {
     const double time = (bound + reachable) / 2;

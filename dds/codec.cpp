@@ -1,7 +1,6 @@
 #include "dds/codec.h"
 
 #include <algorithm>
-#include <cmath>
 #include <memory>
 
 #include "ir/state_vocabulary.h"
@@ -333,15 +332,11 @@ AgentWire decode(const AgentMessageMsg& in, const sim::LocalFrame& frame) {
     links.lacks.assign(in.lacks._buffer, in.lacks._buffer + in.lacks._length);
     for (std::uint32_t i = 0; i < in.relays._length; ++i) {
       const auto& r = in.relays._buffer[i];
-      const bool fits = r.member_index >= 0 && r.member_index != m.member_index &&
-                        static_cast<std::size_t>(r.member_index) < members &&
-                        std::isfinite(r.age_seconds) && r.age_seconds >= 0 &&
-                        std::isfinite(r.current_task_seconds) && r.current_task_seconds >= 0;
-      if (!fits) continue;
       ccs::Relay relay;
       relay.member_index = r.member_index;
       relay.age_seconds = r.age_seconds;
       relay.current_task_seconds = r.current_task_seconds;
+      if (!ccs::relay_fits(relay, members, m.member_index)) continue;
       relay.has_start = r.start._length == 1;
       if (relay.has_start) relay.start = decode(r.start._buffer[0], frame);
       links.relays.push_back(relay);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <bit>
-#include <cmath>
 #include <compare>
 #include <functional>
 #include <limits>
@@ -350,12 +349,8 @@ void ProtocolAgent::receive_links(const AgentMessage& m, double now) {
   }
   const bool proposer = self_index_ < proposers() && !decided_;
   for (const Relay& r : links.relays) {
+    if (!relay_fits(r, n, m.member_index) || r.member_index == self_index_) continue;
     const auto i = static_cast<std::size_t>(r.member_index);
-    if (r.member_index < 0 || i >= n || r.member_index == self_index_ ||
-        !std::isfinite(r.age_seconds) || r.age_seconds < 0 ||
-        !std::isfinite(r.current_task_seconds) || r.current_task_seconds < 0) {
-      continue;
-    }
     if (const double last = now - r.age_seconds; last > last_heard(i)) {
       if (relayed_.empty()) relayed_.assign(n, kNever);
       relayed_[i] = last;

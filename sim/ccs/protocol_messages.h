@@ -4,7 +4,9 @@
 // tasks and the claims agreed so far, with bids) and the Resource_State part (the
 // sender's heartbeat: pose and how long its current task should still take).
 #include <algorithm>
+#include <cmath>
 #include <compare>
+#include <cstddef>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -143,6 +145,16 @@ struct Relay {
   bool has_start = false;
   StartState start;
 };
+
+// Whether `relay`, sent by member `sender` of an epoch of `members` members, is of another
+// member, with finite numbers >= 0 (what the decoder and the agent both take; a relay
+// that does not fit is dropped).
+inline bool relay_fits(const Relay& relay, std::size_t members, int sender) {
+  return relay.member_index >= 0 && relay.member_index != sender &&
+         static_cast<std::size_t>(relay.member_index) < members &&
+         std::isfinite(relay.age_seconds) && relay.age_seconds >= 0 &&
+         std::isfinite(relay.current_task_seconds) && relay.current_task_seconds >= 0;
+}
 
 // A member's one-way links (docs/CCS.md, "Network and membership"): the members it has
 // not heard directly lately (bit i of word i / 64: member index i; empty: none) and its

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <ctime>
+#include <limits>
 #include <map>
 #include <optional>
 
@@ -289,8 +290,10 @@ BENCHMARK(BM_ImprovedSeedsCover)->Args({100, 10, 50})->Args({100, 10, 1000})->Ar
 // cover; the ratios do not depend on the square's size, since every length scales with
 // it). /T/A/MS/D/M/O: O = 0 the defaults, 1 the defaults before the ninth
 // round (docs/CCS.md, "Idle vehicles": the greedy's start and the total cost's tie-break).
-// Counters: the mean and worst makespan / that bound. All rows: over an hour, most of it
-// the covers at 1,000 x 100 and the 30 s searches.
+// Counters: the mean and worst makespan / that bound, and what divides it into the work
+// and the balance (docs/CCS.md, "The work and the balance"): the plans' mean time / that
+// bound and the shortest plan / that bound (means over the seeds). All rows: several
+// hours, most of it the covers at 1,000 x 100 and the 30 s searches.
 void BM_GapDecomposition(benchmark::State& state) {
   const int tasks = static_cast<int>(state.range(0)), agents = static_cast<int>(state.range(1));
   const double side = state.range(3) == 0 ? 10000 : 10000 * std::sqrt(agents / 3.0);
@@ -315,16 +318,27 @@ void BM_GapDecomposition(benchmark::State& state) {
     bounds.push_back(std::max(makespan_lower_bound(problems.back(), plain),
                               makespan_lower_bound_parts(problems.back(), cover).route_cover));
   }
-  Ratios to_cover;
+  Ratios to_cover, plans_to_cover, shortest_to_cover;
   for (auto _ : state) {
-    to_cover = {};
+    to_cover = plans_to_cover = shortest_to_cover = {};
     for (unsigned i = 0; i < kSeeds; ++i) {
-      to_cover.add(objective(improved_allocate(problems[i], model, {}, options)).makespan /
-                   bounds[i]);
+      const Allocation allocation = improved_allocate(problems[i], model, {}, options);
+      to_cover.add(objective(allocation).makespan / bounds[i]);
+      double sum = 0, shortest = std::numeric_limits<double>::infinity();
+      for (const AgentPlan& plan : allocation.plans) {
+        sum += plan.completion_time();
+        shortest = std::min(shortest, plan.completion_time());
+      }
+      plans_to_cover.add(sum / static_cast<double>(allocation.plans.size()) / bounds[i]);
+      shortest_to_cover.add(shortest / bounds[i]);
     }
   }
   state.counters["mean_to_cover_bound"] = to_cover.mean;
   state.counters["worst_to_cover_bound"] = to_cover.worst;
+  // The work and the balance: makespan / bound = (the plans' mean time / bound) x
+  // (makespan / the plans' mean time). Both means over the seeds.
+  state.counters["plans_mean_to_cover_bound"] = plans_to_cover.mean;
+  state.counters["shortest_plan_to_cover_bound"] = shortest_to_cover.mean;
 }
 BENCHMARK(BM_GapDecomposition)
     ->Args({100, 10, 50, 0, 0, 0})->Args({100, 10, 50, 1, 0, 0})->Args({100, 10, 50, 0, 1, 0})
@@ -333,6 +347,7 @@ BENCHMARK(BM_GapDecomposition)
     ->Args({100, 10, 30'000, 0, 1, 0})->Args({1000, 100, 30'000, 0, 1, 0})
     ->Args({100, 10, 50, 1, 0, 1})->Args({100, 10, 50, 0, 1, 1})
     ->Args({1000, 100, 1000, 1, 0, 1})->Args({1000, 100, 1000, 0, 1, 1})
+    ->Args({100, 10, 1000, 1, 0, 0})->Args({100, 10, 30'000, 1, 0, 0})
     ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // The start of a benchmark argument (LocalSearchOptions::construction): 0 the greedy, 1

@@ -58,6 +58,7 @@ bool LocalSearch::improve_plan(int a) {
         if (offer(a, candidate_a_, i, b, candidate_b_, j)) return true;
       }
     }
+    if (hopeless_pair(a, b)) continue;
     for (int i = pinned_[a]; i <= size(a); ++i) {
       for (int j = pinned_[b]; j <= size(b); ++j) {
         if (i == size(a) && j == size(b)) continue;
@@ -81,9 +82,24 @@ bool LocalSearch::exchange_tails(int a, int i, int b, int j) {
   return offer(a, candidate_a_, i, b, candidate_b_, j);
 }
 
+bool LocalSearch::near_an_active_plan(int a) const {
+  for (int b = 0; b < agents_; ++b) {
+    if (b != a && orders_[b].empty() && active(b)) return true;
+  }
+  for (int i = pinned_[a]; i < size(a); ++i) {
+    for (const int u : near_list_[orders_[a][i]]) {
+      const int b = where_[u].first;
+      if (b >= 0 && b != a && active(b)) return true;
+    }
+  }
+  return false;
+}
+
 bool LocalSearch::segment_moves() {
   bool any = false;
   for (int a = 0; a < agents_; ++a) {
+    // An inactive plan's segments go only next to their near tasks in active plans.
+    if (!near_list_.empty() && !active(a) && !near_an_active_plan(a)) continue;
     for (int i = pinned_[a]; i < size(a) && !out_of_time(); ++i) {
       for (int length = 1; length <= options_.max_segment && i + length <= size(a); ++length) {
         for (int reversed = 0; reversed < (length > 1 ? 2 : 1); ++reversed) {
@@ -112,31 +128,43 @@ bool LocalSearch::move_segment(int a, int i, int length, bool reversed) {
   double rest_bound = 0, segment_legs = 0;
   if (listed) {
     near_positions(a);
-    rest_bound = cost_bound(a, rest_, i);
-    for (int k = 1; k < length; ++k) segment_legs += leg_bound(segment_[k - 1], segment_[k]);
-  }
-  std::size_t next = 0;  // into positions_
-  for (int b = 0; b < agents_; ++b) {
-    const bool pair_active = active(a) || active(b);
-    if (b == a) {
-      for (int j = pinned_[a]; j <= rest_size && pair_active; ++j) {
-        if (j == i && !reversed) continue;
-        if (!near_empty_position(rest_, j)) continue;
-        spliced(candidate_a_, rest_, j);
-        if (offer(a, candidate_a_, std::min(i, j), -1, candidate_b_, 0)) return true;
-      }
-      continue;
+    if (!positions_.empty()) {
+      rest_bound = cost_bound(a, rest_, i);
+      for (int k = 1; k < length; ++k) segment_legs += leg_bound(segment_[k - 1], segment_[k]);
     }
-    if (listed) {
-      for (; next < positions_.size() && positions_[next].first == b; ++next) {
-        if (!pair_active) continue;
-        const int j = positions_[next].second;
+  }
+  // Within plan a (its moves with itself are scanned when it is active).
+  const auto within = [&] {
+    for (int j = pinned_[a]; j <= rest_size; ++j) {
+      if (j == i && !reversed) continue;
+      if (!near_empty_position(rest_, j)) continue;
+      spliced(candidate_a_, rest_, j);
+      if (offer(a, candidate_a_, std::min(i, j), -1, candidate_b_, 0)) return true;
+    }
+    return false;
+  };
+  if (listed) {
+    // positions_ holds only the plans scanned with a, by plan: the plans before a, then a
+    // itself, then the plans after it, as the full scan takes them.
+    std::size_t next = 0;
+    const auto into_plans_before = [&](int end) {
+      for (; next < positions_.size() && positions_[next].first < end; ++next) {
+        const auto [b, j] = positions_[next];
         if (hopeless(a, rest_bound, b, insertion_bound(b, j, segment_legs))) continue;
         if (insert_segment(a, i, b, j)) return true;
       }
+      return false;
+    };
+    return into_plans_before(a) || (active(a) && within()) || into_plans_before(agents_);
+  }
+  for (int b = 0; b < agents_; ++b) {
+    const bool pair_active = active(a) || active(b);
+    if (!pair_active) continue;
+    if (b == a) {
+      if (within()) return true;
       continue;
     }
-    for (int j = pinned_[b]; j <= size(b) && pair_active; ++j) {
+    for (int j = pinned_[b]; j <= size(b); ++j) {
       if (!near_position(b, j, segment_.front(), segment_.back())) continue;
       if (insert_segment(a, i, b, j)) return true;
     }
@@ -146,16 +174,20 @@ bool LocalSearch::move_segment(int a, int i, int length, bool reversed) {
 
 void LocalSearch::near_positions(int a) {
   positions_.clear();
+  // Only into plans whose moves with a are scanned (active: either plan changed, or holds
+  // the makespan); nothing changes between here and the scan, which returns at a move.
+  const bool any_pair = active(a);
+  const auto scanned = [&](int b) { return b >= 0 && b != a && (any_pair || active(b)); };
   for (const int u : near_list_[segment_.front()]) {  // u, then the segment
     const auto [b, k] = where_[u];
-    if (b >= 0 && b != a && k + 1 >= pinned_[b]) positions_.emplace_back(b, k + 1);
+    if (scanned(b) && k + 1 >= pinned_[b]) positions_.emplace_back(b, k + 1);
   }
   for (const int u : near_list_[segment_.back()]) {  // the segment, then u
     const auto [b, k] = where_[u];
-    if (b >= 0 && b != a && k >= pinned_[b]) positions_.emplace_back(b, k);
+    if (scanned(b) && k >= pinned_[b]) positions_.emplace_back(b, k);
   }
   for (int b = 0; b < agents_; ++b) {
-    if (b != a && orders_[b].empty()) positions_.emplace_back(b, 0);
+    if (orders_[b].empty() && scanned(b)) positions_.emplace_back(b, 0);
   }
   std::sort(positions_.begin(), positions_.end());
   positions_.erase(std::unique(positions_.begin(), positions_.end()), positions_.end());
@@ -170,6 +202,8 @@ bool LocalSearch::insert_segment(int a, int i, int b, int j) {
 bool LocalSearch::swaps() {
   bool any = false;
   for (int a = 0; a < agents_; ++a) {
+    // An inactive plan's steps swap only with their near tasks in active plans.
+    if (!near_list_.empty() && !active(a) && !near_an_active_plan(a)) continue;
     for (int i = pinned_[a]; i < size(a) && !out_of_time(); ++i) {
       if (!near_list_.empty()) {
         any = listed_swaps(a, i) || any;
@@ -252,7 +286,7 @@ bool LocalSearch::tail_exchanges() {
   bool any = false;
   for (int a = 0; a < agents_; ++a) {
     for (int b = a + 1; b < agents_ && !out_of_time(); ++b) {
-      if (!active(a) && !active(b)) continue;
+      if ((!active(a) && !active(b)) || hopeless_pair(a, b)) continue;
       for (int i = pinned_[a]; i <= size(a); ++i) {
         for (int j = pinned_[b]; j <= size(b) && i <= size(a); ++j) {
           if (i == size(a) && j == size(b)) continue;

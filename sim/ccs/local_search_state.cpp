@@ -65,6 +65,7 @@ void LocalSearch::reset(const TaskOrders& orders) {
   orders_.resize(agents_);
   where_.assign(tasks_, {-1, 0});
   legs_.assign(agents_, {});
+  reach_.assign(agents_, {});
   values_.assign(agents_, {});
   poses_.assign(agents_, {});
   cumulative_.assign(agents_, {});
@@ -94,6 +95,48 @@ void LocalSearch::rebuild(int a) {
   for (int k = 2; k <= size(a); ++k) {
     legs_[a][k] = legs_[a][k - 1] + leg_bound(orders_[a][k - 2], orders_[a][k - 1]);
   }
+  if (points_.empty()) return;
+  const int n = size(a);
+  PlanReach& reach = reach_[a];
+  reach.low = reach.high = poses_[a][pinned_[a]].position;
+  reach.least_split = kInfinityMetres;
+  for (int i = pinned_[a]; i <= n; ++i) {
+    const sim::Vec2& at = poses_[a][i].position;
+    reach.low = reach.low.cwiseMin(at);
+    reach.high = reach.high.cwiseMax(at);
+    if (i < n) {
+      reach.low = reach.low.cwiseMin(points_[orders_[a][i]]);
+      reach.high = reach.high.cwiseMax(points_[orders_[a][i]]);
+    }
+    const double tail = i < n ? legs_[a][n] - legs_[a][i + 1] : 0.0;
+    reach.least_split = std::min(reach.least_split, cumulative_[a][i] + tail);
+  }
+}
+
+bool LocalSearch::hopeless_pair(int a, int b) const {
+  if (points_.empty()) return false;
+  const PlanReach& ra = reach_[a];
+  const PlanReach& rb = reach_[b];
+  // The distance between the boxes: every new leg (from a kept head's end in one plan to
+  // a moved tail's first point of the other) is at least as long.
+  const sim::Vec2 gap = (rb.low - ra.high).cwiseMax(ra.low - rb.high).cwiseMax(0.0);
+  // Both new plans' bounds together (at least one new leg: the exchange of two empty
+  // tails is never offered), less line's margin, which also covers the sums' rounding.
+  const double metres = (ra.least_split + rb.least_split + gap.norm()) * (1 - 1e-9);
+  const double sa = problem_.agents[a].speed, sb = problem_.agents[b].speed;
+  const Objective now = current();
+  // The later of the two new plans ends no sooner than the sum over both speeds.
+  if (metres / (sa + sb) > now.makespan * (1 + kObjectiveEpsilon)) return true;
+  if (longest_other(a, b) < now.makespan * (1 - kObjectiveEpsilon)) return false;
+  if (longest_plans_) {
+    // The tie-break's terms are convex and rising: least with both plans at the same time,
+    // which is at least the sum over the faster speed, halved.
+    const double even = metres / (2 * std::max(sa, sb));
+    const double tie = ranked().total_cost;
+    return tie - pair_term_now(a, b) + pair_term(b, even, even) >= tie * (1 - kObjectiveEpsilon);
+  }
+  const double rest = now.total_cost - values_[a].cost - values_[b].cost;
+  return rest + metres >= now.total_cost * (1 - kObjectiveEpsilon);
 }
 
 template <class Stop>

@@ -204,6 +204,13 @@ class LocalSearch {
            legs_[b][n] - legs_[b][j + 1];
   }
 
+  // Whether every exchange of tails between plans a and b is hopeless, in O(1) (visit
+  // points only): the two new plans together cost at least both plans' least split and
+  // one new leg, at least the distance between their boxes (PlanReach); the same test
+  // as hopeless with that sum shared the way that favours the candidate most, so a pair
+  // it rejects, hopeless rejects candidate by candidate.
+  [[nodiscard]] bool hopeless_pair(int a, int b) const;
+
   // cost_bound of plan a with step i's task replaced by `task`, in O(1) (visit points).
   [[nodiscard]] double replaced_bound(int a, int i, int task) const {
     const int n = size(a);
@@ -327,8 +334,15 @@ class LocalSearch {
   bool move_segment(int a, int i, int length, bool reversed);
 
   // positions_ = the (plan, position) pairs of the plans other than a where
-  // near_position(plan, position, segment's front, back) holds, sorted.
+  // near_position(plan, position, segment's front, back) holds, sorted; only of the plans
+  // whose moves with a are scanned (active(a) or active(plan)).
   void near_positions(int a);
+
+  // With candidate lists: whether some step of plan a after its pinned ones has a near
+  // task in another active plan, or another active plan is empty. When a is inactive and
+  // this fails, no segment move or swap of a is scanned (each would pair a with an
+  // inactive plan), so both skip a whole.
+  [[nodiscard]] bool near_an_active_plan(int a) const;
 
   // The segment (segment_, taken from plan a at i, leaving rest_) before position j of
   // plan b != a.
@@ -371,6 +385,14 @@ class LocalSearch {
   std::vector<std::pair<int, int>> where_;   // [task]: (plan, position); plan -1: none
   std::vector<std::pair<int, int>> positions_;  // reused buffer of (plan, position)
   std::vector<std::vector<double>> legs_;  // [a][k]: straight legs among a's first k steps
+  // [a]: what bounds every tail exchange of plan a at once (visit points only): the box
+  // around the positions its kept heads end at and the points its tails start with, and
+  // the least over its cut points i of the head's metres plus the tail's straight legs.
+  struct PlanReach {
+    sim::Vec2 low{0, 0}, high{0, 0};
+    double least_split = 0;
+  };
+  std::vector<PlanReach> reach_;
   std::vector<int> pinned_;
   bool longest_plans_ = false;  // the tie-break (LocalSearchOptions::tie_break), resolved
   double tie_scale_ = 1;        // 1 / the start's makespan

@@ -171,6 +171,37 @@ TEST(LocalSearchAtScale, ItsQuickBoundsCostTheCandidatesTheFullBoundsCost) {
   }
 }
 
+TEST(LocalSearchAtScale, ItsSkipsOfWholePlansAndPlanPairsTakeTheSameMovesAsTheSearchBefore) {
+  // With the defaults (changed plans only, the longest plans' tie-break, ruin and recreate
+  // at the paper's density), a pass skips an inactive plan with no near task in an active
+  // plan, gathers a segment's positions only in the plans it is scanned with, and skips a
+  // pair of plans whose tails cannot be exchanged for the better (each only skips
+  // candidates the O(1) bounds reject one by one): the search costs and takes the same as
+  // before those skips (the figures below are that search's, commit 7a1c2e7).
+  struct Case {
+    int agents, tasks;
+    unsigned seed;
+    double side;
+    std::int64_t evaluations;
+    int moves;
+    double makespan;
+  };
+  const DubinsCostModel model;
+  for (const Case& c : {Case{30, 300, 4, 10000 * std::sqrt(10.0), 200'424, 1577, 773.67797807810018},
+                        Case{30, 300, 4, 10000, 204'823, 1121, 307.61971512341069},
+                        Case{100, 1000, 2, 10000 * std::sqrt(100 / 3.0), 200'787, 1669, 806.81396017015754}}) {
+    const Problem p = random_problem(c.agents, c.tasks, c.seed, c.side);
+    LocalSearchOptions options;
+    options.max_evaluations = 200'000;  // deterministic: no clock
+    options.kicks = 1000;
+    LocalSearchStats stats;
+    const Allocation a = improved_allocate(p, model, {}, options, &stats);
+    EXPECT_EQ(stats.evaluations, c.evaluations) << c.tasks;
+    EXPECT_EQ(stats.moves, c.moves) << c.tasks;
+    EXPECT_NEAR(objective(a).makespan, c.makespan, 1e-9 * c.makespan) << c.tasks;
+  }
+}
+
 TEST(LowerBound, EachPartBelowTheFleetModelOptimum) {
   const DubinsCostModel model;
   for (unsigned seed = 1; seed <= 6; ++seed) {

@@ -72,12 +72,13 @@ bool LocalSearch::ruin_and_recreate(std::mt19937& rng) {
   const int most_strings =
       std::max(1, static_cast<int>(4.0 * options_.ruin_tasks / (1 + longest_string)) - 1);
   const int strings = 1 + static_cast<int>(rng() % most_strings);
-  // The seed: every other step a task of the longest plan (only a step that changes it
-  // can lower the makespan), else any task.
+  // The seed: on one kick in ruin_longest_one_in a task of the longest plan (only a step
+  // that changes it can lower the makespan), else any task (one draw either way).
   int seed = -1;
   refresh();
   const int longest = longest_[0].first;
-  const bool from_longest = rng() % 2 == 0 && longest >= 0 &&
+  const auto one_in = static_cast<std::uint32_t>(std::max(1, options_.ruin_longest_one_in));
+  const bool from_longest = rng() % one_in == 0 && longest >= 0 &&
                             movable_end(longest) > pinned_[longest];
   for (int tries = 0; tries < 4 * tasks_ && seed < 0; ++tries) {
     const int t =

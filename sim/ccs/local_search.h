@@ -103,8 +103,8 @@ struct LocalSearchOptions {
   // The kick (docs/CCS.md, "Ruin and recreate where tasks are spread out"): Moves, the
   // random runs of steps above; RuinRecreate, strings of near tasks removed from a few
   // plans (about ruin_tasks tasks, strings of at most ruin_string steps, the first near a
-  // task of the longest plan, ruin_longest_one_in below) and put back one by one where
-  // they cost least (slack induction by string removals, SISR); Auto (the default), RuinRecreate
+  // task of the longest plan every other kick) and put back one by one where they cost
+  // least (slack induction by string removals, SISR); Auto (the default), RuinRecreate
   // where the tasks are spread out (tasks_spread_out below), else Moves. Measured
   // (2026-12-17): at the paper's density 0.3-2.6 % shorter makespans from 30 to 1,000
   // tasks; where tasks lie nearer, better on some instances and worse on others (and 3 %
@@ -113,12 +113,6 @@ struct LocalSearchOptions {
   Kick kick = Kick::Auto;
   int ruin_tasks = 30;
   int ruin_string = 10;
-  // The ruin's seed is a task of the longest plan on one kick in this many, else any task
-  // (docs/CCS.md, "Seeding every ruin in the longest plan"): 1, the default, every kick
-  // (measured 2026-12-17 at the paper's density over many kick seeds: 1.111 against
-  // 1.116 x the cover at 100 x 10 in 50 ms, 1.187 against 1.197 at 1,000 x 100 in 1 s,
-  // the same in 1 s at 100 x 10 and at 300 x 30); 2, every other kick, the search before.
-  int ruin_longest_one_in = 1;
   // Two ways of saving work, both on by default (off: the search as it was before them,
   // for tests and measurements). only_changed_plans: a pass after the first (and the
   // descent after a kick) scans only the moves that involve a plan changed since the pass

@@ -72,13 +72,12 @@ bool LocalSearch::ruin_and_recreate(std::mt19937& rng) {
   const int most_strings =
       std::max(1, static_cast<int>(4.0 * options_.ruin_tasks / (1 + longest_string)) - 1);
   const int strings = 1 + static_cast<int>(rng() % most_strings);
-  // The seed: on one kick in ruin_longest_one_in a task of the longest plan (only a step
-  // that changes it can lower the makespan), else any task (one draw either way).
+  // The seed: every other step a task of the longest plan (only a step that changes it
+  // can lower the makespan), else any task.
   int seed = -1;
   refresh();
   const int longest = longest_[0].first;
-  const auto one_in = static_cast<std::uint32_t>(std::max(1, options_.ruin_longest_one_in));
-  const bool from_longest = rng() % one_in == 0 && longest >= 0 &&
+  const bool from_longest = rng() % 2 == 0 && longest >= 0 &&
                             movable_end(longest) > pinned_[longest];
   for (int tries = 0; tries < 4 * tasks_ && seed < 0; ++tries) {
     const int t =

@@ -83,10 +83,9 @@ class LocalSearch {
   bool kick(std::mt19937& rng, int moves);
 
   // The other kick (LocalSearchOptions::Kick::RuinRecreate; local_search_ruin.cpp): strings
-  // of tasks near a random task (one of the longest plan's on one kick in
-  // LocalSearchOptions::ruin_longest_one_in) removed from a few plans (pinned steps and a
-  // last track task stay), then put back one by one at the position that costs least, the
-  // makespan included. False if there is nothing to move.
+  // of tasks near a random task (every other kick one of the longest plan's) removed from
+  // a few plans (pinned steps and a last track task stay), then put back one by one at the
+  // position that costs least, the makespan included. False if there is nothing to move.
   bool ruin_and_recreate(std::mt19937& rng);
   // The current plans are a local optimum: the next descent starts with no plan changed.
   void settled() {

@@ -194,7 +194,6 @@ TEST(LocalSearchAtScale, ItsSkipsOfWholePlansAndPlanPairsTakeTheSameMovesAsTheSe
     LocalSearchOptions options;
     options.max_evaluations = 200'000;  // deterministic: no clock
     options.kicks = 1000;
-    options.ruin_longest_one_in = 2;  // the ruin's seed as it was then
     LocalSearchStats stats;
     const Allocation a = improved_allocate(p, model, {}, options, &stats);
     EXPECT_EQ(stats.evaluations, c.evaluations) << c.tasks;

@@ -28,7 +28,8 @@
 // before, or the longest plan (only_changed_plans), and a candidate is costed step by step
 // only while it can still be better (early_exit: the same decisions, fewer evaluations).
 // A pass also skips whole plans with no near task in a scanned plan, and pairs of plans
-// whose tail exchanges all fail their O(1) bounds (the same candidates are costed again).
+// whose tail exchanges all fail their O(1) bounds (both only skip work: the same
+// candidates are costed).
 // Then, `kicks` times, the best allocation is perturbed (1 to 3 runs of steps moved,
 // the first from the longest plan, by a generator with a fixed seed, so the result is
 // deterministic; or, with Kick::RuinRecreate, the default where tasks are spread out,

@@ -6,6 +6,15 @@ namespace csl::dds {
 
 std::string error_text(dds_return_t code) { return dds_strretcode(code); }
 
+std::string matched_writer_guid(dds_entity_t reader, dds_instance_handle_t publication) {
+  dds_builtintopic_endpoint_t* endpoint = dds_get_matched_publication_data(reader, publication);
+  if (endpoint == nullptr) return fmt::format("h{:x}", publication);
+  std::string guid;
+  for (unsigned char byte : endpoint->key.v) guid += fmt::format("{:02x}", byte);
+  dds_builtintopic_free_endpoint(endpoint);
+  return guid;
+}
+
 std::optional<Participant> Participant::open(int domain_id, const std::string& config_xml,
                                              std::string& error) {
   Participant p;

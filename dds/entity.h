@@ -13,6 +13,11 @@ namespace csl::dds {
 // The text of a DDS return code ("DDS_RETCODE_ERROR", ...).
 std::string error_text(dds_return_t code);
 
+// The GUID, in hex, of the writer `publication` matched with `reader` (the same in every
+// reader, across restarts of the reader's process); while the writer is no longer matched
+// (it ended), "h" and its local handle in hex.
+std::string matched_writer_guid(dds_entity_t reader, dds_instance_handle_t publication);
+
 // One entity handle (participant, topic, reader, writer, domain): deleted with it.
 class Entity {
  public:

@@ -51,17 +51,14 @@ void SignalReader::resume(const std::map<std::string, std::string>& last_keys) {
   for (const auto& [name, key] : last_keys) taken_[name] = taken_of(key);
 }
 
-// The writer's GUID (the same in every reader, across restarts of the engine); while the
-// writer is no longer matched (it ended), its local handle, which can be sent no sample again.
+// The writer's GUID (matched_writer_guid: the same in every reader, across restarts of the
+// engine); while the writer is no longer matched (it ended), its local handle, which can
+// be sent no sample again (not kept, so the GUID is taken if it is matched later).
 std::string SignalReader::writer_of(dds_instance_handle_t publication) {
   if (auto it = writers_.find(publication); it != writers_.end()) return it->second;
-  dds_builtintopic_endpoint_t* endpoint =
-      dds_get_matched_publication_data(reader_.get(), publication);
-  if (endpoint == nullptr) return fmt::format("h{:x}", publication);
-  std::string guid;
-  for (unsigned char byte : endpoint->key.v) guid += fmt::format("{:02x}", byte);
-  dds_builtintopic_free_endpoint(endpoint);
-  return writers_[publication] = guid;
+  std::string guid = matched_writer_guid(reader_.get(), publication);
+  if (guid.starts_with('h')) return guid;
+  return writers_[publication] = std::move(guid);
 }
 
 std::vector<runtime::SignalUpdate> SignalReader::poll(double now) {

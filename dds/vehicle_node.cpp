@@ -1,6 +1,7 @@
 #include "dds/vehicle_node.h"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <ostream>
@@ -91,11 +92,14 @@ bool VehicleNode::engine_open(const std::string& task) const {
 
 void VehicleNode::read_tasks() {
   std::optional<ir::TaskState> latest;
+  dds_instance_handle_t writer = 0;
   endpoints_->tasks.take([&](const TaskStateMsg& msg, const dds_sample_info_t& info) {
     if (!info.valid_data || dropped()) return;
     latest = decode(msg);
+    writer = info.publication_handle;
   });
   if (!latest) return;
+  log_task_state_writer(writer, latest->tasks.size());
   sim::Vehicle& self = fleet_.vehicles().front();
   for (ir::TaskRecord& r : latest->tasks) {
     if (ir::is_terminal(r.status)) {
@@ -187,6 +191,31 @@ void VehicleNode::log_peers(double now) {
   if (wrote) options_.log->flush();
 }
 
+void VehicleNode::log_task_state_writer(dds_instance_handle_t writer, std::size_t tasks) {
+  if (options_.log == nullptr || task_writers_.contains(writer) ||
+      task_writers_.size() >= kMostLoggedTaskWriters) {
+    return;
+  }
+  task_writers_.insert(writer);
+  *options_.log << fmt::format("{}: reads the Task_State of writer {} ({} tasks{})\n", id(),
+                               matched_writer_guid(endpoints_->tasks.get(), writer), tasks,
+                               task_writers_.size() > 1 ? "; another writer" : "");
+  options_.log->flush();
+}
+
+void VehicleNode::log_open_view() {
+  if (options_.log == nullptr || open_ == logged_open_) return;
+  const double wall = wall_seconds();
+  if (wall < open_view_logged_at_ + kOpenViewLogSeconds) return;  // a later round says it
+  *options_.log << fmt::format("{}: open tasks ({}): {}", id(), open_.size(), fmt::join(open_, " "));
+  if (open_view_changes_ > 1) *options_.log << fmt::format(" ({} changes)", open_view_changes_);
+  *options_.log << "\n";
+  options_.log->flush();
+  logged_open_ = open_;
+  open_view_logged_at_ = wall;
+  open_view_changes_ = 0;
+}
+
 // Within the agent's own timeout, so a dead peer's task reopens here in the round its
 // agent leaves it out of the epoch. (The epoch the reopened task starts still names the
 // dead peer, for the rest of that round; it no longer grants it a fresh timeout, since a
@@ -254,7 +283,10 @@ void VehicleNode::bid(double now, const std::vector<AgentWire>& messages) {
   } else {
     agent_->clear_started();
   }
-  open_ = open_view(now);
+  std::vector<std::string> view = open_view(now);
+  if (view != open_) ++open_view_changes_;
+  open_ = std::move(view);
+  log_open_view();
   agent_->set_tasks(open_, now);
   for (const AgentWire& w : messages) agent_->receive(w.message, now);
   agent_->update(now);

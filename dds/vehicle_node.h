@@ -98,6 +98,14 @@ class VehicleNode {
   // The log's line when a peer is first heard, heard again after the lease, or not heard
   // for the lease (so a log shows which vehicles heard which).
   void log_peers(double now);
+  // The log's line the first time a Task_State comes from a writer (at most
+  // kMostLoggedTaskWriters), and when the open view changes (at most one line every
+  // kOpenViewLogSeconds of wall time, so a view that changes every round cannot flood the
+  // log; the latest view is always written within that time): what a hang whose epochs are
+  // replaced without end needs to show whether the vehicles' views differ, and why
+  // (docs/DDS.md, "Allocators").
+  void log_task_state_writer(dds_instance_handle_t writer, std::size_t tasks);
+  void log_open_view();
   [[nodiscard]] std::vector<std::string> open_view(double now) const;
   [[nodiscard]] bool engine_open(const std::string& task) const;
   struct Peer;
@@ -137,6 +145,12 @@ class VehicleNode {
   };
   std::optional<Started> started_;
   std::vector<std::string> open_;  // the agent's open tasks this round
+  static constexpr std::size_t kMostLoggedTaskWriters = 8;
+  static constexpr double kOpenViewLogSeconds = 1;
+  std::set<dds_instance_handle_t> task_writers_;  // the Task_State's writers logged
+  std::vector<std::string> logged_open_;          // the open view the log last showed
+  double open_view_logged_at_ = -std::numeric_limits<double>::infinity();  // wall seconds
+  int open_view_changes_ = 0;                     // since that line
   std::vector<PlanStep> settled_plan_;
   TaskReport last_report_;
   std::chrono::steady_clock::time_point last_report_write_;

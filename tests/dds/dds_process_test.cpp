@@ -222,6 +222,10 @@ TEST(DdsProcesses, EngineKilledAndRestartedOnItsOutResumesAndTheVehiclesKeepThei
     EXPECT_EQ(w.flown(task), 1) << task;
   }
   for (const char* task : {"3", "4"}) EXPECT_EQ(of(h, task).count(TaskStatus::Done), 1) << task;
+  // The restarted engine is another writer of the Task_State, and each log says so.
+  for (const char* v : {"uav1", "uav2"}) {
+    EXPECT_TRUE(w.logged(v, "; another writer)")) << w.log(v);
+  }
 }
 
 TEST(DdsProcesses, TwentyVehicleProcessesOnOneMachine) {
@@ -580,6 +584,17 @@ TEST(DdsProcesses, PlanConsensusOverDdsFliesFig5AsTheProposalsOfItsStartStatesSa
     EXPECT_EQ(t.agent_of(TaskStatus::Done), planned.at(task)) << "task " << task << "\n" << events;
   }
   EXPECT_NE(of(h, "1").agent_of(TaskStatus::Done), of(h, "2").agent_of(TaskStatus::Done));
+  // Each log names the Task_State's one writer once, and the open tasks as they change
+  // (what a hang's fleet.log needs to show: docs/DDS.md, "Allocators").
+  for (const char* v : {"uav1", "uav2"}) {
+    const std::string log = w.log(v);
+    const std::string writer = fmt::format("{}: reads the Task_State of writer ", v);
+    const std::size_t first = log.find(writer);
+    ASSERT_NE(first, std::string::npos) << log;
+    EXPECT_EQ(log.find(writer, first + 1), std::string::npos) << log;
+    EXPECT_EQ(log.find("another writer"), std::string::npos) << log;
+    EXPECT_TRUE(w.logged(v, fmt::format("{}: open tasks (", v))) << log;
+  }
 }
 
 }  // namespace

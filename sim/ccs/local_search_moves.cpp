@@ -2,6 +2,8 @@
 #include "sim/ccs/local_search_state.h"
 
 #include <algorithm>
+#include <cstdint>
+#include <tuple>
 #include <utility>
 #include <vector>
 
@@ -59,11 +61,43 @@ bool LocalSearch::improve_plan(int a) {
       }
     }
     if (hopeless_pair(a, b)) continue;
-    for (int i = pinned_[a]; i <= size(a); ++i) {
-      for (int j = pinned_[b]; j <= size(b); ++j) {
-        if (i == size(a) && j == size(b)) continue;
-        if (exchange_tails(a, i, b, j)) return true;
+    int i = pinned_[a], j = pinned_[b];
+    if (exchange_tails_from(a, b, i, j)) return true;
+  }
+  return false;
+}
+
+bool LocalSearch::exchange_tails_from(int a, int b, int& i, int& j) {
+  const HopelessTest hopeless_ab = hopeless_test(a, b);
+  const std::vector<int>& oa = orders_[a];
+  const std::vector<int>& ob = orders_[b];
+  const int na = size(a), nb = size(b);
+  for (; i <= na; ++i, j = pinned_[b]) {
+    if (points_.empty()) {
+      for (; j <= nb; ++j) {
+        if (!(i == na && j == nb) && exchange_tails(a, i, b, j)) return true;
       }
+      continue;
+    }
+    if (std::apply(hopeless_ab, cut_bounds(a, i, b))) continue;
+    // cost_bound of a's first i steps then b's tail from step j, and of b's first j steps
+    // then a's tail from step i, in O(1) from the straight-leg sums (what depends on i
+    // alone read once): decided before the candidates are built.
+    const double head_a = cumulative_[a][i];
+    const sim::Vec2& end_a = poses_[a][i].position;
+    const double legs_a_end = legs_[a][na], legs_a_from = i < na ? legs_[a][i + 1] : 0.0;
+    const sim::Vec2& first_a = i < na ? points_[oa[i]] : end_a;
+    const double legs_b_end = legs_[b][nb];
+    for (; j <= nb; ++j) {
+      if (i == na && j == nb) continue;
+      const double to_a = j == nb ? head_a
+                                  : head_a + line(end_a, points_[ob[j]]) + legs_b_end -
+                                        legs_[b][j + 1];
+      const double to_b = i == na ? cumulative_[b][j]
+                                  : cumulative_[b][j] + line(poses_[b][j].position, first_a) +
+                                        legs_a_end - legs_a_from;
+      if (hopeless_ab(to_a, to_b)) continue;
+      if (exchange_tails(a, i, b, j)) return true;
     }
   }
   return false;
@@ -72,9 +106,6 @@ bool LocalSearch::improve_plan(int a) {
 bool LocalSearch::exchange_tails(int a, int i, int b, int j) {
   const std::vector<int>& oa = orders_[a];
   const std::vector<int>& ob = orders_[b];
-  if (!points_.empty() && hopeless(a, tail_bound(a, i, b, j), b, tail_bound(b, j, a, i))) {
-    return false;  // decided in O(1), before the candidates are built
-  }
   candidate_a_.assign(oa.begin(), oa.begin() + i);
   candidate_a_.insert(candidate_a_.end(), ob.begin() + j, ob.end());
   candidate_b_.assign(ob.begin(), ob.begin() + j);
@@ -83,7 +114,7 @@ bool LocalSearch::exchange_tails(int a, int i, int b, int j) {
 }
 
 bool LocalSearch::near_an_active_plan(int a) const {
-  for (int b = 0; b < agents_; ++b) {
+  for (int b = 0; b < agents_ && empty_plans_ > 0; ++b) {
     if (b != a && orders_[b].empty() && active(b)) return true;
   }
   for (int i = pinned_[a]; i < size(a); ++i) {
@@ -126,18 +157,34 @@ bool LocalSearch::move_segment(int a, int i, int length, bool reversed) {
   // With them, each position's bound in O(1) before a candidate is built: the bound of
   // a without the segment, and the straight legs inside the segment.
   double rest_bound = 0, segment_legs = 0;
+  if (!points_.empty()) {
+    for (int k = 1; k < length; ++k) segment_legs += leg_bound(segment_[k - 1], segment_[k]);
+  }
   if (listed) {
     near_positions(a);
-    if (!positions_.empty()) {
-      rest_bound = cost_bound(a, rest_, i);
-      for (int k = 1; k < length; ++k) segment_legs += leg_bound(segment_[k - 1], segment_[k]);
+    if (!positions_.empty()) {  // cost_bound(a, rest_, i), from a's straight-leg sums
+      const int n = size(a);
+      rest_bound = cumulative_[a][i];
+      if (i + length < n) {
+        rest_bound += line(poses_[a][i].position, points_[order[i + length]]) + legs_[a][n] -
+                      legs_[a][i + length + 1];
+      }
     }
   }
-  // Within plan a (its moves with itself are scanned when it is active).
+  // Within plan a (its moves with itself are scanned when it is active). With visit
+  // points each position's bound in O(1) too, from rest_'s straight-leg sums.
   const auto within = [&] {
+    if (!points_.empty()) {
+      rest_legs_.assign(rest_size + 1, 0.0);
+      for (int k = 2; k <= rest_size; ++k) {
+        rest_legs_[k] = rest_legs_[k - 1] + leg_bound(rest_[k - 2], rest_[k - 1]);
+      }
+    }
+    const HopelessTest hopeless_a = hopeless_test(a, -1);
     for (int j = pinned_[a]; j <= rest_size; ++j) {
       if (j == i && !reversed) continue;
       if (!near_empty_position(rest_, j)) continue;
+      if (!points_.empty() && hopeless_a(within_bound(a, i, j, segment_legs), 0)) continue;
       spliced(candidate_a_, rest_, j);
       if (offer(a, candidate_a_, std::min(i, j), -1, candidate_b_, 0)) return true;
     }
@@ -147,10 +194,13 @@ bool LocalSearch::move_segment(int a, int i, int length, bool reversed) {
     // positions_ holds only the plans scanned with a, by plan: the plans before a, then a
     // itself, then the plans after it, as the full scan takes them.
     std::size_t next = 0;
+    HopelessTest hopeless_ab;
+    int tested = -1;  // the plan hopeless_ab is of
     const auto into_plans_before = [&](int end) {
       for (; next < positions_.size() && positions_[next].first < end; ++next) {
         const auto [b, j] = positions_[next];
-        if (hopeless(a, rest_bound, b, insertion_bound(b, j, segment_legs))) continue;
+        if (b != tested) hopeless_ab = hopeless_test(a, tested = b);
+        if (hopeless_ab(rest_bound, insertion_bound(b, j, segment_legs))) continue;
         if (insert_segment(a, i, b, j)) return true;
       }
       return false;
@@ -178,19 +228,29 @@ void LocalSearch::near_positions(int a) {
   // the makespan); nothing changes between here and the scan, which returns at a move.
   const bool any_pair = active(a);
   const auto scanned = [&](int b) { return b >= 0 && b != a && (any_pair || active(b)); };
+  // Sorted as one integer each, (plan, position) in its high and low halves: the pairs'
+  // order, compared in one step.
+  position_keys_.clear();
+  const auto add = [&](int b, int j) {
+    position_keys_.push_back(static_cast<std::uint64_t>(b) << 32 | static_cast<std::uint32_t>(j));
+  };
   for (const int u : near_list_[segment_.front()]) {  // u, then the segment
     const auto [b, k] = where_[u];
-    if (scanned(b) && k + 1 >= pinned_[b]) positions_.emplace_back(b, k + 1);
+    if (scanned(b) && k + 1 >= pinned_[b]) add(b, k + 1);
   }
   for (const int u : near_list_[segment_.back()]) {  // the segment, then u
     const auto [b, k] = where_[u];
-    if (scanned(b) && k >= pinned_[b]) positions_.emplace_back(b, k);
+    if (scanned(b) && k >= pinned_[b]) add(b, k);
   }
-  for (int b = 0; b < agents_; ++b) {
-    if (orders_[b].empty() && scanned(b)) positions_.emplace_back(b, 0);
+  for (int b = 0; b < agents_ && empty_plans_ > 0; ++b) {
+    if (orders_[b].empty() && scanned(b)) add(b, 0);
   }
-  std::sort(positions_.begin(), positions_.end());
-  positions_.erase(std::unique(positions_.begin(), positions_.end()), positions_.end());
+  std::sort(position_keys_.begin(), position_keys_.end());
+  position_keys_.erase(std::unique(position_keys_.begin(), position_keys_.end()),
+                       position_keys_.end());
+  for (const std::uint64_t key : position_keys_) {
+    positions_.emplace_back(static_cast<int>(key >> 32), static_cast<int>(key & 0xffffffffU));
+  }
 }
 
 bool LocalSearch::insert_segment(int a, int i, int b, int j) {
@@ -287,12 +347,8 @@ bool LocalSearch::tail_exchanges() {
   for (int a = 0; a < agents_; ++a) {
     for (int b = a + 1; b < agents_ && !out_of_time(); ++b) {
       if ((!active(a) && !active(b)) || hopeless_pair(a, b)) continue;
-      for (int i = pinned_[a]; i <= size(a); ++i) {
-        for (int j = pinned_[b]; j <= size(b) && i <= size(a); ++j) {
-          if (i == size(a) && j == size(b)) continue;
-          if (exchange_tails(a, i, b, j)) any = true;
-        }
-      }
+      // After a move, on from the next exchange, with the plans as they now are.
+      for (int i = pinned_[a], j = pinned_[b]; exchange_tails_from(a, b, i, j); ++j) any = true;
     }
   }
   return any;

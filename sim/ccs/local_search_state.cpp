@@ -23,12 +23,15 @@ LocalSearch::LocalSearch(const Problem& problem, const CostModel& model,
     if (tasks_ > options.candidate_list_above && options.neighbours > 0) {
       near_.assign(static_cast<std::size_t>(tasks_) * tasks_, 0);
       std::vector<int> order(tasks_);
+      std::vector<double> from_i(tasks_);  // leg_bound(i, j), computed once per pair
       for (int i = 0; i < tasks_; ++i) {
-        for (int j = 0; j < tasks_; ++j) order[j] = j;
+        for (int j = 0; j < tasks_; ++j) {
+          order[j] = j;
+          from_i[j] = leg_bound(i, j);
+        }
         const int k = std::min(options.neighbours + 1, tasks_);
-        std::partial_sort(order.begin(), order.begin() + k, order.end(), [&](int x, int y) {
-          return leg_bound(i, x) < leg_bound(i, y);
-        });
+        std::partial_sort(order.begin(), order.begin() + k, order.end(),
+                          [&](int x, int y) { return from_i[x] < from_i[y]; });
         for (int m = 0; m < k; ++m) {
           near_[static_cast<std::size_t>(i) * tasks_ + order[m]] = 1;
           near_[static_cast<std::size_t>(order[m]) * tasks_ + i] = 1;  // symmetric
@@ -71,6 +74,8 @@ void LocalSearch::reset(const TaskOrders& orders) {
   cumulative_.assign(agents_, {});
   changed_.assign(agents_, 0);
   scan_.assign(agents_, 0);
+  empty_.assign(agents_, 0);
+  empty_plans_ = 0;
   for (int a = 0; a < agents_; ++a) {
     pinned_[a] = std::min<int>(pinned_[a], static_cast<int>(orders_[a].size()));
     rebuild(a);
@@ -91,6 +96,9 @@ void LocalSearch::rebuild(int a) {
   cumulative_[a].assign(1, 0.0);
   values_[a] = cost_from(a, orders_[a], 0, true);
   for (int k = 0; k < size(a); ++k) where_[orders_[a][k]] = {a, k};
+  const std::uint8_t empty = orders_[a].empty() ? 1 : 0;
+  empty_plans_ += empty - empty_[a];
+  empty_[a] = empty;
   legs_[a].assign(size(a) + 1, 0.0);
   for (int k = 2; k <= size(a); ++k) {
     legs_[a][k] = legs_[a][k - 1] + leg_bound(orders_[a][k - 2], orders_[a][k - 1]);
@@ -139,6 +147,19 @@ bool LocalSearch::hopeless_pair(int a, int b) const {
   return rest + metres >= now.total_cost * (1 - kObjectiveEpsilon);
 }
 
+std::pair<double, double> LocalSearch::cut_bounds(int a, int i, int b) const {
+  const int n = size(a);
+  double metres_b = cumulative_[b][pinned_[b]];
+  if (i < n) {
+    const PlanReach& rb = reach_[b];
+    const sim::Vec2& first = points_[orders_[a][i]];
+    const sim::Vec2 gap = (rb.low - first).cwiseMax(first - rb.high).cwiseMax(0.0);
+    metres_b += gap.norm() + (legs_[a][n] - legs_[a][i + 1]);
+  }
+  // Less line's margin, which also covers the sums' rounding (as in hopeless_pair).
+  return {cumulative_[a][i] * (1 - 1e-9), metres_b * (1 - 1e-9)};
+}
+
 template <class Stop>
 PlanValue LocalSearch::cost_steps(int plan, const std::vector<int>& order, int first,
                                   bool record, Stop&& stop) {
@@ -175,9 +196,10 @@ PlanValue LocalSearch::cost_while_hopeful(int plan, const std::vector<int>& orde
   for (int k = n - 2; k >= first; --k) {
     rest_bound_[k] = rest_bound_[k + 1] + leg_bound(order[k], order[k + 1]);
   }
+  const HopelessTest hopeless_now = hopeless_test(a, b);
   return cost_steps(plan, order, first, false, [&](int k, double cost) {
     const double bound = cost + rest_bound_[k];
-    return plan == a ? hopeless(a, bound, b, lb_b) : hopeless(a, lb_a, b, bound);
+    return plan == a ? hopeless_now(bound, lb_b) : hopeless_now(lb_a, bound);
   });
 }
 
@@ -192,10 +214,27 @@ Objective LocalSearch::objective_of(const std::vector<PlanValue>& values, int a,
   return o;
 }
 
-double LocalSearch::longest_plans_term(double time) const {
-  const double x = time * tie_scale_;
-  const double x2 = x * x, x4 = x2 * x2;
-  return x4 * x4;
+LocalSearch::HopelessTest LocalSearch::hopeless_test(int a, int b) const {
+  refresh();
+  const Objective& now = cached_;
+  HopelessTest test;
+  test.speed_a_ = problem_.agents[a].speed;
+  test.has_b_ = b >= 0;
+  if (b >= 0) test.speed_b_ = problem_.agents[b].speed;
+  test.others_ = longest_other(a, b);
+  test.limit_ = now.makespan * (1 + kObjectiveEpsilon);
+  test.tie_decides_ = !(test.others_ < now.makespan * (1 - kObjectiveEpsilon));
+  if (!test.tie_decides_) return test;  // the rest is not read
+  test.longest_plans_ = longest_plans_;
+  if (longest_plans_) {
+    test.tie_scale_ = tie_scale_;
+    test.tie_rest_ = tie_sum_ - pair_term_now(a, b);
+    test.tie_floor_ = tie_sum_ * (1 - kObjectiveEpsilon);
+  } else {
+    test.rest_ = now.total_cost - values_[a].cost - (b >= 0 ? values_[b].cost : 0);
+    test.total_floor_ = now.total_cost * (1 - kObjectiveEpsilon);
+  }
+  return test;
 }
 
 double LocalSearch::cost_bound(int a, const std::vector<int>& order, int first) const {

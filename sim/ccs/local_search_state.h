@@ -161,25 +161,36 @@ class LocalSearch {
   // Whether a candidate whose new plans for a and b (if b >= 0) cost at least lb_a and
   // lb_b metres cannot be better: a plan past the makespan, or the makespan held by a plan
   // the move leaves alone and the total cost not lower. Any lower bound gives the same
-  // decisions as the exact costs (a candidate it rejects, they reject).
-  [[nodiscard]] bool hopeless(int a, double lb_a, int b, double lb_b) const {
-    const Objective now = current();
-    const double limit = now.makespan * (1 + kObjectiveEpsilon);
-    const double others = longest_other(a, b);
-    const double lb_time = std::max({others, lb_a / problem_.agents[a].speed,
-                                     b >= 0 ? lb_b / problem_.agents[b].speed : 0.0});
-    if (lb_time > limit) return true;
-    // The makespan cannot drop if a plan the move leaves alone already reaches it; then
-    // the tie-break decides, and plan times are at least their metres over the speed.
-    if (others < now.makespan * (1 - kObjectiveEpsilon)) return false;
-    if (longest_plans_) {
-      const double least = pair_term(b, lb_a / problem_.agents[a].speed,
-                                     b >= 0 ? lb_b / problem_.agents[b].speed : 0.0);
-      const double tie = ranked().total_cost;
-      return tie - pair_term_now(a, b) + least >= tie * (1 - kObjectiveEpsilon);
+  // decisions as the exact costs (a candidate it rejects, they reject). Built for one pair
+  // of plans, with what does not depend on the bounds read once (the scans test many
+  // candidates of one pair); valid until a plan changes.
+  class HopelessTest {
+   public:
+    [[nodiscard]] bool operator()(double lb_a, double lb_b) const {
+      const double time_a = lb_a / speed_a_;
+      const double time_b = has_b_ ? lb_b / speed_b_ : 0.0;
+      if (std::max({others_, time_a, time_b}) > limit_) return true;
+      // The makespan cannot drop if a plan the move leaves alone already reaches it; then
+      // the tie-break decides, and plan times are at least their metres over the speed.
+      if (!tie_decides_) return false;
+      if (longest_plans_) {
+        const double least =
+            plans_term(time_a, tie_scale_) + (has_b_ ? plans_term(time_b, tie_scale_) : 0.0);
+        return tie_rest_ + least >= tie_floor_;
+      }
+      return rest_ + lb_a + lb_b >= total_floor_;
     }
-    const double rest = now.total_cost - values_[a].cost - (b >= 0 ? values_[b].cost : 0);
-    return rest + lb_a + lb_b >= now.total_cost * (1 - kObjectiveEpsilon);
+
+   private:
+    friend class LocalSearch;
+    double speed_a_ = 1, speed_b_ = 1, others_ = 0, limit_ = 0;
+    bool has_b_ = false, tie_decides_ = false, longest_plans_ = false;
+    double tie_scale_ = 1, tie_rest_ = 0, tie_floor_ = 0;  // the longest plans' tie-break
+    double rest_ = 0, total_floor_ = 0;                    // the total cost's
+  };
+  [[nodiscard]] HopelessTest hopeless_test(int a, int b) const;
+  [[nodiscard]] bool hopeless(int a, double lb_a, int b, double lb_b) const {
+    return hopeless_test(a, b)(lb_a, lb_b);
   }
 
   // cost_bound of plan b with segment_ (its inner legs: segment_legs) inserted before
@@ -195,13 +206,25 @@ class LocalSearch {
     return bound;
   }
 
-  // cost_bound of plan a's first i steps followed by plan b's tail from step j, in O(1)
-  // from b's straight-leg sums (visit points only).
-  [[nodiscard]] double tail_bound(int a, int i, int b, int j) const {
-    const int n = size(b);
-    if (j == n) return cumulative_[a][i];
-    return cumulative_[a][i] + line(poses_[a][i].position, points_[orders_[b][j]]) +
-           legs_[b][n] - legs_[b][j + 1];
+  // cost_bound of plan a with segment_ (taken out at i, its inner legs: segment_legs)
+  // put back before position j of rest_, in O(1) from rest_legs_ (visit points only):
+  // what offer bounds the move within plan a by, from step min(i, j).
+  [[nodiscard]] double within_bound(int a, int i, int j, double segment_legs) const {
+    const int n = static_cast<int>(rest_.size());
+    const auto rest_legs = [&](int from, int to) {  // straight legs rest_[from] .. rest_[to]
+      return rest_legs_[to + 1] - rest_legs_[from + 1];
+    };
+    const int first = std::min(i, j);
+    double bound = cumulative_[a][first];
+    if (j <= i) {
+      bound += line(poses_[a][j].position, points_[segment_.front()]);
+    } else {
+      bound += line(poses_[a][i].position, points_[rest_[i]]) + rest_legs(i, j - 1) +
+               leg_bound(rest_[j - 1], segment_.front());
+    }
+    bound += segment_legs;
+    if (j < n) bound += leg_bound(segment_.back(), rest_[j]) + rest_legs(j, n - 1);
+    return bound;
   }
 
   // Whether every exchange of tails between plans a and b is hopeless, in O(1) (visit
@@ -210,6 +233,13 @@ class LocalSearch {
   // as hopeless with that sum shared the way that favours the candidate most, so a pair
   // it rejects, hopeless rejects candidate by candidate.
   [[nodiscard]] bool hopeless_pair(int a, int b) const;
+
+  // Lower bounds of every exchange of plan a's tail from step i with a tail of plan b, in
+  // O(1) (visit points only), {a's new plan, b's new plan}: a keeps at least its first i
+  // steps, and b its kept steps and a's tail with a leg into it no shorter than the
+  // distance from b's box (PlanReach). A hopeless_test is monotone in both bounds, so a
+  // cut these make hopeless is hopeless with every tail of b.
+  [[nodiscard]] std::pair<double, double> cut_bounds(int a, int i, int b) const;
 
   // cost_bound of plan a with step i's task replaced by `task`, in O(1) (visit points).
   [[nodiscard]] double replaced_bound(int a, int i, int task) const {
@@ -290,7 +320,14 @@ class LocalSearch {
   [[nodiscard]] Objective objective_of(const std::vector<PlanValue>& values, int a,
                                        const PlanValue& va, int b, const PlanValue& vb) const;
   // A plan's share of the longest plans' tie-break: (time / the start's makespan)^8.
-  [[nodiscard]] double longest_plans_term(double time) const;
+  [[nodiscard]] double longest_plans_term(double time) const {
+    return plans_term(time, tie_scale_);
+  }
+  [[nodiscard]] static double plans_term(double time, double scale) {
+    const double x = time * scale;
+    const double x2 = x * x, x4 = x2 * x2;
+    return x4 * x4;
+  }
   // The shares of plans a and (if b >= 0) b at these times, and at their current times.
   [[nodiscard]] double pair_term(int b, double time_a, double time_b) const {
     return longest_plans_term(time_a) + (b >= 0 ? longest_plans_term(time_b) : 0.0);
@@ -325,6 +362,10 @@ class LocalSearch {
 
   // Plan a after step i takes plan b's tail after step j, and b takes a's.
   bool exchange_tails(int a, int i, int b, int j);
+  // The exchanges of plans a's and b's tails, from (i, j) on in the full scan's order (by
+  // i, then j), each bounded in O(1) first: takes the first that improves and returns
+  // true with (i, j) at it.
+  bool exchange_tails_from(int a, int b, int& i, int& j);
 
   // Each neighbourhood scans all its moves once, taking every improving one as it goes
   // (the loop bounds are re-read, so a move that changes a plan's length is safe); it
@@ -384,6 +425,7 @@ class LocalSearch {
   std::vector<std::vector<int>> near_list_;  // [i]: the j with near(i, j), ascending
   std::vector<std::pair<int, int>> where_;   // [task]: (plan, position); plan -1: none
   std::vector<std::pair<int, int>> positions_;  // reused buffer of (plan, position)
+  std::vector<std::uint64_t> position_keys_;    // near_positions' buffer
   std::vector<std::vector<double>> legs_;  // [a][k]: straight legs among a's first k steps
   // [a]: what bounds every tail exchange of plan a at once (visit points only): the box
   // around the positions its kept heads end at and the points its tails start with, and
@@ -401,6 +443,7 @@ class LocalSearch {
   mutable Objective cached_;
   mutable std::array<std::pair<int, double>, 3> longest_{};  // (agent, time), longest first
   std::vector<int> segment_, rest_, candidate_a_, candidate_b_;  // reused buffers
+  std::vector<double> rest_legs_;  // [k]: straight legs among rest_'s first k steps
   TaskOrders orders_;
   std::vector<PlanValue> values_;
   std::vector<std::vector<sim::Pose>> poses_;      // [a][k]: pose after k steps
@@ -409,6 +452,8 @@ class LocalSearch {
   std::vector<std::vector<int>> adjacent_;     // [task]: the nearest tasks, nearest first
   std::vector<int> removed_;                   // the kick's removed tasks
   std::vector<double> rest_bound_;  // cost_while_hopeful's buffer
+  std::vector<std::uint8_t> empty_;    // [a]: plan a has no steps (kept by rebuild)
+  int empty_plans_ = 0;                // how many are empty: the scans for them skip at 0
   std::vector<std::uint8_t> changed_;  // [a]: changed in this pass (or since the last)
   std::vector<std::uint8_t> scan_;     // [a]: changed in the pass before
 };

@@ -6,6 +6,14 @@
 namespace csl::sim {
 
 double normalize_angle(double radians) {
+  // Most headings are already within a turn of the range: the same result as below (fmod
+  // is exact and returns such an angle unchanged), without the division. -2 pi itself
+  // takes fmod's path, which keeps its sign of zero.
+  if (radians >= 0 && radians < kTwoPi) return radians;
+  if (radians < 0 && radians > -kTwoPi) {
+    const double a = radians + kTwoPi;
+    return a >= kTwoPi ? 0 : a;
+  }
   double a = std::fmod(radians, kTwoPi);
   if (a < 0) a += kTwoPi;
   // fmod of a tiny negative number plus 2*pi rounds to exactly 2*pi.

@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <bit>
+#include <cmath>
+#include <cstdint>
 #include <numbers>
+#include <random>
+#include <vector>
 
 namespace csl::sim {
 namespace {
@@ -15,6 +20,32 @@ TEST(Pose, NormalizeAngleIntoRange) {
   EXPECT_DOUBLE_EQ(normalize_angle(5 * kPi), kPi);
   EXPECT_EQ(normalize_angle(-1e-18), 0);  // would round to 2*pi
   EXPECT_LT(normalize_angle(2 * kPi), 2 * kPi);
+}
+
+// What normalize_angle computed before its fast paths (2026-12-17): the result for every
+// angle, to the bit.
+double normalize_by_fmod(double radians) {
+  double a = std::fmod(radians, kTwoPi);
+  if (a < 0) a += kTwoPi;
+  if (a >= kTwoPi) a = 0;
+  return a;
+}
+
+TEST(Pose, NormalizeAngleGivesFmodsResultToTheBitWithinAndBeyondATurn) {
+  std::vector<double> angles = {0.0, -0.0, kTwoPi, -kTwoPi, kPi, -kPi, 1e-300, -1e-300,
+                                -1e-18, 7 * kTwoPi, -7 * kTwoPi};
+  for (const double edge : {kTwoPi, -kTwoPi, 0.0, 2 * kTwoPi, -2 * kTwoPi}) {
+    angles.push_back(std::nextafter(edge, 1e9));
+    angles.push_back(std::nextafter(edge, -1e9));
+  }
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> turns(-3 * kTwoPi, 3 * kTwoPi);
+  for (int i = 0; i < 100'000; ++i) angles.push_back(turns(rng));
+  for (const double angle : angles) {
+    const double fast = normalize_angle(angle), slow = normalize_by_fmod(angle);
+    EXPECT_EQ(std::bit_cast<std::uint64_t>(fast), std::bit_cast<std::uint64_t>(slow)) << angle;
+  }
+  EXPECT_TRUE(std::isnan(normalize_angle(std::nan(""))));
 }
 
 TEST(Pose, YawIsDegreesClockwiseFromNorth) {

@@ -68,17 +68,19 @@ bool LocalSearch::improve_plan(int a) {
 }
 
 bool LocalSearch::exchange_tails_from(int a, int b, int& i, int& j) {
-  const HopelessTest hopeless_ab = hopeless_test(a, b);
-  const std::vector<int>& oa = orders_[a];
-  const std::vector<int>& ob = orders_[b];
   const int na = size(a), nb = size(b);
-  for (; i <= na; ++i, j = pinned_[b]) {
-    if (points_.empty()) {
+  if (points_.empty()) {  // no O(1) bounds: every candidate is offered
+    for (; i <= na; ++i, j = pinned_[b]) {
       for (; j <= nb; ++j) {
         if (!(i == na && j == nb) && exchange_tails(a, i, b, j)) return true;
       }
-      continue;
     }
+    return false;
+  }
+  const HopelessTest hopeless_ab = hopeless_test(a, b);
+  const std::vector<int>& oa = orders_[a];
+  const std::vector<int>& ob = orders_[b];
+  for (; i <= na; ++i, j = pinned_[b]) {
     if (std::apply(hopeless_ab, cut_bounds(a, i, b))) continue;
     // cost_bound of a's first i steps then b's tail from step j, and of b's first j steps
     // then a's tail from step i, in O(1) from the straight-leg sums (what depends on i

@@ -82,9 +82,9 @@ bool LocalSearch::exchange_tails_from(int a, int b, int& i, int& j) {
   const std::vector<int>& ob = orders_[b];
   for (; i <= na; ++i, j = pinned_[b]) {
     if (std::apply(hopeless_ab, cut_bounds(a, i, b))) continue;
-    // cost_bound of a's first i steps then b's tail from step j, and of b's first j steps
-    // then a's tail from step i, in O(1) from the straight-leg sums (what depends on i
-    // alone read once): decided before the candidates are built.
+    // tail_bound(a, i, b, j) and tail_bound(b, j, a, i), the same sums with what depends
+    // on i alone read once (2 % of the search's instructions at 100 x 10 against calling
+    // it): decided in O(1), before the candidates are built.
     const double head_a = cumulative_[a][i];
     const sim::Vec2& end_a = poses_[a][i].position;
     const double legs_a_end = legs_[a][na], legs_a_from = i < na ? legs_[a][i + 1] : 0.0;
@@ -164,14 +164,8 @@ bool LocalSearch::move_segment(int a, int i, int length, bool reversed) {
   }
   if (listed) {
     near_positions(a);
-    if (!positions_.empty()) {  // cost_bound(a, rest_, i), from a's straight-leg sums
-      const int n = size(a);
-      rest_bound = cumulative_[a][i];
-      if (i + length < n) {
-        rest_bound += line(poses_[a][i].position, points_[order[i + length]]) + legs_[a][n] -
-                      legs_[a][i + length + 1];
-      }
-    }
+    // cost_bound(a, rest_, i): a's first i steps, then its tail after the segment.
+    if (!positions_.empty()) rest_bound = tail_bound(a, i, a, i + length);
   }
   // Within plan a (its moves with itself are scanned when it is active). With visit
   // points each position's bound in O(1) too, from rest_'s straight-leg sums.

@@ -206,6 +206,15 @@ class LocalSearch {
     return bound;
   }
 
+  // cost_bound of plan a's first i steps followed by plan b's tail from step j, in O(1)
+  // from b's straight-leg sums (visit points only; b may be a).
+  [[nodiscard]] double tail_bound(int a, int i, int b, int j) const {
+    const int n = size(b);
+    if (j == n) return cumulative_[a][i];
+    return cumulative_[a][i] + line(poses_[a][i].position, points_[orders_[b][j]]) +
+           legs_[b][n] - legs_[b][j + 1];
+  }
+
   // cost_bound of plan a with segment_ (taken out at i, its inner legs: segment_legs)
   // put back before position j of rest_, in O(1) from rest_legs_ (visit points only):
   // what offer bounds the move within plan a by, from step min(i, j).

@@ -37,6 +37,8 @@ function(csl_test name)
   cmake_parse_arguments(ARG "NO_PCH" "" "SOURCES;DEPS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
   target_link_libraries(${name} PRIVATE ${ARG_DEPS} GTest::gtest_main GTest::gmock)
+  # Tests include their helpers by path from the source root (tests/common/temp_dir.h).
+  target_include_directories(${name} PRIVATE ${PROJECT_SOURCE_DIR})
   target_compile_definitions(${name} PRIVATE CSL_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   csl_target_warnings(${name})
   if(csl_test_use_pch AND NOT ARG_NO_PCH)

@@ -8,35 +8,43 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <random>
 #include <sstream>
 
 #include "analysis/codes.h"
 #include "analysis/promela.h"
 #include "tests/analysis/net_fixture.h"
+#include "tests/common/temp_dir.h"
 
 namespace csl::analysis {
 namespace {
 
-namespace fs = std::filesystem;
-
 bool have(const char* tool) { return std::system(fmt::format("command -v {} >/dev/null 2>&1", tool).c_str()) == 0; }
 
-// Runs spin + gcc + pan on a model in a fresh directory; nullopt if a step failed.
+std::string read_text(const std::string& path) {
+  std::stringstream text;
+  text << std::ifstream(path).rdbuf();
+  return text.str();
+}
+
+// Runs spin + gcc + pan on a model in a fresh directory; nullopt if a step failed. The
+// directory goes with the run: one that failed or did not complete prints the tools' logs.
 std::optional<PanVerdict> run_spin(const std::string& model, const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() / fmt::format("csl-spin-{}-{}", ::getpid(), name);
-  fs::create_directories(dir);
-  std::ofstream(dir / "m.pml") << model;
+  const test::TempDir dir("csl-spin-" + name);
+  dir.write("m.pml", model);
   const std::string cmd = fmt::format(
       "cd '{}' && timeout 20 spin -o3 -a m.pml > spin.txt 2>&1 && timeout 30 gcc -O0 -w -DSAFETY -o pan pan.c "
       "> gcc.txt 2>&1 && timeout 20 ./pan -m200000 -c0 -w18 > pan.txt 2>&1",
-      dir.string());
+      dir.path().string());
   const int rc = std::system(cmd.c_str());
-  std::stringstream out;
-  out << std::ifstream(dir / "pan.txt").rdbuf();
   std::optional<PanVerdict> verdict;
-  if (rc == 0) verdict = parse_pan_output(out.str());
-  if (verdict && verdict->complete) fs::remove_all(dir);
+  if (rc == 0) verdict = parse_pan_output(read_text(dir / "pan.txt"));
+  if (!verdict || !verdict->complete) {
+    for (const char* log : {"spin.txt", "gcc.txt", "pan.txt"}) {
+      std::cerr << name << ": " << log << ":\n" << read_text(dir / log) << "\n";
+    }
+  }
   return verdict;
 }
 

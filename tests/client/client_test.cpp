@@ -1,7 +1,6 @@
 // The client library of `cslc submit|state|watch|history` (client/): its parts that need
 // no server. The commands themselves run against real servers in client_blackbox.sh.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -14,21 +13,12 @@
 #include "client/state_text.h"
 #include "client/token.h"
 #include "support/diagnostic_printer.h"
+#include "tests/common/temp_dir.h"
 
 namespace csl::client {
 namespace {
 
 namespace fs = std::filesystem;
-
-struct TempDir {
-  fs::path path = fs::temp_directory_path() / ("csl-client-test-" + std::to_string(::getpid()));
-  TempDir() { fs::create_directories(path); }
-  ~TempDir() { fs::remove_all(path); }
-  fs::path write(const std::string& name, const std::string& text) const {
-    std::ofstream(path / name, std::ios::binary) << text;
-    return path / name;
-  }
-};
 
 TEST(EventStreamParser, CutsEventsAcrossChunksAndSkipsComments) {
   EventStreamParser parser;
@@ -107,16 +97,16 @@ TEST(ServerDiagnostics, WithoutAnyGiveTheAnswersErrorOrTheFallback) {
 }
 
 TEST(TokenFile, IsReadWithoutItsNewlineAndRefusedWhenEmptyOrASymlink) {
-  TempDir dir;
+  test::TempDir dir("csl-client-test");
   std::string error;
-  EXPECT_EQ(read_token_file(dir.write("t", "abc123\n").string(), error), "abc123");
-  EXPECT_FALSE(read_token_file(dir.write("empty", "\n").string(), error));
+  EXPECT_EQ(read_token_file(dir.write("t", "abc123\n"), error), "abc123");
+  EXPECT_FALSE(read_token_file(dir.write("empty", "\n"), error));
   EXPECT_NE(error.find("empty"), std::string::npos);
-  EXPECT_FALSE(read_token_file(dir.write("two", "a\nb\n").string(), error));
-  fs::create_symlink(dir.path / "t", dir.path / "link");
-  EXPECT_FALSE(read_token_file((dir.path / "link").string(), error));
+  EXPECT_FALSE(read_token_file(dir.write("two", "a\nb\n"), error));
+  fs::create_symlink(dir.path() / "t", dir.path() / "link");
+  EXPECT_FALSE(read_token_file((dir.path() / "link").string(), error));
   EXPECT_NE(error.find("symbolic link"), std::string::npos) << error;
-  EXPECT_FALSE(read_token_file(dir.write("big", std::string(kMaxTokenFileBytes + 1, 'a')).string(), error));
+  EXPECT_FALSE(read_token_file(dir.write("big", std::string(kMaxTokenFileBytes + 1, 'a')), error));
 }
 
 TEST(Connection, RefusesAUrlThatIsNotHttpHostPort) {

@@ -6,7 +6,6 @@
 #include <gtest/gtest.h>
 #include <fmt/format.h>
 #include <signal.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -34,6 +33,7 @@
 #include "sim/geometry/primitive_geometry.h"
 #include "sim/runner/default_fleet.h"
 #include "sim/runner/summary.h"
+#include "tests/common/temp_dir.h"
 #include "tests/dds/process_world.h"
 #include "tests/dds/test_domain.h"
 #include "tests/runtime_engine/child_process.h"
@@ -291,16 +291,14 @@ TEST(DdsProcesses, AOneWayLinkBetweenTwoVehiclesIsBridgedByAThirdThatHearsBoth) 
 // Its own messages are not read anyway, and another process with its id must still be
 // heard (docs/DDS.md, "One process per vehicle id").
 TEST(DdsProcesses, AVehicleDeafToItselfIsAUsageError) {
-  const std::string log = (std::filesystem::temp_directory_path() /
-                           fmt::format("csl-deaf-to-self-{}.log", ::getpid()))
-                              .string();
+  const test::TempDir dir("csl-deaf-to-self");
+  const std::string log = dir / "vehicle.log";
   Child vehicle(CSLVEHICLE_PATH,
                 {"--id", "uav1", "--lat", "35.69", "--lon", "-120.79", "--deaf-to", "uav1"}, log);
   EXPECT_EQ(vehicle.wait(), 2);
   EXPECT_NE(read(log).find("cslvehicle: --deaf-to names the vehicle itself (uav1)"),
             std::string::npos)
       << read(log);
-  std::filesystem::remove(log);
 }
 
 TEST(DdsProcesses, Fig8PatchesThroughTheRplFolderWhileTheVehicleFlies) {

@@ -3,16 +3,15 @@
 // real servers: tests/client/client_blackbox.sh.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
 
 #include "driver/cslc/cslc.h"
+#include "tests/common/temp_dir.h"
 
 namespace csl {
 namespace {
@@ -80,12 +79,9 @@ TEST_F(ClientCommands, GiveTokenAndTokenFileTogetherAsUsage) {
 }
 
 TEST_F(ClientCommands, ReadNoTokenThroughASymbolicLink) {
-  const fs::path dir = fs::temp_directory_path() / ("csl-client-commands-" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  std::ofstream(dir / "token") << "abc\n";
-  fs::create_symlink(dir / "token", dir / "link");
-  const Outcome run = cslc({"state", "--server", "http://127.0.0.1:1", "--token-file", (dir / "link").string()});
-  fs::remove_all(dir);
+  const test::TempDir dir("csl-client-commands");
+  fs::create_symlink(dir.write("token", "abc\n"), dir / "link");
+  const Outcome run = cslc({"state", "--server", "http://127.0.0.1:1", "--token-file", dir / "link"});
   EXPECT_EQ(run.code, 1);
   EXPECT_THAT(run.err, HasSubstr("symbolic link"));
 }

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <fstream>
-#include <unistd.h>
 
 #include <CLI/CLI.hpp>
 
@@ -21,6 +20,7 @@
 #include "driver/cslexp/cslexp.h"
 #include "driver/cslrun/cslrun.h"
 #include "driver/cslrun/sim_plugin.h"
+#include "tests/common/temp_dir.h"
 
 namespace csl {
 namespace {
@@ -124,7 +124,7 @@ TEST(NumericOptions, CslcAnalyzePeriodAndBudgetRefuseNaNAsAUsageError) {
 }
 
 TEST(NumericOptions, CslrunAndItsSimulatorOptionsRefuseNaNAndInfinityAsAUsageError) {
-  const fs::path dir = fs::temp_directory_path() / ("csl-numeric-options-" + std::to_string(::getpid()));
+  const test::TempDir dir("csl-numeric-options");
   for (auto [option, value] : std::vector<std::pair<std::string, std::string>>{
            {"--period", "nan"}, {"--speed", "inf"}, {"--loss", "nan"}, {"--turn-radius", "inf"},
            {"--resource-period", "nan"}, {"--serve-events", "inf"}}) {
@@ -134,31 +134,29 @@ TEST(NumericOptions, CslrunAndItsSimulatorOptionsRefuseNaNAndInfinityAsAUsageErr
       return driver::run_cslrun(argc, argv, out, err, std::move(plugins));
     };
     Outcome o = run_tool("cslrun",
-                         {"--rpl-dir", (dir / "rpl").string(), "--out", (dir / "out").string(), "--no-sync",
+                         {"--rpl-dir", dir / "rpl", "--out", dir / "out", "--no-sync",
                           "-q", "--clock", "simulated", "--until", "1", option, value},
                          run);
     EXPECT_EQ(o.code, driver::kExitUsage) << option << " " << value << ": " << o.err;
     EXPECT_THAT(o.err, HasSubstr(option)) << o.err;
   }
-  fs::remove_all(dir);
 }
 
 // cslrun (no CCS plugin) refuses each (option, value) as a usage error naming the option.
 void expect_cslrun_refuses(const std::string& name,
                            const std::vector<std::pair<std::string, std::string>>& cases) {
-  const fs::path dir = fs::temp_directory_path() / (name + "-" + std::to_string(::getpid()));
+  const test::TempDir dir(name);
   for (const auto& [option, value] : cases) {
     auto run = [](int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
       return driver::run_cslrun(argc, argv, out, err, {});
     };
     Outcome o = run_tool("cslrun",
-                         {"--rpl-dir", (dir / "rpl").string(), "--out", (dir / "out").string(), "--no-sync",
+                         {"--rpl-dir", dir / "rpl", "--out", dir / "out", "--no-sync",
                           "-q", "--clock", "simulated", "--until", "1", option, value},
                          run);
     EXPECT_EQ(o.code, driver::kExitUsage) << option << " " << value << ": " << o.err;
     EXPECT_THAT(o.err, HasSubstr(option)) << o.err;
   }
-  fs::remove_all(dir);
 }
 
 TEST(ServeOptions, TheEventRingAndTheTrackLengthAreOptionsRefusedOutsideTheirRanges) {
@@ -175,25 +173,21 @@ TEST(EngineLimits, ThePatchAndRejectionSizesAndTheSignalCountAreOptionsRefusedOu
 }
 
 TEST(EngineLimits, APatchLargerThanMaxPatchBytesIsRejectedUnread) {
-  const fs::path dir = fs::temp_directory_path() / ("csl-engine-patch-limit-" + std::to_string(::getpid()));
+  const test::TempDir dir("csl-engine-patch-limit");
   fs::create_directories(dir / "rpl");
-  {
-    std::ofstream patch(dir / "rpl" / "1.xml");
-    patch << "<RPL>" << std::string(2000, ' ') << "</RPL>\n";
-  }
+  dir.write("rpl/1.xml", "<RPL>" + std::string(2000, ' ') + "</RPL>\n");
   auto run = [](int argc, const char* const* argv, std::ostream& out, std::ostream& err) {
     return driver::run_cslrun(argc, argv, out, err, {});
   };
   Outcome o = run_tool("cslrun",
-                       {"--rpl-dir", (dir / "rpl").string(), "--out", (dir / "out").string(), "--no-sync",
+                       {"--rpl-dir", dir / "rpl", "--out", dir / "out", "--no-sync",
                         "-q", "--clock", "simulated", "--until", "1", "--max-patch-bytes", "1024"},
                        run);
   EXPECT_EQ(o.code, 0) << o.err;
-  std::ifstream rejection(dir / "rpl" / "1.xml.rejected.txt");
+  std::ifstream rejection(dir / "rpl/1.xml.rejected.txt");
   ASSERT_TRUE(rejection) << "no rejection file";
   const std::string text((std::istreambuf_iterator<char>(rejection)), std::istreambuf_iterator<char>());
   EXPECT_THAT(text, HasSubstr("1024")) << text;
-  fs::remove_all(dir);
 }
 
 TEST(NumericOptions, CslexpLossAndExampleBatchRefuseNaNAsAUsageError) {

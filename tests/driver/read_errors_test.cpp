@@ -2,7 +2,6 @@
 // exit 1 in every command that reads or writes one.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <sstream>
@@ -14,6 +13,7 @@
 #include "driver/cslrun/sim_plugin.h"
 #include "driver/cslrun/cslrun.h"
 #include "driver/cslrun/test_ccs_plugin.h"
+#include "tests/common/temp_dir.h"
 
 namespace csl {
 namespace {
@@ -44,9 +44,8 @@ Outcome cslc(std::vector<std::string> args, std::ostream* out_stream = nullptr) 
 }
 
 Outcome cslrun(std::vector<std::string> args) {
-  fs::path dir = fs::temp_directory_path() / ("csl-driver-test-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  std::vector<std::string> all = {"cslrun", "--rpl-dir", (dir / "rpl").string(), "--out", (dir / "out").string(),
+  const test::TempDir dir("csl-driver-test");
+  std::vector<std::string> all = {"cslrun", "--rpl-dir", dir / "rpl", "--out", dir / "out",
                                   "--no-sync", "-q", "--clock", "simulated", "--until", "1"};
   all.insert(all.end(), args.begin(), args.end());
   std::vector<const char*> argv;
@@ -59,7 +58,6 @@ Outcome cslrun(std::vector<std::string> args) {
   run.code = driver::run_cslrun(static_cast<int>(argv.size()), argv.data(), out, err, std::move(plugins));
   run.out = out.str();
   run.err = err.str();
-  fs::remove_all(dir);
   return run;
 }
 

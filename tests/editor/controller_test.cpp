@@ -1,35 +1,20 @@
 // RPL patches resolve their ids against a controller: the nearest MCL file, or the one
 // the editor names (initializationOptions.controller).
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
 
 #include "editor/document_analysis.h"
+#include "tests/common/temp_dir.h"
 
 namespace csl::editor {
 namespace {
 
 namespace fs = std::filesystem;
 
-// A per-process temporary folder, removed at the end of the test.
-class TempFolder {
- public:
-  TempFolder() : path_(fs::temp_directory_path() / ("csl_editor_test_" + std::to_string(::getpid()))) {
-    fs::remove_all(path_);
-    fs::create_directories(path_ / "patches");
-  }
-  ~TempFolder() { fs::remove_all(path_); }
-  TempFolder(const TempFolder&) = delete;
-  TempFolder& operator=(const TempFolder&) = delete;
-  std::string write(const std::string& name, const std::string& text) const {
-    std::ofstream(path_ / name, std::ios::binary) << text;
-    return (path_ / name).string();
-  }
-
- private:
-  fs::path path_;
+// A temporary folder (tests/common/temp_dir.h) with a patches/ folder in it.
+struct TempFolder : test::TempDir {
+  TempFolder() : test::TempDir("csl-editor-test") { fs::create_directories(path() / "patches"); }
 };
 
 const char* kController = "mcl {\n  mission 7 = visit point (1, 2);\n}\n";

@@ -20,6 +20,7 @@
 #include "experiment/engine_run.h"
 #include "experiment/quality.h"
 #include "sim/fleet/task_executor.h"
+#include "tests/common/temp_dir.h"
 #include "tests/common/xml_query.h"
 
 namespace csl::experiment {
@@ -32,12 +33,6 @@ std::string read(const fs::path& p) {
   std::stringstream s;
   s << in.rdbuf();
   return s.str();
-}
-
-fs::path fresh_dir(const std::string& name) {
-  const fs::path dir = fs::path(::testing::TempDir()) / ("csl-experiment-" + name);
-  fs::remove_all(dir);
-  return dir;
 }
 
 const VehicleTrack* track_of(const EngineRun& run, const std::string& vehicle) {
@@ -81,7 +76,8 @@ TEST(EngineRun, EveryMissionIsFlownToItsPointByTheVehicleThatDidIt) {
   for (RunKind kind : {RunKind::Distributed, RunKind::Greedy, RunKind::Improved}) {
     EngineRunOptions o;
     o.kind = kind;
-    o.dir = fresh_dir("run-" + run_name(kind)).string();
+    const test::TempDir tmp("csl-experiment-run");
+    o.dir = tmp / "run";
     std::string error;
     const std::optional<EngineRun> run = run_engine_experiment(workload, o, error);
     ASSERT_TRUE(run) << error;
@@ -148,7 +144,8 @@ TEST(EngineRun, ABatchNotDoneInTimeIsAnErrorNamingEachTaskLeftAndItsState) {
   ASSERT_GT(workload.batches.front().arrivals.size(), 1u);
   EngineRunOptions o;
   o.kind = RunKind::Greedy;
-  o.dir = fresh_dir("run-timeout").string();
+  const test::TempDir tmp("csl-experiment-timeout");
+  o.dir = tmp / "run";
   // 2 s: the first mission arrives at its offset and is assigned, none is flown yet.
   o.max_batch_seconds = workload.batches.front().arrivals.front().offset + 2;
   std::string error;
@@ -163,7 +160,8 @@ TEST(Experiment, WritesTheTableTheCsvAndTheFigures) {
   ExperimentOptions o;
   o.workload.seed = 2;
   o.workload.batches = 3;
-  o.out_dir = fresh_dir("out").string();
+  const test::TempDir tmp("csl-experiment-out");
+  o.out_dir = tmp / "out";
   o.headings = 8;
   std::string error;
   const std::optional<ExperimentResult> r = run_experiment(o, error);
@@ -229,7 +227,8 @@ TEST(Cslexp, UsageAndQualityOnly) {
   EXPECT_EQ(driver::run_cslexp(6, bad, out, err), 2);
   const char* none[] = {"cslexp"};
   EXPECT_EQ(driver::run_cslexp(1, none, out, err), 2);
-  const std::string dir = fresh_dir("quality").string();
+  const test::TempDir tmp("csl-experiment-quality");
+  const std::string dir = tmp / "out";
   const char* quality[] = {"cslexp", "quality", "--batches", "2", "--headings", "4",
                            "--out", dir.c_str(), "--quiet"};
   EXPECT_EQ(driver::run_cslexp(9, quality, out, err), 0) << err.str();

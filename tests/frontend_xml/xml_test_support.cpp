@@ -1,11 +1,11 @@
 #include "xml_test_support.h"
 
-#include <unistd.h>
-
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <sstream>
+
+#include "tests/common/temp_dir.h"
 
 namespace csl::frontend::testing {
 
@@ -54,20 +54,13 @@ ReadResult read_data(const std::string& name) {
 }
 
 std::optional<std::string> xmllint_errors(const std::string& text, const std::string& dtd) {
-  namespace fs = std::filesystem;
-  fs::path dir = fs::temp_directory_path() /
-                 ("csl_xmllint_" + std::to_string(::getpid()));
-  fs::create_directories(dir);
-  static int counter = 0;
-  fs::path file = dir / ("doc" + std::to_string(counter++) + ".xml");
-  fs::path errors = dir / "errors.txt";
-  std::ofstream(file, std::ios::binary) << text;
+  const test::TempDir dir("csl-xmllint");
+  const std::string file = dir.write("doc.xml", text);
+  const std::string errors = dir / "errors.txt";
   std::string command = "xmllint --noout --nonet --dtdvalid '" + std::string(CSL_SOURCE_DIR) +
-                        "/frontend/xml/" + dtd + "' '" + file.string() + "' 2> '" +
-                        errors.string() + "'";
+                        "/frontend/xml/" + dtd + "' '" + file + "' 2> '" + errors + "'";
   int status = std::system(command.c_str());
-  std::string output = read_file(errors.string());
-  fs::remove(file);
+  std::string output = read_file(errors);
   if (status == 0) return std::string{};
   return output.empty() ? "xmllint failed with status " + std::to_string(status) : output;
 }

@@ -20,6 +20,8 @@
 #include <string>
 #include <vector>
 
+#include "tests/common/temp_dir.h"
+
 extern char** environ;
 
 namespace {
@@ -79,13 +81,12 @@ struct Outcome {
   std::string err;
 };
 
-// Runs the cslc binary with stdin from /dev/null and stdout, stderr into files of this
-// process's temporary folder.
+// Runs the cslc binary with stdin from /dev/null and stdout, stderr into files of a
+// temporary folder of its own (removed on return).
 Outcome run_cslc(const std::vector<std::string>& args) {
-  const fs::path dir = fs::path(testing::TempDir()) / ("csl-golden-" + std::to_string(getpid()));
-  fs::create_directories(dir);
-  const std::string out_path = (dir / "stdout").string();
-  const std::string err_path = (dir / "stderr").string();
+  const csl::test::TempDir dir("csl-golden");
+  const std::string out_path = dir / "stdout";
+  const std::string err_path = dir / "stderr";
   std::vector<std::string> words = {CSLC_PATH};
   words.insert(words.end(), args.begin(), args.end());
   std::vector<char*> argv;

@@ -1,6 +1,5 @@
 // The Graphviz drawing: the paper's marks and labels are there, and dot accepts it.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cstdlib>
 #include <filesystem>
@@ -8,6 +7,7 @@
 
 #include "frontend/dot/dot_writer.h"
 #include "frontend/load.h"
+#include "tests/common/temp_dir.h"
 
 namespace csl {
 namespace {
@@ -40,11 +40,11 @@ TEST(Dot, ArcsAreLabelledWithConditionAndAction) {
 
 TEST(Dot, GraphvizAcceptsEveryExample) {
   if (std::system("command -v dot >/dev/null 2>&1") != 0) GTEST_SKIP() << "graphviz not installed";
+  const test::TempDir dir("csl-dot-test");
   for (const char* example : {"fig2-concurrent.xml", "fig3-sequencing.xml",
                               "fig5-constrained-concurrency.xml", "fig6-repeated-script.xml"}) {
-    std::filesystem::path file = std::filesystem::temp_directory_path() / ("csl_dot_test_" + std::to_string(::getpid()) + ".dot");
-    std::ofstream(file) << dot_of(example);
-    std::string command = "dot -Tsvg " + file.string() + " -o /dev/null 2>&1";
+    const std::string file = dir.write("graph.dot", dot_of(example));
+    std::string command = "dot -Tsvg " + file + " -o /dev/null 2>&1";
     EXPECT_EQ(std::system(command.c_str()), 0) << example;
   }
 }

@@ -1,12 +1,12 @@
 // Reading files: syntax detection, and the errors for files that cannot be CSL.
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
-#include <fstream>
+#include <string>
 
 #include "frontend/load.h"
+#include "tests/common/temp_dir.h"
 
 namespace csl {
 namespace {
@@ -35,29 +35,14 @@ TEST(Loader, DirectoryIsNotAFile) {
   EXPECT_THAT(diagnostics.all().at(0).message, HasSubstr("is not a regular file"));
 }
 
-// A file in this process's own temp folder, removed at the end of the test.
-class TempFile {
- public:
-  TempFile(const std::string& name, const std::string& text)
-      : path_(std::filesystem::temp_directory_path() / ("csl_loader_" + std::to_string(::getpid()) + "_" + name)) {
-    std::ofstream(path_, std::ios::binary) << text;
-  }
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
-  ~TempFile() { std::filesystem::remove(path_); }
-  [[nodiscard]] std::string path() const { return path_.string(); }
-
- private:
-  std::filesystem::path path_;
-};
-
 TEST(Loader, AFileOverTheByteLimitIsRefusedBeforeReading) {
-  TempFile big("big.xml", "<MCL>" + std::string(2 << 20, ' ') + "</MCL>");
+  const test::TempDir dir("csl-loader");
+  const std::string big = dir.write("big.xml", "<MCL>" + std::string(2 << 20, ' ') + "</MCL>");
   SourceManager sources;
   Diagnostics diagnostics;
   frontend::ReadOptions options;
   options.max_bytes = 1 << 20;
-  EXPECT_FALSE(frontend::load(sources, big.path(), diagnostics, options));
+  EXPECT_FALSE(frontend::load(sources, big, diagnostics, options));
   EXPECT_THAT(diagnostics.all().at(0).message, HasSubstr("the limit is 1.0 MiB"));
 }
 
@@ -68,10 +53,11 @@ TEST(Loader, TheDefaultLimitsReadAHundredThousandMissionController) {
             " in m" + std::to_string(i) + ";\n";
   }
   text += "}\n";
-  TempFile file("big.csl", text);
+  const test::TempDir dir("csl-loader");
+  const std::string file = dir.write("big.csl", text);
   SourceManager sources;
   Diagnostics diagnostics;
-  std::optional<ast::Document> document = frontend::load(sources, file.path(), diagnostics);
+  std::optional<ast::Document> document = frontend::load(sources, file, diagnostics);
   ASSERT_TRUE(document) << (diagnostics.all().empty() ? "" : diagnostics.all()[0].message);
   EXPECT_EQ(std::get<ast::MclDocument>(document->body).elements.size(), 200'000u);
 }
@@ -86,18 +72,17 @@ TEST(Loader, AReadErrorIsADiagnosticNotAnException) {
 }
 
 TEST(Loader, ASymbolicLinkIsRefusedWhenLinksAreNotFollowed) {
-  TempFile target("target.csl", "mcl {}\n");
-  std::filesystem::path link = target.path() + ".link";
-  std::filesystem::create_symlink(target.path(), link);
+  const test::TempDir dir("csl-loader");
+  const std::string link = dir / "target.csl.link";
+  std::filesystem::create_symlink(dir.write("target.csl", "mcl {}\n"), link);
   SourceManager sources;
   Diagnostics followed;
-  EXPECT_TRUE(frontend::read_source(sources, link.string(), followed)) << followed.all().at(0).message;
+  EXPECT_TRUE(frontend::read_source(sources, link, followed)) << followed.all().at(0).message;
   frontend::ReadOptions options;
   options.follow_symlinks = false;
   Diagnostics refused;
-  EXPECT_FALSE(frontend::read_source(sources, link.string(), refused, options));
+  EXPECT_FALSE(frontend::read_source(sources, link, refused, options));
   EXPECT_THAT(refused.all().at(0).message, HasSubstr("is a symbolic link"));
-  std::filesystem::remove(link);
 }
 
 TEST(Loader, AByteOrderMarkIsAcceptedInBothSyntaxes) {
@@ -105,10 +90,11 @@ TEST(Loader, AByteOrderMarkIsAcceptedInBothSyntaxes) {
     std::string body = std::string(name) == "bom.csl" ? "mcl { mission 1 = visit point (1, 2); }\n"
                                                       : "<MCL><MISSION mid=\"1\"><TRAVEL DIMENSION=\"0\" REFERENCE=\"INERTIAL\"><POINT "
                                                         "LAT=\"1\" LON=\"2\"/></TRAVEL></MISSION></MCL>\n";
-    TempFile file(name, "\xEF\xBB\xBF" + body);
+    const test::TempDir dir("csl-loader");
+    const std::string file = dir.write(name, "\xEF\xBB\xBF" + body);
     SourceManager sources;
     Diagnostics diagnostics;
-    EXPECT_TRUE(frontend::load(sources, file.path(), diagnostics))
+    EXPECT_TRUE(frontend::load(sources, file, diagnostics))
         << name << ": " << (diagnostics.all().empty() ? "" : diagnostics.all()[0].message);
   }
 }

@@ -4,12 +4,11 @@
 #include <signal.h>
 #include <spawn.h>
 #include <sys/wait.h>
-#include <unistd.h>
 
 #include <cerrno>
 #include <cstdio>
-#include <filesystem>
 
+#include "tests/common/temp_dir.h"
 #include "tests/runtime_engine/engine_fixture.h"
 
 extern char** environ;
@@ -70,10 +69,9 @@ void Child::kill(int signal) {
 
 int run_program(const std::string& program, const std::vector<std::string>& args,
                 std::string& output) {
-  std::string log = (std::filesystem::temp_directory_path() /
-                     ("csl-child-" + std::to_string(::getpid()) + ".log"))
-                        .string();
-  std::filesystem::remove(log);
+  // A fresh folder per call, removed however the call ends (also when the child did not start).
+  const test::TempDir dir("csl-child");
+  const std::string log = dir / "output.log";
   int code = 0;
   {
     Child child(program, args, log);
@@ -81,7 +79,6 @@ int run_program(const std::string& program, const std::vector<std::string>& args
     code = child.wait();
   }
   output = read_file(log);
-  std::filesystem::remove(log);
   return code;
 }
 

@@ -10,23 +10,12 @@
 
 #include "runtime/engine/engine.h"
 #include "runtime/engine/test_ccs.h"
+#include "tests/common/temp_dir.h"
 
 namespace csl::runtime::testing {
 
-class TempDir {
- public:
-  TempDir();
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-  ~TempDir();
-  [[nodiscard]] const std::filesystem::path& path() const { return path_; }
-  [[nodiscard]] std::string operator/(const std::string& name) const {
-    return (path_ / name).string();
-  }
-
- private:
-  std::filesystem::path path_;
-};
+// The engine tests' temporary folder (tests/common/temp_dir.h).
+using TempDir = csl::test::TempDir;
 
 void write_file(const std::string& path, const std::string& text);
 // Writes DIR/N.xml by the folder protocol: DIR/N.xml.tmp, then rename.

@@ -24,15 +24,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// A fresh folder per test and process.
-fs::path fresh_dir(const std::string& name) {
-  fs::path dir = fs::temp_directory_path() /
-                 ("csl-cslrun-" + name + "-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
 std::string read(const fs::path& path) {
   std::ifstream in(path);
   std::ostringstream text;
@@ -60,7 +51,8 @@ const std::string kFig5Text = example("fig5-constrained-concurrency.csl");
 const std::string kTwoUavs = example("fleets/two-uavs.xml");
 
 TEST(CslrunCommand, WithoutRplDirTheFolderIsOutRplAndFig5RunsToTheEnd) {
-  const fs::path dir = fresh_dir("rpl-default");
+  const test::TempDir tmp("csl-cslrun-rpl-default");
+  const fs::path& dir = tmp.path();
   std::string output;
   ASSERT_EQ(cslrun_in(dir, {"--sim", "--fleet", kTwoUavs, "--initial", kFig5, "--out", "run",
                             "--until", "done", "--no-sync", "-q"},
@@ -74,7 +66,8 @@ TEST(CslrunCommand, WithoutRplDirTheFolderIsOutRplAndFig5RunsToTheEnd) {
 }
 
 TEST(CslrunCommand, MissionAsTheOneArgumentRunsWithADefaultFleetIntoANewFolderUnderRuns) {
-  const fs::path dir = fresh_dir("mission-only");
+  const test::TempDir tmp("csl-cslrun-mission-only");
+  const fs::path& dir = tmp.path();
   std::string output;
   ASSERT_EQ(cslrun_in(dir, {"--sim", kFig5Text, "--until", "done"}, output), 0) << output;
   const fs::path run = dir / "runs/fig5-constrained-concurrency";
@@ -101,7 +94,8 @@ TEST(CslrunCommand, MissionAsTheOneArgumentRunsWithADefaultFleetIntoANewFolderUn
 }
 
 TEST(CslrunCommand, DefaultFleetNeedsAMissionWithAPosition) {
-  const fs::path dir = fresh_dir("no-mission");
+  const test::TempDir tmp("csl-cslrun-no-mission");
+  const fs::path& dir = tmp.path();
   std::string output;
   EXPECT_EQ(cslrun_in(dir, {"--sim", "--out", "run", "--until", "done"}, output), 1);
   EXPECT_NE(output.find("--sim without --fleet places a default fleet near the mission"),
@@ -114,7 +108,8 @@ TEST(CslrunCommand, DefaultFleetNeedsAMissionWithAPosition) {
 }
 
 TEST(CslrunCommand, UnreadablePatchFileIsAnErrorAtStartAndNothingIsSubmitted) {
-  const fs::path dir = fresh_dir("bad-patch");
+  const test::TempDir tmp("csl-cslrun-bad-patch");
+  const fs::path& dir = tmp.path();
   fs::create_directories(dir / "a-folder");
   std::string output;
   EXPECT_EQ(cslrun_in(dir, {"--sim", "--fleet", kTwoUavs, "--initial", kFig5, "--out", "run",
@@ -167,7 +162,8 @@ int cslrun_into_closed_pipe(const std::vector<std::string>& args) {
 }
 
 TEST(CslrunCommand, ClosedStdoutEndsTheOutputNotTheRun) {
-  const fs::path dir = fresh_dir("closed-stdout");
+  const test::TempDir tmp("csl-cslrun-closed-stdout");
+  const fs::path& dir = tmp.path();
   EXPECT_EQ(cslrun_into_closed_pipe({"--sim", "--fleet", kTwoUavs, "--initial", kFig5, "--out",
                                      (dir / "run").string(), "--until", "done", "--no-sync"}),
             0);

@@ -1,8 +1,6 @@
 // The simulator's inputs: clear errors for a bad fleet file, --patch or fleet event.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <fstream>
 
 #include "frontend/load.h"
 #include "sim/geometry/local_frame.h"
@@ -60,11 +58,11 @@ TEST(SimInputs, FleetFileGivesIdsPositionsHeadingsAndSpeeds) {
 }
 
 TEST(SimInputs, BadFleetFileIsReportedWithItsLocation) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("csl-bad-fleet-" + std::to_string(::getpid()) + ".xml");
-  std::ofstream(path) << "<Resource_State agent_ID=\"f\" send_time=\"0\">\n"
-                         "  <RESOURCE agent_id=\"a\" status=\"idle\" lat=\"1\" />\n"
-                         "</Resource_State>\n";
+  const test::TempDir dir("csl-bad-fleet");
+  const std::filesystem::path path =
+      dir.write("fleet.xml", "<Resource_State agent_ID=\"f\" send_time=\"0\">\n"
+                             "  <RESOURCE agent_id=\"a\" status=\"idle\" lat=\"1\" />\n"
+                             "</Resource_State>\n");
   std::string error;
   EXPECT_FALSE(read_fleet_file(path.string(), std::nullopt, error));
   EXPECT_NE(error.find(path.filename().string() + ":2"), std::string::npos) << error;
@@ -76,16 +74,16 @@ TEST(SimInputs, BadFleetFileIsReportedWithItsLocation) {
 // Every number that enters the fleet's state is in range, each error at its attribute:
 // what made the position NaN (lat 91, velocity 1e-300, agent_id "") is refused.
 TEST(SimInputs, FleetFileNumbersOutOfRangeAreRefusedAtTheirAttribute) {
-  const auto path = std::filesystem::temp_directory_path() /
-                    ("csl-range-fleet-" + std::to_string(::getpid()) + ".xml");
-  std::ofstream(path) << "<Resource_State agent_ID=\"f\" send_time=\"0\">\n"
-                         "  <RESOURCE agent_id=\"a\" status=\"idle\" status_time=\"0\" "
-                         "lat=\"91\" lon=\"0\" alt=\"0\" />\n"
-                         "  <RESOURCE agent_id=\"b\" status=\"idle\" status_time=\"0\" "
-                         "lat=\"0\" lon=\"0\" alt=\"0\" velocity=\"1e-300\" />\n"
-                         "  <RESOURCE agent_id=\"\" status=\"idle\" status_time=\"0\" "
-                         "lat=\"0\" lon=\"0\" alt=\"0\" />\n"
-                         "</Resource_State>\n";
+  const test::TempDir dir("csl-range-fleet");
+  const std::filesystem::path path =
+      dir.write("fleet.xml", "<Resource_State agent_ID=\"f\" send_time=\"0\">\n"
+                             "  <RESOURCE agent_id=\"a\" status=\"idle\" status_time=\"0\" "
+                             "lat=\"91\" lon=\"0\" alt=\"0\" />\n"
+                             "  <RESOURCE agent_id=\"b\" status=\"idle\" status_time=\"0\" "
+                             "lat=\"0\" lon=\"0\" alt=\"0\" velocity=\"1e-300\" />\n"
+                             "  <RESOURCE agent_id=\"\" status=\"idle\" status_time=\"0\" "
+                             "lat=\"0\" lon=\"0\" alt=\"0\" />\n"
+                             "</Resource_State>\n");
   std::string error;
   EXPECT_FALSE(read_fleet_file(path.string(), std::nullopt, error));
   const std::string file = path.filename().string();
@@ -99,7 +97,6 @@ TEST(SimInputs, FleetFileNumbersOutOfRangeAreRefusedAtTheirAttribute) {
       << error;
   EXPECT_NE(error.find(file + ":4:13: error: agent_id on <RESOURCE> is empty"), std::string::npos)
       << error;
-  std::filesystem::remove(path);
   EXPECT_FALSE(parse_vehicle_joins("60:uav3:91:-120.7:90", std::nullopt, error));
   EXPECT_FALSE(parse_vehicle_joins("60:uav3:35.7:-120.7:90:1e-300", std::nullopt, error));
   EXPECT_NE(error.find("SPEED m/s in [1, 1000]"), std::string::npos) << error;

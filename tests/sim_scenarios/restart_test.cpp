@@ -12,18 +12,12 @@
 #include <sstream>
 
 #include "runtime/engine/sqlite_db.h"
+#include "tests/common/temp_dir.h"
 #include "tests/runtime_engine/child_process.h"
 #include "tests/sim_scenarios/scenario_fixture.h"
 
 namespace csl::sim_runner::testing {
 namespace {
-
-std::filesystem::path fresh_dir(const std::string& name) {
-  auto dir = std::filesystem::temp_directory_path() /
-             ("csl-restart-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  return dir;
-}
 
 std::vector<std::string> fig8(std::vector<std::string> extra) {
   std::vector<std::string> args = {"--fleet", example("fleets/one-uav.xml"),
@@ -84,12 +78,11 @@ struct Reference {
   std::vector<std::string> history;
 };
 Reference uninterrupted(const std::string& name, const std::string& period) {
-  const auto dir = fresh_dir(name);
-  ScenarioRun run = run_sim_in(dir, fig8({"--until", "done", "--period", period}));
+  const test::TempDir dir("csl-restart-" + name);
+  ScenarioRun run = run_sim_in(dir.path(), fig8({"--until", "done", "--period", period}));
   EXPECT_EQ(run.code, 0) << run.err;
   Reference r{journal_count(dir / "out", "SELECT next_cycle FROM progress"),
               task_history(dir / "out")};
-  std::filesystem::remove_all(dir);
   return r;
 }
 
@@ -112,14 +105,14 @@ bool wait_for_second_patch(const std::filesystem::path& out, runtime::testing::C
 }
 
 TEST(SimRestart, ThreeRunsOfOneCommandApplyEachTimedPatchOnceAndEndWhereTheFirstEnded) {
-  const auto dir = fresh_dir("three-runs");
+  const test::TempDir dir("csl-restart-three-runs");
   const auto args = fig8({"--until", "done"});
-  ScenarioRun first = run_sim_in(dir, args);
+  ScenarioRun first = run_sim_in(dir.path(), args);
   ASSERT_EQ(first.code, 0) << first.err;
   const std::int64_t end = journal_count(dir / "out", "SELECT next_cycle FROM progress");
   const std::vector<std::string> history = task_history(dir / "out");
   for (int again = 0; again < 2; ++again) {
-    ScenarioRun run = run_sim_in(dir, args);
+    ScenarioRun run = run_sim_in(dir.path(), args);
     EXPECT_EQ(run.code, 0) << run.err;
     EXPECT_EQ(journal_count(dir / "out", "SELECT next_cycle FROM progress"), end);
   }
@@ -128,19 +121,17 @@ TEST(SimRestart, ThreeRunsOfOneCommandApplyEachTimedPatchOnceAndEndWhereTheFirst
   EXPECT_EQ(journal_count(dir / "out", "SELECT count(*) FROM patches WHERE outcome = 'applied'"),
             3);
   EXPECT_EQ(journal_count(dir / "out", "SELECT count(*) FROM submissions"), 3);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(SimRestart, ARunKilledWithSigkillResumesAndEndsWhereTheUninterruptedRunEnds) {
   const Reference reference = uninterrupted("kill-ref", "0.25");
   ASSERT_GT(reference.next_cycle, 0);
-  const auto dir = fresh_dir("kill");
-  std::filesystem::create_directories(dir);
+  const test::TempDir dir("csl-restart-kill");
   {
     // Paced (--speed) so that it is killed mid-run: after the second timed patch.
-    runtime::testing::Child child(CSLRUN_PATH,
-                                  binary_args(dir, {"--until", "done", "--speed", "400", "-q"}),
-                                  (dir / "run.log").string());
+    runtime::testing::Child child(
+        CSLRUN_PATH, binary_args(dir.path(), {"--until", "done", "--speed", "400", "-q"}),
+        dir / "run.log");
     ASSERT_TRUE(wait_for_second_patch(dir / "out", child)) << read_text(dir / "run.log");
     child.kill(SIGKILL);
     EXPECT_EQ(child.wait(), 128 + SIGKILL);
@@ -148,8 +139,9 @@ TEST(SimRestart, ARunKilledWithSigkillResumesAndEndsWhereTheUninterruptedRunEnds
   ASSERT_LT(journal_count(dir / "out", "SELECT next_cycle FROM progress"), reference.next_cycle);
   // The same command again, unpaced (pacing is not part of the run).
   std::string output;
-  EXPECT_EQ(
-      runtime::testing::run_program(CSLRUN_PATH, binary_args(dir, {"--until", "done"}), output), 0)
+  EXPECT_EQ(runtime::testing::run_program(CSLRUN_PATH, binary_args(dir.path(), {"--until", "done"}),
+                                          output),
+            0)
       << output;
   EXPECT_NE(output.find("cycles of the CCS"), std::string::npos) << output;
   EXPECT_EQ(journal_count(dir / "out", "SELECT next_cycle FROM progress"), reference.next_cycle);
@@ -158,17 +150,15 @@ TEST(SimRestart, ARunKilledWithSigkillResumesAndEndsWhereTheUninterruptedRunEnds
   EXPECT_EQ(journal_count(dir / "out", "SELECT count(*) FROM patches WHERE outcome = 'applied'"),
             3);
   EXPECT_EQ(journal_count(dir / "out", "SELECT count(*) FROM submissions"), 3);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(SimRestart, AServedRunStoppedWithSigtermResumesWithServeAndEndsWhereTheUninterruptedRunEnds) {
   const Reference reference = uninterrupted("term-ref", "0.25");
-  const auto dir = fresh_dir("term");
-  std::filesystem::create_directories(dir);
+  const test::TempDir dir("csl-restart-term");
   const auto served =
-      binary_args(dir, {"--until", "done", "--serve", "127.0.0.1:0", "--speed", "400"});
+      binary_args(dir.path(), {"--until", "done", "--serve", "127.0.0.1:0", "--speed", "400"});
   {
-    runtime::testing::Child child(CSLRUN_PATH, served, (dir / "first.log").string());
+    runtime::testing::Child child(CSLRUN_PATH, served, dir / "first.log");
     ASSERT_TRUE(wait_for_second_patch(dir / "out", child)) << read_text(dir / "first.log");
     child.kill(SIGTERM);
     EXPECT_EQ(child.wait(), 0) << read_text(dir / "first.log");
@@ -176,7 +166,7 @@ TEST(SimRestart, AServedRunStoppedWithSigtermResumesWithServeAndEndsWhereTheUnin
   ASSERT_LT(journal_count(dir / "out", "SELECT next_cycle FROM progress"), reference.next_cycle);
   {
     // With --serve the run, once done, serves until stopped.
-    runtime::testing::Child child(CSLRUN_PATH, served, (dir / "second.log").string());
+    runtime::testing::Child child(CSLRUN_PATH, served, dir / "second.log");
     bool stopped = false;
     for (int i = 0; i < 3000 && !stopped && !child.poll(); ++i) {
       stopped = read_text(dir / "second.log").find("cslrun: stopped:") != std::string::npos;
@@ -191,7 +181,6 @@ TEST(SimRestart, AServedRunStoppedWithSigtermResumesWithServeAndEndsWhereTheUnin
   EXPECT_EQ(task_history(dir / "out"), reference.history);
   EXPECT_EQ(files_in(dir / "rpl"), (std::vector<std::string>{"1.xml", "2.xml", "3.xml"}));
   EXPECT_EQ(journal_count(dir / "out", "SELECT count(*) FROM submissions"), 3);
-  std::filesystem::remove_all(dir);
 }
 
 // A target the fleet saw before the kill is not raised again by the replayed fleet.
@@ -206,20 +195,19 @@ TEST(SimRestart, ATargetSeenBeforeAKillIsNotRaisedAgainAfterTheRestart) {
     args.insert(args.end(), extra.begin(), extra.end());
     return args;
   };
-  const auto ref = fresh_dir("target-ref");
+  const test::TempDir ref("csl-restart-target-ref");
   std::string output;
-  ASSERT_EQ(runtime::testing::run_program(CSLRUN_PATH, search(ref, {}), output), 0) << output;
+  ASSERT_EQ(runtime::testing::run_program(CSLRUN_PATH, search(ref.path(), {}), output), 0)
+      << output;
   const std::int64_t end = journal_count(ref / "out", "SELECT next_cycle FROM progress");
   const std::vector<std::string> history = task_history(ref / "out");
   const char* raised = "SELECT count(*) FROM signals WHERE cause = 'input'";
   ASSERT_EQ(journal_count(ref / "out", raised), 1);
-  std::filesystem::remove_all(ref);
 
-  const auto dir = fresh_dir("target");
-  std::filesystem::create_directories(dir);
+  const test::TempDir dir("csl-restart-target");
   {
-    runtime::testing::Child child(CSLRUN_PATH, search(dir, {"--speed", "400"}),
-                                  (dir / "run.log").string());
+    runtime::testing::Child child(CSLRUN_PATH, search(dir.path(), {"--speed", "400"}),
+                                  dir / "run.log");
     bool seen = false;
     for (int i = 0; i < 3000 && !seen && !child.poll(); ++i) {
       seen = journal_count(dir / "out", raised) >= 1;
@@ -230,30 +218,29 @@ TEST(SimRestart, ATargetSeenBeforeAKillIsNotRaisedAgainAfterTheRestart) {
     child.wait();
   }
   ASSERT_LT(journal_count(dir / "out", "SELECT next_cycle FROM progress"), end);
-  EXPECT_EQ(runtime::testing::run_program(CSLRUN_PATH, search(dir, {}), output), 0) << output;
+  EXPECT_EQ(runtime::testing::run_program(CSLRUN_PATH, search(dir.path(), {}), output), 0)
+      << output;
   EXPECT_EQ(journal_count(dir / "out", raised), 1);
   EXPECT_EQ(journal_count(dir / "out", "SELECT next_cycle FROM progress"), end);
   EXPECT_EQ(task_history(dir / "out"), history);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(SimRestart, ARestartWithAnotherFleetIsRefusedBeforeAnythingIsSubmitted) {
-  const auto dir = fresh_dir("other-fleet");
-  ScenarioRun first = run_sim_in(dir, fig8({"--until", "130"}));
+  const test::TempDir dir("csl-restart-other-fleet");
+  ScenarioRun first = run_sim_in(dir.path(), fig8({"--until", "130"}));
   ASSERT_EQ(first.code, 0) << first.err;
   std::vector<std::string> args = fig8({"--until", "done"});
   args[1] = example("fleets/two-uavs.xml");
-  ScenarioRun again = run_sim_in(dir, args);
+  ScenarioRun again = run_sim_in(dir.path(), args);
   EXPECT_EQ(again.code, 1);
   EXPECT_NE(again.err.find("this run's CCS was set up otherwise (the fleet (--fleet, --vehicles, "
                            "--turn-radius) differs)"),
             std::string::npos)
       << again.err;
-  ScenarioRun seed = run_sim_in(dir, fig8({"--until", "done", "--seed", "7"}));
+  ScenarioRun seed = run_sim_in(dir.path(), fig8({"--until", "done", "--seed", "7"}));
   EXPECT_EQ(seed.code, 1);
   EXPECT_NE(seed.err.find("(--seed differs)"), std::string::npos) << seed.err;
   EXPECT_EQ(files_in(dir / "rpl"), (std::vector<std::string>{"1.xml", "2.xml"}));
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -1,6 +1,5 @@
 #include "tests/sim_scenarios/scenario_fixture.h"
 
-#include <unistd.h>
 
 #include <sstream>
 
@@ -16,12 +15,11 @@ std::string example(const std::string& name) {
 }
 
 ScenarioRun run_sim_scenario(const std::string& name, std::vector<std::string> args) {
-  // One folder per process: ctest runs tests in parallel, and a fixed name would let one
-  // test delete another's run.
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("csl-scenario-" + name + "-" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  return run_sim_in(dir, std::move(args));
+  // A folder of its own: ctest runs tests in parallel.
+  auto dir = std::make_shared<const test::TempDir>("csl-scenario-" + name);
+  ScenarioRun run = run_sim_in(dir->path(), std::move(args));
+  run.owned_dir = std::move(dir);
+  return run;
 }
 
 ScenarioRun run_sim_in(const std::filesystem::path& dir, std::vector<std::string> args) {

@@ -5,14 +5,13 @@
 // vehicle while the sweep goes on; the run ends by itself.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <string>
 #include <vector>
 
 #include "runtime/engine/sqlite_db.h"
 #include "sim/fleet/targets.h"
+#include "tests/common/temp_dir.h"
 #include "tests/runtime_engine/child_process.h"
 #include "tests/sim_scenarios/scenario_fixture.h"
 
@@ -39,14 +38,12 @@ std::vector<std::string> rows(const fs::path& journal, const std::string& sql) {
 }
 
 TEST(SearchAndRevisit, TheTruckSeenOnTheSweepIsVisitedByTheOtherVehicleAndTheRunEndsByItself) {
-  const fs::path dir = fs::temp_directory_path() / ("csl-search-revisit-" + std::to_string(::getpid()));
-  fs::remove_all(dir);
-  fs::create_directories(dir);
+  const test::TempDir dir("csl-search-revisit");
   std::string output;
   const int code = runtime::testing::run_program(
       CSLRUN_PATH, {"--sim", "--initial", example("search-revisit/search-revisit.csl"), "--fleet",
                     example("fleets/two-uavs.xml"), "--target", "truck_seen:35.708:-120.78",
-                    "--out", (dir / "run").string(), "--until", "done", "--no-sync", "-q"},
+                    "--out", dir / "run", "--until", "done", "--no-sync", "-q"},
       output);
   ASSERT_EQ(code, 0) << output;
   const fs::path journal = dir / "run/journal.sqlite";
@@ -91,7 +88,6 @@ TEST(SearchAndRevisit, TheTruckSeenOnTheSweepIsVisitedByTheOtherVehicleAndTheRun
   ASSERT_EQ(sweep_done.size(), 1u);
   const auto seen_at = rows(journal, "SELECT time FROM firings");
   EXPECT_LT(std::stod(seen_at[0]), std::stod(sweep_done[0]));  // seen while the sweep went on
-  fs::remove_all(dir);
 }
 
 TEST(Targets, ATargetIsNameLatLonWithASignalNameAndCoordinatesInRange) {

@@ -2,37 +2,18 @@
 #include "support/file_reader.h"
 
 #include <gtest/gtest.h>
-#include <unistd.h>
 
-#include <filesystem>
-#include <fstream>
 #include <string>
+
+#include "tests/common/temp_dir.h"
 
 namespace csl {
 namespace {
 
-namespace fs = std::filesystem;
-
-// A per-process temporary file, removed at the end of the test.
-class TempFile {
- public:
-  explicit TempFile(const std::string& text)
-      : path_(fs::temp_directory_path() / ("csl-file-reader-" + std::to_string(::getpid()) + ".txt")) {
-    std::ofstream(path_, std::ios::binary) << text;
-  }
-  ~TempFile() { fs::remove(path_); }
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
-  [[nodiscard]] std::string path() const { return path_.string(); }
-
- private:
-  fs::path path_;
-};
-
 TEST(FileReader, ReadsARegularFileWholeWithoutDoublingItsBufferToFindTheEnd) {
   const std::string text(3'000'000, 'x');
-  TempFile file(text);
-  FileContents contents = read_file(file.path());
+  const test::TempDir dir("csl-file-reader");
+  FileContents contents = read_file(dir.write("file.txt", text));
   ASSERT_FALSE(contents.error) << *contents.error;
   EXPECT_EQ(contents.text, text);
   // One byte of room for the read that finds the end: no second buffer of twice the size.
@@ -40,11 +21,12 @@ TEST(FileReader, ReadsARegularFileWholeWithoutDoublingItsBufferToFindTheEnd) {
 }
 
 TEST(FileReader, AFileOfExactlyTheLimitIsReadAndOneByteMoreIsRefused) {
-  TempFile file(std::string(1000, 'y'));
-  FileContents fits = read_file(file.path(), FileReadOptions{1000, true});
+  const test::TempDir dir("csl-file-reader");
+  const std::string file = dir.write("file.txt", std::string(1000, 'y'));
+  FileContents fits = read_file(file, FileReadOptions{1000, true});
   ASSERT_FALSE(fits.error) << *fits.error;
   EXPECT_EQ(fits.text.size(), 1000u);
-  FileContents over = read_file(file.path(), FileReadOptions{999, true});
+  FileContents over = read_file(file, FileReadOptions{999, true});
   ASSERT_TRUE(over.error);
   EXPECT_TRUE(over.text.empty());
 }

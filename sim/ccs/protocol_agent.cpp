@@ -21,7 +21,8 @@ ProtocolAgent::ProtocolAgent(Agent self, const TaskBook& tasks, const CostModel&
 
 ProtocolAgent::ProtocolAgent(Agent self, const TaskBook& tasks, const CostModel& model,
                              ProtocolOptions options, SharedEpoch initial, double now)
-    : self_(std::move(self)), tasks_(tasks), model_(model), options_(options) {
+    : self_(std::move(self)), tasks_(tasks), model_(model), options_(options),
+      link_window_start_(now) {
   adopt(std::move(initial), now);
 }
 
@@ -39,6 +40,7 @@ void ProtocolAgent::adopt(SharedEpoch epoch, double now) {
   // were last heard through a relay (rare: a one-way link) are kept likewise.
   std::map<std::string, double> relayed;
   if (epoch_) {
+    carry_lacks();
     for (std::size_t i = 0; i < member_heard_.size() && i < epoch_->members.size(); ++i) {
       Heard& h = heard_[epoch_->members[i]];
       if (member_heard_[i].last >= h.last) h = member_heard_[i];
@@ -89,7 +91,19 @@ void ProtocolAgent::adopt(SharedEpoch epoch, double now) {
   lacking_.assign(self_index_ >= 0 ? words : 0, 0);
   lacking_before_ = lacking_;
   any_lacking_ = false;
-  link_window_start_ = now;
+  if (self_index_ >= 0) {
+    for (auto it = carried_lacks_.begin(); it != carried_lacks_.end();) {
+      const auto m = std::lower_bound(epoch_->members.begin(), epoch_->members.end(), it->first);
+      if (m == epoch_->members.end() || *m != it->first) {
+        ++it;  // not a member (yet): kept for an epoch that names it
+        continue;
+      }
+      const auto i = static_cast<std::size_t>(m - epoch_->members.begin());
+      (it->second ? lacking_ : lacking_before_)[i / 64] |= 1ull << (i % 64);
+      any_lacking_ = true;
+      it = carried_lacks_.erase(it);
+    }
+  }
   relay_starts_.clear();
   scan_members(now);
   refresh_relays(now);
@@ -150,6 +164,7 @@ void ProtocolAgent::receive(const AgentMessage& m, double now) {
   }
   if (m.epoch != epoch_) {
     if (*epoch_ < *m.epoch) {
+      note_left_out(*m.epoch, now);
       // A new agent (a restarted process) adopting an epoch that names it as a member:
       // its former self may have bid, proposed or told its start state there, which some
       // peers still hold and what it says now differs, so it starts the next epoch.
@@ -262,6 +277,50 @@ bool ProtocolAgent::lacked(std::size_t index) const {
   return any_lacking_ && w < lacking_.size() && ((lacking_[w] | lacking_before_[w]) & bit) != 0;
 }
 
+// The lacks of the epoch being left, by id (adopt() gives them to the next epoch's bits):
+// an epoch change must not stop a relay for a window, since at a peer that cannot hear a
+// member, epochs that follow each other faster than its timeout would time it out.
+void ProtocolAgent::carry_lacks() {
+  if (!any_lacking_) return;
+  for (std::size_t w = 0; w < lacking_.size(); ++w) {
+    for (std::uint64_t bits = lacking_[w] | lacking_before_[w]; bits != 0; bits &= bits - 1) {
+      const auto bit = static_cast<std::size_t>(std::countr_zero(bits));
+      const std::size_t i = w * 64 + bit;
+      if (i >= epoch_->members.size()) break;
+      bool& current = carried_lacks_[epoch_->members[i]];
+      current = current || ((lacking_[w] >> bit) & 1) != 0;
+    }
+  }
+}
+
+// A newer epoch that only removes members of this agent's epoch (a timeout at its maker),
+// one of them a member this agent hears directly: its maker does not hear that member, so
+// this agent relays it in the epochs that name it again. Without this, a peer that had
+// once timed the member out (it cannot hear it, and no relay reached it within its
+// timeout) would drop it again at once from every epoch that names it, before it sent a
+// message there to say that it lacks it: the member's epochs and the peer's would follow
+// each other for good. (An epoch that also adds a member is a join, which says nothing
+// of what its maker hears: relaying then would only cost messages.)
+void ProtocolAgent::note_left_out(const Epoch& newer, double now) {
+  if (newer.members.size() >= epoch_->members.size()) return;
+  // Both member lists are sorted: one merge pass, O(N) as adopt() is.
+  std::vector<std::size_t> left_out;
+  auto other = newer.members.begin();
+  for (std::size_t i = 0; i < epoch_->members.size(); ++i) {
+    const std::string& member = epoch_->members[i];
+    if (other != newer.members.end() && *other < member) return;  // newer adds a member
+    if (other != newer.members.end() && *other == member) {
+      ++other;
+      continue;
+    }
+    if (static_cast<int>(i) == self_index_ || i >= member_heard_.size()) continue;
+    const Heard& h = member_heard_[i];
+    if (now - h.last <= 0.5 * timeout_seconds(h)) left_out.push_back(i);  // heard lately
+  }
+  if (other != newer.members.end()) return;  // newer adds a member after the last of ours
+  for (const std::size_t i : left_out) carried_lacks_[epoch_->members[i]] = true;
+}
+
 // One-way links. A member that stops hearing another directly keeps it while a member
 // it hears relays it; the relays carry how long ago the relayer heard it (not a time,
 // since clocks differ, and one hop only, so an age never grows by going round). So a
@@ -297,6 +356,8 @@ void ProtocolAgent::refresh_relays(double now) {
     any_lacking_ = std::any_of(lacking_before_.begin(), lacking_before_.end(),
                                [](std::uint64_t w) { return w != 0; });
     link_window_start_ = now;
+    std::erase_if(carried_lacks_, [](const auto& lack) { return !lack.second; });
+    for (auto& lack : carried_lacks_) lack.second = false;
   }
   if (!any_lacking_) {
     if (!lacks_.empty()) links_ = std::make_shared<const Links>(Links{lacks_, {}});

@@ -185,6 +185,9 @@ class ProtocolAgent {
   std::vector<std::uint64_t> lacks_, lacking_, lacking_before_;
   bool any_lacking_ = false;  // some bit of lacking_ or lacking_before_
   double link_window_start_ = 0;
+  // The lacks kept across epochs (carried_lacks_, below).
+  void carry_lacks();
+  void note_left_out(const Epoch& newer, double now);
   std::map<std::size_t, StartState> relay_starts_;
   std::shared_ptr<const Links> links_;  // what its message says of them (null: nothing)
   [[nodiscard]] double current_task_seconds() const;  // as its heartbeat reports it
@@ -196,6 +199,12 @@ class ProtocolAgent {
   SharedProposal best_;
   std::uint64_t seen_ = 0;                  // proposers whose proposals best_ covers
   bool decided_ = false;
+  // Lacks by id, across epochs: those of the epoch it left, and the members a peer's newer
+  // epoch left out though this agent hears them directly; true: told in this window.
+  // adopt() turns those of the new epoch's members into bits (so an epoch change does not
+  // stop the relays that keep a member alive at a peer that cannot hear it). Last, after
+  // what every round reads.
+  std::map<std::string, bool> carried_lacks_;
 };
 
 }  // namespace csl::ccs

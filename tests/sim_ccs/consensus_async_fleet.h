@@ -35,6 +35,7 @@ class AsyncFleet {
     double stale = 0.1;
     int book_lag = 20;  // the Task_State reaches each agent 0..book_lag rounds late
     AllocatorKind allocator = AllocatorKind::Improved;
+    double lease_seconds = 60;  // a peer not heard for this long has left (240 rounds)
     std::set<std::pair<int, int>> cut;  // (from, to): every message of one to the other lost
   };
   AsyncFleet(Options options, unsigned seed) : options_(options), rng_(seed) {
@@ -45,7 +46,7 @@ class AsyncFleet {
       ProtocolOptions protocol;
       protocol.allocator = options_.allocator;
       protocol.timeout_factor = 0;
-      protocol.timeout_margin_seconds = 60;
+      protocol.timeout_margin_seconds = options_.lease_seconds;
       node->agent = std::make_unique<ProtocolAgent>(
           agent, node->book, model_, protocol, Epoch{-1, {numbered('a', i)}, {}}, 0);
       nodes_.push_back(std::move(node));
@@ -116,6 +117,8 @@ class AsyncFleet {
   [[nodiscard]] std::size_t relays() const { return relays_; }
   // From now on every message of agent `from` to agent `to` is lost (a one-way link).
   void cut(int from, int to) { options_.cut.insert({from, to}); }
+  // Messages of `from` reach `to` again.
+  void mend(int from, int to) { options_.cut.erase({from, to}); }
   // Agent i as the fleet starts it: 3 km apart on the x axis, heading east.
   [[nodiscard]] static Agent agent(int i) {
     return Agent{numbered('a', i), sim::Pose{sim::Vec2(3000.0 * i, 0), 0}, 20, 100};

@@ -126,6 +126,75 @@ TEST_P(ProtocolAgentLinks, AMemberHeardOnlyThroughARelayTimesOutWhenItFallsSilen
   }
 }
 
+// Epochs that follow each other for longer than the lease (here the Task_State reaches
+// the agents up to 20 rounds apart, each a new epoch, against a lease of 20 rounds) do
+// not stop the relays: the lacks a relayer was told go on with its next epoch. (Before
+// 2026-12-18 they did, a1 timed a0 out, and 38 of these 40 runs never agreed; over DDS,
+// one run in five of DdsProcesses.AOneWayLink... did not finish in 90 s.)
+TEST_P(ProtocolAgentLinks, AgreesOnEachBatchThoughEpochsFollowEachOtherForLongerThanTheLease) {
+  const TaskBook first = six_tasks();
+  TaskBook second = first;
+  for (int i = 6; i < 9; ++i) second[testing::numbered('t', i)] = testing::visit(1000.0 * i, 3000);
+  for (unsigned seed = 1; seed <= 20; ++seed) {
+    AsyncFleet::Options o = lossy(GetParam());
+    o.lease_seconds = 5;
+    AsyncFleet fleet(o, seed);
+    fleet.run(40);
+    fleet.cut(0, 1);
+    fleet.publish(first);
+    ASSERT_TRUE(agrees_within(fleet, first, 480)) << "seed " << seed;
+    fleet.publish(second);
+    ASSERT_TRUE(agrees_within(fleet, second, 480)) << "seed " << seed;
+  }
+}
+
+// a1 cannot hear a0, and the relayer a2 falls silent to a1 for longer than the lease, so
+// a1 times a0 (and a2) out. Once a2 is heard again, a1's epochs leave a0 out, which a2
+// hears: a2 relays a0 in the epochs that name it again, and the three plan as one. (Before
+// 2026-12-18 a1 dropped a0 at once from every epoch that named it, before telling anyone
+// that it lacked it, and a2 added it back: their epochs followed each other for good.)
+TEST_P(ProtocolAgentLinks, AMemberTimedOutForWantOfRelaysIsTakenBackOnceTheRelayerIsHeard) {
+  const TaskBook tasks = six_tasks();
+  TaskBook more = tasks;
+  more[testing::numbered('t', 6)] = testing::visit(6000, 3000);
+  for (unsigned seed = 1; seed <= 5; ++seed) {
+    AsyncFleet fleet(lossy(GetParam()), seed);
+    fleet.run(40);
+    fleet.cut(0, 1);
+    fleet.publish(tasks);
+    ASSERT_TRUE(agrees_within(fleet, tasks, 480)) << "seed " << seed;
+    fleet.cut(2, 1);
+    fleet.run(400);  // more than the lease (240 rounds): a1 is alone
+    ASSERT_EQ(fleet.node(1).epoch().members.size(), 1u) << "seed " << seed << "\n" << fleet.describe();
+    fleet.mend(2, 1);
+    fleet.publish(more);
+    ASSERT_TRUE(agrees_within(fleet, more, 480)) << "seed " << seed;
+  }
+}
+
+// Thirty agents joining one by one make epochs that lose a member now and then (one made
+// by an agent that had not heard of the latest joiner yet), which the others relay for a
+// window or two (7,000-35,000 relays here): then nothing more is relayed. (Less loss,
+// jitter and skipping than lossy(): with those, at thirty agents, the one sample kept per
+// sender is now and then overwritten before it is read for half a lease, a lack that is
+// relayed, as it should be.)
+TEST_P(ProtocolAgentLinks, RelaysOfMembersLeftOutWhileAgentsJoinStopWithinTwoWindows) {
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    AsyncFleet::Options o = lossy(GetParam());
+    o.agents = 30;
+    o.loss = 0.1;
+    o.skip = 0.1;
+    o.jitter = 1;
+    AsyncFleet fleet(o, seed);
+    fleet.run(200);  // all have joined
+    ASSERT_EQ(fleet.node(0).epoch().members.size(), 30u) << "seed " << seed;
+    fleet.run(240);  // two windows of half the lease
+    const std::size_t before = fleet.relays();
+    fleet.run(400);
+    EXPECT_EQ(fleet.relays(), before) << "seed " << seed;
+  }
+}
+
 // On a fleet where every member hears every other, nothing is relayed: the 1,000-vehicle
 // benchmarks pay only each message's bits.
 TEST_P(ProtocolAgentLinks, NothingIsRelayedWhileEveryMemberHearsEveryOther) {

@@ -48,6 +48,15 @@ class ProtocolAgentLinks : public ::testing::TestWithParam<Protocol> {};
                                        << fleet.describe();
 }
 
+// The fleet hears itself for 40 rounds, then a0's messages stop reaching a1 and `tasks`
+// are published: it agrees on them within half the lease and as long again.
+::testing::AssertionResult agrees_over_a_one_way_link(AsyncFleet& fleet, const TaskBook& tasks) {
+  fleet.run(40);
+  fleet.cut(0, 1);
+  fleet.publish(tasks);
+  return agrees_within(fleet, tasks, 480);
+}
+
 // a0's messages stop reaching a1; a1 still reaches a0, and a2 hears both. Without relays
 // a1 timed a0 out and started epochs without it while a0 started epochs naming itself,
 // which a2 adopted: they never shared an epoch again and nothing was decided.
@@ -55,11 +64,7 @@ TEST_P(ProtocolAgentLinks, AgreesOnEveryTaskOnceWhenOneLinkBecomesOneWayAndKeeps
   const TaskBook tasks = six_tasks();
   for (unsigned seed = 1; seed <= 5; ++seed) {
     AsyncFleet fleet(lossy(GetParam()), seed);
-    fleet.run(40);  // they hear each other
-    fleet.cut(0, 1);
-    fleet.publish(tasks);
-    // Half the lease (when a1 stops counting a0 as heard directly) and as long again.
-    ASSERT_TRUE(agrees_within(fleet, tasks, 480)) << "seed " << seed;
+    ASSERT_TRUE(agrees_over_a_one_way_link(fleet, tasks)) << "seed " << seed;
     const int epoch = fleet.node(1).epoch().number;
     fleet.run(960);  // four leases: a1 never times a0 out
     EXPECT_TRUE(fleet.agreed_on(tasks)) << "seed " << seed << "\n" << fleet.describe();
@@ -107,10 +112,7 @@ TEST_P(ProtocolAgentLinks, AMemberHeardOnlyThroughARelayTimesOutWhenItFallsSilen
   const TaskBook tasks = six_tasks();
   for (unsigned seed = 1; seed <= 5; ++seed) {
     AsyncFleet fleet(lossy(GetParam()), seed);
-    fleet.run(40);
-    fleet.cut(0, 1);
-    fleet.publish(tasks);
-    ASSERT_TRUE(agrees_within(fleet, tasks, 480)) << "seed " << seed;
+    ASSERT_TRUE(agrees_over_a_one_way_link(fleet, tasks)) << "seed " << seed;
     fleet.cut(0, 2);  // a0 is heard by nobody now
     const std::vector<std::string> rest = {testing::numbered('a', 1), testing::numbered('a', 2)};
     int rounds = 0;
@@ -139,10 +141,7 @@ TEST_P(ProtocolAgentLinks, AgreesOnEachBatchThoughEpochsFollowEachOtherForLonger
     AsyncFleet::Options o = lossy(GetParam());
     o.lease_seconds = 5;
     AsyncFleet fleet(o, seed);
-    fleet.run(40);
-    fleet.cut(0, 1);
-    fleet.publish(first);
-    ASSERT_TRUE(agrees_within(fleet, first, 480)) << "seed " << seed;
+    ASSERT_TRUE(agrees_over_a_one_way_link(fleet, first)) << "seed " << seed;
     fleet.publish(second);
     ASSERT_TRUE(agrees_within(fleet, second, 480)) << "seed " << seed;
   }
@@ -159,10 +158,7 @@ TEST_P(ProtocolAgentLinks, AMemberTimedOutForWantOfRelaysIsTakenBackOnceTheRelay
   more[testing::numbered('t', 6)] = testing::visit(6000, 3000);
   for (unsigned seed = 1; seed <= 5; ++seed) {
     AsyncFleet fleet(lossy(GetParam()), seed);
-    fleet.run(40);
-    fleet.cut(0, 1);
-    fleet.publish(tasks);
-    ASSERT_TRUE(agrees_within(fleet, tasks, 480)) << "seed " << seed;
+    ASSERT_TRUE(agrees_over_a_one_way_link(fleet, tasks)) << "seed " << seed;
     fleet.cut(2, 1);
     fleet.run(400);  // more than the lease (240 rounds): a1 is alone
     ASSERT_EQ(fleet.node(1).epoch().members.size(), 1u) << "seed " << seed << "\n" << fleet.describe();

@@ -35,7 +35,9 @@ class TempDir {
   // Writes NAME in the folder (bytes as given) and returns its path.
   std::string write(const std::string& name, const std::string& text) const {
     const std::filesystem::path file = path_ / name;
-    std::ofstream(file, std::ios::binary) << text;
+    std::ofstream out(file, std::ios::binary);
+    out << text;
+    if (!out) ADD_FAILURE() << "cannot write " << file;
     return file.string();
   }
 

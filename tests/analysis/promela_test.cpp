@@ -7,10 +7,8 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <random>
-#include <sstream>
 
 #include "analysis/codes.h"
 #include "analysis/promela.h"
@@ -21,12 +19,6 @@ namespace csl::analysis {
 namespace {
 
 bool have(const char* tool) { return std::system(fmt::format("command -v {} >/dev/null 2>&1", tool).c_str()) == 0; }
-
-std::string read_text(const std::string& path) {
-  std::stringstream text;
-  text << std::ifstream(path).rdbuf();
-  return text.str();
-}
 
 // Runs spin + gcc + pan on a model in a fresh directory; nullopt if a step failed. The
 // directory goes with the run: one that failed or did not complete prints the tools' logs.
@@ -39,10 +31,10 @@ std::optional<PanVerdict> run_spin(const std::string& model, const std::string& 
       dir.path().string());
   const int rc = std::system(cmd.c_str());
   std::optional<PanVerdict> verdict;
-  if (rc == 0) verdict = parse_pan_output(read_text(dir / "pan.txt"));
+  if (rc == 0) verdict = parse_pan_output(dir.read("pan.txt"));
   if (!verdict || !verdict->complete) {
     for (const char* log : {"spin.txt", "gcc.txt", "pan.txt"}) {
-      std::cerr << name << ": " << log << ":\n" << read_text(dir / log) << "\n";
+      std::cerr << name << ": " << log << ":\n" << dir.read(log) << "\n";
     }
   }
   return verdict;

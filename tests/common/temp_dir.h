@@ -7,6 +7,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 #include <string_view>
 
@@ -39,6 +40,11 @@ class TempDir {
     out << text;
     if (!out) ADD_FAILURE() << "cannot write " << file;
     return file.string();
+  }
+  // The bytes of NAME in the folder (empty if it cannot be read).
+  [[nodiscard]] std::string read(const std::string& name) const {
+    std::ifstream in(path_ / name, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
   }
 
  private:

@@ -1,6 +1,5 @@
 #include "tests/sim_scenarios/scenario_fixture.h"
 
-
 #include <sstream>
 
 #include "runtime/engine/sqlite_db.h"
